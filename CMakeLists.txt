@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(TexSketch
+    VERSION 0.1.0
+    DESCRIPTION "Texture mapping in images by sketching normals"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# ccache when present: a rebuild after a small change stays quick on two cores.
+find_program(TEXSKETCH_CCACHE ccache)
+if(TEXSKETCH_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${TEXSKETCH_CCACHE}")
+endif()
+
+option(TEXSKETCH_BUILD_TESTS "Build the test suite" ON)
+option(TEXSKETCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent LinguistTools)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenImageIO REQUIRED)
+find_package(libzip REQUIRED)
+
+# Warnings are a property of our targets, never global flags.
+add_library(texsketch_warnings INTERFACE)
+target_compile_options(texsketch_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+set(TEXSKETCH_VERSION_STRING "${PROJECT_VERSION}")
+
+add_subdirectory(core)
+add_subdirectory(core/document)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(TEXSKETCH_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+install(FILES packaging/org.texsketch.TexSketch.desktop DESTINATION share/applications)
+install(FILES packaging/org.texsketch.TexSketch.xml DESTINATION share/mime/packages)

@@ -1,0 +1,3 @@
+target_sources(texsketch_document PRIVATE
+    ProjectFile.h
+    TskFile.h TskFile.cpp)

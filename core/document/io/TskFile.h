@@ -1,0 +1,47 @@
+#pragma once
+
+// Reading and writing .tsk project files, version 1 (shared/spec/tsk-v1.md).
+// This unit joins the two layers below it and knows the rules of the format
+// that span both: which entries must exist, the path rules, the limits.
+//   - TskJson: Project <-> project.json (knows nothing of ZIP)
+//   - ZipArchive: the ZIP container over libzip, with its limits (knows nothing of JSON)
+
+#include "io/ProjectFile.h"
+
+#include <QImage>
+#include <QString>
+
+#include <optional>
+
+namespace ts {
+
+/// Limits a reader enforces; documented in docs/file-format.md.
+struct TskLimits {
+    qint64 maxArchiveBytes = 4LL << 30;          ///< size of the .tsk file
+    qint64 maxEntryBytes = 1LL << 30;            ///< uncompressed size of one entry
+    qint64 maxTotalBytes = 4LL << 30;            ///< uncompressed size of all entries read
+    qint64 maxProjectJsonBytes = 64LL << 20;     ///< project.json
+    double maxCompressionRatio = 1000.0;         ///< uncompressed / compressed, per entry
+    int maxEntries = 10000;
+    int maxImageSide = 32768;                    ///< pixels
+    qint64 maxImagePixels = 300LL * 1000 * 1000; ///< per image
+    qint64 maxTotalPixels = 1000LL * 1000 * 1000;///< all images together
+};
+
+struct TskReadResult {
+    std::optional<ProjectFile> file;
+    QString error;        ///< empty on success; names the file and what is wrong
+    explicit operator bool() const { return file.has_value(); }
+};
+
+/// Reads a .tsk file. Never throws, never crashes on bad input: every error
+/// the spec lists comes back as a message.
+TskReadResult readTsk(const QString &path, const TskLimits &limits = {});
+
+/// Writes a .tsk file atomically (the old file stays until the new one is
+/// complete) and deterministically (the same ProjectFile gives the same bytes).
+/// `thumbnail`, when given, is scaled to at most 256 px on the long side.
+/// Returns an empty string on success, else a message for the user.
+QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail = {});
+
+} // namespace ts

@@ -1,0 +1,2 @@
+target_sources(texsketch_core PRIVATE
+    RegionGrid.h RegionGrid.cpp)

@@ -1,0 +1,3 @@
+target_sources(texsketch_core PRIVATE
+    ImageBuffer.h ImageBuffer.cpp
+    ImageIO.h ImageIO.cpp)

@@ -1,0 +1,167 @@
+#include "image/ImageIO.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+
+namespace ts {
+namespace {
+
+PixelType pixelTypeFor(OIIO::TypeDesc format)
+{
+    if (format == OIIO::TypeDesc::UINT8 || format == OIIO::TypeDesc::INT8)
+        return PixelType::UInt8;
+    if (format == OIIO::TypeDesc::UINT16 || format == OIIO::TypeDesc::INT16)
+        return PixelType::UInt16;
+    return PixelType::Float32;
+}
+
+OIIO::TypeDesc typeDescFor(PixelType type)
+{
+    switch (type) {
+    case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
+    case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
+    case PixelType::Float32: return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::UINT8;
+}
+
+std::string lastError(const OIIO::ImageInput *in)
+{
+    std::string e = in ? in->geterror() : OIIO::geterror();
+    if (e.empty())
+        e = "unknown image format or damaged image data";
+    return e;
+}
+
+ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
+{
+    ImageResult result;
+    if (!in) {
+        result.error = "cannot decode the image: " + lastError(nullptr);
+        return result;
+    }
+    const OIIO::ImageSpec &spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+        result.error = "the image has no pixels";
+        return result;
+    }
+    if (spec.width > limits.maxSide || spec.height > limits.maxSide
+        || static_cast<long long>(spec.width) * spec.height > limits.maxPixels) {
+        result.error = "the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height)
+            + " pixels, larger than the limit of " + std::to_string(limits.maxSide) + " pixels a side and "
+            + std::to_string(limits.maxPixels / 1000000) + " megapixels";
+        return result;
+    }
+    const int channels = std::min(spec.nchannels, 4);
+    const PixelType type = pixelTypeFor(spec.format);
+    ImageBuffer image(spec.width, spec.height, channels, type);
+    if (!in->read_image(0, 0, 0, channels, typeDescFor(type), image.data())) {
+        result.error = "cannot decode the image: " + lastError(in.get());
+        return result;
+    }
+    in->close();
+    result.image = std::move(image);
+    return result;
+}
+
+} // namespace
+
+ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint,
+                        const ImageLimits &limits)
+{
+    if (bytes.empty())
+        return {std::nullopt, "the image data is empty"};
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    auto in = OIIO::ImageInput::open(nameHint, nullptr, &reader);
+    return readFrom(std::move(in), limits);
+}
+
+ImageResult readImageFile(const std::string &path, const ImageLimits &limits)
+{
+    if (!OIIO::Filesystem::exists(path))
+        return {std::nullopt, "no such file"};
+    auto in = OIIO::ImageInput::open(path);
+    return readFrom(std::move(in), limits);
+}
+
+ImageInfo probeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint)
+{
+    ImageInfo info;
+    if (bytes.empty()) {
+        info.error = "the image data is empty";
+        return info;
+    }
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    auto in = OIIO::ImageInput::open(nameHint, nullptr, &reader);
+    if (!in) {
+        info.error = "cannot decode the image: " + lastError(nullptr);
+        return info;
+    }
+    info.width = in->spec().width;
+    info.height = in->spec().height;
+    info.channels = in->spec().nchannels;
+    return info;
+}
+
+namespace {
+
+std::string writeTo(OIIO::ImageOutput *out, const std::string &name, const ImageBuffer &image,
+                    const WriteOptions &options)
+{
+    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), typeDescFor(image.type()));
+    if (image.channels() == 4 || image.channels() == 2)
+        spec.alpha_channel = image.channels() - 1;
+    spec.attribute("CompressionQuality", std::clamp(options.jpegQuality, 1, 100));
+    spec.attribute("Compression", "jpeg:" + std::to_string(std::clamp(options.jpegQuality, 1, 100)));
+    std::string fmt = out->format_name();
+    if (fmt == "openexr")
+        spec.attribute("compression", "zip");
+    if (fmt == "tiff")
+        spec.attribute("compression", "zip");
+    if (fmt == "png")
+        spec.attribute("compression", "zip");
+    if (!out->open(name, spec)) {
+        std::string e = out->geterror();
+        return e.empty() ? "cannot open the output" : e;
+    }
+    if (!out->write_image(typeDescFor(image.type()), image.data())) {
+        std::string e = out->geterror();
+        return e.empty() ? "cannot write the image" : e;
+    }
+    if (!out->close()) {
+        std::string e = out->geterror();
+        return e.empty() ? "cannot finish writing the image" : e;
+    }
+    return {};
+}
+
+} // namespace
+
+std::string writeImageFile(const std::string &path, const ImageBuffer &image, const WriteOptions &options)
+{
+    if (image.isEmpty())
+        return "the image is empty";
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        return "unsupported image format for '" + path + "'";
+    return writeTo(out.get(), path, image, options);
+}
+
+std::string encodeImage(const ImageBuffer &image, const std::string &nameHint,
+                        std::vector<std::uint8_t> &outBytes, const WriteOptions &options)
+{
+    if (image.isEmpty())
+        return "the image is empty";
+    outBytes.clear();
+    OIIO::Filesystem::IOVecOutput writer(outBytes);
+    auto out = OIIO::ImageOutput::create(nameHint, &writer);
+    if (!out)
+        return "unsupported image format for '" + nameHint + "'";
+    if (!out->supports("ioproxy"))
+        return "the format of '" + nameHint + "' cannot be written to memory";
+    return writeTo(out.get(), nameHint, image, options);
+}
+
+} // namespace ts

@@ -1,0 +1,1 @@
+target_sources(texsketch_core PRIVATE NormalField.h)

@@ -1,0 +1,6 @@
+# Benchmarks: separate executables, run by hand (docs/performance.md), not by CTest.
+foreach(subject normals render uv)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subject}/CMakeLists.txt)
+        add_subdirectory(${subject})
+    endif()
+endforeach()

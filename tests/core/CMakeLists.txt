@@ -1,0 +1,6 @@
+# One subdirectory per subject of the engine.
+foreach(subject model image geometry normals depth uv render)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subject}/CMakeLists.txt)
+        add_subdirectory(${subject})
+    endif()
+endforeach()

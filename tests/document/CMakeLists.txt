@@ -1,0 +1,5 @@
+foreach(subject io commands model worker export)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subject}/CMakeLists.txt)
+        add_subdirectory(${subject})
+    endif()
+endforeach()
