@@ -1,0 +1,28 @@
+# texsketch_app: the main window, its actions and menus, as a library so the
+# tests drive the real window. The executables' main() files stay thin.
+add_library(texsketch_app STATIC)
+target_include_directories(texsketch_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texsketch_app PUBLIC texsketch_widgets)
+target_compile_definitions(texsketch_app PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
+set_target_properties(texsketch_app PROPERTIES AUTOMOC ON AUTORCC ON)
+target_sources(texsketch_app PRIVATE
+    mainwindow/MainWindow.h
+    mainwindow/MainWindow.cpp
+    mainwindow/MainWindow_File.cpp
+    mainwindow/MainWindow_Edit.cpp
+    ${PROJECT_SOURCE_DIR}/resources/texsketch.qrc)
+
+add_executable(texsketch editor/main.cpp)
+target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)
+target_compile_definitions(texsketch PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
+
+# The command-line tool: Qt Core/Gui only, no widgets.
+add_library(texsketch_cli STATIC cli/Cli.h cli/Cli.cpp)
+target_include_directories(texsketch_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texsketch_cli PUBLIC texsketch_document)
+target_compile_definitions(texsketch_cli PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
+
+add_executable(texsketch-cli cli/main.cpp)
+target_link_libraries(texsketch-cli PRIVATE texsketch_cli texsketch_warnings)
+
+install(TARGETS texsketch texsketch-cli RUNTIME DESTINATION bin)

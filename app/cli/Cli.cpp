@@ -1,0 +1,221 @@
+#include "cli/Cli.h"
+
+#include "Document.h"
+#include "geometry/RegionGrid.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace ts {
+namespace {
+
+const char *kUsage =
+    "Usage: texsketch-cli COMMAND [ARGUMENTS]\n"
+    "\n"
+    "Commands:\n"
+    "  new IMAGE -o P.tsk         a new project around an image\n"
+    "  info P.tsk                 print the project's image size and regions as JSON\n"
+    "  render P.tsk -o OUT        the composited image (png, jpg, tif, exr)\n"
+    "  export-layers P.tsk -o OUT.ora\n"
+    "                             the base image and one layer per region (OpenRaster)\n"
+    "  export-maps P.tsk --region ID [--normals N.exr] [--depth D.exr] [--uv UV.exr]\n"
+    "                             float OpenEXR maps of one region at the image's size\n"
+    "\n"
+    "Options:\n"
+    "  -h, --help                 show this help\n"
+    "  -v, --version              show the version\n"
+    "\n"
+    "Exit status: 0 on success, 1 when an input is bad or an output cannot be written,\n"
+    "2 on a usage error.\n";
+
+struct UsageError {
+    QString message;
+};
+
+int fail(int code, const QString &message)
+{
+    // One line, whatever the message holds.
+    QString line = message;
+    line.replace(QLatin1Char('\n'), QLatin1Char(' '));
+    std::fprintf(stderr, "error: %s\n", line.toUtf8().constData());
+    std::fflush(stderr);
+    return code;
+}
+
+/// Arguments of one command: positionals and "--name value" options.
+struct Parsed {
+    QStringList positional;
+    std::map<QString, QString> options;
+};
+
+Parsed parse(const QStringList &args, const QStringList &valueOptions)
+{
+    Parsed p;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString &a = args[i];
+        if (a.startsWith(QLatin1Char('-')) && a.size() > 1) {
+            QString name = a;
+            QString value;
+            const int eq = a.indexOf(QLatin1Char('='));
+            if (a.startsWith(QLatin1String("--")) && eq > 0) {
+                name = a.left(eq);
+                value = a.mid(eq + 1);
+            } else if (valueOptions.contains(a)) {
+                if (i + 1 >= args.size())
+                    throw UsageError{QStringLiteral("option %1 needs a value").arg(a)};
+                value = args[++i];
+            }
+            if (!valueOptions.contains(name))
+                throw UsageError{QStringLiteral("unknown option %1").arg(name)};
+            if (name == QLatin1String("--output"))
+                name = QStringLiteral("-o");
+            if (p.options.count(name))
+                throw UsageError{QStringLiteral("option %1 given twice").arg(name)};
+            p.options[name] = value;
+        } else {
+            p.positional << a;
+        }
+    }
+    return p;
+}
+
+void requirePositional(const Parsed &p, int n, const char *what)
+{
+    if (p.positional.size() < n)
+        throw UsageError{QStringLiteral("missing %1").arg(QLatin1String(what))};
+    if (p.positional.size() > n)
+        throw UsageError{QStringLiteral("unexpected argument '%1'").arg(p.positional[n])};
+}
+
+QString requireOption(const Parsed &p, const QString &name)
+{
+    auto it = p.options.find(name);
+    if (it == p.options.end() || it->second.isEmpty())
+        throw UsageError{QStringLiteral("missing %1").arg(name)};
+    return it->second;
+}
+
+bool samePath(const QString &a, const QString &b)
+{
+    const QFileInfo fa(a), fb(b);
+    if (fa.exists() && fb.exists())
+        return fa.canonicalFilePath() == fb.canonicalFilePath();
+    return fa.absoluteFilePath() == fb.absoluteFilePath();
+}
+
+int cmdNew(const QStringList &args)
+{
+    const Parsed p = parse(args, {QStringLiteral("-o"), QStringLiteral("--output")});
+    requirePositional(p, 1, "IMAGE");
+    const QString image = p.positional[0];
+    const QString out = requireOption(p, QStringLiteral("-o"));
+    if (samePath(image, out))
+        return fail(CliBadInput, QStringLiteral("the output \"%1\" is the input image").arg(out));
+    QString error;
+    auto doc = Document::fromImageFile(image, &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+    if (!doc->save(out, &error))
+        return fail(CliBadInput, error);
+    return CliOk;
+}
+
+std::unique_ptr<Document> loadProject(const QString &path, QString *error)
+{
+    return Document::load(path, error);
+}
+
+int cmdInfo(const QStringList &args)
+{
+    const Parsed p = parse(args, {});
+    requirePositional(p, 1, "P.tsk");
+    QString error;
+    auto doc = loadProject(p.positional[0], &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+
+    QJsonObject image{{QStringLiteral("width"), doc->imageWidth()}, {QStringLiteral("height"), doc->imageHeight()}};
+    QJsonArray regions;
+    for (const Region &r : doc->project().regions) {
+        const RegionGrid grid = buildRegionGrid(r, doc->imageWidth(), doc->imageHeight());
+        QJsonObject o;
+        o[QStringLiteral("id")] = QString::fromStdString(r.id);
+        o[QStringLiteral("pixels")] = static_cast<qint64>(grid.pixelCount);
+        o[QStringLiteral("subregions")] = grid.subregionCount;
+        // Depth is estimated from the normal field; without it there is no
+        // nearest or furthest point to report.
+        o[QStringLiteral("nearest")] = QJsonValue::Null;
+        o[QStringLiteral("furthest")] = QJsonValue::Null;
+        o[QStringLiteral("nearest_depth")] = QJsonValue::Null;
+        o[QStringLiteral("furthest_depth")] = QJsonValue::Null;
+        regions.append(o);
+    }
+    QJsonObject root{{QStringLiteral("image"), image}, {QStringLiteral("regions"), regions}};
+    QTextStream(stdout) << QJsonDocument(root).toJson(QJsonDocument::Indented);
+    return CliOk;
+}
+
+int cmdNotYet(const QString &command, const QStringList &args, const QStringList &valueOptions)
+{
+    // Check the arguments as the real command will, so scripts fail the same way.
+    const Parsed p = parse(args, valueOptions);
+    requirePositional(p, 1, "P.tsk");
+    return fail(CliBadInput,
+                QStringLiteral("'%1' is not available in this version of texsketch-cli yet").arg(command));
+}
+
+} // namespace
+
+int runCli(const QStringList &arguments)
+{
+    if (arguments.isEmpty())
+        return fail(CliUsage, QStringLiteral("no command given (see texsketch-cli --help)"));
+    const QString command = arguments.first();
+    const QStringList rest = arguments.mid(1);
+    try {
+        if (command == QLatin1String("-h") || command == QLatin1String("--help") || command == QLatin1String("help")) {
+            std::fputs(kUsage, stdout);
+            return CliOk;
+        }
+        if (command == QLatin1String("-v") || command == QLatin1String("--version")) {
+            std::printf("texsketch-cli %s\n", TEXSKETCH_VERSION);
+            return CliOk;
+        }
+        if (rest.contains(QStringLiteral("--help")) || rest.contains(QStringLiteral("-h"))) {
+            std::fputs(kUsage, stdout);
+            return CliOk;
+        }
+        if (command == QLatin1String("new"))
+            return cmdNew(rest);
+        if (command == QLatin1String("info"))
+            return cmdInfo(rest);
+        if (command == QLatin1String("render"))
+            return cmdNotYet(command, rest, {QStringLiteral("-o"), QStringLiteral("--output")});
+        if (command == QLatin1String("export-layers"))
+            return cmdNotYet(command, rest, {QStringLiteral("-o"), QStringLiteral("--output")});
+        if (command == QLatin1String("export-maps"))
+            return cmdNotYet(command, rest, {QStringLiteral("--region"), QStringLiteral("--normals"),
+                                             QStringLiteral("--depth"), QStringLiteral("--uv")});
+        return fail(CliUsage, QStringLiteral("unknown command '%1' (see texsketch-cli --help)").arg(command));
+    } catch (const UsageError &e) {
+        return fail(CliUsage, QStringLiteral("%1: %2 (see texsketch-cli --help)").arg(command, e.message));
+    }
+}
+
+int runCli(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("texsketch-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(TEXSKETCH_VERSION));
+    return runCli(app.arguments().mid(1));
+}
+
+} // namespace ts

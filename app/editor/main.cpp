@@ -1,0 +1,27 @@
+#include "mainwindow/MainWindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("TexSketch"));
+    QApplication::setOrganizationName(QStringLiteral("TexSketch"));
+    QApplication::setOrganizationDomain(QStringLiteral("texsketch.org"));
+    QApplication::setApplicationVersion(QStringLiteral(TEXSKETCH_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("org.texsketch.TexSketch"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Paste textures onto objects in photos by sketching their shape."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "An image or .tsk project to open."), QStringLiteral("[file]"));
+    parser.process(app);
+
+    ts::MainWindow window;
+    window.show();
+    if (!parser.positionalArguments().isEmpty())
+        window.openFile(parser.positionalArguments().constFirst());
+    return app.exec();
+}

@@ -1,0 +1,170 @@
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+#include "canvas/CanvasView.h"
+#include "panels/RegionsPanel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QUndoView>
+
+namespace ts {
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , m_canvas(new CanvasView(this))
+    , m_undoGroup(new QUndoGroup(this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setAcceptDrops(true);
+    setCentralWidget(m_canvas);
+    setWindowIcon(QIcon(QStringLiteral(":/icons/texsketch.svg")));
+
+    createFileActions(menuBar()->addMenu(tr("&File")));
+    createEditActions(menuBar()->addMenu(tr("&Edit")));
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    createViewActions(m_viewMenu);
+    createDocks();
+    createStatusBar();
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About TexSketch"), this, [this] {
+        QMessageBox::about(this, tr("About TexSketch"),
+                           tr("<h3>TexSketch %1</h3><p>Paste textures onto objects in photos and drawings, "
+                              "following the shape you sketch.</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+
+    setDocument(std::make_unique<Document>());
+    readSettings();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks()
+{
+    m_regionsPanel = new RegionsPanel(this);
+    auto *regionsDock = new QDockWidget(tr("Regions"), this);
+    regionsDock->setObjectName(QStringLiteral("regionsDock"));
+    regionsDock->setWidget(m_regionsPanel);
+    addDockWidget(Qt::RightDockWidgetArea, regionsDock);
+
+    m_undoView = new QUndoView(m_undoGroup, this);
+    m_undoView->setObjectName(QStringLiteral("undoView"));
+    m_undoView->setEmptyLabel(tr("<original>"));
+    auto *historyDock = new QDockWidget(tr("Undo History"), this);
+    historyDock->setObjectName(QStringLiteral("historyDock"));
+    historyDock->setWidget(m_undoView);
+    addDockWidget(Qt::RightDockWidgetArea, historyDock);
+
+    m_viewMenu->addSeparator();
+    m_viewMenu->addAction(regionsDock->toggleViewAction());
+    m_viewMenu->addAction(historyDock->toggleViewAction());
+
+    connect(m_regionsPanel, &RegionsPanel::currentRegionChanged, m_canvas, &CanvasView::setSelectedRegion);
+}
+
+void MainWindow::createStatusBar()
+{
+    m_positionLabel = new QLabel(this);
+    m_positionLabel->setMinimumWidth(140);
+    m_zoomLabel = new QLabel(this);
+    m_zoomLabel->setMinimumWidth(60);
+    statusBar()->addPermanentWidget(m_positionLabel);
+    statusBar()->addPermanentWidget(m_zoomLabel);
+    connect(m_canvas, &CanvasView::cursorMoved, this, [this](const QPointF &p, bool inside) {
+        m_positionLabel->setText(inside ? tr("x %1, y %2").arg(int(p.x())).arg(int(p.y())) : QString());
+    });
+    connect(m_canvas, &CanvasView::zoomChanged, this, [this](double z) {
+        m_zoomLabel->setText(tr("%1%").arg(qRound(z * 100.0)));
+    });
+    statusBar()->showMessage(tr("Open a photo with File ▸ New from Image, or drop one here."));
+}
+
+void MainWindow::createViewActions(QMenu *menu)
+{
+    QAction *zoomIn = menu->addAction(tr("Zoom &In"), m_canvas, &CanvasView::zoomIn);
+    zoomIn->setShortcut(QKeySequence::ZoomIn);
+    QAction *zoomOut = menu->addAction(tr("Zoom &Out"), m_canvas, &CanvasView::zoomOut);
+    zoomOut->setShortcut(QKeySequence::ZoomOut);
+    QAction *fit = menu->addAction(tr("&Fit to Window"), m_canvas, &CanvasView::fitToWindow);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    QAction *actual = menu->addAction(tr("&Actual Pixels"), m_canvas, &CanvasView::resetZoom);
+    actual->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+}
+
+void MainWindow::setDocument(std::unique_ptr<Document> document)
+{
+    if (m_document)
+        m_undoGroup->removeStack(m_document->undoStack());
+    m_document = std::move(document);
+    m_undoGroup->addStack(m_document->undoStack());
+    m_undoGroup->setActiveStack(m_document->undoStack());
+    m_canvas->setDocument(m_document.get());
+    m_regionsPanel->setDocument(m_document.get());
+    connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_document.get(), &Document::fileNameChanged, this, &MainWindow::updateTitle);
+    const bool hasImage = m_document->imageWidth() > 0;
+    m_saveAction->setEnabled(hasImage);
+    m_saveAsAction->setEnabled(hasImage);
+    m_exportAction->setEnabled(hasImage);
+    updateTitle();
+}
+
+void MainWindow::updateTitle()
+{
+    // "[*]" is where Qt shows the modified mark.
+    setWindowTitle(tr("%1[*] — TexSketch").arg(m_document->displayName()));
+    setWindowFilePath(m_document->fileName());
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+        const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 800);
+        resize(avail.size() * 0.8);
+    }
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    updateRecentMenu();
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::showError(const QString &message)
+{
+    if (m_errorSink) {
+        m_errorSink(message);
+        return;
+    }
+    QMessageBox::warning(this, tr("TexSketch"), message);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    event->accept();
+}
+
+} // namespace ts

@@ -1,0 +1,104 @@
+#pragma once
+
+// The editor's main window: the canvas in the middle, the panels in docks,
+// the menus and the status bar. One document at a time. The class is split
+// across files by aspect: MainWindow.cpp (layout, view, settings),
+// MainWindow_File.cpp (new, open, save, export, recent files, drops),
+// MainWindow_Edit.cpp (undo, redo, history).
+
+#include <QMainWindow>
+
+#include <functional>
+#include <memory>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QUndoGroup;
+class QUndoView;
+
+namespace ts {
+
+class CanvasView;
+class Document;
+class RegionsPanel;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a .tsk project or an image (as a new project). Asks to save
+    /// unsaved changes first. Shows a message and keeps the current document on failure.
+    bool openFile(const QString &path);
+    /// Saves to the current file, or asks for one. Returns false when cancelled or failed.
+    bool save();
+    bool saveAs();
+    bool saveTo(const QString &path);
+
+    Document *document() const { return m_document.get(); }
+    CanvasView *canvas() const { return m_canvas; }
+    RegionsPanel *regionsPanel() const { return m_regionsPanel; }
+    QUndoView *undoView() const { return m_undoView; }
+    QAction *undoAction() const { return m_undoAction; }
+    QAction *redoAction() const { return m_redoAction; }
+    QAction *saveAction() const { return m_saveAction; }
+    QStringList recentFiles() const;
+
+    /// Where message boxes go: tests replace this to answer without a dialog.
+    /// Returns the button the user chose.
+    using SavePrompt = std::function<int(const QString &question)>;
+    void setSavePrompt(SavePrompt prompt) { m_savePrompt = std::move(prompt); }
+    using ErrorSink = std::function<void(const QString &message)>;
+    void setErrorSink(ErrorSink sink) { m_errorSink = std::move(sink); }
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+
+private:
+    // MainWindow.cpp
+    void createDocks();
+    void createStatusBar();
+    void createViewActions(QMenu *menu);
+    void setDocument(std::unique_ptr<Document> document);
+    void updateTitle();
+    void readSettings();
+    void writeSettings();
+    void showError(const QString &message);
+
+    // MainWindow_File.cpp
+    void createFileActions(QMenu *menu);
+    void newFromImage();
+    void openDialog();
+    void exportDialog();
+    bool maybeSave();
+    void addRecentFile(const QString &path);
+    void updateRecentMenu();
+
+    // MainWindow_Edit.cpp
+    void createEditActions(QMenu *menu);
+
+    std::unique_ptr<Document> m_document;
+    CanvasView *m_canvas;
+    RegionsPanel *m_regionsPanel = nullptr;
+    QUndoGroup *m_undoGroup;
+    QUndoView *m_undoView = nullptr;
+    QAction *m_undoAction = nullptr;
+    QAction *m_redoAction = nullptr;
+    QAction *m_saveAction = nullptr;
+    QAction *m_saveAsAction = nullptr;
+    QAction *m_exportAction = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_viewMenu = nullptr;
+    QLabel *m_positionLabel = nullptr;
+    QLabel *m_zoomLabel = nullptr;
+    SavePrompt m_savePrompt;
+    ErrorSink m_errorSink;
+};
+
+} // namespace ts

@@ -1,0 +1,212 @@
+// MainWindow: the File menu. New, open, save, export, recent files, drops.
+
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+
+#include <QAction>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+
+namespace ts {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+const QString kRecentKey = QStringLiteral("recentFiles");
+
+QString imageFilter()
+{
+    return MainWindow::tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.exr *.bmp *.webp *.tga);;All files (*)");
+}
+
+QString projectFilter()
+{
+    return MainWindow::tr("TexSketch projects (*.tsk)");
+}
+
+bool isProjectPath(const QString &path)
+{
+    return QFileInfo(path).suffix().compare(QLatin1String("tsk"), Qt::CaseInsensitive) == 0;
+}
+
+} // namespace
+
+void MainWindow::createFileActions(QMenu *menu)
+{
+    QAction *newAction = menu->addAction(tr("&New from Image…"), this, &MainWindow::newFromImage);
+    newAction->setShortcut(QKeySequence::New);
+    newAction->setObjectName(QStringLiteral("actionNew"));
+    QAction *open = menu->addAction(tr("&Open…"), this, &MainWindow::openDialog);
+    open->setShortcut(QKeySequence::Open);
+    open->setObjectName(QStringLiteral("actionOpen"));
+    m_recentMenu = menu->addMenu(tr("Open &Recent"));
+    menu->addSeparator();
+    m_saveAction = menu->addAction(tr("&Save"), this, [this] { save(); });
+    m_saveAction->setShortcut(QKeySequence::Save);
+    m_saveAction->setObjectName(QStringLiteral("actionSave"));
+    m_saveAsAction = menu->addAction(tr("Save &As…"), this, [this] { saveAs(); });
+    m_saveAsAction->setShortcut(QKeySequence::SaveAs);
+    m_saveAsAction->setObjectName(QStringLiteral("actionSaveAs"));
+    menu->addSeparator();
+    m_exportAction = menu->addAction(tr("&Export…"), this, &MainWindow::exportDialog);
+    m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    m_exportAction->setObjectName(QStringLiteral("actionExport"));
+    menu->addSeparator();
+    QAction *quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
+}
+
+void MainWindow::newFromImage()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("New Project from Image"), QString(), imageFilter());
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+void MainWindow::openDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
+                                                      projectFilter() + QStringLiteral(";;") + imageFilter());
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+bool MainWindow::openFile(const QString &path)
+{
+    if (!maybeSave())
+        return false;
+    QString error;
+    std::unique_ptr<Document> doc = isProjectPath(path) ? Document::load(path, &error)
+                                                        : Document::fromImageFile(path, &error);
+    if (!doc) {
+        showError(tr("Could not open the file.\n\n%1").arg(error));
+        return false;
+    }
+    setDocument(std::move(doc));
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    statusBar()->showMessage(tr("Opened %1 (%2 × %3 pixels)")
+                                 .arg(QFileInfo(path).fileName())
+                                 .arg(m_document->imageWidth())
+                                 .arg(m_document->imageHeight()),
+                             5000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (m_document->fileName().isEmpty())
+        return saveAs();
+    return saveTo(m_document->fileName());
+}
+
+bool MainWindow::saveAs()
+{
+    QString suggestion = m_document->fileName();
+    if (suggestion.isEmpty())
+        suggestion = tr("untitled.tsk");
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), suggestion, projectFilter());
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".tsk");
+    return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString &path)
+{
+    QString error;
+    if (!m_document->save(path, &error)) {
+        showError(tr("Could not save the project. Your work is still open; "
+                     "try another location.\n\n%1").arg(error));
+        return false;
+    }
+    addRecentFile(m_document->fileName());
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
+    return true;
+}
+
+void MainWindow::exportDialog()
+{
+    showError(tr("Exporting rendered images is not available in this version of TexSketch yet. "
+                 "Your project can be saved as a .tsk file."));
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_document || !m_document->isModified())
+        return true;
+    const QString question = tr("Save the changes to “%1” before closing?").arg(m_document->displayName());
+    int answer;
+    if (m_savePrompt) {
+        answer = m_savePrompt(question);
+    } else {
+        answer = QMessageBox::warning(this, tr("Unsaved Changes"), question,
+                                      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                      QMessageBox::Save);
+    }
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value(kRecentKey).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    QStringList files = recentFiles();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    QSettings().setValue(kRecentKey, files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    for (const QString &file : files) {
+        QAction *a = m_recentMenu->addAction(QFileInfo(file).fileName(), this, [this, file] { openFile(file); });
+        a->setToolTip(file);
+        a->setStatusTip(file);
+    }
+    if (!files.isEmpty()) {
+        m_recentMenu->addSeparator();
+        m_recentMenu->addAction(tr("Clear List"), this, [this] {
+            QSettings().remove(kRecentKey);
+            updateRecentMenu();
+        });
+    }
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.first().isLocalFile())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.first().isLocalFile()) {
+        event->acceptProposedAction();
+        openFile(urls.first().toLocalFile());
+    }
+}
+
+} // namespace ts

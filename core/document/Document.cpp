@@ -1,0 +1,264 @@
+#include "Document.h"
+
+#include "image/ImageIO.h"
+#include "io/TskFile.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <cstring>
+
+namespace ts {
+namespace {
+
+QImage toQImage(const ImageBuffer &img)
+{
+    if (img.isEmpty())
+        return {};
+    QImage out(img.width(), img.height(), QImage::Format_RGBA8888);
+    const int c = img.channels();
+    for (int y = 0; y < img.height(); ++y) {
+        uchar *dst = out.scanLine(y);
+        for (int x = 0; x < img.width(); ++x) {
+            auto v = [&](int ch) {
+                const float f = std::clamp(img.valueAt(x, y, ch), 0.0f, 1.0f);
+                return static_cast<uchar>(f * 255.0f + 0.5f);
+            };
+            uchar r, g, b, a = 255;
+            if (c >= 3) {
+                r = v(0); g = v(1); b = v(2);
+                if (c == 4)
+                    a = v(3);
+            } else {
+                r = g = b = v(0);
+                if (c == 2)
+                    a = v(1);
+            }
+            dst[4 * x + 0] = r;
+            dst[4 * x + 1] = g;
+            dst[4 * x + 2] = b;
+            dst[4 * x + 3] = a;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+Document::Document(QObject *parent)
+    : QObject(parent)
+    , m_undoStack(new QUndoStack(this))
+{
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) {
+        emit modifiedChanged(!clean);
+    });
+}
+
+Document::~Document() = default;
+
+std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QString *error)
+{
+    QFile f(imagePath);
+    if (!f.open(QIODevice::ReadOnly)) {
+        if (error)
+            *error = QStringLiteral("\"%1\": %2").arg(imagePath, f.errorString());
+        return nullptr;
+    }
+    const qint64 maxBytes = 1LL << 30;
+    if (f.size() > maxBytes) {
+        if (error)
+            *error = QStringLiteral("\"%1\": the file is larger than 1 GiB").arg(imagePath);
+        return nullptr;
+    }
+    const QByteArray data = f.readAll();
+    auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
+    QString suffix = QFileInfo(imagePath).suffix().toLower();
+    if (suffix.isEmpty())
+        suffix = QStringLiteral("png");
+    const std::string entry = "image." + suffix.toStdString();
+    ImageResult decoded = decodeImage(*bytes, entry);
+    if (!decoded) {
+        if (error)
+            *error = QStringLiteral("\"%1\": %2").arg(imagePath, QString::fromStdString(decoded.error));
+        return nullptr;
+    }
+    ProjectFile file;
+    file.project.image = entry;
+    EncodedImage image;
+    image.bytes = std::move(bytes);
+    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    file.images.emplace(entry, std::move(image));
+    return fromProjectFile(std::move(file));
+}
+
+std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error)
+{
+    TskReadResult result = readTsk(tskPath);
+    if (!result) {
+        if (error)
+            *error = result.error;
+        return nullptr;
+    }
+    return fromProjectFile(std::move(*result.file), QFileInfo(tskPath).absoluteFilePath());
+}
+
+std::unique_ptr<Document> Document::fromProjectFile(ProjectFile file, const QString &fileName)
+{
+    auto doc = std::make_unique<Document>();
+    doc->m_file = std::move(file);
+    doc->m_fileName = fileName;
+    return doc;
+}
+
+bool Document::save(const QString &path, QString *error)
+{
+    const QImage thumb = baseQImage();
+    const QString message = writeTsk(path, m_file, thumb);
+    if (!message.isEmpty()) {
+        if (error)
+            *error = message;
+        return false;
+    }
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (absolute != m_fileName) {
+        m_fileName = absolute;
+        emit fileNameChanged(m_fileName);
+    }
+    m_undoStack->setClean();
+    return true;
+}
+
+QString Document::displayName() const
+{
+    return m_fileName.isEmpty() ? tr("Untitled") : QFileInfo(m_fileName).fileName();
+}
+
+bool Document::isModified() const
+{
+    return !m_undoStack->isClean();
+}
+
+int Document::imageWidth() const
+{
+    const SharedImage img = baseImage();
+    return img ? img->width() : 0;
+}
+
+int Document::imageHeight() const
+{
+    const SharedImage img = baseImage();
+    return img ? img->height() : 0;
+}
+
+SharedImage Document::baseImage() const
+{
+    const EncodedImage *img = m_file.baseImage();
+    return img ? img->pixels : nullptr;
+}
+
+QImage Document::baseQImage() const
+{
+    if (m_baseQImage.isNull()) {
+        if (const SharedImage img = baseImage())
+            m_baseQImage = toQImage(*img);
+    }
+    return m_baseQImage;
+}
+
+DocumentSnapshot Document::snapshot() const
+{
+    DocumentSnapshot s;
+    s.revision = m_revision;
+    s.project = m_file.project;
+    s.baseImage = baseImage();
+    for (const auto &[id, path] : m_file.project.textures) {
+        auto it = m_file.images.find(path);
+        if (it != m_file.images.end())
+            s.textures.emplace(id, it->second.pixels);
+    }
+    return s;
+}
+
+const Region *Document::region(const QString &id) const
+{
+    return m_file.project.findRegion(id.toStdString());
+}
+
+int Document::regionIndex(const QString &id) const
+{
+    return m_file.project.indexOfRegion(id.toStdString());
+}
+
+Region *Document::mutableRegion(const QString &id)
+{
+    return m_file.project.findRegion(id.toStdString());
+}
+
+void Document::insertRegion(int index, Region region)
+{
+    auto &regions = m_file.project.regions;
+    index = std::clamp(index, 0, static_cast<int>(regions.size()));
+    const QString id = QString::fromStdString(region.id);
+    regions.insert(regions.begin() + index, std::move(region));
+    emitChange({ChangeEvent::Type::RegionAdded, id, index, -1, RegionPart::All});
+}
+
+Region Document::takeRegion(int index)
+{
+    auto &regions = m_file.project.regions;
+    Q_ASSERT(index >= 0 && index < static_cast<int>(regions.size()));
+    Region r = std::move(regions[static_cast<size_t>(index)]);
+    regions.erase(regions.begin() + index);
+    emitChange({ChangeEvent::Type::RegionRemoved, QString::fromStdString(r.id), index, -1, RegionPart::All});
+    return r;
+}
+
+void Document::moveRegion(int from, int to)
+{
+    auto &regions = m_file.project.regions;
+    const int n = static_cast<int>(regions.size());
+    if (from < 0 || from >= n || to < 0 || to >= n || from == to)
+        return;
+    Region r = std::move(regions[static_cast<size_t>(from)]);
+    regions.erase(regions.begin() + from);
+    regions.insert(regions.begin() + to, std::move(r));
+    emitChange({ChangeEvent::Type::RegionMoved, QString::fromStdString(regions[static_cast<size_t>(to)].id),
+                to, from, RegionPart::None});
+}
+
+void Document::addTexture(const std::string &id, const std::string &entryPath, EncodedImage image)
+{
+    m_file.project.textures[id] = entryPath;
+    m_file.images[entryPath] = std::move(image);
+    emitChange({ChangeEvent::Type::TexturesChanged, {}, -1, -1, RegionPart::None});
+}
+
+void Document::removeTexture(const std::string &id)
+{
+    auto it = m_file.project.textures.find(id);
+    if (it == m_file.project.textures.end())
+        return;
+    const std::string path = it->second;
+    m_file.project.textures.erase(it);
+    const bool stillUsed = path == m_file.project.image
+        || std::any_of(m_file.project.textures.begin(), m_file.project.textures.end(),
+                       [&](const auto &kv) { return kv.second == path; });
+    if (!stillUsed)
+        m_file.images.erase(path);
+    emitChange({ChangeEvent::Type::TexturesChanged, {}, -1, -1, RegionPart::None});
+}
+
+void Document::regionChanged(const QString &id, RegionParts parts)
+{
+    emitChange({ChangeEvent::Type::RegionChanged, id, regionIndex(id), -1, parts});
+}
+
+void Document::emitChange(const ChangeEvent &event)
+{
+    ++m_revision;
+    emit changed(event);
+}
+
+} // namespace ts

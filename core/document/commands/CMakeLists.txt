@@ -1,0 +1,5 @@
+target_sources(texsketch_document PRIVATE
+    CommandIds.h
+    SetRegionValue.h
+    RegionCommands.h RegionCommands.cpp
+    TextureCommands.h TextureCommands.cpp)

@@ -1,0 +1,179 @@
+#include "RegionCommands.h"
+
+#include <QCoreApplication>
+
+#include <atomic>
+
+namespace ts {
+
+int nextMergeKey()
+{
+    static std::atomic<int> key{0};
+    return ++key;
+}
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("Commands", text);
+}
+} // namespace
+
+AddRegion::AddRegion(Document *document, Region region, int index, QUndoCommand *parent)
+    : QUndoCommand(tr("Add region"), parent)
+    , m_document(document)
+    , m_region(std::move(region))
+    , m_index(index < 0 ? static_cast<int>(document->project().regions.size()) : index)
+{
+}
+
+void AddRegion::redo()
+{
+    m_document->insertRegion(m_index, m_region);
+}
+
+void AddRegion::undo()
+{
+    m_document->takeRegion(m_index);
+}
+
+RemoveRegion::RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent)
+    : QUndoCommand(tr("Delete region"), parent)
+    , m_document(document)
+    , m_index(document->regionIndex(regionId))
+{
+    if (m_index >= 0)
+        m_region = document->project().regions[static_cast<size_t>(m_index)];
+    else
+        setObsolete(true);
+}
+
+void RemoveRegion::redo()
+{
+    if (m_index >= 0)
+        m_document->takeRegion(m_index);
+}
+
+void RemoveRegion::undo()
+{
+    if (m_index >= 0)
+        m_document->insertRegion(m_index, m_region);
+}
+
+MoveRegion::MoveRegion(Document *document, int from, int to, QUndoCommand *parent)
+    : QUndoCommand(to > from ? tr("Move region down") : tr("Move region up"), parent)
+    , m_document(document)
+    , m_from(from)
+    , m_to(to)
+{
+    const int n = static_cast<int>(document->project().regions.size());
+    if (from == to || from < 0 || to < 0 || from >= n || to >= n)
+        setObsolete(true);
+}
+
+void MoveRegion::redo()
+{
+    m_document->moveRegion(m_from, m_to);
+}
+
+void MoveRegion::undo()
+{
+    m_document->moveRegion(m_to, m_from);
+}
+
+RegionParts textureParts(const std::optional<TextureBinding> &from, const std::optional<TextureBinding> &to)
+{
+    if (from.has_value() != to.has_value())
+        return RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform;
+    if (!from)
+        return RegionPart::None;
+    RegionParts parts;
+    if (from->id != to->id || from->wrap != to->wrap)
+        parts |= RegionPart::TextureChoice;
+    if (from->pinImage != to->pinImage)
+        parts |= RegionPart::PinImage;
+    if (from->pinTexture != to->pinTexture || from->scale != to->scale || from->rotation != to->rotation)
+        parts |= RegionPart::TextureTransform;
+    return parts;
+}
+
+namespace edit {
+
+QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name)
+{
+    return new SetRegionValue<std::string>(d, id, &Region::name, name, RegionPart::Name, tr("Rename region"));
+}
+
+QUndoCommand *setVisible(Document *d, const QString &id, bool visible)
+{
+    return new SetRegionValue<bool>(d, id, &Region::visible, visible, RegionPart::Visibility,
+                                    visible ? tr("Show region") : tr("Hide region"));
+}
+
+QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey)
+{
+    return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette), RegionPart::Silhouette,
+                                        tr("Edit silhouette"), mergeKey);
+}
+
+QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,
+                        int mergeKey)
+{
+    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits),
+                                                  RegionPart::Splits | RegionPart::SplitGaps, text, mergeKey);
+}
+
+QUndoCommand *setSplitGaps(Document *d, const QString &id, std::vector<Split> splits, int mergeKey)
+{
+    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits), RegionPart::SplitGaps,
+                                                  tr("Change split gap"), mergeKey);
+}
+
+QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements,
+                            const QString &text, int mergeKey)
+{
+    return new SetRegionValue<std::vector<Placement>>(d, id, &Region::placements, std::move(placements),
+                                                      RegionPart::Placements, text, mergeKey);
+}
+
+QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes, const QString &text,
+                         int mergeKey)
+{
+    return new SetRegionValue<std::vector<NormalStroke>>(d, id, &Region::strokes, std::move(strokes),
+                                                         RegionPart::Strokes, text, mergeKey);
+}
+
+QUndoCommand *setContour(Document *d, const QString &id, bool contour)
+{
+    return new SetRegionValue<bool>(d, id, &Region::contour, contour, RegionPart::Contour,
+                                    contour ? tr("Use silhouette as contour") : tr("Stop using silhouette as contour"));
+}
+
+QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey)
+{
+    return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth, RegionPart::Depth,
+                                                         tr("Change depth"), mergeKey);
+}
+
+QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,
+                         const QString &text, int mergeKey)
+{
+    RegionParts parts = RegionPart::TextureChoice;
+    if (const Region *r = d->region(id))
+        parts = textureParts(r->texture, texture);
+    return new SetRegionValue<std::optional<TextureBinding>>(d, id, &Region::texture, std::move(texture), parts,
+                                                             text, mergeKey);
+}
+
+QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode)
+{
+    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, RegionPart::UvMode, tr("Change texture mapping"));
+}
+
+QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey)
+{
+    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, RegionPart::Blend, tr("Change blending"), mergeKey);
+}
+
+} // namespace edit
+} // namespace ts

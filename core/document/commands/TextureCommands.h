@@ -1,0 +1,42 @@
+#pragma once
+
+// Commands on the document's texture library.
+
+#include "Document.h"
+
+#include <QUndoCommand>
+
+namespace ts {
+
+class AddTexture : public QUndoCommand
+{
+public:
+    /// Adds `image` under `textureId`, stored at `entryPath` in the project file.
+    AddTexture(Document *document, std::string textureId, std::string entryPath, EncodedImage image,
+               QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document *m_document;
+    std::string m_id;
+    std::string m_path;
+    EncodedImage m_image;
+};
+
+class RemoveTexture : public QUndoCommand
+{
+public:
+    /// Removes a texture that no region uses (obsolete otherwise).
+    RemoveTexture(Document *document, std::string textureId, QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document *m_document;
+    std::string m_id;
+    std::string m_path;
+    EncodedImage m_image;
+};
+
+} // namespace ts

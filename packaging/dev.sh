@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Set-up, build, test and demo of TexSketch on Debian 12.
+#
+#   packaging/dev.sh demo    install what is missing, build, open the demo project
+#                            (without a display: render it to a PNG and say where)
+#   packaging/dev.sh test    install what is missing, build, run every test (CTest)
+#   packaging/dev.sh deps    only install the Debian packages
+#   packaging/dev.sh build   install and build
+#
+# BUILD_DIR (default: build) and JOBS (default: the number of cores) can be set.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${BUILD_DIR:-$here/build}
+jobs=${JOBS:-$(nproc)}
+
+packages=(
+    cmake ninja-build g++ ccache pkg-config
+    qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
+    libopencv-dev libeigen3-dev libopenimageio-dev libzip-dev
+    libgtest-dev libbenchmark-dev
+    xvfb xauth imagemagick
+)
+
+install_deps() {
+    local missing=()
+    for p in "${packages[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ ${#missing[@]} -eq 0 ]; then
+        return
+    fi
+    echo "Installing: ${missing[*]}"
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    export DEBIAN_FRONTEND=noninteractive
+    "${sudo[@]}" apt-get update -qq
+    "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+    install_deps
+    cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    cmake --build "$build_dir" -j "$jobs"
+}
+
+run_tests() {
+    build
+    # GUI tests use the offscreen platform (set per test); Xvfb is there for
+    # the ones that want a real X server.
+    cd "$build_dir"
+    ctest --output-on-failure -j "$jobs" --timeout 600
+}
+
+demo() {
+    build
+    local project="$here/resources/demo/demo.tsk"
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+        exec "$build_dir/app/texsketch" "$project"
+    fi
+    local out="$build_dir/demo-render.png"
+    echo "No display found: rendering the demo project instead."
+    if "$build_dir/app/texsketch-cli" render "$project" -o "$out"; then
+        echo "The demo is rendered to $out"
+    else
+        "$build_dir/app/texsketch-cli" info "$project"
+        echo "Rendering is not available in this build; the project's contents are shown above."
+        echo "With a display (or: xvfb-run packaging/dev.sh demo) the editor opens the demo."
+    fi
+}
+
+case "${1:-}" in
+    deps) install_deps ;;
+    build) build ;;
+    test) run_tests ;;
+    demo) demo ;;
+    *) sed -n '2,12p' "$0"; exit 2 ;;
+esac

@@ -1,0 +1,3 @@
+target_sources(texsketch_widgets PRIVATE
+    CanvasView.h CanvasView.cpp
+    RegionItem.h RegionItem.cpp)
