@@ -1,3 +1,8 @@
+# .tsk reading and writing: TskJson (model <-> project.json), ZipArchive (the
+# container over libzip, with its limits), TskFile (the format's rules that
+# span both).
 target_sources(texsketch_document PRIVATE
     ProjectFile.h
-    TskFile.h TskFile.cpp)
+    TskFile.h TskFile.cpp
+    TskJson.h TskJson.cpp
+    ZipArchive.h ZipArchive.cpp)

@@ -44,4 +44,24 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits = {});
 /// Returns an empty string on success, else a message for the user.
 QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail = {});
 
+/// The content of the `mimetype` entry, without a newline.
+inline constexpr char kTskMimeType[] = "application/x-texsketch";
+/// The names of the entries the format gives a meaning of its own; no image
+/// may be stored under them.
+inline constexpr char kTskMimeTypeEntry[] = "mimetype";
+inline constexpr char kTskProjectEntry[] = "project.json";
+inline constexpr char kTskThumbnailEntry[] = "thumbnail.png";
+/// The longest side of the thumbnail writeTsk() stores.
+inline constexpr int kTskThumbnailSide = 256;
+
+/// Checks an entry path named in project.json: relative, '/'-separated, no
+/// empty, "." or ".." segment, no leading '/', no backslash, no drive letter,
+/// no control characters, not one of the reserved entry names. Returns an
+/// empty string when `path` is valid, else why not (for a message).
+QString entryPathError(const std::string &path);
+
+/// `image` scaled (never enlarged) to at most kTskThumbnailSide on the long
+/// side, encoded as PNG without text chunks. Empty when `image` is null.
+QByteArray encodeTskThumbnail(const QImage &image);
+
 } // namespace ts

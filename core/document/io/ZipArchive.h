@@ -1,0 +1,139 @@
+#pragma once
+
+// The ZIP container of .tsk files, over libzip. Knows nothing of JSON or of
+// what the entries mean; TskFile gives the entries their meaning.
+//
+// Reading is defensive: every size is checked against ZipLimits twice, once
+// from the central directory and again while decompressing, so an entry whose
+// header lies about its size cannot inflate past the limit.
+//
+// Writing is deterministic (fixed timestamps and attributes, entries in the
+// order added) and atomic (a temporary file in the target's folder, renamed
+// over the target only when complete).
+
+#include <QString>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace ts {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// Limits a ZipReader enforces. The defaults are generous; TskFile passes its
+/// own (TskLimits).
+struct ZipLimits {
+    qint64 maxArchiveBytes = 4LL << 30;   ///< size of the archive file
+    qint64 maxEntryBytes = 1LL << 30;     ///< uncompressed size of one entry
+    qint64 maxTotalBytes = 4LL << 30;     ///< uncompressed bytes of all entries read by one reader
+    double maxCompressionRatio = 1000.0;  ///< uncompressed / compressed size, per entry
+    int maxEntries = 10000;               ///< entries in the central directory
+};
+
+/// One entry as the central directory describes it.
+struct ZipEntryInfo {
+    std::uint64_t index = 0;              ///< libzip's index: the central directory's order
+    QString name;                         ///< as stored (UTF-8 or CP437, decoded by libzip)
+    qint64 size = 0;                      ///< uncompressed, as declared
+    qint64 compressedSize = 0;            ///< as declared
+    int compressionMethod = 0;            ///< ZIP_CM_STORE (0), ZIP_CM_DEFLATE (8), ...
+    bool encrypted = false;
+    bool isDirectory() const { return name.endsWith(QLatin1Char('/')); }
+};
+
+struct ZipReadResult {
+    std::optional<Bytes> data;
+    QString error;                        ///< empty on success; says what is wrong with the entry
+    explicit operator bool() const { return data.has_value(); }
+};
+
+class ZipReader
+{
+public:
+    /// Why open() failed, for callers that word the message themselves.
+    enum class OpenError { None, NoSuchFile, NotAFile, TooLarge, NotAZip, TooManyEntries, Other };
+
+    ZipReader();
+    ~ZipReader();
+    ZipReader(const ZipReader &) = delete;
+    ZipReader &operator=(const ZipReader &) = delete;
+
+    /// Opens `path` read-only and reads its central directory. On failure
+    /// returns false; see openError() and errorString().
+    bool open(const QString &path, const ZipLimits &limits = {});
+    void close();
+    bool isOpen() const;
+
+    OpenError openError() const { return m_openError; }
+    QString errorString() const { return m_error; }
+
+    /// The entries in central directory order.
+    const std::vector<ZipEntryInfo> &entries() const { return m_entries; }
+    /// The first entry named `name` exactly, or null.
+    const ZipEntryInfo *find(const QString &name) const;
+
+    /// The uncompressed content of an entry, at most min(limits.maxEntryBytes,
+    /// `maxBytes`) bytes (`maxBytes` < 0: no extra limit), within the total
+    /// budget and the compression ratio. Checks the declared sizes first, then
+    /// counts the bytes while decompressing, and fails when the data is longer
+    /// or shorter than declared or its CRC is wrong.
+    ZipReadResult read(const ZipEntryInfo &entry, qint64 maxBytes = -1);
+    ZipReadResult read(const QString &name, qint64 maxBytes = -1);
+
+    /// Uncompressed bytes read so far, counted against maxTotalBytes.
+    qint64 totalBytesRead() const { return m_totalRead; }
+
+private:
+    struct Archive;
+    std::unique_ptr<Archive> m_zip;
+    ZipLimits m_limits;
+    std::vector<ZipEntryInfo> m_entries;
+    OpenError m_openError = OpenError::None;
+    QString m_error;
+    qint64 m_totalRead = 0;
+};
+
+class ZipWriter
+{
+public:
+    enum class Compression { Store, Deflate };
+
+    /// Adds an entry; entries are written in the order added. `data` is
+    /// shared, not copied. Names must be unique (checked by build()). No
+    /// entry gets an extra field or a data descriptor, so a stored first
+    /// entry named N (N bytes long) has its content at byte 30 + N: the
+    /// mimetype entry of ODF-like formats.
+    void add(const QString &name, std::shared_ptr<const Bytes> data, Compression compression);
+    void add(const QString &name, Bytes data, Compression compression);
+
+    /// The archive in memory. Empty optional on failure, with `error` set.
+    std::optional<Bytes> build(QString *error = nullptr) const;
+
+    /// build(), then writes it to `path` atomically: the previous file at
+    /// `path` stays untouched unless the new one is complete. Returns an
+    /// empty string on success, else a message.
+    QString write(const QString &path) const;
+
+    /// The fixed modification time of every entry: 1980-01-01 00:00:00, the
+    /// first time MS-DOS dates can express (so it does not depend on the
+    /// time zone).
+    static constexpr std::uint16_t kDosTime = 0;
+    static constexpr std::uint16_t kDosDate = (0 << 9) | (1 << 5) | 1;
+
+private:
+    struct Entry {
+        QString name;
+        std::shared_ptr<const Bytes> data;
+        Compression compression;
+    };
+    std::vector<Entry> m_entries;
+};
+
+/// Writes `bytes` to `path` atomically (QSaveFile). Returns an empty string
+/// on success, else a message.
+QString writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes);
+
+} // namespace ts
