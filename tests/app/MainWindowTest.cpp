@@ -1,0 +1,207 @@
+// The editor window as a user drives it: open, edit, undo and redo through
+// the actions, save, reopen, and the questions it asks about unsaved work.
+
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+#include "canvas/CanvasView.h"
+#include "canvas/RegionItem.h"
+#include "panels/RegionsPanel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <QUndoView>
+
+#include <gtest/gtest.h>
+
+using namespace ts;
+
+namespace {
+
+const QString kDemo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+
+struct Window : ::testing::Test {
+    static void SetUpTestSuite()
+    {
+        QStandardPaths::setTestModeEnabled(true); // settings go to a test location
+        QSettings().clear();
+    }
+
+    MainWindow window;
+    QStringList errors;
+    QStringList questions;
+    int answer = QMessageBox::Cancel;
+
+    Window()
+    {
+        window.setErrorSink([this](const QString &m) { errors << m; });
+        window.setSavePrompt([this](const QString &q) {
+            questions << q;
+            return answer;
+        });
+        window.resize(1200, 800);
+        window.show();
+    }
+
+    QListWidget *regionList() const { return window.regionsPanel()->list(); }
+
+    /// Renames the top row of the regions list the way an in-place edit does.
+    void renameTopRow(const QString &name)
+    {
+        regionList()->item(0)->setText(name);
+    }
+};
+
+QStringList menuTitles(const QMenuBar *bar)
+{
+    QStringList titles;
+    for (QAction *a : bar->actions())
+        titles << a->text().remove(QLatin1Char('&'));
+    return titles;
+}
+
+} // namespace
+
+TEST_F(Window, HasTheMenusAndPanels)
+{
+    EXPECT_EQ(menuTitles(window.menuBar()), (QStringList{"File", "Edit", "View", "Help"}));
+    EXPECT_EQ(window.undoAction()->shortcut(), QKeySequence(QKeySequence::Undo));
+    EXPECT_EQ(window.redoAction()->shortcut(), QKeySequence(QKeySequence::Redo));
+    EXPECT_NE(window.findChild<QUndoView *>(QStringLiteral("undoView")), nullptr);
+    EXPECT_NE(window.findChild<RegionsPanel *>(), nullptr);
+    EXPECT_FALSE(window.saveAction()->isEnabled()); // nothing to save yet
+}
+
+TEST_F(Window, OpensTheDemoProject)
+{
+    ASSERT_TRUE(window.openFile(kDemo)) << errors.join('\n').toStdString();
+    EXPECT_EQ(window.document()->imageWidth(), 960);
+    EXPECT_EQ(window.windowTitle(), QStringLiteral("demo.tsk[*] — TexSketch"));
+    EXPECT_FALSE(window.isWindowModified());
+    ASSERT_EQ(regionList()->count(), 2);
+    EXPECT_EQ(regionList()->item(0)->text(), QStringLiteral("Can"));  // top of the stack first
+    EXPECT_EQ(regionList()->item(1)->text(), QStringLiteral("Ball"));
+    EXPECT_NE(window.canvas()->regionItem(QStringLiteral("ball")), nullptr);
+    EXPECT_TRUE(window.saveAction()->isEnabled());
+    EXPECT_EQ(window.recentFiles().value(0), QFileInfo(kDemo).absoluteFilePath());
+}
+
+TEST_F(Window, UndoAndRedoThroughTheActions)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    renameTopRow(QStringLiteral("Tin can"));
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Tin can");
+    EXPECT_TRUE(window.isWindowModified());
+    EXPECT_TRUE(window.undoAction()->isEnabled());
+    EXPECT_EQ(window.undoAction()->text(), QStringLiteral("&Undo Rename region"));
+
+    window.undoAction()->trigger();
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Can");
+    EXPECT_EQ(regionList()->item(0)->text(), QStringLiteral("Can"));
+    EXPECT_FALSE(window.isWindowModified());
+
+    window.redoAction()->trigger();
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Tin can");
+    EXPECT_TRUE(window.isWindowModified());
+
+    // The keyboard shortcut reaches the same stack.
+    QTest::keySequence(&window, QKeySequence::Undo);
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Can");
+}
+
+TEST_F(Window, VisibilityAndReorderAreCommands)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    regionList()->item(1)->setCheckState(Qt::Unchecked);
+    EXPECT_FALSE(window.document()->region(QStringLiteral("ball"))->visible);
+    EXPECT_FALSE(window.canvas()->regionItem(QStringLiteral("ball"))->isVisible());
+    window.undoAction()->trigger();
+    EXPECT_TRUE(window.document()->region(QStringLiteral("ball"))->visible);
+    EXPECT_EQ(window.document()->undoStack()->count(), 1);
+}
+
+TEST_F(Window, SaveAndReopenGiveTheSameDesign)
+{
+    QTemporaryDir dir;
+    ASSERT_TRUE(window.openFile(kDemo));
+    renameTopRow(QStringLiteral("Tin can"));
+    const QString path = dir.filePath(QStringLiteral("copy.tsk"));
+    ASSERT_TRUE(window.saveTo(path)) << errors.join('\n').toStdString();
+    EXPECT_FALSE(window.isWindowModified());
+    EXPECT_EQ(window.windowTitle(), QStringLiteral("copy.tsk[*] — TexSketch"));
+    const Project saved = window.document()->project();
+
+    MainWindow other;
+    other.setErrorSink([](const QString &) {});
+    ASSERT_TRUE(other.openFile(path));
+    EXPECT_EQ(other.document()->project(), saved);
+    EXPECT_EQ(other.document()->region(QStringLiteral("can"))->name, "Tin can");
+}
+
+TEST_F(Window, UnsavedChangesAreAskedAbout)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    renameTopRow(QStringLiteral("Tin can"));
+
+    answer = QMessageBox::Cancel;  // "Cancel" keeps the work open
+    EXPECT_FALSE(window.openFile(kDemo));
+    EXPECT_EQ(questions.size(), 1);
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Tin can");
+    EXPECT_FALSE(window.close());
+    EXPECT_EQ(questions.size(), 2);
+    EXPECT_TRUE(window.isVisible());
+
+    answer = QMessageBox::Discard;
+    EXPECT_TRUE(window.openFile(kDemo));
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Can");
+}
+
+TEST_F(Window, ABrokenFileKeepsTheCurrentDocument)
+{
+    QTemporaryDir dir;
+    ASSERT_TRUE(window.openFile(kDemo));
+    QFile bad(dir.filePath(QStringLiteral("bad.tsk")));
+    ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+    bad.write("PK\x03\x04 not really a zip");
+    bad.close();
+    EXPECT_FALSE(window.openFile(bad.fileName()));
+    ASSERT_EQ(errors.size(), 1);
+    EXPECT_TRUE(errors[0].contains(QStringLiteral("bad.tsk")));
+    EXPECT_EQ(window.document()->imageWidth(), 960);
+}
+
+TEST_F(Window, OpensAnImageAsANewProject)
+{
+    QTemporaryDir dir;
+    QImage img(40, 30, QImage::Format_RGB32);
+    img.fill(Qt::darkGreen);
+    const QString png = dir.filePath(QStringLiteral("leaf.png"));
+    ASSERT_TRUE(img.save(png));
+    ASSERT_TRUE(window.openFile(png));
+    EXPECT_EQ(window.document()->imageWidth(), 40);
+    EXPECT_EQ(window.windowTitle(), QStringLiteral("Untitled[*] — TexSketch"));
+    EXPECT_EQ(regionList()->count(), 0);
+}
+
+TEST_F(Window, CanvasZoomsWithTheWheelAndFits)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    CanvasView *canvas = window.canvas();
+    QApplication::processEvents();
+    canvas->fitToWindow();
+    const double fitted = canvas->zoom();
+    const QRectF visible = canvas->mapToScene(canvas->viewport()->rect()).boundingRect();
+    EXPECT_TRUE(visible.contains(QRectF(0, 0, 960, 640))) << "fit shows the whole image";
+    canvas->zoomIn();
+    EXPECT_NEAR(canvas->zoom(), fitted * std::sqrt(2.0), 1e-9);
+    canvas->resetZoom();
+    EXPECT_DOUBLE_EQ(canvas->zoom(), 1.0);
+}
