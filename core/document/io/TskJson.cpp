@@ -368,17 +368,19 @@ public:
 
     bool header(const QJsonObject &o)
     {
-        QJsonValue v;
-        if (!field(o, {}, "format", v))
+        if (!o.contains(QLatin1String("format")))
             return fail({}, QStringLiteral("not a TexSketch project: missing field \"format\""));
+        const QJsonValue v = o.value(QLatin1String("format"));
         if (!v.isString() || v.toString() != QLatin1String("texsketch")) {
             const QString found = v.isString() ? QLatin1Char('"') + v.toString() + QLatin1Char('"') : describe(v);
             return fail(QStringLiteral("format"),
                         QStringLiteral("not a TexSketch project: expected \"texsketch\", found %1").arg(found));
         }
-        if (!field(o, {}, "version", v) || !expect(v.isDouble(), QStringLiteral("version"), QStringLiteral("a number"), v))
+        QJsonValue versionValue;
+        if (!field(o, {}, "version", versionValue)
+            || !expect(versionValue.isDouble(), QStringLiteral("version"), QStringLiteral("a number"), versionValue))
             return false;
-        const double version = v.toDouble();
+        const double version = versionValue.toDouble();
         if (version > kTskFormatVersion)
             return fail({}, QStringLiteral("made by a newer version of TexSketch (file format version %1; this "
                                            "version reads version %2)")
