@@ -12,3 +12,8 @@ target_sources(texsketch_document PRIVATE
 
 add_subdirectory(io)
 add_subdirectory(commands)
+foreach(part export worker)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+        add_subdirectory(${part})
+    endif()
+endforeach()

@@ -5,6 +5,8 @@
 // Space + drag pans, and fitToWindow() shows the whole image. It observes the
 // Document through its changed() signal and never edits it directly.
 
+#include "Document.h"
+
 #include <QGraphicsView>
 #include <QPointer>
 
@@ -12,8 +14,6 @@ class QGraphicsPixmapItem;
 
 namespace ts {
 
-class Document;
-struct ChangeEvent;
 class RegionItem;
 
 class CanvasView : public QGraphicsView

@@ -4,6 +4,8 @@
 // reorder. Every edit is a command on the document's undo stack; the list
 // rebuilds itself from the document's changed() signal.
 
+#include "Document.h"
+
 #include <QPointer>
 #include <QWidget>
 
@@ -13,8 +15,6 @@ class QToolButton;
 
 namespace ts {
 
-class Document;
-struct ChangeEvent;
 
 class RegionsPanel : public QWidget
 {
