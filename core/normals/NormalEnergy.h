@@ -1,0 +1,96 @@
+#pragma once
+
+// The energy of the dense normal field of one region (paper: Songsathaporn,
+// Johan, Nishita, "Texture mapping in images using normal specification via a
+// sketching interface", section 4.1, Eq. 2), with the two choices the paper
+// leaves open settled (docs/algorithms/normals.md).
+//
+// Unknowns. We never form p = nx/nz, q = ny/nz (they are infinite at a
+// silhouette). Each bounded component u of the normal is solved as its own
+// linear least-squares problem on the region grid:
+//   - Formulation::ProjectedXY (default): u in {nx, ny}; afterwards
+//     nz = sqrt(1 - nx^2 - ny^2), and a (nx, ny) longer than 1 is cut to
+//     length 1 with nz = 0. This is interpolation in the orthographic
+//     projection of the visible hemisphere (the palette disk), so every
+//     visible normal (nz >= 0) is reachable, nothing is ever NaN or inf, and a
+//     contour (nz = 0 on the outline) inflates the interior as in Lumo.
+//   - Formulation::ThreeComponents: u in {nx, ny, nz}, then n / |n|
+//     ((0, 0, 1) when |n| underflows). Closer to a naive reading of the paper,
+//     kept for comparison; it cannot inflate from a contour alone.
+//
+// Energy, for each component u (all sums over inside pixels of the grid):
+//   E(u) = sum_i w_i (u_i - t_i)^2                          data (Eq. 2, first term)
+//        + smoothness * sum_{(i,j) linked} (u_i - u_j)^2    smoothness
+//        + curvature  * sum_i ( sum_{j linked to i} (u_j - u_i) )^2   curvature
+// "linked" means a 4-neighbour link of RegionGrid (linkRight / linkDown), so
+// nothing couples across a split: splits are sharp edges. The discrete
+// Laplacian (L u)_i = sum_{j linked to i} (u_j - u_i) uses only linked
+// neighbours (a free, Neumann-like boundary); constants are its null space.
+//
+// Data weight w_i and target t_i of a pixel:
+//   - specified pixels S (stroke pixels; contour pixels): strokeWeight or
+//     contourWeight, target = the specified normal;
+//   - prior (palette placement): priorWeight at every pixel of the placed
+//     subregion, target = the placement's normal. Weak on purpose: strokes
+//     win, yet a placement without strokes keeps its shape because a solver
+//     that converges fully would otherwise forget an initial guess;
+//   - both: the weights add (w = ws + wp, w t = ws ts + wp tp);
+//   - a subregion with no specified pixel and no prior is flat: every pixel is
+//     exactly (0, 0, 1), facing the viewer.
+// The minimiser solves the normal equations, per component,
+//   (W + smoothness * L + curvature * L^T L) u = W t,
+// a symmetric positive definite system (each subregion has data) with at most
+// 13 non-zeros per row. Units: pixels of the grid (h = 1); weights are per
+// pixel and dimensionless.
+
+#include "geometry/RegionGrid.h"
+#include "normals/NormalField.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ts {
+
+enum class NormalFormulation {
+    ProjectedXY,      ///< solve nx, ny; nz = sqrt(1 - nx^2 - ny^2) (default)
+    ThreeComponents,  ///< solve nx, ny, nz; renormalise
+};
+
+/// Weights of Eq. 2 and the formulation. Defaults were chosen from the
+/// accuracy tests (tests/core/normals) and are documented in
+/// docs/algorithms/normals.md.
+struct NormalEnergyOptions {
+    double strokeWeight = 100.0;   ///< data weight of a stroke pixel (strong)
+    double contourWeight = 100.0;  ///< data weight of an occluding-contour pixel
+    double priorWeight = 1.0;      ///< data weight of a placement pixel (weak prior)
+    double smoothness = 1.0;       ///< weight of the first-difference term
+    double curvature = 1.0;        ///< weight of the squared Laplacian term
+    NormalFormulation formulation = NormalFormulation::ProjectedXY;
+};
+
+/// Per-pixel constraints on a region grid (same x0, y0, width, height as the
+/// grid). Vectors are row-major, width * height entries (3 floats per pixel
+/// for normals). Normals are unit, x right, y up, z toward the viewer.
+struct NormalConstraints {
+    enum Kind : std::uint8_t { None = 0, Stroke = 1, Contour = 2 };
+
+    int x0 = 0, y0 = 0;
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> kind;    ///< None, Stroke or Contour (the set S)
+    std::vector<float> specified;      ///< 3 per pixel; the normal where kind != None
+    std::vector<std::uint8_t> hasPrior;///< 1 where a placement gives a prior
+    std::vector<float> prior;          ///< 3 per pixel; the prior normal where hasPrior
+
+    /// Empty constraints (nothing specified) sized like `grid`.
+    static NormalConstraints emptyFor(const RegionGrid &grid);
+
+    void setSpecified(int i, int j, Kind k, float nx, float ny, float nz);
+    void setPrior(int i, int j, float nx, float ny, float nz);
+};
+
+/// Value of Eq. 2 (as defined above, summed over the solved components) for
+/// `field`, which must be on the same grid. For tests and diagnostics.
+double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constraints,
+                         const NormalField &field, const NormalEnergyOptions &options = {});
+
+} // namespace ts

@@ -1,0 +1,120 @@
+#pragma once
+
+// Solving the normal-field energy of NormalEnergy.h (paper section 4.1, Eq. 2)
+// on one region grid.
+//
+// Two methods:
+//   - Method::Multigrid (default): conjugate gradients preconditioned by one
+//     symmetric V-cycle of a link-aware aggregation multigrid. Level k+1
+//     groups 2 x 2 blocks of level k, but only nodes that are linked inside
+//     the block (so a coarse node never straddles a split or two
+//     subregions); the prolongation is the piecewise-constant one smoothed
+//     by one damped-Jacobi step of the level's link Laplacian (so it
+//     never crosses a split either), and the coarse operators are Galerkin
+//     (P^T A P). Smoother: Gauss-Seidel, forward before and backward after the
+//     coarse correction; coarsest level: sparse Cholesky. Cost per iteration
+//     is linear in the pixel count and the iteration count does not grow with
+//     it (docs/performance.md).
+//   - Method::GaussSeidel: the paper's solver, plain Gauss-Seidel sweeps on
+//     the same system; the reference for the benchmark and the tests.
+//
+// Both solve the nx, ny (and nz) systems together (they share the matrix).
+// Relative residual = |b - A u| / |b| over all components stacked (|b| is
+// that of the right-hand side, not of the initial residual, so warm and cold
+// starts are comparable).
+
+#include "normals/NormalEnergy.h"
+#include "normals/NormalField.h"
+#include "geometry/RegionGrid.h"
+
+#include <atomic>
+#include <functional>
+#include <memory>
+
+namespace ts {
+
+struct NormalSolverOptions {
+    enum class Method { Multigrid, GaussSeidel };
+
+    NormalEnergyOptions energy;
+    Method method = Method::Multigrid;
+    double tolerance = 1e-6;          ///< stop at this relative residual
+    int maxIterations = 100;          ///< multigrid-CG iterations
+    int maxSweeps = 10000;            ///< Gauss-Seidel sweeps
+    int residualEvery = 10;           ///< Gauss-Seidel: check the residual every this many sweeps
+    int coarsestSize = 2000;          ///< multigrid: stop coarsening at this many nodes
+    int smoothingSweeps = 1;          ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
+    int previewLevel = 2;             ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
+};
+
+/// Run-time controls of one solve. All optional. Callbacks run on the
+/// solving thread.
+struct NormalSolveControl {
+    /// Checked before every iteration / sweep (and between setup stages);
+    /// when it reads true the solve stops and returns with cancelled = true.
+    const std::atomic<bool> *cancel = nullptr;
+    /// Called after every iteration (every residualEvery sweeps for
+    /// Gauss-Seidel): fraction in [0, 1] of the way to the tolerance
+    /// (log-residual scale), iterations so far, current relative residual.
+    std::function<void(double fraction, int iterations, double relativeResidual)> progress;
+    /// Multigrid only: called once, before the fine iterations, with a coarse
+    /// approximation (the solution of a coarse level, prolongated to the full
+    /// grid and normalised) so a view can show something at once. `level` is
+    /// the multigrid level it was solved on (0 = full resolution).
+    std::function<void(const NormalField &field, int level)> preview;
+};
+
+struct NormalSolveResult {
+    NormalField field;             ///< unit normals inside, (0, 0, 0) outside
+    int iterations = 0;            ///< CG iterations, or Gauss-Seidel sweeps
+    double relativeResidual = 0.0;
+    bool converged = false;
+    bool cancelled = false;        ///< field then holds the last iterate
+    double setupSeconds = 0.0;     ///< assembly + hierarchy, when this solve had to (re)do it
+    double solveSeconds = 0.0;
+};
+
+/// A solver for one region grid that sets up once and solves many times.
+/// setGrid() does the topology work (node numbering, aggregates,
+/// prolongations); setConstraints() assembles the operator and its Galerkin
+/// hierarchy, or, when only the targets changed (same pixels, same weights,
+/// e.g. a stroke's palette path was edited), just the right-hand side.
+/// Not thread-safe; one solve at a time.
+class NormalSolver {
+public:
+    NormalSolver();
+    explicit NormalSolver(const RegionGrid &grid, const NormalSolverOptions &options = {});
+    ~NormalSolver();
+    NormalSolver(NormalSolver &&) noexcept;
+    NormalSolver &operator=(NormalSolver &&) noexcept;
+    NormalSolver(const NormalSolver &) = delete;
+    NormalSolver &operator=(const NormalSolver &) = delete;
+
+    void setOptions(const NormalSolverOptions &options);
+    const NormalSolverOptions &options() const;
+    void setGrid(const RegionGrid &grid);
+    void setConstraints(const NormalConstraints &constraints);
+
+    /// Solves from `warmStart` (a previous field on the same grid, e.g. before
+    /// a stroke edit) or, when null, from zero.
+    NormalSolveResult solve(const NormalField *warmStart = nullptr, const NormalSolveControl &control = {});
+
+    /// Seconds one Gauss-Seidel sweep takes on the current system (averaged
+    /// over `sweeps`); the benchmark's work unit.
+    double timeGaussSeidelSweep(int sweeps = 5);
+
+    int levelCount() const;          ///< multigrid levels (1 before setConstraints)
+    long long unknownCount() const;  ///< inside pixels
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d;
+};
+
+/// One-off: sets up a NormalSolver and solves once.
+NormalSolveResult solveNormalField(const RegionGrid &grid, const NormalConstraints &constraints,
+                                   const NormalSolverOptions &options = {},
+                                   const NormalField *warmStart = nullptr,
+                                   const NormalSolveControl &control = {});
+
+} // namespace ts

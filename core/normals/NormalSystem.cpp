@@ -1,0 +1,145 @@
+#include "normals/NormalSystem.h"
+
+#include <cmath>
+
+namespace ts::detail {
+
+DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints,
+                       const NormalEnergyOptions &options)
+{
+    DataTerm d;
+    d.K = componentCount(options.formulation);
+    const int K = d.K;
+    const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
+    d.node.assign(npix, -1);
+    for (size_t p = 0; p < npix; ++p) {
+        if (grid.inside[p]) {
+            d.node[p] = static_cast<int>(d.pixel.size());
+            d.pixel.push_back(static_cast<int>(p));
+        }
+    }
+    d.nodeCount = static_cast<long long>(d.pixel.size());
+    const size_t n = d.pixel.size();
+    d.weight.assign(n, 0.0);
+    d.target.assign(n * static_cast<size_t>(K), 0.0);
+    d.flat.assign(n, 0);
+
+    const bool sameGrid = constraints.width == grid.width && constraints.height == grid.height &&
+                          constraints.kind.size() == npix && constraints.specified.size() == 3 * npix &&
+                          constraints.hasPrior.size() == npix && constraints.prior.size() == 3 * npix;
+    std::vector<std::uint8_t> hasData(static_cast<size_t>(grid.subregionCount > 0 ? grid.subregionCount : 1), 0);
+
+    if (sameGrid) {
+        for (size_t k = 0; k < n; ++k) {
+            const auto p = static_cast<size_t>(d.pixel[k]);
+            double w = 0.0;
+            double wt[3] = {0.0, 0.0, 0.0};
+            if (constraints.kind[p] != NormalConstraints::None) {
+                const double ws = constraints.kind[p] == NormalConstraints::Contour ? options.contourWeight
+                                                                                   : options.strokeWeight;
+                w += ws;
+                for (int c = 0; c < 3; ++c)
+                    wt[c] += ws * constraints.specified[3 * p + static_cast<size_t>(c)];
+            }
+            if (constraints.hasPrior[p]) {
+                const double wp = options.priorWeight;
+                w += wp;
+                for (int c = 0; c < 3; ++c)
+                    wt[c] += wp * constraints.prior[3 * p + static_cast<size_t>(c)];
+            }
+            if (w > 0.0) {
+                d.weight[k] = w;
+                for (int c = 0; c < K; ++c)
+                    d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = wt[c] / w;
+                const int label = grid.label.empty() ? 0 : grid.label[p];
+                if (label >= 0 && static_cast<size_t>(label) < hasData.size())
+                    hasData[static_cast<size_t>(label)] = 1;
+            }
+        }
+    }
+    // Subregions without any data: flat, facing the viewer.
+    const double flatWeight = options.priorWeight > 0.0 ? options.priorWeight : 1.0;
+    for (size_t k = 0; k < n; ++k) {
+        const auto p = static_cast<size_t>(d.pixel[k]);
+        const int label = grid.label.empty() ? 0 : grid.label[p];
+        const bool data = label >= 0 && static_cast<size_t>(label) < hasData.size() && hasData[static_cast<size_t>(label)];
+        if (!data) {
+            d.flat[k] = 1;
+            d.weight[k] = flatWeight;
+            for (int c = 0; c < K; ++c)
+                d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = c == 2 ? 1.0 : 0.0;
+        }
+    }
+    return d;
+}
+
+NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const std::vector<double> &u,
+                          NormalFormulation formulation)
+{
+    NormalField f;
+    f.x0 = grid.x0;
+    f.y0 = grid.y0;
+    f.width = grid.width;
+    f.height = grid.height;
+    f.n.assign(3 * static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height), 0.0f);
+    const int K = data.K;
+    for (size_t k = 0; k < data.pixel.size(); ++k) {
+        float *out = f.n.data() + 3 * static_cast<size_t>(data.pixel[k]);
+        const double *x = u.data() + k * static_cast<size_t>(K);
+        double nx = 0.0, ny = 0.0, nz = 1.0;
+        if (!data.flat[k]) {
+            if (formulation == NormalFormulation::ProjectedXY) {
+                nx = x[0];
+                ny = x[1];
+                const double s = nx * nx + ny * ny;
+                if (!std::isfinite(s)) {
+                    nx = ny = 0.0;
+                    nz = 1.0;
+                } else if (s >= 1.0) {
+                    const double r = std::sqrt(s);
+                    nx /= r;
+                    ny /= r;
+                    nz = 0.0;
+                } else {
+                    nz = std::sqrt(1.0 - s);
+                }
+            } else {
+                nx = x[0];
+                ny = x[1];
+                nz = x[2];
+                const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+                if (!std::isfinite(r) || r < 1e-12) {
+                    nx = ny = 0.0;
+                    nz = 1.0;
+                } else {
+                    nx /= r;
+                    ny /= r;
+                    nz /= r;
+                }
+            }
+        }
+        out[0] = static_cast<float>(nx);
+        out[1] = static_cast<float>(ny);
+        out[2] = static_cast<float>(nz);
+    }
+    return f;
+}
+
+bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalField &field, std::vector<double> &u)
+{
+    if (field.width != grid.width || field.height != grid.height ||
+        field.n.size() != 3 * static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height))
+        return false;
+    const int K = data.K;
+    u.assign(data.pixel.size() * static_cast<size_t>(K), 0.0);
+    for (size_t k = 0; k < data.pixel.size(); ++k) {
+        const float *in = field.n.data() + 3 * static_cast<size_t>(data.pixel[k]);
+        for (int c = 0; c < K; ++c) {
+            const double v = in[c];
+            u[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = std::isfinite(v) ? v : 0.0;
+        }
+    }
+    return true;
+}
+
+} // namespace ts::detail

@@ -1,0 +1,39 @@
+#pragma once
+
+// Private to core/normals: the data term of Eq. 2 per grid node, shared by the
+// energy evaluation and the solvers. Standard library only.
+
+#include "geometry/RegionGrid.h"
+#include "normals/NormalEnergy.h"
+#include "normals/NormalField.h"
+
+#include <vector>
+
+namespace ts::detail {
+
+inline int componentCount(NormalFormulation f) { return f == NormalFormulation::ProjectedXY ? 2 : 3; }
+
+struct DataTerm {
+    int K = 2;                          ///< unknowns per node
+    long long nodeCount = 0;
+    std::vector<int> node;              ///< grid pixel -> node (-1 outside)
+    std::vector<int> pixel;             ///< node -> grid pixel
+    std::vector<double> weight;         ///< per node
+    std::vector<double> target;         ///< K per node (interleaved)
+    std::vector<std::uint8_t> flat;     ///< per node: 1 in a subregion with no data (forced to (0, 0, 1))
+};
+
+/// Numbers the inside pixels in row-major order and computes w_i, t_i of
+/// NormalEnergy.h (flat prior in subregions without data).
+DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints,
+                       const NormalEnergyOptions &options);
+
+/// Unknowns (K per node) to unit normals; flat nodes become (0, 0, 1).
+NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const std::vector<double> &u,
+                          NormalFormulation formulation);
+
+/// Unit normals to unknowns (K per node); false when `field` is not on `grid`.
+bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalField &field,
+                     std::vector<double> &u);
+
+} // namespace ts::detail

@@ -1,0 +1,481 @@
+// Accuracy, robustness and invariants of the normal-field solver
+// (core/normals/NormalSolver.h, paper section 4.1) on shapes whose normals are
+// known analytically.
+
+#include "TestGrids.h"
+
+#include "normals/NormalSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <random>
+
+using namespace ts;
+using namespace ts::test;
+
+namespace {
+
+struct Errors {
+    double mean = 0.0, meanInside = 0.0, max = 0.0;
+};
+
+/// Angular error against the exact sphere; "inside" = within 0.8 r.
+Errors sphereErrors(const Disc &d, const RegionGrid &g, const NormalField &f)
+{
+    Errors e;
+    long n = 0, nIn = 0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            if (!g.isInside(i, j))
+                continue;
+            const double a = angleDeg(f.at(i, j), d.normal(i, j));
+            e.mean += a;
+            e.max = std::max(e.max, a);
+            ++n;
+            const double dx = (i + 0.5 - d.cx()) / d.r, dy = (j + 0.5 - d.cy()) / d.r;
+            if (dx * dx + dy * dy < 0.64) {
+                e.meanInside += a;
+                ++nIn;
+            }
+        }
+    e.mean /= static_cast<double>(n);
+    e.meanInside /= static_cast<double>(nIn);
+    return e;
+}
+
+/// Four straight strokes through the centre (horizontal, vertical, two
+/// diagonals), each pixel taking the exact normal, as a palette path through
+/// the palette centre matched by arc length gives.
+NormalConstraints fourStrokes(const Disc &d, const RegionGrid &g)
+{
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    const int ci = static_cast<int>(d.cx()), cj = static_cast<int>(d.cy());
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            const int di = i - ci, dj = j - cj;
+            if (g.isInside(i, j) && (di == 0 || dj == 0 || di == dj || di == -dj)) {
+                const auto n = d.normal(i, j);
+                c.setSpecified(i, j, NormalConstraints::Stroke, float(n[0]), float(n[1]), float(n[2]));
+            }
+        }
+    return c;
+}
+
+NormalConstraints exactPlacement(const Disc &d, const RegionGrid &g)
+{
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j)) {
+                const auto n = d.normal(i, j);
+                c.setPrior(i, j, float(n[0]), float(n[1]), float(n[2]));
+            }
+    return c;
+}
+
+void expectUnitAndFinite(const RegionGrid &g, const NormalField &f)
+{
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            const float *n = f.at(i, j);
+            ASSERT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2])) << i << "," << j;
+            if (g.isInside(i, j)) {
+                ASSERT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-5) << i << "," << j;
+                ASSERT_GE(n[2], 0.0f);
+            } else {
+                ASSERT_EQ(n[0], 0.0f);
+                ASSERT_EQ(n[1], 0.0f);
+                ASSERT_EQ(n[2], 0.0f);
+            }
+        }
+}
+
+double maxAngleBetween(const RegionGrid &g, const NormalField &a, const NormalField &b)
+{
+    double m = 0.0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j))
+                m = std::max(m, angleDeg(a.at(i, j), b.at(i, j)));
+    return m;
+}
+
+} // namespace
+
+TEST(NormalSolver, SphereFromFourStrokesThroughItsCentre)
+{
+    const Disc d{60.0};
+    const RegionGrid g = d.grid();
+    const NormalSolveResult r = solveNormalField(g, fourStrokes(d, g));
+    ASSERT_TRUE(r.converged);
+    const Errors e = sphereErrors(d, g, r.field);
+    // Measured with the defaults: mean 6.6 deg (the error sits in the outer
+    // ring, where the sphere turns away), 1.8 deg within 0.8 r.
+    EXPECT_LT(e.mean, 8.0);
+    EXPECT_LT(e.meanInside, 2.5);
+    EXPECT_LT(e.meanInside, e.mean);
+    expectUnitAndFinite(g, r.field);
+}
+
+TEST(NormalSolver, SphereFromExactPlacementAlone)
+{
+    const Disc d{60.0};
+    const RegionGrid g = d.grid();
+    const NormalSolveResult r = solveNormalField(g, exactPlacement(d, g));
+    ASSERT_TRUE(r.converged);
+    const Errors e = sphereErrors(d, g, r.field);
+    EXPECT_LT(e.mean, 1.5);
+    EXPECT_LT(e.meanInside, 0.01);
+}
+
+TEST(NormalSolver, SphereFromOccludingContourAlone)
+{
+    const Disc d{60.0};
+    const RegionGrid g = d.grid();
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j) && (!g.isInside(i + 1, j) || !g.isInside(i - 1, j) || !g.isInside(i, j + 1) ||
+                                     !g.isInside(i, j - 1))) {
+                const double x = i + 0.5 - d.cx(), y = -(j + 0.5 - d.cy()), l = std::hypot(x, y);
+                c.setSpecified(i, j, NormalConstraints::Contour, float(x / l), float(y / l), 0.0f);
+            }
+    const NormalSolveResult r = solveNormalField(g, c);
+    ASSERT_TRUE(r.converged);
+    const Errors e = sphereErrors(d, g, r.field);
+    EXPECT_LT(e.mean, 1.0);
+    expectUnitAndFinite(g, r.field);
+
+    // The three-component formulation cannot inflate from a contour: it stays
+    // far off, which is why ProjectedXY is the default.
+    NormalSolverOptions o;
+    o.energy.formulation = NormalFormulation::ThreeComponents;
+    const NormalSolveResult r3 = solveNormalField(g, c, o);
+    expectUnitAndFinite(g, r3.field);
+    EXPECT_GT(sphereErrors(d, g, r3.field).mean, 10.0);
+}
+
+namespace {
+// A roof: ridge along the column i = ridge; left plane leans left, right
+// plane leans right, 30 degrees each. One stroke on each plane, parallel to
+// the ridge, 10 pixels away from it.
+struct Roof {
+    int w = 81, h = 60, ridge = 40;
+    double angle = 30.0 * std::numbers::pi / 180.0;
+    std::array<double, 3> normal(int i) const
+    {
+        const double s = std::sin(angle), c = std::cos(angle);
+        return i < ridge ? std::array<double, 3>{-s, 0.0, c} : std::array<double, 3>{s, 0.0, c};
+    }
+    RegionGrid grid(bool split) const
+    {
+        return makeGrid(w, h, [](int, int) { return true; },
+                        [this, split](int i, int, bool right) { return split && right && i == ridge - 1; });
+    }
+    NormalConstraints strokes(const RegionGrid &g) const
+    {
+        NormalConstraints c = NormalConstraints::emptyFor(g);
+        for (int j = 5; j < h - 5; ++j)
+            for (int i : {ridge - 10, ridge + 10}) {
+                const auto n = normal(i);
+                c.setSpecified(i, j, NormalConstraints::Stroke, float(n[0]), float(n[1]), float(n[2]));
+            }
+        return c;
+    }
+};
+} // namespace
+
+TEST(NormalSolver, RoofIsSharpAtASplitRidgeAndSmoothWithout)
+{
+    const Roof roof;
+    const RegionGrid split = roof.grid(true), whole = roof.grid(false);
+    ASSERT_EQ(split.subregionCount, 2);
+    ASSERT_EQ(whole.subregionCount, 1);
+    const NormalSolveResult a = solveNormalField(split, roof.strokes(split));
+    const NormalSolveResult b = solveNormalField(whole, roof.strokes(whole));
+    const int j = roof.h / 2;
+    const double jumpSplit = angleDeg(a.field.at(roof.ridge - 1, j), a.field.at(roof.ridge, j));
+    const double jumpWhole = angleDeg(b.field.at(roof.ridge - 1, j), b.field.at(roof.ridge, j));
+    // Split: each plane is exact, so the full 60 degree crease survives.
+    EXPECT_NEAR(jumpSplit, 60.0, 0.01);
+    EXPECT_LT(angleDeg(a.field.at(roof.ridge - 5, j), roof.normal(roof.ridge - 5)), 0.01);
+    // Without it the crease is spread over the pixels between the strokes.
+    EXPECT_LT(jumpWhole, 10.0);
+}
+
+TEST(NormalSolver, SubregionWithoutDataIsExactlyFlat)
+{
+    // Two halves split down the middle; only the left has a stroke.
+    const RegionGrid g = makeGrid(40, 30, [](int, int) { return true; },
+                                  [](int i, int, bool right) { return right && i == 19; });
+    ASSERT_EQ(g.subregionCount, 2);
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    for (int j = 0; j < 30; ++j)
+        c.setSpecified(5, j, NormalConstraints::Stroke, 0.6f, 0.0f, 0.8f);
+    for (auto method : {NormalSolverOptions::Method::Multigrid, NormalSolverOptions::Method::GaussSeidel}) {
+        NormalSolverOptions o;
+        o.method = method;
+        o.maxSweeps = 200;
+        const NormalSolveResult r = solveNormalField(g, c, o);
+        for (int j = 0; j < 30; ++j)
+            for (int i = 20; i < 40; ++i) {
+                EXPECT_EQ(r.field.at(i, j)[0], 0.0f);
+                EXPECT_EQ(r.field.at(i, j)[1], 0.0f);
+                EXPECT_EQ(r.field.at(i, j)[2], 1.0f);
+            }
+        // The left half follows its stroke (constant data: exact).
+        if (method == NormalSolverOptions::Method::Multigrid) {
+            EXPECT_NEAR(r.field.at(10, 15)[0], 0.6f, 1e-4);
+        }
+    }
+    // No data at all: flat everywhere.
+    const NormalSolveResult r = solveNormalField(g, NormalConstraints::emptyFor(g));
+    for (int j = 0; j < 30; ++j)
+        for (int i = 0; i < 40; ++i)
+            EXPECT_EQ(r.field.at(i, j)[2], 1.0f);
+}
+
+TEST(NormalSolver, StaysFiniteAtSilhouettes)
+{
+    // Strokes that push the normals to (and past) the rim, next to the
+    // silhouette, in both formulations; and rim normals everywhere.
+    const Disc d{25.0};
+    const RegionGrid g = d.grid();
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j)) {
+                const double x = i + 0.5 - d.cx(), y = -(j + 0.5 - d.cy()), l = std::hypot(x, y);
+                if (l > d.r - 2.0)
+                    c.setSpecified(i, j, NormalConstraints::Stroke, float(x / l), float(y / l), 0.0f);
+                else if (std::abs(x) < 1.0)
+                    c.setSpecified(i, j, NormalConstraints::Stroke, -1.0f, 0.0f, 0.0f);
+            }
+    for (auto f : {NormalFormulation::ProjectedXY, NormalFormulation::ThreeComponents}) {
+        NormalSolverOptions o;
+        o.energy.formulation = f;
+        o.energy.strokeWeight = 1e6;  // extreme: overshoot is likely
+        const NormalSolveResult r = solveNormalField(g, c, o);
+        expectUnitAndFinite(g, r.field);
+        EXPECT_TRUE(std::isfinite(r.relativeResidual));
+    }
+}
+
+TEST(NormalSolver, MultigridAgreesWithGaussSeidel)
+{
+    const Disc d{12.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalSolverOptions mg;
+    mg.tolerance = 1e-10;
+    mg.coarsestSize = 20;  // force several levels on this small grid
+    NormalSolverOptions gs = mg;
+    gs.method = NormalSolverOptions::Method::GaussSeidel;
+    gs.maxSweeps = 200000;
+    gs.residualEvery = 100;
+    NormalSolver solver(g, mg);
+    solver.setConstraints(c);
+    EXPECT_GE(solver.levelCount(), 3);
+    const NormalSolveResult a = solver.solve();
+    const NormalSolveResult b = solveNormalField(g, c, gs);
+    ASSERT_TRUE(a.converged);
+    ASSERT_TRUE(b.converged) << b.relativeResidual;
+    EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-3);
+    EXPECT_LT(a.iterations * 50, b.iterations);
+}
+
+TEST(NormalSolver, WarmStartConvergesInFewerIterations)
+{
+    const Disc d{80.0};
+    const RegionGrid g = d.grid();
+    NormalConstraints c = fourStrokes(d, g);
+    NormalSolver solver(g);
+    solver.setConstraints(c);
+    const NormalSolveResult first = solver.solve();
+    ASSERT_TRUE(first.converged);
+    // A stroke edit: the vertical stroke's normals tilt a little (same
+    // pixels, so only the right-hand side changes).
+    for (int j = 0; j < g.height; ++j) {
+        const int i = static_cast<int>(d.cx());
+        if (c.kind[static_cast<size_t>(g.index(i, j))] == NormalConstraints::Stroke) {
+            auto n = d.normal(i, j);
+            const double x = 0.05, y = n[1], z = std::sqrt(std::max(0.0, 1.0 - x * x - y * y));
+            c.setSpecified(i, j, NormalConstraints::Stroke, float(x), float(y), float(z));
+        }
+    }
+    solver.setConstraints(c);
+    const NormalSolveResult cold = solver.solve();
+    const NormalSolveResult warm = solver.solve(&first.field);
+    ASSERT_TRUE(cold.converged);
+    ASSERT_TRUE(warm.converged);
+    EXPECT_LT(warm.iterations, cold.iterations);
+    EXPECT_EQ(warm.setupSeconds, 0.0);  // the rhs-only update was counted on `cold`
+    EXPECT_LT(maxAngleBetween(g, cold.field, warm.field), 0.01);
+}
+
+TEST(NormalSolver, ConstantFieldIsInTheNullSpaceOfSmoothnessAndCurvature)
+{
+    const RegionGrid g = Disc{15.0}.grid();
+    NormalConstraints c = NormalConstraints::emptyFor(g);
+    c.setSpecified(10, 10, NormalConstraints::Stroke, 0.6f, 0.0f, 0.8f);
+    NormalField f;
+    f.width = g.width;
+    f.height = g.height;
+    f.n.assign(3 * static_cast<size_t>(g.width * g.height), 0.0f);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            f.at(i, j)[0] = 0.6f;
+            f.at(i, j)[2] = 0.8f;
+        }
+    EXPECT_EQ(normalFieldEnergy(g, c, f), 0.0);
+    // and the solver returns that constant field
+    const NormalSolveResult r = solveNormalField(g, c);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j)) {
+                ASSERT_NEAR(r.field.at(i, j)[0], 0.6f, 1e-4);
+            }
+    // a non-constant field costs something
+    f.at(7, 7)[0] = 0.5f;
+    EXPECT_GT(normalFieldEnergy(g, c, f), 0.0);
+}
+
+TEST(NormalSolver, SolutionMinimisesTheEnergy)
+{
+    const Disc d{20.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalSolverOptions o;
+    o.tolerance = 1e-10;
+    const NormalSolveResult r = solveNormalField(g, c, o);
+    const double e0 = normalFieldEnergy(g, c, r.field);
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> pick(0, g.width - 1);
+    std::normal_distribution<float> eps(0.0f, 1e-3f);
+    for (int k = 0; k < 20; ++k) {
+        NormalField f = r.field;
+        int i = pick(rng), j = pick(rng);
+        if (!g.isInside(i, j) || std::hypot(i + 0.5 - d.cx(), j + 0.5 - d.cy()) > d.r - 3)
+            continue;
+        f.at(i, j)[0] += eps(rng);
+        f.at(i, j)[1] += eps(rng);
+        EXPECT_GE(normalFieldEnergy(g, c, f), e0 * (1.0 - 1e-9));
+    }
+}
+
+TEST(NormalSolver, ResultDoesNotDependOnWhereTheRegionIs)
+{
+    // Same disc, once at grid offset (0, 0) and once shifted by (3, 1) inside
+    // a larger grid (so the 2 x 2 aggregates fall differently), and once with
+    // a different image origin (x0, y0).
+    const Disc d{30.0};
+    const RegionGrid g = d.grid();
+    const int W = g.width + 5, H = g.height + 4, si = 3, sj = 1;
+    const RegionGrid shifted = makeGrid(W, H, [&](int i, int j) { return g.isInside(i - si, j - sj); });
+    const RegionGrid moved = makeGrid(g.width, g.height, [&](int i, int j) { return g.isInside(i, j); }, {}, 1234, 567);
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalConstraints cs = NormalConstraints::emptyFor(shifted);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (c.kind[static_cast<size_t>(g.index(i, j))]) {
+                const float *n = c.specified.data() + 3 * static_cast<size_t>(g.index(i, j));
+                cs.setSpecified(i + si, j + sj, NormalConstraints::Stroke, n[0], n[1], n[2]);
+            }
+    NormalConstraints cm = c;
+    cm.x0 = 1234;
+    cm.y0 = 567;
+    NormalSolverOptions o;
+    o.tolerance = 1e-9;
+    const NormalSolveResult a = solveNormalField(g, c, o);
+    const NormalSolveResult b = solveNormalField(shifted, cs, o);
+    const NormalSolveResult m = solveNormalField(moved, cm, o);
+    EXPECT_EQ(m.field.x0, 1234);
+    EXPECT_EQ(m.field.y0, 567);
+    double worst = 0.0, worstMoved = 0.0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j)) {
+                worst = std::max(worst, angleDeg(a.field.at(i, j), b.field.at(i + si, j + sj)));
+                worstMoved = std::max(worstMoved, angleDeg(a.field.at(i, j), m.field.at(i, j)));
+            }
+    EXPECT_LT(worst, 1e-3);
+    EXPECT_LT(worstMoved, 1e-5);  // acos of a dot product of identical floats
+    EXPECT_EQ(a.field.n, m.field.n);
+}
+
+TEST(NormalSolver, ScalingAllWeightsChangesNothing)
+{
+    const Disc d{20.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalSolverOptions o;
+    o.tolerance = 1e-9;
+    NormalSolverOptions big = o;
+    for (double *w : {&big.energy.strokeWeight, &big.energy.contourWeight, &big.energy.priorWeight,
+                      &big.energy.smoothness, &big.energy.curvature})
+        *w *= 1e8;
+    const NormalSolveResult a = solveNormalField(g, c, o);
+    const NormalSolveResult b = solveNormalField(g, c, big);
+    EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-3);
+}
+
+TEST(NormalSolver, IterationCountDoesNotGrowWithResolution)
+{
+    int iters[3] = {};
+    int k = 0;
+    for (double r : {50.0, 100.0, 200.0}) {
+        const Disc d{r};
+        const RegionGrid g = d.grid();
+        const NormalSolveResult res = solveNormalField(g, fourStrokes(d, g));
+        ASSERT_TRUE(res.converged);
+        iters[k++] = res.iterations;
+    }
+    EXPECT_LE(iters[2], iters[0] + 2);
+    EXPECT_LE(iters[2], 10);
+}
+
+TEST(NormalSolver, ReportsProgressPreviewAndCancels)
+{
+    const Disc d{60.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalSolver solver(g);
+    solver.setConstraints(c);
+    int previews = 0, progress = 0, previewLevel = -1;
+    double lastFraction = -1.0;
+    NormalSolveControl ctl;
+    ctl.preview = [&](const NormalField &f, int level) {
+        ++previews;
+        previewLevel = level;
+        EXPECT_EQ(f.width, g.width);
+        expectUnitAndFinite(g, f);
+    };
+    ctl.progress = [&](double fraction, int, double) {
+        ++progress;
+        EXPECT_GE(fraction, 0.0);
+        EXPECT_LE(fraction, 1.0);
+        lastFraction = fraction;
+    };
+    const NormalSolveResult r = solver.solve(nullptr, ctl);
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(previews, 1);
+    EXPECT_GT(previewLevel, 0);
+    EXPECT_GT(progress, 0);
+    EXPECT_EQ(lastFraction, 1.0);
+
+    std::atomic<bool> cancel{true};
+    NormalSolveControl stop;
+    stop.cancel = &cancel;
+    const NormalSolveResult rc = solver.solve(nullptr, stop);
+    EXPECT_TRUE(rc.cancelled);
+    EXPECT_FALSE(rc.converged);
+    expectUnitAndFinite(g, rc.field);
+
+    NormalSolverOptions gs;
+    gs.method = NormalSolverOptions::Method::GaussSeidel;
+    const NormalSolveResult rg = solveNormalField(g, c, gs, nullptr, stop);
+    EXPECT_TRUE(rg.cancelled);
+    EXPECT_EQ(rg.iterations, 0);
+}
