@@ -52,6 +52,34 @@ inline Bytes pngBytes(int w, int h, int seed = 0)
     return toBytes(png);
 }
 
+/// Deterministic noise bytes (a linear congruential generator).
+inline Bytes noiseBytes(std::size_t n, std::uint32_t seed = 12345)
+{
+    Bytes out(n);
+    for (auto &byte : out) {
+        seed = seed * 1103515245u + 12345u;
+        byte = static_cast<std::uint8_t>(seed >> 24);
+    }
+    return out;
+}
+
+/// A PNG of noise: it does not compress, so its size is about w * h * 3.
+inline Bytes noisePng(int w, int h)
+{
+    QImage image(w, h, QImage::Format_RGB32);
+    const Bytes noise = noiseBytes(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
+            image.setPixel(x, y, qRgb(noise[i], noise[i + 1], noise[i + 2]));
+        }
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    image.save(&buffer, "PNG");
+    return toBytes(png);
+}
+
 inline std::uint32_t crc32(const std::uint8_t *data, std::size_t n)
 {
     std::uint32_t c = 0xFFFFFFFFu;

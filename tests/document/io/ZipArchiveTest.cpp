@@ -247,12 +247,7 @@ TEST_F(ZipArchiveTest, EnforcesArchiveAndEntryCountLimits)
 
 TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
 {
-    Bytes noise(4000);
-    std::uint32_t s = 12345;
-    for (auto &byte : noise) {
-        s = s * 1103515245u + 12345u;
-        byte = static_cast<std::uint8_t>(s >> 24);
-    }
+    const Bytes noise = noiseBytes(4000);
     writeRawZip(path("sizes.zip"), {{"noise", noise, true}, {"noise2", noise, false}, {"zeros", Bytes(1 << 20, 0), true}});
     ZipLimits limits;
     limits.maxEntryBytes = 3999;
