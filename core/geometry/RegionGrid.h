@@ -7,6 +7,18 @@
 // The grid covers only the region's bounding box, clipped to the image, so a
 // small region in a large photo costs little. Pixel (i, j) of the grid is image
 // pixel (x0 + i, y0 + j); its centre is the image point (x0 + i + 0.5, y0 + j + 0.5).
+//
+// buildRegionGrid is three steps, each with its own header and exact rules:
+//   1. geometry/SilhouetteMask.h: the inside pixels (even-odd, half-open
+//      scanline with exact crossings), clipped to the image; the grid is their
+//      tight bounding box, so every border row and column holds an inside pixel;
+//   2. geometry/SplitCuts.h: the links each split crosses are cut (crossing,
+//      touching and collinear cases are defined there);
+//   3. geometry/Subregions.h: 4-connected components, numbered in row-major
+//      order of their first pixel.
+// The whole build is linear in the grid's pixels plus the polylines' lengths
+// in pixels. An empty region (degenerate or entirely outside the image) gives
+// a 0 x 0 grid with no subregions.
 
 #include "model/Project.h"
 
