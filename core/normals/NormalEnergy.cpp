@@ -59,7 +59,8 @@ double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constr
                 const double r = u(p, c) - data.target[static_cast<size_t>(K * node + c)];
                 e += w * r * r;
                 double lap = 0.0;
-                auto nb = [&](int q) { lap += u(q, c) - u(p, c); };
+                int deg = 0;
+                auto nb = [&](int q) { lap += u(q, c) - u(p, c); ++deg; };
                 if (i + 1 < W && grid.linkRight[static_cast<size_t>(p)]) {
                     const double d = u(p + 1, c) - u(p, c);
                     e += options.smoothness * d * d;
@@ -74,7 +75,8 @@ double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constr
                     nb(p - 1);
                 if (j > 0 && grid.linkDown[static_cast<size_t>(p - W)])
                     nb(p - W);
-                e += options.curvature * lap * lap;
+                if (deg == 4)
+                    e += options.curvature * lap * lap;
             }
         }
     }

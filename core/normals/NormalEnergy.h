@@ -21,11 +21,16 @@
 // Energy, for each component u (all sums over inside pixels of the grid):
 //   E(u) = sum_i w_i (u_i - t_i)^2                          data (Eq. 2, first term)
 //        + smoothness * sum_{(i,j) linked} (u_i - u_j)^2    smoothness
-//        + curvature  * sum_i ( sum_{j linked to i} (u_j - u_i) )^2   curvature
+//        + curvature  * sum_{i in F} ( sum_{j linked to i} (u_j - u_i) )^2   curvature
 // "linked" means a 4-neighbour link of RegionGrid (linkRight / linkDown), so
 // nothing couples across a split: splits are sharp edges. The discrete
 // Laplacian (L u)_i = sum_{j linked to i} (u_j - u_i) uses only linked
-// neighbours (a free, Neumann-like boundary); constants are its null space.
+// neighbours. F is the set of pixels whose four links all exist: at a
+// silhouette or split pixel the 5-point Laplacian of an affine field is not 0,
+// and penalising it there bends the field near every outline (a sphere from
+// its contour came out 3 to 14 degrees off instead of 0.8). With F, constant
+// and affine fields cost no curvature, and the smoothness term (> 0) keeps
+// the problem well posed. Constants cost nothing at all.
 //
 // Data weight w_i and target t_i of a pixel:
 //   - specified pixels S (stroke pixels; contour pixels): strokeWeight or

@@ -148,30 +148,47 @@ double norm2(const std::vector<double> &v)
     return std::sqrt(s);
 }
 
-// C = A * B for row-major matrices, one pass with a dense accumulator (Gustavson).
-// Exact zeros are dropped. Faster and leaner here than Eigen's conservative
-// product, which converts between storage orders.
+// C = A * B for row-major matrices (Gustavson, with a dense accumulator),
+// two passes so the result is allocated once at its exact size. Exact zeros
+// are kept out. Leaner and faster here than Eigen's conservative product,
+// which converts between storage orders.
 SpMat multiplySparse(const SpMat &A, const SpMat &B)
 {
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
-    std::vector<int> outer(static_cast<size_t>(n) + 1, 0);
-    std::vector<int> inner;
-    std::vector<double> values;
-    inner.reserve(static_cast<size_t>(A.nonZeros()) * 2);
-    values.reserve(inner.capacity());
-    std::vector<double> acc(static_cast<size_t>(m), 0.0);
-    std::vector<int> mark(static_cast<size_t>(m), -1);
-    std::vector<int> cols;
     const int *ap = A.outerIndexPtr(), *ai = A.innerIndexPtr();
     const double *av = A.valuePtr();
     const int *bp = B.outerIndexPtr(), *bi = B.innerIndexPtr();
     const double *bv = B.valuePtr();
+    std::vector<int> mark(static_cast<size_t>(m), -1);
+    std::vector<double> acc(static_cast<size_t>(m), 0.0);
+    std::vector<int> cols;
+    // Pass 1: non-zeros per row (structural).
+    SpMat C(n, m);
+    int *cp = C.outerIndexPtr();
+    cp[0] = 0;
+    long long total = 0;
+    for (int i = 0; i < n; ++i) {
+        int count = 0;
+        for (int e = ap[i]; e < ap[i + 1]; ++e)
+            for (int f = bp[ai[e]]; f < bp[ai[e] + 1]; ++f)
+                if (mark[static_cast<size_t>(bi[f])] != i) {
+                    mark[static_cast<size_t>(bi[f])] = i;
+                    ++count;
+                }
+        total += count;
+        cp[i + 1] = static_cast<int>(total);
+    }
+    C.resizeNonZeros(static_cast<Eigen::Index>(total));
+    int *ci = C.innerIndexPtr();
+    double *cv = C.valuePtr();
+    std::fill(mark.begin(), mark.end(), -1);
+    // Pass 2: values, columns sorted.
+    int out = 0;
     for (int i = 0; i < n; ++i) {
         cols.clear();
         for (int e = ap[i]; e < ap[i + 1]; ++e) {
-            const int k = ai[e];
             const double a = av[e];
-            for (int f = bp[k]; f < bp[k + 1]; ++f) {
+            for (int f = bp[ai[e]]; f < bp[ai[e] + 1]; ++f) {
                 const int j = bi[f];
                 if (mark[static_cast<size_t>(j)] != i) {
                     mark[static_cast<size_t>(j)] = i;
@@ -185,21 +202,113 @@ SpMat multiplySparse(const SpMat &A, const SpMat &B)
         for (int j : cols) {
             const double v = acc[static_cast<size_t>(j)];
             if (v != 0.0) {
-                inner.push_back(j);
-                values.push_back(v);
+                ci[out] = j;
+                cv[out] = v;
+                ++out;
             }
         }
-        outer[static_cast<size_t>(i) + 1] = static_cast<int>(inner.size());
+        cp[i + 1] = out;
     }
-    SpMat C = Eigen::Map<const SpMat>(n, m, static_cast<int>(inner.size()), outer.data(), inner.data(), values.data());
+    C.resizeNonZeros(out);
+    C.data().squeeze();
     return C;
 }
 
 SpMat transposeSparse(const SpMat &A)
 {
-    SpMat t = A.transpose();
-    t.makeCompressed();
-    return t;
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    SpMat T(m, n);
+    T.resizeNonZeros(A.nonZeros());
+    int *tp = T.outerIndexPtr();
+    std::fill(tp, tp + m + 1, 0);
+    const int *ap = A.outerIndexPtr(), *ai = A.innerIndexPtr();
+    const double *av = A.valuePtr();
+    for (int e = 0; e < ap[n]; ++e)
+        ++tp[ai[e] + 1];
+    for (int j = 0; j < m; ++j)
+        tp[j + 1] += tp[j];
+    std::vector<int> next(tp, tp + m);
+    int *ti = T.innerIndexPtr();
+    double *tv = T.valuePtr();
+    for (int i = 0; i < n; ++i)
+        for (int e = ap[i]; e < ap[i + 1]; ++e) {
+            const int k = next[static_cast<size_t>(ai[e])]++;
+            ti[k] = i;
+            tv[k] = av[e];
+        }
+    return T;
+}
+
+// The fine operator W + smoothness L + curvature Li^T Li of NormalEnergy.h,
+// assembled straight from the grid's links into its 13-point stencil (rows
+// and columns in node order = row-major pixel order). Li has the rows of the
+// link Laplacian L at the nodes with all four links, none elsewhere.
+SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
+                           const std::vector<double> &weight, double smoothness, double curvature)
+{
+    static constexpr int OX[13] = {0, -1, 0, 1, -2, -1, 0, 1, 2, -1, 0, 1, 0};
+    static constexpr int OY[13] = {-2, -1, -1, -1, 0, 0, 0, 0, 0, 1, 1, 1, 2};
+    int slotOf[25];
+    std::fill(std::begin(slotOf), std::end(slotOf), -1);
+    for (int s = 0; s < 13; ++s)
+        slotOf[(OY[s] + 2) * 5 + OX[s] + 2] = s;
+    const int W = g.width;
+    const int n = static_cast<int>(pixel.size());
+    std::vector<double> v(static_cast<size_t>(n) * 13, 0.0);
+    auto slot = [&](int pFrom, int pTo) {
+        const int dy = pTo / W - pFrom / W, dx = pTo % W - pFrom % W;
+        return slotOf[(dy + 2) * 5 + dx + 2];
+    };
+    int nb[4];
+    auto neighbours = [&](int p) {
+        int k = 0;
+        const auto q = static_cast<size_t>(p);
+        if (g.linkRight[q]) nb[k++] = p + 1;
+        if (p % W > 0 && g.linkRight[q - 1]) nb[k++] = p - 1;
+        if (g.linkDown[q]) nb[k++] = p + W;
+        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) nb[k++] = p - W;
+        return k;
+    };
+    for (int a = 0; a < n; ++a) {
+        const int p = pixel[static_cast<size_t>(a)];
+        const int deg = neighbours(p);
+        double *row = v.data() + 13 * static_cast<size_t>(a);
+        row[6] += weight[static_cast<size_t>(a)] + smoothness * deg;
+        for (int k = 0; k < deg; ++k)
+            row[slot(p, nb[k])] -= smoothness;
+        if (curvature != 0.0 && deg == 4) {
+            // (Li^T Li) gets c_p c_q for p, q in {a} + its four neighbours,
+            // with c = 4 at a, -1 at the neighbours (NormalEnergy.h uses
+            // (L u)_a = sum (u_j - u_a), the opposite sign; squares agree).
+            const int set[5] = {p, nb[0], nb[1], nb[2], nb[3]};
+            const double c[5] = {4.0, -1.0, -1.0, -1.0, -1.0};
+            for (int x = 0; x < 5; ++x) {
+                double *rx = v.data() + 13 * static_cast<size_t>(node[static_cast<size_t>(set[x])]);
+                for (int y = 0; y < 5; ++y)
+                    rx[slot(set[x], set[y])] += curvature * c[x] * c[y];
+            }
+        }
+    }
+    SpMat A(n, n);
+    long long nnz = 0;
+    for (double x : v)
+        nnz += x != 0.0;
+    A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int out = 0;
+    for (int a = 0; a < n; ++a) {
+        A.outerIndexPtr()[a] = out;
+        const int p = pixel[static_cast<size_t>(a)];
+        for (int s = 0; s < 13; ++s) {
+            const double x = v[13 * static_cast<size_t>(a) + static_cast<size_t>(s)];
+            if (x == 0.0)
+                continue;
+            A.innerIndexPtr()[out] = node[static_cast<size_t>(p + OY[s] * W + OX[s])];
+            A.valuePtr()[out] = x;
+            ++out;
+        }
+    }
+    A.outerIndexPtr()[n] = out;
+    return A;
 }
 
 // ---------------------------------------------------------------------------
@@ -216,6 +325,7 @@ struct Level {
     std::vector<double> invDiag;
     // Work vectors, K per node.
     std::vector<double> x, b, r;
+    std::vector<double> t, s;  // nested iteration: solution so far, saved right-hand side
 };
 
 } // namespace
@@ -229,6 +339,7 @@ struct NormalSolver::Impl {
     detail::DataTerm data;
     bool hasSystem = false;
     std::vector<double> rhs;                    // W t, K per node
+    std::vector<double> cgR, cgZ, cgP, cgQ;     // CG work vectors, kept between solves
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse;
     double pendingSetupSeconds = 0.0;
 
@@ -259,41 +370,42 @@ void NormalSolver::Impl::buildTopology()
                 fine.bx.push_back(i);
                 fine.by.push_back(j);
             }
-    std::vector<Eigen::Triplet<double, int>> trip;
-    trip.reserve(static_cast<size_t>(fine.n) * 5);
-    std::vector<double> deg(static_cast<size_t>(fine.n), 0.0);
-    for (int j = 0; j < H; ++j)
-        for (int i = 0; i < W; ++i) {
-            const auto p = static_cast<size_t>(grid.index(i, j));
-            const int a = node[p];
-            if (a < 0)
-                continue;
-            if (i + 1 < W && grid.linkRight[p] && node[p + 1] >= 0) {
-                const int b = node[p + 1];
-                trip.emplace_back(a, b, -1.0);
-                trip.emplace_back(b, a, -1.0);
-                deg[static_cast<size_t>(a)] += 1.0;
-                deg[static_cast<size_t>(b)] += 1.0;
-            }
-            if (j + 1 < H && grid.linkDown[p] && node[p + static_cast<size_t>(W)] >= 0) {
-                const int b = node[p + static_cast<size_t>(W)];
-                trip.emplace_back(a, b, -1.0);
-                trip.emplace_back(b, a, -1.0);
-                deg[static_cast<size_t>(a)] += 1.0;
-                deg[static_cast<size_t>(b)] += 1.0;
-            }
-        }
-    for (int a = 0; a < fine.n; ++a)
-        trip.emplace_back(a, a, deg[static_cast<size_t>(a)]);
+    // Link Laplacian, row by row in node order: up, left, self, right, down.
     fine.L.resize(fine.n, fine.n);
-    fine.L.setFromTriplets(trip.begin(), trip.end());
-    fine.L.makeCompressed();
+    fine.L.resizeNonZeros(static_cast<Eigen::Index>(fine.n) * 5);
+    {
+        int out = 0;
+        for (int a = 0; a < fine.n; ++a) {
+            const int p = fine.by[static_cast<size_t>(a)] * W + fine.bx[static_cast<size_t>(a)];
+            const auto q = static_cast<size_t>(p);
+            const bool up = p >= W && grid.linkDown[q - static_cast<size_t>(W)];
+            const bool left = p % W > 0 && grid.linkRight[q - 1];
+            const bool right = grid.linkRight[q] && p % W + 1 < W;
+            const bool down = grid.linkDown[q] && p / W + 1 < H;
+            fine.L.outerIndexPtr()[a] = out;
+            auto put = [&](int col, double v) {
+                fine.L.innerIndexPtr()[out] = col;
+                fine.L.valuePtr()[out] = v;
+                ++out;
+            };
+            if (up) put(node[q - static_cast<size_t>(W)], -1.0);
+            if (left) put(node[q - 1], -1.0);
+            const int deg = int(up) + int(left) + int(right) + int(down);
+            if (deg > 0) put(a, deg);
+            if (right) put(node[q + 1], -1.0);
+            if (down) put(node[q + static_cast<size_t>(W)], -1.0);
+        }
+        fine.L.outerIndexPtr()[fine.n] = out;
+        fine.L.resizeNonZeros(out);
+    }
     L0 = fine.L;
     levels.push_back(std::move(fine));
 
     // Coarsening: aggregate the linked nodes of each 2 x 2 block.
     const int maxCoarse = std::max(1, options.coarsestSize);
     while (levels.back().n > maxCoarse && levels.size() < 30) {
+        if (levels.size() >= 2)
+            levels[levels.size() - 2].L = SpMat(); // only the last level's L is needed to go on
         Level &f = levels.back();
         const int n = f.n;
         // Union-find over links inside the same parent block.
@@ -333,33 +445,48 @@ void NormalSolver::Impl::buildTopology()
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
         SpMat P0(n, c.n);
-        {
-            std::vector<Eigen::Triplet<double, int>> t;
-            t.reserve(static_cast<size_t>(n));
-            for (int a = 0; a < n; ++a)
-                t.emplace_back(a, agg[static_cast<size_t>(a)], 1.0);
-            P0.setFromTriplets(t.begin(), t.end());
+        P0.resizeNonZeros(n);
+        for (int a = 0; a < n; ++a) {
+            P0.outerIndexPtr()[a] = a;
+            P0.innerIndexPtr()[a] = agg[static_cast<size_t>(a)];
+            P0.valuePtr()[a] = 1.0;
         }
+        P0.outerIndexPtr()[n] = n;
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = 2/3
         // (rho(D^-1 L) <= 2 for a graph Laplacian). L couples linked nodes only.
         SpMat S(n, n);
         {
-            std::vector<Eigen::Triplet<double, int>> t;
-            t.reserve(static_cast<size_t>(f.L.nonZeros()));
             const double omega = 2.0 / 3.0;
+            S.resizeNonZeros(f.L.nonZeros() + n);
+            const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
+            const double *lv = f.L.valuePtr();
+            int out = 0;
             for (int a = 0; a < n; ++a) {
-                const double d = f.L.coeff(a, a);
-                const double s = d > 0.0 ? omega / d : 0.0;
-                for (SpMat::InnerIterator it(f.L, a); it; ++it) {
-                    const double v = (it.col() == a ? 1.0 : 0.0) - s * it.value();
-                    if (v != 0.0)
-                        t.emplace_back(a, static_cast<int>(it.col()), v);
+                S.outerIndexPtr()[a] = out;
+                double d = 0.0;
+                for (int e = lp[a]; e < lp[a + 1]; ++e)
+                    if (li[e] == a)
+                        d = lv[e];
+                const double sc = d > 0.0 ? omega / d : 0.0;
+                bool diagDone = false;
+                for (int e = lp[a]; e <= lp[a + 1]; ++e) {
+                    const int col = e < lp[a + 1] ? li[e] : n;
+                    if (!diagDone && col >= a) {
+                        S.innerIndexPtr()[out] = a;
+                        S.valuePtr()[out] = 1.0 - sc * d;
+                        ++out;
+                        diagDone = true;
+                    }
+                    if (e < lp[a + 1] && col != a && lv[e] != 0.0) {
+                        S.innerIndexPtr()[out] = col;
+                        S.valuePtr()[out] = -sc * lv[e];
+                        ++out;
+                    }
                 }
             }
-            S.setFromTriplets(t.begin(), t.end());
+            S.outerIndexPtr()[n] = out;
+            S.resizeNonZeros(out);
         }
-        P0.makeCompressed();
-        S.makeCompressed();
         f.P = multiplySparse(S, P0);
         f.R = transposeSparse(f.P);
         c.L = multiplySparse(transposeSparse(P0), multiplySparse(f.L, P0));
@@ -382,37 +509,18 @@ void NormalSolver::Impl::buildOperators(bool weightsChanged)
         lv.x.assign(static_cast<size_t>(lv.n) * static_cast<size_t>(K), 0.0);
         lv.b.assign(lv.x.size(), 0.0);
         lv.r.assign(lv.x.size(), 0.0);
+        lv.t.assign(lv.x.size(), 0.0);
+        lv.s.assign(lv.x.size(), 0.0);
     }
+    for (auto *v : {&cgR, &cgZ, &cgP, &cgQ})
+        v->assign(rhs.size(), 0.0);
     if (!weightsChanged && hasSystem) {
         pendingSetupSeconds += secondsSince(t0);
         return;
     }
     const NormalEnergyOptions &e = options.energy;
-    SpMat Wd(n, n);
-    {
-        std::vector<Eigen::Triplet<double, int>> t;
-        t.reserve(static_cast<size_t>(n));
-        for (int k = 0; k < n; ++k)
-            t.emplace_back(k, k, data.weight[static_cast<size_t>(k)]);
-        Wd.setFromTriplets(t.begin(), t.end());
-    }
     Level &fine = levels.front();
-    fine.A = Wd;
-    if (e.smoothness != 0.0)
-        fine.A += e.smoothness * L0;
-    if (e.curvature != 0.0) {
-        // Curvature rows only where the Laplacian has its full 4-link stencil
-        // (see NormalEnergy.h): affine fields then cost nothing.
-        SpMat Li = L0;
-        for (int a = 0; a < n; ++a)
-            if (Li.coeff(a, a) < 4.0)
-                for (SpMat::InnerIterator it(Li, a); it; ++it)
-                    it.valueRef() = 0.0;
-        Li.prune(0.0, 0.0);
-        Li.makeCompressed();
-        SpMat L2 = multiplySparse(transposeSparse(Li), Li);
-        fine.A += e.curvature * L2;
-    }
+    fine.A = assembleFineOperator(grid, data.node, data.pixel, data.weight, e.smoothness, e.curvature);
     fine.A.makeCompressed();
     for (size_t l = 0; l < levels.size(); ++l) {
         Level &lv = levels[l];
@@ -470,9 +578,9 @@ void NormalSolver::Impl::vcycle(size_t l)
 void NormalSolver::Impl::applyPreconditioner(const std::vector<double> &r, std::vector<double> &z)
 {
     Level &f = levels.front();
-    f.b = r;
+    std::copy(r.begin(), r.end(), f.b.begin());
     vcycle(0);
-    z = f.x;
+    std::copy(f.x.begin(), f.x.end(), z.begin());
 }
 
 double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r) const
@@ -505,49 +613,46 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
     // residual equation A e = b - A u: a good start, cold or warm, and the
     // coarse preview.
     {
-        std::vector<double> r0(N);
-        residual(K, levels.front().A, rhs.data(), u.data(), r0.data());
-        levels.front().b = std::move(r0);
+        residual(K, levels.front().A, rhs.data(), u.data(), levels.front().b.data());
         for (size_t l = 0; l + 1 < levels.size(); ++l)
             multiply(K, levels[l].R, levels[l].b.data(), levels[l + 1].b.data());
         const size_t last = levels.size() - 1;
         const int pl = std::min(static_cast<int>(last), std::max(0, options.previewLevel));
-        std::vector<double> xc;
         for (size_t l = last + 1; l-- > 0;) {
             Level &lv = levels[l];
-            std::vector<double> x0(lv.x.size(), 0.0);
             if (l < last)
-                multiply(K, lv.P, xc.data(), x0.data());
+                multiply(K, lv.P, levels[l + 1].t.data(), lv.t.data());
+            else
+                std::fill(lv.t.begin(), lv.t.end(), 0.0);
             // one V-cycle on the residual of the prolongated coarse solution
-            std::vector<double> bsave = lv.b;
-            residual(K, lv.A, bsave.data(), x0.data(), lv.b.data());
+            std::copy(lv.b.begin(), lv.b.end(), lv.s.begin());
+            residual(K, lv.A, lv.s.data(), lv.t.data(), lv.b.data());
             vcycle(l);
-            for (size_t k = 0; k < x0.size(); ++k)
-                x0[k] += lv.x[k];
-            lv.b = std::move(bsave);
-            xc = std::move(x0);
+            for (size_t k = 0; k < lv.t.size(); ++k)
+                lv.t[k] += lv.x[k];
+            std::copy(lv.s.begin(), lv.s.end(), lv.b.begin());
             if (cancelled()) {
                 res.cancelled = true;
                 return res;
             }
             if (control.preview && static_cast<int>(l) == pl && l > 0) {
-                std::vector<double> up = xc;
+                const std::vector<double> *up = &lv.t;
                 for (size_t m = l; m-- > 0;) {
-                    std::vector<double> down(static_cast<size_t>(levels[m].n) * static_cast<size_t>(K), 0.0);
-                    multiply(K, levels[m].P, up.data(), down.data());
-                    up = std::move(down);
+                    multiply(K, levels[m].P, up->data(), levels[m].s.data());
+                    up = &levels[m].s;
                 }
+                std::vector<double> shown(N);
                 for (size_t k = 0; k < N; ++k)
-                    up[k] += u[k];
-                control.preview(detail::toNormalField(grid, data, up, options.energy.formulation), static_cast<int>(l));
+                    shown[k] = (*up)[k] + u[k];
+                control.preview(detail::toNormalField(grid, data, shown, options.energy.formulation), static_cast<int>(l));
             }
         }
         for (size_t k = 0; k < N; ++k)
-            u[k] += xc[k];
+            u[k] += levels.front().t[k];
     }
 
     // Preconditioned conjugate gradients, one column per component.
-    std::vector<double> r(N), z(N), p(N), q(N);
+    std::vector<double> &r = cgR, &z = cgZ, &p = cgP, &q = cgQ;
     double rel = relResidual(u, r);
     const double nb = norm2(rhs) > 0.0 ? norm2(rhs) : 1.0;
     auto colDot = [&](const std::vector<double> &a, const std::vector<double> &b, double *out) {
@@ -560,7 +665,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
     int it = 0;
     if (rel > options.tolerance) {
         applyPreconditioner(r, z);
-        p = z;
+        std::copy(z.begin(), z.end(), p.begin());
         double rz[3], pq[3], rzNew[3];
         colDot(r, z, rz);
         for (it = 1; it <= options.maxIterations; ++it) {
@@ -610,7 +715,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
     NormalSolveResult res;
     const int K = this->K();
     Level &f = levels.front();
-    std::vector<double> r;
+    std::vector<double> &r = cgR;
     double rel = relResidual(u, r);
     const int every = std::max(1, options.residualEvery);
     int s = 0;

@@ -1,0 +1,178 @@
+// Benchmark of the normal-field solvers (core/normals/NormalSolver.h) on disc
+// regions of 0.25, 1 and 4 megapixels with strokes, as issue 4 asks:
+//   - multigrid-CG time to a relative residual of 1e-6 (cold start), and its
+//     setup time (assembly and hierarchy) apart;
+//   - that time in work units (one Gauss-Seidel sweep on the same grid);
+//   - Gauss-Seidel's time to the same residual or to --gs-sweeps sweeps
+//     (10 000 by default), in the same run, and the ratio;
+//   - peak memory (ru_maxrss of a child process per size).
+// Plain main; prints a Markdown table (docs/performance.md).
+//
+//   texsketch_bench_normals [--mp 0.25,1,4] [--gs-sweeps 10000]
+
+#include "geometry/RegionGrid.h"
+#include "normals/NormalSolver.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace ts;
+
+namespace {
+
+struct Problem {
+    RegionGrid grid;
+    NormalConstraints constraints;
+};
+
+// A disc of `megapixels` inside pixels, with 6 straight strokes through the
+// centre (sphere normals) and one off-centre stroke, like a user's sketch.
+Problem makeProblem(double megapixels)
+{
+    const double r = std::sqrt(megapixels * 1e6 / M_PI);
+    const int size = static_cast<int>(std::ceil(2 * r)) + 4;
+    const double c = 0.5 * size;
+    Problem p;
+    RegionGrid &g = p.grid;
+    g.width = g.height = size;
+    const auto n = static_cast<size_t>(size) * static_cast<size_t>(size);
+    g.inside.assign(n, 0);
+    g.linkRight.assign(n, 0);
+    g.linkDown.assign(n, 0);
+    g.label.assign(n, -1);
+    auto in = [&](int i, int j) {
+        const double dx = i + 0.5 - c, dy = j + 0.5 - c;
+        return i >= 0 && j >= 0 && i < size && j < size && dx * dx + dy * dy < r * r;
+    };
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i)
+            if (in(i, j)) {
+                const auto k = static_cast<size_t>(g.index(i, j));
+                g.inside[k] = 1;
+                g.label[k] = 0;
+                g.linkRight[k] = in(i + 1, j);
+                g.linkDown[k] = in(i, j + 1);
+                ++g.pixelCount;
+            }
+    g.subregionCount = 1;
+    p.constraints = NormalConstraints::emptyFor(g);
+    auto mark = [&](double x, double y) {
+        const int i = static_cast<int>(std::floor(x)), j = static_cast<int>(std::floor(y));
+        if (!in(i, j))
+            return;
+        const double nx = (i + 0.5 - c) / r, ny = -(j + 0.5 - c) / r;
+        const double nz = std::sqrt(std::max(0.0, 1.0 - nx * nx - ny * ny));
+        p.constraints.setSpecified(i, j, NormalConstraints::Stroke, float(nx), float(ny), float(nz));
+    };
+    for (int s = 0; s < 6; ++s) {
+        const double a = M_PI * s / 6.0;
+        for (double t = -0.95 * r; t <= 0.95 * r; t += 0.25)
+            mark(c + t * std::cos(a), c + t * std::sin(a));
+    }
+    for (double t = 0; t < 2 * M_PI; t += 0.25 / (0.6 * r))
+        mark(c + 0.6 * r * std::cos(t), c + 0.6 * r * std::sin(0.5 * t));
+    return p;
+}
+
+double now()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void runSize(double mp, int gsSweeps)
+{
+    const Problem p = makeProblem(mp);
+    NormalSolverOptions opt;
+    const double t0 = now();
+    NormalSolver solver(p.grid, opt);
+    solver.setConstraints(p.constraints);
+    const double setup = now() - t0;
+    NormalSolveResult warmup = solver.solve(); // touch the pages once
+    double mgTime = 1e30;
+    NormalSolveResult mg;
+    for (int rep = 0; rep < 3; ++rep) {
+        const double t1 = now();
+        mg = solver.solve();
+        mgTime = std::min(mgTime, now() - t1);
+    }
+    const double sweep = solver.timeGaussSeidelSweep(5);
+
+    // A stroke edit: warm start from the previous field, same pixels.
+    NormalConstraints edited = p.constraints;
+    for (size_t k = 0; k < edited.kind.size(); ++k)
+        if (edited.kind[k])
+            edited.specified[3 * k] *= 0.9f;
+    solver.setConstraints(edited);
+    const double t2 = now();
+    const NormalSolveResult warm = solver.solve(&mg.field);
+    const double warmTime = now() - t2;
+    solver.setConstraints(p.constraints);
+
+    NormalSolverOptions gsOpt = opt;
+    gsOpt.method = NormalSolverOptions::Method::GaussSeidel;
+    gsOpt.maxSweeps = gsSweeps;
+    gsOpt.residualEvery = 100;
+    solver.setOptions(gsOpt);
+    solver.setConstraints(p.constraints);
+    const double t3 = now();
+    const NormalSolveResult gs = solver.solve();
+    const double gsTime = now() - t3;
+
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    std::printf("| %.2f | %lld | %d | %.3f | %.3f | %d | %.2e | %.1f | %.3f (%d it) | %.4f | %s%d sweeps, %.2e | %.1f | %.0fx | %.0f |\n",
+                mp, static_cast<long long>(p.grid.pixelCount), solver.levelCount(), setup, mgTime, mg.iterations,
+                mg.relativeResidual, mgTime / sweep, warmTime, warm.iterations, sweep, gs.converged ? "" : ">= ",
+                gs.iterations, gs.relativeResidual, gsTime, gsTime / mgTime, static_cast<double>(ru.ru_maxrss) / 1024.0);
+    std::fflush(stdout);
+    (void)warmup;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    std::vector<double> sizes = {0.25, 1.0, 4.0};
+    int gsSweeps = 10000;
+    for (int a = 1; a < argc; ++a) {
+        if (!std::strcmp(argv[a], "--mp") && a + 1 < argc) {
+            sizes.clear();
+            std::string s = argv[++a];
+            size_t pos = 0;
+            while (pos <= s.size()) {
+                const size_t e = s.find(',', pos);
+                sizes.push_back(std::atof(s.substr(pos, e - pos).c_str()));
+                if (e == std::string::npos)
+                    break;
+                pos = e + 1;
+            }
+        } else if (!std::strcmp(argv[a], "--gs-sweeps") && a + 1 < argc) {
+            gsSweeps = std::atoi(argv[++a]);
+        } else {
+            std::fprintf(stderr, "usage: %s [--mp 0.25,1,4] [--gs-sweeps 10000]\n", argv[0]);
+            return 2;
+        }
+    }
+    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::fflush(stdout);
+    for (double mp : sizes) {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            runSize(mp, gsSweeps);
+            std::_Exit(0);
+        }
+        int status = 0;
+        waitpid(pid, &status, 0);
+    }
+    return 0;
+}
