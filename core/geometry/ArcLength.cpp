@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ts {
 namespace {
@@ -74,7 +75,7 @@ ArcLengthPolyline::Closest ArcLengthPolyline::closest(Vec2 p) const
         best.distanceSquared = dot(c, c);
         return best;
     }
-    best.distanceSquared = INFINITY;
+    best.distanceSquared = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k + 1 < m_points.size(); ++k) {
         double u, d2;
         closestOnSegment(k, p, u, d2);

@@ -6,8 +6,9 @@
 // Numbering: 0, 1, ... in the order of each component's first pixel in
 // row-major (scanline) order, so the same mask and links always give the same
 // labels, and the numbering only depends on the pixels, not on the order of
-// the splits. Linear time: one scan plus a breadth-first fill with an explicit
-// queue (no recursion), O(width * height).
+// the splits. Near-linear time and sequential memory access: two scans with
+// union-find over horizontal runs (no recursion, no flood-fill queue),
+// O(width * height + runs * alpha(runs)).
 
 #include "geometry/RegionGrid.h"
 

@@ -8,7 +8,6 @@
 #include "model/Vec2.h"
 
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace ts::test {
@@ -42,43 +41,39 @@ inline long long bruteCount(const Polyline &poly, int w, int h)
     return count;
 }
 
-/// Union-find components of a grid over its links, renumbered in row-major
-/// order of first pixel (an algorithm unlike the library's breadth-first fill).
+/// Components of a grid over its links by breadth-first flood fill from each
+/// unlabelled pixel in row-major order (an algorithm unlike the library's
+/// run-based union-find).
 inline std::vector<std::int32_t> bruteLabels(const RegionGrid &g, int &count)
 {
     const size_t n = static_cast<size_t>(g.width) * static_cast<size_t>(g.height);
-    std::vector<size_t> parent(n);
-    std::iota(parent.begin(), parent.end(), size_t{0});
-    auto find = [&](size_t x) {
-        while (parent[x] != x) {
-            parent[x] = parent[parent[x]];
-            x = parent[x];
-        }
-        return x;
-    };
-    auto unite = [&](size_t a, size_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b)
-            parent[std::max(a, b)] = std::min(a, b);
-    };
-    for (int j = 0; j < g.height; ++j)
-        for (int i = 0; i < g.width; ++i) {
-            const size_t k = static_cast<size_t>(g.index(i, j));
-            if (g.linkRight[k])
-                unite(k, k + 1);
-            if (g.linkDown[k])
-                unite(k, k + static_cast<size_t>(g.width));
-        }
-    std::vector<std::int32_t> labels(n, -1), rootLabel(n, -1);
+    std::vector<std::int32_t> labels(n, -1);
     count = 0;
-    for (size_t k = 0; k < n; ++k) {
-        if (!g.inside[k])
+    std::vector<size_t> queue;
+    const size_t w = static_cast<size_t>(g.width);
+    for (size_t start = 0; start < n; ++start) {
+        if (!g.inside[start] || labels[start] >= 0)
             continue;
-        const size_t r = find(k);
-        if (rootLabel[r] < 0)
-            rootLabel[r] = count++;
-        labels[k] = rootLabel[r];
+        const std::int32_t id = count++;
+        labels[start] = id;
+        queue.assign(1, start);
+        for (size_t head = 0; head < queue.size(); ++head) {
+            const size_t k = queue[head];
+            auto go = [&](size_t m) {
+                if (labels[m] < 0) {
+                    labels[m] = id;
+                    queue.push_back(m);
+                }
+            };
+            if (g.linkRight[k])
+                go(k + 1);
+            if (k % w > 0 && g.linkRight[k - 1])
+                go(k - 1);
+            if (g.linkDown[k])
+                go(k + w);
+            if (k >= w && g.linkDown[k - w])
+                go(k - w);
+        }
     }
     return labels;
 }

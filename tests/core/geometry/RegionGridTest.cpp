@@ -17,6 +17,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 namespace ts {
 namespace {
@@ -401,6 +402,32 @@ TEST(RegionSplits, SubregionNumberingIsStable)
             first[static_cast<size_t>(ga.label[k])] = std::min(first[static_cast<size_t>(ga.label[k])], k);
     EXPECT_TRUE(std::is_sorted(first.begin(), first.end()));
     EXPECT_EQ(subregionAt(ga, {2.2, 20}), ga.label[static_cast<size_t>(ga.index(2 - ga.x0, 20 - ga.y0))]);
+}
+
+TEST(RegionSplits, IntegerTranslationShiftsEverything)
+{
+    // The rules are translation invariant for integer shifts, degenerate cases
+    // included (splits through centres, vertices on rows).
+    const Polyline sil{{3.5, 2.5}, {30.5, 6.5}, {26.5, 28.5}, {12.5, 20.5}, {2.5, 27.5}};
+    const std::vector<Polyline> splits = {{{0.5, 10.5}, {16.5, 10.5}, {33.5, 18.5}}, {{15.5, 0.5}, {15.5, 31.5}}};
+    const RegionGrid a = buildRegionGrid(makeRegion(sil, splits), 40, 40);
+    for (const auto &[dx, dy] : {std::pair{7, 3}, std::pair{-2, 11}, std::pair{100, 200}}) {
+        Polyline s2 = sil;
+        for (Vec2 &p : s2)
+            p += Vec2{double(dx), double(dy)};
+        std::vector<Polyline> sp2 = splits;
+        for (Polyline &sp : sp2)
+            for (Vec2 &p : sp)
+                p += Vec2{double(dx), double(dy)};
+        const RegionGrid b = buildRegionGrid(makeRegion(s2, sp2), 400, 400);
+        EXPECT_EQ(b.x0, a.x0 + dx);
+        EXPECT_EQ(b.y0, a.y0 + dy);
+        EXPECT_EQ(b.inside, a.inside);
+        EXPECT_EQ(b.linkRight, a.linkRight);
+        EXPECT_EQ(b.linkDown, a.linkDown);
+        EXPECT_EQ(b.label, a.label);
+    }
+    EXPECT_GE(a.subregionCount, 3);
 }
 
 TEST(RegionSplits, FourMegapixelRegionIsFast)
