@@ -1,0 +1,33 @@
+#pragma once
+
+// Colour handling of the renderer (docs/algorithms/rendering.md, "Colour").
+//
+// Integer images (8-bit, 16-bit) are sRGB-encoded, as PNG, JPEG and TIFF
+// files are in practice; float images are linear light, as OpenEXR files are.
+// Filtering and blending happen in linear light; the result is encoded back to
+// the base image's type. The transfer function is IEC 61966-2-1:
+//   linear = c / 12.92                      for c <= 0.04045
+//   linear = ((c + 0.055) / 1.055)^2.4      otherwise
+// and its inverse. Alpha is never encoded (linear in every type).
+
+#include <cstdint>
+
+namespace ts {
+
+/// sRGB-encoded value in [0, 1] to linear light (exact formula).
+float srgbToLinear(float c);
+/// Linear light to sRGB-encoded (exact formula). Values outside [0, 1] are clamped.
+float linearToSrgb(float l);
+
+/// Decoding tables: index by the integer code, get linear light.
+const float *srgb8ToLinearTable();    ///< 256 entries
+const float *srgb16ToLinearTable();   ///< 65536 entries
+
+/// Linear light in [0, 1] to an 8-bit sRGB code, rounded to nearest. Uses a
+/// 16-bit-indexed table; the result differs from the exact rounding by at
+/// most 1 code, and decoding then encoding any 8-bit code gives it back.
+std::uint8_t linearToSrgb8(float l);
+/// Linear light to a 16-bit sRGB code, exact formula, rounded to nearest.
+std::uint16_t linearToSrgb16(float l);
+
+} // namespace ts

@@ -1,0 +1,357 @@
+#include "render/Compositor.h"
+
+#include "render/ColorSpace.h"
+#include "render/detail/Sampling.h"
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace ts {
+
+PixelRect PixelRect::intersected(const PixelRect &o) const
+{
+    const int x0 = std::max(x, o.x), y0 = std::max(y, o.y);
+    const int x1 = std::min(x + width, o.x + o.width), y1 = std::min(y + height, o.y + o.height);
+    if (x1 <= x0 || y1 <= y0)
+        return {};
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+PixelRect PixelRect::united(const PixelRect &o) const
+{
+    if (isEmpty())
+        return o;
+    if (o.isEmpty())
+        return *this;
+    const int x0 = std::min(x, o.x), y0 = std::min(y, o.y);
+    const int x1 = std::max(x + width, o.x + o.width), y1 = std::max(y + height, o.y + o.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+namespace {
+
+bool draws(const RegionLayer &l)
+{
+    return l.visible && l.texture && !l.texture->isEmpty() && l.uv && l.coverage && l.coverage->width > 0
+        && l.coverage->height > 0 && l.uv->width > 0 && l.uv->height > 0
+        && l.uv->st.size() >= 2 * static_cast<std::size_t>(l.uv->width) * static_cast<std::size_t>(l.uv->height)
+        && l.coverage->alpha.size() >= static_cast<std::size_t>(l.coverage->width) * static_cast<std::size_t>(l.coverage->height);
+}
+
+/// Premultiplied linear-light working pixels of one rectangle.
+struct WorkArea {
+    PixelRect rect;
+    std::vector<float> rgba;          ///< 4 floats a pixel
+    std::vector<std::uint8_t> touched;
+
+    explicit WorkArea(const PixelRect &r)
+        : rect(r), rgba(4 * static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height), 0.0f),
+          touched(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height), 0)
+    {
+    }
+    std::size_t index(int x, int y) const
+    {
+        return static_cast<std::size_t>(y - rect.y) * static_cast<std::size_t>(rect.width)
+            + static_cast<std::size_t>(x - rect.x);
+    }
+};
+
+/// Pixel (x, y) of `img` as premultiplied linear RGBA.
+void decodePixel(const ImageBuffer &img, int x, int y, float *o)
+{
+    const int nc = img.channels();
+    const bool hasAlpha = nc == 2 || nc == 4;
+    const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+    float v[4] = {0, 0, 0, 1};
+    switch (img.type()) {
+    case PixelType::UInt8: {
+        const std::uint8_t *p = img.line(y) + k;
+        const float *lut = srgb8ToLinearTable();
+        for (int c = 0; c < nc; ++c)
+            v[c] = (hasAlpha && c == nc - 1) ? p[c] / 255.0f : lut[p[c]];
+        break;
+    }
+    case PixelType::UInt16: {
+        std::uint16_t p[4];
+        std::memcpy(p, img.line(y) + 2 * k, 2 * static_cast<std::size_t>(nc));
+        const float *lut = srgb16ToLinearTable();
+        for (int c = 0; c < nc; ++c)
+            v[c] = (hasAlpha && c == nc - 1) ? p[c] / 65535.0f : lut[p[c]];
+        break;
+    }
+    case PixelType::Float32:
+        std::memcpy(v, img.line(y) + 4 * k, 4 * static_cast<std::size_t>(nc));
+        break;
+    }
+    float r, g, b, a;
+    if (nc <= 2) {
+        r = g = b = v[0];
+        a = nc == 2 ? v[1] : 1.0f;
+    } else {
+        r = v[0];
+        g = v[1];
+        b = v[2];
+        a = nc == 4 ? v[3] : 1.0f;
+    }
+    o[0] = r * a;
+    o[1] = g * a;
+    o[2] = b * a;
+    o[3] = a;
+}
+
+/// Writes premultiplied linear RGBA `w` to pixel (x, y) of `img` (straight alpha).
+void encodePixel(const float *w, ImageBuffer &img, int x, int y)
+{
+    const int nc = img.channels();
+    const float a = std::clamp(w[3], 0.0f, 1.0f);
+    const float inv = w[3] > 0.0f ? 1.0f / w[3] : 0.0f;
+    float col[3] = {w[0] * inv, w[1] * inv, w[2] * inv};
+    float v[4];
+    if (nc <= 2) {
+        v[0] = 0.2126f * col[0] + 0.7152f * col[1] + 0.0722f * col[2];
+        v[1] = a;
+    } else {
+        v[0] = col[0];
+        v[1] = col[1];
+        v[2] = col[2];
+        v[3] = a;
+    }
+    const bool hasAlpha = nc == 2 || nc == 4;
+    const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+    switch (img.type()) {
+    case PixelType::UInt8: {
+        std::uint8_t *p = img.line(y) + k;
+        for (int c = 0; c < nc; ++c)
+            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint8_t>(v[c] * 255.0f + 0.5f) : linearToSrgb8(v[c]);
+        break;
+    }
+    case PixelType::UInt16: {
+        std::uint16_t p[4];
+        for (int c = 0; c < nc; ++c)
+            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint16_t>(v[c] * 65535.0f + 0.5f) : linearToSrgb16(v[c]);
+        std::memcpy(img.line(y) + 2 * k, p, 2 * static_cast<std::size_t>(nc));
+        break;
+    }
+    case PixelType::Float32:
+        std::memcpy(img.line(y) + 4 * k, v, 4 * static_cast<std::size_t>(nc));
+        break;
+    }
+}
+
+/// The uv map's st and Jacobian at its pixel (i, j), which has uv.
+inline void uvAt(const RegionUvMap &uv, int i, int j, float *st, float *jac)
+{
+    const std::size_t k = uv.index(i, j);
+    st[0] = uv.st[2 * k];
+    st[1] = uv.st[2 * k + 1];
+    if (!uv.jacobian.empty()) {
+        std::memcpy(jac, uv.jacobian.data() + 4 * k, 4 * sizeof(float));
+        return;
+    }
+    // Per axis, the one-sided difference of smaller magnitude among the
+    // neighbours that have uv (a jump across a split or the edge is ignored).
+    auto diff = [&](int di, int dj, float *out) {
+        float best = -1.0f;
+        out[0] = out[1] = 0.0f;
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+            const int ni = i + sgn * di, nj = j + sgn * dj;
+            if (!uv.hasUv(ni, nj))
+                continue;
+            const std::size_t q = uv.index(ni, nj);
+            const float ds = (uv.st[2 * q] - st[0]) * static_cast<float>(sgn);
+            const float dt = (uv.st[2 * q + 1] - st[1]) * static_cast<float>(sgn);
+            const float m = ds * ds + dt * dt;
+            if (best < 0.0f || m < best) {
+                best = m;
+                out[0] = ds;
+                out[1] = dt;
+            }
+        }
+    };
+    diff(1, 0, jac);       // ds/dx, dt/dx
+    diff(0, 1, jac + 2);   // ds/dy, dt/dy
+}
+
+/// uv at image pixel (x, y), from the pixel itself or its nearest neighbour
+/// with uv (3 x 3, then 5 x 5), extended linearly. False when none.
+inline bool fetchUv(const RegionUvMap &uv, int x, int y, float *st, float *jac)
+{
+    const int i = x - uv.x0, j = y - uv.y0;
+    if (uv.hasUv(i, j)) {
+        uvAt(uv, i, j, st, jac);
+        return true;
+    }
+    for (int r = 1; r <= 2; ++r) {
+        int bi = 0, bj = 0, bd = 1 << 30;
+        for (int dj = -r; dj <= r; ++dj)
+            for (int di = -r; di <= r; ++di) {
+                const int d = di * di + dj * dj;
+                if (d < bd && uv.hasUv(i + di, j + dj)) {
+                    bd = d;
+                    bi = di;
+                    bj = dj;
+                }
+            }
+        if (bd != (1 << 30)) {
+            uvAt(uv, i + bi, j + bj, st, jac);
+            const float ox = static_cast<float>(-bi), oy = static_cast<float>(-bj);
+            st[0] += jac[0] * ox + jac[2] * oy;
+            st[1] += jac[1] * ox + jac[3] * oy;
+            return true;
+        }
+    }
+    return false;
+}
+
+/// Composites one layer into the work area. `initFrom`: the base image to
+/// decode a pixel from when first touched, or null (transparent start).
+/// `opacity` overrides the layer's.
+void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
+                    const SampleOptions &sampling)
+{
+    const RegionCoverage &cov = *layer.coverage;
+    const RegionUvMap &uv = *layer.uv;
+    const MipTexture &tex = *layer.texture;
+    const PixelRect r = work.rect.intersected({cov.x0, cov.y0, cov.width, cov.height});
+    if (r.isEmpty() || opacity <= 0.0f)
+        return;
+    const UvAffine &A = layer.transform;
+    const float a = static_cast<float>(A.a), b = static_cast<float>(A.b), c = static_cast<float>(A.c),
+                d = static_cast<float>(A.d), e = static_cast<float>(A.e), f = static_cast<float>(A.f);
+    const bool identity = A.isIdentity();
+    const LightingMap *light = layer.shading > 0.0f ? layer.lighting : nullptr;
+    const float shading = std::clamp(layer.shading, 0.0f, 1.0f);
+
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width);
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            const float cv = covRow[x - cov.x0];
+            if (!(cv > 0.0f))
+                continue;
+            float st[2], jac[4];
+            if (!fetchUv(uv, x, y, st, jac))
+                continue;
+            if (!identity) {
+                const float s2 = a * st[0] + b * st[1] + e;
+                const float t2 = c * st[0] + d * st[1] + f;
+                st[0] = s2;
+                st[1] = t2;
+                const float j0 = a * jac[0] + b * jac[1], j1 = c * jac[0] + d * jac[1];
+                const float j2 = a * jac[2] + b * jac[3], j3 = c * jac[2] + d * jac[3];
+                jac[0] = j0;
+                jac[1] = j1;
+                jac[2] = j2;
+                jac[3] = j3;
+            }
+            if (!std::isfinite(st[0]) || !std::isfinite(st[1]))
+                continue;
+            detail::Vec4 col = detail::sampleFiltered(tex, st[0], st[1], jac, layer.wrap, sampling);
+            float gain = 1.0f;
+            if (light) {
+                const int li = x - light->x0, lj = y - light->y0;
+                if (li >= 0 && lj >= 0 && li < light->width && lj < light->height)
+                    gain = 1.0f - shading + shading * light->at(li, lj);
+            }
+            const float k = std::min(cv, 1.0f) * opacity;
+            float t[4];
+            col.store(t);
+            const float alpha = k * t[3];
+            const std::size_t idx = work.index(x, y);
+            float *w = work.rgba.data() + 4 * idx;
+            if (!work.touched[idx]) {
+                if (initFrom)
+                    decodePixel(*initFrom, x, y, w);
+                work.touched[idx] = 1;
+            }
+            const float keep = 1.0f - alpha;
+            const float kg = k * gain;
+            w[0] = w[0] * keep + kg * t[0];
+            w[1] = w[1] * keep + kg * t[1];
+            w[2] = w[2] * keep + kg * t[2];
+            w[3] = w[3] * keep + alpha;
+        }
+    }
+}
+
+void copyRect(const ImageBuffer &from, ImageBuffer &to, const PixelRect &r)
+{
+    const std::size_t bpp = from.bytesPerPixel();
+    for (int y = r.y; y < r.y + r.height; ++y)
+        std::memcpy(to.line(y) + bpp * static_cast<std::size_t>(r.x), from.line(y) + bpp * static_cast<std::size_t>(r.x),
+                    bpp * static_cast<std::size_t>(r.width));
+}
+
+} // namespace
+
+PixelRect layerBounds(const RegionLayer &layer, int imageWidth, int imageHeight)
+{
+    if (!draws(layer))
+        return {};
+    const RegionCoverage &c = *layer.coverage;
+    return PixelRect{c.x0, c.y0, c.width, c.height}.intersected({0, 0, imageWidth, imageHeight});
+}
+
+void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers, const PixelRect &rect,
+                   ImageBuffer &out, const CompositeOptions &options)
+{
+    const PixelRect r = rect.intersected({0, 0, base.width(), base.height()});
+    if (r.isEmpty() || out.width() != base.width() || out.height() != base.height()
+        || out.channels() != base.channels() || out.type() != base.type())
+        return;
+    copyRect(base, out, r);
+    bool any = false;
+    for (const RegionLayer &l : layers)
+        any = any || !layerBounds(l, base.width(), base.height()).intersected(r).isEmpty();
+    if (!any)
+        return;
+    WorkArea work(r);
+    for (const RegionLayer &l : layers)
+        if (draws(l))
+            compositeLayer(work, l, std::clamp(l.opacity, 0.0f, 1.0f), &base, options.sampling);
+    for (int y = r.y; y < r.y + r.height; ++y)
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            const std::size_t idx = work.index(x, y);
+            if (work.touched[idx])
+                encodePixel(work.rgba.data() + 4 * idx, out, x, y);
+        }
+}
+
+ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer> layers, const CompositeOptions &options)
+{
+    ImageBuffer out(base.width(), base.height(), base.channels(), base.type());
+    constexpr int tile = 256;
+    const int tx = (base.width() + tile - 1) / tile, ty = (base.height() + tile - 1) / tile;
+    cv::parallel_for_(cv::Range(0, tx * ty), [&](const cv::Range &range) {
+        for (int k = range.start; k < range.end; ++k) {
+            const PixelRect r{(k % tx) * tile, (k / tx) * tile, tile, tile};
+            compositeRect(base, layers, r, out, options);
+        }
+    });
+    return out;
+}
+
+RenderedLayer renderRegionLayer(const RegionLayer &layer, int imageWidth, int imageHeight, PixelType type,
+                                const CompositeOptions &options)
+{
+    RenderedLayer result;
+    const PixelRect r = layerBounds(layer, imageWidth, imageHeight);
+    if (r.isEmpty())
+        return result;
+    result.x0 = r.x;
+    result.y0 = r.y;
+    result.rgba = ImageBuffer(r.width, r.height, 4, type);
+    WorkArea work(r);
+    compositeLayer(work, layer, 1.0f, nullptr, options.sampling);
+    for (int y = r.y; y < r.y + r.height; ++y)
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            const std::size_t idx = work.index(x, y);
+            if (work.touched[idx])
+                encodePixel(work.rgba.data() + 4 * idx, result.rgba, x - r.x, y - r.y);
+        }
+    return result;
+}
+
+} // namespace ts

@@ -1,0 +1,231 @@
+#pragma once
+
+// Inline kernels of the sampler, shared by TextureSampler.cpp and
+// Compositor.cpp so the per-pixel loop inlines them. Private to core/render.
+
+#include "model/Project.h"
+#include "render/MipTexture.h"
+#include "render/TextureSampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace ts::detail {
+
+#if defined(__SSE2__)
+struct Vec4 {
+    __m128 v;
+    Vec4() : v(_mm_setzero_ps()) {}
+    explicit Vec4(__m128 x) : v(x) {}
+    explicit Vec4(float x) : v(_mm_set1_ps(x)) {}
+    static Vec4 load(const float *p) { return Vec4(_mm_loadu_ps(p)); }
+    void store(float *p) const { _mm_storeu_ps(p, v); }
+    friend Vec4 operator+(Vec4 a, Vec4 b) { return Vec4(_mm_add_ps(a.v, b.v)); }
+    friend Vec4 operator-(Vec4 a, Vec4 b) { return Vec4(_mm_sub_ps(a.v, b.v)); }
+    friend Vec4 operator*(Vec4 a, Vec4 b) { return Vec4(_mm_mul_ps(a.v, b.v)); }
+    friend Vec4 operator*(Vec4 a, float b) { return Vec4(_mm_mul_ps(a.v, _mm_set1_ps(b))); }
+};
+#else
+struct Vec4 {
+    float v[4] = {0, 0, 0, 0};
+    Vec4() = default;
+    explicit Vec4(float x) { v[0] = v[1] = v[2] = v[3] = x; }
+    static Vec4 load(const float *p) { Vec4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
+    void store(float *p) const { std::memcpy(p, v, sizeof v); }
+    friend Vec4 operator+(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] += b.v[i]; return a; }
+    friend Vec4 operator-(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] -= b.v[i]; return a; }
+    friend Vec4 operator*(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] *= b.v[i]; return a; }
+    friend Vec4 operator*(Vec4 a, float b) { for (int i = 0; i < 4; ++i) a.v[i] *= b; return a; }
+};
+#endif
+
+inline Vec4 lerp(Vec4 a, Vec4 b, float t) { return a + (b - a) * t; }
+
+inline int floorToInt(float x)
+{
+    const int i = static_cast<int>(x);
+    return i - (x < static_cast<float>(i) ? 1 : 0);
+}
+
+/// log2 for x > 0, |error| < 0.005 (enough to pick mip levels).
+inline float fastLog2(float x)
+{
+    std::uint32_t bits;
+    std::memcpy(&bits, &x, 4);
+    const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 127);
+    bits = (bits & 0x007fffffu) | 0x3f800000u;
+    float m;
+    std::memcpy(&m, &bits, 4);   // m in [1, 2)
+    // Minimax-style cubic for log2(m) on [1, 2).
+    const float p = ((0.15824871f * m - 1.05187502f) * m + 3.04788156f) * m - 2.15415694f;
+    return e + p;
+}
+
+/// Index within [0, period) of integer-valued float `i` for a period > 0.
+inline int modIndex(int i, int n)
+{
+    int r = i % n;
+    return r < 0 ? r + n : r;
+}
+
+inline int wrapOne(int i, int n, TextureWrap wrap)
+{
+    switch (wrap) {
+    case TextureWrap::Repeat:
+        return (i >= 0 && i < n) ? i : modIndex(i, n);
+    case TextureWrap::Mirror: {
+        const int m = (i >= 0 && i < n) ? i : modIndex(i, 2 * n);
+        return m < n ? m : 2 * n - 1 - m;
+    }
+    case TextureWrap::Clamp:
+        return std::clamp(i, 0, n - 1);
+    }
+    return 0;
+}
+
+/// Bilinear lookup in one level at level-texel coordinates (u, v); texel
+/// centres are at half-integers.
+inline Vec4 bilinear(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+{
+    const float x = u - 0.5f, y = v - 0.5f;
+    const int ix = floorToInt(x), iy = floorToInt(y);
+    const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
+    int x0, x1, y0, y1;
+    if (ix >= 0 && ix + 1 < L.width) {
+        x0 = ix;
+        x1 = ix + 1;
+    } else {
+        x0 = wrapOne(ix, L.width, wrap);
+        x1 = wrapOne(ix + 1, L.width, wrap);
+    }
+    if (iy >= 0 && iy + 1 < L.height) {
+        y0 = iy;
+        y1 = iy + 1;
+    } else {
+        y0 = wrapOne(iy, L.height, wrap);
+        y1 = wrapOne(iy + 1, L.height, wrap);
+    }
+    const float *r0 = L.rgba.data() + 4 * static_cast<std::size_t>(y0) * static_cast<std::size_t>(L.width);
+    const float *r1 = L.rgba.data() + 4 * static_cast<std::size_t>(y1) * static_cast<std::size_t>(L.width);
+    const Vec4 top = lerp(Vec4::load(r0 + 4 * x0), Vec4::load(r0 + 4 * x1), fx);
+    const Vec4 bot = lerp(Vec4::load(r1 + 4 * x0), Vec4::load(r1 + 4 * x1), fx);
+    return lerp(top, bot, fy);
+}
+
+inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+{
+    const int x = wrapOne(floorToInt(u), L.width, wrap);
+    const int y = wrapOne(floorToInt(v), L.height, wrap);
+    return Vec4::load(L.texel(x, y));
+}
+
+/// Bilinear in level floor(lod) and floor(lod) + 1, blended; s, t in texture pixels.
+inline Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, TextureWrap wrap)
+{
+    const int last = tex.levelCount() - 1;
+    if (lod <= 0.0f) {
+        const MipTexture::Level &L = tex.level(0);
+        return bilinear(L, s, t, wrap);
+    }
+    int k = static_cast<int>(lod);
+    if (k >= last) {
+        const MipTexture::Level &L = tex.level(last);
+        return bilinear(L, s * L.scaleS, t * L.scaleT, wrap);
+    }
+    const float f = lod - static_cast<float>(k);
+    const MipTexture::Level &A = tex.level(k);
+    const MipTexture::Level &B = tex.level(k + 1);
+    const Vec4 a = bilinear(A, s * A.scaleS, t * A.scaleT, wrap);
+    if (f < 1.0f / 256.0f)
+        return a;
+    const Vec4 b = bilinear(B, s * B.scaleS, t * B.scaleT, wrap);
+    return lerp(a, b, f);
+}
+
+/// Wraps s into one period of the texture (repeat: [0, w), mirror: [0, 2w)),
+/// so later arithmetic keeps its precision. Clamp leaves it.
+inline float wrapCoordinate(float s, int n, TextureWrap wrap)
+{
+    if (wrap == TextureWrap::Clamp)
+        return s;
+    const float period = static_cast<float>(wrap == TextureWrap::Repeat ? n : 2 * n);
+    if (s >= 0.0f && s < period)
+        return s;
+    const float w = s - period * std::floor(s / period);
+    return w < period ? w : 0.0f;
+}
+
+/// The filtered lookup of TextureSampler.h. j = ds/dx, dt/dx, ds/dy, dt/dy.
+inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
+                           const SampleOptions &opt)
+{
+    s = wrapCoordinate(s, tex.width(), wrap);
+    t = wrapCoordinate(t, tex.height(), wrap);
+    switch (opt.filter) {
+    case TextureFilter::Nearest:
+        return nearest(tex.level(0), s, t, wrap);
+    case TextureFilter::Bilinear:
+        return bilinear(tex.level(0), s, t, wrap);
+    case TextureFilter::Trilinear: {
+        const float lx = j[0] * j[0] + j[1] * j[1];
+        const float ly = j[2] * j[2] + j[3] * j[3];
+        const float m = std::max(lx, ly);
+        const float lod = m > 0.0f ? 0.5f * fastLog2(m) + opt.lodBias : opt.lodBias;
+        return trilinear(tex, s, t, lod, wrap);
+    }
+    case TextureFilter::Anisotropic:
+        break;
+    }
+    // Footprint ellipse: M = J J^T = [a b; b c] in texture space.
+    const float a = j[0] * j[0] + j[2] * j[2];
+    const float b = j[0] * j[1] + j[2] * j[3];
+    const float c = j[1] * j[1] + j[3] * j[3];
+    const float h = 0.5f * (a + c);
+    const float d = std::sqrt(std::max(0.0f, 0.25f * (a - c) * (a - c) + b * b));
+    const float lmax = h + d, lmin = std::max(0.0f, h - d);
+    if (lmax <= 1.0f) // magnified along both axes: no pyramid needed
+        return trilinear(tex, s, t, opt.lodBias + (lmax > 0.0f ? 0.5f * fastLog2(lmax) : 0.0f), wrap);
+    const float smax = std::sqrt(lmax), smin = std::sqrt(lmin);
+    const int maxN = std::max(1, opt.maxAnisotropy);
+    int n = 1;
+    if (smin * static_cast<float>(maxN) <= smax)
+        n = maxN;
+    else if (smin > 0.0f)
+        n = std::min(maxN, static_cast<int>(std::ceil(smax / smin - 1e-3f)));
+    const float lod = fastLog2(smax / static_cast<float>(n)) + opt.lodBias;
+    if (n == 1)
+        return trilinear(tex, s, t, lod, wrap);
+    // Major axis direction: eigenvector of M for lmax.
+    float ex, ey;
+    if (a >= c) {
+        ex = lmax - c;
+        ey = b;
+    } else {
+        ex = b;
+        ey = lmax - a;
+    }
+    const float len = std::sqrt(ex * ex + ey * ey);
+    if (len > 0.0f) {
+        ex /= len;
+        ey /= len;
+    } else {
+        ex = 1.0f;
+        ey = 0.0f;
+    }
+    // n taps at offsets ((k + 0.5) / n - 0.5) * smax along the axis.
+    const float step = smax / static_cast<float>(n);
+    const float dx = ex * step, dy = ey * step;
+    float ps = s - dx * 0.5f * static_cast<float>(n - 1);
+    float pt = t - dy * 0.5f * static_cast<float>(n - 1);
+    Vec4 acc;
+    for (int k = 0; k < n; ++k, ps += dx, pt += dy)
+        acc = acc + trilinear(tex, ps, pt, lod, wrap);
+    return acc * (1.0f / static_cast<float>(n));
+}
+
+} // namespace ts::detail
