@@ -16,9 +16,10 @@
 //
 // Note: coverage is not the same as the mask: a pixel whose centre is outside
 // may have coverage up to about 0.5 (more for thin spikes), and one whose
-// centre is inside may have less than 0.5. The compositor uses the mask's data
-// (normals, uv) for pixels of the grid and the coverage as alpha; for the one
-// pixel ring around the grid, it extends the nearest grid pixel's colour.
+// centre is inside may have less than 0.5. Suggested use: take the data
+// (normals, uv) from the grid's pixels and the coverage as alpha; for the one
+// pixel ring around the grid (silhouetteCoverageForGrid), extend the nearest
+// grid pixel's colour.
 //
 // Cost: O(subRows * (rows + crossings) + pixels) for the rectangle computed.
 // Degenerate input (as for the mask) gives an all-zero map.
