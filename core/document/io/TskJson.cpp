@@ -6,6 +6,7 @@
 #include <QJsonValue>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -78,11 +79,15 @@ QString describeIllegalNumber(const QByteArray &bytes, qsizetype &offset)
     if (end > begin) {
         const std::string token = bytes.mid(begin, end - begin).toStdString();
         char *stop = nullptr;
+        errno = 0;
         const double value = std::strtod(token.c_str(), &stop);
+        const bool outOfRange = errno == ERANGE;
         offset = begin;
         if (stop == token.c_str() + token.size() && std::isinf(value))
             return QStringLiteral("the number %1 is too large (it would be infinite)")
                 .arg(QString::fromStdString(token));
+        if (stop == token.c_str() + token.size() && outOfRange)
+            return QStringLiteral("the number %1 is too small for a double").arg(QString::fromStdString(token));
     }
     return QStringLiteral("illegal number");
 }

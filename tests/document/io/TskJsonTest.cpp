@@ -226,6 +226,9 @@ TEST(TskJson, RejectsNaNAndInfinity)
     r = parse(replaced(example(), "[120.0, 80.5]", "[-1e400, 80.5]"));
     ASSERT_FALSE(r);
     EXPECT_TRUE(r.error.contains("-1e400 is too large")) << r.error.toStdString();
+    r = parse(replaced(example(), "[120.0, 80.5]", "[1e-400, 80.5]"));
+    ASSERT_FALSE(r);
+    EXPECT_TRUE(r.error.contains("1e-400 is too small for a double")) << r.error.toStdString();
 
     // And a model holding them is invalid (the writer refuses it).
     Project p = *parse(example()).project;
