@@ -1,0 +1,83 @@
+#include "uv/PropagateUv.h"
+
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+namespace ts {
+
+SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    SurfaceCoords out;
+    out.x0 = L.x0;
+    out.y0 = L.y0;
+    out.width = L.width;
+    out.height = L.height;
+    out.mode = UvMode::Propagate;
+    const int w = L.width, h = L.height;
+    const size_t n = L.pixels();
+    out.coords.assign(2 * n, 0.0f);
+    out.valid.assign(n, 0);
+    out.pinIndex = pinPixelIndex(L.x0, L.y0, w, h, L.inside, pinImage);
+    if (out.pinIndex < 0)
+        return out;
+
+    const size_t W = static_cast<size_t>(w);
+    const size_t pin = static_cast<size_t>(out.pinIndex);
+    const double pi = static_cast<double>(pin % W), pj = static_cast<double>(pin / W);
+    auto distance = [&](size_t k) {
+        return std::hypot(static_cast<double>(k % W) - pi, static_cast<double>(k / W) - pj);
+    };
+    std::vector<std::uint8_t> queued(n, 0);
+    using Item = std::pair<double, size_t>;   // (distance to pin, pixel)
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
+    auto pushNeighbours = [&](size_t k) {
+        const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
+        auto push = [&](size_t nb) {
+            if (!queued[nb]) {
+                queued[nb] = 1;
+                front.emplace(distance(nb), nb);
+            }
+        };
+        if (i + 1 < w && L.right[k]) push(k + 1);
+        if (i > 0 && L.right[k - 1]) push(k - 1);
+        if (j + 1 < h && L.down[k]) push(k + W);
+        if (j > 0 && L.down[k - W]) push(k - W);
+    };
+
+    out.valid[pin] = 1;
+    queued[pin] = 1;
+    out.pixelsReached = 1;
+    pushNeighbours(pin);
+    float *u = out.coords.data();
+    while (!front.empty()) {
+        const size_t k = front.top().second;
+        front.pop();
+        const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
+        double sa = 0.0, sb = 0.0, sw = 0.0;
+        auto from = [&](size_t nb, const float *off) {
+            if (!out.valid[nb])
+                return;
+            const double wt = 1.0 / std::max(1.0, distance(nb));
+            sa += wt * (u[2 * nb] + off[0]);
+            sb += wt * (u[2 * nb + 1] + off[1]);
+            sw += wt;
+        };
+        if (i + 1 < w && L.right[k]) from(k + 1, L.rightBwd.data() + 2 * k);
+        if (i > 0 && L.right[k - 1]) from(k - 1, L.rightFwd.data() + 2 * (k - 1));
+        if (j + 1 < h && L.down[k]) from(k + W, L.downBwd.data() + 2 * k);
+        if (j > 0 && L.down[k - W]) from(k - W, L.downFwd.data() + 2 * (k - W));
+        if (!(sw > 0.0))
+            continue;   // cannot happen: k was queued by a settled neighbour
+        u[2 * k] = static_cast<float>(sa / sw);
+        u[2 * k + 1] = static_cast<float>(sb / sw);
+        out.valid[k] = 1;
+        ++out.pixelsReached;
+        pushNeighbours(k);
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+} // namespace ts

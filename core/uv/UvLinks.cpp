@@ -1,0 +1,168 @@
+#include "uv/UvLinks.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+namespace ts {
+
+void tangentPlaneOffset(const float *n, double ox, double oy, double oz, double length, float *out)
+{
+    double nx = n[0], ny = n[1], nz = std::max(0.0, static_cast<double>(n[2]));
+    double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (!(nn > 0.0) || !std::isfinite(nn)) {
+        nx = ny = 0.0;
+        nz = nn = 1.0;
+    }
+    nx /= nn;
+    ny /= nn;
+    nz /= nn;
+    const double olen = std::sqrt(ox * ox + oy * oy + oz * oz);
+    const double L = length < 0.0 ? olen : length;
+    // 1. into the tangent plane.
+    double dt = ox * nx + oy * ny + oz * nz;
+    double tx = ox - dt * nx, ty = oy - dt * ny, tz = oz - dt * nz;
+    double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
+    if (!(tl > 1e-9 * std::max(olen, 1e-30))) {
+        // O along the normal: fall back on the image-plane step.
+        dt = ox * nx + oy * ny;
+        tx = ox - dt * nx;
+        ty = oy - dt * ny;
+        tz = -dt * nz;
+        tl = std::sqrt(tx * tx + ty * ty + tz * tz);
+        if (!(tl > 0.0)) {
+            out[0] = out[1] = 0.0f;
+            return;
+        }
+    }
+    const double s = L / tl;
+    tx *= s;
+    ty *= s;
+    tz *= s;
+    // 2. smallest rotation taking n to z: R v = v + k x v + (k (k.v) - v |k|^2) / (1 + nz), k = n x z.
+    const double kx = ny, ky = -nx;
+    const double cx = ky * tz, cy = -kx * tz;    // k x t (its z part is not needed)
+    const double kd = kx * tx + ky * ty, k2 = kx * kx + ky * ky;
+    const double inv = 1.0 / (1.0 + nz);
+    const double rx = tx + cx + (kx * kd - tx * k2) * inv;
+    const double ry = ty + cy + (ky * kd - ty * k2) * inv;
+    // 3. image axes.
+    out[0] = static_cast<float>(rx);
+    out[1] = static_cast<float>(-ry);
+}
+
+int pinPixelIndex(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p)
+{
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return -1;
+    const double fi = std::floor(p.x - x0), fj = std::floor(p.y - y0);
+    if (fi < 0 || fj < 0 || fi >= width || fj >= height)
+        return -1;
+    const size_t k = static_cast<size_t>(fj) * static_cast<size_t>(width) + static_cast<size_t>(fi);
+    return k < inside.size() && inside[k] ? static_cast<int>(k) : -1;
+}
+
+UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const DepthMap &depth,
+                     const std::vector<float> &ratio, const SplitLinks &links, const std::vector<Split> &splits,
+                     const UvLinkOptions &options)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    UvLinks L;
+    L.x0 = grid.x0;
+    L.y0 = grid.y0;
+    L.width = grid.width;
+    L.height = grid.height;
+    const int w = grid.width, h = grid.height;
+    const size_t n = L.pixels();
+    L.inside = grid.inside;
+    L.right.assign(n, UvNoLink);
+    L.down.assign(n, UvNoLink);
+    L.rightFwd.assign(2 * n, 0.0f);
+    L.rightBwd.assign(2 * n, 0.0f);
+    L.downFwd.assign(2 * n, 0.0f);
+    L.downBwd.assign(2 * n, 0.0f);
+    if (n == 0 || grid.inside.size() != n || depth.depth.size() != n)
+        return L;
+    static const float facing[3] = {0.0f, 0.0f, 1.0f};
+    const bool haveNormals = normals.width == w && normals.height == h && normals.n.size() >= 3 * n;
+    auto nrm = [&](size_t k) { return haveNormals ? normals.n.data() + 3 * k : facing; };
+    auto rat = [&](size_t k) { return ratio.size() == n ? static_cast<double>(ratio[k]) : 1.0; };
+
+    // One link a -> b (b = a + 1 or a + w): both directions; length < 0 keeps |O|.
+    auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
+        const double r = 0.5 * (rat(a) + rat(b));
+        const double dx = isRight ? 1.0 : 0.0, dy = isRight ? 0.0 : 1.0;
+        const double dd = static_cast<double>(depth.depth[b]) - depth.depth[a];
+        const double ox = r * dx, oy = -r * dy, oz = -r * dd;
+        const double len = length < 0.0 ? -1.0 : r * length;
+        float *fwd = (isRight ? L.rightFwd : L.downFwd).data() + 2 * a;
+        float *bwd = (isRight ? L.rightBwd : L.downBwd).data() + 2 * a;
+        tangentPlaneOffset(nrm(a), ox, oy, oz, len, fwd);
+        tangentPlaneOffset(nrm(b), -ox, -oy, -oz, len, bwd);
+        (isRight ? L.right : L.down)[a] = kind;
+    };
+
+    for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
+            if (i + 1 < w && grid.linkRight[k])
+                setLink(k, k + 1, true, UvLink, -1.0);
+            if (j + 1 < h && grid.linkDown[k])
+                setLink(k, k + static_cast<size_t>(w), false, UvLink, -1.0);
+        }
+    }
+
+    // Cut links.
+    std::vector<int> farLabel(splits.size(), -1);
+    for (size_t s = 0; s < splits.size(); ++s)
+        if (splits[s].gap > 0.0 && std::isfinite(splits[s].gap) && splits[s].far)
+            farLabel[s] = subregionAt(grid, *splits[s].far);
+    // Groups of bridge candidates: (split, lo label, hi label) -> link indices.
+    std::map<std::tuple<int, int, int>, std::vector<size_t>> groups;
+    for (size_t li = 0; li < links.links.size(); ++li) {
+        const SplitLink &l = links.links[li];
+        const size_t a = static_cast<size_t>(l.a), b = static_cast<size_t>(l.b);
+        if (a >= n || b >= n)
+            continue;
+        const bool isRight = b == a + 1;
+        const int la = grid.label[a], lb = grid.label[b];
+        const bool gapped = l.split >= 0 && static_cast<size_t>(l.split) < splits.size()
+                            && splits[static_cast<size_t>(l.split)].gap > 0.0;
+        if (!gapped) {
+            setLink(a, b, isRight, UvLink, -1.0);
+            continue;
+        }
+        if (la == lb)
+            continue;   // a gapped crease within one subregion: go around
+        const int fl = farLabel[static_cast<size_t>(l.split)];
+        if (fl < 0 || (fl != la && fl != lb)) {
+            setLink(a, b, isRight, UvLink, -1.0);   // no usable `far`: continuous, as depth does
+            continue;
+        }
+        groups[{l.split, std::min(la, lb), std::max(la, lb)}].push_back(li);
+    }
+    for (const auto &[key, members] : groups) {
+        double minDiff = std::numeric_limits<double>::infinity();
+        for (size_t li : members) {
+            const SplitLink &l = links.links[li];
+            minDiff = std::min(minDiff, std::abs(static_cast<double>(depth.depth[static_cast<size_t>(l.b)])
+                                                 - depth.depth[static_cast<size_t>(l.a)]));
+        }
+        for (size_t li : members) {
+            const SplitLink &l = links.links[li];
+            const size_t a = static_cast<size_t>(l.a), b = static_cast<size_t>(l.b);
+            const double diff = std::abs(static_cast<double>(depth.depth[b]) - depth.depth[a]);
+            if (diff <= minDiff + options.bridgeTolerance) {
+                setLink(a, b, b == a + 1, UvBridge, minDiff);
+                ++L.bridgeCount;
+            }
+        }
+    }
+    L.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return L;
+}
+
+} // namespace ts
