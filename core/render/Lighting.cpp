@@ -28,8 +28,10 @@ void approxGaussian(cv::Mat &m, float sigma)
 {
     if (sigma <= 0.0f)
         return;
-    const int w = std::max(1, static_cast<int>(std::lround(std::sqrt(4.0f * sigma * sigma + 1.0f))));
-    const int k = w | 1; // odd, centred
+    // A box wider than twice the image is no different from one that wide.
+    const int cap = 2 * std::max(m.cols, m.rows) + 1;
+    const float w = std::sqrt(4.0f * sigma * sigma + 1.0f);
+    const int k = (w >= static_cast<float>(cap) ? cap : std::max(1, static_cast<int>(std::lround(w)))) | 1;
     for (int pass = 0; pass < 3; ++pass)
         cv::blur(m, m, cv::Size(k, k), cv::Point(-1, -1), cv::BORDER_CONSTANT);
 }

@@ -8,11 +8,11 @@
 // footprint to an ellipse in the texture whose semi-axes are J's singular
 // values sigma_max >= sigma_min (Heckbert 1989, "Fundamentals of texture
 // mapping and image warping", section 3.4.4):
-//   - Trilinear: lod = log2(max(|J e_x|, |J e_y|)); bilinear lookups in the two
+//   - Trilinear: lod = log2(max(|J e_x|, |J e_y|)) + lodBias; bilinear lookups in the two
 //     nearest levels, blended linearly (Williams 1983, "Pyramidal parametrics").
 //   - Anisotropic: N = min(ceil(sigma_max / sigma_min), maxAnisotropy) trilinear
 //     taps spread evenly along the ellipse's major axis over its length
-//     sigma_max, each at lod = log2(sigma_max / N) (the footprint-assembly
+//     sigma_max, each at lod = log2(sigma_max / N) + lodBias (the footprint-assembly
 //     scheme of GPUs; Schilling et al. 1996, "Texram"). Where the surface turns
 //     away (grazing), this keeps the detail across the major axis that plain
 //     trilinear would blur, and still removes the aliasing along it.
@@ -40,8 +40,12 @@ struct SampleOptions {
     /// Most trilinear taps along the major axis (1 = trilinear). 8 covers
     /// surfaces turned to about 83 degrees before blurring sets in.
     int maxAnisotropy = 8;
-    /// Added to the level of detail (negative: sharper, risks aliasing).
-    float lodBias = 0.0f;
+    /// Added to the level of detail. The default 0.5 takes the footprint sqrt(2)
+    /// larger than the pixel's square (a pixel's anti-aliasing filter reaches
+    /// past its square): GPU-style lod 0 leaves 10 % RMS moire on a checker
+    /// down-scaled 5.3 times, 0.5 leaves 1.5 % (tests/core/render/SamplerTest.cpp).
+    /// Negative is sharper and aliases.
+    float lodBias = 0.5f;
 };
 
 /// Premultiplied linear RGBA.
