@@ -17,7 +17,7 @@ jobs=${JOBS:-$(nproc)}
 packages=(
     cmake ninja-build g++ ccache pkg-config
     qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
-    libopencv-dev libeigen3-dev libopenimageio-dev libzip-dev
+    libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libzip-dev
     libgtest-dev libbenchmark-dev
     xvfb xauth imagemagick
 )

@@ -14,6 +14,9 @@
 #include <map>
 #include <optional>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace ts {
 namespace {
 
@@ -40,13 +43,31 @@ struct UsageError {
     QString message;
 };
 
+// The image libraries print their own diagnostics on stderr (libpng, libtiff).
+// The contract is one line that begins "error:", so the tool keeps the real
+// stderr for itself and sends the libraries' chatter to /dev/null.
+FILE *g_errorStream = stderr;
+
+void takeOverStderr()
+{
+    const int saved = ::dup(STDERR_FILENO);
+    const int devnull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved < 0 || devnull < 0)
+        return;
+    if (FILE *f = ::fdopen(saved, "w")) {
+        std::fflush(stderr);
+        ::dup2(devnull, STDERR_FILENO);
+        g_errorStream = f;
+    }
+    ::close(devnull);
+}
+
 int fail(int code, const QString &message)
 {
     // One line, whatever the message holds.
-    QString line = message;
-    line.replace(QLatin1Char('\n'), QLatin1Char(' '));
-    std::fprintf(stderr, "error: %s\n", line.toUtf8().constData());
-    std::fflush(stderr);
+    QString line = message.simplified();
+    std::fprintf(g_errorStream, "error: %s\n", line.toUtf8().constData());
+    std::fflush(g_errorStream);
     return code;
 }
 
@@ -212,6 +233,7 @@ int runCli(const QStringList &arguments)
 
 int runCli(int argc, char *argv[])
 {
+    takeOverStderr();
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("texsketch-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(TEXSKETCH_VERSION));

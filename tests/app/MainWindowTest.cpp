@@ -113,6 +113,8 @@ TEST_F(Window, UndoAndRedoThroughTheActions)
     EXPECT_TRUE(window.isWindowModified());
 
     // The keyboard shortcut reaches the same stack.
+    window.activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
     QTest::keySequence(&window, QKeySequence::Undo);
     EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Can");
 }

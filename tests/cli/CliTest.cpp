@@ -17,18 +17,18 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
     int exitCode = -1;
     QByteArray out;
     QByteArray err;
 };
 
-Run cli(const QStringList &args)
+CliRun cli(const QStringList &args)
 {
     QProcess p;
     p.start(QStringLiteral(TEXSKETCH_CLI_PATH), args);
     EXPECT_TRUE(p.waitForFinished(60000));
-    Run r;
+    CliRun r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
@@ -36,7 +36,7 @@ Run cli(const QStringList &args)
 }
 
 /// stderr is exactly one line that begins "error:".
-void expectOneErrorLine(const Run &r)
+void expectOneErrorLine(const CliRun &r)
 {
     EXPECT_TRUE(r.err.startsWith("error: ")) << r.err.constData();
     EXPECT_EQ(r.err.count('\n'), 1) << r.err.constData();
@@ -66,11 +66,11 @@ struct Cli : ::testing::Test {
 
 TEST_F(Cli, HelpAndVersion)
 {
-    Run h = cli({QStringLiteral("--help")});
+    CliRun h = cli({QStringLiteral("--help")});
     EXPECT_EQ(h.exitCode, 0);
     EXPECT_TRUE(h.out.contains("export-maps"));
     EXPECT_TRUE(h.out.contains("info P.tsk"));
-    Run v = cli({QStringLiteral("--version")});
+    CliRun v = cli({QStringLiteral("--version")});
     EXPECT_EQ(v.exitCode, 0);
     EXPECT_TRUE(v.out.startsWith("texsketch-cli "));
 }
@@ -84,7 +84,7 @@ TEST_F(Cli, UsageErrorsExitWithTwo)
                                     QStringList{QStringLiteral("info"), QStringLiteral("a.tsk"), QStringLiteral("b.tsk")},
                                     QStringList{QStringLiteral("info"), QStringLiteral("--bogus"), QStringLiteral("a.tsk")},
                                     QStringList{QStringLiteral("export-maps"), QStringLiteral("p.tsk"), QStringLiteral("--region")}}) {
-        Run r = cli(args);
+        CliRun r = cli(args);
         EXPECT_EQ(r.exitCode, 2) << args.join(' ').toStdString();
         expectOneErrorLine(r);
     }
@@ -95,12 +95,12 @@ TEST_F(Cli, NewThenInfoPrintsTheImageSize)
     const QString png = makePng(QStringLiteral("photo.png"), 123, 45);
     const QByteArray before = sha(png);
     const QString tsk = path(QStringLiteral("p.tsk"));
-    Run n = cli({QStringLiteral("new"), png, QStringLiteral("-o"), tsk});
+    CliRun n = cli({QStringLiteral("new"), png, QStringLiteral("-o"), tsk});
     ASSERT_EQ(n.exitCode, 0) << n.err.constData();
     EXPECT_TRUE(n.err.isEmpty());
     EXPECT_EQ(sha(png), before);                     // the input is untouched
 
-    Run i = cli({QStringLiteral("info"), tsk});
+    CliRun i = cli({QStringLiteral("info"), tsk});
     ASSERT_EQ(i.exitCode, 0) << i.err.constData();
     QJsonParseError pe;
     const QJsonObject o = QJsonDocument::fromJson(i.out, &pe).object();
@@ -117,7 +117,7 @@ TEST_F(Cli, NewFromABadImageFailsWithoutOutput)
     f.write("\x89PNG\r\n\x1a\n this is not really a png");
     f.close();
     const QString tsk = path(QStringLiteral("out.tsk"));
-    Run r = cli({QStringLiteral("new"), f.fileName(), QStringLiteral("-o"), tsk});
+    CliRun r = cli({QStringLiteral("new"), f.fileName(), QStringLiteral("-o"), tsk});
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
     EXPECT_TRUE(r.err.contains("broken.png"));
@@ -128,7 +128,7 @@ TEST_F(Cli, NewFromABadImageFailsWithoutOutput)
 TEST_F(Cli, NewIntoAMissingDirectoryFails)
 {
     const QString png = makePng(QStringLiteral("photo.png"), 8, 8);
-    Run r = cli({QStringLiteral("new"), png, QStringLiteral("-o"), path(QStringLiteral("no/such/dir/p.tsk"))});
+    CliRun r = cli({QStringLiteral("new"), png, QStringLiteral("-o"), path(QStringLiteral("no/such/dir/p.tsk"))});
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
 }
@@ -137,7 +137,7 @@ TEST_F(Cli, NewRefusesToOverwriteItsInput)
 {
     const QString png = makePng(QStringLiteral("photo.png"), 8, 8);
     const QByteArray before = sha(png);
-    Run r = cli({QStringLiteral("new"), png, QStringLiteral("-o"), png});
+    CliRun r = cli({QStringLiteral("new"), png, QStringLiteral("-o"), png});
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
     EXPECT_EQ(sha(png), before);
@@ -146,10 +146,10 @@ TEST_F(Cli, NewRefusesToOverwriteItsInput)
 TEST_F(Cli, InfoOnNonProjectsFails)
 {
     const QString png = makePng(QStringLiteral("photo.png"), 8, 8);
-    Run r = cli({QStringLiteral("info"), png});
+    CliRun r = cli({QStringLiteral("info"), png});
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
-    Run m = cli({QStringLiteral("info"), path(QStringLiteral("missing.tsk"))});
+    CliRun m = cli({QStringLiteral("info"), path(QStringLiteral("missing.tsk"))});
     EXPECT_EQ(m.exitCode, 1);
     expectOneErrorLine(m);
 }
@@ -158,7 +158,7 @@ TEST_F(Cli, InfoCountsTheDemoRegionsPixels)
 {
     const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
     const QByteArray before = sha(demo);
-    Run r = cli({QStringLiteral("info"), demo});
+    CliRun r = cli({QStringLiteral("info"), demo});
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
     EXPECT_EQ(sha(demo), before);
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
@@ -188,7 +188,7 @@ TEST_F(Cli, CommandsNotBuiltYetSaySoClearly)
 {
     const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
     const QString out = path(QStringLiteral("out.png"));
-    Run r = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), out});
+    CliRun r = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), out});
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
     EXPECT_TRUE(r.err.contains("not available"));

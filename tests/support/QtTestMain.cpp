@@ -14,6 +14,9 @@ using TestApplication = QCoreApplication;
 int main(int argc, char **argv)
 {
     ::testing::InitGoogleTest(&argc, argv);
+    // Widget tests need no display; test discovery runs the binary too.
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     TestApplication app(argc, argv);
     TestApplication::setOrganizationName(QStringLiteral("TexSketch"));
     TestApplication::setApplicationName(QStringLiteral("TexSketchTests"));

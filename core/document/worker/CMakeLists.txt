@@ -1,0 +1,2 @@
+target_sources(texsketch_document PRIVATE
+    DocumentPipeline.h DocumentPipeline.cpp)

@@ -1,0 +1,271 @@
+#include "worker/DocumentPipeline.h"
+
+#include "pipeline/RegionPipeline.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QThread>
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace ts {
+
+// The worker thread, after Qt's Mandelbrot example: it copies its input,
+// restarts on a new request, aborts on a flag and reports by queued signal.
+class DocumentPipeline::Worker
+{
+public:
+    explicit Worker(DocumentPipeline *owner)
+        : m_owner(owner)
+        , m_thread([this] { run(); })
+    {
+    }
+
+    ~Worker()
+    {
+        {
+            std::lock_guard lock(m_mutex);
+            m_quit = true;
+            m_cancel = true;
+        }
+        m_wake.notify_one();
+        m_thread.join();
+    }
+
+    void post(DocumentSnapshot snapshot)
+    {
+        {
+            std::lock_guard lock(m_mutex);
+            m_pending = std::move(snapshot);
+            m_cancel = true; // the running job is stale now
+        }
+        m_wake.notify_one();
+    }
+
+    void cancel() { m_cancel = true; }
+
+private:
+    void run()
+    {
+        for (;;) {
+            DocumentSnapshot job;
+            {
+                std::unique_lock lock(m_mutex);
+                m_wake.wait(lock, [this] { return m_quit || m_pending.has_value(); });
+                if (m_quit)
+                    return;
+                job = std::move(*m_pending);
+                m_pending.reset();
+                m_cancel = false;
+            }
+            const bool finished = runJob(job);
+            QMetaObject::invokeMethod(m_owner, [owner = m_owner, r = job.revision, finished] {
+                owner->onJobDone(r, !finished);
+            }, Qt::QueuedConnection);
+        }
+    }
+
+    bool runJob(const DocumentSnapshot &job)
+    {
+        const int width = job.baseImage ? job.baseImage->width() : 0;
+        const int height = job.baseImage ? job.baseImage->height() : 0;
+
+        // Forget the regions that are gone.
+        for (auto it = m_pipelines.begin(); it != m_pipelines.end();) {
+            if (!job.project.findRegion(it->first))
+                it = m_pipelines.erase(it);
+            else
+                ++it;
+        }
+
+        const auto &regions = job.project.regions;
+        for (size_t k = 0; k < regions.size(); ++k) {
+            if (m_cancel)
+                return false;
+            const Region &region = regions[k];
+            RegionPipeline &pipeline = m_pipelines[region.id];
+            const QString id = QString::fromStdString(region.id);
+            const auto gridBefore = pipeline.grid();
+            const auto normalsBefore = pipeline.normals();
+
+            PipelineControl control;
+            control.cancel = &m_cancel;
+            const double base = double(k) / double(regions.size());
+            const double span = 1.0 / double(regions.size());
+            control.progress = [&](PipelineStage, double f) {
+                emitProgress(base + span * f, id);
+            };
+            control.normalsPreview = [&](std::shared_ptr<const NormalField> field, int level) {
+                RegionResult preview;
+                preview.revision = job.revision;
+                preview.regionId = id;
+                preview.grid = pipeline.grid();
+                preview.normals = std::move(field);
+                preview.normalsLevel = level;
+                deliver(preview);
+            };
+            const bool done = pipeline.update(region, width, height, control);
+            if (!done)
+                return false;
+            if (pipeline.grid() != gridBefore || pipeline.normals() != normalsBefore) {
+                RegionResult result;
+                result.revision = job.revision;
+                result.regionId = id;
+                result.grid = pipeline.grid();
+                result.normals = pipeline.normals();
+                deliver(result);
+            }
+        }
+        return true;
+    }
+
+    void deliver(const RegionResult &result)
+    {
+        QMetaObject::invokeMethod(m_owner, [owner = m_owner, result] { owner->accept(result); },
+                                  Qt::QueuedConnection);
+    }
+
+    void emitProgress(double fraction, const QString &regionId)
+    {
+        // At most ~30 updates a second reach the GUI.
+        if (m_progressTimer.isValid() && m_progressTimer.elapsed() < 33)
+            return;
+        m_progressTimer.start();
+        QMetaObject::invokeMethod(m_owner, [owner = m_owner, fraction, regionId] {
+            emit owner->progress(fraction, QCoreApplication::translate("DocumentPipeline", "Computing %1…").arg(regionId));
+        }, Qt::QueuedConnection);
+    }
+
+    DocumentPipeline *m_owner;
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::optional<DocumentSnapshot> m_pending;
+    std::atomic<bool> m_cancel{false};
+    bool m_quit = false;
+    std::map<std::string, RegionPipeline> m_pipelines; // worker thread only
+    QElapsedTimer m_progressTimer;
+    std::thread m_thread; // last: starts after the members above exist
+};
+
+DocumentPipeline::DocumentPipeline(QObject *parent)
+    : QObject(parent)
+{
+    qRegisterMetaType<RegionResult>();
+    m_worker = std::make_unique<Worker>(this);
+}
+
+DocumentPipeline::~DocumentPipeline()
+{
+    m_worker.reset(); // joins the thread; queued calls to us are dropped with us
+}
+
+void DocumentPipeline::setDocument(Document *document)
+{
+    if (m_document)
+        disconnect(m_document, nullptr, this, nullptr);
+    m_document = document;
+    const QList<QString> ids = m_results.keys();
+    m_results.clear();
+    m_changedAt.clear();
+    for (const QString &id : ids)
+        emit regionUpdated(id);
+    if (!m_document)
+        return;
+    connect(m_document, &Document::changed, this, &DocumentPipeline::onDocumentChanged);
+    for (const Region &r : m_document->project().regions)
+        m_changedAt.insert(QString::fromStdString(r.id), m_document->revision());
+    post();
+}
+
+const RegionResult *DocumentPipeline::result(const QString &regionId) const
+{
+    auto it = m_results.constFind(regionId);
+    return it == m_results.constEnd() ? nullptr : &it.value();
+}
+
+void DocumentPipeline::cancel()
+{
+    m_worker->cancel();
+}
+
+bool DocumentPipeline::waitUntilIdle(int timeoutMs)
+{
+    QElapsedTimer timer;
+    timer.start();
+    while (m_busy || m_postedRevision != (m_document ? m_document->revision() : m_postedRevision)) {
+        if (timer.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(1);
+    }
+    QCoreApplication::processEvents();
+    return true;
+}
+
+void DocumentPipeline::post()
+{
+    if (!m_document)
+        return;
+    m_postedRevision = m_document->revision();
+    m_worker->post(m_document->snapshot());
+    if (!m_busy) {
+        m_busy = true;
+        emit busyChanged(true);
+    }
+}
+
+void DocumentPipeline::onDocumentChanged(const ChangeEvent &event)
+{
+    const quint64 now = m_document->revision();
+    switch (event.type) {
+    case ChangeEvent::Type::Reset:
+        m_changedAt.clear();
+        for (const Region &r : m_document->project().regions)
+            m_changedAt.insert(QString::fromStdString(r.id), now);
+        break;
+    case ChangeEvent::Type::RegionRemoved:
+        m_changedAt.remove(event.regionId);
+        if (m_results.remove(event.regionId))
+            emit regionUpdated(event.regionId);
+        break;
+    case ChangeEvent::Type::RegionAdded:
+    case ChangeEvent::Type::RegionChanged:
+        if (event.parts != RegionParts(RegionPart::Name))
+            m_changedAt.insert(event.regionId, now);
+        break;
+    case ChangeEvent::Type::RegionMoved:
+    case ChangeEvent::Type::TexturesChanged:
+        break;
+    }
+    post();
+}
+
+void DocumentPipeline::accept(const RegionResult &result)
+{
+    // Drop what was computed before the region's last change, and what
+    // belongs to a region that no longer exists.
+    auto changed = m_changedAt.constFind(result.regionId);
+    if (changed == m_changedAt.constEnd() || result.revision < changed.value())
+        return;
+    m_results.insert(result.regionId, result);
+    emit regionUpdated(result.regionId);
+}
+
+void DocumentPipeline::onJobDone(quint64 revision, bool cancelled)
+{
+    ++m_jobsRun;
+    // Busy until the job for the latest posted revision is done (or cancelled
+    // by the user with nothing newer waiting).
+    if (revision == m_postedRevision && m_busy) {
+        m_busy = false;
+        emit busyChanged(false);
+        emit progress(1.0, cancelled ? tr("Stopped") : QString());
+    }
+}
+
+} // namespace ts

@@ -1,0 +1,87 @@
+#pragma once
+
+// Runs the engine for a Document off the GUI thread and keeps the results the
+// views show.
+//
+// Every change of the document posts an immutable snapshot to one worker
+// thread. A newer snapshot cancels the job that is running (its solve stops
+// at the next iteration) and replaces any snapshot still waiting, so a drag
+// never queues up work. The worker keeps one RegionPipeline per region and
+// reruns only the stages an edit made stale. Results come back as data by
+// queued signal, tagged with the revision of the snapshot they were computed
+// from; a result older than the region's last change is dropped. Results
+// never touch the undo stack.
+
+#include "Document.h"
+#include "normals/NormalField.h"
+
+#include <QHash>
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+
+namespace ts {
+
+struct RegionGrid;
+
+/// What the worker computed for one region.
+struct RegionResult {
+    quint64 revision = 0;                     ///< document revision of the snapshot
+    QString regionId;
+    std::shared_ptr<const RegionGrid> grid;
+    std::shared_ptr<const NormalField> normals;
+    int normalsLevel = 0;                     ///< 0: full resolution; > 0: a coarse preview
+};
+
+class DocumentPipeline : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit DocumentPipeline(QObject *parent = nullptr);
+    ~DocumentPipeline() override;
+
+    /// Follows `document` (null: none). Posts a first snapshot at once.
+    void setDocument(Document *document);
+
+    /// The latest accepted result of a region, or null.
+    const RegionResult *result(const QString &regionId) const;
+
+    bool isBusy() const { return m_busy; }
+    /// Stops the running job; what was computed so far stays shown.
+    void cancel();
+    /// Processes events until the worker is idle with every result
+    /// delivered, or the timeout passes. For the command line and tests.
+    bool waitUntilIdle(int timeoutMs);
+
+    /// Jobs the worker finished or cancelled (for tests and diagnostics).
+    int jobsRun() const { return m_jobsRun; }
+
+signals:
+    /// A region's result changed (also when it was removed: result() is null).
+    void regionUpdated(const QString &regionId);
+    /// Progress of the running job: a fraction in [0, 1] and a short text.
+    void progress(double fraction, const QString &text);
+    void busyChanged(bool busy);
+
+private:
+    class Worker;
+
+    void post();
+    void onDocumentChanged(const ChangeEvent &event);
+    void accept(const RegionResult &result);
+    void onJobDone(quint64 revision, bool cancelled);
+
+    QPointer<Document> m_document;
+    std::unique_ptr<Worker> m_worker;
+    QHash<QString, RegionResult> m_results;
+    QHash<QString, quint64> m_changedAt;      ///< revision of each region's last change
+    quint64 m_postedRevision = 0;
+    bool m_busy = false;
+    int m_jobsRun = 0;
+};
+
+} // namespace ts
+
+Q_DECLARE_METATYPE(ts::RegionResult)

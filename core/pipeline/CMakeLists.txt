@@ -1,0 +1,3 @@
+target_sources(texsketch_core PRIVATE
+    RegionConstraints.h RegionConstraints.cpp
+    RegionPipeline.h RegionPipeline.cpp)
