@@ -1,3 +1,2 @@
 target_sources(texsketch_core PRIVATE
-    RegionConstraints.h RegionConstraints.cpp
     RegionPipeline.h RegionPipeline.cpp)

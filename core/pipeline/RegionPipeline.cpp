@@ -1,6 +1,6 @@
 #include "pipeline/RegionPipeline.h"
 
-#include "pipeline/RegionConstraints.h"
+#include "normals/RegionConstraints.h"
 #include "normals/NormalSolver.h"
 
 #include <optional>
