@@ -62,17 +62,6 @@ SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &spli
     return out;
 }
 
-int subregionAt(const RegionGrid &grid, Vec2 p)
-{
-    if (!std::isfinite(p.x) || !std::isfinite(p.y))
-        return -1;
-    const double fi = std::floor(p.x - grid.x0), fj = std::floor(p.y - grid.y0);
-    if (fi < 0 || fj < 0 || fi >= grid.width || fj >= grid.height)
-        return -1;
-    const int i = static_cast<int>(fi), j = static_cast<int>(fj);
-    return grid.label[static_cast<size_t>(grid.index(i, j))];
-}
-
 DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, DepthMap depth,
                         const SplitLinks &links, const std::vector<Split> &splits, const DepthOptions &options)
 {

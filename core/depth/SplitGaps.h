@@ -29,6 +29,7 @@
 #include "depth/DepthIntegration.h"
 #include "depth/DepthMap.h"
 #include "geometry/RegionGrid.h"
+#include "geometry/RegionStats.h"
 #include "model/Project.h"
 #include "normals/NormalField.h"
 
@@ -54,10 +55,6 @@ struct SplitLinks {
 /// these `splits`) that the splits cut, and which split cut each. Cost: one
 /// pass over the grid plus, per split, its cuts (geometry/SplitCuts.h).
 SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &splits);
-
-/// The subregion containing image point p (the pixel whose square holds it),
-/// or -1 when that pixel is outside the region.
-int subregionAt(const RegionGrid &grid, Vec2 p);
 
 /// Offsets the subregions of `depth` (from integrateDepth on the same grid)
 /// by the split gaps, then shifts to nearest = 0, as above; refreshes the

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace ts {
@@ -66,17 +68,10 @@ TEST(LinkPoissonSolver, IntegrableTargetsAreRecoveredAndShiftInvariant)
     LinkLaplacian s = randomSystem(64, 64, 3, 0.3);
     const size_t n = s.wRight.size();
     const int w = s.width;
-    // One component is required: keep the links random but anchor every pixel lightly? No:
-    // instead connect all pixels through the first column and row.
+    // One component is required: every row keeps its horizontal links and
+    // column 0 its vertical ones; the other vertical links are random.
     for (int j = 0; j < s.height; ++j) s.wDown[static_cast<size_t>(j * w)] = 1.0f;
-    for (int i = 0; i < w; ++i) s.wRight[static_cast<size_t>(i)] = 1.0f;
-    for (int j = 0; j < s.height; ++j) {
-        for (int i = 0; i < w; ++i) {
-            const size_t k = static_cast<size_t>(j * w + i);
-            if (i + 1 < w && s.wRight[k] == 0.0f && s.wDown[k] == 0.0f && j + 1 < s.height)
-                s.wDown[k] = 1.0f;   // keep every pixel reachable from the top row
-        }
-    }
+    std::fill(s.wRight.begin(), s.wRight.end(), 1.0f);
     auto field = [](size_t k) { return std::sin(0.1 * static_cast<double>(k % 64)) * 5.0 + 0.02 * static_cast<double>(k / 64); };
     std::vector<float> oR(n, 0.0f), oD(n, 0.0f);
     for (size_t k = 0; k < n; ++k) {
@@ -110,10 +105,12 @@ TEST(LinkPoissonSolver, IterationsDoNotGrowMuchWithSize)
         std::vector<double> x;
         const LinkPoissonStats st = solver.solve(linkRhs(s, oR, oD), x);
         EXPECT_TRUE(st.converged) << size;
-        if (previous > 0)
+        if (previous > 0) {
             EXPECT_LE(st.iterations, 2 * previous + 5) << size;
+        }
         previous = st.iterations;
         RecordProperty("iterations_" + std::to_string(size), st.iterations);
+        std::printf("size %d: %d iterations, %.3f s\n", size, st.iterations, st.solveSeconds);
     }
 }
 

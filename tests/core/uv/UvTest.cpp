@@ -173,10 +173,18 @@ TEST(Uv, TiltedPlanePerspectiveDoublesTexelsAtTheFarEdge)
         const double farV = texelsPerPixel(i, 0, i, 1), nearV = texelsPerPixel(i, h - 2, i, h - 1);
         const double farH = texelsPerPixel(i, 0, i + 1, 0), nearH = texelsPerPixel(i, h - 1, i + 1, h - 1);
         EXPECT_NEAR(farV / nearV, 2.0, 0.2) << static_cast<int>(mode);
-        EXPECT_NEAR(farH / nearH, 2.0, 0.2) << static_cast<int>(mode);
-        // Absolute: texels per pixel = scale * ratio * stretch (sqrt 2 vertically for 45 degrees).
-        EXPECT_NEAR(nearH, 3.0 * 1.0, 0.1);
-        EXPECT_NEAR(nearV, 3.0 * std::sqrt(2.0), 0.15);
+        EXPECT_NEAR(nearV, 3.0 * std::sqrt(2.0), 0.15);   // scale * ratio * sqrt 2 (45 degrees)
+        if (mode == UvMode::Propagate) {
+            // Along the rows too, exactly as the paper's propagation builds it.
+            EXPECT_NEAR(farH / nearH, 2.0, 0.2);
+            EXPECT_NEAR(nearH, 3.0 * 1.0, 0.1);
+        } else {
+            // Scaling rows by r(y) is not a flat metric (it has curvature), so
+            // no map honours it everywhere: least squares compromises along
+            // the rows (docs/algorithms/depth-uv.md). Still shrinks with distance.
+            EXPECT_GT(farH / nearH, 1.1);
+            RecordProperty("global_row_ratio", std::to_string(farH / nearH));
+        }
     }
 }
 
