@@ -10,6 +10,8 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow.cpp
     mainwindow/MainWindow_File.cpp
     mainwindow/MainWindow_Edit.cpp
+    mainwindow/MainWindow_Tools.cpp
+    mainwindow/MainWindow_Compute.cpp
     ${PROJECT_SOURCE_DIR}/resources/texsketch.qrc)
 
 add_executable(texsketch editor/main.cpp)

@@ -36,6 +36,8 @@ MainWindow::MainWindow(QWidget *parent)
     createViewActions(m_viewMenu);
     createDocks();
     createStatusBar();
+    createCompute();
+    createTools();
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About TexSketch"), this, [this] {
@@ -114,6 +116,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     m_regionsPanel->setDocument(m_document.get());
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::fileNameChanged, this, &MainWindow::updateTitle);
+    onDocumentReplaced();
     const bool hasImage = m_document->imageWidth() > 0;
     m_saveAction->setEnabled(hasImage);
     m_saveAsAction->setEnabled(hasImage);

@@ -14,6 +14,8 @@
 class QAction;
 class QLabel;
 class QMenu;
+class QProgressBar;
+class QToolButton;
 class QUndoGroup;
 class QUndoView;
 
@@ -21,6 +23,7 @@ namespace ts {
 
 class CanvasView;
 class Document;
+class DocumentPipeline;
 class RegionsPanel;
 
 class MainWindow : public QMainWindow
@@ -42,6 +45,7 @@ public:
     Document *document() const { return m_document.get(); }
     CanvasView *canvas() const { return m_canvas; }
     RegionsPanel *regionsPanel() const { return m_regionsPanel; }
+    DocumentPipeline *pipeline() const { return m_pipeline; }
     QUndoView *undoView() const { return m_undoView; }
     QAction *undoAction() const { return m_undoAction; }
     QAction *redoAction() const { return m_redoAction; }
@@ -83,6 +87,13 @@ private:
     // MainWindow_Edit.cpp
     void createEditActions(QMenu *menu);
 
+    // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
+    void createTools();
+
+    // MainWindow_Compute.cpp: the worker pipeline, its overlays and progress
+    void createCompute();
+    void onDocumentReplaced();
+
     std::unique_ptr<Document> m_document;
     CanvasView *m_canvas;
     RegionsPanel *m_regionsPanel = nullptr;
@@ -99,6 +110,15 @@ private:
     QLabel *m_zoomLabel = nullptr;
     SavePrompt m_savePrompt;
     ErrorSink m_errorSink;
+
+    // Compute (MainWindow_Compute.cpp)
+    DocumentPipeline *m_pipeline = nullptr;
+    QProgressBar *m_progressBar = nullptr;
+    QToolButton *m_cancelButton = nullptr;
+    QAction *m_showNormalsAction = nullptr;
+    QAction *m_clayAction = nullptr;
+
+    // Tools (MainWindow_Tools.cpp)
 };
 
 } // namespace ts

@@ -57,6 +57,7 @@ void CanvasView::rebuild()
     m_scene->clear();
     m_imageItem = nullptr;
     m_regionItems.clear();
+    m_overlays.clear();
     if (!m_document) {
         m_scene->setSceneRect(QRectF());
         return;
@@ -101,8 +102,11 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
     case ChangeEvent::Type::Reset:
         rebuild();
         break;
-    case ChangeEvent::Type::RegionAdded:
     case ChangeEvent::Type::RegionRemoved:
+        setRegionOverlay(event.regionId, QImage(), QPoint());
+        syncRegion(event.regionId);
+        break;
+    case ChangeEvent::Type::RegionAdded:
     case ChangeEvent::Type::RegionChanged:
         syncRegion(event.regionId);
         break;
@@ -120,6 +124,27 @@ void CanvasView::setSelectedRegion(const QString &regionId)
     m_selectedRegion = regionId;
     for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
         it.value()->setSelected(it.key() == regionId);
+}
+
+void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft)
+{
+    QGraphicsPixmapItem *item = m_overlays.value(regionId);
+    if (image.isNull() || !m_document || !m_document->region(regionId)) {
+        if (item) {
+            m_overlays.remove(regionId);
+            delete item;
+        }
+        return;
+    }
+    if (!item) {
+        item = m_scene->addPixmap(QPixmap());
+        item->setTransformationMode(Qt::FastTransformation); // show pixels as they are when zoomed in
+        m_overlays.insert(regionId, item);
+    }
+    item->setPixmap(QPixmap::fromImage(image));
+    item->setPos(topLeft);
+    // Above the base image, below every region's outline.
+    item->setZValue(1 + 0.001 * m_document->regionIndex(regionId));
 }
 
 RegionItem *CanvasView::regionItem(const QString &regionId) const

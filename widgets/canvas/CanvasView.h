@@ -40,6 +40,12 @@ public:
     /// The item that draws a region, for tools and tests.
     RegionItem *regionItem(const QString &regionId) const;
 
+    /// An image drawn over the base image with its top-left corner at image
+    /// pixel `topLeft` (a region's computed normals, its composite, ...).
+    /// A null image removes the overlay.
+    void setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft);
+    bool hasRegionOverlay(const QString &regionId) const { return m_overlays.contains(regionId); }
+
 signals:
     void zoomChanged(double factor);
     /// Image point under the cursor, in image pixels (spec convention).
@@ -64,6 +70,7 @@ private:
     QGraphicsScene *m_scene;
     QGraphicsPixmapItem *m_imageItem = nullptr;
     QHash<QString, RegionItem *> m_regionItems;
+    QHash<QString, QGraphicsPixmapItem *> m_overlays;
     QString m_selectedRegion;
     bool m_spaceHeld = false;
     bool m_panning = false;
