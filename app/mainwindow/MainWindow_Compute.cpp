@@ -1,0 +1,111 @@
+// MainWindow: the worker pipeline, the normal-field overlay and the progress
+// shown in the status bar.
+
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+#include "canvas/CanvasView.h"
+#include "display/LightControl.h"
+#include "display/NormalFieldImage.h"
+#include "geometry/RegionGrid.h"
+#include "worker/DocumentPipeline.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QDockWidget>
+#include <QMenu>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QToolButton>
+
+namespace ts {
+
+void MainWindow::createCompute()
+{
+    m_pipeline = new DocumentPipeline(this);
+
+    m_progressBar = new QProgressBar(this);
+    m_progressBar->setRange(0, 1000);
+    m_progressBar->setMaximumWidth(160);
+    m_progressBar->setTextVisible(false);
+    m_progressBar->setVisible(false);
+    m_cancelButton = new QToolButton(this);
+    m_cancelButton->setText(tr("Stop"));
+    m_cancelButton->setToolTip(tr("Stop computing; what is shown stays"));
+    m_cancelButton->setAutoRaise(true);
+    m_cancelButton->setVisible(false);
+    statusBar()->insertPermanentWidget(0, m_progressBar);
+    statusBar()->insertPermanentWidget(1, m_cancelButton);
+    connect(m_cancelButton, &QToolButton::clicked, m_pipeline, &DocumentPipeline::cancel);
+    connect(m_pipeline, &DocumentPipeline::busyChanged, this, [this](bool busy) {
+        m_progressBar->setVisible(busy);
+        m_cancelButton->setVisible(busy);
+        if (!busy)
+            m_progressBar->setValue(0);
+    });
+    connect(m_pipeline, &DocumentPipeline::progress, this, [this](double fraction, const QString &text) {
+        m_progressBar->setValue(static_cast<int>(fraction * 1000.0));
+        m_progressBar->setToolTip(text);
+    });
+
+    // View ▸ normals overlay.
+    m_viewMenu->addSeparator();
+    m_showNormalsAction = m_viewMenu->addAction(tr("Show &Normals"));
+    m_showNormalsAction->setCheckable(true);
+    m_showNormalsAction->setChecked(true);
+    m_showNormalsAction->setShortcut(QKeySequence(Qt::Key_N));
+    m_showNormalsAction->setObjectName(QStringLiteral("actionShowNormals"));
+    auto *modes = new QActionGroup(this);
+    QAction *colors = m_viewMenu->addAction(tr("Normals as &Colours"));
+    m_clayAction = m_viewMenu->addAction(tr("Normals as C&lay"));
+    for (QAction *a : {colors, m_clayAction}) {
+        a->setCheckable(true);
+        modes->addAction(a);
+    }
+    m_clayAction->setChecked(true);
+    m_clayAction->setObjectName(QStringLiteral("actionClay"));
+
+    auto *light = new LightControl(this);
+    light->setObjectName(QStringLiteral("lightControl"));
+    auto *lightDock = new QDockWidget(tr("Light"), this);
+    lightDock->setObjectName(QStringLiteral("lightDock"));
+    lightDock->setWidget(light);
+    addDockWidget(Qt::RightDockWidgetArea, lightDock);
+    m_viewMenu->addAction(lightDock->toggleViewAction());
+
+    // One region's overlay from its latest accepted result.
+    auto showRegion = [this, light](const QString &id) {
+        const RegionResult *res = m_pipeline->result(id);
+        if (!m_showNormalsAction->isChecked() || !res || !res->normals || !res->grid) {
+            m_canvas->setRegionOverlay(id, QImage(), QPoint());
+            return;
+        }
+        const NormalDisplay mode = m_clayAction->isChecked() ? NormalDisplay::Clay : NormalDisplay::Colors;
+        m_canvas->setRegionOverlay(id, normalFieldImage(*res->normals, *res->grid, mode, light->light(), 0.85),
+                                   QPoint(res->grid->x0, res->grid->y0));
+    };
+    auto showAll = [this, showRegion] {
+        if (m_document)
+            for (const Region &r : m_document->project().regions)
+                showRegion(QString::fromStdString(r.id));
+    };
+    connect(m_showNormalsAction, &QAction::toggled, this, showAll);
+    connect(modes, &QActionGroup::triggered, this, showAll);
+    connect(light, &LightControl::lightChanged, this, [this, showAll] {
+        if (m_clayAction->isChecked())
+            showAll();
+    });
+    connect(m_pipeline, &DocumentPipeline::regionUpdated, this, [this, showRegion](const QString &id) {
+        showRegion(id);
+        const RegionResult *res = m_pipeline->result(id);
+        if (res && res->normalsLevel > 0)
+            statusBar()->showMessage(tr("Showing a coarse preview of the normals…"), 1000);
+    });
+}
+
+void MainWindow::onDocumentReplaced()
+{
+    m_pipeline->setDocument(m_document.get());
+}
+
+} // namespace ts

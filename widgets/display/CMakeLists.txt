@@ -1,0 +1,3 @@
+target_sources(texsketch_widgets PRIVATE
+    NormalFieldImage.h NormalFieldImage.cpp
+    LightControl.h LightControl.cpp)
