@@ -1,0 +1,181 @@
+// The per-region pipeline reruns only the stages an edit made stale.
+
+#include "pipeline/RegionPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ts;
+
+namespace {
+
+Region disc(double cx, double cy, double r)
+{
+    Region region;
+    region.id = "disc";
+    for (int k = 0; k < 64; ++k) {
+        const double a = 2 * M_PI * k / 64;
+        region.silhouette.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+    }
+    Placement p;
+    p.anchor = {cx, cy};
+    p.scale = 1.0 / r;
+    region.placements.push_back(p);
+    return region;
+}
+
+double angleDeg(const float *a, const float *b)
+{
+    const double d = std::clamp(double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2], -1.0, 1.0);
+    return std::acos(d) * 180.0 / M_PI;
+}
+
+} // namespace
+
+TEST(FirstStaleStage, FollowsTheTableOfTheArchitecture)
+{
+    const Region a = disc(50, 50, 30);
+    Region b = a;
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::UpToDate);
+    b.name = "renamed";
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::UpToDate);
+
+    b = a;
+    b.silhouette[0].x += 1;
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Grid);
+    b = a;
+    b.splits.push_back({{{0, 50}, {100, 50}}, 0.0, std::nullopt});
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Grid);
+    Region c = b;
+    c.splits[0].gap = 4;
+    c.splits[0].far = Vec2{50, 60};
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Depth);   // the normals stay
+
+    b = a;
+    b.strokes.push_back({{{30, 50}, {70, 50}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}});
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Normals);
+    b = a;
+    b.contour = true;
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Normals);
+    b = a;
+    b.placements[0].rotation = 10;
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Normals);
+
+    b = a;
+    b.depth = DepthRange{1, 2};
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Uv);
+    b = a;
+    b.texture = TextureBinding{"checker", {50, 50}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Uv);
+    c = b;
+    c.texture->rotation = 45;
+    c.texture->scale = 2;
+    c.texture->pinTexture = {3, 4};
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::UvTransform);  // no propagation
+    c = b;
+    c.texture->pinImage = {51, 50};
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Uv);
+    c = b;
+    c.texture->wrap = TextureWrap::Mirror;
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Composite);
+    c = b;
+    c.blend.opacity = 0.5;
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Composite);
+    c = b;
+    c.visible = false;
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Composite);
+}
+
+TEST(RegionPipeline, ComputesThePlacedSphere)
+{
+    RegionPipeline pipeline;
+    const Region region = disc(60, 60, 40);
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    ASSERT_TRUE(pipeline.grid());
+    ASSERT_TRUE(pipeline.normals());
+    const RegionGrid &g = *pipeline.grid();
+    const NormalField &n = *pipeline.normals();
+    EXPECT_EQ(n.width, g.width);
+    EXPECT_EQ(n.height, g.height);
+    // A placement alone keeps the placed shape: the sphere's normals.
+    double sum = 0;
+    long long count = 0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            if (!g.isInside(i, j))
+                continue;
+            const double x = (g.x0 + i + 0.5 - 60) / 40.0;
+            const double y = -(g.y0 + j + 0.5 - 60) / 40.0;
+            const double r2 = x * x + y * y;
+            if (r2 > 0.8)
+                continue;
+            const float exact[3] = {float(x), float(y), float(std::sqrt(1 - r2))};
+            sum += angleDeg(n.at(i, j), exact);
+            ++count;
+        }
+    ASSERT_GT(count, 3000);
+    EXPECT_LT(sum / count, 1.5);
+}
+
+TEST(RegionPipeline, RerunsOnlyWhatAnEditMadeStale)
+{
+    RegionPipeline pipeline;
+    Region region = disc(60, 60, 40);
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_EQ(pipeline.stats().gridBuilds, 1);
+    EXPECT_EQ(pipeline.stats().solverSetups, 1);
+    EXPECT_EQ(pipeline.stats().normalSolves, 1);
+    const auto normals = pipeline.normals();
+
+    // Nothing changed, a rename, a texture transform: no solve.
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    region.name = "Ball";
+    region.texture = TextureBinding{"checker", {60, 60}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    region.texture->rotation = 30;
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    region.blend.opacity = 0.3;
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_EQ(pipeline.stats().normalSolves, 1);
+    EXPECT_EQ(pipeline.normals(), normals);
+
+    // A stroke: a new solve on the same grid and solver set-up.
+    region.strokes.push_back({{{30, 60}, {90, 60}}, PaletteKind::Convex, {{-0.9, 0}, {0.9, 0}}});
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_EQ(pipeline.stats().gridBuilds, 1);
+    EXPECT_EQ(pipeline.stats().solverSetups, 1);
+    EXPECT_EQ(pipeline.stats().normalSolves, 2);
+    EXPECT_NE(pipeline.normals(), normals);
+
+    // A silhouette edit: a new grid.
+    region.silhouette[3].x += 2;
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_EQ(pipeline.stats().gridBuilds, 2);
+    EXPECT_EQ(pipeline.stats().solverSetups, 2);
+    EXPECT_EQ(pipeline.stats().normalSolves, 3);
+}
+
+TEST(RegionPipeline, ACancelledUpdateResumesLater)
+{
+    RegionPipeline pipeline;
+    const Region region = disc(60, 60, 40);
+    std::atomic<bool> cancel{true};
+    PipelineControl control;
+    control.cancel = &cancel;
+    EXPECT_FALSE(pipeline.update(region, 120, 120, control));
+    EXPECT_EQ(pipeline.stats().normalSolves, 0);
+    cancel = false;
+    EXPECT_TRUE(pipeline.update(region, 120, 120, control));
+    EXPECT_EQ(pipeline.stats().normalSolves, 1);
+    EXPECT_EQ(pipeline.stats().gridBuilds, 1);
+}
+
+TEST(RegionPipeline, AnEmptyRegionGivesAnEmptyField)
+{
+    RegionPipeline pipeline;
+    Region region = disc(-500, -500, 10); // entirely outside the image
+    ASSERT_TRUE(pipeline.update(region, 100, 100));
+    EXPECT_EQ(pipeline.grid()->pixelCount, 0);
+    EXPECT_EQ(pipeline.normals()->width * pipeline.normals()->height, 0);
+}
