@@ -49,7 +49,7 @@ struct DepthOptions {
     Method method = Method::Poisson;
     double maxSlope = 10.0;           ///< clamp of |grad depth| (depth pixels per image pixel)
     /// Poisson solver; depth needs far less than the normals' precision.
-    LinkPoissonOptions solver{1e-5, 200, 3000, 1};
+    LinkPoissonOptions solver{1e-5, 200, 3000, 1, 1.8};
     bool warmStartFromPath = true;    ///< Poisson: start CG from the path integration
 };
 

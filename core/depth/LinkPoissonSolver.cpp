@@ -3,7 +3,9 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cmath>
 
 namespace ts {
@@ -18,78 +20,96 @@ double secondsSince(Clock::time_point t0)
 }
 
 /// One level: a weighted 5-point graph Laplacian plus a diagonal anchor.
+/// wR, wD, diag are the plain row-major arrays the setup works on; the
+/// kernels use padded copies (P = w + 1 zeros before and after), so that
+/// k +- 1 and k +- w are always valid and the loops have no boundary branches
+/// (weights at the last column / row and in the padding are 0).
 struct Level {
     int w = 0, h = 0;
     std::vector<float> wR, wD, diag;   // diag = anchor + sum of incident link weights; 0 = inactive
-    std::vector<float> x, b, r;        // workspace (float: it is only a preconditioner)
+    std::vector<float> wRp, wDp;       // padded weights
+    std::vector<float> invDiag;        // 1 / diag, 0 where inactive
+    std::vector<float> xp;             // padded iterate (float: it is only a preconditioner)
+    std::vector<float> b, r;
     long long active = 0;
 
     size_t size() const { return static_cast<size_t>(w) * static_cast<size_t>(h); }
+    std::ptrdiff_t pad() const { return static_cast<std::ptrdiff_t>(w) + 1; }
+    float *x() { return xp.data() + pad(); }
+    const float *wr() const { return wRp.data() + pad(); }
+    const float *wd() const { return wDp.data() + pad(); }
+
+    void finish()
+    {
+        const size_t n = size(), P = static_cast<size_t>(pad());
+        wRp.assign(n + 2 * P, 0.0f);
+        wDp.assign(n + 2 * P, 0.0f);
+        std::copy(wR.begin(), wR.end(), wRp.begin() + static_cast<std::ptrdiff_t>(P));
+        std::copy(wD.begin(), wD.end(), wDp.begin() + static_cast<std::ptrdiff_t>(P));
+        for (int j = 0; j < h; ++j) {   // the last column never links to the next row
+            wRp[P + static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(w - 1)] = 0.0f;
+        }
+        for (int i = 0; i < w; ++i)
+            wDp[P + static_cast<size_t>(h - 1) * static_cast<size_t>(w) + static_cast<size_t>(i)] = 0.0f;
+        invDiag.assign(n, 0.0f);
+        for (size_t k = 0; k < n; ++k)
+            if (diag[k] != 0.0f)
+                invDiag[k] = 1.0f / diag[k];
+        xp.assign(n + 2 * P, 0.0f);
+        b.assign(n, 0.0f);
+        r.assign(n, 0.0f);
+        std::vector<float>().swap(wR);
+        std::vector<float>().swap(wD);
+    }
 };
 
-// y = A x on a level (inactive entries get 0).
-template <typename In, typename Out>
-void applyLevel(const Level &L, const In *x, Out *y)
+// y = A x (x padded like the level, y plain; inactive entries get 0).
+void applyLevel(const Level &L, const double *x, double *y)
 {
-    const int w = L.w, h = L.h;
-    for (int j = 0; j < h; ++j) {
-        const size_t row = static_cast<size_t>(j) * static_cast<size_t>(w);
-        for (int i = 0; i < w; ++i) {
-            const size_t k = row + static_cast<size_t>(i);
-            const float dg = L.diag[k];
-            if (dg == 0.0f) {
-                y[k] = 0;
-                continue;
-            }
-            double s = static_cast<double>(dg) * x[k];
-            if (i + 1 < w) s -= static_cast<double>(L.wR[k]) * x[k + 1];
-            if (i > 0) s -= static_cast<double>(L.wR[k - 1]) * x[k - 1];
-            if (j + 1 < h) s -= static_cast<double>(L.wD[k]) * x[k + static_cast<size_t>(w)];
-            if (j > 0) s -= static_cast<double>(L.wD[k - static_cast<size_t>(w)]) * x[k - static_cast<size_t>(w)];
-            y[k] = static_cast<Out>(s);
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    const float *wr = L.wr(), *wd = L.wd();
+    const float *dg = L.diag.data();
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        if (dg[k] == 0.0f) {
+            y[k] = 0.0;
+            continue;
         }
+        y[k] = static_cast<double>(dg[k]) * x[k]
+               - (static_cast<double>(wr[k]) * x[k + 1] + static_cast<double>(wr[k - 1]) * x[k - 1]
+                  + static_cast<double>(wd[k]) * x[k + W] + static_cast<double>(wd[k - W]) * x[k - W]);
     }
-}
-
-inline float neighbourSum(const Level &L, const float *x, int i, int j, size_t k)
-{
-    const size_t w = static_cast<size_t>(L.w);
-    float s = 0.0f;
-    if (i + 1 < L.w) s += L.wR[k] * x[k + 1];
-    if (i > 0) s += L.wR[k - 1] * x[k - 1];
-    if (j + 1 < L.h) s += L.wD[k] * x[k + w];
-    if (j > 0) s += L.wD[k - w] * x[k - w];
-    return s;
 }
 
 void gaussSeidelForward(Level &L)
 {
-    float *x = L.x.data();
-    const float *b = L.b.data();
-    for (int j = 0; j < L.h; ++j) {
-        const size_t row = static_cast<size_t>(j) * static_cast<size_t>(L.w);
-        for (int i = 0; i < L.w; ++i) {
-            const size_t k = row + static_cast<size_t>(i);
-            const float dg = L.diag[k];
-            if (dg != 0.0f)
-                x[k] = (b[k] + neighbourSum(L, x, i, j, k)) / dg;
-        }
-    }
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    float *x = L.x();
+    const float *wr = L.wr(), *wd = L.wd(), *id = L.invDiag.data(), *b = L.b.data();
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+        if (id[k] != 0.0f)
+            x[k] = (b[k] + wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]) * id[k];
 }
 
 void gaussSeidelBackward(Level &L)
 {
-    float *x = L.x.data();
-    const float *b = L.b.data();
-    for (int j = L.h - 1; j >= 0; --j) {
-        const size_t row = static_cast<size_t>(j) * static_cast<size_t>(L.w);
-        for (int i = L.w - 1; i >= 0; --i) {
-            const size_t k = row + static_cast<size_t>(i);
-            const float dg = L.diag[k];
-            if (dg != 0.0f)
-                x[k] = (b[k] + neighbourSum(L, x, i, j, k)) / dg;
-        }
-    }
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    float *x = L.x();
+    const float *wr = L.wr(), *wd = L.wd(), *id = L.invDiag.data(), *b = L.b.data();
+    for (std::ptrdiff_t k = n - 1; k >= 0; --k)
+        if (id[k] != 0.0f)
+            x[k] = (b[k] + wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]) * id[k];
+}
+
+// r = b - A x on a level (float).
+void residual(Level &L)
+{
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    const float *x = L.x();
+    const float *wr = L.wr(), *wd = L.wd(), *dg = L.diag.data(), *b = L.b.data();
+    float *r = L.r.data();
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+        r[k] = dg[k] == 0.0f ? 0.0f
+                             : b[k] - (dg[k] * x[k] - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
 }
 
 } // namespace
@@ -194,11 +214,6 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
             break;
         levels.push_back(std::move(C));
     }
-    for (Level &L : levels) {
-        L.x.assign(L.size(), 0.0f);
-        L.b.assign(L.size(), 0.0f);
-        L.r.assign(L.size(), 0.0f);
-    }
 
     // Factor the coarsest level.
     const Level &Lc = levels.back();
@@ -236,55 +251,59 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
         coarseRhs.resize(m);
         coarseSol.resize(m);
     }
+    for (Level &L : levels)
+        L.finish();
     setupSeconds = secondsSince(t0);
 }
 
-// Approximately solves level l's system for levels[l].b into levels[l].x (from 0).
+// Approximately solves level l's system for levels[l].b into levels[l].x() (from 0).
 void LinkPoissonSolver::Impl::vcycle(size_t l)
 {
     Level &L = levels[l];
+    const size_t n = L.size();
+    float *x = L.x();
     if (l + 1 == levels.size()) {
         if (!coarseOk) {
-            std::fill(L.x.begin(), L.x.end(), 0.0f);
+            std::fill(L.xp.begin(), L.xp.end(), 0.0f);
             for (int s = 0; s < 4; ++s) {
                 gaussSeidelForward(L);
                 gaussSeidelBackward(L);
             }
             return;
         }
-        for (size_t k = 0; k < L.size(); ++k)
+        for (size_t k = 0; k < n; ++k)
             if (coarseIndex[k] >= 0)
                 coarseRhs[coarseIndex[k]] = L.b[k];
         coarseSol = ldlt.solve(coarseRhs);
-        for (size_t k = 0; k < L.size(); ++k)
-            L.x[k] = coarseIndex[k] >= 0 ? static_cast<float>(coarseSol[coarseIndex[k]]) : 0.0f;
+        for (size_t k = 0; k < n; ++k)
+            x[k] = coarseIndex[k] >= 0 ? static_cast<float>(coarseSol[coarseIndex[k]]) : 0.0f;
         return;
     }
-    std::fill(L.x.begin(), L.x.end(), 0.0f);
+    std::fill(L.xp.begin(), L.xp.end(), 0.0f);
     for (int s = 0; s < options.smoothingSweeps; ++s)
         gaussSeidelForward(L);
-    // r = b - A x, restricted (summed over blocks) into the coarse b.
-    applyLevel(L, L.x.data(), L.r.data());
+    residual(L);
+    // Restriction P^T: sum over the 2 x 2 blocks.
     Level &C = levels[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0f);
+    const size_t W = static_cast<size_t>(L.w), CW = static_cast<size_t>(C.w);
     for (int j = 0; j < L.h; ++j) {
-        for (int i = 0; i < L.w; ++i) {
-            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(L.w) + static_cast<size_t>(i);
-            if (L.diag[k] == 0.0f)
-                continue;
-            const size_t c = static_cast<size_t>(j / 2) * static_cast<size_t>(C.w) + static_cast<size_t>(i / 2);
-            C.b[c] += L.b[k] - L.r[k];
-        }
+        const float *rr = L.r.data() + static_cast<size_t>(j) * W;
+        float *cb = C.b.data() + static_cast<size_t>(j / 2) * CW;
+        for (int i = 0; i < L.w; ++i)
+            cb[i / 2] += rr[i];
     }
     vcycle(l + 1);
+    // Prolongation P (piecewise constant), scaled.
+    const float alpha = static_cast<float>(options.coarseScale);
+    const float *cx = C.x();
     for (int j = 0; j < L.h; ++j) {
-        for (int i = 0; i < L.w; ++i) {
-            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(L.w) + static_cast<size_t>(i);
-            if (L.diag[k] == 0.0f)
-                continue;
-            const size_t c = static_cast<size_t>(j / 2) * static_cast<size_t>(C.w) + static_cast<size_t>(i / 2);
-            L.x[k] += C.x[c];
-        }
+        float *xr = x + static_cast<size_t>(j) * W;
+        const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
+        const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
+        for (int i = 0; i < L.w; ++i)
+            if (id[i] != 0.0f)
+                xr[i] += alpha * cxr[i / 2];
     }
     for (int s = 0; s < options.smoothingSweeps; ++s)
         gaussSeidelBackward(L);
@@ -315,17 +334,20 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         return st;
     Level &L0 = d->levels[0];
     const size_t n = L0.size();
+    const size_t P = static_cast<size_t>(L0.pad());
     if (x.size() != n)
         x.assign(n, 0.0);
-    auto &r = d->r, &z = d->z, &p = d->p, &q = d->q;
+    auto &r = d->r, &z = d->z, &pp = d->p, &q = d->q;
     r.assign(n, 0.0);
     z.assign(n, 0.0);
-    p.assign(n, 0.0);
+    pp.assign(n + 2 * P, 0.0);   // padded, as applyLevel reads neighbours
     q.assign(n, 0.0);
+    double *p = pp.data() + P;
+    const float *dg = L0.diag.data();
 
     double bnorm2 = 0.0;
     for (size_t k = 0; k < n; ++k) {
-        if (L0.diag[k] == 0.0f) {
+        if (dg[k] == 0.0f) {
             x[k] = 0.0;
             continue;
         }
@@ -338,10 +360,11 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         st.solveSeconds = secondsSince(t0);
         return st;
     }
-    applyLevel(L0, x.data(), q.data());
+    std::copy(x.begin(), x.end(), p);
+    applyLevel(L0, p, q.data());
     double rnorm2 = 0.0;
     for (size_t k = 0; k < n; ++k) {
-        r[k] = L0.diag[k] == 0.0f ? 0.0 : rhs[k] - q[k];
+        r[k] = dg[k] == 0.0f ? 0.0 : rhs[k] - q[k];
         rnorm2 += r[k] * r[k];
     }
     auto precondition = [&]() {
@@ -351,8 +374,9 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         for (size_t k = 0; k < n; ++k)
             L0.b[k] = static_cast<float>(r[k] * inv);
         d->vcycle(0);
+        const float *x0 = L0.x();
         for (size_t k = 0; k < n; ++k)
-            z[k] = static_cast<double>(L0.x[k]) * scale;
+            z[k] = static_cast<double>(x0[k]) * scale;
     };
     double rel = std::sqrt(rnorm2) / bnorm;
     int it = 0;
@@ -364,7 +388,7 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
             rz += r[k] * z[k];
         }
         while (it < d->options.maxIterations) {
-            applyLevel(L0, p.data(), q.data());
+            applyLevel(L0, p, q.data());
             double pq = 0.0;
             for (size_t k = 0; k < n; ++k)
                 pq += p[k] * q[k];

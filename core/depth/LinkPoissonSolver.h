@@ -27,7 +27,8 @@
 // coarse anchor = sum of the block's anchors), so a block straddling a split
 // only makes the coarse correction less effective there, never wrong.
 // Smoother: lexicographic Gauss-Seidel, forward before and backward after the
-// coarse correction (the V-cycle is symmetric, as CG needs); coarsest level:
+// coarse correction (the V-cycle is symmetric, as CG needs), the coarse
+// correction over-scaled by LinkPoissonOptions::coarseScale; coarsest level:
 // sparse LDL^T (Eigen, inside the .cpp). Work per iteration is linear in the
 // pixel count; measured iteration counts are in docs/algorithms/depth-uv.md.
 //
@@ -55,6 +56,11 @@ struct LinkPoissonOptions {
     int maxIterations = 200;    ///< CG iterations
     int coarsestSize = 3000;    ///< stop coarsening at this many active nodes
     int smoothingSweeps = 1;    ///< Gauss-Seidel sweeps before and after the coarse correction
+    /// Over-correction of the piecewise-constant coarse correction (the usual
+    /// remedy for plain aggregation, whose coarse grids underestimate smooth
+    /// errors); keeps the V-cycle symmetric, as CG needs. 1.8 cut the CG
+    /// iterations from 25-30 to 8-11 at 0.5 MP (docs/algorithms/depth-uv.md).
+    double coarseScale = 1.8;
 };
 
 struct LinkPoissonStats {

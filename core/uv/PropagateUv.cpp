@@ -27,7 +27,8 @@ SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
     const size_t pin = static_cast<size_t>(out.pinIndex);
     const double pi = static_cast<double>(pin % W), pj = static_cast<double>(pin / W);
     auto distance = [&](size_t k) {
-        return std::hypot(static_cast<double>(k % W) - pi, static_cast<double>(k / W) - pj);
+        const double dx = static_cast<double>(k % W) - pi, dy = static_cast<double>(k / W) - pj;
+        return std::sqrt(dx * dx + dy * dy);
     };
     std::vector<std::uint8_t> queued(n, 0);
     using Item = std::pair<double, size_t>;   // (distance to pin, pixel)

@@ -19,7 +19,7 @@
 namespace ts {
 
 struct UvGlobalOptions {
-    LinkPoissonOptions solver{1e-6, 200, 3000, 1};
+    LinkPoissonOptions solver{1e-6, 200, 3000, 1, 1.8};
     /// Start CG from the propagated coordinates (costs one propagation,
     /// saves iterations).
     bool warmStartFromPropagation = false;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <random>
 #include <string>
@@ -36,14 +37,24 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Best of `runs`, in CPU seconds of this process (the machine is shared, so
+// wall time mostly measures the other processes); the wall time of the same
+// run is kept in lastWall.
+double lastWall = 0.0;
+
 template <typename F>
 double bestOf(int runs, F &&f)
 {
     double best = 1e300;
     for (int r = 0; r < runs; ++r) {
         const auto t0 = Clock::now();
+        const std::clock_t c0 = std::clock();
         f();
-        best = std::min(best, since(t0));
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (cpu < best) {
+            best = cpu;
+            lastWall = since(t0);
+        }
     }
     return best;
 }
@@ -169,7 +180,7 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
     Eigen::VectorXd x = ldlt.solve(b);
     const double solve = since(t0);
     (void)f;
-    std::printf("eigen SimplicialLDLT on %d unknowns: factor %.3f s, solve %.3f s\n", m, factor, solve);
+    std::printf("eigen SimplicialLDLT on %d unknowns: factor %.3f s, solve %.3f s wall\n", m, factor, solve);
     LinkLaplacian s;
     s.width = g.width;
     s.height = g.height;
@@ -185,7 +196,7 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
     const double setup = since(t0);
     std::vector<double> y;
     const LinkPoissonStats st = solver.solve(rhs, y);
-    std::printf("multigrid-CG on the same: setup %.3f s, solve %.3f s (%d iterations to 1e-6)\n", setup,
+    std::printf("multigrid-CG on the same: setup %.3f s, solve %.3f s wall (%d iterations to 1e-6)\n", setup,
                 st.solveSeconds, st.iterations);
 }
 
@@ -205,6 +216,7 @@ int main(int argc, char **argv)
     const int size = static_cast<int>(std::ceil(2 * radius)) + 2;
     const RegionGrid g = diskGrid(size, radius);
     const NormalField f = sphereField(g, radius * 1.02, 0.0, 0.0, 1);
+    std::printf("# times: CPU seconds of this process, best of a few runs\n");
     std::printf("# texsketch_bench_uv: sphere region, %lld inside pixels (%.2f MP), grid %d x %d\n",
                 g.pixelCount, static_cast<double>(g.pixelCount) / 1e6, size, size);
 
