@@ -1,5 +1,6 @@
 #include "depth/DepthIntegration.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -122,7 +123,9 @@ void depthSlope(float nx, float ny, float nz, double maxSlope, float &gx, float 
 
 std::vector<int> subregionMiddlePixels(const RegionGrid &grid)
 {
-    const int count = grid.subregionCount;
+    const int count = std::max(0, grid.subregionCount);
+    if (grid.label.size() != static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height))
+        return std::vector<int>(static_cast<size_t>(count), -1);
     std::vector<double> sx(static_cast<size_t>(count), 0.0), sy(static_cast<size_t>(count), 0.0);
     std::vector<long long> cnt(static_cast<size_t>(count), 0);
     const int w = grid.width, h = grid.height;
@@ -195,8 +198,9 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
     out.width = grid.width;
     out.height = grid.height;
     const size_t n = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
-    if (n == 0 || grid.inside.size() != n) {
-        out.depth.assign(n, 0.0f);
+    if (n == 0 || grid.inside.size() != n || grid.label.size() != n || grid.linkRight.size() != n
+        || grid.linkDown.size() != n) {
+        out.depth.assign(n, 0.0f);   // empty or inconsistent grid: nothing to integrate
         return out;
     }
     const Slopes s = computeSlopes(grid, normals, options.maxSlope);

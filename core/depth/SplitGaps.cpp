@@ -18,7 +18,7 @@ SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &spli
     SplitLinks out;
     const int w = grid.width, h = grid.height;
     const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-    if (n == 0 || grid.inside.size() != n)
+    if (n == 0 || grid.inside.size() != n || grid.linkRight.size() != n || grid.linkDown.size() != n)
         return out;
     // The cut links: both pixels inside, link gone.
     for (int j = 0; j < h; ++j) {
@@ -68,7 +68,7 @@ DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, Dept
     const auto t0 = std::chrono::steady_clock::now();
     const int S = grid.subregionCount;
     const size_t n = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
-    if (S <= 0 || depth.depth.size() != n) {
+    if (S <= 0 || depth.depth.size() != n || grid.label.size() != n) {
         depth.extremes = findDepthExtremes(depth, grid.inside);
         return depth;
     }

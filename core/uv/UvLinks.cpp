@@ -84,7 +84,8 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     L.rightBwd.assign(2 * n, 0.0f);
     L.downFwd.assign(2 * n, 0.0f);
     L.downBwd.assign(2 * n, 0.0f);
-    if (n == 0 || grid.inside.size() != n || depth.depth.size() != n)
+    if (n == 0 || grid.inside.size() != n || depth.depth.size() != n || grid.label.size() != n
+        || grid.linkRight.size() != n || grid.linkDown.size() != n)
         return L;
     static const float facing[3] = {0.0f, 0.0f, 1.0f};
     const bool haveNormals = normals.width == w && normals.height == h && normals.n.size() >= 3 * n;

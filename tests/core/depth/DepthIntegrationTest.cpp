@@ -195,6 +195,17 @@ TEST(IntegrateDepth, EachSubregionStartsAtItsMiddle)
     EXPECT_NEAR(e.at(14, 5), 7.0f, 1e-3);
 }
 
+TEST(IntegrateDepth, InconsistentGridGivesZerosNotACrash)
+{
+    RegionGrid g = makeRect(6, 4);
+    g.label.clear();   // e.g. filled by hand without labelSubregions
+    const NormalField f = makeField(g, [](int, int, double *n) { test::normalFromSlope(1.0, 0.0, n); });
+    const DepthMap d = estimateDepth(g, f, {});
+    ASSERT_EQ(d.depth.size(), 24u);
+    for (float v : d.depth)
+        EXPECT_EQ(v, 0.0f);
+}
+
 TEST(IntegrateDepth, EmptyGrid)
 {
     const RegionGrid g;
