@@ -1,0 +1,67 @@
+#pragma once
+
+// What every export takes and gives: the layers of a layered file, progress
+// and cancel, and the result (an error message or success).
+//
+// Every export encodes the whole file in memory first and then writes it with
+// writeFileAtomically (QSaveFile: a temporary in the target's folder, renamed
+// over the target when complete). So a failed or cancelled export leaves no
+// partial file and keeps a previous file at the path untouched.
+
+#include "image/ImageBuffer.h"
+
+#include <QString>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace ts {
+
+struct ExportControl {
+    /// Called with the fraction done, 0 to 1, from the exporting thread
+    /// (the worker's; queue it to the GUI). May be empty.
+    std::function<void(double fraction)> progress;
+    /// Polled between steps (each layer, each map, before the write); when it
+    /// becomes true the export stops, writes nothing and reports cancelled.
+    const std::atomic<bool> *cancel = nullptr;
+
+    bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+    void report(double fraction) const
+    {
+        if (progress)
+            progress(fraction);
+    }
+};
+
+struct ExportResult {
+    QString error;              ///< empty on success or cancel; a message for the user otherwise
+    bool cancelled = false;
+
+    bool ok() const { return error.isEmpty() && !cancelled; }
+    explicit operator bool() const { return ok(); }
+};
+
+/// One region's layer, as render/Compositor.h's renderRegionLayer() makes it.
+struct ExportLayer {
+    QString name;               ///< the region's name (its id when the name is empty)
+    int x = 0, y = 0;           ///< image pixel of the layer's (0, 0)
+    /// 4 channels, STRAIGHT alpha (coverage x texture alpha; the opacity is
+    /// separate). UInt8 / UInt16: sRGB-encoded; Float32: linear light.
+    ImageBuffer rgba;
+    float opacity = 1.0f;       ///< the region's blend opacity
+    bool visible = true;
+};
+
+/// A layered result: the base image, the regions' layers bottom to top (the
+/// project's region order), and the flattened composite.
+struct LayeredImage {
+    ImageBuffer base;           ///< the base image: any channels and type
+    std::vector<ExportLayer> layers;
+    ImageBuffer composite;      ///< base's size; what `render` writes
+    QString baseName;           ///< name of the base layer; empty: "Background"
+
+    QString baseLayerName() const { return baseName.isEmpty() ? QStringLiteral("Background") : baseName; }
+};
+
+} // namespace ts

@@ -1,0 +1,135 @@
+#include "export/ImageConvert.h"
+
+#include "render/ColorSpace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace ts::exportdetail {
+namespace {
+
+bool hasAlpha(const ImageBuffer &img) { return img.channels() == 2 || img.channels() == 4; }
+
+float getFloat(const ImageBuffer &img, int x, int y, int c)
+{
+    float v;
+    std::memcpy(&v, img.line(y) + 4 * (static_cast<std::size_t>(x) * img.channels() + c), 4);
+    return v;
+}
+
+} // namespace
+
+ImageBuffer toPngPixels(const ImageBuffer &img)
+{
+    if (img.type() != PixelType::Float32)
+        return img;
+    ImageBuffer out(img.width(), img.height(), img.channels(), PixelType::UInt16);
+    const int nc = img.channels();
+    for (int y = 0; y < img.height(); ++y) {
+        auto *o = reinterpret_cast<std::uint16_t *>(out.line(y));
+        for (int x = 0; x < img.width(); ++x)
+            for (int c = 0; c < nc; ++c) {
+                const float v = getFloat(img, x, y, c);
+                std::uint16_t q;
+                if (hasAlpha(img) && c == nc - 1)
+                    q = static_cast<std::uint16_t>(std::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f);
+                else
+                    q = linearToSrgb16(v);
+                std::memcpy(o + static_cast<std::size_t>(x) * nc + c, &q, 2);
+            }
+    }
+    return out;
+}
+
+ImageBuffer toUInt8(const ImageBuffer &img, bool dropAlpha)
+{
+    const int nc = img.channels();
+    const int outC = (dropAlpha && hasAlpha(img)) ? nc - 1 : nc;
+    if (img.type() == PixelType::UInt8 && outC == nc)
+        return img;
+    ImageBuffer out(img.width(), img.height(), outC, PixelType::UInt8);
+    for (int y = 0; y < img.height(); ++y) {
+        std::uint8_t *o = out.line(y);
+        for (int x = 0; x < img.width(); ++x)
+            for (int c = 0; c < outC; ++c) {
+                const bool alpha = hasAlpha(img) && c == nc - 1;
+                float v = img.valueAt(x, y, c);
+                std::uint8_t q;
+                if (img.type() == PixelType::Float32 && !alpha)
+                    q = linearToSrgb8(v);
+                else
+                    q = static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+                o[static_cast<std::size_t>(x) * outC + c] = q;
+            }
+    }
+    return out;
+}
+
+ImageBuffer toLinearFloat(const ImageBuffer &img, bool premultiply)
+{
+    const int nc = img.channels();
+    ImageBuffer out(img.width(), img.height(), nc, PixelType::Float32);
+    const bool alphaCh = hasAlpha(img);
+    for (int y = 0; y < img.height(); ++y) {
+        auto *o = reinterpret_cast<float *>(out.line(y));
+        for (int x = 0; x < img.width(); ++x) {
+            float v[4];
+            for (int c = 0; c < nc; ++c) {
+                v[c] = img.valueAt(x, y, c);
+                if (img.type() != PixelType::Float32 && !(alphaCh && c == nc - 1))
+                    v[c] = srgbToLinear(v[c]);
+            }
+            if (premultiply && alphaCh)
+                for (int c = 0; c < nc - 1; ++c)
+                    v[c] *= v[nc - 1];
+            std::memcpy(o + static_cast<std::size_t>(x) * nc, v, 4 * static_cast<std::size_t>(nc));
+        }
+    }
+    return out;
+}
+
+ImageBuffer placeOnCanvas(const ImageBuffer &layer, int x, int y, int width, int height)
+{
+    ImageBuffer out(width, height, layer.channels(), layer.type());
+    const std::size_t bpp = layer.bytesPerPixel();
+    const int x0 = std::max(0, x), x1 = std::min(width, x + layer.width());
+    if (x1 <= x0)
+        return out;
+    for (int j = std::max(0, y); j < std::min(height, y + layer.height()); ++j)
+        std::memcpy(out.line(j) + bpp * static_cast<std::size_t>(x0),
+                    layer.line(j - y) + bpp * static_cast<std::size_t>(x0 - x), bpp * static_cast<std::size_t>(x1 - x0));
+    return out;
+}
+
+ImageBuffer thumbnail(const ImageBuffer &img, int maxSide)
+{
+    const ImageBuffer src = toUInt8(img, false);
+    const int longSide = std::max(src.width(), src.height());
+    if (longSide <= maxSide)
+        return src;
+    const double k = static_cast<double>(maxSide) / longSide;
+    const int w = std::max(1, static_cast<int>(std::lround(src.width() * k)));
+    const int h = std::max(1, static_cast<int>(std::lround(src.height() * k)));
+    const int nc = src.channels();
+    ImageBuffer out(w, h, nc, PixelType::UInt8);
+    for (int j = 0; j < h; ++j) {
+        const int ya = static_cast<int>(static_cast<long long>(j) * src.height() / h);
+        const int yb = std::max(ya + 1, static_cast<int>(static_cast<long long>(j + 1) * src.height() / h));
+        for (int i = 0; i < w; ++i) {
+            const int xa = static_cast<int>(static_cast<long long>(i) * src.width() / w);
+            const int xb = std::max(xa + 1, static_cast<int>(static_cast<long long>(i + 1) * src.width() / w));
+            double acc[4] = {0, 0, 0, 0};
+            for (int y = ya; y < yb; ++y)
+                for (int x = xa; x < xb; ++x)
+                    for (int c = 0; c < nc; ++c)
+                        acc[c] += src.line(y)[static_cast<std::size_t>(x) * nc + c];
+            const double n = static_cast<double>(yb - ya) * (xb - xa);
+            for (int c = 0; c < nc; ++c)
+                out.line(j)[static_cast<std::size_t>(i) * nc + c] = static_cast<std::uint8_t>(acc[c] / n + 0.5);
+        }
+    }
+    return out;
+}
+
+} // namespace ts::exportdetail

@@ -1,0 +1,42 @@
+#pragma once
+
+// Encoding one or several images (subimages: EXR parts, TIFF pages) into
+// memory through OpenImageIO, with channel names and part names. The
+// exports then write the bytes atomically.
+
+#include "image/ImageBuffer.h"
+
+#include <QString>
+
+#include <atomic>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ts::exportdetail {
+
+struct EncodedPart {
+    const ImageBuffer *pixels = nullptr;
+    std::string name;                        ///< EXR part name / TIFF ImageDescription; may be empty
+    std::vector<std::string> channelNames;   ///< empty: R, G, B, A (Y, YA for grey)
+    int alphaChannel = -1;                   ///< -2: the default (last of 2 or 4 channels)
+    bool unassociatedAlpha = false;          ///< TIFF: straight alpha
+};
+
+/// Encodes one part in memory, in the format `nameHint`'s extension names.
+/// Returns an empty string on success, else a message.
+QString encodePart(const EncodedPart &part, const std::string &nameHint, std::vector<std::uint8_t> &out,
+                   int jpegQuality = 92);
+
+/// Writes `parts` to `path` (format from its extension; more than one part
+/// needs exr or tif), all parts declared at open as multi-part OpenEXR needs,
+/// atomically: one part is encoded in memory and written with
+/// writeFileAtomically; several go to a temporary file in the target's folder
+/// renamed over `path` when complete (OpenImageIO 2.4 cannot write multi-part
+/// EXR or multi-page TIFF to memory), removed on failure. `cancel` is polled
+/// between parts.
+QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
+                   bool *cancelled, int jpegQuality = 92);
+
+} // namespace ts::exportdetail

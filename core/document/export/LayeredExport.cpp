@@ -1,0 +1,310 @@
+#include "export/LayeredExport.h"
+
+#include "export/ImageConvert.h"
+#include "export/ImageEncoder.h"
+#include "image/ImageIO.h"
+#include "io/ZipArchive.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QSet>
+#include <QXmlStreamWriter>
+
+#include <algorithm>
+
+namespace ts {
+namespace {
+
+ExportResult failed(const QString &e)
+{
+    ExportResult r;
+    r.error = e;
+    return r;
+}
+
+ExportResult cancelledResult()
+{
+    ExportResult r;
+    r.cancelled = true;
+    return r;
+}
+
+QString checkInput(const LayeredImage &image)
+{
+    if (image.base.isEmpty())
+        return QStringLiteral("the base image is empty");
+    if (image.composite.width() != image.base.width() || image.composite.height() != image.base.height())
+        return QStringLiteral("the composite is not the base image's size");
+    for (const ExportLayer &l : image.layers)
+        if (!l.rgba.isEmpty() && l.rgba.channels() != 4)
+            return QStringLiteral("the layer '%1' is not RGBA").arg(l.name);
+    return {};
+}
+
+QString layerSource(int n) { return QStringLiteral("data/layer-%1.png").arg(n); }
+
+/// Part names, unique: duplicates get " 2", " 3", ...
+std::vector<std::string> uniqueNames(const std::vector<QString> &names)
+{
+    std::vector<std::string> out;
+    QSet<QString> used;
+    for (QString n : names) {
+        if (n.isEmpty())
+            n = QStringLiteral("Layer");
+        QString candidate = n;
+        for (int k = 2; used.contains(candidate); ++k)
+            candidate = QStringLiteral("%1 %2").arg(n).arg(k);
+        used.insert(candidate);
+        out.push_back(candidate.toStdString());
+    }
+    return out;
+}
+
+/// A layer converted to `type` (float: linear; integers: sRGB).
+ImageBuffer convertTo(const ImageBuffer &img, PixelType type)
+{
+    if (img.type() == type)
+        return img;
+    if (type == PixelType::Float32)
+        return exportdetail::toLinearFloat(img, false);
+    if (type == PixelType::UInt8)
+        return exportdetail::toUInt8(img, false);
+    // to UInt16
+    if (img.type() == PixelType::Float32)
+        return exportdetail::toPngPixels(img);
+    ImageBuffer out(img.width(), img.height(), img.channels(), PixelType::UInt16);
+    for (int y = 0; y < img.height(); ++y) {
+        auto *o = reinterpret_cast<std::uint16_t *>(out.line(y));
+        for (int x = 0; x < img.width() * img.channels(); ++x) {
+            const std::uint16_t v = static_cast<std::uint16_t>(img.line(y)[x] * 257);
+            std::memcpy(o + x, &v, 2);
+        }
+    }
+    return out;
+}
+
+/// A layer as a full-canvas RGBA image in `type` (float: linear, integers:
+/// sRGB) with the opacity multiplied into alpha (after the conversion, so
+/// float keeps the precision).
+ImageBuffer flattenLayer(const ExportLayer &l, int w, int h, PixelType type)
+{
+    ImageBuffer canvas = convertTo(l.rgba.isEmpty() ? ImageBuffer(w, h, 4, type)
+                                                    : exportdetail::placeOnCanvas(l.rgba, l.x, l.y, w, h),
+                                   type);
+    const float k = l.visible ? std::clamp(l.opacity, 0.0f, 1.0f) : 0.0f;
+    if (k == 1.0f)
+        return canvas;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t *p = canvas.line(y) + canvas.bytesPerPixel() * static_cast<std::size_t>(x);
+            switch (canvas.type()) {
+            case PixelType::UInt8: p[3] = static_cast<std::uint8_t>(p[3] * k + 0.5f); break;
+            case PixelType::UInt16: {
+                std::uint16_t a;
+                std::memcpy(&a, p + 6, 2);
+                a = static_cast<std::uint16_t>(a * k + 0.5f);
+                std::memcpy(p + 6, &a, 2);
+                break;
+            }
+            case PixelType::Float32: {
+                float a;
+                std::memcpy(&a, p + 12, 4);
+                a *= k;
+                std::memcpy(p + 12, &a, 4);
+                break;
+            }
+            }
+        }
+    return canvas;
+}
+
+/// Composite, base, layers: as the pages/parts of EXR and TIFF, in `type`.
+ExportResult writeSubimages(const QString &path, const LayeredImage &image, const ExportControl &control, bool exr)
+{
+    if (QString e = checkInput(image); !e.isEmpty())
+        return failed(e);
+    const int w = image.base.width(), h = image.base.height();
+    const PixelType type = exr ? PixelType::Float32 : image.base.type();
+    std::vector<ImageBuffer> pixels;
+    std::vector<QString> names{QStringLiteral("Composite"), image.baseLayerName()};
+    auto prepare = [&](const ImageBuffer &img) {
+        return exr ? exportdetail::toLinearFloat(img, true) : convertTo(img, type);
+    };
+    pixels.push_back(prepare(image.composite));
+    pixels.push_back(prepare(image.base));
+    const double steps = static_cast<double>(image.layers.size() + 3);
+    control.report(2 / steps);
+    for (std::size_t k = 0; k < image.layers.size(); ++k) {
+        if (control.cancelled())
+            return cancelledResult();
+        pixels.push_back(prepare(flattenLayer(image.layers[k], w, h, type)));
+        names.push_back(image.layers[k].name);
+        control.report(static_cast<double>(k + 3) / steps);
+    }
+    const std::vector<std::string> unique = uniqueNames(names);
+    std::vector<exportdetail::EncodedPart> parts;
+    for (std::size_t k = 0; k < pixels.size(); ++k) {
+        exportdetail::EncodedPart p;
+        p.pixels = &pixels[k];
+        p.name = unique[k];
+        p.alphaChannel = -2;
+        p.unassociatedAlpha = !exr;
+        parts.push_back(p);
+    }
+    if (control.cancelled())
+        return cancelledResult();
+    bool cancelled = false;
+    if (QString e = exportdetail::writeParts(parts, path, control.cancel, &cancelled); !e.isEmpty())
+        return failed(e);
+    if (cancelled)
+        return cancelledResult();
+    control.report(1.0);
+    return {};
+}
+
+QString encodePng(const ImageBuffer &img, Bytes &out)
+{
+    const ImageBuffer pixels = exportdetail::toPngPixels(img);
+    exportdetail::EncodedPart part;
+    part.pixels = &pixels;
+    part.alphaChannel = -2;
+    part.unassociatedAlpha = true;   // PNG holds straight alpha, as our layers do
+    return exportdetail::encodePart(part, "layer.png", out);
+}
+
+} // namespace
+
+std::optional<LayeredFormat> layeredFormatForPath(const QString &path)
+{
+    const QString ext = QFileInfo(path).suffix().toLower();
+    if (ext == QLatin1String("ora"))
+        return LayeredFormat::OpenRaster;
+    if (ext == QLatin1String("exr"))
+        return LayeredFormat::MultiPartExr;
+    if (ext == QLatin1String("tif") || ext == QLatin1String("tiff"))
+        return LayeredFormat::MultiPageTiff;
+    return std::nullopt;
+}
+
+QString tiffLayerNamesNote()
+{
+    return QCoreApplication::translate(
+        "Export", "TIFF pages have no names: the layers lose their names. Pages are in this order: the "
+                  "composite, the base image, then the regions bottom to top. Use OpenRaster (.ora) or "
+                  "OpenEXR (.exr) to keep the names.");
+}
+
+QString layeredFormatNote(LayeredFormat format)
+{
+    return format == LayeredFormat::MultiPageTiff ? tiffLayerNamesNote() : QString();
+}
+
+QByteArray openRasterStackXml(const LayeredImage &image)
+{
+    QByteArray xml;
+    QXmlStreamWriter w(&xml);
+    w.setAutoFormatting(true);
+    w.writeStartDocument();
+    w.writeStartElement(QStringLiteral("image"));
+    w.writeAttribute(QStringLiteral("version"), QStringLiteral("0.0.6"));
+    w.writeAttribute(QStringLiteral("w"), QString::number(image.base.width()));
+    w.writeAttribute(QStringLiteral("h"), QString::number(image.base.height()));
+    w.writeStartElement(QStringLiteral("stack"));
+    auto layer = [&](const QString &name, const QString &src, int x, int y, double opacity, bool visible) {
+        w.writeStartElement(QStringLiteral("layer"));
+        w.writeAttribute(QStringLiteral("name"), name);
+        w.writeAttribute(QStringLiteral("src"), src);
+        w.writeAttribute(QStringLiteral("x"), QString::number(x));
+        w.writeAttribute(QStringLiteral("y"), QString::number(y));
+        w.writeAttribute(QStringLiteral("opacity"), QString::number(std::clamp(opacity, 0.0, 1.0), 'g', 6));
+        w.writeAttribute(QStringLiteral("visibility"), visible ? QStringLiteral("visible") : QStringLiteral("hidden"));
+        w.writeAttribute(QStringLiteral("composite-op"), QStringLiteral("svg:src-over"));
+        w.writeEndElement();
+    };
+    // Top first: the last region first, the base last.
+    for (int k = static_cast<int>(image.layers.size()) - 1; k >= 0; --k) {
+        const ExportLayer &l = image.layers[static_cast<std::size_t>(k)];
+        layer(l.name, layerSource(k + 1), l.x, l.y, l.opacity, l.visible);
+    }
+    layer(image.baseLayerName(), layerSource(0), 0, 0, 1.0, true);
+    w.writeEndElement();
+    w.writeEndElement();
+    w.writeEndDocument();
+    return xml;
+}
+
+ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control)
+{
+    if (QString e = checkInput(image); !e.isEmpty())
+        return failed(e);
+    ZipWriter zip;
+    zip.add(QStringLiteral("mimetype"), Bytes{'i', 'm', 'a', 'g', 'e', '/', 'o', 'p', 'e', 'n', 'r', 'a', 's', 't', 'e', 'r'},
+            ZipWriter::Compression::Store);
+    const QByteArray xml = openRasterStackXml(image);
+    zip.add(QStringLiteral("stack.xml"), Bytes(xml.begin(), xml.end()), ZipWriter::Compression::Deflate);
+    const double steps = static_cast<double>(image.layers.size() + 4);
+    int step = 0;
+    auto next = [&] { control.report(++step / steps); };
+
+    Bytes png;
+    if (QString e = encodePng(image.base, png); !e.isEmpty())
+        return failed(QStringLiteral("cannot encode the base image: %1").arg(e));
+    zip.add(layerSource(0), std::move(png), ZipWriter::Compression::Store);
+    next();
+    for (std::size_t k = 0; k < image.layers.size(); ++k) {
+        if (control.cancelled())
+            return cancelledResult();
+        const ExportLayer &l = image.layers[k];
+        // An empty layer (a region that draws nothing) is a 1 x 1 transparent pixel.
+        const ImageBuffer one(1, 1, 4, PixelType::UInt8);
+        Bytes layerPng;
+        if (QString e = encodePng(l.rgba.isEmpty() ? one : l.rgba, layerPng); !e.isEmpty())
+            return failed(QStringLiteral("cannot encode the layer '%1': %2").arg(l.name, e));
+        zip.add(layerSource(static_cast<int>(k) + 1), std::move(layerPng), ZipWriter::Compression::Store);
+        next();
+    }
+    if (control.cancelled())
+        return cancelledResult();
+    Bytes merged;
+    if (QString e = encodePng(image.composite, merged); !e.isEmpty())
+        return failed(QStringLiteral("cannot encode the composite: %1").arg(e));
+    zip.add(QStringLiteral("mergedimage.png"), std::move(merged), ZipWriter::Compression::Store);
+    next();
+    Bytes thumb;
+    if (QString e = encodePng(exportdetail::thumbnail(image.composite, 256), thumb); !e.isEmpty())
+        return failed(QStringLiteral("cannot encode the thumbnail: %1").arg(e));
+    zip.add(QStringLiteral("Thumbnails/thumbnail.png"), std::move(thumb), ZipWriter::Compression::Store);
+    next();
+    if (control.cancelled())
+        return cancelledResult();
+    if (QString e = zip.write(path); !e.isEmpty())
+        return failed(e);
+    control.report(1.0);
+    return {};
+}
+
+ExportResult exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control)
+{
+    return writeSubimages(path, image, control, true);
+}
+
+ExportResult exportMultiPageTiff(const QString &path, const LayeredImage &image, const ExportControl &control)
+{
+    return writeSubimages(path, image, control, false);
+}
+
+ExportResult exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control)
+{
+    const std::optional<LayeredFormat> f = layeredFormatForPath(path);
+    if (!f)
+        return failed(QStringLiteral("unsupported layered file type for '%1': use .ora, .exr or .tif")
+                          .arg(QFileInfo(path).fileName()));
+    switch (*f) {
+    case LayeredFormat::OpenRaster: return exportOpenRaster(path, image, control);
+    case LayeredFormat::MultiPartExr: return exportMultiPartExr(path, image, control);
+    case LayeredFormat::MultiPageTiff: return exportMultiPageTiff(path, image, control);
+    }
+    return failed(QStringLiteral("unsupported layered format"));
+}
+
+} // namespace ts
