@@ -119,6 +119,16 @@ private:
     QAction *m_clayAction = nullptr;
 
     // Tools (MainWindow_Tools.cpp)
+    void activateTool(class AbstractTool *tool);
+    void showCanvasNormal(const QPointF &imagePoint, bool insideImage);
+    void syncCanvasSelection();
+    class ToolEnvironment *m_toolEnvironment = nullptr;
+    class PalettePanel *m_palettePanel = nullptr;
+    class QToolBar *m_toolBar = nullptr;
+    class QActionGroup *m_toolGroup = nullptr;
+    QList<class AbstractTool *> m_tools;
+    QLabel *m_hintLabel = nullptr;
+    QLabel *m_normalLabel = nullptr;
 };
 
 } // namespace ts

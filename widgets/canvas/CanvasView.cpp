@@ -2,11 +2,13 @@
 
 #include "canvas/RegionItem.h"
 #include "Document.h"
+#include "tools/AbstractTool.h"
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -19,6 +21,86 @@ namespace {
 constexpr double kMinZoom = 1.0 / 64.0;
 constexpr double kMaxZoom = 64.0;
 } // namespace
+
+/// Draws the active tool's preview: polylines and handles with cosmetic pens.
+class ToolPreviewItem : public QGraphicsItem
+{
+public:
+    explicit ToolPreviewItem(const CanvasView *view) : m_view(view) { setZValue(1e6); }
+
+    void setPreview(const ToolPreview &preview)
+    {
+        prepareGeometryChange();
+        m_preview = preview;
+        QRectF r;
+        for (const PreviewShape &s : m_preview)
+            r |= s.points.boundingRect();
+        m_bounds = r;
+        update();
+    }
+
+    QRectF boundingRect() const override
+    {
+        // Handles and labels are drawn in screen pixels: grow by their size at this zoom.
+        const double z = m_view->zoom() > 0 ? m_view->zoom() : 1.0;
+        const double m = 40.0 / z;
+        return m_bounds.isNull() && m_preview.isEmpty() ? QRectF() : m_bounds.adjusted(-m, -m, m, m);
+    }
+
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *) override
+    {
+        painter->setRenderHint(QPainter::Antialiasing);
+        const double z = m_view->zoom() > 0 ? m_view->zoom() : 1.0;
+        for (const PreviewShape &s : m_preview) {
+            if (s.points.isEmpty())
+                continue;
+            QPen halo(QColor(0, 0, 0, 160), s.width + 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+            halo.setCosmetic(true);
+            QPen pen(s.color, s.width, s.dashed ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+            pen.setCosmetic(true);
+            for (const QPen &p : {halo, pen}) {
+                painter->setPen(p);
+                painter->setBrush(Qt::NoBrush);
+                if (s.closed)
+                    painter->drawPolygon(s.points);
+                else
+                    painter->drawPolyline(s.points);
+            }
+            if (s.handles) {
+                for (int k = 0; k < s.points.size(); ++k) {
+                    const double h = (k == s.highlightPoint ? 5.0 : 3.5) / z;
+                    QPen hp(Qt::black, 1.0);
+                    hp.setCosmetic(true);
+                    painter->setPen(hp);
+                    painter->setBrush(k == s.highlightPoint ? QColor(255, 230, 60) : QColor(255, 255, 255));
+                    painter->drawRect(QRectF(s.points[k].x() - h, s.points[k].y() - h, 2 * h, 2 * h));
+                }
+            }
+            if (!s.label.isEmpty()) {
+                painter->save();
+                const QPointF at = s.points.first();
+                painter->translate(at);
+                painter->scale(1.0 / z, 1.0 / z);
+                QFont f = painter->font();
+                f.setBold(true);
+                painter->setFont(f);
+                const QRectF box = QFontMetricsF(f).boundingRect(s.label).adjusted(-4, -2, 4, 2);
+                const QRectF placed = box.translated(10 - box.left(), -10 - box.bottom());
+                painter->setPen(Qt::NoPen);
+                painter->setBrush(QColor(0, 0, 0, 190));
+                painter->drawRoundedRect(placed, 3, 3);
+                painter->setPen(s.color);
+                painter->drawText(placed, Qt::AlignCenter, s.label);
+                painter->restore();
+            }
+        }
+    }
+
+private:
+    const CanvasView *m_view;
+    ToolPreview m_preview;
+    QRectF m_bounds;
+};
 
 CanvasView::CanvasView(QWidget *parent)
     : QGraphicsView(parent)
@@ -50,6 +132,7 @@ void CanvasView::setDocument(Document *document)
     rebuild();
     m_fitOnResize = true;
     fitToWindow();
+    emit documentReplaced(m_document);
 }
 
 void CanvasView::rebuild()
@@ -58,6 +141,9 @@ void CanvasView::rebuild()
     m_imageItem = nullptr;
     m_regionItems.clear();
     m_overlays.clear();
+    m_previewItem = new ToolPreviewItem(this);
+    m_scene->addItem(m_previewItem);
+    m_previewItem->setPreview(m_toolPreview);
     if (!m_document) {
         m_scene->setSceneRect(QRectF());
         return;
@@ -93,7 +179,17 @@ void CanvasView::syncRegion(const QString &regionId)
     }
     item->setRegion(*region);
     item->setZValue(10 + m_document->regionIndex(regionId));
-    item->setSelected(regionId == m_selectedRegion);
+    applySelection(item, regionId);
+}
+
+void CanvasView::applySelection(RegionItem *item, const QString &regionId)
+{
+    const bool selected = regionId == m_selectedRegion;
+    item->setSelected(selected);
+    if (selected && m_selection.region == regionId)
+        item->setHighlight(m_selection, m_subregionMask, m_maskTopLeft, m_silhouetteHandles);
+    else
+        item->setHighlight({}, {}, {}, false);
 }
 
 void CanvasView::onDocumentChanged(const ChangeEvent &event)
@@ -121,9 +217,91 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
 
 void CanvasView::setSelectedRegion(const QString &regionId)
 {
+    if (regionId != m_selection.region) {
+        m_selection = Selection::ofRegion(regionId);
+        m_subregionMask = QImage();
+    }
     m_selectedRegion = regionId;
     for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
-        it.value()->setSelected(it.key() == regionId);
+        applySelection(it.value(), it.key());
+}
+
+void CanvasView::setSelection(const Selection &selection, const QImage &subregionMask, const QPoint &maskTopLeft)
+{
+    m_selection = selection;
+    m_subregionMask = subregionMask;
+    m_maskTopLeft = maskTopLeft;
+    setSelectedRegion(selection.region);
+}
+
+void CanvasView::setSilhouetteHandlesVisible(bool visible)
+{
+    if (m_silhouetteHandles == visible)
+        return;
+    m_silhouetteHandles = visible;
+    setSelectedRegion(m_selectedRegion);
+}
+
+QRectF CanvasView::imageRect() const
+{
+    return m_imageItem ? m_imageItem->boundingRect() : QRectF();
+}
+
+void CanvasView::setTool(AbstractTool *tool)
+{
+    if (m_tool == tool)
+        return;
+    if (m_tool) {
+        m_tool->deactivate();
+        disconnect(m_tool, nullptr, this, nullptr);
+    }
+    m_tool = tool;
+    setToolPreview({});
+    if (m_tool) {
+        connect(m_tool, &AbstractTool::cursorChanged, this, [this] { updateCursor(); });
+        m_tool->activate();
+    }
+    updateCursor();
+}
+
+void CanvasView::setToolPreview(const ToolPreview &preview)
+{
+    m_toolPreview = preview;
+    if (m_previewItem)
+        m_previewItem->setPreview(preview);
+}
+
+void CanvasView::updateCursor()
+{
+    if (m_panning)
+        viewport()->setCursor(Qt::ClosedHandCursor);
+    else if (m_spaceHeld)
+        viewport()->setCursor(Qt::OpenHandCursor);
+    else if (m_tool)
+        viewport()->setCursor(m_tool->cursor());
+    else
+        viewport()->setCursor(Qt::ArrowCursor);
+}
+
+bool CanvasView::forwardMouse(QMouseEvent *event, int kind)
+{
+    if (!m_tool || !m_document || m_document->imageWidth() <= 0)
+        return false;
+    ToolMouseEvent e;
+    e.view = event->position();
+    // Sub-pixel precision: map the exact position, not a rounded one.
+    e.image = viewportTransform().inverted().map(event->position());
+    e.button = event->button();
+    e.buttons = event->buttons();
+    e.modifiers = event->modifiers();
+    switch (kind) {
+    case 0: m_tool->mousePressed(e); break;
+    case 1: m_tool->mouseMoved(e); break;
+    case 2: m_tool->mouseReleased(e); break;
+    default: m_tool->mouseDoubleClicked(e); break;
+    }
+    event->accept();
+    return true;
 }
 
 void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft)
@@ -225,6 +403,9 @@ void CanvasView::mousePressEvent(QMouseEvent *event)
         event->accept();
         return;
     }
+    setFocus(Qt::MouseFocusReason);
+    if (forwardMouse(event, 0))
+        return;
     QGraphicsView::mousePressEvent(event);
 }
 
@@ -242,6 +423,8 @@ void CanvasView::mouseMoveEvent(QMouseEvent *event)
         event->accept();
         return;
     }
+    if (forwardMouse(event, 1))
+        return;
     QGraphicsView::mouseMoveEvent(event);
 }
 
@@ -249,11 +432,42 @@ void CanvasView::mouseReleaseEvent(QMouseEvent *event)
 {
     if (m_panning && (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) {
         m_panning = false;
-        viewport()->setCursor(m_spaceHeld ? Qt::OpenHandCursor : Qt::ArrowCursor);
+        updateCursor();
         event->accept();
         return;
     }
+    if (event->button() != Qt::MiddleButton && forwardMouse(event, 2))
+        return;
     QGraphicsView::mouseReleaseEvent(event);
+}
+
+void CanvasView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::MiddleButton || m_spaceHeld) {
+        event->accept();
+        return;
+    }
+    if (forwardMouse(event, 3))
+        return;
+    QGraphicsView::mouseDoubleClickEvent(event);
+}
+
+void CanvasView::leaveEvent(QEvent *event)
+{
+    if (m_tool)
+        m_tool->mouseLeft();
+    emit cursorMoved(QPointF(-1, -1), false);
+    QGraphicsView::leaveEvent(event);
+}
+
+void CanvasView::focusOutEvent(QFocusEvent *event)
+{
+    // A Space released while another widget had focus must not leave us panning.
+    if (m_spaceHeld) {
+        m_spaceHeld = false;
+        updateCursor();
+    }
+    QGraphicsView::focusOutEvent(event);
 }
 
 void CanvasView::keyPressEvent(QKeyEvent *event)
@@ -264,6 +478,10 @@ void CanvasView::keyPressEvent(QKeyEvent *event)
         event->accept();
         return;
     }
+    if (m_tool && m_tool->keyPressed(event)) {
+        event->accept();
+        return;
+    }
     QGraphicsView::keyPressEvent(event);
 }
 
@@ -271,7 +489,7 @@ void CanvasView::keyReleaseEvent(QKeyEvent *event)
 {
     if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
         m_spaceHeld = false;
-        viewport()->setCursor(Qt::ArrowCursor);
+        updateCursor();
         event->accept();
         return;
     }

@@ -6,6 +6,9 @@
 // Document through its changed() signal and never edits it directly.
 
 #include "Document.h"
+#include "canvas/Selection.h"
+#include "canvas/ToolPreview.h"
+#include "tools/AbstractTool.h"
 
 #include <QGraphicsView>
 #include <QPointer>
@@ -14,7 +17,9 @@ class QGraphicsPixmapItem;
 
 namespace ts {
 
+class AbstractTool;
 class RegionItem;
+class ToolPreviewItem;
 
 class CanvasView : public QGraphicsView
 {
@@ -46,10 +51,27 @@ public:
     void setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft);
     bool hasRegionOverlay(const QString &regionId) const { return m_overlays.contains(regionId); }
 
+    /// The tool that receives the mouse and key events (in image
+    /// coordinates), except middle-button and Space panning. Null: none.
+    void setTool(AbstractTool *tool);
+    AbstractTool *tool() const { return m_tool; }
+    /// What the active tool draws over the regions.
+    void setToolPreview(const ToolPreview &preview);
+    const ToolPreview &toolPreview() const { return m_toolPreview; }
+    /// The selected part (stroke, split, point, subregion) drawn highlighted.
+    void setSelection(const Selection &selection, const QImage &subregionMask = {},
+                      const QPoint &maskTopLeft = {});
+    /// Show the selected region's silhouette points as handles.
+    void setSilhouetteHandlesVisible(bool visible);
+    /// The image rectangle in image pixels (empty without an image).
+    QRectF imageRect() const;
+
 signals:
     void zoomChanged(double factor);
     /// Image point under the cursor, in image pixels (spec convention).
     void cursorMoved(const QPointF &imagePoint, bool insideImage);
+    /// setDocument() switched to another document (tools follow it).
+    void documentReplaced(ts::Document *document);
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
@@ -58,6 +80,9 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void keyReleaseEvent(QKeyEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void drawBackground(QPainter *painter, const QRectF &rect) override;
 
@@ -65,6 +90,9 @@ private:
     void onDocumentChanged(const ChangeEvent &event);
     void rebuild();
     void syncRegion(const QString &regionId);
+    void applySelection(RegionItem *item, const QString &regionId);
+    void updateCursor();
+    bool forwardMouse(QMouseEvent *event, int kind);
 
     QPointer<Document> m_document;
     QGraphicsScene *m_scene;
@@ -76,6 +104,13 @@ private:
     bool m_panning = false;
     bool m_fitOnResize = true;
     QPoint m_lastPanPos;
+    QPointer<AbstractTool> m_tool;
+    ToolPreview m_toolPreview;
+    ToolPreviewItem *m_previewItem = nullptr;
+    Selection m_selection;
+    QImage m_subregionMask;
+    QPoint m_maskTopLeft;
+    bool m_silhouetteHandles = false;
 };
 
 } // namespace ts

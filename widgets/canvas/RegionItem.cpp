@@ -1,8 +1,11 @@
 #include "canvas/RegionItem.h"
 
+#include <QCoreApplication>
 #include <QPainter>
 #include <QPainterPath>
 #include <QStyleOptionGraphicsItem>
+
+#include <cmath>
 
 namespace ts {
 namespace {
@@ -14,6 +17,46 @@ QPolygonF toPolygon(const Polyline &line)
     for (const Vec2 &p : line)
         poly << QPointF(p.x, p.y);
     return poly;
+}
+
+QPen cosmeticPen(const QColor &color, double width, Qt::PenStyle style = Qt::SolidLine)
+{
+    QPen pen(color, width, style, Qt::RoundCap, Qt::RoundJoin);
+    pen.setCosmetic(true);
+    return pen;
+}
+
+/// Square handles on every point, in screen pixels at zoom z.
+void drawHandles(QPainter *painter, const QPolygonF &points, double z, int highlight)
+{
+    for (int k = 0; k < points.size(); ++k) {
+        const double h = (k == highlight ? 5.0 : 3.5) / z;
+        painter->setPen(cosmeticPen(Qt::black, 1.0));
+        painter->setBrush(k == highlight ? QColor(255, 230, 60) : QColor(255, 255, 255));
+        painter->drawRect(QRectF(points[k].x() - h, points[k].y() - h, 2 * h, 2 * h));
+    }
+}
+
+/// A small label in screen pixels next to an image point.
+void drawBadge(QPainter *painter, const QPointF &at, const QString &text, const QColor &color, double z,
+               QPointF offset = {8, -8})
+{
+    painter->save();
+    painter->translate(at);
+    painter->scale(1.0 / z, 1.0 / z);
+    QFont f = painter->font();
+    f.setBold(true);
+    f.setPixelSize(12);
+    painter->setFont(f);
+    const QRectF text_ = QFontMetricsF(f).boundingRect(text);
+    QRectF box(0, 0, text_.width() + 8, text_.height() + 2);
+    box.moveCenter(offset + QPointF(offset.x() >= 0 ? box.width() / 2 : -box.width() / 2, 0));
+    painter->setPen(cosmeticPen(color, 1.5));
+    painter->setBrush(QColor(0, 0, 0, 200));
+    painter->drawRoundedRect(box, 4, 4);
+    painter->setPen(color);
+    painter->drawText(box, Qt::AlignCenter, text);
+    painter->restore();
 }
 
 } // namespace
@@ -32,7 +75,9 @@ void RegionItem::setRegion(const Region &region)
         bounds |= toPolygon(s.points).boundingRect();
     for (const NormalStroke &s : region.strokes)
         bounds |= toPolygon(s.canvas).boundingRect();
-    m_bounds = bounds.adjusted(-8, -8, 8, 8);
+    // Room for handles and labels drawn in screen pixels.
+    const double margin = std::max(40.0, 0.1 * std::max(bounds.width(), bounds.height()));
+    m_bounds = bounds.adjusted(-margin, -margin, margin, margin);
     setVisible(region.visible);
     update();
 }
@@ -42,6 +87,16 @@ void RegionItem::setSelected(bool selected)
     if (m_selected == selected)
         return;
     m_selected = selected;
+    update();
+}
+
+void RegionItem::setHighlight(const Selection &selection, const QImage &subregionMask, const QPoint &maskTopLeft,
+                              bool silhouetteHandles)
+{
+    m_highlight = selection;
+    m_subregionMask = subregionMask;
+    m_maskTopLeft = maskTopLeft;
+    m_silhouetteHandles = silhouetteHandles;
     update();
 }
 
@@ -60,7 +115,9 @@ QColor RegionItem::strokeColor(int index)
 void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
 {
     painter->setRenderHint(QPainter::Antialiasing);
+    const double z = std::max(1e-6, QStyleOptionGraphicsItem::levelOfDetailFromTransform(painter->worldTransform()));
     const QPolygonF outline = toPolygon(m_region.silhouette);
+    using Kind = Selection::Kind;
 
     // Silhouette: a dark halo under a light line, readable on any photo.
     QPainterPath path;
@@ -69,32 +126,65 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
     path.setFillRule(Qt::OddEvenFill);
     if (m_selected)
         painter->fillPath(path, QColor(80, 160, 255, 40));
-    QPen halo(QColor(0, 0, 0, 170), 3.5);
-    halo.setCosmetic(true);
-    halo.setJoinStyle(Qt::RoundJoin);
-    painter->setPen(halo);
+    if (m_selected && m_highlight.kind == Kind::Subregion && !m_subregionMask.isNull())
+        painter->drawImage(m_maskTopLeft, m_subregionMask);
+    painter->setPen(cosmeticPen(QColor(0, 0, 0, 170), 3.5));
+    painter->setBrush(Qt::NoBrush);
     painter->drawPath(path);
-    QPen line(m_selected ? QColor(90, 180, 255) : QColor(255, 255, 255, 230), 1.5);
-    line.setCosmetic(true);
-    line.setJoinStyle(Qt::RoundJoin);
-    painter->setPen(line);
+    painter->setPen(cosmeticPen(m_selected ? QColor(90, 180, 255) : QColor(255, 255, 255, 230), 1.5));
     painter->drawPath(path);
 
-    // Splits: dashed orange.
-    for (const Split &s : m_region.splits) {
-        QPen pen(QColor(255, 150, 40), 2.0, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin);
-        pen.setCosmetic(true);
-        painter->setPen(pen);
-        painter->drawPolyline(toPolygon(s.points));
+    // Splits: dashed orange, the selected one thicker; gap and far side marked.
+    for (size_t i = 0; i < m_region.splits.size(); ++i) {
+        const Split &s = m_region.splits[i];
+        const bool sel = m_selected && m_highlight.kind == Kind::Split && m_highlight.index == static_cast<int>(i);
+        const QPolygonF line = toPolygon(s.points);
+        painter->setPen(cosmeticPen(QColor(0, 0, 0, 150), sel ? 5.0 : 4.0));
+        painter->drawPolyline(line);
+        painter->setPen(cosmeticPen(sel ? QColor(255, 220, 80) : QColor(255, 150, 40), sel ? 3.0 : 2.0, Qt::DashLine));
+        painter->drawPolyline(line);
+        if (s.gap > 0 && !line.isEmpty()) {
+            drawBadge(painter, line[line.size() / 2], QStringLiteral("gap %1").arg(s.gap, 0, 'g', 3),
+                      QColor(255, 170, 60), z);
+        }
+        if (s.far && s.gap > 0) {
+            const QPointF f(s.far->x, s.far->y);
+            const double r = 6.0 / z;
+            painter->setPen(cosmeticPen(Qt::black, 3.0));
+            painter->setBrush(QColor(255, 150, 40, 120));
+            painter->drawEllipse(f, r, r);
+            painter->setPen(cosmeticPen(QColor(255, 150, 40), 1.5));
+            painter->drawEllipse(f, r, r);
+            drawBadge(painter, f, QCoreApplication::translate("RegionItem", "far"), QColor(255, 170, 60), z, QPointF(9, 0));
+        }
+        if (sel)
+            drawHandles(painter, line, z, m_highlight.point);
     }
 
-    // Normal strokes: each in its own colour, shared with its palette partner.
+    // Normal strokes: each in its own colour, shared with its palette partner,
+    // with its number at its start (the palette shows the same number).
     for (size_t i = 0; i < m_region.strokes.size(); ++i) {
-        QPen pen(strokeColor(static_cast<int>(i)), 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
-        pen.setCosmetic(true);
-        painter->setPen(pen);
-        painter->drawPolyline(toPolygon(m_region.strokes[i].canvas));
+        const bool sel = m_selected && m_highlight.kind == Kind::Stroke && m_highlight.index == static_cast<int>(i);
+        const QColor color = strokeColor(static_cast<int>(i));
+        const QPolygonF line = toPolygon(m_region.strokes[i].canvas);
+        if (line.isEmpty())
+            continue;
+        painter->setPen(cosmeticPen(sel ? QColor(255, 255, 255) : QColor(0, 0, 0, 170), sel ? 7.0 : 5.0));
+        painter->drawPolyline(line);
+        painter->setPen(cosmeticPen(color, sel ? 4.0 : 3.0));
+        painter->drawPolyline(line);
+        const double r = 3.5 / z;
+        painter->setPen(cosmeticPen(Qt::black, 1.0));
+        painter->setBrush(color);
+        painter->drawEllipse(line.first(), r, r);
+        painter->setBrush(Qt::NoBrush);
+        drawBadge(painter, line.first(), QString::number(i + 1), color, z, QPointF(-8, -8));
+        if (sel)
+            drawHandles(painter, line, z, m_highlight.point);
     }
+
+    if (m_selected && (m_silhouetteHandles || m_highlight.kind == Kind::SilhouettePoint))
+        drawHandles(painter, outline, z, m_highlight.kind == Kind::SilhouettePoint ? m_highlight.point : -1);
 }
 
 } // namespace ts

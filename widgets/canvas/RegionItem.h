@@ -3,9 +3,11 @@
 // Draws one region on the canvas: its silhouette, splits and normal strokes,
 // in scene coordinates equal to image pixels.
 
+#include "canvas/Selection.h"
 #include "model/Project.h"
 
 #include <QGraphicsItem>
+#include <QImage>
 
 namespace ts {
 
@@ -18,6 +20,11 @@ public:
     const Region &region() const { return m_region; }
     void setSelected(bool selected);
     bool isRegionSelected() const { return m_selected; }
+    /// The selected part, drawn highlighted with handles on its points; a
+    /// subregion as a tinted mask (image pixels, top-left at maskTopLeft).
+    void setHighlight(const Selection &selection, const QImage &subregionMask, const QPoint &maskTopLeft,
+                      bool silhouetteHandles);
+    const Selection &highlight() const { return m_highlight; }
 
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
@@ -29,6 +36,10 @@ private:
     Region m_region;
     QRectF m_bounds;
     bool m_selected = false;
+    Selection m_highlight;
+    QImage m_subregionMask;
+    QPoint m_maskTopLeft;
+    bool m_silhouetteHandles = false;
 };
 
 } // namespace ts

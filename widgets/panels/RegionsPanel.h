@@ -1,20 +1,32 @@
 #pragma once
 
-// The list of regions: name and visibility, rename in place, delete and
-// reorder. Every edit is a command on the document's undo stack; the list
-// rebuilds itself from the document's changed() signal.
+// The regions: the list (name and visibility; rename in place, add, delete,
+// reorder), the current region's texture and opacity, and its parts — the
+// subregions, the splits with their gap and far side, the normal strokes and
+// the palette placements — selectable both here and on the canvas (through
+// the ToolEnvironment's selection). Every edit is a command on the
+// document's undo stack; the panel rebuilds itself from the document's
+// changed() signal.
 
 #include "Document.h"
+#include "canvas/Selection.h"
 
 #include <QPointer>
 #include <QWidget>
 
+class QComboBox;
+class QLabel;
 class QListWidget;
 class QListWidgetItem;
+class QSpinBox;
 class QToolButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QUndoCommand;
 
 namespace ts {
 
+class ToolEnvironment;
 
 class RegionsPanel : public QWidget
 {
@@ -24,27 +36,59 @@ public:
     explicit RegionsPanel(QWidget *parent = nullptr);
 
     void setDocument(Document *document);
+    /// The shared selection; without one the panel only lists regions.
+    void setEnvironment(ToolEnvironment *environment);
     QString currentRegion() const;
     void setCurrentRegion(const QString &regionId);
     QListWidget *list() const { return m_list; }
+    /// The current region's parts: subregions, splits, strokes, placements.
+    QTreeWidget *parts() const { return m_parts; }
+    QComboBox *textureBox() const { return m_texture; }
+    QSpinBox *opacityBox() const { return m_opacity; }
 
 signals:
     void currentRegionChanged(const QString &regionId);
+    /// The user asked for a new region (the silhouette tool draws it).
+    void addRegionRequested();
+
+protected:
+    void changeEvent(QEvent *event) override;
 
 private:
+    void retranslate();
     void rebuild();
+    void rebuildParts();
+    void updateProperties();
     void onChanged(const ChangeEvent &event);
     void onItemChanged(QListWidgetItem *item);
+    void onSelectionChanged(const Selection &selection);
+    void onPartActivated(QTreeWidgetItem *item);
     void updateButtons();
     void deleteCurrent();
     void moveCurrent(int delta);
+    void deletePart();
+    void push(QUndoCommand *command);
+    void setGap(int split, double gap, int mergeKey);
+    void setFarSide(int split, int side);
+    void setTextureChoice(int index);
+    void setOpacity(int percent);
 
     QPointer<Document> m_document;
+    QPointer<ToolEnvironment> m_env;
     QListWidget *m_list;
+    QToolButton *m_add;
     QToolButton *m_up;
     QToolButton *m_down;
     QToolButton *m_delete;
+    QLabel *m_textureLabel;
+    QComboBox *m_texture;
+    QLabel *m_opacityLabel;
+    QSpinBox *m_opacity;
+    QTreeWidget *m_parts;
+    QToolButton *m_deletePart;
     bool m_rebuilding = false;
+    bool m_pushing = false;
+    int m_opacityKey = -1;
 };
 
 } // namespace ts

@@ -1,0 +1,26 @@
+#pragma once
+
+// What a tool draws over the canvas while the user draws or edits: polylines
+// and handles in image coordinates, drawn with cosmetic pens above the regions.
+
+#include <QColor>
+#include <QPolygonF>
+#include <QString>
+#include <QVector>
+
+namespace ts {
+
+struct PreviewShape {
+    QPolygonF points;           ///< image points
+    QColor color = Qt::white;
+    double width = 2.0;         ///< screen pixels
+    bool closed = false;
+    bool dashed = false;
+    bool handles = false;       ///< a square handle on every point
+    int highlightPoint = -1;    ///< one handle drawn larger
+    QString label;              ///< drawn at the first point
+};
+
+using ToolPreview = QVector<PreviewShape>;
+
+} // namespace ts

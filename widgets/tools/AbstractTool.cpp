@@ -1,0 +1,54 @@
+#include "tools/AbstractTool.h"
+
+#include "canvas/CanvasView.h"
+#include "tools/ToolEnvironment.h"
+
+namespace ts {
+
+AbstractTool::AbstractTool(ToolEnvironment *environment, QObject *parent)
+    : QObject(parent)
+    , m_env(environment)
+{
+}
+
+void AbstractTool::activate()
+{
+    m_active = true;
+    updatePreview();
+}
+
+void AbstractTool::deactivate()
+{
+    m_active = false;
+    if (m_env->canvas())
+        m_env->canvas()->setToolPreview({});
+}
+
+void AbstractTool::mouseDoubleClicked(const ToolMouseEvent &) {}
+
+bool AbstractTool::keyPressed(QKeyEvent *)
+{
+    return false;
+}
+
+void AbstractTool::setStatusHint(const QString &hint)
+{
+    if (m_statusHint == hint)
+        return;
+    m_statusHint = hint;
+    emit statusHintChanged(hint);
+}
+
+void AbstractTool::setCursor(const QCursor &cursor)
+{
+    m_cursor = cursor;
+    emit cursorChanged(cursor);
+}
+
+double AbstractTool::imageDistance(double viewPixels) const
+{
+    const double z = m_env->canvas() ? m_env->canvas()->zoom() : 1.0;
+    return viewPixels / (z > 0 ? z : 1.0);
+}
+
+} // namespace ts

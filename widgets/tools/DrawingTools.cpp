@@ -1,0 +1,632 @@
+#include "tools/DrawingTools.h"
+
+#include "canvas/CanvasView.h"
+#include "canvas/RegionItem.h"
+#include "commands/RegionCommands.h"
+#include "geometry/ArcLength.h"
+#include "geometry/FreehandCleanup.h"
+#include "geometry/RegionStats.h"
+#include "geometry/StrokePixels.h"
+#include "tools/ToolEnvironment.h"
+#include "tools/ToolGeometry.h"
+#include "tools/ToolIcons.h"
+
+#include <QCoreApplication>
+#include <QKeyEvent>
+#include <QLineF>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ts {
+
+namespace {
+
+QString cmd(const char *text)
+{
+    return QCoreApplication::translate("Commands", text);
+}
+
+/// The preview of a polyline being drawn: the points, the rubber band to the
+/// cursor, and for a closed outline the dashed closing edge.
+ToolPreview inputPreview(const PolylineInput &input, const QColor &color, bool closed, const QString &label = {})
+{
+    ToolPreview preview;
+    if (!input.isActive())
+        return preview;
+    PreviewShape line;
+    line.points = toQPolygon(input.points());
+    line.color = color;
+    line.width = 2.5;
+    line.handles = !input.isFreehand();
+    line.label = label;
+    preview << line;
+    if (input.hasHover()) {
+        PreviewShape band;
+        band.points << line.points.last() << input.hover();
+        band.color = color;
+        band.width = 1.5;
+        band.dashed = true;
+        preview << band;
+        if (closed && line.points.size() >= 2) {
+            PreviewShape closing;
+            closing.points << input.hover() << line.points.first();
+            closing.color = QColor(255, 255, 255, 150);
+            closing.width = 1.0;
+            closing.dashed = true;
+            preview << closing;
+        }
+    } else if (closed && input.isFreehand() && line.points.size() >= 2) {
+        PreviewShape closing;
+        closing.points << line.points.last() << line.points.first();
+        closing.color = QColor(255, 255, 255, 150);
+        closing.width = 1.0;
+        closing.dashed = true;
+        preview << closing;
+    }
+    return preview;
+}
+
+Polyline cleaned(const PolylineInput &input, double zoom, bool closed)
+{
+    if (!input.isFreehand())
+        return input.points();
+    FreehandCleanupOptions options;
+    options.tolerance = freehandTolerance(zoom);
+    options.closed = closed;
+    return cleanFreehand(input.points(), options);
+}
+
+double zoomOf(ToolEnvironment *env)
+{
+    return env->canvas() ? env->canvas()->zoom() : 1.0;
+}
+
+/// The region an open stroke is meant for: the current region when the
+/// stroke passes over it, else the topmost visible region it passes over.
+QString regionUnderStroke(ToolEnvironment *env, const Polyline &stroke)
+{
+    auto touches = [&](const QString &id) {
+        const auto grid = env->grid(id);
+        return grid && !strokePixelsInRegion(stroke, *grid).empty();
+    };
+    const QString current = env->currentRegion();
+    if (!current.isEmpty() && touches(current))
+        return current;
+    const auto &regions = env->document()->project().regions;
+    for (auto it = regions.rbegin(); it != regions.rend(); ++it) {
+        const QString id = QString::fromStdString(it->id);
+        if (it->visible && touches(id))
+            return id;
+    }
+    return {};
+}
+
+QString regionName(const Region *r)
+{
+    return r ? QString::fromStdString(r->name.empty() ? r->id : r->name) : QString();
+}
+
+} // namespace
+
+double freehandTolerance(double zoom)
+{
+    // 0.75 screen pixel, kept within 0.5..1 image pixel at ordinary zooms and
+    // never coarser than 2 pixels when zoomed far out.
+    const double z = zoom > 0 ? zoom : 1.0;
+    return std::clamp(0.75 / z, 0.05, 2.0);
+}
+
+// ---------------------------------------------------------------- Silhouette
+
+SilhouetteTool::SilhouetteTool(ToolEnvironment *environment, QObject *parent)
+    : AbstractTool(environment, parent)
+{
+    setShortcut(QKeySequence(Qt::Key_S));
+    setIcon(toolIcon(QStringLiteral("silhouette")));
+    setCursor(Qt::CrossCursor);
+    retranslate();
+}
+
+void SilhouetteTool::retranslate()
+{
+    setName(tr("Silhouette"));
+    if (m_input.isActive() && !m_input.isFreehand())
+        setStatusHint(tr("Silhouette: click the next point; click the first point, double-click or press Enter "
+                         "to close it. Backspace removes a point, Esc cancels."));
+    else
+        setStatusHint(tr("Silhouette: drag around an object to outline it, or click point by point. "
+                         "Drag a point of the selected region to move it."));
+}
+
+void SilhouetteTool::activate()
+{
+    if (env()->canvas())
+        env()->canvas()->setSilhouetteHandlesVisible(true);
+    AbstractTool::activate();
+}
+
+void SilhouetteTool::deactivate()
+{
+    m_input.reset();
+    m_dragPoint = -1;
+    if (env()->canvas())
+        env()->canvas()->setSilhouetteHandlesVisible(false);
+    AbstractTool::deactivate();
+}
+
+int SilhouetteTool::vertexAt(const ToolMouseEvent &event) const
+{
+    const Region *r = env()->currentRegionData();
+    if (!r || !r->visible)
+        return -1;
+    return nearestVertex(r->silhouette, toVec2(event.image), imageDistance(6.0));
+}
+
+void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
+{
+    if (event.button == Qt::RightButton && m_input.isActive()) {
+        m_input.reset();
+        updatePreview();
+        retranslate();
+        return;
+    }
+    if (!m_input.isActive() && event.button == Qt::LeftButton) {
+        const int v = vertexAt(event);
+        if (v >= 0) {
+            m_dragPoint = v;
+            m_dragRegion = env()->currentRegion();
+            m_mergeKey = nextMergeKey();
+            env()->setSelection({m_dragRegion, Selection::Kind::SilhouettePoint, -1, v});
+            return;
+        }
+    }
+    if (m_input.press(event) != PolylineInput::Result::None) {
+        updatePreview();
+        retranslate();
+    }
+    if (m_input.isActive() && env()->canvas() && m_input.points().size() == 1
+        && !env()->canvas()->imageRect().contains(event.image))
+        env()->showMessage(tr("The outline is kept inside the image: points outside it move to its edge."));
+}
+
+void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
+{
+    if (m_dragPoint >= 0) {
+        if (!(event.buttons & Qt::LeftButton))
+            return;
+        const Region *r = env()->document()->region(m_dragRegion);
+        if (!r || m_dragPoint >= static_cast<int>(r->silhouette.size()))
+            return;
+        Polyline silhouette = r->silhouette;
+        silhouette[static_cast<size_t>(m_dragPoint)] =
+            clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
+        env()->push(new SetRegionValue<Polyline>(env()->document(), m_dragRegion, &Region::silhouette,
+                                                 std::move(silhouette), RegionPart::Silhouette,
+                                                 cmd("Move silhouette point"), m_mergeKey));
+        return;
+    }
+    if (!m_input.isActive()) {
+        const bool overPoint = vertexAt(event) >= 0;
+        const QCursor c = overPoint ? QCursor(Qt::SizeAllCursor) : QCursor(Qt::CrossCursor);
+        if (c.shape() != cursor().shape())
+            setCursor(c);
+        return;
+    }
+    if (m_input.move(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void SilhouetteTool::mouseReleased(const ToolMouseEvent &event)
+{
+    if (m_dragPoint >= 0) {
+        if (event.button == Qt::LeftButton)
+            m_dragPoint = -1;
+        return;
+    }
+    if (m_input.release(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+void SilhouetteTool::mouseDoubleClicked(const ToolMouseEvent &event)
+{
+    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+bool SilhouetteTool::keyPressed(QKeyEvent *event)
+{
+    switch (m_input.key(event)) {
+    case PolylineInput::Result::Finished:
+        finish();
+        break;
+    case PolylineInput::Result::Cancelled:
+        m_input.reset();
+        env()->showMessage(tr("Silhouette cancelled."));
+        break;
+    case PolylineInput::Result::Updated:
+        break;
+    case PolylineInput::Result::None:
+        return false;
+    }
+    updatePreview();
+    retranslate();
+    return true;
+}
+
+void SilhouetteTool::finish()
+{
+    Document *doc = env()->document();
+    const bool freehand = m_input.isFreehand();
+    Polyline outline = cleaned(m_input, zoomOf(env()), true);
+    m_input.reset();
+    retranslate();
+    if (!doc || doc->imageWidth() <= 0) {
+        env()->showMessage(tr("Open a photo first (File ▸ New from Image)."));
+        return;
+    }
+    bool clamped = false;
+    outline = clampPolylineToRect(outline, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clamped);
+    // A closing point equal to the first is implicit.
+    while (outline.size() > 3 && length(outline.back() - outline.front()) < 1e-9)
+        outline.pop_back();
+    if (outline.size() < 3 || polygonArea(outline) < 1.0) {
+        env()->showMessage(freehand ? tr("The outline is too small to make a region; drag around the object.")
+                                    : tr("A silhouette needs at least three points around an area."));
+        return;
+    }
+    const Project &project = doc->project();
+    Region region;
+    region.id = uniqueRegionId(project, "region");
+    int n = static_cast<int>(project.regions.size()) + 1;
+    auto nameTaken = [&](const std::string &name) {
+        for (const Region &r : project.regions)
+            if (r.name == name)
+                return true;
+        return false;
+    };
+    std::string name;
+    do
+        name = tr("Region %1").arg(n++).toStdString();
+    while (nameTaken(name));
+    region.name = name;
+    region.silhouette = std::move(outline);
+    const QString id = QString::fromStdString(region.id);
+    auto *command = new QUndoCommand(cmd("Draw silhouette"));
+    new AddRegion(doc, std::move(region), -1, command);
+    env()->push(command);
+    env()->setCurrentRegion(id);
+    const auto grid = env()->grid(id);
+    QString text = tr("Added \"%1\" (%2 pixels). Next: split it (X), place it on a palette, or draw normal "
+                      "strokes (B).")
+                       .arg(QString::fromStdString(name))
+                       .arg(grid ? grid->pixelCount : 0);
+    if (clamped)
+        text = tr("Points outside the image were moved to its edge. ") + text;
+    env()->showMessage(text, 8000);
+}
+
+void SilhouetteTool::updatePreview()
+{
+    if (!isActive() || !env()->canvas())
+        return;
+    ToolPreview preview = inputPreview(m_input, QColor(120, 220, 255), true);
+    if (!preview.isEmpty() && m_input.hasHover()
+        && m_input.nearFirstPoint(env()->canvas()->mapFromScene(m_input.hover())))
+        preview.first().highlightPoint = 0;
+    env()->canvas()->setToolPreview(preview);
+}
+
+// ---------------------------------------------------------------- Split
+
+SplitTool::SplitTool(ToolEnvironment *environment, QObject *parent)
+    : AbstractTool(environment, parent)
+{
+    setShortcut(QKeySequence(Qt::Key_X));
+    setIcon(toolIcon(QStringLiteral("split")));
+    setCursor(Qt::CrossCursor);
+    retranslate();
+}
+
+void SplitTool::retranslate()
+{
+    setName(tr("Split"));
+    setStatusHint(tr("Split: drag a stroke across the region (or click points, Enter to end). "
+                     "Shift-click the side that lies behind to mark it far."));
+}
+
+void SplitTool::deactivate()
+{
+    m_input.reset();
+    AbstractTool::deactivate();
+}
+
+void SplitTool::mousePressed(const ToolMouseEvent &event)
+{
+    if (event.button == Qt::LeftButton && (event.modifiers & Qt::ShiftModifier) && !m_input.isActive()) {
+        markFar(event.image);
+        return;
+    }
+    if (event.button == Qt::RightButton && m_input.isActive()) {
+        m_input.reset();
+        updatePreview();
+        return;
+    }
+    if (m_input.press(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void SplitTool::mouseMoved(const ToolMouseEvent &event)
+{
+    if (m_input.move(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void SplitTool::mouseReleased(const ToolMouseEvent &event)
+{
+    if (m_input.release(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+void SplitTool::mouseDoubleClicked(const ToolMouseEvent &event)
+{
+    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+bool SplitTool::keyPressed(QKeyEvent *event)
+{
+    switch (m_input.key(event)) {
+    case PolylineInput::Result::Finished:
+        finish();
+        break;
+    case PolylineInput::Result::Cancelled:
+        m_input.reset();
+        env()->showMessage(tr("Split cancelled."));
+        break;
+    case PolylineInput::Result::Updated:
+        break;
+    case PolylineInput::Result::None:
+        return false;
+    }
+    updatePreview();
+    return true;
+}
+
+void SplitTool::finish()
+{
+    Document *doc = env()->document();
+    Polyline stroke = cleaned(m_input, zoomOf(env()), false);
+    m_input.reset();
+    if (!doc || doc->imageWidth() <= 0)
+        return;
+    bool clipped = false;
+    stroke = clipPolylineToRect(stroke, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clipped);
+    if (stroke.size() < 2 || polylineLength(stroke) <= 0.0) {
+        env()->showMessage(clipped ? tr("The split lies outside the image.")
+                                   : tr("A split needs a stroke: drag across the region."));
+        return;
+    }
+    const QString id = regionUnderStroke(env(), stroke);
+    const Region *r = doc->region(id);
+    if (!r) {
+        env()->showMessage(tr("The split does not cross any region: draw it across a region's outline."));
+        return;
+    }
+    const int before = env()->grid(id)->subregionCount;
+    std::vector<Split> splits = r->splits;
+    splits.push_back({stroke, 0.0, std::nullopt});
+    const int index = static_cast<int>(splits.size()) - 1;
+    env()->push(edit::setSplits(doc, id, std::move(splits), cmd("Add split")));
+    env()->setSelection({id, Selection::Kind::Split, index, -1});
+    const int after = env()->grid(id)->subregionCount;
+    QString text = after > before
+        ? tr("\"%1\" now has %2 subregions. Set the split's gap in the Regions panel; Shift-click the side "
+             "that lies behind.")
+              .arg(regionName(r))
+              .arg(after)
+        : tr("The split does not cut \"%1\" apart: it makes a crease.").arg(regionName(r));
+    if (clipped)
+        text = tr("The part outside the image was cut off. ") + text;
+    env()->showMessage(text, 8000);
+}
+
+void SplitTool::markFar(const QPointF &p)
+{
+    Document *doc = env()->document();
+    QString id = env()->currentRegion();
+    const Region *r = doc ? doc->region(id) : nullptr;
+    if (!r || r->splits.empty()) {
+        env()->showMessage(tr("Select a region with a split first, then Shift-click its far side."));
+        return;
+    }
+    const auto grid = env()->grid(id);
+    if (!grid || subregionAt(*grid, toVec2(p)) < 0) {
+        env()->showMessage(tr("Shift-click inside the region, on the side of the split that lies behind."));
+        return;
+    }
+    int index = -1;
+    const Selection sel = env()->selection();
+    if (sel.kind == Selection::Kind::Split && sel.index >= 0 && sel.index < static_cast<int>(r->splits.size())) {
+        index = sel.index;
+    } else {
+        double best = 1e300;
+        for (size_t k = 0; k < r->splits.size(); ++k) {
+            const double d = distanceToPolyline(r->splits[k].points, toVec2(p));
+            if (d < best) {
+                best = d;
+                index = static_cast<int>(k);
+            }
+        }
+    }
+    std::vector<Split> splits = r->splits;
+    Split &s = splits[static_cast<size_t>(index)];
+    s.far = Vec2{std::floor(p.x()) + 0.5, std::floor(p.y()) + 0.5};
+    const bool gapSet = s.gap <= 0.0;
+    if (gapSet)
+        s.gap = 10.0;
+    env()->push(new SetRegionValue<std::vector<Split>>(doc, id, &Region::splits, std::move(splits),
+                                                       RegionPart::SplitGaps, cmd("Mark far side")));
+    env()->setSelection({id, Selection::Kind::Split, index, -1});
+    env()->showMessage(gapSet ? tr("Marked the far side of split %1; its gap is now 10 px (change it in the "
+                                   "Regions panel).")
+                                    .arg(index + 1)
+                              : tr("Marked the far side of split %1.").arg(index + 1));
+}
+
+void SplitTool::updatePreview()
+{
+    if (isActive() && env()->canvas())
+        env()->canvas()->setToolPreview(inputPreview(m_input, QColor(255, 170, 60), false));
+}
+
+// ---------------------------------------------------------------- Normal stroke
+
+NormalStrokeTool::NormalStrokeTool(ToolEnvironment *environment, QObject *parent)
+    : AbstractTool(environment, parent)
+{
+    setShortcut(QKeySequence(Qt::Key_B));
+    setIcon(toolIcon(QStringLiteral("stroke")));
+    setCursor(Qt::CrossCursor);
+    connect(environment, &ToolEnvironment::pendingStrokeChanged, this, [this] {
+        retranslate();
+        updatePreview();
+    });
+    retranslate();
+}
+
+void NormalStrokeTool::retranslate()
+{
+    setName(tr("Normal Stroke"));
+    if (env()->pendingStroke())
+        setStatusHint(tr("Normal stroke: now draw its partner on the convex or concave palette, in the same "
+                         "direction. Esc cancels."));
+    else
+        setStatusHint(tr("Normal stroke: draw along the object where you know its shape, then draw the "
+                         "partner path on a palette."));
+}
+
+void NormalStrokeTool::activate()
+{
+    AbstractTool::activate();
+    retranslate();
+}
+
+void NormalStrokeTool::deactivate()
+{
+    m_input.reset();
+    if (env()->pendingStroke())
+        env()->setPendingStroke(std::nullopt);
+    AbstractTool::deactivate();
+}
+
+void NormalStrokeTool::mousePressed(const ToolMouseEvent &event)
+{
+    if (event.button == Qt::RightButton && m_input.isActive()) {
+        m_input.reset();
+        updatePreview();
+        return;
+    }
+    if (m_input.press(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void NormalStrokeTool::mouseMoved(const ToolMouseEvent &event)
+{
+    if (m_input.move(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void NormalStrokeTool::mouseReleased(const ToolMouseEvent &event)
+{
+    if (m_input.release(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+void NormalStrokeTool::mouseDoubleClicked(const ToolMouseEvent &event)
+{
+    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+bool NormalStrokeTool::keyPressed(QKeyEvent *event)
+{
+    if (!m_input.isActive() && event->key() == Qt::Key_Escape && env()->pendingStroke()) {
+        env()->setPendingStroke(std::nullopt);
+        env()->showMessage(tr("Normal stroke cancelled."));
+        return true;
+    }
+    switch (m_input.key(event)) {
+    case PolylineInput::Result::Finished:
+        finish();
+        break;
+    case PolylineInput::Result::Cancelled:
+        m_input.reset();
+        env()->showMessage(tr("Normal stroke cancelled."));
+        break;
+    case PolylineInput::Result::Updated:
+        break;
+    case PolylineInput::Result::None:
+        return false;
+    }
+    updatePreview();
+    return true;
+}
+
+void NormalStrokeTool::finish()
+{
+    Document *doc = env()->document();
+    Polyline stroke = cleaned(m_input, zoomOf(env()), false);
+    m_input.reset();
+    if (!doc || doc->imageWidth() <= 0)
+        return;
+    bool clipped = false;
+    stroke = clipPolylineToRect(stroke, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clipped);
+    if (stroke.size() < 2 || polylineLength(stroke) <= 0.0) {
+        env()->showMessage(clipped ? tr("The stroke lies outside the image.")
+                                   : tr("Drag to draw a normal stroke over a region."));
+        return;
+    }
+    const QString id = regionUnderStroke(env(), stroke);
+    if (id.isEmpty()) {
+        env()->showMessage(tr("The stroke does not pass over any region: draw normal strokes inside a "
+                              "region's outline."));
+        return;
+    }
+    if (id != env()->currentRegion())
+        env()->setCurrentRegion(id);
+    env()->setPendingStroke(PendingStroke{id, std::move(stroke)});
+    env()->showMessage(clipped ? tr("The part outside the image was cut off. Now draw its partner on a palette.")
+                               : tr("Now draw its partner on the convex or concave palette (Esc cancels)."),
+                       8000);
+}
+
+void NormalStrokeTool::updatePreview()
+{
+    if (!isActive() || !env()->canvas())
+        return;
+    const Region *r = env()->currentRegionData();
+    const int next = r ? static_cast<int>(r->strokes.size()) : 0;
+    const QColor color = RegionItem::strokeColor(next);
+    ToolPreview preview = inputPreview(m_input, color, false, QString::number(next + 1));
+    if (const auto &pending = env()->pendingStroke(); pending && !m_input.isActive()) {
+        const Region *pr = env()->document()->region(pending->region);
+        const int n = pr ? static_cast<int>(pr->strokes.size()) : 0;
+        PreviewShape shape;
+        shape.points = toQPolygon(pending->canvas);
+        shape.color = RegionItem::strokeColor(n);
+        shape.width = 3.0;
+        shape.dashed = true;
+        shape.label = tr("%1 → palette").arg(n + 1);
+        preview << shape;
+    }
+    env()->canvas()->setToolPreview(preview);
+}
+
+} // namespace ts

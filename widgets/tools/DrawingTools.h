@@ -1,0 +1,103 @@
+#pragma once
+
+// The drawing tools of the canvas:
+//   SilhouetteTool (S): a region's outline, freehand or point by point; its
+//                       points are dragged afterwards to edit it;
+//   SplitTool (X):      a splitting stroke across the current region;
+//                       Shift-click a side to mark it as the far one;
+//   NormalStrokeTool (B): a normal stroke on the canvas, whose partner path
+//                       is then drawn on a shape palette.
+
+#include "tools/AbstractTool.h"
+#include "tools/PolylineInput.h"
+
+namespace ts {
+
+struct Region;
+
+/// Tolerance of freehand cleanup at the canvas's zoom: ~0.75 screen pixel.
+double freehandTolerance(double zoom);
+
+class SilhouetteTool : public AbstractTool
+{
+    Q_OBJECT
+
+public:
+    explicit SilhouetteTool(ToolEnvironment *environment, QObject *parent = nullptr);
+    QString id() const override { return QStringLiteral("silhouette"); }
+
+    void activate() override;
+    void deactivate() override;
+    void mousePressed(const ToolMouseEvent &event) override;
+    void mouseMoved(const ToolMouseEvent &event) override;
+    void mouseReleased(const ToolMouseEvent &event) override;
+    void mouseDoubleClicked(const ToolMouseEvent &event) override;
+    bool keyPressed(QKeyEvent *event) override;
+    void retranslate() override;
+
+protected:
+    void updatePreview() override;
+
+private:
+    void finish();
+    int vertexAt(const ToolMouseEvent &event) const;
+
+    PolylineInput m_input{true};
+    int m_dragPoint = -1;
+    int m_mergeKey = -1;
+    QString m_dragRegion;
+};
+
+class SplitTool : public AbstractTool
+{
+    Q_OBJECT
+
+public:
+    explicit SplitTool(ToolEnvironment *environment, QObject *parent = nullptr);
+    QString id() const override { return QStringLiteral("split"); }
+
+    void mousePressed(const ToolMouseEvent &event) override;
+    void mouseMoved(const ToolMouseEvent &event) override;
+    void mouseReleased(const ToolMouseEvent &event) override;
+    void mouseDoubleClicked(const ToolMouseEvent &event) override;
+    bool keyPressed(QKeyEvent *event) override;
+    void deactivate() override;
+    void retranslate() override;
+
+protected:
+    void updatePreview() override;
+
+private:
+    void finish();
+    void markFar(const QPointF &p);
+
+    PolylineInput m_input{false};
+};
+
+class NormalStrokeTool : public AbstractTool
+{
+    Q_OBJECT
+
+public:
+    explicit NormalStrokeTool(ToolEnvironment *environment, QObject *parent = nullptr);
+    QString id() const override { return QStringLiteral("stroke"); }
+
+    void activate() override;
+    void deactivate() override;
+    void mousePressed(const ToolMouseEvent &event) override;
+    void mouseMoved(const ToolMouseEvent &event) override;
+    void mouseReleased(const ToolMouseEvent &event) override;
+    void mouseDoubleClicked(const ToolMouseEvent &event) override;
+    bool keyPressed(QKeyEvent *event) override;
+    void retranslate() override;
+
+protected:
+    void updatePreview() override;
+
+private:
+    void finish();
+
+    PolylineInput m_input{false};
+};
+
+} // namespace ts

@@ -1,0 +1,157 @@
+#include "tools/ToolEnvironment.h"
+
+#include "geometry/RegionStats.h"
+
+#include <QUndoStack>
+
+namespace ts {
+
+ToolEnvironment::ToolEnvironment(QObject *parent)
+    : QObject(parent)
+{
+}
+
+void ToolEnvironment::setDocument(Document *document)
+{
+    if (m_document)
+        disconnect(m_document, nullptr, this, nullptr);
+    m_document = document;
+    m_grids.clear();
+    m_pending.reset();
+    if (m_document)
+        connect(m_document, &Document::changed, this, &ToolEnvironment::onDocumentChanged);
+    setSelection({});
+    emit pendingStrokeChanged();
+    emit documentChanged(ChangeEvent{});
+}
+
+void ToolEnvironment::push(QUndoCommand *command)
+{
+    if (m_document)
+        m_document->undoStack()->push(command);
+    else
+        delete command;
+}
+
+const Region *ToolEnvironment::currentRegionData() const
+{
+    return m_document && !m_selection.region.isEmpty() ? m_document->region(m_selection.region) : nullptr;
+}
+
+void ToolEnvironment::setSelection(const Selection &selection)
+{
+    Selection s = selection;
+    if (s.region.isEmpty() || !m_document || !m_document->region(s.region))
+        s = {};
+    if (s == m_selection)
+        return;
+    m_selection = s;
+    emit selectionChanged(m_selection);
+}
+
+void ToolEnvironment::setCurrentRegion(const QString &regionId)
+{
+    if (regionId == m_selection.region && !regionId.isEmpty())
+        return;
+    setSelection(Selection::ofRegion(regionId));
+}
+
+std::shared_ptr<const RegionGrid> ToolEnvironment::grid(const QString &regionId)
+{
+    const Region *r = m_document ? m_document->region(regionId) : nullptr;
+    if (!r)
+        return nullptr;
+    auto it = m_grids.find(regionId);
+    if (it != m_grids.end() && it->silhouette == r->silhouette && it->splits.size() == r->splits.size()) {
+        bool same = true;
+        for (size_t k = 0; k < r->splits.size() && same; ++k)
+            same = it->splits[k].points == r->splits[k].points;
+        if (same)
+            return it->grid;
+    }
+    CachedGrid cached{r->silhouette, r->splits,
+                      std::make_shared<const RegionGrid>(
+                          buildRegionGrid(*r, m_document->imageWidth(), m_document->imageHeight()))};
+    m_grids.insert(regionId, cached);
+    return cached.grid;
+}
+
+QString ToolEnvironment::regionAt(const QPointF &p)
+{
+    if (!m_document)
+        return {};
+    const auto &regions = m_document->project().regions;
+    for (auto it = regions.rbegin(); it != regions.rend(); ++it) {
+        if (!it->visible)
+            continue;
+        const QString id = QString::fromStdString(it->id);
+        const auto g = grid(id);
+        if (g && subregionAt(*g, {p.x(), p.y()}) >= 0)
+            return id;
+    }
+    return {};
+}
+
+void ToolEnvironment::setPendingStroke(std::optional<PendingStroke> stroke)
+{
+    m_pending = std::move(stroke);
+    emit pendingStrokeChanged();
+}
+
+void ToolEnvironment::showMessage(const QString &text, int timeoutMs)
+{
+    emit message(text, timeoutMs);
+}
+
+void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
+{
+    switch (event.type) {
+    case ChangeEvent::Type::Reset:
+        m_grids.clear();
+        m_pending.reset();
+        emit pendingStrokeChanged();
+        setSelection({});
+        break;
+    case ChangeEvent::Type::RegionRemoved:
+        m_grids.remove(event.regionId);
+        if (m_pending && m_pending->region == event.regionId) {
+            m_pending.reset();
+            emit pendingStrokeChanged();
+        }
+        if (m_selection.region == event.regionId)
+            setSelection({});
+        break;
+    case ChangeEvent::Type::RegionChanged: {
+        // A part that no longer exists (an undone stroke, a deleted point) is deselected.
+        const Region *r = m_document->region(event.regionId);
+        if (r && m_selection.region == event.regionId) {
+            Selection s = m_selection;
+            const int n = s.index;
+            if (s.kind == Selection::Kind::Stroke && n >= static_cast<int>(r->strokes.size()))
+                s = Selection::ofRegion(s.region);
+            else if (s.kind == Selection::Kind::Split && n >= static_cast<int>(r->splits.size()))
+                s = Selection::ofRegion(s.region);
+            else if (s.kind == Selection::Kind::SilhouettePoint && s.point >= static_cast<int>(r->silhouette.size()))
+                s = Selection::ofRegion(s.region);
+            else if (s.kind == Selection::Kind::Subregion && (event.parts & (RegionPart::Silhouette | RegionPart::Splits))) {
+                const auto g = grid(s.region);
+                if (!g || s.index >= g->subregionCount)
+                    s = Selection::ofRegion(s.region);
+            }
+            if (s.kind == Selection::Kind::Stroke && s.point >= 0
+                && s.point >= static_cast<int>(r->strokes[static_cast<size_t>(s.index)].canvas.size()))
+                s.point = -1;
+            if (s.kind == Selection::Kind::Split && s.point >= 0
+                && s.point >= static_cast<int>(r->splits[static_cast<size_t>(s.index)].points.size()))
+                s.point = -1;
+            setSelection(s);
+        }
+        break;
+    }
+    default:
+        break;
+    }
+    emit documentChanged(event);
+}
+
+} // namespace ts

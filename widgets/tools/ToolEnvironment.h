@@ -1,0 +1,93 @@
+#pragma once
+
+// The narrow environment the tools, the shape palettes and the regions panel
+// share (KolourPaint's "environment" facade): the document, the canvas, the
+// selection, the normal stroke waiting for its palette partner, region grids
+// computed on demand, and a way to show a message. It never knows the main window.
+
+#include "Document.h"
+#include "canvas/Selection.h"
+#include "geometry/RegionGrid.h"
+
+#include <QHash>
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+#include <optional>
+
+class QUndoCommand;
+
+namespace ts {
+
+class CanvasView;
+
+/// A canvas stroke drawn with the normal stroke tool, waiting for its partner path.
+struct PendingStroke {
+    QString region;
+    Polyline canvas;
+};
+
+class ToolEnvironment : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit ToolEnvironment(QObject *parent = nullptr);
+
+    void setDocument(Document *document);
+    Document *document() const { return m_document; }
+    void setCanvas(CanvasView *canvas) { m_canvas = canvas; }
+    CanvasView *canvas() const { return m_canvas; }
+
+    /// Pushes a command on the document's undo stack (takes ownership).
+    void push(QUndoCommand *command);
+
+    Selection selection() const { return m_selection; }
+    QString currentRegion() const { return m_selection.region; }
+    const Region *currentRegionData() const;
+    void setSelection(const Selection &selection);
+    void setCurrentRegion(const QString &regionId);
+
+    /// The grid of a region (mask, links, subregions) for its current
+    /// silhouette and splits, computed when first asked and cached. Null for
+    /// an unknown region.
+    std::shared_ptr<const RegionGrid> grid(const QString &regionId);
+    /// The topmost visible region whose mask holds image point p, or empty.
+    QString regionAt(const QPointF &p);
+
+    const std::optional<PendingStroke> &pendingStroke() const { return m_pending; }
+    void setPendingStroke(std::optional<PendingStroke> stroke);
+
+    /// One placement for all subregions (null seed) rather than one per subregion.
+    bool placeForAllSubregions() const { return m_placeForAll; }
+    void setPlaceForAllSubregions(bool all) { m_placeForAll = all; }
+
+    /// A message for the status bar (timeout in ms, 0: until replaced).
+    void showMessage(const QString &message, int timeoutMs = 4000);
+
+signals:
+    void selectionChanged(const ts::Selection &selection);
+    void pendingStrokeChanged();
+    /// Forwarded from the document (after the environment updated itself).
+    void documentChanged(const ts::ChangeEvent &event);
+    void message(const QString &message, int timeoutMs);
+
+private:
+    void onDocumentChanged(const ChangeEvent &event);
+
+    struct CachedGrid {
+        Polyline silhouette;
+        std::vector<Split> splits;
+        std::shared_ptr<const RegionGrid> grid;
+    };
+
+    QPointer<Document> m_document;
+    CanvasView *m_canvas = nullptr;   // outlives the environment (both belong to the window)
+    Selection m_selection;
+    std::optional<PendingStroke> m_pending;
+    QHash<QString, CachedGrid> m_grids;
+    bool m_placeForAll = false;
+};
+
+} // namespace ts
