@@ -2,6 +2,7 @@
 # the link least-squares solver shared with core/uv. Eigen only in .cpp files.
 target_sources(texsketch_core PRIVATE
     DepthMap.h
+    detail/LargeBuffer.h
     DepthIntegration.h DepthIntegration.cpp
     EstimateDepth.h EstimateDepth.cpp
     LinkPoissonSolver.h LinkPoissonSolver.cpp

@@ -221,10 +221,9 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
             sys.wRight[k] = grid.linkRight[k] ? 1.0f : 0.0f;
             sys.wDown[k] = grid.linkDown[k] ? 1.0f : 0.0f;
         }
-        sys.anchor.assign(n, 0.0f);
         for (int m : middles)
             if (m >= 0)
-                sys.anchor[static_cast<size_t>(m)] = 1.0f;
+                sys.anchorPixels.push_back(m);
         sys.active = grid.inside;
         const std::vector<double> rhs = linkRhs(sys, oR, oD);
         std::vector<double> x;

@@ -1,5 +1,7 @@
 #include "depth/LinkPoissonSolver.h"
 
+#include "depth/detail/LargeBuffer.h"
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -19,47 +21,51 @@ double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// Row-major floats with P zeros before and after, so the kernels can read
+/// k +- 1 and k +- w without boundary branches.
+struct PaddedArray {
+    detail::LargeVector<float> v;
+    std::ptrdiff_t pad = 0;
+
+    void init(size_t n, std::ptrdiff_t p)
+    {
+        pad = p;
+        v.assign(n + 2 * static_cast<size_t>(p), 0.0f);
+    }
+    float &operator[](size_t k) { return v[static_cast<size_t>(pad) + k]; }
+    float operator[](size_t k) const { return v[static_cast<size_t>(pad) + k]; }
+    float *base() { return v.data() + pad; }
+    const float *base() const { return v.data() + pad; }
+};
+
 /// One level: a weighted 5-point graph Laplacian plus a diagonal anchor.
-/// wR, wD, diag are the plain row-major arrays the setup works on; the
-/// kernels use padded copies (P = w + 1 zeros before and after), so that
-/// k +- 1 and k +- w are always valid and the loops have no boundary branches
-/// (weights at the last column / row and in the padding are 0).
+/// Weights are padded by P = w + 1 (weights at the last column / row and in
+/// the padding are 0), as is the iterate.
 struct Level {
     int w = 0, h = 0;
-    std::vector<float> wR, wD, diag;   // diag = anchor + sum of incident link weights; 0 = inactive
-    std::vector<float> wRp, wDp;       // padded weights
-    std::vector<float> invDiag;        // 1 / diag, 0 where inactive
-    std::vector<float> xp;             // padded iterate (float: it is only a preconditioner)
-    std::vector<float> b, r;
+    PaddedArray wR, wD;                // link weights
+    detail::LargeVector<float> diag;   // anchor + sum of incident link weights; 0 = inactive
+    detail::LargeVector<float> invDiag; // 1 / diag, 0 where inactive
+    PaddedArray xv;                    // iterate (float: it is only a preconditioner)
+    detail::LargeVector<float> b, r;
     long long active = 0;
 
     size_t size() const { return static_cast<size_t>(w) * static_cast<size_t>(h); }
     std::ptrdiff_t pad() const { return static_cast<std::ptrdiff_t>(w) + 1; }
-    float *x() { return xp.data() + pad(); }
-    const float *wr() const { return wRp.data() + pad(); }
-    const float *wd() const { return wDp.data() + pad(); }
+    float *x() { return xv.base(); }
+    const float *wr() const { return wR.base(); }
+    const float *wd() const { return wD.base(); }
 
     void finish()
     {
-        const size_t n = size(), P = static_cast<size_t>(pad());
-        wRp.assign(n + 2 * P, 0.0f);
-        wDp.assign(n + 2 * P, 0.0f);
-        std::copy(wR.begin(), wR.end(), wRp.begin() + static_cast<std::ptrdiff_t>(P));
-        std::copy(wD.begin(), wD.end(), wDp.begin() + static_cast<std::ptrdiff_t>(P));
-        for (int j = 0; j < h; ++j) {   // the last column never links to the next row
-            wRp[P + static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(w - 1)] = 0.0f;
-        }
-        for (int i = 0; i < w; ++i)
-            wDp[P + static_cast<size_t>(h - 1) * static_cast<size_t>(w) + static_cast<size_t>(i)] = 0.0f;
+        const size_t n = size();
         invDiag.assign(n, 0.0f);
         for (size_t k = 0; k < n; ++k)
             if (diag[k] != 0.0f)
                 invDiag[k] = 1.0f / diag[k];
-        xp.assign(n + 2 * P, 0.0f);
+        xv.init(n, pad());
         b.assign(n, 0.0f);
         r.assign(n, 0.0f);
-        std::vector<float>().swap(wR);
-        std::vector<float>().swap(wD);
     }
 };
 
@@ -123,7 +129,7 @@ struct LinkPoissonSolver::Impl {
     Eigen::VectorXd coarseRhs, coarseSol;
     bool coarseOk = false;
     double setupSeconds = 0.0;
-    std::vector<double> r, z, p, q;   // CG workspace
+    detail::LargeVector<double> r, p, q;   // CG workspace
 
     void build(const LinkLaplacian &s);
     void vcycle(size_t l);
@@ -137,8 +143,8 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
     L0.w = s.width;
     L0.h = s.height;
     const size_t n = L0.size();
-    L0.wR.assign(n, 0.0f);
-    L0.wD.assign(n, 0.0f);
+    L0.wR.init(n, L0.pad());
+    L0.wD.init(n, L0.pad());
     L0.diag.assign(n, 0.0f);
     auto isActive = [&](size_t k) { return !s.active.empty() && s.active[k] != 0; };
     for (int j = 0; j < L0.h; ++j) {
@@ -157,7 +163,7 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(L0.w) + static_cast<size_t>(i);
             if (!isActive(k))
                 continue;
-            float dg = s.anchor.empty() ? 0.0f : std::max(0.0f, s.anchor[k]);
+            float dg = s.anchor.size() == n ? std::max(0.0f, s.anchor[k]) : 0.0f;
             dg += L0.wR[k] + L0.wD[k];
             if (i > 0) dg += L0.wR[k - 1];
             if (j > 0) dg += L0.wD[k - static_cast<size_t>(L0.w)];
@@ -166,6 +172,14 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
             L0.diag[k] = dg;
             if (dg > 0.0f)
                 ++L0.active;
+        }
+    }
+    for (int k : s.anchorPixels) {
+        const size_t kk = static_cast<size_t>(k);
+        if (k >= 0 && kk < n && isActive(kk)) {
+            if (L0.diag[kk] == 0.0f)
+                ++L0.active;
+            L0.diag[kk] += 1.0f;
         }
     }
     levels.push_back(std::move(L0));
@@ -177,8 +191,8 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
         C.w = (F.w + 1) / 2;
         C.h = (F.h + 1) / 2;
         const size_t nc = C.size();
-        C.wR.assign(nc, 0.0f);
-        C.wD.assign(nc, 0.0f);
+        C.wR.init(nc, C.pad());
+        C.wD.init(nc, C.pad());
         std::vector<float> sumDiag(nc, 0.0f), internal(nc, 0.0f);
         std::vector<std::uint8_t> act(nc, 0);
         for (int j = 0; j < F.h; ++j) {
@@ -264,7 +278,7 @@ void LinkPoissonSolver::Impl::vcycle(size_t l)
     float *x = L.x();
     if (l + 1 == levels.size()) {
         if (!coarseOk) {
-            std::fill(L.xp.begin(), L.xp.end(), 0.0f);
+            std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
             for (int s = 0; s < 4; ++s) {
                 gaussSeidelForward(L);
                 gaussSeidelBackward(L);
@@ -279,7 +293,7 @@ void LinkPoissonSolver::Impl::vcycle(size_t l)
             x[k] = coarseIndex[k] >= 0 ? static_cast<float>(coarseSol[coarseIndex[k]]) : 0.0f;
         return;
     }
-    std::fill(L.xp.begin(), L.xp.end(), 0.0f);
+    std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
     for (int s = 0; s < options.smoothingSweeps; ++s)
         gaussSeidelForward(L);
     residual(L);
@@ -337,9 +351,10 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     const size_t P = static_cast<size_t>(L0.pad());
     if (x.size() != n)
         x.assign(n, 0.0);
-    auto &r = d->r, &z = d->z, &pp = d->p, &q = d->q;
+    // CG vectors; the preconditioned residual z is read straight from the
+    // multigrid's float iterate (z = zScale * L0.x()), saving one array.
+    auto &r = d->r, &pp = d->p, &q = d->q;
     r.assign(n, 0.0);
-    z.assign(n, 0.0);
     pp.assign(n + 2 * P, 0.0);   // padded, as applyLevel reads neighbours
     q.assign(n, 0.0);
     double *p = pp.data() + P;
@@ -367,6 +382,8 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         r[k] = dg[k] == 0.0f ? 0.0 : rhs[k] - q[k];
         rnorm2 += r[k] * r[k];
     }
+    double zScale = 1.0;
+    const float *z = L0.x();
     auto precondition = [&]() {
         // Scale to keep the float workspace well inside its range.
         const double scale = std::sqrt(rnorm2 / static_cast<double>(std::max<long long>(1, L0.active)));
@@ -374,9 +391,7 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         for (size_t k = 0; k < n; ++k)
             L0.b[k] = static_cast<float>(r[k] * inv);
         d->vcycle(0);
-        const float *x0 = L0.x();
-        for (size_t k = 0; k < n; ++k)
-            z[k] = static_cast<double>(x0[k]) * scale;
+        zScale = scale;
     };
     double rel = std::sqrt(rnorm2) / bnorm;
     int it = 0;
@@ -384,8 +399,8 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
         precondition();
         double rz = 0.0;
         for (size_t k = 0; k < n; ++k) {
-            p[k] = z[k];
-            rz += r[k] * z[k];
+            p[k] = zScale * z[k];
+            rz += r[k] * p[k];
         }
         while (it < d->options.maxIterations) {
             applyLevel(L0, p, q.data());
@@ -408,11 +423,11 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
             precondition();
             double rzNew = 0.0;
             for (size_t k = 0; k < n; ++k)
-                rzNew += r[k] * z[k];
+                rzNew += r[k] * (zScale * z[k]);
             const double beta = rzNew / rz;
             rz = rzNew;
             for (size_t k = 0; k < n; ++k)
-                p[k] = z[k] + beta * p[k];
+                p[k] = zScale * z[k] + beta * p[k];
         }
     }
     st.iterations = it;

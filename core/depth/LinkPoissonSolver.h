@@ -47,7 +47,8 @@ struct LinkLaplacian {
     int width = 0, height = 0;
     std::vector<float> wRight;          ///< weight of the link to the right neighbour; last column ignored
     std::vector<float> wDown;           ///< weight of the link to the lower neighbour; last row ignored
-    std::vector<float> anchor;          ///< >= 0; empty means all 0
+    std::vector<float> anchor;          ///< >= 0, width * height; empty means all 0
+    std::vector<int> anchorPixels;      ///< more anchors, of weight 1, by grid index (cheaper than a dense `anchor`)
     std::vector<std::uint8_t> active;   ///< 1 = unknown; links touching an inactive pixel are ignored
 };
 

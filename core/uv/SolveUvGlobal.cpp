@@ -54,8 +54,7 @@ SurfaceCoords solveUvGlobal(const UvLinks &L, Vec2 pinImage, const UvGlobalOptio
         sys.wRight[k] = L.right[k] ? 1.0f : 0.0f;
         sys.wDown[k] = L.down[k] ? 1.0f : 0.0f;
     }
-    sys.anchor.assign(n, 0.0f);
-    sys.anchor[pin] = 1.0f;
+    sys.anchorPixels = {static_cast<int>(pin)};
     sys.active = out.valid;
     LinkPoissonSolver solver(sys, options.solver);
 
