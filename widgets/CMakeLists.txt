@@ -5,7 +5,7 @@ target_include_directories(texsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texsketch_widgets PUBLIC texsketch_document Qt6::Widgets)
 set_target_properties(texsketch_widgets PROPERTIES AUTOMOC ON)
 
-foreach(part canvas panels palette tools display)
+foreach(part canvas panels palette tools display textures)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

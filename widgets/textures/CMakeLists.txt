@@ -1,0 +1,2 @@
+target_sources(texsketch_widgets PRIVATE
+    TexturePanel.h TexturePanel.cpp)

@@ -1,0 +1,354 @@
+#include "textures/TexturePanel.h"
+
+#include "commands/RegionCommands.h"
+#include "commands/TextureCommands.h"
+#include "depth/DepthIntegration.h"
+#include "geometry/RegionGrid.h"
+#include "image/ImageIO.h"
+#include "render/SampleTextures.h"
+
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QMimeData>
+#include <QPainter>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace ts {
+
+namespace {
+
+constexpr int kIdRole = Qt::UserRole + 1;
+constexpr int kSampleRole = Qt::UserRole + 2;
+constexpr int kThumb = 72;
+constexpr int kSampleSize = 512;
+
+/// 8-bit RGBA QImage of any ImageBuffer, for thumbnails.
+QImage toQImage(const ImageBuffer &img)
+{
+    QImage out(img.width(), img.height(), QImage::Format_RGBA8888);
+    const int c = img.channels();
+    for (int y = 0; y < img.height(); ++y) {
+        uchar *dst = out.scanLine(y);
+        for (int x = 0; x < img.width(); ++x) {
+            auto v = [&](int ch) { return static_cast<uchar>(std::clamp(img.valueAt(x, y, ch), 0.0f, 1.0f) * 255.0f + 0.5f); };
+            const uchar r = v(0), g = c >= 3 ? v(1) : r, b = c >= 3 ? v(2) : r;
+            const uchar a = (c == 4) ? v(3) : (c == 2 ? v(1) : 255);
+            dst[4 * x] = r;
+            dst[4 * x + 1] = g;
+            dst[4 * x + 2] = b;
+            dst[4 * x + 3] = a;
+        }
+    }
+    return out;
+}
+
+QIcon thumbnailIcon(const ImageBuffer &img)
+{
+    // Sample a square from the top-left so the texture's scale shows.
+    const int side = std::min({img.width(), img.height(), 256});
+    ImageBuffer crop(side, side, img.channels(), img.type());
+    for (int y = 0; y < side; ++y)
+        std::copy_n(img.line(y), crop.bytesPerLine(), crop.line(y));
+    QPixmap pm = QPixmap::fromImage(toQImage(crop).scaled(kThumb, kThumb, Qt::IgnoreAspectRatio, Qt::SmoothTransformation));
+    QPainter p(&pm);
+    p.setPen(QColor(0, 0, 0, 90));
+    p.drawRect(pm.rect().adjusted(0, 0, -1, -1));
+    return QIcon(pm);
+}
+
+/// A texture id from a file name, unique in the project.
+std::string uniqueTextureId(const Project &project, const QString &stem)
+{
+    std::string base;
+    for (QChar ch : stem.toLower()) {
+        if ((ch >= QLatin1Char('a') && ch <= QLatin1Char('z')) || (ch >= QLatin1Char('0') && ch <= QLatin1Char('9')))
+            base += static_cast<char>(ch.unicode());
+        else if (!base.empty() && base.back() != '-')
+            base += '-';
+    }
+    while (!base.empty() && base.back() == '-')
+        base.pop_back();
+    if (base.empty())
+        base = "texture";
+    if (base.size() > 48)
+        base.resize(48);
+    std::string id = base;
+    for (int n = 2; project.textures.count(id); ++n)
+        id = base + "-" + std::to_string(n);
+    return id;
+}
+
+/// An entry path not used by any image of the project.
+std::string uniqueEntryPath(const ProjectFile &file, const std::string &id, const std::string &suffix)
+{
+    std::string path = "textures/" + id + "." + suffix;
+    for (int n = 2; file.images.count(path); ++n)
+        path = "textures/" + id + "-" + std::to_string(n) + "." + suffix;
+    return path;
+}
+
+class TextureList : public QListWidget
+{
+public:
+    using QListWidget::QListWidget;
+
+protected:
+    QMimeData *mimeData(const QList<QListWidgetItem *> &items) const override
+    {
+        if (items.isEmpty())
+            return nullptr;
+        auto *data = new QMimeData;
+        data->setData(QString::fromLatin1(TexturePanel::kMimeType), items.first()->data(kIdRole).toString().toUtf8());
+        return data;
+    }
+    QStringList mimeTypes() const override { return {QString::fromLatin1(TexturePanel::kMimeType)}; }
+};
+
+} // namespace
+
+TexturePanel::TexturePanel(QWidget *parent)
+    : QWidget(parent)
+    , m_list(new TextureList(this))
+    , m_import(new QPushButton(tr("Import…"), this))
+    , m_use(new QPushButton(tr("Use"), this))
+    , m_remove(new QPushButton(tr("Remove"), this))
+{
+    setObjectName(QStringLiteral("texturePanel"));
+    m_list->setObjectName(QStringLiteral("textureList"));
+    m_list->setViewMode(QListView::IconMode);
+    m_list->setIconSize(QSize(kThumb, kThumb));
+    m_list->setGridSize(QSize(kThumb + 24, kThumb + 30));
+    m_list->setResizeMode(QListView::Adjust);
+    m_list->setMovement(QListView::Static);
+    m_list->setDragEnabled(true);
+    m_list->setDragDropMode(QAbstractItemView::DragOnly);
+    m_list->setWordWrap(true);
+    m_use->setToolTip(tr("Paste the selected texture on the selected region"));
+    m_import->setToolTip(tr("Add an image file as a texture"));
+    m_remove->setToolTip(tr("Remove the texture from the project (only when no region uses it)"));
+
+    auto *buttons = new QHBoxLayout;
+    buttons->setContentsMargins(0, 0, 0, 0);
+    buttons->addWidget(m_import);
+    buttons->addStretch();
+    buttons->addWidget(m_remove);
+    buttons->addWidget(m_use);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_list);
+    layout->addLayout(buttons);
+
+    connect(m_import, &QPushButton::clicked, this, &TexturePanel::importDialog);
+    connect(m_use, &QPushButton::clicked, this, &TexturePanel::useSelected);
+    connect(m_remove, &QPushButton::clicked, this, &TexturePanel::removeSelected);
+    connect(m_list, &QListWidget::itemDoubleClicked, this, &TexturePanel::useSelected);
+    connect(m_list, &QListWidget::currentItemChanged, this, [this] {
+        const QListWidgetItem *item = m_list->currentItem();
+        m_remove->setEnabled(item && !item->data(kSampleRole).toBool());
+        m_use->setEnabled(item && !m_currentRegion.isEmpty());
+    });
+    rebuild();
+}
+
+void TexturePanel::setDocument(Document *document)
+{
+    if (m_document)
+        disconnect(m_document, nullptr, this, nullptr);
+    m_document = document;
+    if (m_document)
+        connect(m_document, &Document::changed, this, [this](const ChangeEvent &e) {
+            if (e.type == ChangeEvent::Type::TexturesChanged || e.type == ChangeEvent::Type::Reset)
+                rebuild();
+        });
+    rebuild();
+}
+
+void TexturePanel::setCurrentRegion(const QString &regionId)
+{
+    m_currentRegion = regionId;
+    m_use->setEnabled(m_list->currentItem() && !regionId.isEmpty());
+}
+
+void TexturePanel::rebuild()
+{
+    const QString current = selectedId();
+    m_list->clear();
+    if (m_document) {
+        const ProjectFile &file = m_document->projectFile();
+        for (const auto &[id, path] : file.project.textures) {
+            auto it = file.images.find(path);
+            if (it == file.images.end() || !it->second.pixels)
+                continue;
+            auto *item = new QListWidgetItem(thumbnailIcon(*it->second.pixels), QString::fromStdString(id));
+            item->setData(kIdRole, QString::fromStdString(id));
+            item->setToolTip(tr("%1 (%2 × %3)").arg(QString::fromStdString(path)).arg(it->second.pixels->width()).arg(it->second.pixels->height()));
+            m_list->addItem(item);
+        }
+    }
+    // The samples the project does not hold yet.
+    static const std::vector<std::pair<SampleTexture, QIcon>> samples = [] {
+        std::vector<std::pair<SampleTexture, QIcon>> s;
+        for (SampleTexture kind : allSampleTextures())
+            s.emplace_back(kind, thumbnailIcon(generateSampleTexture(kind, 128, 128)));
+        return s;
+    }();
+    for (const auto &[kind, icon] : samples) {
+        const QString id = QString::fromLatin1(sampleTextureId(kind));
+        if (m_document && m_document->project().textures.count(id.toStdString()))
+            continue;
+        auto *item = new QListWidgetItem(icon, id);
+        item->setData(kIdRole, id);
+        item->setData(kSampleRole, true);
+        item->setToolTip(tr("Built-in sample: %1").arg(id));
+        m_list->addItem(item);
+    }
+    for (int row = 0; row < m_list->count(); ++row)
+        if (m_list->item(row)->data(kIdRole).toString() == current)
+            m_list->setCurrentRow(row);
+    m_remove->setEnabled(m_list->currentItem() && !m_list->currentItem()->data(kSampleRole).toBool());
+    m_use->setEnabled(m_list->currentItem() && !m_currentRegion.isEmpty());
+}
+
+QString TexturePanel::selectedId() const
+{
+    const QListWidgetItem *item = m_list->currentItem();
+    return item ? item->data(kIdRole).toString() : QString();
+}
+
+QString TexturePanel::importFile(const QString &path, QString *error)
+{
+    if (!m_document || m_document->imageWidth() == 0) {
+        *error = tr("Open a photo first.");
+        return {};
+    }
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = tr("\"%1\": %2").arg(path, f.errorString());
+        return {};
+    }
+    if (f.size() > (1LL << 30)) {
+        *error = tr("\"%1\": the file is larger than 1 GiB").arg(path);
+        return {};
+    }
+    const QByteArray data = f.readAll();
+    auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
+    QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix.isEmpty())
+        suffix = QStringLiteral("png");
+    ImageResult decoded = decodeImage(*bytes, "texture." + suffix.toStdString());
+    if (!decoded) {
+        *error = tr("\"%1\": %2").arg(path, QString::fromStdString(decoded.error));
+        return {};
+    }
+    const std::string id = uniqueTextureId(m_document->project(), QFileInfo(path).completeBaseName());
+    EncodedImage image;
+    image.bytes = std::move(bytes);
+    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    m_document->undoStack()->push(new AddTexture(m_document, id, uniqueEntryPath(m_document->projectFile(), id, suffix.toStdString()),
+                                                 std::move(image)));
+    return QString::fromStdString(id);
+}
+
+bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error)
+{
+    const Region *region = m_document ? m_document->region(regionId) : nullptr;
+    if (!region) {
+        *error = tr("Select a region first: draw a silhouette around an object.");
+        return false;
+    }
+    const RegionGrid grid = buildRegionGrid(*region, m_document->imageWidth(), m_document->imageHeight());
+    if (grid.pixelCount == 0) {
+        *error = tr("The region has no pixels inside the image.");
+        return false;
+    }
+    Vec2 pin;
+    if (pinImage) {
+        pin = {pinImage->x(), pinImage->y()};
+        const int i = static_cast<int>(std::floor(pin.x)) - grid.x0;
+        const int j = static_cast<int>(std::floor(pin.y)) - grid.y0;
+        if (!grid.isInside(i, j)) {
+            *error = tr("Drop the texture inside the region.");
+            return false;
+        }
+    } else {
+        const int k = subregionMiddlePixels(grid).front();
+        pin = {grid.x0 + k % grid.width + 0.5, grid.y0 + k / grid.width + 0.5};
+    }
+
+    const std::string id = textureId.toStdString();
+    const bool inProject = m_document->project().textures.count(id) > 0;
+    const auto kind = sampleTextureFromId(id);
+    if (!inProject && !kind) {
+        *error = tr("There is no texture \"%1\".").arg(textureId);
+        return false;
+    }
+    QUndoStack *stack = m_document->undoStack();
+    stack->beginMacro(QCoreApplication::translate("Commands", "Paste texture"));
+    if (!inProject) {
+        ImageBuffer img = generateSampleTexture(*kind, kSampleSize, kSampleSize);
+        auto bytes = std::make_shared<std::vector<std::uint8_t>>();
+        encodeImage(img, "texture.png", *bytes);
+        EncodedImage image;
+        image.bytes = std::move(bytes);
+        image.pixels = std::make_shared<const ImageBuffer>(std::move(img));
+        stack->push(new AddTexture(m_document, id, uniqueEntryPath(m_document->projectFile(), id, "png"), std::move(image)));
+    }
+    TextureBinding binding = region->texture.value_or(TextureBinding{});
+    binding.id = id;
+    binding.pinImage = pin;
+    if (!region->texture) {
+        binding.pinTexture = {0, 0};
+        binding.scale = 1.0;
+        binding.rotation = 0.0;
+        binding.wrap = TextureWrap::Repeat;
+    }
+    stack->push(edit::setTexture(m_document, regionId, binding, QCoreApplication::translate("Commands", "Paste texture")));
+    stack->endMacro();
+    return true;
+}
+
+void TexturePanel::importDialog()
+{
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        this, tr("Import Textures"), QString(),
+        tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.exr *.bmp *.webp *.tga *.hdr);;All files (*)"));
+    for (const QString &path : paths) {
+        QString error;
+        if (importFile(path, &error).isEmpty())
+            emit message(tr("Could not import the texture. %1").arg(error));
+    }
+}
+
+void TexturePanel::useSelected()
+{
+    const QString id = selectedId();
+    if (id.isEmpty())
+        return;
+    QString error;
+    if (!useTexture(id, m_currentRegion, nullptr, &error))
+        emit message(error);
+}
+
+void TexturePanel::removeSelected()
+{
+    const QString id = selectedId();
+    if (!m_document || id.isEmpty())
+        return;
+    const Project &p = m_document->project();
+    const bool used = std::any_of(p.regions.begin(), p.regions.end(),
+                                  [&](const Region &r) { return r.texture && r.texture->id == id.toStdString(); });
+    if (used) {
+        emit message(tr("The texture \"%1\" is in use; paste another texture on its regions first.").arg(id));
+        return;
+    }
+    m_document->undoStack()->push(new RemoveTexture(m_document, id.toStdString()));
+}
+
+} // namespace ts

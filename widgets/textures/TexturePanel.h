@@ -1,0 +1,60 @@
+#pragma once
+
+// The texture library: the project's textures and the built-in samples
+// (regular, near-regular, irregular), as thumbnails. Import adds any image
+// OpenImageIO reads; "Use" (or a double-click, or dragging a thumbnail onto
+// a region) pastes a texture on a region, pinned at the region's middle.
+// Every change is a command on the document's undo stack.
+
+#include "Document.h"
+
+#include <QPointer>
+#include <QWidget>
+
+class QListWidget;
+class QListWidgetItem;
+class QPushButton;
+
+namespace ts {
+
+class TexturePanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    /// MIME type of a dragged thumbnail; the data is the texture id (UTF-8).
+    static constexpr const char *kMimeType = "application/x-texsketch-texture";
+
+    explicit TexturePanel(QWidget *parent = nullptr);
+
+    void setDocument(Document *document);
+    /// The region "Use" pastes on.
+    void setCurrentRegion(const QString &regionId);
+    QListWidget *list() const { return m_list; }
+
+    /// Imports an image file as a texture; returns its id, or empty with *error set.
+    QString importFile(const QString &path, QString *error);
+    /// Pastes texture `textureId` (a project texture or a sample id) on a
+    /// region, pinned at `pinImage`, or at the region's middle when null.
+    /// One undo entry. Returns false with *error set when it cannot.
+    bool useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error);
+
+signals:
+    void message(const QString &text);
+
+private:
+    void rebuild();
+    void importDialog();
+    void useSelected();
+    void removeSelected();
+    QString selectedId() const;
+
+    QPointer<Document> m_document;
+    QString m_currentRegion;
+    QListWidget *m_list;
+    QPushButton *m_import;
+    QPushButton *m_use;
+    QPushButton *m_remove;
+};
+
+} // namespace ts
