@@ -66,11 +66,15 @@ const std::uint8_t *encode8Table()
 
 } // namespace
 
-std::uint8_t linearToSrgb8(float l)
+const std::uint8_t *linearToSrgb8Table()
 {
     static const std::uint8_t *table = encode8Table();
-    const float x = std::clamp(l, 0.0f, 1.0f) * kSteps + 0.5f;
-    return table[static_cast<int>(x)];
+    return table;
+}
+
+std::uint8_t linearToSrgb8(float l)
+{
+    return linearToSrgb8(linearToSrgb8Table(), l);
 }
 
 std::uint16_t linearToSrgb16(float l)

@@ -27,6 +27,14 @@ const float *srgb16ToLinearTable();   ///< 65536 entries
 /// 16-bit-indexed table; the result differs from the exact rounding by at
 /// most 1 code, and decoding then encoding any 8-bit code gives it back.
 std::uint8_t linearToSrgb8(float l);
+/// The table behind linearToSrgb8: index round(clamp(l, 0, 1) * 65535).
+const std::uint8_t *linearToSrgb8Table();
+inline std::uint8_t linearToSrgb8(const std::uint8_t *table, float l)
+{
+    l = l < 0.0f ? 0.0f : (l > 1.0f ? 1.0f : l);
+    return table[static_cast<int>(l * 65535.0f + 0.5f)];
+}
+
 /// Linear light to a 16-bit sRGB code, exact formula, rounded to nearest.
 std::uint16_t linearToSrgb16(float l);
 

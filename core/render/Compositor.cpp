@@ -48,7 +48,7 @@ struct WorkArea {
     std::vector<std::uint8_t> touched;
 
     explicit WorkArea(const PixelRect &r)
-        : rect(r), rgba(4 * static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height), 0.0f),
+        : rect(r), rgba(4 * static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height)),
           touched(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height), 0)
     {
     }
@@ -66,6 +66,16 @@ void decodePixel(const ImageBuffer &img, int x, int y, float *o)
     const bool hasAlpha = nc == 2 || nc == 4;
     const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
     float v[4] = {0, 0, 0, 1};
+    if (img.type() == PixelType::UInt8 && nc >= 3) {
+        const std::uint8_t *p = img.line(y) + k;
+        static const float *lut8 = srgb8ToLinearTable();
+        const float a = nc == 4 ? p[3] * (1.0f / 255.0f) : 1.0f;
+        o[0] = lut8[p[0]] * a;
+        o[1] = lut8[p[1]] * a;
+        o[2] = lut8[p[2]] * a;
+        o[3] = a;
+        return;
+    }
     switch (img.type()) {
     case PixelType::UInt8: {
         const std::uint8_t *p = img.line(y) + k;
@@ -121,6 +131,16 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
     }
     const bool hasAlpha = nc == 2 || nc == 4;
     const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+    static const std::uint8_t *enc8 = linearToSrgb8Table();
+    if (img.type() == PixelType::UInt8 && nc >= 3) {
+        std::uint8_t *p = img.line(y) + k;
+        p[0] = linearToSrgb8(enc8, v[0]);
+        p[1] = linearToSrgb8(enc8, v[1]);
+        p[2] = linearToSrgb8(enc8, v[2]);
+        if (nc == 4)
+            p[3] = static_cast<std::uint8_t>(v[3] * 255.0f + 0.5f);
+        return;
+    }
     switch (img.type()) {
     case PixelType::UInt8: {
         std::uint8_t *p = img.line(y) + k;
@@ -206,11 +226,40 @@ inline bool fetchUv(const RegionUvMap &uv, int x, int y, float *st, float *jac)
     return false;
 }
 
+/// The Jacobian at uv pixel (i, j) (which has uv, st = its value) from its
+/// neighbours: per axis the one-sided difference of smaller magnitude among
+/// the neighbours with uv (a jump across a split or the edge is ignored).
+/// `row` points at row j of uv.st; rows above/below may be null.
+TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const float *down, int i, int width,
+                                       float s, float t, float *jac)
+{
+    auto pick = [&](const float *minus, const float *plus, float *out) {
+        float best = -1.0f;
+        out[0] = out[1] = 0.0f;
+        if (minus && !std::isnan(minus[0]) && !std::isnan(minus[1])) {
+            out[0] = s - minus[0];
+            out[1] = t - minus[1];
+            best = out[0] * out[0] + out[1] * out[1];
+        }
+        if (plus && !std::isnan(plus[0]) && !std::isnan(plus[1])) {
+            const float ds = plus[0] - s, dt = plus[1] - t;
+            const float m = ds * ds + dt * dt;
+            if (best < 0.0f || m < best) {
+                out[0] = ds;
+                out[1] = dt;
+            }
+        }
+    };
+    pick(i > 0 ? row + 2 * (i - 1) : nullptr, i + 1 < width ? row + 2 * (i + 1) : nullptr, jac);
+    pick(up ? up + 2 * i : nullptr, down ? down + 2 * i : nullptr, jac + 2);
+}
+
 /// Composites one layer into the work area. `initFrom`: the base image to
 /// decode a pixel from when first touched, or null (transparent start).
 /// `opacity` overrides the layer's.
-void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
-                    const SampleOptions &sampling)
+template <TextureFilter F>
+void compositeLayerWith(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
+                        const SampleOptions &sampling)
 {
     const RegionCoverage &cov = *layer.coverage;
     const RegionUvMap &uv = *layer.uv;
@@ -221,50 +270,64 @@ void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, con
     const UvAffine &A = layer.transform;
     const float a = static_cast<float>(A.a), b = static_cast<float>(A.b), c = static_cast<float>(A.c),
                 d = static_cast<float>(A.d), e = static_cast<float>(A.e), f = static_cast<float>(A.f);
-    const bool identity = A.isIdentity();
     const LightingMap *light = layer.shading > 0.0f ? layer.lighting : nullptr;
     const float shading = std::clamp(layer.shading, 0.0f, 1.0f);
+    const bool haveJacobian = !uv.jacobian.empty();
+    const std::size_t uvStride = 2 * static_cast<std::size_t>(uv.width);
 
     for (int y = r.y; y < r.y + r.height; ++y) {
-        const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width);
+        const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
+        const int uj = y - uv.y0;
+        const bool uvRowInside = uj >= 0 && uj < uv.height;
+        const float *stRow = uvRowInside ? uv.st.data() + static_cast<std::size_t>(uj) * uvStride : nullptr;
+        const float *stUp = uvRowInside && uj > 0 ? stRow - uvStride : nullptr;
+        const float *stDown = uvRowInside && uj + 1 < uv.height ? stRow + uvStride : nullptr;
+        const float *lightRow = nullptr;
+        if (light && y >= light->y0 && y < light->y0 + light->height)
+            lightRow = light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
+        float *wRow = work.rgba.data() + 4 * work.index(r.x, y) - 4 * static_cast<std::size_t>(r.x);
+        std::uint8_t *tRow = work.touched.data() + work.index(r.x, y) - static_cast<std::size_t>(r.x);
         for (int x = r.x; x < r.x + r.width; ++x) {
-            const float cv = covRow[x - cov.x0];
+            const float cv = covRow[x];
             if (!(cv > 0.0f))
                 continue;
             float st[2], jac[4];
-            if (!fetchUv(uv, x, y, st, jac))
+            const int ui = x - uv.x0;
+            const float *p = (stRow && ui >= 0 && ui < uv.width) ? stRow + 2 * ui : nullptr;
+            if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
+                st[0] = p[0];
+                st[1] = p[1];
+                if (haveJacobian)
+                    std::memcpy(jac, uv.jacobian.data() + 4 * uv.index(ui, uj), sizeof jac);
+                else
+                    jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
+            } else if (!fetchUv(uv, x, y, st, jac)) {
                 continue;
-            if (!identity) {
-                const float s2 = a * st[0] + b * st[1] + e;
-                const float t2 = c * st[0] + d * st[1] + f;
-                st[0] = s2;
-                st[1] = t2;
-                const float j0 = a * jac[0] + b * jac[1], j1 = c * jac[0] + d * jac[1];
-                const float j2 = a * jac[2] + b * jac[3], j3 = c * jac[2] + d * jac[3];
-                jac[0] = j0;
-                jac[1] = j1;
-                jac[2] = j2;
-                jac[3] = j3;
             }
-            if (!std::isfinite(st[0]) || !std::isfinite(st[1]))
+            const float s2 = a * st[0] + b * st[1] + e;
+            const float t2 = c * st[0] + d * st[1] + f;
+            const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
+                                 c * jac[2] + d * jac[3]};
+            if (!std::isfinite(s2) || !std::isfinite(t2))
                 continue;
-            detail::Vec4 col = detail::sampleFiltered(tex, st[0], st[1], jac, layer.wrap, sampling);
+            const detail::Vec4 col = detail::sampleWith<F>(tex, s2, t2, tj, layer.wrap, sampling);
             float gain = 1.0f;
-            if (light) {
-                const int li = x - light->x0, lj = y - light->y0;
-                if (li >= 0 && lj >= 0 && li < light->width && lj < light->height)
-                    gain = 1.0f - shading + shading * light->at(li, lj);
+            if (lightRow) {
+                const int li = x - light->x0;
+                if (li >= 0 && li < light->width)
+                    gain = 1.0f - shading + shading * lightRow[li];
             }
             const float k = std::min(cv, 1.0f) * opacity;
             float t[4];
             col.store(t);
             const float alpha = k * t[3];
-            const std::size_t idx = work.index(x, y);
-            float *w = work.rgba.data() + 4 * idx;
-            if (!work.touched[idx]) {
+            float *w = wRow + 4 * static_cast<std::size_t>(x);
+            if (!tRow[x]) {
                 if (initFrom)
                     decodePixel(*initFrom, x, y, w);
-                work.touched[idx] = 1;
+                else
+                    w[0] = w[1] = w[2] = w[3] = 0.0f;
+                tRow[x] = 1;
             }
             const float keep = 1.0f - alpha;
             const float kg = k * gain;
@@ -273,6 +336,17 @@ void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, con
             w[2] = w[2] * keep + kg * t[2];
             w[3] = w[3] * keep + alpha;
         }
+    }
+}
+
+void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
+                    const SampleOptions &sampling)
+{
+    switch (sampling.filter) {
+    case TextureFilter::Nearest: compositeLayerWith<TextureFilter::Nearest>(work, layer, opacity, initFrom, sampling); break;
+    case TextureFilter::Bilinear: compositeLayerWith<TextureFilter::Bilinear>(work, layer, opacity, initFrom, sampling); break;
+    case TextureFilter::Trilinear: compositeLayerWith<TextureFilter::Trilinear>(work, layer, opacity, initFrom, sampling); break;
+    case TextureFilter::Anisotropic: compositeLayerWith<TextureFilter::Anisotropic>(work, layer, opacity, initFrom, sampling); break;
     }
 }
 

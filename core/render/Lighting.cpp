@@ -12,6 +12,11 @@ namespace ts {
 float linearLuminance(const ImageBuffer &base, int x, int y)
 {
     const int nc = base.channels();
+    if (base.type() == PixelType::UInt8) {
+        static const float *lut = srgb8ToLinearTable();
+        const std::uint8_t *p = base.line(y) + static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+        return nc <= 2 ? lut[p[0]] : 0.2126f * lut[p[0]] + 0.7152f * lut[p[1]] + 0.0722f * lut[p[2]];
+    }
     auto lin = [&](int c) {
         const float v = base.valueAt(x, y, c);
         return base.type() == PixelType::Float32 ? v : srgbToLinear(v);

@@ -15,6 +15,12 @@
 #include <emmintrin.h>
 #endif
 
+#if defined(__GNUC__)
+#define TS_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define TS_ALWAYS_INLINE inline
+#endif
+
 namespace ts::detail {
 
 #if defined(__SSE2__)
@@ -90,7 +96,7 @@ inline int wrapOne(int i, int n, TextureWrap wrap)
 
 /// Bilinear lookup in one level at level-texel coordinates (u, v); texel
 /// centres are at half-integers.
-inline Vec4 bilinear(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+TS_ALWAYS_INLINE Vec4 bilinear(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
 {
     const float x = u - 0.5f, y = v - 0.5f;
     const int ix = floorToInt(x), iy = floorToInt(y);
@@ -125,7 +131,7 @@ inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wr
 }
 
 /// Bilinear in level floor(lod) and floor(lod) + 1, blended; s, t in texture pixels.
-inline Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, TextureWrap wrap)
+TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, TextureWrap wrap)
 {
     const int last = tex.levelCount() - 1;
     if (lod <= 0.0f) {
@@ -149,7 +155,7 @@ inline Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, Textur
 
 /// Wraps s into one period of the texture (repeat: [0, w), mirror: [0, 2w)),
 /// so later arithmetic keeps its precision. Clamp leaves it.
-inline float wrapCoordinate(float s, int n, TextureWrap wrap)
+TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
 {
     if (wrap == TextureWrap::Clamp)
         return s;
@@ -160,27 +166,19 @@ inline float wrapCoordinate(float s, int n, TextureWrap wrap)
     return w < period ? w : 0.0f;
 }
 
-/// The filtered lookup of TextureSampler.h. j = ds/dx, dt/dx, ds/dy, dt/dy.
-inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
-                           const SampleOptions &opt)
+TS_ALWAYS_INLINE Vec4 sampleTrilinear(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
+                                       const SampleOptions &opt)
 {
-    s = wrapCoordinate(s, tex.width(), wrap);
-    t = wrapCoordinate(t, tex.height(), wrap);
-    switch (opt.filter) {
-    case TextureFilter::Nearest:
-        return nearest(tex.level(0), s, t, wrap);
-    case TextureFilter::Bilinear:
-        return bilinear(tex.level(0), s, t, wrap);
-    case TextureFilter::Trilinear: {
-        const float lx = j[0] * j[0] + j[1] * j[1];
-        const float ly = j[2] * j[2] + j[3] * j[3];
-        const float m = std::max(lx, ly);
-        const float lod = m > 0.0f ? 0.5f * fastLog2(m) + opt.lodBias : opt.lodBias;
-        return trilinear(tex, s, t, lod, wrap);
-    }
-    case TextureFilter::Anisotropic:
-        break;
-    }
+    const float lx = j[0] * j[0] + j[1] * j[1];
+    const float ly = j[2] * j[2] + j[3] * j[3];
+    const float m = std::max(lx, ly);
+    const float lod = m > 0.0f ? 0.5f * fastLog2(m) + opt.lodBias : opt.lodBias;
+    return trilinear(tex, s, t, lod, wrap);
+}
+
+inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
+                              const SampleOptions &opt)
+{
     // Footprint ellipse: M = J J^T = [a b; b c] in texture space.
     const float a = j[0] * j[0] + j[2] * j[2];
     const float b = j[0] * j[1] + j[2] * j[3];
@@ -226,6 +224,37 @@ inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float 
     for (int k = 0; k < n; ++k, ps += dx, pt += dy)
         acc = acc + trilinear(tex, ps, pt, lod, wrap);
     return acc * (1.0f / static_cast<float>(n));
+}
+
+/// The filtered lookup of TextureSampler.h with the filter fixed at compile
+/// time (the compositor's inner loop). j = ds/dx, dt/dx, ds/dy, dt/dy.
+template <TextureFilter F>
+TS_ALWAYS_INLINE Vec4 sampleWith(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
+                                 const SampleOptions &opt)
+{
+    s = wrapCoordinate(s, tex.width(), wrap);
+    t = wrapCoordinate(t, tex.height(), wrap);
+    if constexpr (F == TextureFilter::Nearest)
+        return nearest(tex.level(0), s, t, wrap);
+    else if constexpr (F == TextureFilter::Bilinear)
+        return bilinear(tex.level(0), s, t, wrap);
+    else if constexpr (F == TextureFilter::Trilinear)
+        return sampleTrilinear(tex, s, t, j, wrap, opt);
+    else
+        return sampleAnisotropic(tex, s, t, j, wrap, opt);
+}
+
+/// The filtered lookup of TextureSampler.h, filter chosen at run time.
+inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
+                           const SampleOptions &opt)
+{
+    switch (opt.filter) {
+    case TextureFilter::Nearest: return sampleWith<TextureFilter::Nearest>(tex, s, t, j, wrap, opt);
+    case TextureFilter::Bilinear: return sampleWith<TextureFilter::Bilinear>(tex, s, t, j, wrap, opt);
+    case TextureFilter::Trilinear: return sampleWith<TextureFilter::Trilinear>(tex, s, t, j, wrap, opt);
+    case TextureFilter::Anisotropic: break;
+    }
+    return sampleWith<TextureFilter::Anisotropic>(tex, s, t, j, wrap, opt);
 }
 
 } // namespace ts::detail
