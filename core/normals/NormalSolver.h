@@ -90,6 +90,9 @@ public:
     NormalSolver(const NormalSolver &) = delete;
     NormalSolver &operator=(const NormalSolver &) = delete;
 
+    /// Changing the energy options (weights, formulation) drops the assembled
+    /// system: call setConstraints again before solve(), which otherwise
+    /// solves with no constraints (a flat field).
     void setOptions(const NormalSolverOptions &options);
     const NormalSolverOptions &options() const;
     void setGrid(const RegionGrid &grid);
