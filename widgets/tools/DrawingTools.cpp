@@ -181,7 +181,10 @@ void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
             return;
         }
     }
-    if (m_input.press(event) != PolylineInput::Result::None) {
+    const PolylineInput::Result result = m_input.press(event);
+    if (result == PolylineInput::Result::Finished)
+        finish();
+    if (result != PolylineInput::Result::None) {
         updatePreview();
         retranslate();
     }
@@ -354,7 +357,10 @@ void SplitTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         return;
     }
-    if (m_input.press(event) != PolylineInput::Result::None)
+    const PolylineInput::Result result = m_input.press(event);
+    if (result == PolylineInput::Result::Finished)
+        finish();
+    if (result != PolylineInput::Result::None)
         updatePreview();
 }
 
@@ -531,7 +537,10 @@ void NormalStrokeTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         return;
     }
-    if (m_input.press(event) != PolylineInput::Result::None)
+    const PolylineInput::Result result = m_input.press(event);
+    if (result == PolylineInput::Result::Finished)
+        finish();
+    if (result != PolylineInput::Result::None)
         updatePreview();
 }
 

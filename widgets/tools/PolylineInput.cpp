@@ -86,6 +86,9 @@ PolylineInput::Result PolylineInput::doubleClick(const ToolMouseEvent &e)
 {
     if (e.button != Qt::LeftButton || !isActive() || !m_clicking)
         return Result::None;
+    // Two quick clicks at different places are two points, not a double-click.
+    if (QLineF(e.view, m_lastView).length() > kDragThreshold)
+        return press(e);
     // The first click of the double-click already added its point.
     m_ignoreRelease = true;
     m_buttonDown = false;

@@ -1,0 +1,131 @@
+#pragma once
+
+// Drives the editor window as a user does: tool actions, mouse drags on the
+// canvas (at the view points of image points) and on the shape palettes.
+
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+#include "canvas/CanvasView.h"
+#include "palette/PalettePanel.h"
+#include "palette/ShapePalettes.h"
+#include "tools/ToolEnvironment.h"
+
+#include <QAction>
+#include <QImage>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace ts::test {
+
+struct Sketching : ::testing::Test {
+    static void SetUpTestSuite()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+    }
+
+    QTemporaryDir dir;
+    MainWindow window;
+    QStringList errors;
+
+    Sketching()
+    {
+        window.setErrorSink([this](const QString &m) { errors << m; });
+        window.setSavePrompt([](const QString &) { return 0x00800000; /* QMessageBox::Discard */ });
+        window.resize(1400, 900);
+        window.show();
+        (void)QTest::qWaitForWindowExposed(&window);
+    }
+
+    /// A generated photo: a lit ball on a gradient.
+    QString makePhoto(int w = 200, int h = 150)
+    {
+        QImage img(w, h, QImage::Format_RGB32);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double dx = x - 100, dy = y - 75;
+                const int shade = dx * dx + dy * dy < 1600 ? 200 - int(std::hypot(dx + 15, dy + 15) * 2) : 60 + y / 3;
+                img.setPixel(x, y, qRgb(std::clamp(shade, 0, 255), std::clamp(shade - 20, 0, 255), 90));
+            }
+        const QString path = dir.filePath(QStringLiteral("photo.png"));
+        img.save(path);
+        return path;
+    }
+
+    CanvasView *canvas() const { return window.canvas(); }
+    Document *doc() const { return window.document(); }
+    ToolEnvironment *env() const { return window.findChild<ToolEnvironment *>(); }
+    ShapePalettes *palettes() const { return window.findChild<ShapePalettes *>(); }
+    QUndoStack *stack() const { return doc()->undoStack(); }
+    const Project &project() const { return doc()->project(); }
+
+    void useTool(const QString &id)
+    {
+        QAction *a = window.findChild<QAction *>(QStringLiteral("tool_") + id);
+        ASSERT_NE(a, nullptr) << id.toStdString();
+        a->trigger();
+    }
+
+    QPoint view(QPointF image) const { return canvas()->mapFromScene(image); }
+
+    /// A drag on the canvas through image points.
+    void dragCanvas(const std::vector<QPointF> &points, Qt::KeyboardModifiers mods = {})
+    {
+        QWidget *vp = canvas()->viewport();
+        QTest::mousePress(vp, Qt::LeftButton, mods, view(points.front()));
+        for (size_t k = 1; k < points.size(); ++k)
+            QTest::mouseMove(vp, view(points[k]));
+        QTest::mouseRelease(vp, Qt::LeftButton, mods, view(points.back()));
+    }
+    void clickCanvas(QPointF p, Qt::KeyboardModifiers mods = {})
+    {
+        QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, mods, view(p));
+    }
+
+    QPoint paletteView(PaletteKind kind, Vec2 uv) const { return palettes()->toWidget(kind, uv).toPoint(); }
+    void dragPalette(PaletteKind kind, const std::vector<Vec2> &uvs)
+    {
+        QTest::mousePress(palettes(), Qt::LeftButton, {}, paletteView(kind, uvs.front()));
+        for (size_t k = 1; k < uvs.size(); ++k)
+            QTest::mouseMove(palettes(), paletteView(kind, uvs[k]));
+        QTest::mouseRelease(palettes(), Qt::LeftButton, {}, paletteView(kind, uvs.back()));
+    }
+
+    static std::vector<QPointF> circle(QPointF c, double r, int n)
+    {
+        std::vector<QPointF> pts;
+        for (int k = 0; k <= n; ++k) {
+            const double a = 2 * M_PI * k / n;
+            pts.push_back(c + QPointF(r * std::cos(a), r * std::sin(a)));
+        }
+        return pts;
+    }
+    static std::vector<QPointF> line(QPointF a, QPointF b, int n)
+    {
+        std::vector<QPointF> pts;
+        for (int k = 0; k <= n; ++k)
+            pts.push_back(a + (b - a) * (double(k) / n));
+        return pts;
+    }
+    static std::vector<Vec2> paletteLine(Vec2 a, Vec2 b, int n)
+    {
+        std::vector<Vec2> pts;
+        for (int k = 0; k <= n; ++k)
+            pts.push_back(a + (double(k) / n) * (b - a));
+        return pts;
+    }
+};
+
+/// Largest distance from the points of `line` to the segment a-b.
+double maxDistanceToSegment(const Polyline &line, Vec2 a, Vec2 b);
+
+} // namespace ts::test
