@@ -297,10 +297,13 @@ void compositeLayerWith(WorkArea &work, const RegionLayer &layer, float opacity,
             if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
                 st[0] = p[0];
                 st[1] = p[1];
-                if (haveJacobian)
+                if constexpr (F == TextureFilter::Nearest || F == TextureFilter::Bilinear) {
+                    jac[0] = jac[1] = jac[2] = jac[3] = 0.0f;   // level 0 only: no footprint needed
+                } else if (haveJacobian) {
                     std::memcpy(jac, uv.jacobian.data() + 4 * uv.index(ui, uj), sizeof jac);
-                else
+                } else {
                     jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
+                }
             } else if (!fetchUv(uv, x, y, st, jac)) {
                 continue;
             }

@@ -1,5 +1,6 @@
 #include "render/RegionInputs.h"
 
+#include <algorithm>
 #include <numbers>
 
 namespace ts {
@@ -16,6 +17,40 @@ UvAffine textureTransform(double pinTextureS, double pinTextureT, double scale, 
     a.e = pinTextureS;
     a.f = pinTextureT;
     return a;
+}
+
+void computeUvJacobian(RegionUvMap &uv)
+{
+    const std::size_t n = static_cast<std::size_t>(uv.width) * static_cast<std::size_t>(std::max(0, uv.height));
+    uv.jacobian.assign(4 * n, 0.0f);
+    auto valid = [&](int i, int j) { return uv.hasUv(i, j); };
+    for (int j = 0; j < uv.height; ++j)
+        for (int i = 0; i < uv.width; ++i) {
+            if (!valid(i, j))
+                continue;
+            const std::size_t k = uv.index(i, j);
+            const float s = uv.st[2 * k], t = uv.st[2 * k + 1];
+            float *out = uv.jacobian.data() + 4 * k;
+            // Per axis, the one-sided difference of smaller magnitude.
+            for (int axis = 0; axis < 2; ++axis) {
+                const int di = axis == 0 ? 1 : 0, dj = axis == 0 ? 0 : 1;
+                float best = -1.0f;
+                for (int sgn = -1; sgn <= 1; sgn += 2) {
+                    const int ni = i + sgn * di, nj = j + sgn * dj;
+                    if (!valid(ni, nj))
+                        continue;
+                    const std::size_t q = uv.index(ni, nj);
+                    const float ds = (uv.st[2 * q] - s) * static_cast<float>(sgn);
+                    const float dt = (uv.st[2 * q + 1] - t) * static_cast<float>(sgn);
+                    const float m = ds * ds + dt * dt;
+                    if (best < 0.0f || m < best) {
+                        best = m;
+                        out[2 * axis] = ds;
+                        out[2 * axis + 1] = dt;
+                    }
+                }
+            }
+        }
 }
 
 } // namespace ts

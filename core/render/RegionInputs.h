@@ -41,6 +41,12 @@ struct RegionUvMap {
     }
 };
 
+/// Fills `uv.jacobian` from the neighbours (the rule above). The worker calls
+/// it once per uv solve: a texture drag changes only the UvAffine, which the
+/// compositor applies to st and J on the fly, so the stored Jacobian stays
+/// valid and each frame skips ~40 % of the work of computing it.
+void computeUvJacobian(RegionUvMap &uv);
+
 /// Anti-aliased coverage (alpha of the region's edge) over a rectangle of
 /// image pixels, row-major floats in [0, 1]. Same layout as
 /// geometry/SilhouetteCoverage.h's CoverageMap. Usually the uv map's rectangle

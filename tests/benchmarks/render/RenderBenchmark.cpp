@@ -65,7 +65,8 @@ struct Scene {
     ImageBuffer base;
     ImageBuffer textureImage;
     MipTexture texture;
-    RegionUvMap uv;
+    RegionUvMap uv;            // with its Jacobian, as the worker keeps it
+    RegionUvMap uvNoJacobian;  // the same without: the compositor takes it from neighbours
     RegionCoverage coverage;
     LightingMap lighting;
     cv::Mat mapXY;       // CV_32FC2 for cv::remap
@@ -116,6 +117,8 @@ Scene makeScene(double megapixels)
         s.coverage.alpha[static_cast<size_t>(k) * n + n - 1] = 0.5f;
     }
     s.lighting = estimateLighting(s.base, s.coverage);
+    s.uvNoJacobian = s.uv;
+    computeUvJacobian(s.uv);   // once per uv solve, as the worker does
     s.textureMat = cv::Mat(512, 512, CV_8UC3, s.textureImage.data());
     return s;
 }
@@ -153,6 +156,17 @@ void run(Scene &s, int repeats, const char *label)
     const Timing bilinear = composite(TextureFilter::Bilinear, 0.0f);
     const Timing trilinearShaded = composite(TextureFilter::Trilinear, 0.6f);
     const Timing anisoShaded = composite(TextureFilter::Anisotropic, 0.6f);
+    const Timing jacobian = measure(std::max(3, repeats / 3), [&] {
+        RegionUvMap copy = s.uvNoJacobian;
+        computeUvJacobian(copy);
+    });
+    Timing trilinearNoJacobian;
+    {
+        RegionLayer layer{&s.texture, &s.uvNoJacobian, &s.coverage, &s.lighting, {}, TextureWrap::Repeat, 1.0f, 0.6f, true};
+        CompositeOptions o;
+        o.sampling.filter = TextureFilter::Trilinear;
+        trilinearNoJacobian = measure(repeats, [&] { out = compositeImage(s.base, std::span(&layer, 1), o); });
+    }
 
     // A texture drag on the tiled composite: new transform, dirty = the region's bounds.
     TiledComposite tiles;
@@ -175,7 +189,9 @@ void run(Scene &s, int repeats, const char *label)
                         {"composite, bilinear, no shading", bilinear},
                         {"composite, trilinear + shading", trilinearShaded},
                         {"composite, anisotropic (default) + shading", anisoShaded},
+                        {"  same, Jacobian from neighbours each frame", trilinearNoJacobian},
                         {"texture drag: tiled update, trilinear+shading", drag},
+                        {"computeUvJacobian (once per uv solve)", jacobian},
                         {"lighting estimate (once per silhouette)", light}};
     for (const Row &r : rows)
         std::printf("  %-46s %9.2f %9.2f %10.2f %10.2f %10.1f\n", r.name, r.t.wall, r.t.cpu, r.t.cpu / remap.cpu,

@@ -237,3 +237,32 @@ TEST(Compositor, RegionLayerIsStraightAlphaOverItsBounds)
 
 } // namespace
 } // namespace ts
+
+namespace ts {
+namespace {
+
+TEST(Compositor, PrecomputedJacobianGivesTheSameComposite)
+{
+    const ImageBuffer base = test::randomImage(120, 90, 3, PixelType::UInt8, 21u);
+    const MipTexture tex(test::randomImage(64, 64, 3, PixelType::UInt8, 22u));
+    RegionUvMap uv = test::uvFromFunction(10, 5, 100, 80, [](double x, double y, float &s, float &t) {
+        s = static_cast<float>(3.0 * x + 0.01 * x * x);
+        t = static_cast<float>(0.5 * y + 2.0 * std::sin(x / 9.0));
+    });
+    test::maskUvToDisk(uv, 60, 45, 38);
+    const RegionCoverage cov = test::diskCoverage(60, 45, 38);
+    RegionUvMap withJ = uv;
+    computeUvJacobian(withJ);
+    ASSERT_EQ(withJ.jacobian.size(), 4 * uv.st.size() / 2);
+    for (TextureFilter f : {TextureFilter::Trilinear, TextureFilter::Anisotropic}) {
+        CompositeOptions o;
+        o.sampling.filter = f;
+        RegionLayer a{&tex, &uv, &cov, nullptr, textureTransform(5, 7, 1.5, 33), TextureWrap::Mirror, 1.0f, 0.0f, true};
+        RegionLayer b = a;
+        b.uv = &withJ;
+        EXPECT_EQ(compositeImage(base, std::span(&a, 1), o), compositeImage(base, std::span(&b, 1), o));
+    }
+}
+
+} // namespace
+} // namespace ts
