@@ -1,15 +1,22 @@
 #include "cli/Cli.h"
 
 #include "Document.h"
+#include "export/FlattenedExport.h"
+#include "export/LayeredExport.h"
+#include "export/MapExport.h"
 #include "geometry/RegionGrid.h"
+#include "geometry/RegionStats.h"
+#include "worker/ProjectOutputs.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -26,11 +33,13 @@ const char *kUsage =
     "Commands:\n"
     "  new IMAGE -o P.tsk         a new project around an image\n"
     "  info P.tsk                 print the project's image size and regions as JSON\n"
-    "  render P.tsk -o OUT        the composited image (png, jpg, tif, exr)\n"
+    "  render P.tsk -o OUT [--quality Q]\n"
+    "                             the composited image (png, jpg, tif, exr; JPEG quality 1-100)\n"
     "  export-layers P.tsk -o OUT.ora\n"
     "                             the base image and one layer per region (OpenRaster)\n"
     "  export-maps P.tsk --region ID [--normals N.exr] [--depth D.exr] [--uv UV.exr]\n"
     "                             float OpenEXR maps of one region at the image's size\n"
+    "                             (--normal-convention opengl|directx: y up or y down)\n"
     "\n"
     "Options:\n"
     "  -h, --help                 show this help\n"
@@ -163,20 +172,36 @@ int cmdInfo(const QStringList &args)
     if (!doc)
         return fail(CliBadInput, error);
 
+    // Depth needs the normals: every stage up to depth runs, no compositing.
+    const DocumentSnapshot snapshot = doc->snapshot();
+    ProjectRenderer renderer;
+    ProjectRenderControl control;
+    control.composite = false;
+    renderSnapshot(snapshot, renderer, control);
+
     QJsonObject image{{QStringLiteral("width"), doc->imageWidth()}, {QStringLiteral("height"), doc->imageHeight()}};
     QJsonArray regions;
+    auto point = [](Vec2 p) { return QJsonArray{p.x, p.y}; };
     for (const Region &r : doc->project().regions) {
-        const RegionGrid grid = buildRegionGrid(r, doc->imageWidth(), doc->imageHeight());
+        const RegionPipeline *p = renderer.pipeline(r.id);
+        const RegionGrid &grid = *p->grid();
         QJsonObject o;
         o[QStringLiteral("id")] = QString::fromStdString(r.id);
         o[QStringLiteral("pixels")] = static_cast<qint64>(grid.pixelCount);
         o[QStringLiteral("subregions")] = grid.subregionCount;
-        // Depth is estimated from the normal field; without it there is no
-        // nearest or furthest point to report.
-        o[QStringLiteral("nearest")] = QJsonValue::Null;
-        o[QStringLiteral("furthest")] = QJsonValue::Null;
-        o[QStringLiteral("nearest_depth")] = QJsonValue::Null;
-        o[QStringLiteral("furthest_depth")] = QJsonValue::Null;
+        const auto depth = p->depth();
+        if (depth && depth->extremes.valid) {
+            o[QStringLiteral("nearest")] = point(depth->extremes.nearestPoint);
+            o[QStringLiteral("furthest")] = point(depth->extremes.furthestPoint);
+            o[QStringLiteral("nearest_depth")] = depth->extremes.nearestDepth;
+            o[QStringLiteral("furthest_depth")] = depth->extremes.furthestDepth;
+        } else {
+            // An empty region (outside the image) has no nearest or furthest point.
+            o[QStringLiteral("nearest")] = QJsonValue::Null;
+            o[QStringLiteral("furthest")] = QJsonValue::Null;
+            o[QStringLiteral("nearest_depth")] = QJsonValue::Null;
+            o[QStringLiteral("furthest_depth")] = QJsonValue::Null;
+        }
         regions.append(o);
     }
     QJsonObject root{{QStringLiteral("image"), image}, {QStringLiteral("regions"), regions}};
@@ -184,13 +209,129 @@ int cmdInfo(const QStringList &args)
     return CliOk;
 }
 
-int cmdNotYet(const QString &command, const QStringList &args, const QStringList &valueOptions)
+/// The output must not be the input project.
+int checkOutput(const QString &input, const QString &output)
 {
-    // Check the arguments as the real command will, so scripts fail the same way.
-    const Parsed p = parse(args, valueOptions);
+    if (samePath(input, output))
+        return fail(CliBadInput, QStringLiteral("the output \"%1\" is the input project").arg(output));
+    return CliOk;
+}
+
+int cmdRender(const QStringList &args)
+{
+    const Parsed p = parse(args, {QStringLiteral("-o"), QStringLiteral("--output"), QStringLiteral("--quality")});
     requirePositional(p, 1, "P.tsk");
-    return fail(CliBadInput,
-                QStringLiteral("'%1' is not available in this version of texsketch-cli yet").arg(command));
+    const QString out = requireOption(p, QStringLiteral("-o"));
+    FlattenedOptions options;
+    if (auto q = p.options.find(QStringLiteral("--quality")); q != p.options.end()) {
+        bool ok = false;
+        options.jpegQuality = q->second.toInt(&ok);
+        if (!ok || options.jpegQuality < 1 || options.jpegQuality > 100)
+            throw UsageError{QStringLiteral("--quality takes a number from 1 to 100")};
+    }
+    if (!flatFormatForPath(out))
+        return fail(CliBadInput, QStringLiteral("\"%1\": unsupported output format (use .png, .jpg, .tif or .exr)").arg(out));
+    if (const int rc = checkOutput(p.positional[0], out))
+        return rc;
+    QString error;
+    auto doc = loadProject(p.positional[0], &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+    const DocumentSnapshot snapshot = doc->snapshot();
+    ProjectRenderer renderer;
+    renderSnapshot(snapshot, renderer);
+    const ExportResult r = exportFlattened(out, renderer.composite(), options);
+    if (!r)
+        return fail(CliBadInput, r.error);
+    return CliOk;
+}
+
+int cmdExportLayers(const QStringList &args)
+{
+    const Parsed p = parse(args, {QStringLiteral("-o"), QStringLiteral("--output")});
+    requirePositional(p, 1, "P.tsk");
+    const QString out = requireOption(p, QStringLiteral("-o"));
+    if (!layeredFormatForPath(out))
+        return fail(CliBadInput, QStringLiteral("\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(out));
+    if (const int rc = checkOutput(p.positional[0], out))
+        return rc;
+    QString error;
+    auto doc = loadProject(p.positional[0], &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+    const DocumentSnapshot snapshot = doc->snapshot();
+    ProjectRenderer renderer;
+    renderSnapshot(snapshot, renderer);
+    const ExportResult r = exportLayered(out, layeredImage(snapshot, renderer));
+    if (!r)
+        return fail(CliBadInput, r.error);
+    return CliOk;
+}
+
+int cmdExportMaps(const QStringList &args)
+{
+    const Parsed p = parse(args, {QStringLiteral("--region"), QStringLiteral("--normals"), QStringLiteral("--depth"),
+                                  QStringLiteral("--uv"), QStringLiteral("--normal-convention")});
+    requirePositional(p, 1, "P.tsk");
+    const QString regionId = requireOption(p, QStringLiteral("--region"));
+    const std::pair<const char *, MapKind> kinds[] = {
+        {"--normals", MapKind::Normals}, {"--depth", MapKind::Depth}, {"--uv", MapKind::Uv}};
+    std::vector<std::pair<QString, MapKind>> outputs;
+    for (const auto &[option, kind] : kinds)
+        if (auto it = p.options.find(QLatin1String(option)); it != p.options.end()) {
+            if (it->second.isEmpty())
+                throw UsageError{QStringLiteral("option %1 needs a file name").arg(QLatin1String(option))};
+            outputs.emplace_back(it->second, kind);
+        }
+    if (outputs.empty())
+        throw UsageError{QStringLiteral("give at least one of --normals, --depth, --uv")};
+    MapExportOptions options;
+    if (auto c = p.options.find(QStringLiteral("--normal-convention")); c != p.options.end()) {
+        if (c->second == QLatin1String("opengl"))
+            options.normals = NormalConvention::OpenGL;
+        else if (c->second == QLatin1String("directx"))
+            options.normals = NormalConvention::DirectX;
+        else
+            throw UsageError{QStringLiteral("--normal-convention is opengl or directx")};
+    }
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        if (const int rc = checkOutput(p.positional[0], outputs[i].first))
+            return rc;
+        for (size_t j = i + 1; j < outputs.size(); ++j)
+            if (samePath(outputs[i].first, outputs[j].first))
+                return fail(CliBadInput, QStringLiteral("two maps would go to \"%1\"").arg(outputs[i].first));
+    }
+    QString error;
+    auto doc = loadProject(p.positional[0], &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+    const Region *region = doc->region(regionId);
+    if (!region)
+        return fail(CliBadInput, QStringLiteral("\"%1\": there is no region \"%2\"").arg(p.positional[0], regionId));
+    const bool wantsUv = std::any_of(outputs.begin(), outputs.end(), [](const auto &o) { return o.second == MapKind::Uv; });
+    if (wantsUv && !region->texture)
+        return fail(CliBadInput, QStringLiteral("region \"%1\" has no texture, so it has no uv map").arg(regionId));
+
+    const DocumentSnapshot snapshot = doc->snapshot();
+    ProjectRenderer renderer;
+    ProjectRenderControl control;
+    control.composite = false;
+    renderSnapshot(snapshot, renderer, control);
+    const std::optional<RegionMaps> maps = regionMaps(renderer, regionId.toStdString());
+    if (!maps)
+        return fail(CliBadInput, QStringLiteral("region \"%1\" could not be computed").arg(regionId));
+    // All or nothing: a later failure removes the maps already written.
+    std::vector<QString> written;
+    for (const auto &[path, kind] : outputs) {
+        const ExportResult r = exportMap(path, kind, *maps, doc->imageWidth(), doc->imageHeight(), options);
+        if (!r) {
+            for (const QString &w : written)
+                QFile::remove(w);
+            return fail(CliBadInput, r.error);
+        }
+        written.push_back(path);
+    }
+    return CliOk;
 }
 
 } // namespace
@@ -219,12 +360,11 @@ int runCli(const QStringList &arguments)
         if (command == QLatin1String("info"))
             return cmdInfo(rest);
         if (command == QLatin1String("render"))
-            return cmdNotYet(command, rest, {QStringLiteral("-o"), QStringLiteral("--output")});
+            return cmdRender(rest);
         if (command == QLatin1String("export-layers"))
-            return cmdNotYet(command, rest, {QStringLiteral("-o"), QStringLiteral("--output")});
+            return cmdExportLayers(rest);
         if (command == QLatin1String("export-maps"))
-            return cmdNotYet(command, rest, {QStringLiteral("--region"), QStringLiteral("--normals"),
-                                             QStringLiteral("--depth"), QStringLiteral("--uv")});
+            return cmdExportMaps(rest);
         return fail(CliUsage, QStringLiteral("unknown command '%1' (see texsketch-cli --help)").arg(command));
     } catch (const UsageError &e) {
         return fail(CliUsage, QStringLiteral("%1: %2 (see texsketch-cli --help)").arg(command, e.message));

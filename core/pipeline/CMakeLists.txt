@@ -1,2 +1,3 @@
 target_sources(texsketch_core PRIVATE
-    RegionPipeline.h RegionPipeline.cpp)
+    RegionPipeline.h RegionPipeline.cpp
+    ProjectRenderer.h ProjectRenderer.cpp)

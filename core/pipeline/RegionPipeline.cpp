@@ -1,8 +1,20 @@
 #include "pipeline/RegionPipeline.h"
 
-#include "normals/RegionConstraints.h"
+#include "depth/DepthIntegration.h"
+#include "depth/Perspective.h"
+#include "depth/SplitGaps.h"
+#include "geometry/SilhouetteCoverage.h"
 #include "normals/NormalSolver.h"
+#include "normals/RegionConstraints.h"
+#include "render/Lighting.h"
+#include "uv/PropagateUv.h"
+#include "uv/SolveUvGlobal.h"
+#include "uv/SurfaceCoords.h"
+#include "uv/TextureTransform.h"
+#include "uv/UvLinks.h"
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ts {
@@ -22,6 +34,23 @@ bool sameSplitCuts(const std::vector<Split> &a, const std::vector<Split> &b)
 bool sameTextureTransform(const TextureBinding &a, const TextureBinding &b)
 {
     return a.pinTexture == b.pinTexture && a.scale == b.scale && a.rotation == b.rotation;
+}
+
+UvAffine affineOf(const TextureBinding &binding)
+{
+    // Surface coordinates (relative to the pin) -> texture points; the one
+    // definition of the texture transform is uv/TextureTransform.h.
+    const TextureTransform t = TextureTransform::fromBinding(binding);
+    double m[4];
+    t.matrix(m);
+    UvAffine a;
+    a.a = m[0];
+    a.b = m[1];
+    a.c = m[2];
+    a.d = m[3];
+    a.e = t.pinTexture.x;
+    a.f = t.pinTexture.y;
+    return a;
 }
 
 } // namespace
@@ -47,12 +76,22 @@ PipelineStage firstStaleStage(const Region &from, const Region &to)
 struct RegionPipeline::Impl {
     std::optional<Region> region;       ///< what the caches were computed from
     int imageWidth = 0, imageHeight = 0;
+    const ImageBuffer *base = nullptr;  ///< the base the lighting was estimated from
     PipelineStage valid = PipelineStage::Grid; ///< the first stage not cached
 
     std::shared_ptr<const RegionGrid> grid;
+    RegionCoverage coverage;
+    std::optional<LightingMap> lighting;
+    SplitLinks splitLinks;
     std::shared_ptr<const NormalField> normals;
     NormalSolver solver;
     bool solverHasGrid = false;
+    std::optional<DepthMap> baseDepth;  ///< before split gaps
+    std::shared_ptr<const DepthMap> depth;
+    std::shared_ptr<const SurfaceCoords> coords;
+    std::shared_ptr<RegionUvMap> uv;
+    SharedMipTexture texture;
+    RegionLayer layer;
     PipelineStats stats;
 };
 
@@ -65,16 +104,30 @@ RegionPipeline::~RegionPipeline() = default;
 RegionPipeline::RegionPipeline(RegionPipeline &&) noexcept = default;
 RegionPipeline &RegionPipeline::operator=(RegionPipeline &&) noexcept = default;
 
+bool RegionPipeline::update(const Region &region, const PipelineInputs &inputs, const PipelineControl &control)
+{
+    if (!inputs.base)
+        return false;
+    return run(region, inputs.base->width(), inputs.base->height(), &inputs, control);
+}
+
 bool RegionPipeline::update(const Region &region, int imageWidth, int imageHeight, const PipelineControl &control)
+{
+    return run(region, imageWidth, imageHeight, nullptr, control);
+}
+
+bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, const PipelineInputs *inputs,
+                         const PipelineControl &control)
 {
     auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
 
     PipelineStage stale = PipelineStage::Grid;
     if (d->region && d->imageWidth == imageWidth && d->imageHeight == imageHeight)
         stale = firstStaleStage(*d->region, region);
+    if (inputs && inputs->base != d->base && stale > PipelineStage::Composite)
+        stale = PipelineStage::Composite; // new base pixels: new lighting
     if (stale < d->valid)
         d->valid = stale;
-    // The caches now describe `region` up to d->valid.
     d->region = region;
     d->imageWidth = imageWidth;
     d->imageHeight = imageHeight;
@@ -84,25 +137,32 @@ bool RegionPipeline::update(const Region &region, int imageWidth, int imageHeigh
             return false;
         if (control.progress)
             control.progress(PipelineStage::Grid, 0.0);
-        d->grid = std::make_shared<const RegionGrid>(buildRegionGrid(region, imageWidth, imageHeight));
+        auto grid = std::make_shared<RegionGrid>(buildRegionGrid(region, imageWidth, imageHeight));
+        const CoverageMap cov = silhouetteCoverageForGrid(region.silhouette, *grid, imageWidth, imageHeight);
+        d->coverage = RegionCoverage{cov.x0, cov.y0, cov.width, cov.height, cov.alpha};
+        d->splitLinks = findSplitLinks(*grid, region.splits);
+        d->grid = std::move(grid);
+        d->lighting.reset();
         d->solverHasGrid = false;
         d->normals.reset(); // a warm start needs the same grid
         ++d->stats.gridBuilds;
         d->valid = PipelineStage::Normals;
     }
+    const RegionGrid &grid = *d->grid;
 
     if (d->valid <= PipelineStage::Normals) {
         if (cancelled())
             return false;
-        if (d->grid->pixelCount == 0) {
-            d->normals = std::make_shared<const NormalField>(NormalField{d->grid->x0, d->grid->y0, 0, 0, {}});
+        if (grid.pixelCount == 0) {
+            d->normals = std::make_shared<const NormalField>(
+                NormalField{grid.x0, grid.y0, 0, 0, {}});
         } else {
             if (!d->solverHasGrid) {
-                d->solver.setGrid(*d->grid);
+                d->solver.setGrid(grid);
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
             }
-            d->solver.setConstraints(buildNormalConstraints(region, *d->grid));
+            d->solver.setConstraints(buildNormalConstraints(region, grid));
             NormalSolveControl solveControl;
             solveControl.cancel = control.cancel;
             if (control.progress)
@@ -124,27 +184,120 @@ bool RegionPipeline::update(const Region &region, int imageWidth, int imageHeigh
             d->stats.lastResidual = result.relativeResidual;
             d->normals = std::make_shared<const NormalField>(std::move(result.field));
         }
+        d->baseDepth.reset();
         d->valid = PipelineStage::Depth;
     }
 
-    // Depth, uv and compositing join here as their engines land.
-    d->valid = PipelineStage::UpToDate;
+    if (!inputs) // geometry and normals only
+        return true;
+
+    if (d->valid <= PipelineStage::Depth) {
+        if (cancelled())
+            return false;
+        if (control.progress)
+            control.progress(PipelineStage::Depth, 0.0);
+        if (grid.pixelCount == 0) {
+            d->depth = std::make_shared<const DepthMap>(DepthMap{grid.x0, grid.y0, 0, 0, {}, {}});
+        } else {
+            if (!d->baseDepth) {
+                d->baseDepth = integrateDepth(grid, *d->normals);
+                ++d->stats.depthIntegrations;
+            }
+            d->depth = std::make_shared<const DepthMap>(
+                applySplitGaps(grid, *d->normals, *d->baseDepth, d->splitLinks, region.splits));
+        }
+        d->valid = PipelineStage::Uv;
+    }
+
+    if (d->valid <= PipelineStage::Uv) {
+        if (cancelled())
+            return false;
+        d->coords.reset();
+        if (region.texture && grid.pixelCount > 0) {
+            if (control.progress)
+                control.progress(PipelineStage::Uv, 0.0);
+            const std::vector<float> ratio = perspectiveRatioMap(*d->depth, grid.inside, region.depth);
+            const UvLinks links = buildUvLinks(grid, *d->normals, *d->depth, ratio, d->splitLinks, region.splits);
+            if (cancelled())
+                return false;
+            d->coords = std::make_shared<const SurfaceCoords>(
+                region.uv == UvMode::Global ? solveUvGlobal(links, region.texture->pinImage)
+                                            : propagateUv(links, region.texture->pinImage));
+            ++d->stats.uvSolves;
+            // The renderer's uv map: surface coordinates, NaN where unknown.
+            auto uv = std::make_shared<RegionUvMap>();
+            uv->x0 = grid.x0;
+            uv->y0 = grid.y0;
+            uv->width = grid.width;
+            uv->height = grid.height;
+            uv->st.assign(2 * static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height),
+                          std::numeric_limits<float>::quiet_NaN());
+            const SurfaceCoords &c = *d->coords;
+            for (size_t k = 0; k < c.valid.size(); ++k)
+                if (c.valid[k]) {
+                    uv->st[2 * k] = c.coords[2 * k];
+                    uv->st[2 * k + 1] = c.coords[2 * k + 1];
+                }
+            d->uv = std::move(uv);
+        } else {
+            d->uv.reset();
+        }
+        d->valid = PipelineStage::UvTransform;
+    }
+
+    if (d->valid <= PipelineStage::UvTransform) {
+        if (region.texture)
+            d->layer.transform = affineOf(*region.texture);
+        ++d->stats.transforms;
+        d->valid = PipelineStage::Composite;
+    }
+
+    if (d->valid <= PipelineStage::Composite) {
+        d->texture = region.texture && inputs->texture ? inputs->texture(region.texture->id) : nullptr;
+        if (region.blend.shading > 0 && (!d->lighting || d->base != inputs->base) && d->coverage.width > 0)
+            d->lighting = estimateLighting(*inputs->base, d->coverage);
+        d->base = inputs->base;
+        RegionLayer &l = d->layer;
+        l.texture = d->texture.get();
+        l.uv = d->uv.get();
+        l.coverage = d->uv ? &d->coverage : nullptr;
+        l.lighting = d->lighting ? &*d->lighting : nullptr;
+        l.wrap = region.texture ? region.texture->wrap : TextureWrap::Repeat;
+        l.opacity = static_cast<float>(region.blend.opacity);
+        l.shading = static_cast<float>(region.blend.shading);
+        l.visible = region.visible;
+        d->valid = PipelineStage::UpToDate;
+    }
     return true;
 }
 
-std::shared_ptr<const RegionGrid> RegionPipeline::grid() const
+std::shared_ptr<const RegionGrid> RegionPipeline::grid() const { return d->grid; }
+std::shared_ptr<const NormalField> RegionPipeline::normals() const { return d->normals; }
+std::shared_ptr<const DepthMap> RegionPipeline::depth() const { return d->depth; }
+std::shared_ptr<const SurfaceCoords> RegionPipeline::surfaceCoords() const { return d->coords; }
+
+std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
 {
-    return d->grid;
+    if (!d->uv || !d->region || !d->region->texture)
+        return d->uv;
+    // Texture points: the affine applied, as the renderer will see them.
+    auto out = std::make_shared<RegionUvMap>(*d->uv);
+    const UvAffine &a = d->layer.transform;
+    for (size_t k = 0; k + 1 < out->st.size(); k += 2) {
+        const double s = out->st[k], t = out->st[k + 1];
+        out->st[k] = static_cast<float>(a.a * s + a.b * t + a.e);
+        out->st[k + 1] = static_cast<float>(a.c * s + a.d * t + a.f);
+    }
+    return out;
 }
 
-std::shared_ptr<const NormalField> RegionPipeline::normals() const
+const RegionLayer &RegionPipeline::layer() const { return d->layer; }
+
+PixelRect RegionPipeline::bounds() const
 {
-    return d->normals;
+    return layerBounds(d->layer, d->imageWidth, d->imageHeight);
 }
 
-const PipelineStats &RegionPipeline::stats() const
-{
-    return d->stats;
-}
+const PipelineStats &RegionPipeline::stats() const { return d->stats; }
 
 } // namespace ts

@@ -2,17 +2,22 @@
 
 // The per-region pipeline as cached stages (docs/architecture.md):
 //
-//   grid (mask, links, subregions) -> normals -> depth -> uv -> composite
+//   grid (mask, links, subregions, coverage) -> normals -> depth
+//     -> uv (perspective ratio, neighbour offsets, propagation or global solve)
+//     -> uv transform (affine: pin_texture, scale, rotation) -> composite layer
 //
 // update() compares the region it is given with the one its caches were
 // computed from and reruns only the stages downstream of what differs, so a
-// texture drag never reruns a solve and a stroke edit reuses the grid and the
-// solver's set-up. Plain C++: the worker thread (core/document/worker) owns
-// one pipeline per region and calls update() off the GUI thread.
+// texture drag never reruns a solve or the propagation, and a stroke edit
+// reuses the grid and the solver's set-up. Plain C++: the worker thread
+// (core/document/worker) owns the pipelines and calls update() off the GUI
+// thread; the command line calls it directly.
 
+#include "depth/DepthMap.h"
 #include "geometry/RegionGrid.h"
 #include "model/Project.h"
 #include "normals/NormalField.h"
+#include "render/Compositor.h"
 
 #include <atomic>
 #include <functional>
@@ -20,7 +25,7 @@
 
 namespace ts {
 
-struct NormalSolverOptions;
+struct SurfaceCoords;
 
 /// The stages, in order. Redoing one redoes every later one.
 enum class PipelineStage { Grid = 0, Normals, Depth, Uv, UvTransform, Composite, UpToDate };
@@ -37,12 +42,23 @@ struct PipelineControl {
     std::function<void(std::shared_ptr<const NormalField> field, int level)> normalsPreview;
 };
 
+/// Counts of the work done, for tests and benchmarks.
 struct PipelineStats {
     int gridBuilds = 0;
     int solverSetups = 0;       ///< grid-topology set-ups of the normal solver
     int normalSolves = 0;
+    int depthIntegrations = 0;  ///< from the normals (a gap edit only re-offsets)
+    int uvSolves = 0;           ///< propagations or global solves
+    int transforms = 0;         ///< uv transform updates
     int lastIterations = 0;
     double lastResidual = 0.0;
+};
+
+/// What the pipeline needs besides the region.
+struct PipelineInputs {
+    const ImageBuffer *base = nullptr;            ///< the base image (size, lighting)
+    /// The mip pyramid of a texture id, or null when there is none.
+    std::function<SharedMipTexture(const std::string &id)> texture;
 };
 
 class RegionPipeline
@@ -53,17 +69,31 @@ public:
     RegionPipeline(RegionPipeline &&) noexcept;
     RegionPipeline &operator=(RegionPipeline &&) noexcept;
 
-    /// Brings every stage up to date for `region` on an image of the given
-    /// size. Returns false when cancelled; the stages finished before the
-    /// cancel stay cached, and the next update() resumes from the first
-    /// stale one.
+    /// Brings every stage up to date for `region`. Returns false when
+    /// cancelled; the stages finished before the cancel stay cached, and the
+    /// next update() resumes from the first stale one.
+    bool update(const Region &region, const PipelineInputs &inputs, const PipelineControl &control = {});
+    /// Only the geometry and normals (no base image needed): image size only.
     bool update(const Region &region, int imageWidth, int imageHeight, const PipelineControl &control = {});
 
     std::shared_ptr<const RegionGrid> grid() const;
     std::shared_ptr<const NormalField> normals() const;
+    /// Depth after split gaps; null before the depth stage ran.
+    std::shared_ptr<const DepthMap> depth() const;
+    /// Surface coordinates relative to the pin; null without a texture.
+    std::shared_ptr<const SurfaceCoords> surfaceCoords() const;
+    /// The uv map (texture points before wrap) over the grid: surface
+    /// coordinates through the texture transform. Null without a texture.
+    std::shared_ptr<const RegionUvMap> uvMap() const;
+    /// The region as the compositor sees it; valid until the next update().
+    const RegionLayer &layer() const;
+    /// Image pixels the region's layer can change (empty when it draws nothing).
+    PixelRect bounds() const;
     const PipelineStats &stats() const;
 
 private:
+    bool run(const Region &region, int imageWidth, int imageHeight, const PipelineInputs *inputs,
+             const PipelineControl &control);
     struct Impl;
     std::unique_ptr<Impl> d;
 };

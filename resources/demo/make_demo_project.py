@@ -16,10 +16,10 @@ project = {
     "regions": [
         {
             "id": "ball", "name": "Ball", "visible": True,
-            "silhouette": circle(300, 330, 148),
+            "silhouette": circle(300, 330, 150.5),
             "splits": [],
             "placements": [{"seed": None, "palette": "convex", "anchor": [300, 330],
-                            "center": [0.0, 0.0], "scale": 1 / 148, "rotation": 0.0}],
+                            "center": [0.0, 0.0], "scale": 1 / 150.5, "rotation": 0.0}],
             "strokes": [],
             "depth": None,
             "texture": {"id": "checker", "pin_image": [300, 330], "pin_texture": [0, 0],

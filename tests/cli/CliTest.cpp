@@ -13,6 +13,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "image/ImageIO.h"
+
 #include <gtest/gtest.h>
 
 namespace {
@@ -168,29 +170,125 @@ TEST_F(Cli, InfoCountsTheDemoRegionsPixels)
     ASSERT_EQ(regions.size(), 2);
     EXPECT_EQ(regions[0][QStringLiteral("id")].toString(), QStringLiteral("ball"));
     EXPECT_EQ(regions[0][QStringLiteral("subregions")].toInt(), 1);
-    // The ball is a 48-gon of radius 148 about (300, 330): count its pixel
+    // The ball is a 48-gon of radius 150.5 about (300, 330): count its pixel
     // centres independently with Qt's own even-odd test.
     QPolygonF ball;
     for (int k = 0; k < 48; ++k) {
         const double a = 2 * M_PI * k / 48;
-        ball << QPointF(std::round((300 + 148 * std::cos(a)) * 100) / 100,
-                        std::round((330 + 148 * std::sin(a)) * 100) / 100);
+        ball << QPointF(std::round((300 + 150.5 * std::cos(a)) * 100) / 100,
+                        std::round((330 + 150.5 * std::sin(a)) * 100) / 100);
     }
     qint64 count = 0;
     for (int y = 0; y < 640; ++y)
         for (int x = 0; x < 960; ++x)
             count += ball.containsPoint(QPointF(x + 0.5, y + 0.5), Qt::OddEvenFill) ? 1 : 0;
     EXPECT_EQ(regions[0][QStringLiteral("pixels")].toInteger(), count);
-    EXPECT_NEAR(double(count), M_PI * 148 * 148, 0.01 * M_PI * 148 * 148);
+    EXPECT_NEAR(double(count), M_PI * 150.5 * 150.5, 0.01 * M_PI * 150.5 * 150.5);
 }
 
-TEST_F(Cli, CommandsNotBuiltYetSaySoClearly)
+TEST_F(Cli, RenderKeepsPixelsOutsideEveryRegionAndTexturesTheBall)
 {
     const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+    const QByteArray before = sha(demo);
     const QString out = path(QStringLiteral("out.png"));
     CliRun r = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), out});
-    EXPECT_EQ(r.exitCode, 1);
-    expectOneErrorLine(r);
-    EXPECT_TRUE(r.err.contains("not available"));
-    EXPECT_FALSE(QFile::exists(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    EXPECT_EQ(sha(demo), before);
+    QImage rendered(out);
+    ASSERT_EQ(rendered.size(), QSize(960, 640));
+    QImage photo(QStringLiteral(TEXSKETCH_DEMO_PHOTO));
+    ASSERT_EQ(photo.size(), QSize(960, 640));
+    rendered = rendered.convertToFormat(QImage::Format_RGB32);
+    photo = photo.convertToFormat(QImage::Format_RGB32);
+    // Outside the ball (which has the texture) every pixel is the photo's.
+    long long differentOutside = 0, differentInside = 0, inside = 0;
+    for (int y = 0; y < 640; ++y)
+        for (int x = 0; x < 960; ++x) {
+            const double d = std::hypot(x + 0.5 - 300, y + 0.5 - 330);
+            const bool differs = rendered.pixel(x, y) != photo.pixel(x, y);
+            if (d > 152)
+                differentOutside += differs;
+            else if (d < 140) {
+                ++inside;
+                differentInside += differs;
+            }
+        }
+    EXPECT_EQ(differentOutside, 0);
+    EXPECT_GT(differentInside, inside * 9 / 10); // the checker covers the ball
+}
+
+TEST_F(Cli, RenderFailuresLeaveNoOutput)
+{
+    const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+    CliRun bad = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), path(QStringLiteral("out.xyz"))});
+    EXPECT_EQ(bad.exitCode, 1);
+    expectOneErrorLine(bad);
+    CliRun missing = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), path(QStringLiteral("no/dir/out.png"))});
+    EXPECT_EQ(missing.exitCode, 1);
+    expectOneErrorLine(missing);
+    EXPECT_TRUE(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());
+    CliRun usage = cli({QStringLiteral("render"), demo});
+    EXPECT_EQ(usage.exitCode, 2);
+}
+
+TEST_F(Cli, ExportMapsWritesFloatExrAsTheSpecSays)
+{
+    const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+    const QString n = path(QStringLiteral("n.exr")), d = path(QStringLiteral("d.exr")), uv = path(QStringLiteral("uv.exr"));
+    CliRun r = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball"),
+                    QStringLiteral("--normals"), n, QStringLiteral("--depth"), d, QStringLiteral("--uv"), uv});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const ts::ImageResult normals = ts::readImageFile(n.toStdString());
+    ASSERT_TRUE(normals) << normals.error;
+    ASSERT_EQ(normals.image->width(), 960);
+    ASSERT_EQ(normals.image->channels(), 4);
+    EXPECT_EQ(normals.image->type(), ts::PixelType::Float32);
+    // Outside: all 0. At the centre of the placed sphere the normal faces the
+    // viewer; to the right of it, it leans right (+x); above it, up (+y).
+    for (int c = 0; c < 4; ++c)
+        EXPECT_EQ(normals.image->valueAt(5, 5, c), 0.0f);
+    EXPECT_EQ(normals.image->valueAt(300, 330, 3), 1.0f);
+    EXPECT_NEAR(normals.image->valueAt(300, 330, 2), 1.0f, 0.01f);
+    const double u = (400 + 0.5 - 300) / 150.5;
+    EXPECT_NEAR(normals.image->valueAt(400, 330, 0), u, 0.03);
+    EXPECT_GT(normals.image->valueAt(300, 250, 1), 0.4f);
+
+    const ts::ImageResult depth = ts::readImageFile(d.toStdString());
+    ASSERT_TRUE(depth) << depth.error;
+    // Depth grows from the centre (nearest) towards the rim.
+    EXPECT_LT(depth.image->valueAt(300, 330, 0), depth.image->valueAt(420, 330, 0));
+    EXPECT_EQ(depth.image->valueAt(300, 330, depth.image->channels() - 1), 1.0f);
+
+    const ts::ImageResult uvMap = ts::readImageFile(uv.toStdString());
+    ASSERT_TRUE(uvMap) << uvMap.error;
+    // The pin (300, 330) shows texture point (0, 0).
+    EXPECT_NEAR(uvMap.image->valueAt(300, 330, 0), 0.5, 1.0);
+    EXPECT_NEAR(uvMap.image->valueAt(300, 330, 1), 0.5, 1.0);
+    EXPECT_GT(uvMap.image->valueAt(400, 330, 0), 90.0f); // about 100 px of surface to the right
+
+    CliRun noRegion = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("nope"),
+                           QStringLiteral("--normals"), path(QStringLiteral("x.exr"))});
+    EXPECT_EQ(noRegion.exitCode, 1);
+    expectOneErrorLine(noRegion);
+    EXPECT_FALSE(QFile::exists(path(QStringLiteral("x.exr"))));
+    CliRun noTexture = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("can"),
+                            QStringLiteral("--uv"), path(QStringLiteral("x.exr"))});
+    EXPECT_EQ(noTexture.exitCode, 1);
+    CliRun nothing = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball")});
+    EXPECT_EQ(nothing.exitCode, 2);
+}
+
+TEST_F(Cli, InfoReportsTheNearestAndFurthestPoints)
+{
+    CliRun r = cli({QStringLiteral("info"), QStringLiteral(TEXSKETCH_DEMO_PROJECT)});
+    ASSERT_EQ(r.exitCode, 0);
+    const QJsonObject ball = QJsonDocument::fromJson(r.out).object()[QStringLiteral("regions")].toArray()[0].toObject();
+    const QJsonArray nearest = ball[QStringLiteral("nearest")].toArray();
+    const QJsonArray furthest = ball[QStringLiteral("furthest")].toArray();
+    ASSERT_EQ(nearest.size(), 2);
+    // A sphere seen from the front: nearest at its centre, furthest on its rim.
+    EXPECT_LT(std::hypot(nearest[0].toDouble() - 300, nearest[1].toDouble() - 330), 3.0);
+    EXPECT_GT(std::hypot(furthest[0].toDouble() - 300, furthest[1].toDouble() - 330), 140.0);
+    EXPECT_DOUBLE_EQ(ball[QStringLiteral("nearest_depth")].toDouble(), 0.0);
+    EXPECT_GT(ball[QStringLiteral("furthest_depth")].toDouble(), 100.0);
 }

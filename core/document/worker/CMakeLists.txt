@@ -1,2 +1,3 @@
 target_sources(texsketch_document PRIVATE
-    DocumentPipeline.h DocumentPipeline.cpp)
+    DocumentPipeline.h DocumentPipeline.cpp
+    ProjectOutputs.h ProjectOutputs.cpp)

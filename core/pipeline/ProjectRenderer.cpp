@@ -1,0 +1,141 @@
+#include "pipeline/ProjectRenderer.h"
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cstring>
+
+namespace ts {
+
+ProjectRenderer::ProjectRenderer() = default;
+ProjectRenderer::~ProjectRenderer() = default;
+
+SharedMipTexture ProjectRenderer::mipFor(const std::string &id, const std::map<std::string, SharedImage> &textures)
+{
+    auto t = textures.find(id);
+    if (t == textures.end() || !t->second)
+        return nullptr;
+    auto &cached = m_mips[id];
+    if (cached.first != t->second) {
+        cached.first = t->second;
+        cached.second = std::make_shared<const MipTexture>(*t->second);
+    }
+    return cached.second;
+}
+
+const RegionPipeline *ProjectRenderer::pipeline(const std::string &regionId) const
+{
+    auto it = m_pipelines.find(regionId);
+    return it == m_pipelines.end() ? nullptr : &it->second;
+}
+
+std::vector<std::pair<std::string, const RegionLayer *>> ProjectRenderer::layers(const Project &project) const
+{
+    std::vector<std::pair<std::string, const RegionLayer *>> out;
+    for (const Region &r : project.regions)
+        if (const RegionPipeline *p = pipeline(r.id))
+            out.emplace_back(r.id, &p->layer());
+    return out;
+}
+
+ProjectRenderResult ProjectRenderer::update(const Project &project, const SharedImage &base,
+                                            const std::map<std::string, SharedImage> &textures,
+                                            const ProjectRenderControl &control)
+{
+    ProjectRenderResult result;
+    if (!base || base->isEmpty()) {
+        result.finished = true;
+        return result;
+    }
+    const bool newBase = base != m_base;
+    m_base = base;
+    PixelRect dirty;
+    if (control.composite && (newBase || m_composite.width() != base->width() || m_composite.height() != base->height())) {
+        m_composite = *base;
+        dirty = {0, 0, base->width(), base->height()};
+        m_bounds.clear();
+    }
+
+    // Regions that are gone leave their pixels dirty.
+    for (auto it = m_pipelines.begin(); it != m_pipelines.end();) {
+        if (!project.findRegion(it->first)) {
+            dirty = dirty.united(m_bounds[it->first]);
+            m_bounds.erase(it->first);
+            it = m_pipelines.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    // Mip pyramids of textures no longer in the project are dropped.
+    for (auto it = m_mips.begin(); it != m_mips.end();)
+        it = textures.count(it->first) ? std::next(it) : m_mips.erase(it);
+
+    std::vector<std::string> order;
+    for (const Region &r : project.regions)
+        order.push_back(r.id);
+    const bool reordered = order != m_order;
+
+    PipelineInputs inputs;
+    inputs.base = base.get();
+    inputs.texture = [&](const std::string &id) { return mipFor(id, textures); };
+
+    const size_t n = project.regions.size();
+    for (size_t k = 0; k < n; ++k) {
+        const Region &region = project.regions[k];
+        RegionPipeline &p = m_pipelines[region.id];
+        PipelineControl pc;
+        pc.cancel = control.cancel;
+        if (control.progress)
+            pc.progress = [&](PipelineStage stage, double f) {
+                const double within = (static_cast<double>(stage) + f) / static_cast<double>(PipelineStage::UpToDate);
+                control.progress((static_cast<double>(k) + within) / static_cast<double>(n), region.id);
+            };
+        if (control.normalsPreview)
+            pc.normalsPreview = [&](std::shared_ptr<const NormalField> f, int level) {
+                control.normalsPreview(region.id, std::move(f), level);
+            };
+        const PipelineStats before = p.stats();
+        const RegionLayer layerBefore = p.layer();
+        if (!p.update(region, inputs, pc))
+            return result; // cancelled; the composite keeps its last state
+        if (control.regionDone)
+            control.regionDone(region.id, p);
+        const PixelRect now = p.bounds();
+        const PipelineStats &after = p.stats();
+        const RegionLayer &l = p.layer();
+        const bool layerChanged = after.transforms != before.transforms || after.uvSolves != before.uvSolves
+            || after.gridBuilds != before.gridBuilds || l.texture != layerBefore.texture || l.wrap != layerBefore.wrap
+            || l.opacity != layerBefore.opacity || l.shading != layerBefore.shading || l.visible != layerBefore.visible
+            || l.lighting != layerBefore.lighting || l.uv != layerBefore.uv;
+        auto old = m_bounds.find(region.id);
+        if (layerChanged || reordered || old == m_bounds.end() || !(old->second == now)) {
+            if (old != m_bounds.end())
+                dirty = dirty.united(old->second);
+            dirty = dirty.united(now);
+        }
+        m_bounds[region.id] = now;
+    }
+    m_order = std::move(order);
+
+    if (control.composite && !dirty.isEmpty()) {
+        dirty = dirty.intersected({0, 0, base->width(), base->height()});
+        std::vector<RegionLayer> layers;
+        for (const Region &r : project.regions)
+            layers.push_back(m_pipelines[r.id].layer());
+        // Bands of rows in parallel: each writes only its own pixels.
+        constexpr int kBand = 64;
+        const int bands = (dirty.height + kBand - 1) / kBand;
+        cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range &range) {
+            for (int b = range.start; b < range.end; ++b) {
+                const int y = dirty.y + b * kBand;
+                compositeRect(*base, layers, {dirty.x, y, dirty.width, std::min(kBand, dirty.y + dirty.height - y)},
+                              m_composite);
+            }
+        });
+    }
+    result.finished = true;
+    result.dirty = dirty;
+    return result;
+}
+
+} // namespace ts

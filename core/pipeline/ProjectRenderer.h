@@ -1,0 +1,68 @@
+#pragma once
+
+// All of a project's regions through their pipelines, and the composite
+// kept up to date incrementally: update() reruns each region's stale stages
+// and recomposites only the pixels whose layers changed (the union of their
+// old and new bounds), tile by tile. The worker thread owns one; the command
+// line uses one synchronously.
+
+#include "image/ImageBuffer.h"
+#include "model/Project.h"
+#include "pipeline/RegionPipeline.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ts {
+
+struct ProjectRenderControl {
+    const std::atomic<bool> *cancel = nullptr;
+    /// Overall progress in [0, 1] and the region being computed.
+    std::function<void(double fraction, const std::string &regionId)> progress;
+    /// A region's coarse normal preview.
+    std::function<void(const std::string &regionId, std::shared_ptr<const NormalField>, int level)> normalsPreview;
+    /// Called after each region's pipeline is up to date (before compositing).
+    std::function<void(const std::string &regionId, const RegionPipeline &)> regionDone;
+    /// false: compute every stage but do not keep a composite (map exports).
+    bool composite = true;
+};
+
+struct ProjectRenderResult {
+    bool finished = false;        ///< false: cancelled
+    PixelRect dirty;              ///< composite pixels that changed (empty: none)
+};
+
+class ProjectRenderer
+{
+public:
+    ProjectRenderer();
+    ~ProjectRenderer();
+
+    /// Brings every region and the composite up to date for `project` over
+    /// `base`, with `textures` (texture id -> pixels). Cancelled work resumes
+    /// at the next update().
+    ProjectRenderResult update(const Project &project, const SharedImage &base,
+                               const std::map<std::string, SharedImage> &textures,
+                               const ProjectRenderControl &control = {});
+
+    /// The composite at the base image's size, channels and pixel type.
+    const ImageBuffer &composite() const { return m_composite; }
+    /// The pipeline of a region, or null.
+    const RegionPipeline *pipeline(const std::string &regionId) const;
+    /// The layers in project order (for layered exports).
+    std::vector<std::pair<std::string, const RegionLayer *>> layers(const Project &project) const;
+
+private:
+    SharedMipTexture mipFor(const std::string &id, const std::map<std::string, SharedImage> &textures);
+
+    std::map<std::string, RegionPipeline> m_pipelines;
+    std::map<std::string, PixelRect> m_bounds;       ///< bounds last composited, per region
+    std::vector<std::string> m_order;                ///< region order last composited
+    std::map<std::string, std::pair<SharedImage, SharedMipTexture>> m_mips;
+    SharedImage m_base;
+    ImageBuffer m_composite;
+};
+
+} // namespace ts
