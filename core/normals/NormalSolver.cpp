@@ -24,21 +24,35 @@ double secondsSince(Clock::time_point t0)
 
 // ---------------------------------------------------------------------------
 // Kernels on K-interleaved vectors (x[K * node + c]); the K systems share A.
+// A matrix is a CSR view (row pointers, sorted columns, values of type VA);
+// vectors have type VX, and sums are accumulated in VX. The V-cycle runs in
+// float (values and vectors: half the memory traffic), CG and the
+// Gauss-Seidel reference in double.
 
-template <int K>
-void residualK(const SpMat &A, const double *b, const double *x, double *r)
+template <class VA>
+struct Csr {
+    int n = 0;
+    const int *ptr = nullptr;
+    const int *col = nullptr;
+    const VA *val = nullptr;
+};
+
+Csr<double> view(const SpMat &A)
 {
-    const int n = static_cast<int>(A.rows());
-    const int *ptr = A.outerIndexPtr();
-    const int *col = A.innerIndexPtr();
-    const double *val = A.valuePtr();
-    for (int i = 0; i < n; ++i) {
-        double s[K];
+    return {static_cast<int>(A.rows()), A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr()};
+}
+
+// r = b - A x
+template <int K, class VA, class VX>
+void residualK(Csr<VA> A, const VX *b, const VX *x, VX *r)
+{
+    for (int i = 0; i < A.n; ++i) {
+        VX s[K];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c];
-        for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-            const double a = val[e];
-            const double *xj = x + K * col[e];
+        for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
+            const VX a = static_cast<VX>(A.val[e]);
+            const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
                 s[c] -= a * xj[c];
         }
@@ -47,128 +61,132 @@ void residualK(const SpMat &A, const double *b, const double *x, double *r)
     }
 }
 
-template <int K>
-void multiplyK(const SpMat &A, const double *x, double *y)
+// y = A x (add = false) or y += A x (add = true)
+template <int K, class VA, class VX, class VY>
+void multiplyK(Csr<VA> A, const VX *x, VY *y, bool add)
 {
-    const int n = static_cast<int>(A.rows());
-    const int *ptr = A.outerIndexPtr();
-    const int *col = A.innerIndexPtr();
-    const double *val = A.valuePtr();
-    for (int i = 0; i < n; ++i) {
-        double s[K] = {};
-        for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-            const double a = val[e];
-            const double *xj = x + K * col[e];
+    for (int i = 0; i < A.n; ++i) {
+        VY s[K] = {};
+        for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
+            const VY a = static_cast<VY>(A.val[e]);
+            const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
-                s[c] += a * xj[c];
+                s[c] += a * static_cast<VY>(xj[c]);
         }
-        for (int c = 0; c < K; ++c)
-            y[K * i + c] = s[c];
+        if (add) {
+            for (int c = 0; c < K; ++c)
+                y[K * i + c] += s[c];
+        } else {
+            for (int c = 0; c < K; ++c)
+                y[K * i + c] = s[c];
+        }
     }
 }
 
-// y += A x
-template <int K>
-void multiplyAddK(const SpMat &A, const double *x, double *y)
+template <int K, class VA, class VX>
+inline void gsRow(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, int i)
 {
-    const int n = static_cast<int>(A.rows());
-    const int *ptr = A.outerIndexPtr();
-    const int *col = A.innerIndexPtr();
-    const double *val = A.valuePtr();
-    for (int i = 0; i < n; ++i) {
-        double s[K] = {};
-        for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-            const double a = val[e];
-            const double *xj = x + K * col[e];
-            for (int c = 0; c < K; ++c)
-                s[c] += a * xj[c];
-        }
-        for (int c = 0; c < K; ++c)
-            y[K * i + c] += s[c];
-    }
-}
-
-template <int K>
-inline void gsRow(const int *ptr, const int *col, const double *val, const double *invDiag, const double *b,
-                  double *x, int i)
-{
-    double s[K];
+    VX s[K];
     for (int c = 0; c < K; ++c)
         s[c] = b[K * i + c];
-    for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-        const double a = val[e];
-        const double *xj = x + K * col[e];
+    for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
+        const VX a = static_cast<VX>(A.val[e]);
+        const VX *xj = x + K * A.col[e];
         for (int c = 0; c < K; ++c)
             s[c] -= a * xj[c];
     }
     // s = (b - A x)_i with the current x: x_i += s / a_ii.
-    const double d = invDiag[i];
+    const VX d = static_cast<VX>(invDiag[i]);
     for (int c = 0; c < K; ++c)
         x[K * i + c] += s[c] * d;
 }
 
-template <int K>
-void gaussSeidelK(const SpMat &A, const double *invDiag, const double *b, double *x, bool forward)
+// One Gauss-Seidel sweep (the paper's solver, and the V-cycle's smoother).
+template <int K, class VA, class VX>
+void gaussSeidelK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
 {
-    const int n = static_cast<int>(A.rows());
-    const int *ptr = A.outerIndexPtr();
-    const int *col = A.innerIndexPtr();
-    const double *val = A.valuePtr();
     if (forward) {
-        for (int i = 0; i < n; ++i)
-            gsRow<K>(ptr, col, val, invDiag, b, x, i);
+        for (int i = 0; i < A.n; ++i)
+            gsRow<K>(A, invDiag, b, x, i);
     } else {
-        for (int i = n - 1; i >= 0; --i)
-            gsRow<K>(ptr, col, val, invDiag, b, x, i);
+        for (int i = A.n - 1; i >= 0; --i)
+            gsRow<K>(A, invDiag, b, x, i);
     }
 }
 
-void residual(int K, const SpMat &A, const double *b, const double *x, double *r)
+// A forward sweep from x = 0 (the first pre-smoothing sweep of a V-cycle):
+// only the entries left of the diagonal contribute, and x is written, not
+// read, so it need not be cleared first.
+template <int K, class VA, class VX>
+void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
-    if (K == 2) residualK<2>(A, b, x, r); else residualK<3>(A, b, x, r);
-}
-void multiply(int K, const SpMat &A, const double *x, double *y)
-{
-    if (K == 2) multiplyK<2>(A, x, y); else multiplyK<3>(A, x, y);
-}
-void multiplyAdd(int K, const SpMat &A, const double *x, double *y)
-{
-    if (K == 2) multiplyAddK<2>(A, x, y); else multiplyAddK<3>(A, x, y);
-}
-void gaussSeidel(int K, const SpMat &A, const double *invDiag, const double *b, double *x, bool forward)
-{
-    if (K == 2) gaussSeidelK<2>(A, invDiag, b, x, forward); else gaussSeidelK<3>(A, invDiag, b, x, forward);
-}
-
-template <int K>
-void residualRestrictK(const SpMat &A, const SpMat &P, const double *b, const double *x, double *bc, int nc)
-{
-    std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0);
-    const int n = static_cast<int>(A.rows());
-    const int *ptr = A.outerIndexPtr(), *col = A.innerIndexPtr();
-    const double *val = A.valuePtr();
-    const int *pp = P.outerIndexPtr(), *pc = P.innerIndexPtr();
-    const double *pv = P.valuePtr();
-    for (int i = 0; i < n; ++i) {
-        double s[K];
+    for (int i = 0; i < A.n; ++i) {
+        VX s[K];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c];
-        for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-            const double a = val[e];
-            const double *xj = x + K * col[e];
+        for (int e = A.ptr[i]; e < A.ptr[i + 1] && A.col[e] < i; ++e) {
+            const VX a = static_cast<VX>(A.val[e]);
+            const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
                 s[c] -= a * xj[c];
         }
-        for (int e = pp[i]; e < pp[i + 1]; ++e) {
-            double *t = bc + K * pc[e];
+        const VX d = static_cast<VX>(invDiag[i]);
+        for (int c = 0; c < K; ++c)
+            x[K * i + c] = s[c] * d;
+    }
+}
+
+// bc = P^T (b - A x) (R = P^T given as P's rows), without storing the residual.
+template <int K, class VA, class VX>
+void residualRestrictK(Csr<VA> A, Csr<double> P, const VX *b, const VX *x, VX *bc, int nc)
+{
+    std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
+    for (int i = 0; i < A.n; ++i) {
+        VX s[K];
+        for (int c = 0; c < K; ++c)
+            s[c] = b[K * i + c];
+        for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
+            const VX a = static_cast<VX>(A.val[e]);
+            const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
-                t[c] += pv[e] * s[c];
+                s[c] -= a * xj[c];
+        }
+        for (int e = P.ptr[i]; e < P.ptr[i + 1]; ++e) {
+            VX *t = bc + K * P.col[e];
+            const VX p = static_cast<VX>(P.val[e]);
+            for (int c = 0; c < K; ++c)
+                t[c] += p * s[c];
         }
     }
 }
 
-/// bc = P^T (b - A x), without storing the residual.
-void residualRestrict(int K, const SpMat &A, const SpMat &P, const double *b, const double *x, double *bc, int nc)
+template <class VA, class VX>
+void residual(int K, Csr<VA> A, const VX *b, const VX *x, VX *r)
+{
+    if (K == 2) residualK<2>(A, b, x, r); else residualK<3>(A, b, x, r);
+}
+template <class VA, class VX, class VY>
+void multiply(int K, Csr<VA> A, const VX *x, VY *y)
+{
+    if (K == 2) multiplyK<2>(A, x, y, false); else multiplyK<3>(A, x, y, false);
+}
+template <class VA, class VX, class VY>
+void multiplyAdd(int K, Csr<VA> A, const VX *x, VY *y)
+{
+    if (K == 2) multiplyK<2>(A, x, y, true); else multiplyK<3>(A, x, y, true);
+}
+template <class VA, class VX>
+void gaussSeidel(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
+{
+    if (K == 2) gaussSeidelK<2>(A, invDiag, b, x, forward); else gaussSeidelK<3>(A, invDiag, b, x, forward);
+}
+template <class VA, class VX>
+void gaussSeidelFromZero(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
+{
+    if (K == 2) gaussSeidelZeroK<2>(A, invDiag, b, x); else gaussSeidelZeroK<3>(A, invDiag, b, x);
+}
+template <class VA, class VX>
+void residualRestrict(int K, Csr<VA> A, Csr<double> P, const VX *b, const VX *x, VX *bc, int nc)
 {
     if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
 }
@@ -179,6 +197,54 @@ double norm2(const std::vector<double> &v)
     for (double x : v)
         s += x * x;
     return std::sqrt(s);
+}
+
+// Galerkin product C = R A P (R = P^T, given as its own rows), structural:
+// every product term gets an entry even when the values cancel, so the
+// pattern of R X P for any X with A's pattern is inside C's. Row by row with
+// a dense accumulator, no intermediate A P.
+template <class VA>
+SpMat galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P)
+{
+    const int nc = static_cast<int>(R.rows());
+    const Csr<double> r = view(R), p = view(P);
+    std::vector<int> mark(static_cast<size_t>(nc), -1), cols, outCol;
+    std::vector<double> acc(static_cast<size_t>(nc), 0.0), outVal;
+    std::vector<int> outPtr(static_cast<size_t>(nc) + 1, 0);
+    outCol.reserve(static_cast<size_t>(nc) * 32);
+    outVal.reserve(static_cast<size_t>(nc) * 32);
+    for (int I = 0; I < nc; ++I) {
+        cols.clear();
+        for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
+            const int i = r.col[e];
+            const double ri = r.val[e];
+            for (int f = A.ptr[i]; f < A.ptr[i + 1]; ++f) {
+                const int j = A.col[f];
+                const double ra = ri * static_cast<double>(A.val[f]);
+                for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g) {
+                    const int J = p.col[g];
+                    if (mark[static_cast<size_t>(J)] != I) {
+                        mark[static_cast<size_t>(J)] = I;
+                        acc[static_cast<size_t>(J)] = 0.0;
+                        cols.push_back(J);
+                    }
+                    acc[static_cast<size_t>(J)] += ra * p.val[g];
+                }
+            }
+        }
+        std::sort(cols.begin(), cols.end());
+        for (int J : cols) {
+            outCol.push_back(J);
+            outVal.push_back(acc[static_cast<size_t>(J)]);
+        }
+        outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
+    }
+    SpMat C(nc, P.cols());
+    C.resizeNonZeros(static_cast<Eigen::Index>(outCol.size()));
+    std::copy(outPtr.begin(), outPtr.end(), C.outerIndexPtr());
+    std::copy(outCol.begin(), outCol.end(), C.innerIndexPtr());
+    std::copy(outVal.begin(), outVal.end(), C.valuePtr());
+    return C;
 }
 
 // C = A * B for row-major matrices (Gustavson, with a dense accumulator),
@@ -272,7 +338,8 @@ SpMat transposeSparse(const SpMat &A)
     return T;
 }
 
-// The fine operator W + smoothness L + curvature Li^T Li of NormalEnergy.h,
+// The fine operator W + smoothness L + curvature Li^T Li of NormalEnergy.h
+// (called with W = 0 for its W-independent part),
 // assembled straight from the grid's links into its 13-point stencil (rows
 // and columns in node order = row-major pixel order). Li has the rows of the
 // link Laplacian L at the nodes with all four links, none elsewhere.
@@ -324,8 +391,8 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
     }
     SpMat A(n, n);
     long long nnz = 0;
-    for (double x : v)
-        nnz += x != 0.0;
+    for (size_t k = 0; k < v.size(); ++k)
+        nnz += v[k] != 0.0 || k % 13 == 6;  // the diagonal is always stored
     A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
     int out = 0;
     for (int a = 0; a < n; ++a) {
@@ -333,7 +400,7 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
         const int p = pixel[static_cast<size_t>(a)];
         for (int s = 0; s < 13; ++s) {
             const double x = v[13 * static_cast<size_t>(a) + static_cast<size_t>(s)];
-            if (x == 0.0)
+            if (x == 0.0 && s != 6)
                 continue;
             A.innerIndexPtr()[out] = node[static_cast<size_t>(p + OY[s] * W + OX[s])];
             A.valuePtr()[out] = x;
@@ -344,21 +411,32 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
     return A;
 }
 
+
 // ---------------------------------------------------------------------------
 
 struct Level {
     // Topology (setGrid).
     int n = 0;
-    std::vector<int> bx, by;   // block coordinates of each node at this level
-    SpMat L;                   // link Laplacian of this level (weighted by fine link counts)
+    std::vector<int> bx, by;   // block coordinates of each node (only while coarsening)
+    SpMat L;                   // link Laplacian of this level (only while coarsening)
     SpMat P;                   // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
     SpMat R;                   // P^T
-    // Numerics (setConstraints).
-    SpMat A;
-    std::vector<double> invDiag;
-    // Work vectors, K per node.
-    std::vector<double> x, b, r;
-    std::vector<double> t, s;  // nested iteration: solution so far, saved right-hand side
+    // Operator pattern. Coarse levels own it (Galerkin pattern, fixed per
+    // grid); the fine level's is that of Impl::A0.
+    std::vector<int> ptr, col;
+    std::vector<int> diag;     // position of the diagonal entry of each row
+    // Coarse levels: A = abar + wv, where abar is the Galerkin projection of
+    // smoothness L + curvature Li^T Li (once per grid and energy weights) and
+    // wv that of W (per constraint change, or updated in place).
+    std::vector<float> abar;
+    std::vector<double> wv;
+    // The operator as the V-cycle uses it (all levels), float.
+    std::vector<float> af, invDf;
+    // Work vectors, K per node, float.
+    std::vector<float> x, b;
+    std::vector<float> t, s;   // nested iteration: solution so far, saved right-hand side
+
+    Csr<float> op() const { return {n, ptr.data(), col.data(), af.data()}; }
 };
 
 } // namespace
@@ -368,19 +446,33 @@ struct NormalSolver::Impl {
     RegionGrid grid;
     bool hasGrid = false;
     std::vector<Level> levels;  // reserved: Level moves are copies of big matrices
-    SpMat L0;                                   // fine link Laplacian
     detail::DataTerm data;
+    bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
+    double baseSmoothness = 0.0, baseCurvature = 0.0;
     bool hasSystem = false;
+    SpMat A0;                                   // fine operator, double (CG and the Gauss-Seidel reference)
+    std::vector<double> abarDiag0;              // diagonal of its W-independent part
+    std::vector<double> invDiag0;               // 1 / diag(A0), for the Gauss-Seidel reference
     std::vector<double> rhs;                    // W t, K per node
     std::vector<double> cgR, cgZ, cgP, cgQ;     // CG work vectors, kept between solves
     std::vector<double> u;                      // the unknowns, K per node
+    std::vector<double> shown;                  // preview buffer
+    std::vector<int> scatter;                   // column -> position, for the Galerkin updates
+    Eigen::SparseMatrix<double> coarseA;        // coarsest operator (pattern fixed per grid)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse;
+    Eigen::MatrixXd coarseB, coarseX;
+    int deltaUpdates = 0;                       // in-place W updates since the last full one
     double pendingSetupSeconds = 0.0;
 
     int K() const { return detail::componentCount(options.energy.formulation); }
 
     void buildTopology();
-    void buildOperators(bool weightsChanged);
+    void buildBase();
+    void buildOperators(const std::vector<double> &previousWeights, bool previousValid);
+    void galerkinWFull();
+    void galerkinWDelta(const std::vector<double> &previousWeights, const std::vector<int> &changed);
+    void refreshLevel(size_t l);
+    void refactorCoarsest();
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
     void applyPreconditioner(const std::vector<double> &r, std::vector<double> &z);
@@ -433,7 +525,6 @@ void NormalSolver::Impl::buildTopology()
         fine.L.outerIndexPtr()[fine.n] = out;
         fine.L.resizeNonZeros(out);
     }
-    L0 = fine.L;
     levels.push_back(std::move(fine));
 
     // Coarsening: aggregate the linked nodes of each 2 x 2 block.
@@ -527,50 +618,261 @@ void NormalSolver::Impl::buildTopology()
         c.L = multiplySparse(transposeSparse(P0), multiplySparse(f.L, P0));
         levels.push_back(std::move(c));
     }
+    for (auto &lv : levels) {
+        lv.L = SpMat();
+        std::vector<int>().swap(lv.bx);
+        std::vector<int>().swap(lv.by);
+    }
+    hasBase = false;
+    pendingSetupSeconds += secondsSince(t0);
+    buildBase();
+}
+
+namespace {
+std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
+{
+    std::vector<int> d(static_cast<size_t>(n), -1);
+    for (int i = 0; i < n; ++i) {
+        const int *b = col + ptr[i], *e = col + ptr[i + 1];
+        const int *it = std::lower_bound(b, e, i);
+        if (it != e && *it == i)
+            d[static_cast<size_t>(i)] = static_cast<int>(it - col);
+    }
+    return d;
+}
+} // namespace
+
+// The W-independent part of every level, once per grid (and per smoothness /
+// curvature): the fine smoothness L + curvature Li^T Li, its Galerkin
+// projections (with their patterns, which are also those of the full coarse
+// operators), and the symbolic analysis of the coarsest factorisation.
+void NormalSolver::Impl::buildBase()
+{
+    const auto t0 = Clock::now();
+    const NormalEnergyOptions &e = options.energy;
+    hasSystem = false;
+    const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
+    std::vector<int> node(npix, -1), pixel;
+    pixel.reserve(static_cast<size_t>(levels.front().n));
+    for (size_t p = 0; p < npix; ++p)
+        if (grid.inside[p]) {
+            node[p] = static_cast<int>(pixel.size());
+            pixel.push_back(static_cast<int>(p));
+        }
+    A0 = assembleFineOperator(grid, node, pixel, std::vector<double>(pixel.size(), 0.0), e.smoothness, e.curvature);
+    A0.makeCompressed();
+    std::vector<int>().swap(node);
+    std::vector<int>().swap(pixel);
+    {
+        Level &f = levels.front();
+        f.ptr.assign(A0.outerIndexPtr(), A0.outerIndexPtr() + f.n + 1);
+        f.col.assign(A0.innerIndexPtr(), A0.innerIndexPtr() + A0.nonZeros());
+        f.diag = diagonalPositions(f.n, f.ptr.data(), f.col.data());
+        abarDiag0.assign(static_cast<size_t>(f.n), 0.0);
+        for (int i = 0; i < f.n; ++i)
+            abarDiag0[static_cast<size_t>(i)] = A0.valuePtr()[f.diag[static_cast<size_t>(i)]];
+        f.af.assign(static_cast<size_t>(A0.nonZeros()), 0.0f);
+        f.invDf.assign(static_cast<size_t>(f.n), 0.0f);
+        invDiag0.assign(static_cast<size_t>(f.n), 0.0);
+    }
+    size_t maxCoarse = 0;
+    for (size_t l = 1; l < levels.size(); ++l) {
+        Level &f = levels[l - 1], &c = levels[l];
+        const SpMat G = l == 1 ? galerkinStructural(f.R, view(A0), f.P)
+                               : galerkinStructural(f.R, Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}, f.P);
+        const auto nnz = static_cast<size_t>(G.nonZeros());
+        c.ptr.assign(G.outerIndexPtr(), G.outerIndexPtr() + c.n + 1);
+        c.col.assign(G.innerIndexPtr(), G.innerIndexPtr() + nnz);
+        c.abar.resize(nnz);
+        for (size_t k = 0; k < nnz; ++k)
+            c.abar[k] = static_cast<float>(G.valuePtr()[k]);
+        c.wv.assign(nnz, 0.0);
+        c.af.assign(nnz, 0.0f);
+        c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
+        c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
+        maxCoarse = std::max(maxCoarse, static_cast<size_t>(c.n));
+    }
+    scatter.assign(maxCoarse, -1);
+    // Coarsest level: its pattern is symmetric, so its CSR arrays are also
+    // those of the column-major matrix Eigen factorises.
+    {
+        const Level &c = levels.back();
+        coarseA = Eigen::SparseMatrix<double>(c.n, c.n);
+        coarseA.resizeNonZeros(static_cast<Eigen::Index>(c.col.size()));
+        std::copy(c.ptr.begin(), c.ptr.end(), coarseA.outerIndexPtr());
+        std::copy(c.col.begin(), c.col.end(), coarseA.innerIndexPtr());
+        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + c.col.size(), 0.0);
+        coarse.analyzePattern(coarseA);
+    }
+    hasBase = true;
+    baseSmoothness = e.smoothness;
+    baseCurvature = e.curvature;
     pendingSetupSeconds += secondsSince(t0);
 }
 
-void NormalSolver::Impl::buildOperators(bool weightsChanged)
+void NormalSolver::Impl::refreshLevel(size_t l)
+{
+    Level &c = levels[l];
+    for (size_t k = 0; k < c.af.size(); ++k)
+        c.af[k] = static_cast<float>(static_cast<double>(c.abar[k]) + c.wv[k]);
+    for (int I = 0; I < c.n; ++I) {
+        const int e = c.diag[static_cast<size_t>(I)];
+        const double d = e < 0 ? 0.0 : static_cast<double>(c.abar[static_cast<size_t>(e)]) + c.wv[static_cast<size_t>(e)];
+        c.invDf[static_cast<size_t>(I)] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
+    }
+}
+
+// All coarse W parts from scratch: W_1 = P_0^T W P_0 (W diagonal: one pass
+// over the rows of P_0 per coarse row), W_{l+1} = P_l^T W_l P_l, into the
+// fixed Galerkin patterns.
+void NormalSolver::Impl::galerkinWFull()
+{
+    int *pos = scatter.data();
+    for (size_t l = 1; l < levels.size(); ++l) {
+        Level &f = levels[l - 1], &c = levels[l];
+        std::fill(c.wv.begin(), c.wv.end(), 0.0);
+        const Csr<double> r = view(f.R), p = view(f.P);
+        double *wv = c.wv.data();
+        for (int I = 0; I < c.n; ++I) {
+            for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
+                pos[c.col[static_cast<size_t>(e)]] = e;
+            for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
+                const int i = r.col[e];
+                const double ri = r.val[e];
+                if (l == 1) {
+                    const double wi = ri * data.weight[static_cast<size_t>(i)];
+                    for (int g = p.ptr[i]; g < p.ptr[i + 1]; ++g)
+                        wv[pos[p.col[g]]] += wi * p.val[g];
+                } else {
+                    for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
+                        const double wij = ri * f.wv[static_cast<size_t>(h)];
+                        if (wij == 0.0)
+                            continue;
+                        const int j = f.col[static_cast<size_t>(h)];
+                        for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
+                            wv[pos[p.col[g]]] += wij * p.val[g];
+                    }
+                }
+            }
+        }
+        refreshLevel(l);
+    }
+}
+
+// A few fine weights changed (a stroke drawn, moved or erased): add
+// dw_i q_i q_i^T on every coarse level, q_i the row of the composite
+// prolongation (P_0 ... P_{l-1}) at fine node i. Cost grows with the
+// changed pixels only.
+void NormalSolver::Impl::galerkinWDelta(const std::vector<double> &previousWeights, const std::vector<int> &changed)
+{
+    std::vector<std::pair<int, double>> q, qn;
+    for (int i : changed) {
+        const double dw = data.weight[static_cast<size_t>(i)] - previousWeights[static_cast<size_t>(i)];
+        q.assign(1, {i, 1.0});
+        for (size_t l = 1; l < levels.size(); ++l) {
+            const Csr<double> p = view(levels[l - 1].P);
+            qn.clear();
+            for (const auto &[J0, v] : q)
+                for (int g = p.ptr[J0]; g < p.ptr[J0 + 1]; ++g) {
+                    const int J = p.col[g];
+                    const double x = v * p.val[g];
+                    auto it = std::find_if(qn.begin(), qn.end(), [J](const auto &e) { return e.first == J; });
+                    if (it == qn.end())
+                        qn.emplace_back(J, x);
+                    else
+                        it->second += x;
+                }
+            std::swap(q, qn);
+            Level &c = levels[l];
+            for (const auto &[I, a] : q) {
+                const int *rb = c.col.data() + c.ptr[static_cast<size_t>(I)];
+                const int *re = c.col.data() + c.ptr[static_cast<size_t>(I) + 1];
+                for (const auto &[J, b] : q) {
+                    const int *it = std::lower_bound(rb, re, J);
+                    if (it == re || *it != J)
+                        continue; // cannot happen: the pattern is structural
+                    const auto e = static_cast<size_t>(it - c.col.data());
+                    c.wv[e] += dw * a * b;
+                    const double v = static_cast<double>(c.abar[e]) + c.wv[e];
+                    c.af[e] = static_cast<float>(v);
+                    if (I == J)
+                        c.invDf[static_cast<size_t>(I)] = v > 0.0 ? static_cast<float>(1.0 / v) : 0.0f;
+                }
+            }
+        }
+    }
+}
+
+void NormalSolver::Impl::refactorCoarsest()
+{
+    double *v = coarseA.valuePtr();
+    if (levels.size() == 1) {
+        std::copy(A0.valuePtr(), A0.valuePtr() + A0.nonZeros(), v);
+    } else {
+        const Level &c = levels.back();
+        for (size_t k = 0; k < c.wv.size(); ++k)
+            v[k] = static_cast<double>(c.abar[k]) + c.wv[k];
+    }
+    coarse.factorize(coarseA);
+}
+
+void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeights, bool previousValid)
 {
     const auto t0 = Clock::now();
+    if (!hasBase || baseSmoothness != options.energy.smoothness || baseCurvature != options.energy.curvature) {
+        buildBase();
+        previousValid = false;
+    }
     const int K = this->K();
-    const int n = static_cast<int>(data.nodeCount);
-    rhs.assign(static_cast<size_t>(n) * static_cast<size_t>(K), 0.0);
-    for (size_t k = 0; k < static_cast<size_t>(n); ++k)
+    const auto n = static_cast<size_t>(data.nodeCount);
+    rhs.resize(n * static_cast<size_t>(K));
+    for (size_t k = 0; k < n; ++k)
         for (int c = 0; c < K; ++c)
             rhs[k * static_cast<size_t>(K) + static_cast<size_t>(c)] =
                 data.weight[k] * data.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)];
-    for (auto &lv : levels) {
-        lv.x.assign(static_cast<size_t>(lv.n) * static_cast<size_t>(K), 0.0);
-        lv.b.assign(lv.x.size(), 0.0);
-        lv.r.assign(lv.x.size(), 0.0);
-        lv.t.assign(lv.x.size(), 0.0);
-        lv.s.assign(lv.x.size(), 0.0);
-    }
+    // Buffers are kept across edits and solves (fresh pages are expensive).
+    for (auto &lv : levels)
+        for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
+            v->resize(static_cast<size_t>(lv.n) * static_cast<size_t>(K));
     for (auto *v : {&cgR, &cgZ, &cgP, &cgQ})
-        v->assign(rhs.size(), 0.0);
-    if (!weightsChanged && hasSystem) {
+        v->resize(rhs.size());
+    if (hasSystem && previousValid && previousWeights == data.weight) {
         pendingSetupSeconds += secondsSince(t0);
         return;
     }
-    const NormalEnergyOptions &e = options.energy;
-    Level &fine = levels.front();
-    fine.A = assembleFineOperator(grid, data.node, data.pixel, data.weight, e.smoothness, e.curvature);
-    fine.A.makeCompressed();
-    for (size_t l = 0; l < levels.size(); ++l) {
-        Level &lv = levels[l];
-        if (l > 0) {
-            Level &f = levels[l - 1];
-            lv.A = multiplySparse(f.R, multiplySparse(f.A, f.P));
-        }
-        lv.invDiag.assign(static_cast<size_t>(lv.n), 0.0);
-        for (int a = 0; a < lv.n; ++a) {
-            const double d = lv.A.coeff(a, a);
-            lv.invDiag[static_cast<size_t>(a)] = d > 0.0 ? 1.0 / d : 0.0;
-        }
+    std::vector<int> changed;
+    bool delta = hasSystem && previousValid && previousWeights.size() == n && deltaUpdates < 64;
+    if (delta) {
+        for (size_t i = 0; i < n && delta; ++i)
+            if (previousWeights[i] != data.weight[i]) {
+                changed.push_back(static_cast<int>(i));
+                delta = changed.size() <= n / 16 + 16;
+            }
     }
-    Eigen::SparseMatrix<double> Ac = levels.back().A;
-    coarse.compute(Ac);
+    // Fine level: only the diagonal depends on W.
+    Level &f = levels.front();
+    double *a0 = A0.valuePtr();
+    auto setFineDiagonal = [&](size_t i) {
+        const auto e = static_cast<size_t>(f.diag[i]);
+        a0[e] = abarDiag0[i] + data.weight[i];
+        f.af[e] = static_cast<float>(a0[e]);
+        invDiag0[i] = a0[e] > 0.0 ? 1.0 / a0[e] : 0.0;
+        f.invDf[i] = static_cast<float>(invDiag0[i]);
+    };
+    if (delta) {
+        for (int i : changed)
+            setFineDiagonal(static_cast<size_t>(i));
+        galerkinWDelta(previousWeights, changed);
+        ++deltaUpdates;
+    } else {
+        for (size_t k = 0; k < f.af.size(); ++k)
+            f.af[k] = static_cast<float>(a0[k]);
+        for (size_t i = 0; i < n; ++i)
+            setFineDiagonal(i);
+        galerkinWFull();
+        deltaUpdates = 0;
+    }
+    refactorCoarsest();
     hasSystem = true;
     pendingSetupSeconds += secondsSince(t0);
 }
@@ -578,14 +880,14 @@ void NormalSolver::Impl::buildOperators(bool weightsChanged)
 void NormalSolver::Impl::coarseSolve(Level &lv)
 {
     const int K = this->K();
-    Eigen::MatrixXd B(lv.n, K);
+    coarseB.resize(lv.n, K);
     for (int a = 0; a < lv.n; ++a)
         for (int c = 0; c < K; ++c)
-            B(a, c) = lv.b[static_cast<size_t>(K * a + c)];
-    Eigen::MatrixXd X = coarse.solve(B);
+            coarseB(a, c) = lv.b[static_cast<size_t>(K * a + c)];
+    coarseX = coarse.solve(coarseB);
     for (int a = 0; a < lv.n; ++a)
         for (int c = 0; c < K; ++c)
-            lv.x[static_cast<size_t>(K * a + c)] = X(a, c);
+            lv.x[static_cast<size_t>(K * a + c)] = static_cast<float>(coarseX(a, c));
 }
 
 // One symmetric V-cycle for levels[l].b, result in levels[l].x (starting from 0).
@@ -597,30 +899,34 @@ void NormalSolver::Impl::vcycle(size_t l)
         coarseSolve(lv);
         return;
     }
-    std::fill(lv.x.begin(), lv.x.end(), 0.0);
+    const Csr<float> A = lv.op();
     const int nu = std::max(1, options.smoothingSweeps);
-    for (int s = 0; s < nu; ++s)
-        gaussSeidel(K, lv.A, lv.invDiag.data(), lv.b.data(), lv.x.data(), true);
+    gaussSeidelFromZero(K, A, lv.invDf.data(), lv.b.data(), lv.x.data());
+    for (int s = 1; s < nu; ++s)
+        gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), true);
     Level &c = levels[l + 1];
-    residualRestrict(K, lv.A, lv.P, lv.b.data(), lv.x.data(), c.b.data(), c.n);
+    residualRestrict(K, A, view(lv.P), lv.b.data(), lv.x.data(), c.b.data(), c.n);
     vcycle(l + 1);
-    multiplyAdd(K, lv.P, c.x.data(), lv.x.data());
+    multiplyAdd(K, view(lv.P), c.x.data(), lv.x.data());
     for (int s = 0; s < nu; ++s)
-        gaussSeidel(K, lv.A, lv.invDiag.data(), lv.b.data(), lv.x.data(), false);
+        gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), false);
 }
 
+// z = M^-1 r (one V-cycle); returns the per-component dots r . z in rz.
 void NormalSolver::Impl::applyPreconditioner(const std::vector<double> &r, std::vector<double> &z)
 {
     Level &f = levels.front();
-    std::copy(r.begin(), r.end(), f.b.begin());
+    for (size_t k = 0; k < r.size(); ++k)
+        f.b[k] = static_cast<float>(r[k]);
     vcycle(0);
-    std::copy(f.x.begin(), f.x.end(), z.begin());
+    for (size_t k = 0; k < r.size(); ++k)
+        z[k] = f.x[k];
 }
 
 double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r) const
 {
     r.resize(u.size());
-    residual(K(), levels.front().A, rhs.data(), u.data(), r.data());
+    residual(K(), view(A0), rhs.data(), u.data(), r.data());
     const double nb = norm2(rhs);
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
 }
@@ -645,23 +951,24 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
 
     // Nested iteration from the coarsest level up (full multigrid) on the
     // residual equation A e = b - A u: a good start, cold or warm, and the
-    // coarse preview.
+    // coarse preview. In float, like the V-cycle (CG then works in double).
     {
-        residual(K, levels[0].A, rhs.data(), u.data(), levels[0].b.data());
+        residual(K, view(A0), rhs.data(), u.data(), cgR.data());
+        for (size_t k = 0; k < N; ++k)
+            levels[0].b[k] = static_cast<float>(cgR[k]);
         for (size_t l = 0; l + 1 < levels.size(); ++l)
-            multiply(K, levels[l].R, levels[l].b.data(), levels[l + 1].b.data());
+            multiply(K, view(levels[l].R), levels[l].b.data(), levels[l + 1].b.data());
         const size_t last = levels.size() - 1;
         const int pl = std::min(static_cast<int>(last), std::max(0, options.previewLevel));
-        const size_t stop = 0;  // (1 would leave the fine level to CG: measured one more CG iteration, slower)
-        for (size_t l = last + 1; l-- > stop;) {
+        for (size_t l = last + 1; l-- > 0;) {
             Level &lv = levels[l];
             if (l < last)
-                multiply(K, lv.P, levels[l + 1].t.data(), lv.t.data());
+                multiply(K, view(lv.P), levels[l + 1].t.data(), lv.t.data());
             else
-                std::fill(lv.t.begin(), lv.t.end(), 0.0);
+                std::fill(lv.t.begin(), lv.t.end(), 0.0f);
             // one V-cycle on the residual of the prolongated coarse solution
             std::copy(lv.b.begin(), lv.b.end(), lv.s.begin());
-            residual(K, lv.A, lv.s.data(), lv.t.data(), lv.b.data());
+            residual(K, lv.op(), lv.s.data(), lv.t.data(), lv.b.data());
             vcycle(l);
             for (size_t k = 0; k < lv.t.size(); ++k)
                 lv.t[k] += lv.x[k];
@@ -671,26 +978,25 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 return res;
             }
             if (control.preview && static_cast<int>(l) == pl && l > 0) {
-                const std::vector<double> *up = &lv.t;
+                const std::vector<float> *up = &lv.t;
                 for (size_t m = l; m-- > 0;) {
-                    multiply(K, levels[m].P, up->data(), levels[m].s.data());
+                    multiply(K, view(levels[m].P), up->data(), levels[m].s.data());
                     up = &levels[m].s;
                 }
-                std::vector<double> shown(N);
+                shown.resize(N);
                 for (size_t k = 0; k < N; ++k)
-                    shown[k] = (*up)[k] + u[k];
+                    shown[k] = static_cast<double>((*up)[k]) + u[k];
                 control.preview(detail::toNormalField(grid, data, shown, options.energy.formulation), static_cast<int>(l));
             }
         }
-        if (stop == 0) {
-            for (size_t k = 0; k < N; ++k)
-                u[k] += levels.front().t[k];
-        } else {
-            multiplyAdd(K, levels.front().P, levels[1].t.data(), u.data());
-        }
+        for (size_t k = 0; k < N; ++k)
+            u[k] += levels.front().t[k];
     }
 
-    // Preconditioned conjugate gradients, one column per component.
+    // Preconditioned conjugate gradients, one column per component. The
+    // preconditioner runs in float, so it is symmetric only to float
+    // round-off: beta is the flexible (Polak-Ribiere) one, which keeps CG
+    // converging to tight tolerances with it.
     std::vector<double> &r = cgR, &z = cgZ, &p = cgP, &q = cgQ;
     double rel = relResidual(u, r);
     const double nb = norm2(rhs) > 0.0 ? norm2(rhs) : 1.0;
@@ -705,7 +1011,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
     if (rel > options.tolerance) {
         applyPreconditioner(r, z);
         std::copy(z.begin(), z.end(), p.begin());
-        double rz[3], pq[3], rzNew[3];
+        double rz[3], pq[3], rzNew[3], rzOld[3];
         colDot(r, z, rz);
         for (it = 1; it <= options.maxIterations; ++it) {
             if (cancelled()) {
@@ -713,18 +1019,22 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 --it;
                 break;
             }
-            multiply(K, levels.front().A, p.data(), q.data());
+            multiply(K, view(A0), p.data(), q.data());
             colDot(p, q, pq);
             double alpha[3];
             for (int c = 0; c < K; ++c)
                 alpha[c] = (pq[c] > 0.0 && std::isfinite(rz[c] / pq[c])) ? rz[c] / pq[c] : 0.0;
             double rr = 0.0;
+            for (int c = 0; c < K; ++c)
+                rzOld[c] = 0.0;
             for (size_t k = 0; k < N; k += static_cast<size_t>(K))
                 for (int c = 0; c < K; ++c) {
-                    u[k + static_cast<size_t>(c)] += alpha[c] * p[k + static_cast<size_t>(c)];
-                    const double rv = r[k + static_cast<size_t>(c)] - alpha[c] * q[k + static_cast<size_t>(c)];
-                    r[k + static_cast<size_t>(c)] = rv;
+                    const size_t m = k + static_cast<size_t>(c);
+                    u[m] += alpha[c] * p[m];
+                    const double rv = r[m] - alpha[c] * q[m];
+                    r[m] = rv;
                     rr += rv * rv;
+                    rzOld[c] += rv * z[m];
                 }
             rel = std::sqrt(rr) / nb;
             if (control.progress)
@@ -733,12 +1043,16 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 break;
             applyPreconditioner(r, z);
             colDot(r, z, rzNew);
+            double beta[3];
             for (int c = 0; c < K; ++c) {
-                const double beta = rz[c] > 0.0 ? rzNew[c] / rz[c] : 0.0;
+                beta[c] = rz[c] > 0.0 ? std::max(0.0, (rzNew[c] - rzOld[c]) / rz[c]) : 0.0;
                 rz[c] = rzNew[c];
-                for (size_t k = static_cast<size_t>(c); k < N; k += static_cast<size_t>(K))
-                    p[k] = z[k] + beta * p[k];
             }
+            for (size_t k = 0; k < N; k += static_cast<size_t>(K))
+                for (int c = 0; c < K; ++c) {
+                    const size_t m = k + static_cast<size_t>(c);
+                    p[m] = z[m] + beta[c] * p[m];
+                }
         }
         it = std::min(it, options.maxIterations);
     }
@@ -754,7 +1068,6 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
 {
     NormalSolveResult res;
     const int K = this->K();
-    Level &f = levels.front();
     std::vector<double> &r = cgR;
     double rel = relResidual(u, r);
     const int every = std::max(1, options.residualEvery);
@@ -764,7 +1077,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
             res.cancelled = true;
             break;
         }
-        gaussSeidel(K, f.A, f.invDiag.data(), rhs.data(), u.data(), true);
+        gaussSeidel(K, view(A0), invDiag0.data(), rhs.data(), u.data(), true);
         ++s;
         if (s % every == 0 || s == options.maxSweeps) {
             rel = relResidual(u, r);
@@ -801,7 +1114,7 @@ void NormalSolver::setOptions(const NormalSolverOptions &options)
     if (topo && d->hasGrid)
         d->buildTopology();
     if (energy)
-        d->hasSystem = false;
+        d->hasSystem = false;  // (a smoothness / curvature change also rebuilds the base, in setConstraints)
 }
 
 const NormalSolverOptions &NormalSolver::options() const { return d->options; }
@@ -820,9 +1133,10 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
     if (!d->hasGrid)
         return;
     detail::DataTerm next = detail::buildDataTerm(d->grid, constraints, d->options.energy);
-    const bool weightsChanged = !d->hasSystem || next.weight != d->data.weight;
+    std::vector<double> previous = std::move(d->data.weight);
+    const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
-    d->buildOperators(weightsChanged);
+    d->buildOperators(previous, previousValid);
 }
 
 NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const NormalSolveControl &control)
@@ -862,12 +1176,11 @@ double NormalSolver::timeGaussSeidelSweep(int sweeps)
         setConstraints(NormalConstraints::emptyFor(d->grid));
     const int K = d->K();
     std::vector<double> u(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(K), 0.0);
-    Level &f = d->levels.front();
     sweeps = std::max(1, sweeps);
-    gaussSeidel(K, f.A, f.invDiag.data(), d->rhs.data(), u.data(), true); // warm the caches
+    gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs.data(), u.data(), true); // warm the caches
     const auto t0 = Clock::now();
     for (int s = 0; s < sweeps; ++s)
-        gaussSeidel(K, f.A, f.invDiag.data(), d->rhs.data(), u.data(), true);
+        gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs.data(), u.data(), true);
     return secondsSince(t0) / sweeps;
 }
 

@@ -2,6 +2,8 @@
 // regions of 0.25, 1 and 4 megapixels with strokes, as issue 4 asks:
 //   - multigrid-CG time to a relative residual of 1e-6 (cold start), and its
 //     setup time (assembly and hierarchy) apart;
+//   - re-setup after a stroke move (setConstraints with a different set of
+//     constrained pixels) and the warm solve that follows;
 //   - that time in work units (one Gauss-Seidel sweep on the same grid);
 //   - Gauss-Seidel's time to the same residual or to --gs-sweeps sweeps
 //     (10 000 by default), in the same run, and the ratio;
@@ -36,7 +38,7 @@ struct Problem {
 
 // A disc of `megapixels` inside pixels, with 6 straight strokes through the
 // centre (sphere normals) and one off-centre stroke, like a user's sketch.
-Problem makeProblem(double megapixels)
+Problem makeProblem(double megapixels, double curvedShift = 0.0)
 {
     const double r = std::sqrt(megapixels * 1e6 / M_PI);
     const int size = static_cast<int>(std::ceil(2 * r)) + 4;
@@ -79,7 +81,7 @@ Problem makeProblem(double megapixels)
             mark(c + t * std::cos(a), c + t * std::sin(a));
     }
     for (double t = 0; t < 2 * M_PI; t += 0.25 / (0.6 * r))
-        mark(c + 0.6 * r * std::cos(t), c + 0.6 * r * std::sin(0.5 * t));
+        mark(c + 0.6 * r * std::cos(t) + curvedShift, c + 0.6 * r * std::sin(0.5 * t) + curvedShift);
     return p;
 }
 
@@ -94,6 +96,7 @@ void runSize(double mp, int gsSweeps)
     NormalSolverOptions opt;
     const double t0 = now();
     NormalSolver solver(p.grid, opt);
+    const double gridSetup = now() - t0;
     solver.setConstraints(p.constraints);
     const double setup = now() - t0;
     NormalSolveResult warmup = solver.solve(); // touch the pages once
@@ -117,6 +120,29 @@ void runSize(double mp, int gsSweeps)
     const double warmTime = now() - t2;
     solver.setConstraints(p.constraints);
 
+    // A stroke move: the curved stroke drawn 3 px to the right and down, so
+    // the set of constrained pixels (the weights W) changes. Re-setup =
+    // setConstraints; then a warm solve from the field before the move.
+    const NormalConstraints moved = makeProblem(mp, 3.0).constraints;
+    long long changedPixels = 0;
+    for (size_t k = 0; k < moved.kind.size(); ++k)
+        changedPixels += moved.kind[k] != p.constraints.kind[k];
+    double resetup = 1e30, moveTime = 0.0;
+    NormalSolveResult move;
+    for (int rep = 0; rep < 3; ++rep) {
+        solver.setConstraints(p.constraints);
+        const NormalSolveResult before = solver.solve();
+        const double t4 = now();
+        solver.setConstraints(moved);
+        resetup = std::min(resetup, now() - t4);
+        const double t5 = now();
+        move = solver.solve(&before.field);
+        moveTime = now() - t5;
+    }
+    solver.setConstraints(p.constraints);
+    rusage ruMg{};
+    getrusage(RUSAGE_SELF, &ruMg);  // peak of the multigrid part, before the GS run
+
     NormalSolverOptions gsOpt = opt;
     gsOpt.method = NormalSolverOptions::Method::GaussSeidel;
     gsOpt.maxSweeps = gsSweeps;
@@ -129,10 +155,11 @@ void runSize(double mp, int gsSweeps)
 
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("| %.2f | %lld | %d | %.3f | %.3f | %d | %.2e | %.1f | %.3f (%d it) | %.4f | %s%d sweeps, %.2e | %.1f | %.0fx | %.0f |\n",
-                mp, static_cast<long long>(p.grid.pixelCount), solver.levelCount(), setup, mgTime, mg.iterations,
-                mg.relativeResidual, mgTime / sweep, warmTime, warm.iterations, sweep, gs.converged ? "" : ">= ",
-                gs.iterations, gs.relativeResidual, gsTime, gsTime / mgTime, static_cast<double>(ru.ru_maxrss) / 1024.0);
+    std::printf("| %.2f | %lld | %d | %.3f (grid %.3f) | %.3f | %d | %.2e | %.1f | %.3f (%d it) | %.4f (%lld px) | %.3f (%d it) | %.4f | %s%d sweeps, %.2e | %.1f | %.0fx | %.0f | %.0f |\n",
+                mp, static_cast<long long>(p.grid.pixelCount), solver.levelCount(), setup, gridSetup, mgTime, mg.iterations,
+                mg.relativeResidual, mgTime / sweep, warmTime, warm.iterations, resetup, changedPixels, moveTime,
+                move.iterations, sweep, gs.converged ? "" : ">= ", gs.iterations, gs.relativeResidual, gsTime,
+                gsTime / mgTime, static_cast<double>(ruMg.ru_maxrss) / 1024.0, static_cast<double>(ru.ru_maxrss) / 1024.0);
     std::fflush(stdout);
     (void)warmup;
 }
@@ -162,8 +189,8 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | stroke-move re-setup s | stroke-move warm solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB (MG) | peak MiB (with GS) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::fflush(stdout);
     for (double mp : sizes) {
         const pid_t pid = fork();
