@@ -479,3 +479,47 @@ TEST(NormalSolver, ReportsProgressPreviewAndCancels)
     EXPECT_TRUE(rg.cancelled);
     EXPECT_EQ(rg.iterations, 0);
 }
+
+TEST(NormalSolver, StrokeEditsUpdateTheHierarchyLikeAFreshSetup)
+{
+    // A stroke edit changes which pixels are constrained; setConstraints then
+    // updates only the W part of the coarse operators (in place for a small
+    // change, from scratch for a large one). The result must be that of a
+    // solver set up from scratch on the final constraints: same iterations,
+    // same field, true residual below the tolerance.
+    const Disc d{70.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints base = fourStrokes(d, g);
+    // The strokes' upper ends moved by (si, sj): a few hundred pixels change.
+    auto shifted = [&](int si, int sj) {
+        NormalConstraints c = NormalConstraints::emptyFor(g);
+        for (int j = 0; j < g.height; ++j)
+            for (int i = 0; i < g.width; ++i)
+                if (base.kind[static_cast<size_t>(g.index(i, j))]) {
+                    const int a = j < d.cy() - 35 ? i + si : i, b = j < d.cy() - 35 ? j + sj : j;
+                    if (!g.isInside(a, b))
+                        continue;
+                    const auto n = d.normal(a, b);
+                    c.setSpecified(a, b, NormalConstraints::Stroke, float(n[0]), float(n[1]), float(n[2]));
+                }
+        return c;
+    };
+    NormalSolverOptions o;
+    o.tolerance = 1e-9;
+    NormalSolver solver(g, o);
+    std::vector<NormalConstraints> edits = {base, shifted(2, 1), shifted(-3, 2), base, exactPlacement(d, g),
+                                            shifted(1, -1)};
+    NormalSolveResult prev;
+    for (size_t k = 0; k < edits.size(); ++k) {
+        solver.setConstraints(edits[k]);
+        const NormalSolveResult r = solver.solve(k > 0 ? &prev.field : nullptr);
+        const NormalSolveResult cold = solver.solve();
+        const NormalSolveResult fresh = solveNormalField(g, edits[k], o);
+        ASSERT_TRUE(r.converged) << k;
+        ASSERT_TRUE(cold.converged) << k;
+        EXPECT_LE(std::abs(cold.iterations - fresh.iterations), 1) << k;
+        EXPECT_LT(maxAngleBetween(g, cold.field, fresh.field), 1e-3) << k;
+        EXPECT_LT(maxAngleBetween(g, r.field, fresh.field), 1e-3) << k;
+        prev = r;
+    }
+}
