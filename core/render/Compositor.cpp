@@ -41,24 +41,6 @@ bool draws(const RegionLayer &l)
         && l.coverage->alpha.size() >= static_cast<std::size_t>(l.coverage->width) * static_cast<std::size_t>(l.coverage->height);
 }
 
-/// Premultiplied linear-light working pixels of one rectangle.
-struct WorkArea {
-    PixelRect rect;
-    std::vector<float> rgba;          ///< 4 floats a pixel
-    std::vector<std::uint8_t> touched;
-
-    explicit WorkArea(const PixelRect &r)
-        : rect(r), rgba(4 * static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height)),
-          touched(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height), 0)
-    {
-    }
-    std::size_t index(int x, int y) const
-    {
-        return static_cast<std::size_t>(y - rect.y) * static_cast<std::size_t>(rect.width)
-            + static_cast<std::size_t>(x - rect.x);
-    }
-};
-
 /// Pixel (x, y) of `img` as premultiplied linear RGBA.
 void decodePixel(const ImageBuffer &img, int x, int y, float *o)
 {
@@ -254,102 +236,189 @@ TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const 
     pick(up ? up + 2 * i : nullptr, down ? down + 2 * i : nullptr, jac + 2);
 }
 
-/// Composites one layer into the work area. `initFrom`: the base image to
-/// decode a pixel from when first touched, or null (transparent start).
-/// `opacity` overrides the layer's.
-template <TextureFilter F>
-void compositeLayerWith(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
-                        const SampleOptions &sampling)
+/// One layer's per-call state for compositing rows of a rectangle: what does
+/// not change per pixel is computed once here, not in the inner loop.
+struct LayerPass {
+    const RegionLayer *layer = nullptr;
+    PixelRect r;                      ///< the target rectangle clipped to the coverage
+    float opacity = 1.0f;
+    float a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+    const LightingMap *light = nullptr;
+    float shading = 0.0f;
+    const SampleOptions *sampling = nullptr;
+    /// Composites row y, pixels [r.x, r.x + r.width), into wRow / tRow
+    /// (indexed by image x). `initFrom`: the base image to decode a pixel
+    /// from when first touched, or null (transparent start).
+    void (*row)(const LayerPass &, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom) = nullptr;
+};
+
+/// The row kernel with the filter, the texel storage (16-bit fixed point or
+/// float) and the wrap mode fixed at compile time, so the inner loop has no
+/// branch on any of them.
+template <TextureFilter F, bool F16, TextureWrap W>
+void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom)
 {
+    const RegionLayer &layer = *P.layer;
     const RegionCoverage &cov = *layer.coverage;
     const RegionUvMap &uv = *layer.uv;
     const MipTexture &tex = *layer.texture;
-    const PixelRect r = work.rect.intersected({cov.x0, cov.y0, cov.width, cov.height});
-    if (r.isEmpty() || opacity <= 0.0f)
-        return;
-    const UvAffine &A = layer.transform;
-    const float a = static_cast<float>(A.a), b = static_cast<float>(A.b), c = static_cast<float>(A.c),
-                d = static_cast<float>(A.d), e = static_cast<float>(A.e), f = static_cast<float>(A.f);
-    const LightingMap *light = layer.shading > 0.0f ? layer.lighting : nullptr;
-    const float shading = std::clamp(layer.shading, 0.0f, 1.0f);
+    const SampleOptions &sampling = *P.sampling;
+    const float a = P.a, b = P.b, c = P.c, d = P.d, e = P.e, f = P.f;
     const bool haveJacobian = !uv.jacobian.empty();
     const std::size_t uvStride = 2 * static_cast<std::size_t>(uv.width);
+    constexpr bool needsFootprint = F == TextureFilter::Trilinear || F == TextureFilter::Anisotropic;
 
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
-        const int uj = y - uv.y0;
-        const bool uvRowInside = uj >= 0 && uj < uv.height;
-        const float *stRow = uvRowInside ? uv.st.data() + static_cast<std::size_t>(uj) * uvStride : nullptr;
-        const float *stUp = uvRowInside && uj > 0 ? stRow - uvStride : nullptr;
-        const float *stDown = uvRowInside && uj + 1 < uv.height ? stRow + uvStride : nullptr;
-        const float *lightRow = nullptr;
-        if (light && y >= light->y0 && y < light->y0 + light->height)
-            lightRow = light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
-        float *wRow = work.rgba.data() + 4 * work.index(r.x, y) - 4 * static_cast<std::size_t>(r.x);
-        std::uint8_t *tRow = work.touched.data() + work.index(r.x, y) - static_cast<std::size_t>(r.x);
-        for (int x = r.x; x < r.x + r.width; ++x) {
-            const float cv = covRow[x];
-            if (!(cv > 0.0f))
-                continue;
-            float st[2], jac[4];
-            const int ui = x - uv.x0;
-            const float *p = (stRow && ui >= 0 && ui < uv.width) ? stRow + 2 * ui : nullptr;
-            if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
-                st[0] = p[0];
-                st[1] = p[1];
-                if constexpr (F == TextureFilter::Nearest || F == TextureFilter::Bilinear) {
-                    jac[0] = jac[1] = jac[2] = jac[3] = 0.0f;   // level 0 only: no footprint needed
-                } else if (haveJacobian) {
-                    std::memcpy(jac, uv.jacobian.data() + 4 * uv.index(ui, uj), sizeof jac);
-                } else {
+    const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
+    const int uj = y - uv.y0;
+    const bool uvRowInside = uj >= 0 && uj < uv.height;
+    const float *stRow = uvRowInside ? uv.st.data() + static_cast<std::size_t>(uj) * uvStride : nullptr;
+    const float *stUp = uvRowInside && uj > 0 ? stRow - uvStride : nullptr;
+    const float *stDown = uvRowInside && uj + 1 < uv.height ? stRow + uvStride : nullptr;
+    const float *jacRow = uvRowInside && haveJacobian ? uv.jacobian.data() + 2 * static_cast<std::size_t>(uj) * uvStride : nullptr;
+    // Gain row indexed by image x, valid on [lx0, lx1).
+    const float *lightRow = nullptr;
+    int lx0 = 0, lx1 = 0;
+    const LightingMap *light = P.light;
+    if (light && y >= light->y0 && y < light->y0 + light->height) {
+        lightRow = light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
+        lightRow -= light->x0;
+        lx0 = light->x0;
+        lx1 = light->x0 + light->width;
+    }
+    const float shading = P.shading, flat = 1.0f - P.shading;
+    // Pixels of this row whose own uv pixel exists: [ux0, ux1).
+    const int ux0 = stRow ? uv.x0 : 0, ux1 = stRow ? uv.x0 + uv.width : 0;
+    const int xEnd = P.r.x + P.r.width;
+    for (int x = P.r.x; x < xEnd; ++x) {
+        const float cv = covRow[x];
+        if (!(cv > 0.0f))
+            continue;
+        float st[2], jac[4] = {0, 0, 0, 0};
+        const int ui = x - uv.x0;
+        const float *p = (x >= ux0 && x < ux1) ? stRow + 2 * ui : nullptr;
+        if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
+            st[0] = p[0];
+            st[1] = p[1];
+            if constexpr (needsFootprint) {
+                if (jacRow)
+                    std::memcpy(jac, jacRow + 4 * ui, sizeof jac);
+                else
                     jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
-                }
-            } else if (!fetchUv(uv, x, y, st, jac)) {
-                continue;
             }
-            const float s2 = a * st[0] + b * st[1] + e;
-            const float t2 = c * st[0] + d * st[1] + f;
+        } else if (!fetchUv(uv, x, y, st, jac)) {
+            continue;
+        }
+        const float s2 = a * st[0] + b * st[1] + e;
+        const float t2 = c * st[0] + d * st[1] + f;
+        if (!std::isfinite(s2) || !std::isfinite(t2))
+            continue;
+        detail::Vec4 col;
+        if constexpr (needsFootprint) {
             const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
                                  c * jac[2] + d * jac[3]};
-            if (!std::isfinite(s2) || !std::isfinite(t2))
-                continue;
-            const detail::Vec4 col = detail::sampleWith<F>(tex, s2, t2, tj, layer.wrap, sampling);
-            float gain = 1.0f;
-            if (lightRow) {
-                const int li = x - light->x0;
-                if (li >= 0 && li < light->width)
-                    gain = 1.0f - shading + shading * lightRow[li];
-            }
-            const float k = std::min(cv, 1.0f) * opacity;
-            float t[4];
-            col.store(t);
-            const float alpha = k * t[3];
-            float *w = wRow + 4 * static_cast<std::size_t>(x);
-            if (!tRow[x]) {
-                if (initFrom)
-                    decodePixel(*initFrom, x, y, w);
-                else
-                    w[0] = w[1] = w[2] = w[3] = 0.0f;
-                tRow[x] = 1;
-            }
-            const float keep = 1.0f - alpha;
-            const float kg = k * gain;
-            w[0] = w[0] * keep + kg * t[0];
-            w[1] = w[1] * keep + kg * t[1];
-            w[2] = w[2] * keep + kg * t[2];
-            w[3] = w[3] * keep + alpha;
+            col = detail::sampleWith<F, F16>(tex, s2, t2, tj, W, sampling);
+        } else {
+            col = detail::sampleWith<F, F16>(tex, s2, t2, jac, W, sampling);
         }
+        const float gain = (lightRow && x >= lx0 && x < lx1) ? flat + shading * lightRow[x] : 1.0f;
+        const float k = std::min(cv, 1.0f) * P.opacity;
+        float t[4];
+        col.store(t);
+        const float alpha = k * t[3];
+        const float keep = 1.0f - alpha;
+        const float kg = k * gain;
+        float *w = wRow + 4 * static_cast<std::ptrdiff_t>(x);
+        if (!tRow[x]) {
+            tRow[x] = 1;
+            // An opaque texel hides what is under it: no need to decode the base.
+            if (initFrom && keep != 0.0f) {
+                decodePixel(*initFrom, x, y, w);
+            } else {
+                w[0] = kg * t[0];
+                w[1] = kg * t[1];
+                w[2] = kg * t[2];
+                w[3] = alpha;
+                continue;
+            }
+        }
+        w[0] = w[0] * keep + kg * t[0];
+        w[1] = w[1] * keep + kg * t[1];
+        w[2] = w[2] * keep + kg * t[2];
+        w[3] = w[3] * keep + alpha;
     }
 }
 
-void compositeLayer(WorkArea &work, const RegionLayer &layer, float opacity, const ImageBuffer *initFrom,
-                    const SampleOptions &sampling)
+template <TextureFilter F, bool F16>
+auto rowKernelFor(TextureWrap wrap)
 {
+    switch (wrap) {
+    case TextureWrap::Mirror: return &compositeRow<F, F16, TextureWrap::Mirror>;
+    case TextureWrap::Clamp: return &compositeRow<F, F16, TextureWrap::Clamp>;
+    case TextureWrap::Repeat: break;
+    }
+    return &compositeRow<F, F16, TextureWrap::Repeat>;
+}
+
+template <TextureFilter F>
+auto rowKernelFor(bool f16, TextureWrap wrap)
+{
+    return f16 ? rowKernelFor<F, true>(wrap) : rowKernelFor<F, false>(wrap);
+}
+
+/// The pass of `layer` over `rect` (r empty when it draws nothing there).
+LayerPass makePass(const RegionLayer &layer, float opacity, const PixelRect &rect, const SampleOptions &sampling)
+{
+    LayerPass P;
+    P.layer = &layer;
+    const RegionCoverage &cov = *layer.coverage;
+    P.r = rect.intersected({cov.x0, cov.y0, cov.width, cov.height});
+    P.opacity = opacity;
+    if (opacity <= 0.0f)
+        P.r = {};
+    const UvAffine &A = layer.transform;
+    P.a = static_cast<float>(A.a);
+    P.b = static_cast<float>(A.b);
+    P.c = static_cast<float>(A.c);
+    P.d = static_cast<float>(A.d);
+    P.e = static_cast<float>(A.e);
+    P.f = static_cast<float>(A.f);
+    P.light = layer.shading > 0.0f ? layer.lighting : nullptr;
+    P.shading = std::clamp(layer.shading, 0.0f, 1.0f);
+    P.sampling = &sampling;
+    const bool f16 = layer.texture->hasFixed16();
     switch (sampling.filter) {
-    case TextureFilter::Nearest: compositeLayerWith<TextureFilter::Nearest>(work, layer, opacity, initFrom, sampling); break;
-    case TextureFilter::Bilinear: compositeLayerWith<TextureFilter::Bilinear>(work, layer, opacity, initFrom, sampling); break;
-    case TextureFilter::Trilinear: compositeLayerWith<TextureFilter::Trilinear>(work, layer, opacity, initFrom, sampling); break;
-    case TextureFilter::Anisotropic: compositeLayerWith<TextureFilter::Anisotropic>(work, layer, opacity, initFrom, sampling); break;
+    case TextureFilter::Nearest: P.row = rowKernelFor<TextureFilter::Nearest>(f16, layer.wrap); break;
+    case TextureFilter::Bilinear: P.row = rowKernelFor<TextureFilter::Bilinear>(f16, layer.wrap); break;
+    case TextureFilter::Trilinear: P.row = rowKernelFor<TextureFilter::Trilinear>(f16, layer.wrap); break;
+    case TextureFilter::Anisotropic: P.row = rowKernelFor<TextureFilter::Anisotropic>(f16, layer.wrap); break;
+    }
+    return P;
+}
+
+/// Composites `passes` over rectangle `r` row by row (a row's working pixels
+/// stay in the cache) and writes the touched pixels to `out` at offset
+/// (-ox, -oy). `initFrom`: see LayerPass::row.
+void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const ImageBuffer *initFrom, ImageBuffer &out,
+                   int ox, int oy)
+{
+    std::vector<float> wBuf(4 * static_cast<std::size_t>(r.width));
+    std::vector<std::uint8_t> tBuf(static_cast<std::size_t>(r.width));
+    float *wRow = wBuf.data() - 4 * static_cast<std::ptrdiff_t>(r.x);
+    std::uint8_t *tRow = tBuf.data() - r.x;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        bool any = false;
+        for (const LayerPass &P : passes)
+            if (!P.r.isEmpty() && y >= P.r.y && y < P.r.y + P.r.height) {
+                if (!any)
+                    std::fill(tBuf.begin(), tBuf.end(), std::uint8_t{0});
+                any = true;
+                P.row(P, y, wRow, tRow, initFrom);
+            }
+        if (!any)
+            continue;
+        for (int x = r.x; x < r.x + r.width; ++x)
+            if (tRow[x])
+                encodePixel(wRow + 4 * static_cast<std::ptrdiff_t>(x), out, x - ox, y - oy);
     }
 }
 
@@ -384,16 +453,12 @@ void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers,
         any = any || !layerBounds(l, base.width(), base.height()).intersected(r).isEmpty();
     if (!any)
         return;
-    WorkArea work(r);
+    std::vector<LayerPass> passes;
+    passes.reserve(layers.size());
     for (const RegionLayer &l : layers)
         if (draws(l))
-            compositeLayer(work, l, std::clamp(l.opacity, 0.0f, 1.0f), &base, options.sampling);
-    for (int y = r.y; y < r.y + r.height; ++y)
-        for (int x = r.x; x < r.x + r.width; ++x) {
-            const std::size_t idx = work.index(x, y);
-            if (work.touched[idx])
-                encodePixel(work.rgba.data() + 4 * idx, out, x, y);
-        }
+            passes.push_back(makePass(l, std::clamp(l.opacity, 0.0f, 1.0f), r, options.sampling));
+    compositeRows(passes, r, &base, out, 0, 0);
 }
 
 ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer> layers, const CompositeOptions &options)
@@ -420,14 +485,8 @@ RenderedLayer renderRegionLayer(const RegionLayer &layer, int imageWidth, int im
     result.x0 = r.x;
     result.y0 = r.y;
     result.rgba = ImageBuffer(r.width, r.height, 4, type);
-    WorkArea work(r);
-    compositeLayer(work, layer, 1.0f, nullptr, options.sampling);
-    for (int y = r.y; y < r.y + r.height; ++y)
-        for (int x = r.x; x < r.x + r.width; ++x) {
-            const std::size_t idx = work.index(x, y);
-            if (work.touched[idx])
-                encodePixel(work.rgba.data() + 4 * idx, result.rgba, x - r.x, y - r.y);
-        }
+    const LayerPass pass = makePass(layer, 1.0f, r, options.sampling);
+    compositeRows(std::span(&pass, 1), r, nullptr, result.rgba, r.x, r.y);
     return result;
 }
 

@@ -141,13 +141,19 @@ MipTexture::MipTexture(const ImageBuffer &source)
     m_levels.push_back(linearPremultipliedRgba(source));
     while (m_levels.back().width > 1 || m_levels.back().height > 1)
         m_levels.push_back(downsampleLevel(m_levels.back(), source.width(), source.height()));
+    if (source.type() != PixelType::Float32)
+        for (Level &l : m_levels) {
+            l.rgba16.resize(l.rgba.size());
+            for (std::size_t k = 0; k < l.rgba.size(); ++k)
+                l.rgba16[k] = static_cast<std::uint16_t>(std::clamp(l.rgba[k], 0.0f, 1.0f) * 65535.0f + 0.5f);
+        }
 }
 
 std::size_t MipTexture::byteCount() const
 {
     std::size_t n = 0;
     for (const Level &l : m_levels)
-        n += l.rgba.size() * sizeof(float);
+        n += l.rgba.size() * sizeof(float) + l.rgba16.size() * sizeof(std::uint16_t);
     return n;
 }
 

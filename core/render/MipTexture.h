@@ -14,11 +14,20 @@
 // texture's mean. Texel (i, j) of level k covers texture points
 // [i, i + 1) * w_0 / w_k x [j, j + 1) * h_0 / h_k.
 //
+// 8-bit and 16-bit sources also get a compact copy of every level: 16-bit
+// unsigned fixed point, round(65535 * v) of the float texel (all values are
+// in [0, 1]). The compositor's inner loop reads these (half the bytes of the
+// float levels, so twice the texels a cache holds); the error is at most
+// 0.5 / 65535 in linear light, 1/40 of the smallest 8-bit sRGB step
+// (tests/core/render/MipTextureTest.cpp). Float sources (which may exceed 1)
+// have no compact copy and are sampled from the float levels.
+//
 // Memory: 16 bytes per texel times 4/3 for the pyramid (a 2048 x 2048
-// texture: 85 MB).
+// texture: 85 MB), plus 8 bytes per texel for 8-bit and 16-bit sources.
 
 #include "image/ImageBuffer.h"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -30,6 +39,8 @@ public:
     struct Level {
         int width = 0, height = 0;
         std::vector<float> rgba;   ///< row-major, 4 floats a texel, premultiplied linear
+        /// Empty, or the same texels as 16-bit fixed point (65535 = 1.0).
+        std::vector<std::uint16_t> rgba16;
         float scaleS = 1.0f;       ///< level texels per texture pixel along s: w_k / w_0
         float scaleT = 1.0f;       ///< along t: h_k / h_0
         const float *texel(int i, int j) const
@@ -48,6 +59,8 @@ public:
     int height() const { return m_levels.empty() ? 0 : m_levels.front().height; }
     int levelCount() const { return static_cast<int>(m_levels.size()); }
     const Level &level(int k) const { return m_levels[static_cast<std::size_t>(k)]; }
+    /// True when every level has its 16-bit fixed-point copy (8-bit and 16-bit sources).
+    bool hasFixed16() const { return !m_levels.empty() && !m_levels.front().rgba16.empty(); }
     std::size_t byteCount() const;
 
 private:

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -94,62 +95,130 @@ inline int wrapOne(int i, int n, TextureWrap wrap)
     return 0;
 }
 
-/// Bilinear lookup in one level at level-texel coordinates (u, v); texel
-/// centres are at half-integers.
-TS_ALWAYS_INLINE Vec4 bilinear(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+/// Texel indices and weights of a bilinear lookup at level-texel coordinates
+/// (u, v); texel centres are at half-integers.
+struct BilinearTaps {
+    int x0, x1, y0, y1;
+    float fx, fy;
+};
+
+TS_ALWAYS_INLINE BilinearTaps bilinearTaps(int width, int height, float u, float v, TextureWrap wrap)
 {
+    BilinearTaps b;
     const float x = u - 0.5f, y = v - 0.5f;
     const int ix = floorToInt(x), iy = floorToInt(y);
-    const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
-    int x0, x1, y0, y1;
-    if (ix >= 0 && ix + 1 < L.width) {
-        x0 = ix;
-        x1 = ix + 1;
+    b.fx = x - static_cast<float>(ix);
+    b.fy = y - static_cast<float>(iy);
+    if (ix >= 0 && ix + 1 < width) {
+        b.x0 = ix;
+        b.x1 = ix + 1;
     } else {
-        x0 = wrapOne(ix, L.width, wrap);
-        x1 = wrapOne(ix + 1, L.width, wrap);
+        b.x0 = wrapOne(ix, width, wrap);
+        b.x1 = wrapOne(ix + 1, width, wrap);
     }
-    if (iy >= 0 && iy + 1 < L.height) {
-        y0 = iy;
-        y1 = iy + 1;
+    if (iy >= 0 && iy + 1 < height) {
+        b.y0 = iy;
+        b.y1 = iy + 1;
     } else {
-        y0 = wrapOne(iy, L.height, wrap);
-        y1 = wrapOne(iy + 1, L.height, wrap);
+        b.y0 = wrapOne(iy, height, wrap);
+        b.y1 = wrapOne(iy + 1, height, wrap);
     }
-    const float *r0 = L.rgba.data() + 4 * static_cast<std::size_t>(y0) * static_cast<std::size_t>(L.width);
-    const float *r1 = L.rgba.data() + 4 * static_cast<std::size_t>(y1) * static_cast<std::size_t>(L.width);
-    const Vec4 top = lerp(Vec4::load(r0 + 4 * x0), Vec4::load(r0 + 4 * x1), fx);
-    const Vec4 bot = lerp(Vec4::load(r1 + 4 * x0), Vec4::load(r1 + 4 * x1), fx);
-    return lerp(top, bot, fy);
+    return b;
 }
 
+/// Bilinear lookup in one level's float texels at level-texel coordinates (u, v).
+TS_ALWAYS_INLINE Vec4 bilinearFloat(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+{
+    const BilinearTaps b = bilinearTaps(L.width, L.height, u, v, wrap);
+    const float *r0 = L.rgba.data() + 4 * static_cast<std::size_t>(b.y0) * static_cast<std::size_t>(L.width);
+    const float *r1 = L.rgba.data() + 4 * static_cast<std::size_t>(b.y1) * static_cast<std::size_t>(L.width);
+    const Vec4 top = lerp(Vec4::load(r0 + 4 * b.x0), Vec4::load(r0 + 4 * b.x1), b.fx);
+    const Vec4 bot = lerp(Vec4::load(r1 + 4 * b.x0), Vec4::load(r1 + 4 * b.x1), b.fx);
+    return lerp(top, bot, b.fy);
+}
+
+/// The same from the level's 16-bit fixed-point texels (MipTexture::hasFixed16()).
+TS_ALWAYS_INLINE Vec4 bilinearFixed16(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+{
+    const BilinearTaps b = bilinearTaps(L.width, L.height, u, v, wrap);
+    const std::uint16_t *r0 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y0) * static_cast<std::size_t>(L.width);
+    const std::uint16_t *r1 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y1) * static_cast<std::size_t>(L.width);
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128();
+    __m128i a0, a1, c0, c1;
+    if (b.x1 == b.x0 + 1) {   // both texels of a row in one 16-byte load
+        const __m128i ta = _mm_loadu_si128(reinterpret_cast<const __m128i *>(r0 + 4 * b.x0));
+        const __m128i tc = _mm_loadu_si128(reinterpret_cast<const __m128i *>(r1 + 4 * b.x0));
+        a0 = _mm_unpacklo_epi16(ta, zero);
+        a1 = _mm_unpackhi_epi16(ta, zero);
+        c0 = _mm_unpacklo_epi16(tc, zero);
+        c1 = _mm_unpackhi_epi16(tc, zero);
+    } else {
+        a0 = _mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i *>(r0 + 4 * b.x0)), zero);
+        a1 = _mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i *>(r0 + 4 * b.x1)), zero);
+        c0 = _mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i *>(r1 + 4 * b.x0)), zero);
+        c1 = _mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i *>(r1 + 4 * b.x1)), zero);
+    }
+    const Vec4 top = lerp(Vec4(_mm_cvtepi32_ps(a0)), Vec4(_mm_cvtepi32_ps(a1)), b.fx);
+    const Vec4 bot = lerp(Vec4(_mm_cvtepi32_ps(c0)), Vec4(_mm_cvtepi32_ps(c1)), b.fx);
+#else
+    auto texel = [](const std::uint16_t *p) {
+        const float f[4] = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]),
+                            static_cast<float>(p[3])};
+        return Vec4::load(f);
+    };
+    const Vec4 top = lerp(texel(r0 + 4 * b.x0), texel(r0 + 4 * b.x1), b.fx);
+    const Vec4 bot = lerp(texel(r1 + 4 * b.x0), texel(r1 + 4 * b.x1), b.fx);
+#endif
+    return lerp(top, bot, b.fy) * (1.0f / 65535.0f);
+}
+
+/// Bilinear lookup in one level: 16-bit fixed-point texels when F16, else float.
+template <bool F16>
+TS_ALWAYS_INLINE Vec4 bilinear(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
+{
+    if constexpr (F16)
+        return bilinearFixed16(L, u, v, wrap);
+    else
+        return bilinearFloat(L, u, v, wrap);
+}
+
+template <bool F16>
 inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wrap)
 {
     const int x = wrapOne(floorToInt(u), L.width, wrap);
     const int y = wrapOne(floorToInt(v), L.height, wrap);
-    return Vec4::load(L.texel(x, y));
+    if constexpr (F16) {
+        const std::uint16_t *p = L.rgba16.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(L.width)
+                                                       + static_cast<std::size_t>(x));
+        const float f[4] = {p[0] / 65535.0f, p[1] / 65535.0f, p[2] / 65535.0f, p[3] / 65535.0f};
+        return Vec4::load(f);
+    } else {
+        return Vec4::load(L.texel(x, y));
+    }
 }
 
 /// Bilinear in level floor(lod) and floor(lod) + 1, blended; s, t in texture pixels.
+template <bool F16>
 TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, TextureWrap wrap)
 {
     const int last = tex.levelCount() - 1;
     if (lod <= 0.0f) {
         const MipTexture::Level &L = tex.level(0);
-        return bilinear(L, s, t, wrap);
+        return bilinear<F16>(L, s, t, wrap);
     }
     int k = static_cast<int>(lod);
     if (k >= last) {
         const MipTexture::Level &L = tex.level(last);
-        return bilinear(L, s * L.scaleS, t * L.scaleT, wrap);
+        return bilinear<F16>(L, s * L.scaleS, t * L.scaleT, wrap);
     }
     const float f = lod - static_cast<float>(k);
     const MipTexture::Level &A = tex.level(k);
     const MipTexture::Level &B = tex.level(k + 1);
-    const Vec4 a = bilinear(A, s * A.scaleS, t * A.scaleT, wrap);
+    const Vec4 a = bilinear<F16>(A, s * A.scaleS, t * A.scaleT, wrap);
     if (f < 1.0f / 256.0f)
         return a;
-    const Vec4 b = bilinear(B, s * B.scaleS, t * B.scaleT, wrap);
+    const Vec4 b = bilinear<F16>(B, s * B.scaleS, t * B.scaleT, wrap);
     return lerp(a, b, f);
 }
 
@@ -166,6 +235,7 @@ TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
     return w < period ? w : 0.0f;
 }
 
+template <bool F16>
 TS_ALWAYS_INLINE Vec4 sampleTrilinear(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
                                        const SampleOptions &opt)
 {
@@ -173,9 +243,10 @@ TS_ALWAYS_INLINE Vec4 sampleTrilinear(const MipTexture &tex, float s, float t, c
     const float ly = j[2] * j[2] + j[3] * j[3];
     const float m = std::max(lx, ly);
     const float lod = m > 0.0f ? 0.5f * fastLog2(m) + opt.lodBias : opt.lodBias;
-    return trilinear(tex, s, t, lod, wrap);
+    return trilinear<F16>(tex, s, t, lod, wrap);
 }
 
+template <bool F16>
 inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
                               const SampleOptions &opt)
 {
@@ -187,7 +258,7 @@ inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const flo
     const float d = std::sqrt(std::max(0.0f, 0.25f * (a - c) * (a - c) + b * b));
     const float lmax = h + d, lmin = std::max(0.0f, h - d);
     if (lmax <= 1.0f) // magnified along both axes: no pyramid needed
-        return trilinear(tex, s, t, opt.lodBias + (lmax > 0.0f ? 0.5f * fastLog2(lmax) : 0.0f), wrap);
+        return trilinear<F16>(tex, s, t, opt.lodBias + (lmax > 0.0f ? 0.5f * fastLog2(lmax) : 0.0f), wrap);
     const float smax = std::sqrt(lmax), smin = std::sqrt(lmin);
     const int maxN = std::max(1, opt.maxAnisotropy);
     int n = 1;
@@ -197,7 +268,7 @@ inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const flo
         n = std::min(maxN, static_cast<int>(std::ceil(smax / smin - 1e-3f)));
     const float lod = fastLog2(smax / static_cast<float>(n)) + opt.lodBias;
     if (n == 1)
-        return trilinear(tex, s, t, lod, wrap);
+        return trilinear<F16>(tex, s, t, lod, wrap);
     // Major axis direction: eigenvector of M for lmax.
     float ex, ey;
     if (a >= c) {
@@ -222,29 +293,31 @@ inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const flo
     float pt = t - dy * 0.5f * static_cast<float>(n - 1);
     Vec4 acc;
     for (int k = 0; k < n; ++k, ps += dx, pt += dy)
-        acc = acc + trilinear(tex, ps, pt, lod, wrap);
+        acc = acc + trilinear<F16>(tex, ps, pt, lod, wrap);
     return acc * (1.0f / static_cast<float>(n));
 }
 
 /// The filtered lookup of TextureSampler.h with the filter fixed at compile
 /// time (the compositor's inner loop). j = ds/dx, dt/dx, ds/dy, dt/dy.
-template <TextureFilter F>
+/// F16: read the 16-bit fixed-point levels (the texture must have them).
+template <TextureFilter F, bool F16 = false>
 TS_ALWAYS_INLINE Vec4 sampleWith(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
                                  const SampleOptions &opt)
 {
     s = wrapCoordinate(s, tex.width(), wrap);
     t = wrapCoordinate(t, tex.height(), wrap);
     if constexpr (F == TextureFilter::Nearest)
-        return nearest(tex.level(0), s, t, wrap);
+        return nearest<F16>(tex.level(0), s, t, wrap);
     else if constexpr (F == TextureFilter::Bilinear)
-        return bilinear(tex.level(0), s, t, wrap);
+        return bilinear<F16>(tex.level(0), s, t, wrap);
     else if constexpr (F == TextureFilter::Trilinear)
-        return sampleTrilinear(tex, s, t, j, wrap, opt);
+        return sampleTrilinear<F16>(tex, s, t, j, wrap, opt);
     else
-        return sampleAnisotropic(tex, s, t, j, wrap, opt);
+        return sampleAnisotropic<F16>(tex, s, t, j, wrap, opt);
 }
 
-/// The filtered lookup of TextureSampler.h, filter chosen at run time.
+/// The filtered lookup of TextureSampler.h, filter chosen at run time; float
+/// levels (the reference the compositor's fixed-point path is tested against).
 inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
                            const SampleOptions &opt)
 {
