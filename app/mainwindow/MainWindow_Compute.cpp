@@ -52,7 +52,7 @@ void MainWindow::createCompute()
     m_viewMenu->addSeparator();
     m_showNormalsAction = m_viewMenu->addAction(tr("Show &Normals"));
     m_showNormalsAction->setCheckable(true);
-    m_showNormalsAction->setChecked(true);
+    m_showNormalsAction->setChecked(false);
     m_showNormalsAction->setShortcut(QKeySequence(Qt::Key_N));
     m_showNormalsAction->setObjectName(QStringLiteral("actionShowNormals"));
     auto *modes = new QActionGroup(this);
@@ -95,6 +95,7 @@ void MainWindow::createCompute()
         if (m_clayAction->isChecked())
             showAll();
     });
+    connect(m_pipeline, &DocumentPipeline::compositeUpdated, m_canvas, &CanvasView::updateImagePatch);
     connect(m_pipeline, &DocumentPipeline::regionUpdated, this, [this, showRegion](const QString &id) {
         showRegion(id);
         const RegionResult *res = m_pipeline->result(id);

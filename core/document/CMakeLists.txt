@@ -8,7 +8,8 @@ set_target_properties(texsketch_document PROPERTIES AUTOMOC ON)
 
 target_sources(texsketch_document PRIVATE
     ChangeEvent.h
-    Document.h Document.cpp)
+    Document.h Document.cpp
+    QImageConversion.h QImageConversion.cpp)
 
 add_subdirectory(io)
 add_subdirectory(commands)

@@ -1,5 +1,7 @@
 #include "Document.h"
 
+#include "QImageConversion.h"
+
 #include "image/ImageIO.h"
 #include "io/TskFile.h"
 
@@ -11,41 +13,6 @@
 #include <cstring>
 
 namespace ts {
-namespace {
-
-QImage toQImage(const ImageBuffer &img)
-{
-    if (img.isEmpty())
-        return {};
-    QImage out(img.width(), img.height(), QImage::Format_RGBA8888);
-    const int c = img.channels();
-    for (int y = 0; y < img.height(); ++y) {
-        uchar *dst = out.scanLine(y);
-        for (int x = 0; x < img.width(); ++x) {
-            auto v = [&](int ch) {
-                const float f = std::clamp(img.valueAt(x, y, ch), 0.0f, 1.0f);
-                return static_cast<uchar>(f * 255.0f + 0.5f);
-            };
-            uchar r, g, b, a = 255;
-            if (c >= 3) {
-                r = v(0); g = v(1); b = v(2);
-                if (c == 4)
-                    a = v(3);
-            } else {
-                r = g = b = v(0);
-                if (c == 2)
-                    a = v(1);
-            }
-            dst[4 * x + 0] = r;
-            dst[4 * x + 1] = g;
-            dst[4 * x + 2] = b;
-            dst[4 * x + 3] = a;
-        }
-    }
-    return out;
-}
-
-} // namespace
 
 Document::Document(QObject *parent)
     : QObject(parent)

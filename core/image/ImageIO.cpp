@@ -27,6 +27,15 @@ OIIO::TypeDesc typeDescFor(PixelType type)
     return OIIO::TypeDesc::UINT8;
 }
 
+/// Pixels as the file has them: OpenImageIO would otherwise premultiply
+/// PNG and TIFF colour by alpha on reading.
+OIIO::ImageSpec straightAlphaConfig()
+{
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    return config;
+}
+
 std::string lastError(const OIIO::ImageInput *in)
 {
     std::string e = in ? in->geterror() : OIIO::geterror();
@@ -74,7 +83,11 @@ ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &
     if (bytes.empty())
         return {std::nullopt, "the image data is empty"};
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    auto in = OIIO::ImageInput::open(nameHint, nullptr, &reader);
+    OIIO::ImageSpec config = straightAlphaConfig();
+    // With a configuration, the proxy must travel inside it.
+    OIIO::Filesystem::IOProxy *proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open(nameHint, &config, &reader);
     return readFrom(std::move(in), limits);
 }
 
@@ -82,7 +95,8 @@ ImageResult readImageFile(const std::string &path, const ImageLimits &limits)
 {
     if (!OIIO::Filesystem::exists(path))
         return {std::nullopt, "no such file"};
-    auto in = OIIO::ImageInput::open(path);
+    const OIIO::ImageSpec config = straightAlphaConfig();
+    auto in = OIIO::ImageInput::open(path, &config);
     return readFrom(std::move(in), limits);
 }
 
@@ -113,6 +127,7 @@ std::string writeTo(OIIO::ImageOutput *out, const std::string &name, const Image
     OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), typeDescFor(image.type()));
     if (image.channels() == 4 || image.channels() == 2)
         spec.alpha_channel = image.channels() - 1;
+    spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are straight alpha
     spec.attribute("CompressionQuality", std::clamp(options.jpegQuality, 1, 100));
     spec.attribute("Compression", "jpeg:" + std::to_string(std::clamp(options.jpegQuality, 1, 100)));
     std::string fmt = out->format_name();

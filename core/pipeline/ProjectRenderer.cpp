@@ -49,7 +49,8 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
     }
     const bool newBase = base != m_base;
     m_base = base;
-    PixelRect dirty;
+    PixelRect dirty = m_pending; // what a cancelled update left to composite
+    m_pending = {};
     if (control.composite && (newBase || m_composite.width() != base->width() || m_composite.height() != base->height())) {
         m_composite = *base;
         dirty = {0, 0, base->width(), base->height()};
@@ -96,8 +97,13 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
             };
         const PipelineStats before = p.stats();
         const RegionLayer layerBefore = p.layer();
-        if (!p.update(region, inputs, pc))
-            return result; // cancelled; the composite keeps its last state
+        if (!p.update(region, inputs, pc)) {
+            // Cancelled: the composite keeps its last state; the pixels found
+            // changed so far are composited by the next update.
+            m_pending = dirty.united(m_bounds.count(region.id) ? m_bounds[region.id] : PixelRect{});
+            m_order.clear(); // recheck every region's bounds next time
+            return result;
+        }
         if (control.regionDone)
             control.regionDone(region.id, p);
         const PixelRect now = p.bounds();

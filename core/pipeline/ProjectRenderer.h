@@ -63,6 +63,7 @@ private:
     std::map<std::string, std::pair<SharedImage, SharedMipTexture>> m_mips;
     SharedImage m_base;
     ImageBuffer m_composite;
+    PixelRect m_pending;   ///< changed pixels not composited yet (an update was cancelled)
 };
 
 } // namespace ts

@@ -238,6 +238,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                     uv->st[2 * k] = c.coords[2 * k];
                     uv->st[2 * k + 1] = c.coords[2 * k + 1];
                 }
+            computeUvJacobian(*uv); // once per solve; a texture drag reuses it
             d->uv = std::move(uv);
         } else {
             d->uv.reset();

@@ -304,6 +304,24 @@ bool CanvasView::forwardMouse(QMouseEvent *event, int kind)
     return true;
 }
 
+void CanvasView::updateImagePatch(const QImage &patch, const QPoint &topLeft)
+{
+    if (!m_imageItem || patch.isNull())
+        return;
+    QPixmap pm = m_imageItem->pixmap();
+    {
+        QPainter p(&pm);
+        p.setCompositionMode(QPainter::CompositionMode_Source);
+        p.drawImage(topLeft, patch);
+    }
+    m_imageItem->setPixmap(pm);
+}
+
+QImage CanvasView::shownImage() const
+{
+    return m_imageItem ? m_imageItem->pixmap().toImage() : QImage();
+}
+
 void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft)
 {
     QGraphicsPixmapItem *item = m_overlays.value(regionId);

@@ -51,6 +51,12 @@ public:
     void setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft);
     bool hasRegionOverlay(const QString &regionId) const { return m_overlays.contains(regionId); }
 
+    /// Replaces pixels of the shown image (the composite) with `patch`, whose
+    /// top-left corner goes at image pixel `topLeft`.
+    void updateImagePatch(const QImage &patch, const QPoint &topLeft);
+    /// The shown image (base image with the composited textures), for tests.
+    QImage shownImage() const;
+
     /// The tool that receives the mouse and key events (in image
     /// coordinates), except middle-button and Space panning. Null: none.
     void setTool(AbstractTool *tool);

@@ -1,5 +1,6 @@
 #include "textures/TexturePanel.h"
 
+#include "QImageConversion.h"
 #include "commands/RegionCommands.h"
 #include "commands/TextureCommands.h"
 #include "depth/DepthIntegration.h"
@@ -28,26 +29,6 @@ constexpr int kIdRole = Qt::UserRole + 1;
 constexpr int kSampleRole = Qt::UserRole + 2;
 constexpr int kThumb = 72;
 constexpr int kSampleSize = 512;
-
-/// 8-bit RGBA QImage of any ImageBuffer, for thumbnails.
-QImage toQImage(const ImageBuffer &img)
-{
-    QImage out(img.width(), img.height(), QImage::Format_RGBA8888);
-    const int c = img.channels();
-    for (int y = 0; y < img.height(); ++y) {
-        uchar *dst = out.scanLine(y);
-        for (int x = 0; x < img.width(); ++x) {
-            auto v = [&](int ch) { return static_cast<uchar>(std::clamp(img.valueAt(x, y, ch), 0.0f, 1.0f) * 255.0f + 0.5f); };
-            const uchar r = v(0), g = c >= 3 ? v(1) : r, b = c >= 3 ? v(2) : r;
-            const uchar a = (c == 4) ? v(3) : (c == 2 ? v(1) : 255);
-            dst[4 * x] = r;
-            dst[4 * x + 1] = g;
-            dst[4 * x + 2] = b;
-            dst[4 * x + 3] = a;
-        }
-    }
-    return out;
-}
 
 QIcon thumbnailIcon(const ImageBuffer &img)
 {

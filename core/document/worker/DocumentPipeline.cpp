@@ -1,6 +1,7 @@
 #include "worker/DocumentPipeline.h"
 
-#include "pipeline/RegionPipeline.h"
+#include "QImageConversion.h"
+#include "pipeline/ProjectRenderer.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -72,56 +73,44 @@ private:
 
     bool runJob(const DocumentSnapshot &job)
     {
-        const int width = job.baseImage ? job.baseImage->width() : 0;
-        const int height = job.baseImage ? job.baseImage->height() : 0;
+        ProjectRenderControl control;
+        control.cancel = &m_cancel;
+        control.progress = [&](double f, const std::string &id) { emitProgress(f, QString::fromStdString(id)); };
+        control.normalsPreview = [&](const std::string &id, std::shared_ptr<const NormalField> field, int level) {
+            RegionResult preview;
+            preview.revision = job.revision;
+            preview.regionId = QString::fromStdString(id);
+            if (const RegionPipeline *p = m_renderer.pipeline(id))
+                preview.grid = p->grid();
+            preview.normals = std::move(field);
+            preview.normalsLevel = level;
+            deliver(preview);
+        };
+        control.regionDone = [&](const std::string &id, const RegionPipeline &p) {
+            Delivered &last = m_delivered[id];
+            if (last.grid == p.grid() && last.normals == p.normals() && last.depth == p.depth())
+                return;
+            last = {p.grid(), p.normals(), p.depth()};
+            RegionResult result;
+            result.revision = job.revision;
+            result.regionId = QString::fromStdString(id);
+            result.grid = p.grid();
+            result.normals = p.normals();
+            result.depth = p.depth();
+            deliver(result);
+        };
+        for (auto it = m_delivered.begin(); it != m_delivered.end();)
+            it = job.project.findRegion(it->first) ? std::next(it) : m_delivered.erase(it);
 
-        // Forget the regions that are gone.
-        for (auto it = m_pipelines.begin(); it != m_pipelines.end();) {
-            if (!job.project.findRegion(it->first))
-                it = m_pipelines.erase(it);
-            else
-                ++it;
+        const ProjectRenderResult r = m_renderer.update(job.project, job.baseImage, job.textures, control);
+        if (!r.dirty.isEmpty()) {
+            const QRect rect(r.dirty.x, r.dirty.y, r.dirty.width, r.dirty.height);
+            QImage patch = toQImage(m_renderer.composite(), rect);
+            QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft()] {
+                owner->acceptPatch(patch, at);
+            }, Qt::QueuedConnection);
         }
-
-        const auto &regions = job.project.regions;
-        for (size_t k = 0; k < regions.size(); ++k) {
-            if (m_cancel)
-                return false;
-            const Region &region = regions[k];
-            RegionPipeline &pipeline = m_pipelines[region.id];
-            const QString id = QString::fromStdString(region.id);
-            const auto gridBefore = pipeline.grid();
-            const auto normalsBefore = pipeline.normals();
-
-            PipelineControl control;
-            control.cancel = &m_cancel;
-            const double base = double(k) / double(regions.size());
-            const double span = 1.0 / double(regions.size());
-            control.progress = [&](PipelineStage, double f) {
-                emitProgress(base + span * f, id);
-            };
-            control.normalsPreview = [&](std::shared_ptr<const NormalField> field, int level) {
-                RegionResult preview;
-                preview.revision = job.revision;
-                preview.regionId = id;
-                preview.grid = pipeline.grid();
-                preview.normals = std::move(field);
-                preview.normalsLevel = level;
-                deliver(preview);
-            };
-            const bool done = pipeline.update(region, width, height, control);
-            if (!done)
-                return false;
-            if (pipeline.grid() != gridBefore || pipeline.normals() != normalsBefore) {
-                RegionResult result;
-                result.revision = job.revision;
-                result.regionId = id;
-                result.grid = pipeline.grid();
-                result.normals = pipeline.normals();
-                deliver(result);
-            }
-        }
-        return true;
+        return r.finished;
     }
 
     void deliver(const RegionResult &result)
@@ -147,7 +136,13 @@ private:
     std::optional<DocumentSnapshot> m_pending;
     std::atomic<bool> m_cancel{false};
     bool m_quit = false;
-    std::map<std::string, RegionPipeline> m_pipelines; // worker thread only
+    struct Delivered {
+        std::shared_ptr<const RegionGrid> grid;
+        std::shared_ptr<const NormalField> normals;
+        std::shared_ptr<const DepthMap> depth;
+    };
+    ProjectRenderer m_renderer;                     // worker thread only
+    std::map<std::string, Delivered> m_delivered;   // worker thread only
     QElapsedTimer m_progressTimer;
     std::thread m_thread; // last: starts after the members above exist
 };
@@ -254,6 +249,11 @@ void DocumentPipeline::accept(const RegionResult &result)
         return;
     m_results.insert(result.regionId, result);
     emit regionUpdated(result.regionId);
+}
+
+void DocumentPipeline::acceptPatch(const QImage &patch, const QPoint &topLeft)
+{
+    emit compositeUpdated(patch, topLeft);
 }
 
 void DocumentPipeline::onJobDone(quint64 revision, bool cancelled)

@@ -9,13 +9,16 @@
 // never queues up work. The worker keeps one RegionPipeline per region and
 // reruns only the stages an edit made stale. Results come back as data by
 // queued signal, tagged with the revision of the snapshot they were computed
-// from; a result older than the region's last change is dropped. Results
-// never touch the undo stack.
+// from; a result older than the region's last change is dropped. The
+// composite comes back as patches of the pixels a job changed (only the tiles
+// an edit touched are recomposited). Results never touch the undo stack.
 
 #include "Document.h"
+#include "depth/DepthMap.h"
 #include "normals/NormalField.h"
 
 #include <QHash>
+#include <QImage>
 #include <QObject>
 #include <QPointer>
 
@@ -32,6 +35,7 @@ struct RegionResult {
     std::shared_ptr<const RegionGrid> grid;
     std::shared_ptr<const NormalField> normals;
     int normalsLevel = 0;                     ///< 0: full resolution; > 0: a coarse preview
+    std::shared_ptr<const DepthMap> depth;    ///< null until the depth stage ran
 };
 
 class DocumentPipeline : public QObject
@@ -61,6 +65,9 @@ public:
 signals:
     /// A region's result changed (also when it was removed: result() is null).
     void regionUpdated(const QString &regionId);
+    /// Pixels of the composite changed: `patch` (8-bit RGBA) goes at image
+    /// pixel `topLeft`. Patches arrive in order; each is right for its job.
+    void compositeUpdated(const QImage &patch, const QPoint &topLeft);
     /// Progress of the running job: a fraction in [0, 1] and a short text.
     void progress(double fraction, const QString &text);
     void busyChanged(bool busy);
@@ -71,6 +78,7 @@ private:
     void post();
     void onDocumentChanged(const ChangeEvent &event);
     void accept(const RegionResult &result);
+    void acceptPatch(const QImage &patch, const QPoint &topLeft);
     void onJobDone(quint64 revision, bool cancelled);
 
     QPointer<Document> m_document;

@@ -1,0 +1,1 @@
+texsketch_add_test(texsketch_image_tests SOURCES ImageIOTest.cpp LIBS texsketch_core)
