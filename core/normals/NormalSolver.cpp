@@ -202,17 +202,20 @@ double norm2(const std::vector<double> &v)
 // Galerkin product C = R A P (R = P^T, given as its own rows), structural:
 // every product term gets an entry even when the values cancel, so the
 // pattern of R X P for any X with A's pattern is inside C's. Row by row with
-// a dense accumulator, no intermediate A P.
+// a dense accumulator, no intermediate A P; straight into C's arrays.
 template <class VA>
-SpMat galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P)
+void galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P, std::vector<int> &outPtr,
+                        std::vector<int> &outCol, std::vector<float> &outVal)
 {
     const int nc = static_cast<int>(R.rows());
     const Csr<double> r = view(R), p = view(P);
-    std::vector<int> mark(static_cast<size_t>(nc), -1), cols, outCol;
-    std::vector<double> acc(static_cast<size_t>(nc), 0.0), outVal;
-    std::vector<int> outPtr(static_cast<size_t>(nc) + 1, 0);
-    outCol.reserve(static_cast<size_t>(nc) * 32);
-    outVal.reserve(static_cast<size_t>(nc) * 32);
+    std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
+    std::vector<double> acc(static_cast<size_t>(nc), 0.0);
+    outPtr.assign(static_cast<size_t>(nc) + 1, 0);
+    outCol.clear();
+    outVal.clear();
+    outCol.reserve(static_cast<size_t>(nc) * 40);  // untouched capacity costs no pages
+    outVal.reserve(static_cast<size_t>(nc) * 40);
     for (int I = 0; I < nc; ++I) {
         cols.clear();
         for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
@@ -235,82 +238,10 @@ SpMat galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P)
         std::sort(cols.begin(), cols.end());
         for (int J : cols) {
             outCol.push_back(J);
-            outVal.push_back(acc[static_cast<size_t>(J)]);
+            outVal.push_back(static_cast<float>(acc[static_cast<size_t>(J)]));
         }
         outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
     }
-    SpMat C(nc, P.cols());
-    C.resizeNonZeros(static_cast<Eigen::Index>(outCol.size()));
-    std::copy(outPtr.begin(), outPtr.end(), C.outerIndexPtr());
-    std::copy(outCol.begin(), outCol.end(), C.innerIndexPtr());
-    std::copy(outVal.begin(), outVal.end(), C.valuePtr());
-    return C;
-}
-
-// C = A * B for row-major matrices (Gustavson, with a dense accumulator),
-// two passes so the result is allocated once at its exact size. Exact zeros
-// are kept out. Leaner and faster here than Eigen's conservative product,
-// which converts between storage orders.
-SpMat multiplySparse(const SpMat &A, const SpMat &B)
-{
-    const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
-    const int *ap = A.outerIndexPtr(), *ai = A.innerIndexPtr();
-    const double *av = A.valuePtr();
-    const int *bp = B.outerIndexPtr(), *bi = B.innerIndexPtr();
-    const double *bv = B.valuePtr();
-    std::vector<int> mark(static_cast<size_t>(m), -1);
-    std::vector<double> acc(static_cast<size_t>(m), 0.0);
-    std::vector<int> cols;
-    // Pass 1: non-zeros per row (structural).
-    SpMat C(n, m);
-    int *cp = C.outerIndexPtr();
-    cp[0] = 0;
-    long long total = 0;
-    for (int i = 0; i < n; ++i) {
-        int count = 0;
-        for (int e = ap[i]; e < ap[i + 1]; ++e)
-            for (int f = bp[ai[e]]; f < bp[ai[e] + 1]; ++f)
-                if (mark[static_cast<size_t>(bi[f])] != i) {
-                    mark[static_cast<size_t>(bi[f])] = i;
-                    ++count;
-                }
-        total += count;
-        cp[i + 1] = static_cast<int>(total);
-    }
-    C.resizeNonZeros(static_cast<Eigen::Index>(total));
-    int *ci = C.innerIndexPtr();
-    double *cv = C.valuePtr();
-    std::fill(mark.begin(), mark.end(), -1);
-    // Pass 2: values, columns sorted.
-    int out = 0;
-    for (int i = 0; i < n; ++i) {
-        cols.clear();
-        for (int e = ap[i]; e < ap[i + 1]; ++e) {
-            const double a = av[e];
-            for (int f = bp[ai[e]]; f < bp[ai[e] + 1]; ++f) {
-                const int j = bi[f];
-                if (mark[static_cast<size_t>(j)] != i) {
-                    mark[static_cast<size_t>(j)] = i;
-                    acc[static_cast<size_t>(j)] = 0.0;
-                    cols.push_back(j);
-                }
-                acc[static_cast<size_t>(j)] += a * bv[f];
-            }
-        }
-        std::sort(cols.begin(), cols.end());
-        for (int j : cols) {
-            const double v = acc[static_cast<size_t>(j)];
-            if (v != 0.0) {
-                ci[out] = j;
-                cv[out] = v;
-                ++out;
-            }
-        }
-        cp[i + 1] = out;
-    }
-    C.resizeNonZeros(out);
-    C.data().squeeze();
-    return C;
 }
 
 SpMat transposeSparse(const SpMat &A)
@@ -354,63 +285,58 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
         slotOf[(OY[s] + 2) * 5 + OX[s] + 2] = s;
     const int W = g.width;
     const int n = static_cast<int>(pixel.size());
-    std::vector<double> v(static_cast<size_t>(n) * 13, 0.0);
-    auto slot = [&](int pFrom, int pTo) {
-        const int dy = pTo / W - pFrom / W, dx = pTo % W - pFrom % W;
-        return slotOf[(dy + 2) * 5 + dx + 2];
-    };
-    int nb[4];
-    auto neighbours = [&](int p) {
+    // Neighbours of pixel p as pixel offsets (dx, dy), linked only.
+    auto neighbours = [&](int p, int *dx, int *dy) {
         int k = 0;
         const auto q = static_cast<size_t>(p);
-        if (g.linkRight[q]) nb[k++] = p + 1;
-        if (p % W > 0 && g.linkRight[q - 1]) nb[k++] = p - 1;
-        if (g.linkDown[q]) nb[k++] = p + W;
-        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) nb[k++] = p - W;
+        if (g.linkRight[q]) { dx[k] = 1; dy[k++] = 0; }
+        if (p % W > 0 && g.linkRight[q - 1]) { dx[k] = -1; dy[k++] = 0; }
+        if (g.linkDown[q]) { dx[k] = 0; dy[k++] = 1; }
+        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) { dx[k] = 0; dy[k++] = -1; }
         return k;
     };
-    for (int a = 0; a < n; ++a) {
-        const int p = pixel[static_cast<size_t>(a)];
-        const int deg = neighbours(p);
-        double *row = v.data() + 13 * static_cast<size_t>(a);
-        row[6] += weight[static_cast<size_t>(a)] + smoothness * deg;
-        for (int k = 0; k < deg; ++k)
-            row[slot(p, nb[k])] -= smoothness;
-        if (curvature != 0.0 && deg == 4) {
-            // (Li^T Li) gets c_p c_q for p, q in {a} + its four neighbours,
-            // with c = 4 at a, -1 at the neighbours (NormalEnergy.h uses
-            // (L u)_a = sum (u_j - u_a), the opposite sign; squares agree).
-            const int set[5] = {p, nb[0], nb[1], nb[2], nb[3]};
-            const double c[5] = {4.0, -1.0, -1.0, -1.0, -1.0};
-            for (int x = 0; x < 5; ++x) {
-                double *rx = v.data() + 13 * static_cast<size_t>(node[static_cast<size_t>(set[x])]);
-                for (int y = 0; y < 5; ++y)
-                    rx[slot(set[x], set[y])] += curvature * c[x] * c[y];
-            }
-        }
-    }
     SpMat A(n, n);
-    long long nnz = 0;
-    for (size_t k = 0; k < v.size(); ++k)
-        nnz += v[k] != 0.0 || k % 13 == 6;  // the diagonal is always stored
-    A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    A.resizeNonZeros(static_cast<Eigen::Index>(n) * 13);  // an upper bound; the unused tail is never touched
+    int *ptr = A.outerIndexPtr(), *col = A.innerIndexPtr();
+    double *val = A.valuePtr();
     int out = 0;
     for (int a = 0; a < n; ++a) {
-        A.outerIndexPtr()[a] = out;
         const int p = pixel[static_cast<size_t>(a)];
+        double row[13] = {};
+        int dx[4], dy[4];
+        const int deg = neighbours(p, dx, dy);
+        row[6] += weight[static_cast<size_t>(a)] + smoothness * deg;
+        for (int k = 0; k < deg; ++k)
+            row[slotOf[(dy[k] + 2) * 5 + dx[k] + 2]] -= smoothness;
+        if (curvature != 0.0) {
+            // (Li^T Li) gets c_x(a) c_x(y) from every full-stencil node x in
+            // {a} + a's neighbours, y in {x} + x's neighbours; c = 4 at x, -1
+            // at its neighbours (NormalEnergy.h uses (L u)_x = sum (u_j - u_x),
+            // the opposite sign; squares agree).
+            for (int k = -1; k < deg; ++k) {
+                const int ox = k < 0 ? 0 : dx[k], oy = k < 0 ? 0 : dy[k];
+                int ex[4], ey[4];
+                if (neighbours(p + oy * W + ox, ex, ey) != 4)
+                    continue;
+                const double ca = k < 0 ? 4.0 : -1.0;
+                row[slotOf[(oy + 2) * 5 + ox + 2]] += curvature * ca * 4.0;
+                for (int m = 0; m < 4; ++m)
+                    row[slotOf[(oy + ey[m] + 2) * 5 + ox + ex[m] + 2]] -= curvature * ca;
+            }
+        }
+        ptr[a] = out;
         for (int s = 0; s < 13; ++s) {
-            const double x = v[13 * static_cast<size_t>(a) + static_cast<size_t>(s)];
-            if (x == 0.0 && s != 6)
-                continue;
-            A.innerIndexPtr()[out] = node[static_cast<size_t>(p + OY[s] * W + OX[s])];
-            A.valuePtr()[out] = x;
+            if (row[s] == 0.0 && s != 6)
+                continue;  // the diagonal is always stored
+            col[out] = node[static_cast<size_t>(p + OY[s] * W + OX[s])];
+            val[out] = row[s];
             ++out;
         }
     }
-    A.outerIndexPtr()[n] = out;
+    ptr[n] = out;
+    A.resizeNonZeros(out);
     return A;
 }
-
 
 // ---------------------------------------------------------------------------
 
@@ -424,6 +350,7 @@ struct Level {
     // Operator pattern. Coarse levels own it (Galerkin pattern, fixed per
     // grid); the fine level's is that of Impl::A0.
     std::vector<int> ptr, col;
+    const int *ptrp = nullptr, *colp = nullptr;  // the pattern in use (own, or A0's)
     std::vector<int> diag;     // position of the diagonal entry of each row
     // Coarse levels: A = abar + wv, where abar is the Galerkin projection of
     // smoothness L + curvature Li^T Li (once per grid and energy weights) and
@@ -436,7 +363,7 @@ struct Level {
     std::vector<float> x, b;
     std::vector<float> t, s;   // nested iteration: solution so far, saved right-hand side
 
-    Csr<float> op() const { return {n, ptr.data(), col.data(), af.data()}; }
+    Csr<float> op() const { return {n, ptrp, colp, af.data()}; }
 };
 
 } // namespace
@@ -490,6 +417,13 @@ void NormalSolver::Impl::buildTopology()
     const int W = grid.width, H = grid.height;
     std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
     Level fine;
+    {
+        size_t count = 0;
+        for (size_t p = 0; p < node.size(); ++p)
+            count += grid.inside[p] != 0;
+        fine.bx.reserve(count);
+        fine.by.reserve(count);
+    }
     for (int j = 0; j < H; ++j)
         for (int i = 0; i < W; ++i)
             if (grid.inside[static_cast<size_t>(grid.index(i, j))]) {
@@ -570,52 +504,107 @@ void NormalSolver::Impl::buildTopology()
         }
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
-        SpMat P0(n, c.n);
-        P0.resizeNonZeros(n);
-        for (int a = 0; a < n; ++a) {
-            P0.outerIndexPtr()[a] = a;
-            P0.innerIndexPtr()[a] = agg[static_cast<size_t>(a)];
-            P0.valuePtr()[a] = 1.0;
-        }
-        P0.outerIndexPtr()[n] = n;
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = 2/3
-        // (rho(D^-1 L) <= 2 for a graph Laplacian). L couples linked nodes only.
-        SpMat S(n, n);
+        // (rho(D^-1 L) <= 2 for a graph Laplacian), P0 the piecewise-constant
+        // one (node -> its aggregate), built row by row: row a has
+        // 1 - omega (1 if a has no link) in agg(a) and omega |L_aj| / L_aa in
+        // agg(j) for every linked j. L couples linked nodes only.
         {
             const double omega = 2.0 / 3.0;
-            S.resizeNonZeros(f.L.nonZeros() + n);
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
+            f.P = SpMat(n, c.n);
+            f.P.resizeNonZeros(f.L.nonZeros() + n);  // upper bound
+            int *pp = f.P.outerIndexPtr(), *pc = f.P.innerIndexPtr();
+            double *pv = f.P.valuePtr();
             int out = 0;
+            std::vector<std::pair<int, double>> ent;
+            ent.reserve(8);
             for (int a = 0; a < n; ++a) {
-                S.outerIndexPtr()[a] = out;
-                double d = 0.0;
+                double dd = 0.0;
                 for (int e = lp[a]; e < lp[a + 1]; ++e)
                     if (li[e] == a)
-                        d = lv[e];
-                const double sc = d > 0.0 ? omega / d : 0.0;
+                        dd = lv[e];
+                const double sc = dd > 0.0 ? omega / dd : 0.0;
+                ent.clear();
+                auto add = [&](int J, double v) {
+                    for (auto &x : ent)
+                        if (x.first == J) {
+                            x.second += v;
+                            return;
+                        }
+                    ent.emplace_back(J, v);
+                };
                 bool diagDone = false;
                 for (int e = lp[a]; e <= lp[a + 1]; ++e) {
-                    const int col = e < lp[a + 1] ? li[e] : n;
-                    if (!diagDone && col >= a) {
-                        S.innerIndexPtr()[out] = a;
-                        S.valuePtr()[out] = 1.0 - sc * d;
-                        ++out;
+                    const int cl = e < lp[a + 1] ? li[e] : n;
+                    if (!diagDone && cl >= a) {
+                        add(agg[static_cast<size_t>(a)], 1.0 - sc * dd);
                         diagDone = true;
                     }
-                    if (e < lp[a + 1] && col != a && lv[e] != 0.0) {
-                        S.innerIndexPtr()[out] = col;
-                        S.valuePtr()[out] = -sc * lv[e];
+                    if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
+                        add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
+                }
+                std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+                pp[a] = out;
+                for (const auto &x : ent)
+                    if (x.second != 0.0) {
+                        pc[out] = x.first;
+                        pv[out] = x.second;
                         ++out;
                     }
-                }
             }
-            S.outerIndexPtr()[n] = out;
-            S.resizeNonZeros(out);
+            pp[n] = out;
+            f.P.resizeNonZeros(out);
         }
-        f.P = multiplySparse(S, P0);
         f.R = transposeSparse(f.P);
-        c.L = multiplySparse(transposeSparse(P0), multiplySparse(f.L, P0));
+        // Coarse link Laplacian P0^T L P0: the aggregate graph's.
+        {
+            std::vector<int> start(static_cast<size_t>(c.n) + 1, 0), members(static_cast<size_t>(n));
+            for (int a = 0; a < n; ++a)
+                ++start[static_cast<size_t>(agg[static_cast<size_t>(a)]) + 1];
+            for (int I = 0; I < c.n; ++I)
+                start[static_cast<size_t>(I) + 1] += start[static_cast<size_t>(I)];
+            {
+                std::vector<int> next(start.begin(), start.end() - 1);
+                for (int a = 0; a < n; ++a)
+                    members[static_cast<size_t>(next[static_cast<size_t>(agg[static_cast<size_t>(a)])]++)] = a;
+            }
+            const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
+            const double *lv = f.L.valuePtr();
+            c.L = SpMat(c.n, c.n);
+            c.L.resizeNonZeros(f.L.nonZeros());  // upper bound
+            int *cp = c.L.outerIndexPtr(), *ci = c.L.innerIndexPtr();
+            double *cv = c.L.valuePtr();
+            std::vector<int> mark(static_cast<size_t>(c.n), -1), cols;
+            std::vector<double> acc(static_cast<size_t>(c.n), 0.0);
+            int out = 0;
+            for (int I = 0; I < c.n; ++I) {
+                cols.clear();
+                for (int m = start[static_cast<size_t>(I)]; m < start[static_cast<size_t>(I) + 1]; ++m) {
+                    const int a = members[static_cast<size_t>(m)];
+                    for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                        const int J = agg[static_cast<size_t>(li[e])];
+                        if (mark[static_cast<size_t>(J)] != I) {
+                            mark[static_cast<size_t>(J)] = I;
+                            acc[static_cast<size_t>(J)] = 0.0;
+                            cols.push_back(J);
+                        }
+                        acc[static_cast<size_t>(J)] += lv[e];
+                    }
+                }
+                std::sort(cols.begin(), cols.end());
+                cp[I] = out;
+                for (int J : cols)
+                    if (acc[static_cast<size_t>(J)] != 0.0) {
+                        ci[out] = J;
+                        cv[out] = acc[static_cast<size_t>(J)];
+                        ++out;
+                    }
+            }
+            cp[c.n] = out;
+            c.L.resizeNonZeros(out);
+        }
         levels.push_back(std::move(c));
     }
     for (auto &lv : levels) {
@@ -665,9 +654,9 @@ void NormalSolver::Impl::buildBase()
     std::vector<int>().swap(pixel);
     {
         Level &f = levels.front();
-        f.ptr.assign(A0.outerIndexPtr(), A0.outerIndexPtr() + f.n + 1);
-        f.col.assign(A0.innerIndexPtr(), A0.innerIndexPtr() + A0.nonZeros());
-        f.diag = diagonalPositions(f.n, f.ptr.data(), f.col.data());
+        f.ptrp = A0.outerIndexPtr();
+        f.colp = A0.innerIndexPtr();
+        f.diag = diagonalPositions(f.n, f.ptrp, f.colp);
         abarDiag0.assign(static_cast<size_t>(f.n), 0.0);
         for (int i = 0; i < f.n; ++i)
             abarDiag0[static_cast<size_t>(i)] = A0.valuePtr()[f.diag[static_cast<size_t>(i)]];
@@ -678,14 +667,13 @@ void NormalSolver::Impl::buildBase()
     size_t maxCoarse = 0;
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
-        const SpMat G = l == 1 ? galerkinStructural(f.R, view(A0), f.P)
-                               : galerkinStructural(f.R, Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}, f.P);
-        const auto nnz = static_cast<size_t>(G.nonZeros());
-        c.ptr.assign(G.outerIndexPtr(), G.outerIndexPtr() + c.n + 1);
-        c.col.assign(G.innerIndexPtr(), G.innerIndexPtr() + nnz);
-        c.abar.resize(nnz);
-        for (size_t k = 0; k < nnz; ++k)
-            c.abar[k] = static_cast<float>(G.valuePtr()[k]);
+        if (l == 1)
+            galerkinStructural(f.R, view(A0), f.P, c.ptr, c.col, c.abar);
+        else
+            galerkinStructural(f.R, Csr<float>{f.n, f.ptrp, f.colp, f.abar.data()}, f.P, c.ptr, c.col, c.abar);
+        c.ptrp = c.ptr.data();
+        c.colp = c.col.data();
+        const size_t nnz = c.col.size();
         c.wv.assign(nnz, 0.0);
         c.af.assign(nnz, 0.0f);
         c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
@@ -698,10 +686,11 @@ void NormalSolver::Impl::buildBase()
     {
         const Level &c = levels.back();
         coarseA = Eigen::SparseMatrix<double>(c.n, c.n);
-        coarseA.resizeNonZeros(static_cast<Eigen::Index>(c.col.size()));
-        std::copy(c.ptr.begin(), c.ptr.end(), coarseA.outerIndexPtr());
-        std::copy(c.col.begin(), c.col.end(), coarseA.innerIndexPtr());
-        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + c.col.size(), 0.0);
+        const int nnz = c.ptrp[c.n];
+        coarseA.resizeNonZeros(nnz);
+        std::copy(c.ptrp, c.ptrp + c.n + 1, coarseA.outerIndexPtr());
+        std::copy(c.colp, c.colp + nnz, coarseA.innerIndexPtr());
+        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + nnz, 0.0);
         coarse.analyzePattern(coarseA);
     }
     hasBase = true;
