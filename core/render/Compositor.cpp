@@ -236,6 +236,32 @@ TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const 
     pick(up ? up + 2 * i : nullptr, down ? down + 2 * i : nullptr, jac + 2);
 }
 
+/// Per-row scratch of a row kernel: the drawn pixels of one row, gathered in
+/// a first pass so the texel loads of the second run back to back (the CPU
+/// overlaps their cache misses) and the blend of the third is branch-free.
+struct RowScratch {
+    std::vector<int> x;              ///< image x of each drawn pixel
+    std::vector<float> s, t;         ///< texture point, wrapped into one period
+    std::vector<float> footprint;    ///< trilinear: lod; anisotropic: 4 Jacobian entries
+    std::vector<const void *> prefetch;   ///< first texel row of the pixel's finer level
+    std::vector<float> k;            ///< coverage * opacity
+    std::vector<float> gain;
+    std::vector<float> col;          ///< 4 floats a pixel: the sampled texel
+    void reserve(std::size_t n)
+    {
+        if (x.size() >= n)
+            return;
+        x.resize(n);
+        s.resize(n);
+        t.resize(n);
+        footprint.resize(4 * n);
+        prefetch.resize(n);
+        k.resize(n);
+        gain.resize(n);
+        col.resize(4 * n);
+    }
+};
+
 /// One layer's per-call state for compositing rows of a rectangle: what does
 /// not change per pixel is computed once here, not in the inner loop.
 struct LayerPass {
@@ -249,14 +275,31 @@ struct LayerPass {
     /// Composites row y, pixels [r.x, r.x + r.width), into wRow / tRow
     /// (indexed by image x). `initFrom`: the base image to decode a pixel
     /// from when first touched, or null (transparent start).
-    void (*row)(const LayerPass &, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom) = nullptr;
+    void (*row)(const LayerPass &, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
+                RowScratch &scratch) = nullptr;
 };
 
+/// Address of the first texel row a bilinear lookup at wrapped (s, t) in
+/// level L reads (clamped into the level; for a prefetch only).
+template <bool F16>
+TS_ALWAYS_INLINE const void *texelAddress(const MipTexture::Level &L, float u, float v)
+{
+    const int ix = std::clamp(static_cast<int>(u - 0.5f), 0, L.width - 1);
+    const int iy = std::clamp(static_cast<int>(v - 0.5f), 0, L.height - 1);
+    const std::size_t k = 4 * (static_cast<std::size_t>(iy) * static_cast<std::size_t>(L.width) + static_cast<std::size_t>(ix));
+    if constexpr (F16)
+        return L.rgba16.data() + k;
+    else
+        return L.rgba.data() + k;
+}
+
 /// The row kernel with the filter, the texel storage (16-bit fixed point or
-/// float) and the wrap mode fixed at compile time, so the inner loop has no
-/// branch on any of them.
+/// float) and the wrap mode fixed at compile time, so the inner loops have no
+/// branch on any of them. Three passes over the row: gather the drawn pixels'
+/// texture points and footprints, sample, blend.
 template <TextureFilter F, bool F16, TextureWrap W>
-void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom)
+void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
+                  RowScratch &S)
 {
     const RegionLayer &layer = *P.layer;
     const RegionCoverage &cov = *layer.coverage;
@@ -267,6 +310,8 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     const bool haveJacobian = !uv.jacobian.empty();
     const std::size_t uvStride = 2 * static_cast<std::size_t>(uv.width);
     constexpr bool needsFootprint = F == TextureFilter::Trilinear || F == TextureFilter::Anisotropic;
+    const int texW = tex.width(), texH = tex.height();
+    const int lastLevel = tex.levelCount() - 1;
 
     const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
     const int uj = y - uv.y0;
@@ -289,6 +334,10 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     // Pixels of this row whose own uv pixel exists: [ux0, ux1).
     const int ux0 = stRow ? uv.x0 : 0, ux1 = stRow ? uv.x0 + uv.width : 0;
     const int xEnd = P.r.x + P.r.width;
+
+    // Pass 1: the drawn pixels, their texture points and footprints.
+    S.reserve(static_cast<std::size_t>(P.r.width));
+    int n = 0;
     for (int x = P.r.x; x < xEnd; ++x) {
         const float cv = covRow[x];
         if (!(cv > 0.0f))
@@ -312,21 +361,69 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
         const float t2 = c * st[0] + d * st[1] + f;
         if (!std::isfinite(s2) || !std::isfinite(t2))
             continue;
-        detail::Vec4 col;
+        const float ws = detail::wrapCoordinate(s2, texW, W), wt = detail::wrapCoordinate(t2, texH, W);
+        S.x[static_cast<std::size_t>(n)] = x;
+        S.s[static_cast<std::size_t>(n)] = ws;
+        S.t[static_cast<std::size_t>(n)] = wt;
+        int level = 0;
         if constexpr (needsFootprint) {
             const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
                                  c * jac[2] + d * jac[3]};
-            col = detail::sampleWith<F, F16>(tex, s2, t2, tj, W, sampling);
-        } else {
-            col = detail::sampleWith<F, F16>(tex, s2, t2, jac, W, sampling);
+            if constexpr (F == TextureFilter::Trilinear) {
+                const float lx = tj[0] * tj[0] + tj[1] * tj[1];
+                const float ly = tj[2] * tj[2] + tj[3] * tj[3];
+                const float m = std::max(lx, ly);
+                const float lod = m > 0.0f ? 0.5f * detail::fastLog2(m) + sampling.lodBias : sampling.lodBias;
+                S.footprint[static_cast<std::size_t>(n)] = lod;
+                level = lod <= 0.0f ? 0 : std::min(static_cast<int>(lod), lastLevel);
+            } else {
+                std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
+            }
         }
-        const float gain = (lightRow && x >= lx0 && x < lx1) ? flat + shading * lightRow[x] : 1.0f;
-        const float k = std::min(cv, 1.0f) * P.opacity;
-        float t[4];
-        col.store(t);
+        const MipTexture::Level &L = tex.level(level);
+        S.prefetch[static_cast<std::size_t>(n)] = texelAddress<F16>(L, ws * L.scaleS, wt * L.scaleT);
+        S.k[static_cast<std::size_t>(n)] = std::min(cv, 1.0f) * P.opacity;
+        S.gain[static_cast<std::size_t>(n)] = (lightRow && x >= lx0 && x < lx1) ? flat + shading * lightRow[x] : 1.0f;
+        ++n;
+    }
+    if (n == 0)
+        return;
+
+    // Pass 2: the texel lookups, a few pixels' texels prefetched ahead.
+    constexpr int kAhead = 8;
+    const std::size_t rowBytes = 4 * (F16 ? sizeof(std::uint16_t) : sizeof(float));
+    for (int i = 0; i < n; ++i) {
+        const std::size_t q = static_cast<std::size_t>(i);
+        if (i + kAhead < n) {
+            const int pl = F == TextureFilter::Trilinear
+                ? (S.footprint[q + kAhead] <= 0.0f ? 0 : std::min(static_cast<int>(S.footprint[q + kAhead]), lastLevel))
+                : 0;
+            const char *pa = static_cast<const char *>(S.prefetch[q + kAhead]);
+            __builtin_prefetch(pa);
+            __builtin_prefetch(pa + rowBytes * static_cast<std::size_t>(tex.level(pl).width));
+        }
+        const float ws = S.s[q], wt = S.t[q];
+        detail::Vec4 col;
+        if constexpr (F == TextureFilter::Nearest)
+            col = detail::nearest<F16>(tex.level(0), ws, wt, W);
+        else if constexpr (F == TextureFilter::Bilinear)
+            col = detail::bilinear<F16>(tex.level(0), ws, wt, W);
+        else if constexpr (F == TextureFilter::Trilinear)
+            col = detail::trilinear<F16>(tex, ws, wt, S.footprint[q], W);
+        else
+            col = detail::sampleAnisotropic<F16>(tex, ws, wt, &S.footprint[4 * q], W, sampling);
+        col.store(&S.col[4 * q]);
+    }
+
+    // Pass 3: blend over what is under (Porter-Duff over, premultiplied).
+    for (int i = 0; i < n; ++i) {
+        const std::size_t q = static_cast<std::size_t>(i);
+        const int x = S.x[q];
+        const float *t = &S.col[4 * q];
+        const float k = S.k[q];
         const float alpha = k * t[3];
         const float keep = 1.0f - alpha;
-        const float kg = k * gain;
+        const float kg = k * S.gain[q];
         float *w = wRow + 4 * static_cast<std::ptrdiff_t>(x);
         if (!tRow[x]) {
             tRow[x] = 1;
@@ -401,6 +498,7 @@ LayerPass makePass(const RegionLayer &layer, float opacity, const PixelRect &rec
 void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const ImageBuffer *initFrom, ImageBuffer &out,
                    int ox, int oy)
 {
+    RowScratch scratch;
     std::vector<float> wBuf(4 * static_cast<std::size_t>(r.width));
     std::vector<std::uint8_t> tBuf(static_cast<std::size_t>(r.width));
     float *wRow = wBuf.data() - 4 * static_cast<std::ptrdiff_t>(r.x);
@@ -412,7 +510,7 @@ void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const 
                 if (!any)
                     std::fill(tBuf.begin(), tBuf.end(), std::uint8_t{0});
                 any = true;
-                P.row(P, y, wRow, tRow, initFrom);
+                P.row(P, y, wRow, tRow, initFrom, scratch);
             }
         if (!any)
             continue;
