@@ -57,6 +57,9 @@ struct RegionLayer {
 
 struct CompositeOptions {
     SampleOptions sampling;              ///< default: anisotropic, 8 taps at most
+    /// Use the AVX2 + FMA build of the inner loops where the CPU has them
+    /// (results differ from the SSE2 build by float rounding only).
+    bool useAvx2 = true;
 };
 
 /// The image pixels a layer can change: its coverage rectangle clipped to
@@ -65,7 +68,8 @@ PixelRect layerBounds(const RegionLayer &layer, int imageWidth, int imageHeight)
 
 /// Composites `layers` over `base` inside `rect` (clipped to the image) and
 /// writes those pixels of `out`, which must have the base's size, channels
-/// and type; other pixels of `out` are left as they are. Single-threaded.
+/// and type; other pixels of `out` are left as they are. Single-threaded;
+/// calls on disjoint rectangles of the same `out` may run concurrently.
 void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers, const PixelRect &rect,
                    ImageBuffer &out, const CompositeOptions &options = {});
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// Inline kernels of the sampler, shared by TextureSampler.cpp and
-// Compositor.cpp so the per-pixel loop inlines them. Private to core/render.
+// Inline kernels of the sampler, shared by TextureSampler.cpp and the
+// compositor's row kernels so the per-pixel loop inlines them. Private to
+// core/render. In the namespace TS_KERNEL_NS names (see CompositeKernelImpl.h).
 
 #include "model/Project.h"
 #include "render/MipTexture.h"
@@ -22,7 +23,12 @@
 #define TS_ALWAYS_INLINE inline
 #endif
 
+#ifndef TS_KERNEL_NS
+#define TS_KERNEL_NS sse2
+#endif
+
 namespace ts::detail {
+inline namespace TS_KERNEL_NS {
 
 #if defined(__SSE2__)
 struct Vec4 {
@@ -330,4 +336,5 @@ inline Vec4 sampleFiltered(const MipTexture &tex, float s, float t, const float 
     return sampleWith<TextureFilter::Anisotropic>(tex, s, t, j, wrap, opt);
 }
 
+} // namespace TS_KERNEL_NS
 } // namespace ts::detail

@@ -1,0 +1,73 @@
+#pragma once
+
+// The compositor's per-row kernels: shared types. Private to core/render.
+//
+// The kernels themselves are in CompositeKernelImpl.h, compiled twice:
+// Compositor.cpp builds them for plain x86-64 (SSE2), CompositorAvx2.cpp
+// with AVX2 + FMA (3-operand forms, fused multiply-adds); the compositor
+// picks the AVX2 build at run time when the CPU has it.
+
+#include "image/ImageBuffer.h"
+#include "render/Lighting.h"
+#include "render/MipTexture.h"
+#include "render/RegionInputs.h"
+#include "render/TextureSampler.h"
+
+#include "model/Project.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ts {
+struct RegionLayer;
+}
+
+namespace ts::detail {
+
+struct LayerPass;
+struct RowScratch;
+
+/// Composites row y of a pass into wRow / tRow (indexed by image x).
+/// `initFrom`: the base image to decode a pixel from when first touched, or
+/// null (transparent start).
+using RowKernel = void (*)(const LayerPass &, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
+                           RowScratch &scratch);
+
+/// Per-row scratch of a row kernel: the drawn pixels of one row, gathered in
+/// a first pass so the texel loads of the second run back to back (the CPU
+/// overlaps their cache misses) and the blend of the third is branch-free.
+struct RowScratch {
+    std::vector<int> x;              ///< image x of each drawn pixel
+    std::vector<float> s, t;         ///< texture point, wrapped into one period
+    std::vector<float> footprint;    ///< trilinear: lod; anisotropic: 4 Jacobian entries
+    std::vector<const void *> prefetch;   ///< first texel row of the pixel's finer level
+    std::vector<float> k;            ///< coverage * opacity
+    std::vector<float> gain;
+    std::vector<float> col;          ///< 4 floats a pixel: the sampled texel
+    /// Room for n pixels (called by the caller of the kernel, not by it).
+    void reserve(std::size_t n);
+};
+
+/// One layer's per-call state for compositing rows of a rectangle: what does
+/// not change per pixel is computed once here, not in the inner loop.
+struct LayerPass {
+    const RegionLayer *layer = nullptr;
+    PixelRect r;                      ///< the target rectangle clipped to the coverage
+    float opacity = 1.0f;
+    float a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+    const LightingMap *light = nullptr;
+    float shading = 0.0f;
+    const SampleOptions *sampling = nullptr;
+    /// Composites row y, pixels [r.x, r.x + r.width), into wRow / tRow
+    /// (indexed by image x). `initFrom`: the base image to decode a pixel
+    /// from when first touched, or null (transparent start).
+    RowKernel row = nullptr;
+};
+
+/// The kernel for a filter, texel storage and wrap mode, plain x86-64 build.
+RowKernel rowKernelSse2(TextureFilter filter, bool fixed16, TextureWrap wrap);
+/// The same from the AVX2 + FMA build; null when the CPU lacks AVX2 or FMA,
+/// or the build has no such kernels.
+RowKernel rowKernelAvx2(TextureFilter filter, bool fixed16, TextureWrap wrap);
+
+} // namespace ts::detail

@@ -1,0 +1,363 @@
+// The compositor's per-row kernels (see CompositeKernel.h). Included once by
+// each translation unit that builds them; everything here lives in the
+// namespace TS_KERNEL_NS names (Sampling.h's kernels too), so the plain and
+// the AVX2 builds never share an out-of-line copy of a function.
+
+#ifndef TS_KERNEL_NS
+#define TS_KERNEL_NS sse2
+#endif
+
+#include "render/ColorSpace.h"
+#include "render/Compositor.h"
+#include "render/detail/CompositeKernel.h"
+#include "render/detail/Sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace ts::detail {
+inline namespace TS_KERNEL_NS {
+
+/// Pixel (x, y) of `img` as premultiplied linear RGBA.
+inline void decodePixel(const ImageBuffer &img, int x, int y, float *o)
+{
+    const int nc = img.channels();
+    const bool hasAlpha = nc == 2 || nc == 4;
+    const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+    float v[4] = {0, 0, 0, 1};
+    if (img.type() == PixelType::UInt8 && nc >= 3) {
+        const std::uint8_t *p = img.line(y) + k;
+        static const float *lut8 = srgb8ToLinearTable();
+        const float a = nc == 4 ? p[3] * (1.0f / 255.0f) : 1.0f;
+        o[0] = lut8[p[0]] * a;
+        o[1] = lut8[p[1]] * a;
+        o[2] = lut8[p[2]] * a;
+        o[3] = a;
+        return;
+    }
+    switch (img.type()) {
+    case PixelType::UInt8: {
+        const std::uint8_t *p = img.line(y) + k;
+        const float *lut = srgb8ToLinearTable();
+        for (int c = 0; c < nc; ++c)
+            v[c] = (hasAlpha && c == nc - 1) ? p[c] / 255.0f : lut[p[c]];
+        break;
+    }
+    case PixelType::UInt16: {
+        std::uint16_t p[4];
+        std::memcpy(p, img.line(y) + 2 * k, 2 * static_cast<std::size_t>(nc));
+        const float *lut = srgb16ToLinearTable();
+        for (int c = 0; c < nc; ++c)
+            v[c] = (hasAlpha && c == nc - 1) ? p[c] / 65535.0f : lut[p[c]];
+        break;
+    }
+    case PixelType::Float32:
+        std::memcpy(v, img.line(y) + 4 * k, 4 * static_cast<std::size_t>(nc));
+        break;
+    }
+    float r, g, b, a;
+    if (nc <= 2) {
+        r = g = b = v[0];
+        a = nc == 2 ? v[1] : 1.0f;
+    } else {
+        r = v[0];
+        g = v[1];
+        b = v[2];
+        a = nc == 4 ? v[3] : 1.0f;
+    }
+    o[0] = r * a;
+    o[1] = g * a;
+    o[2] = b * a;
+    o[3] = a;
+}
+
+/// The uv map's st and Jacobian at its pixel (i, j), which has uv.
+inline void uvAt(const RegionUvMap &uv, int i, int j, float *st, float *jac)
+{
+    const std::size_t k = uv.index(i, j);
+    st[0] = uv.st[2 * k];
+    st[1] = uv.st[2 * k + 1];
+    if (!uv.jacobian.empty()) {
+        std::memcpy(jac, uv.jacobian.data() + 4 * k, 4 * sizeof(float));
+        return;
+    }
+    // Per axis, the one-sided difference of smaller magnitude among the
+    // neighbours that have uv (a jump across a split or the edge is ignored).
+    auto diff = [&](int di, int dj, float *out) {
+        float best = -1.0f;
+        out[0] = out[1] = 0.0f;
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+            const int ni = i + sgn * di, nj = j + sgn * dj;
+            if (!uv.hasUv(ni, nj))
+                continue;
+            const std::size_t q = uv.index(ni, nj);
+            const float ds = (uv.st[2 * q] - st[0]) * static_cast<float>(sgn);
+            const float dt = (uv.st[2 * q + 1] - st[1]) * static_cast<float>(sgn);
+            const float m = ds * ds + dt * dt;
+            if (best < 0.0f || m < best) {
+                best = m;
+                out[0] = ds;
+                out[1] = dt;
+            }
+        }
+    };
+    diff(1, 0, jac);       // ds/dx, dt/dx
+    diff(0, 1, jac + 2);   // ds/dy, dt/dy
+}
+
+/// uv at image pixel (x, y), from the pixel itself or its nearest neighbour
+/// with uv (3 x 3, then 5 x 5), extended linearly. False when none.
+inline bool fetchUv(const RegionUvMap &uv, int x, int y, float *st, float *jac)
+{
+    const int i = x - uv.x0, j = y - uv.y0;
+    if (uv.hasUv(i, j)) {
+        uvAt(uv, i, j, st, jac);
+        return true;
+    }
+    for (int r = 1; r <= 2; ++r) {
+        int bi = 0, bj = 0, bd = 1 << 30;
+        for (int dj = -r; dj <= r; ++dj)
+            for (int di = -r; di <= r; ++di) {
+                const int d = di * di + dj * dj;
+                if (d < bd && uv.hasUv(i + di, j + dj)) {
+                    bd = d;
+                    bi = di;
+                    bj = dj;
+                }
+            }
+        if (bd != (1 << 30)) {
+            uvAt(uv, i + bi, j + bj, st, jac);
+            const float ox = static_cast<float>(-bi), oy = static_cast<float>(-bj);
+            st[0] += jac[0] * ox + jac[2] * oy;
+            st[1] += jac[1] * ox + jac[3] * oy;
+            return true;
+        }
+    }
+    return false;
+}
+
+/// The Jacobian at uv pixel (i, j) (which has uv, st = its value) from its
+/// neighbours: per axis the one-sided difference of smaller magnitude among
+/// the neighbours with uv (a jump across a split or the edge is ignored).
+/// `row` points at row j of uv.st; rows above/below may be null.
+TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const float *down, int i, int width,
+                                       float s, float t, float *jac)
+{
+    auto pick = [&](const float *minus, const float *plus, float *out) {
+        float best = -1.0f;
+        out[0] = out[1] = 0.0f;
+        if (minus && !std::isnan(minus[0]) && !std::isnan(minus[1])) {
+            out[0] = s - minus[0];
+            out[1] = t - minus[1];
+            best = out[0] * out[0] + out[1] * out[1];
+        }
+        if (plus && !std::isnan(plus[0]) && !std::isnan(plus[1])) {
+            const float ds = plus[0] - s, dt = plus[1] - t;
+            const float m = ds * ds + dt * dt;
+            if (best < 0.0f || m < best) {
+                out[0] = ds;
+                out[1] = dt;
+            }
+        }
+    };
+    pick(i > 0 ? row + 2 * (i - 1) : nullptr, i + 1 < width ? row + 2 * (i + 1) : nullptr, jac);
+    pick(up ? up + 2 * i : nullptr, down ? down + 2 * i : nullptr, jac + 2);
+}
+
+/// Address of the first texel row a bilinear lookup at wrapped (s, t) in
+/// level L reads (clamped into the level; for a prefetch only).
+template <bool F16>
+TS_ALWAYS_INLINE const void *texelAddress(const MipTexture::Level &L, float u, float v)
+{
+    const int ix = std::clamp(static_cast<int>(u - 0.5f), 0, L.width - 1);
+    const int iy = std::clamp(static_cast<int>(v - 0.5f), 0, L.height - 1);
+    const std::size_t k = 4 * (static_cast<std::size_t>(iy) * static_cast<std::size_t>(L.width) + static_cast<std::size_t>(ix));
+    if constexpr (F16)
+        return L.rgba16.data() + k;
+    else
+        return L.rgba.data() + k;
+}
+
+/// The row kernel with the filter, the texel storage (16-bit fixed point or
+/// float) and the wrap mode fixed at compile time, so the inner loops have no
+/// branch on any of them. Three passes over the row: gather the drawn pixels'
+/// texture points and footprints, sample, blend.
+template <TextureFilter F, bool F16, TextureWrap W>
+void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
+                  RowScratch &S)
+{
+    const RegionLayer &layer = *P.layer;
+    const RegionCoverage &cov = *layer.coverage;
+    const RegionUvMap &uv = *layer.uv;
+    const MipTexture &tex = *layer.texture;
+    const SampleOptions &sampling = *P.sampling;
+    const float a = P.a, b = P.b, c = P.c, d = P.d, e = P.e, f = P.f;
+    const bool haveJacobian = !uv.jacobian.empty();
+    const std::size_t uvStride = 2 * static_cast<std::size_t>(uv.width);
+    constexpr bool needsFootprint = F == TextureFilter::Trilinear || F == TextureFilter::Anisotropic;
+    const int texW = tex.width(), texH = tex.height();
+    const int lastLevel = tex.levelCount() - 1;
+
+    const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
+    const int uj = y - uv.y0;
+    const bool uvRowInside = uj >= 0 && uj < uv.height;
+    const float *stRow = uvRowInside ? uv.st.data() + static_cast<std::size_t>(uj) * uvStride : nullptr;
+    const float *stUp = uvRowInside && uj > 0 ? stRow - uvStride : nullptr;
+    const float *stDown = uvRowInside && uj + 1 < uv.height ? stRow + uvStride : nullptr;
+    const float *jacRow = uvRowInside && haveJacobian ? uv.jacobian.data() + 2 * static_cast<std::size_t>(uj) * uvStride : nullptr;
+    // Gain row indexed by image x, valid on [lx0, lx1).
+    const float *lightRow = nullptr;
+    int lx0 = 0, lx1 = 0;
+    const LightingMap *light = P.light;
+    if (light && y >= light->y0 && y < light->y0 + light->height) {
+        lightRow = light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
+        lightRow -= light->x0;
+        lx0 = light->x0;
+        lx1 = light->x0 + light->width;
+    }
+    const float shading = P.shading, flat = 1.0f - P.shading;
+    // Pixels of this row whose own uv pixel exists: [ux0, ux1).
+    const int ux0 = stRow ? uv.x0 : 0, ux1 = stRow ? uv.x0 + uv.width : 0;
+    const int xEnd = P.r.x + P.r.width;
+
+    // Pass 1: the drawn pixels, their texture points and footprints.
+    int n = 0;
+    for (int x = P.r.x; x < xEnd; ++x) {
+        const float cv = covRow[x];
+        if (!(cv > 0.0f))
+            continue;
+        float st[2], jac[4] = {0, 0, 0, 0};
+        const int ui = x - uv.x0;
+        const float *p = (x >= ux0 && x < ux1) ? stRow + 2 * ui : nullptr;
+        if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
+            st[0] = p[0];
+            st[1] = p[1];
+            if constexpr (needsFootprint) {
+                if (jacRow)
+                    std::memcpy(jac, jacRow + 4 * ui, sizeof jac);
+                else
+                    jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
+            }
+        } else if (!fetchUv(uv, x, y, st, jac)) {
+            continue;
+        }
+        const float s2 = a * st[0] + b * st[1] + e;
+        const float t2 = c * st[0] + d * st[1] + f;
+        if (!std::isfinite(s2) || !std::isfinite(t2))
+            continue;
+        const float ws = detail::wrapCoordinate(s2, texW, W), wt = detail::wrapCoordinate(t2, texH, W);
+        S.x[static_cast<std::size_t>(n)] = x;
+        S.s[static_cast<std::size_t>(n)] = ws;
+        S.t[static_cast<std::size_t>(n)] = wt;
+        int level = 0;
+        if constexpr (needsFootprint) {
+            const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
+                                 c * jac[2] + d * jac[3]};
+            if constexpr (F == TextureFilter::Trilinear) {
+                const float lx = tj[0] * tj[0] + tj[1] * tj[1];
+                const float ly = tj[2] * tj[2] + tj[3] * tj[3];
+                const float m = std::max(lx, ly);
+                const float lod = m > 0.0f ? 0.5f * detail::fastLog2(m) + sampling.lodBias : sampling.lodBias;
+                S.footprint[static_cast<std::size_t>(n)] = lod;
+                level = lod <= 0.0f ? 0 : std::min(static_cast<int>(lod), lastLevel);
+            } else {
+                std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
+            }
+        }
+        const MipTexture::Level &L = tex.level(level);
+        S.prefetch[static_cast<std::size_t>(n)] = texelAddress<F16>(L, ws * L.scaleS, wt * L.scaleT);
+        S.k[static_cast<std::size_t>(n)] = std::min(cv, 1.0f) * P.opacity;
+        S.gain[static_cast<std::size_t>(n)] = (lightRow && x >= lx0 && x < lx1) ? flat + shading * lightRow[x] : 1.0f;
+        ++n;
+    }
+    if (n == 0)
+        return;
+
+    // Pass 2: the texel lookups, a few pixels' texels prefetched ahead.
+    constexpr int kAhead = 8;
+    const std::size_t rowBytes = 4 * (F16 ? sizeof(std::uint16_t) : sizeof(float));
+    for (int i = 0; i < n; ++i) {
+        const std::size_t q = static_cast<std::size_t>(i);
+        if (i + kAhead < n) {
+            const int pl = F == TextureFilter::Trilinear
+                ? (S.footprint[q + kAhead] <= 0.0f ? 0 : std::min(static_cast<int>(S.footprint[q + kAhead]), lastLevel))
+                : 0;
+            const char *pa = static_cast<const char *>(S.prefetch[q + kAhead]);
+            __builtin_prefetch(pa);
+            __builtin_prefetch(pa + rowBytes * static_cast<std::size_t>(tex.level(pl).width));
+        }
+        const float ws = S.s[q], wt = S.t[q];
+        detail::Vec4 col;
+        if constexpr (F == TextureFilter::Nearest)
+            col = detail::nearest<F16>(tex.level(0), ws, wt, W);
+        else if constexpr (F == TextureFilter::Bilinear)
+            col = detail::bilinear<F16>(tex.level(0), ws, wt, W);
+        else if constexpr (F == TextureFilter::Trilinear)
+            col = detail::trilinear<F16>(tex, ws, wt, S.footprint[q], W);
+        else
+            col = detail::sampleAnisotropic<F16>(tex, ws, wt, &S.footprint[4 * q], W, sampling);
+        col.store(&S.col[4 * q]);
+    }
+
+    // Pass 3: blend over what is under (Porter-Duff over, premultiplied).
+    for (int i = 0; i < n; ++i) {
+        const std::size_t q = static_cast<std::size_t>(i);
+        const int x = S.x[q];
+        const float *t = &S.col[4 * q];
+        const float k = S.k[q];
+        const float alpha = k * t[3];
+        const float keep = 1.0f - alpha;
+        const float kg = k * S.gain[q];
+        float *w = wRow + 4 * static_cast<std::ptrdiff_t>(x);
+        if (!tRow[x]) {
+            tRow[x] = 1;
+            // An opaque texel hides what is under it: no need to decode the base.
+            if (initFrom && keep != 0.0f) {
+                decodePixel(*initFrom, x, y, w);
+            } else {
+                w[0] = kg * t[0];
+                w[1] = kg * t[1];
+                w[2] = kg * t[2];
+                w[3] = alpha;
+                continue;
+            }
+        }
+        w[0] = w[0] * keep + kg * t[0];
+        w[1] = w[1] * keep + kg * t[1];
+        w[2] = w[2] * keep + kg * t[2];
+        w[3] = w[3] * keep + alpha;
+    }
+}
+
+template <TextureFilter F, bool F16>
+RowKernel rowKernelFor(TextureWrap wrap)
+{
+    switch (wrap) {
+    case TextureWrap::Mirror: return &compositeRow<F, F16, TextureWrap::Mirror>;
+    case TextureWrap::Clamp: return &compositeRow<F, F16, TextureWrap::Clamp>;
+    case TextureWrap::Repeat: break;
+    }
+    return &compositeRow<F, F16, TextureWrap::Repeat>;
+}
+
+template <TextureFilter F>
+RowKernel rowKernelFor(bool f16, TextureWrap wrap)
+{
+    return f16 ? rowKernelFor<F, true>(wrap) : rowKernelFor<F, false>(wrap);
+}
+
+/// The kernel for a filter, texel storage and wrap mode (this build).
+inline RowKernel rowKernel(TextureFilter filter, bool f16, TextureWrap wrap)
+{
+    switch (filter) {
+    case TextureFilter::Nearest: return rowKernelFor<TextureFilter::Nearest>(f16, wrap);
+    case TextureFilter::Bilinear: return rowKernelFor<TextureFilter::Bilinear>(f16, wrap);
+    case TextureFilter::Trilinear: return rowKernelFor<TextureFilter::Trilinear>(f16, wrap);
+    case TextureFilter::Anisotropic: break;
+    }
+    return rowKernelFor<TextureFilter::Anisotropic>(f16, wrap);
+}
+
+} // namespace TS_KERNEL_NS
+} // namespace ts::detail
