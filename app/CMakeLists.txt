@@ -12,6 +12,7 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow_Edit.cpp
     mainwindow/MainWindow_Tools.cpp
     mainwindow/MainWindow_Compute.cpp
+    mainwindow/MainWindow_Textures.cpp
     ${PROJECT_SOURCE_DIR}/resources/texsketch.qrc)
 
 add_executable(texsketch editor/main.cpp)

@@ -3,6 +3,7 @@
 #include "Document.h"
 #include "canvas/CanvasView.h"
 #include "panels/RegionsPanel.h"
+#include "textures/TexturePanel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -37,6 +38,7 @@ MainWindow::MainWindow(QWidget *parent)
     createDocks();
     createStatusBar();
     createCompute();
+    createTextures();
     createTools();
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
@@ -117,6 +119,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::fileNameChanged, this, &MainWindow::updateTitle);
     onDocumentReplaced();
+    m_texturePanel->setDocument(m_document.get());
     const bool hasImage = m_document->imageWidth() > 0;
     m_saveAction->setEnabled(hasImage);
     m_saveAsAction->setEnabled(hasImage);

@@ -25,6 +25,7 @@ class CanvasView;
 class Document;
 class DocumentPipeline;
 class RegionsPanel;
+class TexturePanel;
 
 class MainWindow : public QMainWindow
 {
@@ -46,6 +47,7 @@ public:
     CanvasView *canvas() const { return m_canvas; }
     RegionsPanel *regionsPanel() const { return m_regionsPanel; }
     DocumentPipeline *pipeline() const { return m_pipeline; }
+    TexturePanel *texturePanel() const { return m_texturePanel; }
     QUndoView *undoView() const { return m_undoView; }
     QAction *undoAction() const { return m_undoAction; }
     QAction *redoAction() const { return m_redoAction; }
@@ -90,6 +92,10 @@ private:
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();
 
+    // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
+    void createTextures();
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
     // MainWindow_Compute.cpp: the worker pipeline, its overlays and progress
     void createCompute();
     void onDocumentReplaced();
@@ -117,6 +123,8 @@ private:
     QToolButton *m_cancelButton = nullptr;
     QAction *m_showNormalsAction = nullptr;
     QAction *m_clayAction = nullptr;
+
+    TexturePanel *m_texturePanel = nullptr;
 
     // Tools (MainWindow_Tools.cpp)
     void activateTool(class AbstractTool *tool);

@@ -34,8 +34,8 @@ void MainWindow::createCompute()
     m_cancelButton->setToolTip(tr("Stop computing; what is shown stays"));
     m_cancelButton->setAutoRaise(true);
     m_cancelButton->setVisible(false);
-    statusBar()->insertPermanentWidget(0, m_progressBar);
-    statusBar()->insertPermanentWidget(1, m_cancelButton);
+    statusBar()->addPermanentWidget(m_progressBar);
+    statusBar()->addPermanentWidget(m_cancelButton);
     connect(m_cancelButton, &QToolButton::clicked, m_pipeline, &DocumentPipeline::cancel);
     connect(m_pipeline, &DocumentPipeline::busyChanged, this, [this](bool busy) {
         m_progressBar->setVisible(busy);

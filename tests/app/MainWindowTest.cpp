@@ -7,6 +7,8 @@
 #include "canvas/CanvasView.h"
 #include "canvas/RegionItem.h"
 #include "panels/RegionsPanel.h"
+#include "textures/TexturePanel.h"
+#include "worker/DocumentPipeline.h"
 
 #include <QAction>
 #include <QApplication>
@@ -72,7 +74,7 @@ QStringList menuTitles(const QMenuBar *bar)
 
 TEST_F(Window, HasTheMenusAndPanels)
 {
-    EXPECT_EQ(menuTitles(window.menuBar()), (QStringList{"File", "Edit", "View", "Help"}));
+    EXPECT_EQ(menuTitles(window.menuBar()), (QStringList{"File", "Edit", "Tools", "View", "Help"}));
     EXPECT_EQ(window.undoAction()->shortcut(), QKeySequence(QKeySequence::Undo));
     EXPECT_EQ(window.redoAction()->shortcut(), QKeySequence(QKeySequence::Redo));
     EXPECT_NE(window.findChild<QUndoView *>(QStringLiteral("undoView")), nullptr);
@@ -206,4 +208,38 @@ TEST_F(Window, CanvasZoomsWithTheWheelAndFits)
     EXPECT_NEAR(canvas->zoom(), fitted * std::sqrt(2.0), 1e-9);
     canvas->resetZoom();
     EXPECT_DOUBLE_EQ(canvas->zoom(), 1.0);
+}
+
+TEST_F(Window, PastingATextureShowsItOnTheCanvasAndUndoRemovesIt)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000));
+    const QImage before = window.canvas()->shownImage().convertToFormat(QImage::Format_RGB32);
+    const QImage photo = window.document()->baseQImage().convertToFormat(QImage::Format_RGB32);
+    // The demo's ball already has the checker: the canvas shows it, the can is plain.
+    EXPECT_NE(before.pixel(300, 330), photo.pixel(300, 330));
+    EXPECT_EQ(before.pixel(640, 300), photo.pixel(640, 300));
+
+    QString error;
+    ASSERT_TRUE(window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr, &error))
+        << error.toStdString();
+    EXPECT_EQ(window.document()->undoStack()->count(), 1); // one entry: import and paste
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->texture->id, "spiral");
+    EXPECT_EQ(window.document()->project().textures.count("spiral"), 1u);
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000));
+    const QImage pasted = window.canvas()->shownImage().convertToFormat(QImage::Format_RGB32);
+    int changed = 0;
+    for (int y = 200; y < 420; y += 4)
+        for (int x = 556; x < 726; x += 4)
+            changed += pasted.pixel(x, y) != photo.pixel(x, y);
+    EXPECT_GT(changed, 1500); // most of the 2340 samples on the can
+    EXPECT_EQ(pasted.pixel(850, 100), photo.pixel(850, 100)); // the wall is untouched
+
+    window.undoAction()->trigger();
+    EXPECT_FALSE(window.document()->region(QStringLiteral("can"))->texture.has_value());
+    EXPECT_EQ(window.document()->project().textures.count("spiral"), 0u);
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000));
+    const QImage undone = window.canvas()->shownImage().convertToFormat(QImage::Format_RGB32);
+    EXPECT_EQ(undone.pixel(640, 300), photo.pixel(640, 300));
+    EXPECT_EQ(undone.pixel(600, 250), photo.pixel(600, 250));
 }

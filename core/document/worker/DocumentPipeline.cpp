@@ -38,11 +38,17 @@ public:
         m_thread.join();
     }
 
-    void post(DocumentSnapshot snapshot)
+    struct Job {
+        DocumentSnapshot snapshot;
+        quint64 generation = 0;   ///< which document (setDocument count)
+        quint64 serial = 0;       ///< which post
+    };
+
+    void post(Job job)
     {
         {
             std::lock_guard lock(m_mutex);
-            m_pending = std::move(snapshot);
+            m_pending = std::move(job);
             m_cancel = true; // the running job is stale now
         }
         m_wake.notify_one();
@@ -54,19 +60,20 @@ private:
     void run()
     {
         for (;;) {
-            DocumentSnapshot job;
+            Job next;
             {
                 std::unique_lock lock(m_mutex);
                 m_wake.wait(lock, [this] { return m_quit || m_pending.has_value(); });
                 if (m_quit)
                     return;
-                job = std::move(*m_pending);
+                next = std::move(*m_pending);
                 m_pending.reset();
                 m_cancel = false;
             }
-            const bool finished = runJob(job);
-            QMetaObject::invokeMethod(m_owner, [owner = m_owner, r = job.revision, finished] {
-                owner->onJobDone(r, !finished);
+            m_generation = next.generation;
+            const bool finished = runJob(next.snapshot);
+            QMetaObject::invokeMethod(m_owner, [owner = m_owner, serial = next.serial, finished] {
+                owner->onJobDone(serial, !finished);
             }, Qt::QueuedConnection);
         }
     }
@@ -106,8 +113,8 @@ private:
         if (!r.dirty.isEmpty()) {
             const QRect rect(r.dirty.x, r.dirty.y, r.dirty.width, r.dirty.height);
             QImage patch = toQImage(m_renderer.composite(), rect);
-            QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft()] {
-                owner->acceptPatch(patch, at);
+            QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation] {
+                owner->acceptPatch(g, patch, at);
             }, Qt::QueuedConnection);
         }
         return r.finished;
@@ -115,7 +122,7 @@ private:
 
     void deliver(const RegionResult &result)
     {
-        QMetaObject::invokeMethod(m_owner, [owner = m_owner, result] { owner->accept(result); },
+        QMetaObject::invokeMethod(m_owner, [owner = m_owner, result, g = m_generation] { owner->accept(g, result); },
                                   Qt::QueuedConnection);
     }
 
@@ -133,7 +140,8 @@ private:
     DocumentPipeline *m_owner;
     std::mutex m_mutex;
     std::condition_variable m_wake;
-    std::optional<DocumentSnapshot> m_pending;
+    std::optional<Job> m_pending;
+    quint64 m_generation = 0;                       // worker thread only
     std::atomic<bool> m_cancel{false};
     bool m_quit = false;
     struct Delivered {
@@ -164,6 +172,7 @@ void DocumentPipeline::setDocument(Document *document)
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);
     m_document = document;
+    ++m_generation; // results still coming for the old document are dropped
     const QList<QString> ids = m_results.keys();
     m_results.clear();
     m_changedAt.clear();
@@ -207,7 +216,7 @@ void DocumentPipeline::post()
     if (!m_document)
         return;
     m_postedRevision = m_document->revision();
-    m_worker->post(m_document->snapshot());
+    m_worker->post({m_document->snapshot(), m_generation, ++m_postedSerial});
     if (!m_busy) {
         m_busy = true;
         emit busyChanged(true);
@@ -240,8 +249,10 @@ void DocumentPipeline::onDocumentChanged(const ChangeEvent &event)
     post();
 }
 
-void DocumentPipeline::accept(const RegionResult &result)
+void DocumentPipeline::accept(quint64 generation, const RegionResult &result)
 {
+    if (generation != m_generation)
+        return;
     // Drop what was computed before the region's last change, and what
     // belongs to a region that no longer exists.
     auto changed = m_changedAt.constFind(result.regionId);
@@ -251,17 +262,19 @@ void DocumentPipeline::accept(const RegionResult &result)
     emit regionUpdated(result.regionId);
 }
 
-void DocumentPipeline::acceptPatch(const QImage &patch, const QPoint &topLeft)
+void DocumentPipeline::acceptPatch(quint64 generation, const QImage &patch, const QPoint &topLeft)
 {
+    if (generation != m_generation)
+        return;
     emit compositeUpdated(patch, topLeft);
 }
 
-void DocumentPipeline::onJobDone(quint64 revision, bool cancelled)
+void DocumentPipeline::onJobDone(quint64 serial, bool cancelled)
 {
     ++m_jobsRun;
-    // Busy until the job for the latest posted revision is done (or cancelled
+    // Busy until the latest posted job is done (or cancelled
     // by the user with nothing newer waiting).
-    if (revision == m_postedRevision && m_busy) {
+    if (serial == m_postedSerial && m_busy) {
         m_busy = false;
         emit busyChanged(false);
         emit progress(1.0, cancelled ? tr("Stopped") : QString());

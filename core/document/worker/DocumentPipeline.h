@@ -77,15 +77,17 @@ private:
 
     void post();
     void onDocumentChanged(const ChangeEvent &event);
-    void accept(const RegionResult &result);
-    void acceptPatch(const QImage &patch, const QPoint &topLeft);
-    void onJobDone(quint64 revision, bool cancelled);
+    void accept(quint64 generation, const RegionResult &result);
+    void acceptPatch(quint64 generation, const QImage &patch, const QPoint &topLeft);
+    void onJobDone(quint64 serial, bool cancelled);
 
     QPointer<Document> m_document;
     std::unique_ptr<Worker> m_worker;
     QHash<QString, RegionResult> m_results;
     QHash<QString, quint64> m_changedAt;      ///< revision of each region's last change
     quint64 m_postedRevision = 0;
+    quint64 m_postedSerial = 0;               ///< jobs posted; busy until the last is done
+    quint64 m_generation = 0;                 ///< documents followed; older results are dropped
     bool m_busy = false;
     int m_jobsRun = 0;
 };

@@ -1,0 +1,72 @@
+// MainWindow: the texture library dock, and textures dropped on a region.
+
+#include "mainwindow/MainWindow.h"
+
+#include "Document.h"
+#include "canvas/CanvasView.h"
+#include "geometry/RegionGrid.h"
+#include "panels/RegionsPanel.h"
+#include "textures/TexturePanel.h"
+
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMenu>
+#include <QMimeData>
+#include <QStatusBar>
+
+namespace ts {
+
+void MainWindow::createTextures()
+{
+    m_texturePanel = new TexturePanel(this);
+    auto *dock = new QDockWidget(tr("Textures"), this);
+    dock->setObjectName(QStringLiteral("texturesDock"));
+    dock->setWidget(m_texturePanel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    m_viewMenu->addAction(dock->toggleViewAction());
+    connect(m_regionsPanel, &RegionsPanel::currentRegionChanged, m_texturePanel, &TexturePanel::setCurrentRegion);
+    connect(m_texturePanel, &TexturePanel::message, this, [this](const QString &text) {
+        statusBar()->showMessage(text, 6000);
+    });
+    m_canvas->viewport()->setAcceptDrops(true);
+    m_canvas->viewport()->installEventFilter(this);
+}
+
+bool MainWindow::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched != m_canvas->viewport() || !m_document)
+        return QMainWindow::eventFilter(watched, event);
+    const QString mime = QString::fromLatin1(TexturePanel::kMimeType);
+    if (event->type() == QEvent::DragEnter || event->type() == QEvent::DragMove) {
+        auto *drag = static_cast<QDropEvent *>(event);
+        if (drag->mimeData()->hasFormat(mime)) {
+            drag->acceptProposedAction();
+            return true;
+        }
+    } else if (event->type() == QEvent::Drop) {
+        auto *drop = static_cast<QDropEvent *>(event);
+        if (drop->mimeData()->hasFormat(mime)) {
+            const QString textureId = QString::fromUtf8(drop->mimeData()->data(mime));
+            const QPointF at = m_canvas->mapToScene(drop->position().toPoint());
+            // The topmost region under the drop point takes the texture.
+            QString target;
+            const auto &regions = m_document->project().regions;
+            for (auto it = regions.rbegin(); it != regions.rend() && target.isEmpty(); ++it) {
+                const RegionGrid g = buildRegionGrid(*it, m_document->imageWidth(), m_document->imageHeight());
+                if (g.isInside(static_cast<int>(std::floor(at.x())) - g.x0, static_cast<int>(std::floor(at.y())) - g.y0))
+                    target = QString::fromStdString(it->id);
+            }
+            QString error;
+            if (target.isEmpty())
+                statusBar()->showMessage(tr("Drop the texture on a region."), 5000);
+            else if (!m_texturePanel->useTexture(textureId, target, &at, &error))
+                statusBar()->showMessage(error, 5000);
+            drop->acceptProposedAction();
+            return true;
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+} // namespace ts
