@@ -241,7 +241,7 @@ QPointF ShapePalettes::scaleHandle() const
     if (!r || a < 0)
         return {};
     const Placement &pl = r->placements[static_cast<size_t>(a)];
-    return toWidget(pl.palette, pl.center + rotated(pl.rotation - 45.0, pl.scale * halfExtent(*r) * std::sqrt(2.0)));
+    return toWidget(pl.palette, pl.center + rotated(pl.rotation - 45.0, pl.scale * halfExtent(*r)));
 }
 
 QPointF ShapePalettes::rotationHandle() const
@@ -251,7 +251,7 @@ QPointF ShapePalettes::rotationHandle() const
     if (!r || a < 0)
         return {};
     const Placement &pl = r->placements[static_cast<size_t>(a)];
-    return toWidget(pl.palette, pl.center + rotated(pl.rotation + 90.0, pl.scale * halfExtent(*r) * 1.3));
+    return toWidget(pl.palette, pl.center + rotated(pl.rotation + 90.0, pl.scale * halfExtent(*r) * 0.7));
 }
 
 Placement ShapePalettes::newPlacement(PaletteKind kind, Vec2 uv) const

@@ -123,8 +123,13 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     m_parts->setColumnCount(3);
     m_parts->setRootIsDecorated(true);
     m_parts->setUniformRowHeights(false);
-    m_parts->header()->setStretchLastSection(true);
-    m_parts->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    // The part names take what is left; the gap and far side stay visible.
+    m_parts->header()->setStretchLastSection(false);
+    m_parts->header()->setSectionResizeMode(0, QHeaderView::Interactive);
+    m_parts->header()->resizeSection(0, 150);
+    m_parts->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_parts->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    m_parts->setTextElideMode(Qt::ElideRight);
     m_deletePart->setObjectName(QStringLiteral("deletePart"));
 
     auto *buttons = new QHBoxLayout;
@@ -319,8 +324,8 @@ void RegionsPanel::rebuildParts()
 
     auto *subs = add(nullptr, tr("Subregions (%1)").arg(grid->subregionCount), Selection::Kind::Region, -1);
     for (int k = 0; k < grid->subregionCount; ++k)
-        add(subs, tr("Subregion %1 — %2 px").arg(k + 1).arg(counts.perSubregion[static_cast<size_t>(k)]),
-            Selection::Kind::Subregion, k);
+        add(subs, tr("Subregion %1").arg(k + 1), Selection::Kind::Subregion, k)
+            ->setText(1, tr("%1 px").arg(counts.perSubregion[static_cast<size_t>(k)]));
 
     auto *splits = add(nullptr, tr("Splits (%1)").arg(r->splits.size()), Selection::Kind::Region, -1);
     for (size_t k = 0; k < r->splits.size(); ++k) {
@@ -386,8 +391,10 @@ void RegionsPanel::rebuildParts()
             : sub >= 0                 ? tr("subregion %1").arg(sub + 1)
                                        : tr("seed outside the region");
         // Selecting a placement selects the subregion it applies to.
-        add(placements, tr("Placement %1: %2, %3").arg(k + 1).arg(palette, target),
+        QTreeWidgetItem *row = add(placements, tr("Placement %1 (%2)").arg(k + 1).arg(palette),
             sub >= 0 ? Selection::Kind::Subregion : Selection::Kind::Region, sub);
+        row->setText(1, target);
+        row->setToolTip(0, tr("Placement %1: %2 palette, %3").arg(k + 1).arg(palette, target));
     }
     m_parts->expandAll();
     m_rebuilding = false;
