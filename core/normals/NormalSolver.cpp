@@ -191,6 +191,53 @@ void residualRestrict(int K, Csr<VA> A, Csr<double> P, const VX *b, const VX *x,
     if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
+// The fine operator of NormalEnergy.h, matrix-free, in double:
+// y = W x + smoothness L x + curvature Li^T (Li x), from the 4 linked
+// neighbours of each node (nbr, -1 where there is no link; a node with all
+// four is in F). v is scratch (K per node). With b: y = b - A x instead.
+template <int K>
+void applyFineK(int n, const int *nbr, const double *w, double s, double c, const double *x, double *v,
+                const double *b, double *y)
+{
+    if (c != 0.0) {
+        for (int i = 0; i < n; ++i) {
+            const int *nb = nbr + 4 * i;
+            double *vi = v + K * i;
+            if (nb[0] < 0 || nb[1] < 0 || nb[2] < 0 || nb[3] < 0) {
+                for (int k = 0; k < K; ++k)
+                    vi[k] = 0.0;
+                continue;
+            }
+            for (int k = 0; k < K; ++k)
+                vi[k] = 4.0 * x[K * i + k] - x[K * nb[0] + k] - x[K * nb[1] + k] - x[K * nb[2] + k] -
+                        x[K * nb[3] + k];
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        const int *nb = nbr + 4 * i;
+        double sum[K] = {}, cs[K] = {};
+        int deg = 0;
+        for (int m = 0; m < 4; ++m) {
+            const int j = nb[m];
+            if (j < 0)
+                continue;
+            ++deg;
+            for (int k = 0; k < K; ++k) {
+                sum[k] += x[K * j + k];
+                if (c != 0.0)
+                    cs[k] += v[K * j + k];
+            }
+        }
+        for (int k = 0; k < K; ++k) {
+            const double xi = x[K * i + k];
+            double a = w[i] * xi + s * (deg * xi - sum[k]);
+            if (c != 0.0)
+                a += c * (4.0 * v[K * i + k] - cs[k]);
+            y[K * i + k] = b ? b[K * i + k] - a : a;
+        }
+    }
+}
+
 double norm2(const std::vector<double> &v)
 {
     double s = 0.0;
@@ -274,19 +321,24 @@ SpMat transposeSparse(const SpMat &A)
 // assembled straight from the grid's links into its 13-point stencil (rows
 // and columns in node order = row-major pixel order). Li has the rows of the
 // link Laplacian L at the nodes with all four links, none elsewhere.
-SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
-                           const std::vector<double> &weight, double smoothness, double curvature)
-{
+// Row a of the stencil: its 13 values (slot order OX/OY below) into row.
+struct FineStencil {
     static constexpr int OX[13] = {0, -1, 0, 1, -2, -1, 0, 1, 2, -1, 0, 1, 0};
     static constexpr int OY[13] = {-2, -1, -1, -1, 0, 0, 0, 0, 0, 1, 1, 1, 2};
+    const RegionGrid &g;
+    double smoothness, curvature;
     int slotOf[25];
-    std::fill(std::begin(slotOf), std::end(slotOf), -1);
-    for (int s = 0; s < 13; ++s)
-        slotOf[(OY[s] + 2) * 5 + OX[s] + 2] = s;
-    const int W = g.width;
-    const int n = static_cast<int>(pixel.size());
+
+    FineStencil(const RegionGrid &grid, double s, double c) : g(grid), smoothness(s), curvature(c)
+    {
+        std::fill(std::begin(slotOf), std::end(slotOf), -1);
+        for (int k = 0; k < 13; ++k)
+            slotOf[(OY[k] + 2) * 5 + OX[k] + 2] = k;
+    }
     // Neighbours of pixel p as pixel offsets (dx, dy), linked only.
-    auto neighbours = [&](int p, int *dx, int *dy) {
+    int neighbours(int p, int *dx, int *dy) const
+    {
+        const int W = g.width;
         int k = 0;
         const auto q = static_cast<size_t>(p);
         if (g.linkRight[q]) { dx[k] = 1; dy[k++] = 0; }
@@ -294,20 +346,16 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
         if (g.linkDown[q]) { dx[k] = 0; dy[k++] = 1; }
         if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) { dx[k] = 0; dy[k++] = -1; }
         return k;
-    };
-    SpMat A(n, n);
-    A.resizeNonZeros(static_cast<Eigen::Index>(n) * 13);  // an upper bound; the unused tail is never touched
-    int *ptr = A.outerIndexPtr(), *col = A.innerIndexPtr();
-    double *val = A.valuePtr();
-    int out = 0;
-    for (int a = 0; a < n; ++a) {
-        const int p = pixel[static_cast<size_t>(a)];
-        double row[13] = {};
+    }
+    void row(int p, double weight, double *r) const
+    {
+        const int W = g.width;
+        std::fill(r, r + 13, 0.0);
         int dx[4], dy[4];
         const int deg = neighbours(p, dx, dy);
-        row[6] += weight[static_cast<size_t>(a)] + smoothness * deg;
+        r[6] += weight + smoothness * deg;
         for (int k = 0; k < deg; ++k)
-            row[slotOf[(dy[k] + 2) * 5 + dx[k] + 2]] -= smoothness;
+            r[slotOf[(dy[k] + 2) * 5 + dx[k] + 2]] -= smoothness;
         if (curvature != 0.0) {
             // (Li^T Li) gets c_x(a) c_x(y) from every full-stencil node x in
             // {a} + a's neighbours, y in {x} + x's neighbours; c = 4 at x, -1
@@ -319,22 +367,57 @@ SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, co
                 if (neighbours(p + oy * W + ox, ex, ey) != 4)
                     continue;
                 const double ca = k < 0 ? 4.0 : -1.0;
-                row[slotOf[(oy + 2) * 5 + ox + 2]] += curvature * ca * 4.0;
+                r[slotOf[(oy + 2) * 5 + ox + 2]] += curvature * ca * 4.0;
                 for (int m = 0; m < 4; ++m)
-                    row[slotOf[(oy + ey[m] + 2) * 5 + ox + ex[m] + 2]] -= curvature * ca;
+                    r[slotOf[(oy + ey[m] + 2) * 5 + ox + ex[m] + 2]] -= curvature * ca;
             }
         }
-        ptr[a] = out;
-        for (int s = 0; s < 13; ++s) {
-            if (row[s] == 0.0 && s != 6)
-                continue;  // the diagonal is always stored
-            col[out] = node[static_cast<size_t>(p + OY[s] * W + OX[s])];
-            val[out] = row[s];
+    }
+};
+
+// Assembles the stencil rows into CSR arrays (sized exactly: a counting pass
+// first, so no page is touched twice). alloc(nnz) returns the col and val
+// arrays to fill.
+template <class V, class Alloc>
+void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
+                  const std::vector<double> &weight, double smoothness, double curvature, int *ptr, Alloc alloc)
+{
+    const FineStencil st(g, smoothness, curvature);
+    const int W = g.width;
+    const int n = static_cast<int>(pixel.size());
+    double r[13];
+    ptr[0] = 0;
+    for (int a = 0; a < n; ++a) {
+        st.row(pixel[static_cast<size_t>(a)], weight[static_cast<size_t>(a)], r);
+        int c = 0;
+        for (int k = 0; k < 13; ++k)
+            c += r[k] != 0.0 || k == 6;  // the diagonal is always stored
+        ptr[a + 1] = ptr[a] + c;
+    }
+    auto [col, val] = alloc(ptr[n]);
+    int out = 0;
+    for (int a = 0; a < n; ++a) {
+        const int p = pixel[static_cast<size_t>(a)];
+        st.row(p, weight[static_cast<size_t>(a)], r);
+        for (int k = 0; k < 13; ++k) {
+            if (r[k] == 0.0 && k != 6)
+                continue;
+            col[out] = node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])];
+            val[out] = static_cast<V>(r[k]);
             ++out;
         }
     }
-    ptr[n] = out;
-    A.resizeNonZeros(out);
+}
+
+SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
+                           const std::vector<double> &weight, double smoothness, double curvature)
+{
+    const int n = static_cast<int>(pixel.size());
+    SpMat A(n, n);
+    assembleFine<double>(g, node, pixel, weight, smoothness, curvature, A.outerIndexPtr(), [&](int nnz) {
+        A.resizeNonZeros(nnz);
+        return std::pair<int *, double *>(A.innerIndexPtr(), A.valuePtr());
+    });
     return A;
 }
 
@@ -348,15 +431,15 @@ struct Level {
     SpMat P;                   // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
     SpMat R;                   // P^T
     // Operator pattern. Coarse levels own it (Galerkin pattern, fixed per
-    // grid); the fine level's is that of Impl::A0.
+    // grid), the fine level too (13-point stencil).
     std::vector<int> ptr, col;
-    const int *ptrp = nullptr, *colp = nullptr;  // the pattern in use (own, or A0's)
+    const int *ptrp = nullptr, *colp = nullptr;  // = ptr.data(), col.data()
     std::vector<int> diag;     // position of the diagonal entry of each row
     // Coarse levels: A = abar + wv, where abar is the Galerkin projection of
     // smoothness L + curvature Li^T Li (once per grid and energy weights) and
     // wv that of W (per constraint change, or updated in place).
     std::vector<float> abar;
-    std::vector<double> wv;
+    std::vector<float> wv;   // (float: it only feeds the preconditioner; see deltaUpdates)
     // The operator as the V-cycle uses it (all levels), float.
     std::vector<float> af, invDf;
     // Work vectors, K per node, float.
@@ -377,9 +460,17 @@ struct NormalSolver::Impl {
     bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
     double baseSmoothness = 0.0, baseCurvature = 0.0;
     bool hasSystem = false;
-    SpMat A0;                                   // fine operator, double (CG and the Gauss-Seidel reference)
-    std::vector<double> abarDiag0;              // diagonal of its W-independent part
-    std::vector<double> invDiag0;               // 1 / diag(A0), for the Gauss-Seidel reference
+    std::vector<int> nbr;                       // fine: 4 linked neighbour nodes per node (-1: no link)
+    std::vector<double> lapTmp;                 // scratch of the matrix-free fine operator
+    std::vector<double> abarDiag0;              // diagonal of the fine W-independent part
+    // The fine operator as an assembled double CSR matrix, exactly as before
+    // the multigrid existed: built on demand for the Gauss-Seidel reference
+    // (and a one-level hierarchy), not for the multigrid solve.
+    SpMat A0;
+    std::vector<double> invDiag0;               // 1 / diag(A0)
+    bool hasA0 = false;
+    void ensureA0();
+    void applyFine(const double *x, double *y, const double *b = nullptr);
     std::vector<double> rhs;                    // W t, K per node
     std::vector<double> cgR, cgZ, cgP, cgQ;     // CG work vectors, kept between solves
     std::vector<double> u;                      // the unknowns, K per node
@@ -405,7 +496,7 @@ struct NormalSolver::Impl {
     void applyPreconditioner(const std::vector<double> &r, std::vector<double> &z);
     NormalSolveResult solveMultigrid(std::vector<double> &u, const NormalSolveControl &control);
     NormalSolveResult solveGaussSeidel(std::vector<double> &u, const NormalSolveControl &control);
-    double relResidual(const std::vector<double> &u, std::vector<double> &r) const;
+    double relResidual(const std::vector<double> &u, std::vector<double> &r);
 };
 
 void NormalSolver::Impl::buildTopology()
@@ -648,33 +739,67 @@ void NormalSolver::Impl::buildBase()
             node[p] = static_cast<int>(pixel.size());
             pixel.push_back(static_cast<int>(p));
         }
-    A0 = assembleFineOperator(grid, node, pixel, std::vector<double>(pixel.size(), 0.0), e.smoothness, e.curvature);
-    A0.makeCompressed();
+    A0 = SpMat();
+    std::vector<double>().swap(invDiag0);
+    hasA0 = false;
+    {
+        // The fine stencil without W, in float (the V-cycle's operator; the
+        // diagonal gets W in buildOperators), straight into the level.
+        Level &f = levels.front();
+        f.ptr.resize(static_cast<size_t>(f.n) + 1);
+        assembleFine<float>(grid, node, pixel, std::vector<double>(pixel.size(), 0.0), e.smoothness, e.curvature,
+                            f.ptr.data(), [&](int nnz) {
+                                f.col.resize(static_cast<size_t>(nnz));
+                                f.af.resize(static_cast<size_t>(nnz));
+                                return std::pair<int *, float *>(f.col.data(), f.af.data());
+                            });
+        f.ptrp = f.ptr.data();
+        f.colp = f.col.data();
+        f.diag = diagonalPositions(f.n, f.ptrp, f.colp);
+        f.invDf.assign(static_cast<size_t>(f.n), 0.0f);
+        // Linked neighbours for the matrix-free double operator.
+        const int W = grid.width;
+        nbr.assign(4 * static_cast<size_t>(f.n), -1);
+        for (int a = 0; a < f.n; ++a) {
+            const int p = pixel[static_cast<size_t>(a)];
+            const auto q = static_cast<size_t>(p);
+            int *nb = nbr.data() + 4 * static_cast<size_t>(a);
+            if (grid.linkRight[q]) nb[0] = node[q + 1];
+            if (p % W > 0 && grid.linkRight[q - 1]) nb[1] = node[q - 1];
+            if (grid.linkDown[q]) nb[2] = node[q + static_cast<size_t>(W)];
+            if (p >= W && grid.linkDown[q - static_cast<size_t>(W)]) nb[3] = node[q - static_cast<size_t>(W)];
+        }
+        // The exact diagonal without W, in double: smoothness * degree +
+        // curvature * (16 if the node is in F, + 1 per neighbour in F).
+        auto full = [&](int a) {
+            const int *nb = nbr.data() + 4 * static_cast<size_t>(a);
+            return nb[0] >= 0 && nb[1] >= 0 && nb[2] >= 0 && nb[3] >= 0;
+        };
+        abarDiag0.assign(static_cast<size_t>(f.n), 0.0);
+        for (int a = 0; a < f.n; ++a) {
+            const int *nb = nbr.data() + 4 * static_cast<size_t>(a);
+            int deg = 0, cf = full(a) ? 16 : 0;
+            for (int m = 0; m < 4; ++m)
+                if (nb[m] >= 0) {
+                    ++deg;
+                    cf += full(nb[m]) ? 1 : 0;
+                }
+            abarDiag0[static_cast<size_t>(a)] = e.smoothness * deg + (e.curvature != 0.0 ? e.curvature * cf : 0.0);
+        }
+    }
     std::vector<int>().swap(node);
     std::vector<int>().swap(pixel);
-    {
-        Level &f = levels.front();
-        f.ptrp = A0.outerIndexPtr();
-        f.colp = A0.innerIndexPtr();
-        f.diag = diagonalPositions(f.n, f.ptrp, f.colp);
-        abarDiag0.assign(static_cast<size_t>(f.n), 0.0);
-        for (int i = 0; i < f.n; ++i)
-            abarDiag0[static_cast<size_t>(i)] = A0.valuePtr()[f.diag[static_cast<size_t>(i)]];
-        f.af.assign(static_cast<size_t>(A0.nonZeros()), 0.0f);
-        f.invDf.assign(static_cast<size_t>(f.n), 0.0f);
-        invDiag0.assign(static_cast<size_t>(f.n), 0.0);
-    }
     size_t maxCoarse = 0;
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
         if (l == 1)
-            galerkinStructural(f.R, view(A0), f.P, c.ptr, c.col, c.abar);
+            galerkinStructural(f.R, Csr<float>{f.n, f.ptrp, f.colp, f.af.data()}, f.P, c.ptr, c.col, c.abar);
         else
             galerkinStructural(f.R, Csr<float>{f.n, f.ptrp, f.colp, f.abar.data()}, f.P, c.ptr, c.col, c.abar);
         c.ptrp = c.ptr.data();
         c.colp = c.col.data();
         const size_t nnz = c.col.size();
-        c.wv.assign(nnz, 0.0);
+        c.wv.assign(nnz, 0.0f);
         c.af.assign(nnz, 0.0f);
         c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
         c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
@@ -703,10 +828,10 @@ void NormalSolver::Impl::refreshLevel(size_t l)
 {
     Level &c = levels[l];
     for (size_t k = 0; k < c.af.size(); ++k)
-        c.af[k] = static_cast<float>(static_cast<double>(c.abar[k]) + c.wv[k]);
+        c.af[k] = c.abar[k] + c.wv[k];
     for (int I = 0; I < c.n; ++I) {
         const int e = c.diag[static_cast<size_t>(I)];
-        const double d = e < 0 ? 0.0 : static_cast<double>(c.abar[static_cast<size_t>(e)]) + c.wv[static_cast<size_t>(e)];
+        const double d = e < 0 ? 0.0 : static_cast<double>(c.abar[static_cast<size_t>(e)]) + static_cast<double>(c.wv[static_cast<size_t>(e)]);
         c.invDf[static_cast<size_t>(I)] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
     }
 }
@@ -719,9 +844,9 @@ void NormalSolver::Impl::galerkinWFull()
     int *pos = scatter.data();
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
-        std::fill(c.wv.begin(), c.wv.end(), 0.0);
+        std::fill(c.wv.begin(), c.wv.end(), 0.0f);
         const Csr<double> r = view(f.R), p = view(f.P);
-        double *wv = c.wv.data();
+        float *wv = c.wv.data();
         for (int I = 0; I < c.n; ++I) {
             for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
                 pos[c.col[static_cast<size_t>(e)]] = e;
@@ -731,15 +856,15 @@ void NormalSolver::Impl::galerkinWFull()
                 if (l == 1) {
                     const double wi = ri * data.weight[static_cast<size_t>(i)];
                     for (int g = p.ptr[i]; g < p.ptr[i + 1]; ++g)
-                        wv[pos[p.col[g]]] += wi * p.val[g];
+                        wv[pos[p.col[g]]] += static_cast<float>(wi * p.val[g]);
                 } else {
                     for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
-                        const double wij = ri * f.wv[static_cast<size_t>(h)];
+                        const double wij = ri * static_cast<double>(f.wv[static_cast<size_t>(h)]);
                         if (wij == 0.0)
                             continue;
                         const int j = f.col[static_cast<size_t>(h)];
                         for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
-                            wv[pos[p.col[g]]] += wij * p.val[g];
+                            wv[pos[p.col[g]]] += static_cast<float>(wij * p.val[g]);
                     }
                 }
             }
@@ -781,8 +906,8 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<double> &previousWeigh
                     if (it == re || *it != J)
                         continue; // cannot happen: the pattern is structural
                     const auto e = static_cast<size_t>(it - c.col.data());
-                    c.wv[e] += dw * a * b;
-                    const double v = static_cast<double>(c.abar[e]) + c.wv[e];
+                    c.wv[e] += static_cast<float>(dw * a * b);
+                    const double v = static_cast<double>(c.abar[e]) + static_cast<double>(c.wv[e]);
                     c.af[e] = static_cast<float>(v);
                     if (I == J)
                         c.invDf[static_cast<size_t>(I)] = v > 0.0 ? static_cast<float>(1.0 / v) : 0.0f;
@@ -796,11 +921,13 @@ void NormalSolver::Impl::refactorCoarsest()
 {
     double *v = coarseA.valuePtr();
     if (levels.size() == 1) {
-        std::copy(A0.valuePtr(), A0.valuePtr() + A0.nonZeros(), v);
+        ensureA0();  // same pattern (both from assembleFineOperator, the diagonal always stored)
+        if (A0.nonZeros() == coarseA.nonZeros())
+            std::copy(A0.valuePtr(), A0.valuePtr() + A0.nonZeros(), v);
     } else {
         const Level &c = levels.back();
         for (size_t k = 0; k < c.wv.size(); ++k)
-            v[k] = static_cast<double>(c.abar[k]) + c.wv[k];
+            v[k] = static_cast<double>(c.abar[k]) + static_cast<double>(c.wv[k]);
     }
     coarse.factorize(coarseA);
 }
@@ -823,7 +950,7 @@ void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeigh
     for (auto &lv : levels)
         for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
             v->resize(static_cast<size_t>(lv.n) * static_cast<size_t>(K));
-    for (auto *v : {&cgR, &cgZ, &cgP, &cgQ})
+    for (auto *v : {&cgR, &cgZ, &cgP, &cgQ, &lapTmp})
         v->resize(rhs.size());
     if (hasSystem && previousValid && previousWeights == data.weight) {
         pendingSetupSeconds += secondsSince(t0);
@@ -840,13 +967,12 @@ void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeigh
     }
     // Fine level: only the diagonal depends on W.
     Level &f = levels.front();
-    double *a0 = A0.valuePtr();
+    hasA0 = false;  // rebuilt on demand (Gauss-Seidel)
     auto setFineDiagonal = [&](size_t i) {
         const auto e = static_cast<size_t>(f.diag[i]);
-        a0[e] = abarDiag0[i] + data.weight[i];
-        f.af[e] = static_cast<float>(a0[e]);
-        invDiag0[i] = a0[e] > 0.0 ? 1.0 / a0[e] : 0.0;
-        f.invDf[i] = static_cast<float>(invDiag0[i]);
+        const double d = abarDiag0[i] + data.weight[i];
+        f.af[e] = static_cast<float>(d);
+        f.invDf[i] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
     };
     if (delta) {
         for (int i : changed)
@@ -854,8 +980,6 @@ void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeigh
         galerkinWDelta(previousWeights, changed);
         ++deltaUpdates;
     } else {
-        for (size_t k = 0; k < f.af.size(); ++k)
-            f.af[k] = static_cast<float>(a0[k]);
         for (size_t i = 0; i < n; ++i)
             setFineDiagonal(i);
         galerkinWFull();
@@ -864,6 +988,30 @@ void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeigh
     refactorCoarsest();
     hasSystem = true;
     pendingSetupSeconds += secondsSince(t0);
+}
+
+void NormalSolver::Impl::ensureA0()
+{
+    if (hasA0)
+        return;
+    const NormalEnergyOptions &e = options.energy;
+    A0 = assembleFineOperator(grid, data.node, data.pixel, data.weight, e.smoothness, e.curvature);
+    invDiag0.assign(static_cast<size_t>(A0.rows()), 0.0);
+    for (int i = 0; i < A0.rows(); ++i) {
+        const double d = A0.coeff(i, i);
+        invDiag0[static_cast<size_t>(i)] = d > 0.0 ? 1.0 / d : 0.0;
+    }
+    hasA0 = true;
+}
+
+void NormalSolver::Impl::applyFine(const double *x, double *y, const double *b)
+{
+    const int n = levels.front().n;
+    const NormalEnergyOptions &e = options.energy;
+    if (K() == 2)
+        applyFineK<2>(n, nbr.data(), data.weight.data(), e.smoothness, e.curvature, x, lapTmp.data(), b, y);
+    else
+        applyFineK<3>(n, nbr.data(), data.weight.data(), e.smoothness, e.curvature, x, lapTmp.data(), b, y);
 }
 
 void NormalSolver::Impl::coarseSolve(Level &lv)
@@ -912,10 +1060,10 @@ void NormalSolver::Impl::applyPreconditioner(const std::vector<double> &r, std::
         z[k] = f.x[k];
 }
 
-double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r) const
+double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r)
 {
     r.resize(u.size());
-    residual(K(), view(A0), rhs.data(), u.data(), r.data());
+    applyFine(u.data(), r.data(), rhs.data());
     const double nb = norm2(rhs);
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
 }
@@ -942,7 +1090,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
     // residual equation A e = b - A u: a good start, cold or warm, and the
     // coarse preview. In float, like the V-cycle (CG then works in double).
     {
-        residual(K, view(A0), rhs.data(), u.data(), cgR.data());
+        applyFine(u.data(), cgR.data(), rhs.data());
         for (size_t k = 0; k < N; ++k)
             levels[0].b[k] = static_cast<float>(cgR[k]);
         for (size_t l = 0; l + 1 < levels.size(); ++l)
@@ -1008,7 +1156,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 --it;
                 break;
             }
-            multiply(K, view(A0), p.data(), q.data());
+            applyFine(p.data(), q.data());
             colDot(p, q, pq);
             double alpha[3];
             for (int c = 0; c < K; ++c)
@@ -1057,6 +1205,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
 {
     NormalSolveResult res;
     const int K = this->K();
+    ensureA0();
     std::vector<double> &r = cgR;
     double rel = relResidual(u, r);
     const int every = std::max(1, options.residualEvery);
@@ -1166,6 +1315,7 @@ double NormalSolver::timeGaussSeidelSweep(int sweeps)
     const int K = d->K();
     std::vector<double> u(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(K), 0.0);
     sweeps = std::max(1, sweeps);
+    d->ensureA0();
     gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs.data(), u.data(), true); // warm the caches
     const auto t0 = Clock::now();
     for (int s = 0; s < sweeps; ++s)
