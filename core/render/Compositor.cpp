@@ -114,6 +114,8 @@ LayerPass makePass(const RegionLayer &layer, float opacity, const PixelRect &rec
     P.light = layer.shading > 0.0f ? layer.lighting : nullptr;
     P.shading = std::clamp(layer.shading, 0.0f, 1.0f);
     P.sampling = &sampling;
+    P.similarity = A.a == A.d && A.b == -A.c && (A.a != 0 || A.b != 0);
+    P.logScale = P.similarity ? static_cast<float>(0.5 * std::log2(A.a * A.a + A.b * A.b)) : 0.0f;
     const bool f16 = layer.texture->hasFixed16();
     P.row = useAvx2 ? detail::rowKernelAvx2(sampling.filter, f16, layer.wrap) : nullptr;
     if (!P.row)
@@ -191,14 +193,18 @@ PixelRect layerBounds(const RegionLayer &layer, int imageWidth, int imageHeight)
     return PixelRect{c.x0, c.y0, c.width, c.height}.intersected({0, 0, imageWidth, imageHeight});
 }
 
-void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers, const PixelRect &rect,
-                   ImageBuffer &out, const CompositeOptions &options)
+namespace {
+
+/// compositeRect(); `outIsBase`: `out` already holds the base's pixels in `rect`.
+void compositeRectInto(const ImageBuffer &base, std::span<const RegionLayer> layers, const PixelRect &rect,
+                       ImageBuffer &out, const CompositeOptions &options, bool outIsBase)
 {
     const PixelRect r = rect.intersected({0, 0, base.width(), base.height()});
     if (r.isEmpty() || out.width() != base.width() || out.height() != base.height()
         || out.channels() != base.channels() || out.type() != base.type())
         return;
-    copyRect(base, out, r);
+    if (!outIsBase)
+        copyRect(base, out, r);
     bool any = false;
     for (const RegionLayer &l : layers)
         any = any || !layerBounds(l, base.width(), base.height()).intersected(r).isEmpty();
@@ -212,15 +218,23 @@ void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers,
     compositeRows(passes, r, &base, out, 0, 0);
 }
 
+} // namespace
+
+void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers, const PixelRect &rect,
+                   ImageBuffer &out, const CompositeOptions &options)
+{
+    compositeRectInto(base, layers, rect, out, options, false);
+}
+
 ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer> layers, const CompositeOptions &options)
 {
-    ImageBuffer out(base.width(), base.height(), base.channels(), base.type());
+    ImageBuffer out = base;   // one copy; the tiles then write only the pixels layers touch
     constexpr int tile = 256;
     const int tx = (base.width() + tile - 1) / tile, ty = (base.height() + tile - 1) / tile;
     cv::parallel_for_(cv::Range(0, tx * ty), [&](const cv::Range &range) {
         for (int k = range.start; k < range.end; ++k) {
             const PixelRect r{(k % tx) * tile, (k / tx) * tile, tile, tile};
-            compositeRect(base, layers, r, out, options);
+            compositeRectInto(base, layers, r, out, options, true);
         }
     });
     return out;

@@ -1,5 +1,7 @@
 #include "render/RegionInputs.h"
 
+#include "render/detail/Sampling.h"
+
 #include <algorithm>
 #include <numbers>
 
@@ -19,10 +21,21 @@ UvAffine textureTransform(double pinTextureS, double pinTextureT, double scale, 
     return a;
 }
 
+float uvFootprintLog2(const float j[4])
+{
+    // Out of line on purpose: the compositor's SSE2 and AVX2 builds and this
+    // file all get the same float rounding (no fused multiply-add here).
+    const float lx = j[0] * j[0] + j[1] * j[1];
+    const float ly = j[2] * j[2] + j[3] * j[3];
+    const float m = std::max(lx, ly);
+    return m > 0.0f ? 0.5f * detail::fastLog2(m) : kNoFootprint;
+}
+
 void computeUvJacobian(RegionUvMap &uv)
 {
     const std::size_t n = static_cast<std::size_t>(uv.width) * static_cast<std::size_t>(std::max(0, uv.height));
     uv.jacobian.assign(4 * n, 0.0f);
+    uv.footprintLog2.assign(n, kNoFootprint);
     auto valid = [&](int i, int j) { return uv.hasUv(i, j); };
     for (int j = 0; j < uv.height; ++j)
         for (int i = 0; i < uv.width; ++i) {
@@ -50,6 +63,7 @@ void computeUvJacobian(RegionUvMap &uv)
                     }
                 }
             }
+            uv.footprintLog2[k] = uvFootprintLog2(out);
         }
 }
 

@@ -27,6 +27,12 @@ struct RegionUvMap {
     /// the renderer takes them from the neighbours (the one-sided difference of
     /// smaller magnitude on each axis, so jumps across splits do not blur).
     std::vector<float> jacobian;
+    /// Empty, or width * height floats filled with the Jacobian: per pixel
+    /// uvFootprintLog2(J) (below), the mip level of detail before the texture
+    /// transform's scale and the sampler's bias. For a texture transform that
+    /// is a rotation and uniform scale sigma (every drag), the trilinear
+    /// level is this + log2(sigma) + bias: no per-pixel work on J at all.
+    std::vector<float> footprintLog2;
 
     std::size_t index(int i, int j) const
     {
@@ -46,6 +52,12 @@ struct RegionUvMap {
 /// compositor applies to st and J on the fly, so the stored Jacobian stays
 /// valid and each frame skips ~40 % of the work of computing it.
 void computeUvJacobian(RegionUvMap &uv);
+
+/// 0.5 log2(max(|J e_x|^2, |J e_y|^2)) of j = ds/dx, dt/dx, ds/dy, dt/dy (the
+/// trilinear level of detail of TextureSampler.h without the bias, from a
+/// fast log2, |error| < 0.005), or kNoFootprint when J = 0.
+float uvFootprintLog2(const float j[4]);
+inline constexpr float kNoFootprint = -1e30f;
 
 /// Anti-aliased coverage (alpha of the region's edge) over a rectangle of
 /// image pixels, row-major floats in [0, 1]. Same layout as

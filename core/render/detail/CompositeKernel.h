@@ -58,6 +58,10 @@ struct LayerPass {
     const LightingMap *light = nullptr;
     float shading = 0.0f;
     const SampleOptions *sampling = nullptr;
+    /// The transform is a rotation and uniform scale sigma (a == d, b == -c):
+    /// trilinear lod = uvFootprintLog2(J) + logScale + lodBias.
+    bool similarity = false;
+    float logScale = 0.0f;             ///< log2(sigma)
     /// Composites row y, pixels [r.x, r.x + r.width), into wRow / tRow
     /// (indexed by image x). `initFrom`: the base image to decode a pixel
     /// from when first touched, or null (transparent start).

@@ -206,6 +206,9 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     const float *stUp = uvRowInside && uj > 0 ? stRow - uvStride : nullptr;
     const float *stDown = uvRowInside && uj + 1 < uv.height ? stRow + uvStride : nullptr;
     const float *jacRow = uvRowInside && haveJacobian ? uv.jacobian.data() + 2 * static_cast<std::size_t>(uj) * uvStride : nullptr;
+    const float *lodRow = uvRowInside && haveJacobian && uv.footprintLog2.size() == uv.jacobian.size() / 4
+        ? uv.footprintLog2.data() + static_cast<std::size_t>(uj) * static_cast<std::size_t>(uv.width)
+        : nullptr;
     // Gain row indexed by image x, valid on [lx0, lx1).
     const float *lightRow = nullptr;
     int lx0 = 0, lx1 = 0;
@@ -230,10 +233,22 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
         float st[2], jac[4] = {0, 0, 0, 0};
         const int ui = x - uv.x0;
         const float *p = (x >= ux0 && x < ux1) ? stRow + 2 * ui : nullptr;
+        // Trilinear under a similarity: the level from the stored footprint.
+        float lod0 = kNoFootprint;
+        bool haveLod0 = false;
         if (p && !std::isnan(p[0]) && !std::isnan(p[1])) {
             st[0] = p[0];
             st[1] = p[1];
-            if constexpr (needsFootprint) {
+            if constexpr (F == TextureFilter::Trilinear) {
+                if (lodRow && P.similarity) {
+                    lod0 = lodRow[ui];
+                    haveLod0 = true;
+                } else if (jacRow) {
+                    std::memcpy(jac, jacRow + 4 * ui, sizeof jac);
+                } else {
+                    jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
+                }
+            } else if constexpr (needsFootprint) {
                 if (jacRow)
                     std::memcpy(jac, jacRow + 4 * ui, sizeof jac);
                 else
@@ -251,19 +266,24 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
         S.s[static_cast<std::size_t>(n)] = ws;
         S.t[static_cast<std::size_t>(n)] = wt;
         int level = 0;
-        if constexpr (needsFootprint) {
+        if constexpr (F == TextureFilter::Trilinear) {
+            float lod;
+            if (P.similarity) {
+                if (!haveLod0)
+                    lod0 = uvFootprintLog2(jac);
+                lod = lod0 == kNoFootprint ? sampling.lodBias : lod0 + P.logScale + sampling.lodBias;
+            } else {
+                const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
+                                     c * jac[2] + d * jac[3]};
+                const float l = uvFootprintLog2(tj);
+                lod = l == kNoFootprint ? sampling.lodBias : l + sampling.lodBias;
+            }
+            S.footprint[static_cast<std::size_t>(n)] = lod;
+            level = lod <= 0.0f ? 0 : std::min(static_cast<int>(lod), lastLevel);
+        } else if constexpr (F == TextureFilter::Anisotropic) {
             const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
                                  c * jac[2] + d * jac[3]};
-            if constexpr (F == TextureFilter::Trilinear) {
-                const float lx = tj[0] * tj[0] + tj[1] * tj[1];
-                const float ly = tj[2] * tj[2] + tj[3] * tj[3];
-                const float m = std::max(lx, ly);
-                const float lod = m > 0.0f ? 0.5f * detail::fastLog2(m) + sampling.lodBias : sampling.lodBias;
-                S.footprint[static_cast<std::size_t>(n)] = lod;
-                level = lod <= 0.0f ? 0 : std::min(static_cast<int>(lod), lastLevel);
-            } else {
-                std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
-            }
+            std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
         }
         const MipTexture::Level &L = tex.level(level);
         S.prefetch[static_cast<std::size_t>(n)] = texelAddress<F16>(L, ws * L.scaleS, wt * L.scaleT);
