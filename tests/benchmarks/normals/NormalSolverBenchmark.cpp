@@ -7,7 +7,8 @@
 //   - that time in work units (one Gauss-Seidel sweep on the same grid);
 //   - Gauss-Seidel's time to the same residual or to --gs-sweeps sweeps
 //     (10 000 by default), in the same run, and the ratio;
-//   - peak memory (ru_maxrss of a child process per size).
+//   - peak memory (ru_maxrss of a child process per size): after setup and
+//     the cold solves, and for the whole run (edits, Gauss-Seidel reference).
 // Plain main; prints a Markdown table (docs/performance.md).
 //
 //   texsketch_bench_normals [--mp 0.25,1,4] [--gs-sweeps 10000]
@@ -107,6 +108,8 @@ void runSize(double mp, int gsSweeps)
         mg = solver.solve();
         mgTime = std::min(mgTime, now() - t1);
     }
+    rusage ruMg{};
+    getrusage(RUSAGE_SELF, &ruMg);  // peak of setup + cold solves (before the edits and the GS reference matrix)
     const double sweep = solver.timeGaussSeidelSweep(5);
 
     // A stroke edit: warm start from the previous field, same pixels.
@@ -140,8 +143,6 @@ void runSize(double mp, int gsSweeps)
         moveTime = now() - t5;
     }
     solver.setConstraints(p.constraints);
-    rusage ruMg{};
-    getrusage(RUSAGE_SELF, &ruMg);  // peak of the multigrid part, before the GS run
 
     NormalSolverOptions gsOpt = opt;
     gsOpt.method = NormalSolverOptions::Method::GaussSeidel;
@@ -189,7 +190,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | stroke-move re-setup s | stroke-move warm solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB (MG) | peak MiB (with GS) |\n");
+    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | stroke-move re-setup s | stroke-move warm solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB (MG setup + solve) | peak MiB (whole run) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::fflush(stdout);
     for (double mp : sizes) {
