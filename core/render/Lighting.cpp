@@ -28,17 +28,31 @@ float linearLuminance(const ImageBuffer &base, int x, int y)
 
 namespace {
 
-/// Three box passes approximating a Gaussian of `sigma` (Wells 1986).
-void approxGaussian(cv::Mat &m, float sigma)
+/// Gaussian blur of `m` (CV_32FC2: numerator and denominator of a normalised
+/// convolution, blurred alike) with zero outside. Small sigmas: OpenCV's
+/// separable Gaussian. Large ones: area-average down by f ~ sigma / 4, blur
+/// with sigma / f, bilinear back up (the down/up steps add f^2 / 6 to
+/// sigma^2, at most 1 %); the cost no longer grows with sigma.
+void gaussianZeroBorder(const cv::Mat &src, cv::Mat &dst, float sigma)
 {
-    if (sigma <= 0.0f)
+    if (sigma <= 0.0f) {
+        dst = src.clone();
         return;
-    // A box wider than twice the image is no different from one that wide.
-    const int cap = 2 * std::max(m.cols, m.rows) + 1;
-    const float w = std::sqrt(4.0f * sigma * sigma + 1.0f);
-    const int k = (w >= static_cast<float>(cap) ? cap : std::max(1, static_cast<int>(std::lround(w)))) | 1;
-    for (int pass = 0; pass < 3; ++pass)
-        cv::blur(m, m, cv::Size(k, k), cv::Point(-1, -1), cv::BORDER_CONSTANT);
+    }
+    const int f = std::max(1, static_cast<int>(sigma / 4.0f));
+    cv::Mat small = src;
+    if (f > 1)
+        cv::resize(src, small, cv::Size(std::max(1, (src.cols + f - 1) / f), std::max(1, (src.rows + f - 1) / f)), 0, 0,
+                   cv::INTER_AREA);
+    const double s = static_cast<double>(sigma) / f;
+    // 3 sigma each side, but no wider than the image needs.
+    auto ksize = [&](int n) { return std::min(2 * static_cast<int>(std::ceil(3.0 * s)) + 1, 2 * n + 1); };
+    cv::Mat blurred;
+    cv::GaussianBlur(small, blurred, cv::Size(ksize(small.cols), ksize(small.rows)), s, s, cv::BORDER_CONSTANT);
+    if (f > 1)
+        cv::resize(blurred, dst, src.size(), 0, 0, cv::INTER_LINEAR);
+    else
+        dst = blurred;
 }
 
 } // namespace
@@ -56,43 +70,60 @@ LightingMap estimateLighting(const ImageBuffer &base, const RegionCoverage &cove
     }
     map.gain.assign(static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height), 1.0f);
 
-    cv::Mat cy(map.height, map.width, CV_32F, cv::Scalar(0));
-    cv::Mat c(map.height, map.width, CV_32F, cv::Scalar(0));
+    // Interleaved (c Y, c): one blur call filters both.
+    cv::Mat cyc(map.height, map.width, CV_32FC2, cv::Scalar(0, 0));
     double area = 0;
+    const bool rgb8 = base.type() == PixelType::UInt8 && base.channels() >= 3;
+    const float *lut = srgb8ToLinearTable();
+    const int nc = base.channels();
+    const int i0 = std::max(0, -map.x0), i1 = std::min(map.width, base.width() - map.x0);
     for (int j = 0; j < map.height; ++j) {
         const int y = map.y0 + j;
-        for (int i = 0; i < map.width; ++i) {
-            const int x = map.x0 + i;
-            float a = coverage.at(i, j);
-            if (x < 0 || y < 0 || x >= base.width() || y >= base.height())
-                a = 0.0f;
-            if (a <= 0.0f)
+        if (y < 0 || y >= base.height() || i1 <= i0)
+            continue;
+        const float *covRow = coverage.alpha.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(map.width);
+        float *o = cyc.ptr<float>(j);
+        const std::uint8_t *row8 = base.line(y);
+        double rowArea = 0;
+        for (int i = i0; i < i1; ++i) {
+            const float a = covRow[i];
+            if (!(a > 0.0f))
                 continue;
-            c.at<float>(j, i) = a;
-            cy.at<float>(j, i) = a * linearLuminance(base, x, y);
-            area += a;
+            const int x = map.x0 + i;
+            float lum;
+            if (rgb8) {
+                const std::uint8_t *p = row8 + static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
+                lum = 0.2126f * lut[p[0]] + 0.7152f * lut[p[1]] + 0.0722f * lut[p[2]];
+            } else {
+                lum = linearLuminance(base, x, y);
+            }
+            o[2 * i] = a * lum;
+            o[2 * i + 1] = a;
+            rowArea += a;
         }
+        area += rowArea;
     }
     if (area <= 0)
         return map;
     const float meanSigma = std::max(options.minMeanSigma,
                                      options.meanSigmaFraction * static_cast<float>(std::sqrt(area)));
-    cv::Mat dNum = cy.clone(), dDen = c.clone();
-    approxGaussian(dNum, options.detailSigma);
-    approxGaussian(dDen, options.detailSigma);
-    cv::Mat mNum = cy.clone(), mDen = c.clone();
-    approxGaussian(mNum, meanSigma);
-    approxGaussian(mDen, meanSigma);
-    for (int j = 0; j < map.height; ++j)
+    cv::Mat detail, mean;
+    gaussianZeroBorder(cyc, detail, options.detailSigma);
+    gaussianZeroBorder(cyc, mean, meanSigma);
+    for (int j = 0; j < map.height; ++j) {
+        const float *c = cyc.ptr<float>(j);
+        const float *dr = detail.ptr<float>(j);
+        const float *mr = mean.ptr<float>(j);
+        float *g = map.gain.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(map.width);
         for (int i = 0; i < map.width; ++i) {
-            if (c.at<float>(j, i) <= 0.0f)
+            if (!(c[2 * i + 1] > 0.0f))
                 continue;
-            const float yd = dNum.at<float>(j, i) / std::max(dDen.at<float>(j, i), 1e-6f);
-            const float ym = mNum.at<float>(j, i) / std::max(mDen.at<float>(j, i), 1e-6f);
-            const float g = ym > 1e-6f ? yd / ym : 1.0f;
-            map.gain[static_cast<std::size_t>(j) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(i)]
-                = std::clamp(g, 0.0f, options.maxGain);
+            const float yd = dr[2 * i] / std::max(dr[2 * i + 1], 1e-6f);
+            const float ym = mr[2 * i] / std::max(mr[2 * i + 1], 1e-6f);
+            const float gv = ym > 1e-6f ? yd / ym : 1.0f;
+            g[i] = std::clamp(gv, 0.0f, options.maxGain);
         }
+    }
     return map;
 }
 

@@ -17,7 +17,9 @@
 //   (1 - shading) + shading * gain(x),
 // so shading 0 pastes the texture flat, 1 keeps all of the object's lighting;
 // gain averages about 1, so the texture keeps its brightness on average.
-// Gaussians are approximated by three box passes (O(1) a pixel at any sigma).
+// Gaussians: OpenCV's separable Gaussian (zero outside the rectangle); for
+// large sigmas on an area-averaged copy reduced by ~sigma / 4, bilinearly
+// enlarged back (O(1) a pixel at any sigma).
 //
 // The map depends only on the base image and the region's coverage: the
 // worker keeps it while the texture is dragged.
