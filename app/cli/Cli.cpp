@@ -6,6 +6,7 @@
 #include "export/MapExport.h"
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
+#include "worker/ExportJob.h"
 #include "worker/ProjectOutputs.h"
 
 #include <QCoreApplication>
@@ -209,6 +210,22 @@ int cmdInfo(const QStringList &args)
     return CliOk;
 }
 
+/// Loads the project and runs one export, as the editor does.
+int runRequest(const QString &projectPath, const ExportRequest &request)
+{
+    QString error;
+    auto doc = loadProject(projectPath, &error);
+    if (!doc)
+        return fail(CliBadInput, error);
+    const DocumentSnapshot snapshot = doc->snapshot();
+    if (const QString problem = validateExport(snapshot, request); !problem.isEmpty())
+        return fail(CliBadInput, QStringLiteral("\"%1\": %2").arg(projectPath, problem));
+    const ExportResult r = runExport(snapshot, request);
+    if (!r)
+        return fail(CliBadInput, r.error);
+    return CliOk;
+}
+
 /// The output must not be the input project.
 int checkOutput(const QString &input, const QString &output)
 {
@@ -229,21 +246,13 @@ int cmdRender(const QStringList &args)
         if (!ok || options.jpegQuality < 1 || options.jpegQuality > 100)
             throw UsageError{QStringLiteral("--quality takes a number from 1 to 100")};
     }
-    if (!flatFormatForPath(out))
-        return fail(CliBadInput, QStringLiteral("\"%1\": unsupported output format (use .png, .jpg, .tif or .exr)").arg(out));
     if (const int rc = checkOutput(p.positional[0], out))
         return rc;
-    QString error;
-    auto doc = loadProject(p.positional[0], &error);
-    if (!doc)
-        return fail(CliBadInput, error);
-    const DocumentSnapshot snapshot = doc->snapshot();
-    ProjectRenderer renderer;
-    renderSnapshot(snapshot, renderer);
-    const ExportResult r = exportFlattened(out, renderer.composite(), options);
-    if (!r)
-        return fail(CliBadInput, r.error);
-    return CliOk;
+    ExportRequest request;
+    request.kind = ExportRequest::Kind::Flattened;
+    request.path = out;
+    request.flattened = options;
+    return runRequest(p.positional[0], request);
 }
 
 int cmdExportLayers(const QStringList &args)
@@ -251,21 +260,12 @@ int cmdExportLayers(const QStringList &args)
     const Parsed p = parse(args, {QStringLiteral("-o"), QStringLiteral("--output")});
     requirePositional(p, 1, "P.tsk");
     const QString out = requireOption(p, QStringLiteral("-o"));
-    if (!layeredFormatForPath(out))
-        return fail(CliBadInput, QStringLiteral("\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(out));
     if (const int rc = checkOutput(p.positional[0], out))
         return rc;
-    QString error;
-    auto doc = loadProject(p.positional[0], &error);
-    if (!doc)
-        return fail(CliBadInput, error);
-    const DocumentSnapshot snapshot = doc->snapshot();
-    ProjectRenderer renderer;
-    renderSnapshot(snapshot, renderer);
-    const ExportResult r = exportLayered(out, layeredImage(snapshot, renderer));
-    if (!r)
-        return fail(CliBadInput, r.error);
-    return CliOk;
+    ExportRequest request;
+    request.kind = ExportRequest::Kind::Layered;
+    request.path = out;
+    return runRequest(p.positional[0], request);
 }
 
 int cmdExportMaps(const QStringList &args)
@@ -301,37 +301,12 @@ int cmdExportMaps(const QStringList &args)
             if (samePath(outputs[i].first, outputs[j].first))
                 return fail(CliBadInput, QStringLiteral("two maps would go to \"%1\"").arg(outputs[i].first));
     }
-    QString error;
-    auto doc = loadProject(p.positional[0], &error);
-    if (!doc)
-        return fail(CliBadInput, error);
-    const Region *region = doc->region(regionId);
-    if (!region)
-        return fail(CliBadInput, QStringLiteral("\"%1\": there is no region \"%2\"").arg(p.positional[0], regionId));
-    const bool wantsUv = std::any_of(outputs.begin(), outputs.end(), [](const auto &o) { return o.second == MapKind::Uv; });
-    if (wantsUv && !region->texture)
-        return fail(CliBadInput, QStringLiteral("region \"%1\" has no texture, so it has no uv map").arg(regionId));
-
-    const DocumentSnapshot snapshot = doc->snapshot();
-    ProjectRenderer renderer;
-    ProjectRenderControl control;
-    control.composite = false;
-    renderSnapshot(snapshot, renderer, control);
-    const std::optional<RegionMaps> maps = regionMaps(renderer, regionId.toStdString());
-    if (!maps)
-        return fail(CliBadInput, QStringLiteral("region \"%1\" could not be computed").arg(regionId));
-    // All or nothing: a later failure removes the maps already written.
-    std::vector<QString> written;
-    for (const auto &[path, kind] : outputs) {
-        const ExportResult r = exportMap(path, kind, *maps, doc->imageWidth(), doc->imageHeight(), options);
-        if (!r) {
-            for (const QString &w : written)
-                QFile::remove(w);
-            return fail(CliBadInput, r.error);
-        }
-        written.push_back(path);
-    }
-    return CliOk;
+    ExportRequest request;
+    request.kind = ExportRequest::Kind::Maps;
+    request.regionId = regionId.toStdString();
+    request.maps = outputs;
+    request.mapOptions = options;
+    return runRequest(p.positional[0], request);
 }
 
 } // namespace

@@ -1,19 +1,23 @@
-// Screenshots of each tool in use, for looking at by hand (not a check):
-// run with TEXSKETCH_SCREENSHOT_DIR set, e.g. under Xvfb with
-// QT_QPA_PLATFORM=xcb; skipped otherwise. Nothing here is committed output.
+// Screenshots of each tool in use. The test checks that every step draws
+// something on the canvas (the grab differs from the one before); with
+// TEXSKETCH_SCREENSHOT_DIR set (e.g. under Xvfb with QT_QPA_PLATFORM=xcb) the
+// PNGs are kept there for looking at by hand. Nothing here is committed output.
 
 #include "SketchingHarness.h"
 
 #include <QDir>
+#include <QTemporaryDir>
 
 namespace ts::test {
 
 TEST_F(Sketching, ScreenshotsOfEachTool)
 {
-    const QString out = qEnvironmentVariable("TEXSKETCH_SCREENSHOT_DIR");
+    QTemporaryDir scratch;
+    QString out = qEnvironmentVariable("TEXSKETCH_SCREENSHOT_DIR");
     if (out.isEmpty())
-        GTEST_SKIP() << "set TEXSKETCH_SCREENSHOT_DIR to write screenshots";
+        out = scratch.path();
     QDir().mkpath(out);
+    QImage previous;
     const QString photo = dir.filePath(QStringLiteral("demo-photo.png"));
     ASSERT_TRUE(QImage(QStringLiteral(TEXSKETCH_DEMO_PHOTO)).convertToFormat(QImage::Format_RGB32).save(photo));
     ASSERT_TRUE(window.openFile(photo)) << errors.join(QLatin1Char('\n')).toStdString();
@@ -22,7 +26,11 @@ TEST_F(Sketching, ScreenshotsOfEachTool)
     QCoreApplication::processEvents();
     auto shot = [&](const char *name) {
         QCoreApplication::processEvents();
-        window.grab().save(out + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"));
+        const QImage image = window.grab().toImage();
+        ASSERT_FALSE(image.isNull()) << name;
+        EXPECT_NE(image, previous) << name << " shows nothing new";
+        previous = image;
+        ASSERT_TRUE(image.save(out + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"))) << name;
     };
 
     // Silhouette: a freehand ball outline, then a polygon in progress around the can.

@@ -1,3 +1,4 @@
 target_sources(texsketch_document PRIVATE
     DocumentPipeline.h DocumentPipeline.cpp
-    ProjectOutputs.h ProjectOutputs.cpp)
+    ProjectOutputs.h ProjectOutputs.cpp
+    ExportJob.h ExportJob.cpp)

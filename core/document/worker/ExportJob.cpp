@@ -1,0 +1,95 @@
+#include "worker/ExportJob.h"
+
+#include "export/LayeredExport.h"
+#include "worker/ProjectOutputs.h"
+
+#include <QCoreApplication>
+#include <QFile>
+
+namespace ts {
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("Export", text);
+}
+} // namespace
+
+QString validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request)
+{
+    if (!snapshot.baseImage)
+        return tr("There is no image to export.");
+    switch (request.kind) {
+    case ExportRequest::Kind::Flattened:
+        if (!flatFormatForPath(request.path))
+            return tr("\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path);
+        break;
+    case ExportRequest::Kind::Layered:
+        if (!layeredFormatForPath(request.path))
+            return tr("\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(request.path);
+        break;
+    case ExportRequest::Kind::Maps: {
+        const Region *region = snapshot.project.findRegion(request.regionId);
+        if (!region)
+            return tr("There is no region \"%1\".").arg(QString::fromStdString(request.regionId));
+        if (request.maps.empty())
+            return tr("Choose at least one map to export.");
+        for (const auto &[path, kind] : request.maps)
+            if (kind == MapKind::Uv && !region->texture)
+                return tr("Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId));
+        break;
+    }
+    }
+    return {};
+}
+
+ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &request, const ExportControl &control)
+{
+    ExportResult result;
+    result.error = validateExport(snapshot, request);
+    if (!result.error.isEmpty())
+        return result;
+
+    ProjectRenderer renderer;
+    ProjectRenderControl rc;
+    rc.cancel = control.cancel;
+    rc.composite = request.kind != ExportRequest::Kind::Maps;
+    rc.progress = [&](double f, const std::string &) { control.report(0.7 * f); };
+    if (!renderSnapshot(snapshot, renderer, rc)) {
+        result.cancelled = true;
+        return result;
+    }
+    ExportControl write;
+    write.cancel = control.cancel;
+    write.progress = [&](double f) { control.report(0.7 + 0.3 * f); };
+
+    switch (request.kind) {
+    case ExportRequest::Kind::Flattened:
+        return exportFlattened(request.path, renderer.composite(), request.flattened, write);
+    case ExportRequest::Kind::Layered:
+        return exportLayered(request.path, layeredImage(snapshot, renderer), write);
+    case ExportRequest::Kind::Maps: {
+        const std::optional<RegionMaps> maps = regionMaps(renderer, request.regionId);
+        if (!maps) {
+            result.error = tr("Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId));
+            return result;
+        }
+        // All or nothing: a later failure removes the maps already written.
+        std::vector<QString> written;
+        for (const auto &[path, kind] : request.maps) {
+            ExportResult r = exportMap(path, kind, *maps, snapshot.baseImage->width(), snapshot.baseImage->height(),
+                                       request.mapOptions, write);
+            if (!r) {
+                for (const QString &w : written)
+                    QFile::remove(w);
+                return r;
+            }
+            written.push_back(path);
+        }
+        return result;
+    }
+    }
+    return result;
+}
+
+} // namespace ts
