@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace ts {
@@ -75,6 +76,28 @@ const std::uint8_t *linearToSrgb8Table()
 std::uint8_t linearToSrgb8(float l)
 {
     return linearToSrgb8(linearToSrgb8Table(), l);
+}
+
+const Srgb8Encoder &srgb8Encoder()
+{
+    static const Srgb8Encoder e = [] {
+        Srgb8Encoder t{};
+        t.threshold[0] = -std::numeric_limits<float>::infinity();
+        t.threshold[256] = std::numeric_limits<float>::infinity();
+        for (int c = 1; c < 256; ++c) {
+            const double v = (c - 0.5) / 255.0;
+            t.threshold[c] = static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+        }
+        for (int q = 0; q <= 4096; ++q) {
+            const float l = static_cast<float>(q) / 4096.0f;
+            int c = 0;
+            while (c < 255 && l >= t.threshold[c + 1])
+                ++c;
+            t.start[q] = static_cast<std::uint8_t>(c);
+        }
+        return t;
+    }();
+    return e;
 }
 
 std::uint16_t linearToSrgb16(float l)

@@ -63,12 +63,12 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
     }
     const bool hasAlpha = nc == 2 || nc == 4;
     const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
-    static const std::uint8_t *enc8 = linearToSrgb8Table();
+    static const Srgb8Encoder &enc8 = srgb8Encoder();
     if (img.type() == PixelType::UInt8 && nc >= 3) {
         std::uint8_t *p = img.line(y) + k;
-        p[0] = linearToSrgb8(enc8, v[0]);
-        p[1] = linearToSrgb8(enc8, v[1]);
-        p[2] = linearToSrgb8(enc8, v[2]);
+        p[0] = encodeSrgb8(enc8, v[0]);
+        p[1] = encodeSrgb8(enc8, v[1]);
+        p[2] = encodeSrgb8(enc8, v[2]);
         if (nc == 4)
             p[3] = static_cast<std::uint8_t>(v[3] * 255.0f + 0.5f);
         return;
@@ -77,7 +77,7 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
     case PixelType::UInt8: {
         std::uint8_t *p = img.line(y) + k;
         for (int c = 0; c < nc; ++c)
-            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint8_t>(v[c] * 255.0f + 0.5f) : linearToSrgb8(v[c]);
+            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint8_t>(v[c] * 255.0f + 0.5f) : encodeSrgb8(enc8, v[c]);
         break;
     }
     case PixelType::UInt16: {

@@ -36,6 +36,26 @@ TEST(ColorSpace, EightBitEncodeIsWithinOneCodeOfExact)
     EXPECT_EQ(linearToSrgb8(2.0f), 255);
 }
 
+TEST(ColorSpace, CompositorEncoderRoundsExactly)
+{
+    const Srgb8Encoder &e = srgb8Encoder();
+    const float *t = srgb8ToLinearTable();
+    for (int c = 0; c < 256; ++c)
+        ASSERT_EQ(encodeSrgb8(e, t[c]), c) << c;
+    int off = 0;
+    for (int i = 0; i <= 1000000; ++i) {
+        const float l = static_cast<float>(i) / 1000000.0f;
+        const int exact = static_cast<int>(std::lround(static_cast<double>(linearToSrgb(l)) * 255.0));
+        const int got = encodeSrgb8(e, l);
+        ASSERT_LE(std::abs(got - exact), 1) << l;
+        off += got != exact;
+    }
+    EXPECT_LE(off, 20);   // only where float rounding meets a threshold
+    EXPECT_EQ(encodeSrgb8(e, -1.0f), 0);
+    EXPECT_EQ(encodeSrgb8(e, 2.0f), 255);
+    EXPECT_EQ(encodeSrgb8(e, std::nanf("")), 0);
+}
+
 TEST(ColorSpace, SixteenBitRoundTripIsExact)
 {
     const float *t = srgb16ToLinearTable();

@@ -266,3 +266,88 @@ TEST(Compositor, PrecomputedJacobianGivesTheSameComposite)
 
 } // namespace
 } // namespace ts
+
+namespace ts {
+namespace {
+
+/// `img` (8-bit, sRGB) as a float linear-light image: its MipTexture has only
+/// float levels, so the compositor samples it on the float path.
+ImageBuffer linearFloatCopy(const ImageBuffer &img)
+{
+    ImageBuffer f(img.width(), img.height(), img.channels(), PixelType::Float32);
+    const float *lut = srgb8ToLinearTable();
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width() * img.channels(); ++x) {
+            const float v = lut[img.line(y)[x]];
+            std::memcpy(f.line(y) + 4 * x, &v, 4);
+        }
+    return f;
+}
+
+/// Largest difference of two 8-bit images in codes, and how many samples differ.
+std::pair<int, int> codeDifference(const ImageBuffer &a, const ImageBuffer &b)
+{
+    int worst = 0, count = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width() * a.channels(); ++x) {
+            const int d = std::abs(static_cast<int>(a.line(y)[x]) - static_cast<int>(b.line(y)[x]));
+            worst = std::max(worst, d);
+            count += d != 0;
+        }
+    return {worst, count};
+}
+
+TEST(Compositor, FixedPointTexelsMatchTheFloatPath)
+{
+    // 16-bit fixed-point levels (8-bit texture) against float levels of the
+    // same texels: at most one 8-bit code apart, on few samples.
+    const ImageBuffer base = test::randomImage(120, 90, 3, PixelType::UInt8, 31u);
+    const ImageBuffer texImg = test::randomImage(64, 64, 3, PixelType::UInt8, 32u);
+    const MipTexture fixed(texImg), floating(linearFloatCopy(texImg));
+    ASSERT_TRUE(fixed.hasFixed16());
+    ASSERT_FALSE(floating.hasFixed16());
+    RegionUvMap uv = test::uvFromFunction(10, 5, 100, 80, [](double x, double y, float &s, float &t) {
+        s = static_cast<float>(1.7 * x + 0.01 * x * x);
+        t = static_cast<float>(1.2 * y + 2.0 * std::sin(x / 9.0));
+    });
+    test::maskUvToDisk(uv, 60, 45, 38);
+    computeUvJacobian(uv);
+    const RegionCoverage cov = test::diskCoverage(60, 45, 38);
+    for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic})
+        for (TextureWrap w : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp}) {
+            CompositeOptions o;
+            o.sampling.filter = f;
+            RegionLayer a{&fixed, &uv, &cov, nullptr, textureTransform(5, 7, 1.5, 33), w, 0.8f, 0.0f, true};
+            RegionLayer b = a;
+            b.texture = &floating;
+            const auto [worst, count] = codeDifference(compositeImage(base, std::span(&a, 1), o),
+                                                       compositeImage(base, std::span(&b, 1), o));
+            EXPECT_LE(worst, 1) << static_cast<int>(f) << " " << static_cast<int>(w);
+            EXPECT_LT(count, 120 * 90 * 3 / 100) << static_cast<int>(f) << " " << static_cast<int>(w);
+        }
+}
+
+TEST(Compositor, Sse2AndAvx2KernelsAgree)
+{
+    const ImageBuffer base = test::randomImage(120, 90, 3, PixelType::UInt8, 41u);
+    const MipTexture tex(test::randomImage(64, 64, 3, PixelType::UInt8, 42u));
+    RegionUvMap uv = test::uvFromFunction(10, 5, 100, 80, [](double x, double y, float &s, float &t) {
+        s = static_cast<float>(2.5 * x);
+        t = static_cast<float>(0.7 * y + 0.02 * x * y);
+    });
+    test::maskUvToDisk(uv, 60, 45, 38);
+    const RegionCoverage cov = test::diskCoverage(60, 45, 38);
+    for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic}) {
+        CompositeOptions sse2, avx2;
+        sse2.sampling.filter = avx2.sampling.filter = f;
+        sse2.useAvx2 = false;
+        RegionLayer layer{&tex, &uv, &cov, nullptr, textureTransform(3, 4, 1.2, -20), TextureWrap::Repeat, 1.0f, 0.0f, true};
+        const auto [worst, count] = codeDifference(compositeImage(base, std::span(&layer, 1), sse2),
+                                                   compositeImage(base, std::span(&layer, 1), avx2));
+        EXPECT_LE(worst, 1);
+        EXPECT_LT(count, 120 * 90 * 3 / 100);
+    }
+}
+
+} // namespace
+} // namespace ts

@@ -94,5 +94,20 @@ TEST(MipTexture, GreyExpandsToRgb)
     EXPECT_FLOAT_EQ(t[3], 1.0f);
 }
 
+TEST(MipTexture, FixedPointLevelsAreWithinHalfAStepOfTheFloatLevels)
+{
+    const MipTexture tex(test::randomImage(97, 33, 4, PixelType::UInt8, 5u));
+    ASSERT_TRUE(tex.hasFixed16());
+    double worst = 0;
+    for (int k = 0; k < tex.levelCount(); ++k) {
+        const MipTexture::Level &l = tex.level(k);
+        ASSERT_EQ(l.rgba16.size(), l.rgba.size());
+        for (std::size_t i = 0; i < l.rgba.size(); ++i)
+            worst = std::max(worst, std::abs(l.rgba16[i] / 65535.0 - static_cast<double>(l.rgba[i])));
+    }
+    EXPECT_LE(worst, 0.502 / 65535.0);   // half a step, plus float rounding
+    EXPECT_FALSE(MipTexture(test::constantFloatImage(4, 4, 3, {0.5f, 2.0f, 0.1f})).hasFixed16());
+}
+
 } // namespace
 } // namespace ts
