@@ -16,6 +16,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 #if defined(__GNUC__)
 #define TS_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -204,6 +207,48 @@ inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wr
     }
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+/// Trilinear between levels A and B (the next one) of 16-bit fixed-point
+/// texels at texture point (s, t), weight f of B, both bilinear lookups at
+/// once in 256-bit registers. The same arithmetic as bilinearFixed16 + lerp
+/// (up to fused rounding). False when a lookup's 2 x 2 texels cross a level's
+/// edge: the caller wraps with the general code.
+TS_ALWAYS_INLINE bool trilinearFixed16Avx2(const MipTexture::Level &A, const MipTexture::Level &B, float s, float t,
+                                           float f, Vec4 &out)
+{
+    const __m128 xy = _mm_sub_ps(_mm_setr_ps(s * A.scaleS, t * A.scaleT, s * B.scaleS, t * B.scaleT), _mm_set1_ps(0.5f));
+    const __m128 fl = _mm_floor_ps(xy);
+    const __m128i i = _mm_cvttps_epi32(fl);
+    // In range when 0 <= i <= n - 2 on every axis of both levels.
+    const __m128i maxI = _mm_setr_epi32(A.width - 2, A.height - 2, B.width - 2, B.height - 2);
+    const __m128i bad = _mm_or_si128(_mm_cmplt_epi32(i, _mm_setzero_si128()), _mm_cmpgt_epi32(i, maxI));
+    if (_mm_movemask_epi8(bad) != 0)
+        return false;
+    alignas(16) float fr[4];
+    _mm_store_ps(fr, _mm_sub_ps(xy, fl));
+    const std::size_t xa = static_cast<std::size_t>(_mm_cvtsi128_si32(i));
+    const std::size_t ya = static_cast<std::size_t>(_mm_extract_epi32(i, 1));
+    const std::size_t xb = static_cast<std::size_t>(_mm_extract_epi32(i, 2));
+    const std::size_t yb = static_cast<std::size_t>(_mm_extract_epi32(i, 3));
+    const std::size_t wa = static_cast<std::size_t>(A.width), wb = static_cast<std::size_t>(B.width);
+    const std::uint16_t *pa = A.rgba16.data() + 4 * (ya * wa + xa);
+    const std::uint16_t *pb = B.rgba16.data() + 4 * (yb * wb + xb);
+    auto pair = [](const std::uint16_t *p) {   // two neighbouring texels: [left | right]
+        return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p))));
+    };
+    const __m256 topA = pair(pa), botA = pair(pa + 4 * wa);
+    const __m256 topB = pair(pb), botB = pair(pb + 4 * wb);
+    const __m256 vA = _mm256_fmadd_ps(_mm256_sub_ps(botA, topA), _mm256_set1_ps(fr[1]), topA);
+    const __m256 vB = _mm256_fmadd_ps(_mm256_sub_ps(botB, topB), _mm256_set1_ps(fr[3]), topB);
+    const __m256 left = _mm256_permute2f128_ps(vA, vB, 0x20), right = _mm256_permute2f128_ps(vA, vB, 0x31);
+    const __m256 fx = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_set1_ps(fr[0])), _mm_set1_ps(fr[2]), 1);
+    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left);   // [level A | level B]
+    const __m128 a = _mm256_castps256_ps128(h), b = _mm256_extractf128_ps(h, 1);
+    out = Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(b, a), _mm_set1_ps(f), a), _mm_set1_ps(1.0f / 65535.0f)));
+    return true;
+}
+#endif
+
 /// Bilinear in level floor(lod) and floor(lod) + 1, blended; s, t in texture pixels.
 template <bool F16>
 TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float lod, TextureWrap wrap)
@@ -221,6 +266,13 @@ TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float l
     const float f = lod - static_cast<float>(k);
     const MipTexture::Level &A = tex.level(k);
     const MipTexture::Level &B = tex.level(k + 1);
+#if defined(__AVX2__) && defined(__FMA__)
+    if constexpr (F16) {
+        Vec4 r;
+        if (f >= 1.0f / 256.0f && trilinearFixed16Avx2(A, B, s, t, f, r))
+            return r;
+    }
+#endif
     const Vec4 a = bilinear<F16>(A, s * A.scaleS, t * A.scaleT, wrap);
     if (f < 1.0f / 256.0f)
         return a;
