@@ -38,8 +38,8 @@ inline std::uint8_t linearToSrgb8(const std::uint8_t *table, float l)
 /// Linear light to the nearest 8-bit sRGB code, exactly (the code whose
 /// interval of linear light, between the decoded midpoints to its
 /// neighbours, holds l), from 5 KB of tables that stay in the L1 cache: the
-/// code at the start of each of 4096 bins of linear light, then a step or
-/// two up the thresholds. Decoding then encoding any code gives it back.
+/// code at the start of each of 4096 bins of linear light, then at most one
+/// step up the thresholds. Decoding then encoding any code gives it back.
 struct Srgb8Encoder {
     std::uint8_t start[4097];   ///< code of l = q / 4096
     float threshold[257];       ///< linear light of code c - 0.5; [0] = -inf, [256] = +inf
@@ -48,10 +48,11 @@ const Srgb8Encoder &srgb8Encoder();
 inline std::uint8_t encodeSrgb8(const Srgb8Encoder &e, float l)
 {
     l = l > 0.0f ? (l < 1.0f ? l : 1.0f) : 0.0f;   // NaN gives 0
-    int c = e.start[static_cast<int>(l * 4096.0f)];
-    while (l >= e.threshold[c + 1])
-        ++c;
-    return static_cast<std::uint8_t>(c);
+    // A bin (1/4096) is narrower than any code's interval (the steepest, at
+    // black: 1 / (255 * 12.92)), so at most one threshold lies in it: one
+    // branch-free step.
+    const int c = e.start[static_cast<int>(l * 4096.0f)];
+    return static_cast<std::uint8_t>(c + (l >= e.threshold[c + 1] ? 1 : 0));
 }
 
 /// Linear light to a 16-bit sRGB code, exact formula, rounded to nearest.

@@ -152,6 +152,17 @@ TS_ALWAYS_INLINE Vec4 bilinearFixed16(const MipTexture::Level &L, float u, float
     const BilinearTaps b = bilinearTaps(L.width, L.height, u, v, wrap);
     const std::uint16_t *r0 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y0) * static_cast<std::size_t>(L.width);
     const std::uint16_t *r1 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y1) * static_cast<std::size_t>(L.width);
+#if defined(__AVX2__) && defined(__FMA__)
+    if (b.x1 == b.x0 + 1) {   // each row's two texels widened at once: [left | right]
+        const __m256 top = _mm256_cvtepi32_ps(
+            _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(r0 + 4 * b.x0))));
+        const __m256 bot = _mm256_cvtepi32_ps(
+            _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(r1 + 4 * b.x0))));
+        const __m256 col = _mm256_fmadd_ps(_mm256_sub_ps(bot, top), _mm256_set1_ps(b.fy), top);
+        const __m128 l = _mm256_castps256_ps128(col), r = _mm256_extractf128_ps(col, 1);
+        return Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(r, l), _mm_set1_ps(b.fx), l), _mm_set1_ps(1.0f / 65535.0f)));
+    }
+#endif
 #if defined(__SSE2__)
     const __m128i zero = _mm_setzero_si128();
     __m128i a0, a1, c0, c1;
