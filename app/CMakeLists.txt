@@ -2,7 +2,7 @@
 # tests drive the real window. The executables' main() files stay thin.
 add_library(texsketch_app STATIC)
 target_include_directories(texsketch_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(texsketch_app PUBLIC texsketch_widgets)
+target_link_libraries(texsketch_app PUBLIC texsketch_widgets PRIVATE Qt6::Concurrent)
 target_compile_definitions(texsketch_app PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
 set_target_properties(texsketch_app PROPERTIES AUTOMOC ON AUTORCC ON)
 target_sources(texsketch_app PRIVATE
@@ -13,6 +13,7 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow_Tools.cpp
     mainwindow/MainWindow_Compute.cpp
     mainwindow/MainWindow_Textures.cpp
+    mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp
     ${PROJECT_SOURCE_DIR}/resources/texsketch.qrc)
 
 add_executable(texsketch editor/main.cpp)

@@ -26,6 +26,7 @@ class Document;
 class DocumentPipeline;
 class RegionsPanel;
 class TexturePanel;
+struct ExportRequest;
 
 class MainWindow : public QMainWindow
 {
@@ -42,6 +43,9 @@ public:
     bool save();
     bool saveAs();
     bool saveTo(const QString &path);
+    /// Runs an export off the GUI thread with a progress dialog that can
+    /// cancel it. Returns true when the files were written.
+    bool runExportWithProgress(const ExportRequest &request);
 
     Document *document() const { return m_document.get(); }
     CanvasView *canvas() const { return m_canvas; }

@@ -3,8 +3,17 @@
 #include "mainwindow/MainWindow.h"
 
 #include "Document.h"
+#include "mainwindow/ExportDialog.h"
 
 #include <QAction>
+#include <QDir>
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QTimer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <atomic>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -136,8 +145,58 @@ bool MainWindow::saveTo(const QString &path)
 
 void MainWindow::exportDialog()
 {
-    showError(tr("Exporting rendered images is not available in this version of TexSketch yet. "
-                 "Your project can be saved as a .tsk file."));
+    QString base = m_document->fileName();
+    if (base.isEmpty())
+        base = QDir::home().filePath(tr("untitled.png"));
+    ExportDialog dialog(m_document->project(), base, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    runExportWithProgress(dialog.request());
+}
+
+bool MainWindow::runExportWithProgress(const ExportRequest &request)
+{
+    // The export renders everything again from a snapshot, on a thread of its
+    // own: the window stays responsive and the user can cancel.
+    const DocumentSnapshot snapshot = m_document->snapshot();
+    auto cancel = std::make_shared<std::atomic<bool>>(false);
+    auto progress = std::make_shared<std::atomic<int>>(0);
+    QProgressDialog dialog(tr("Exporting…"), tr("Cancel"), 0, 1000, this);
+    dialog.setWindowModality(Qt::WindowModal);
+    dialog.setMinimumDuration(300);
+    QFuture<ExportResult> future = QtConcurrent::run([snapshot, request, cancel, progress] {
+        ExportControl control;
+        control.cancel = cancel.get();
+        control.progress = [progress](double f) { progress->store(static_cast<int>(f * 1000.0)); };
+        return runExport(snapshot, request, control);
+    });
+    QFutureWatcher<ExportResult> watcher;
+    QEventLoop loop;
+    connect(&watcher, &QFutureWatcher<ExportResult>::finished, &loop, &QEventLoop::quit);
+    connect(&dialog, &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
+    QTimer timer;
+    connect(&timer, &QTimer::timeout, this, [&] { dialog.setValue(progress->load()); });
+    timer.start(50);
+    watcher.setFuture(future);
+    if (!future.isFinished())
+        loop.exec();
+    timer.stop();
+    dialog.reset();
+    const ExportResult result = future.result();
+    if (result.cancelled) {
+        statusBar()->showMessage(tr("Export cancelled; nothing was written."), 5000);
+        return false;
+    }
+    if (!result) {
+        showError(tr("Could not export.\n\n%1").arg(result.error));
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(request.kind == ExportRequest::Kind::Maps && !request.maps.empty()
+                                                                   ? request.maps.front().first
+                                                                   : request.path)
+                                                         .fileName()),
+                             5000);
+    return true;
 }
 
 bool MainWindow::maybeSave()

@@ -22,6 +22,12 @@
 #include <QUndoStack>
 #include <QUndoView>
 
+#include "worker/ExportJob.h"
+
+#include <QXmlStreamReader>
+
+#include <zip.h>
+
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -242,4 +248,61 @@ TEST_F(Window, PastingATextureShowsItOnTheCanvasAndUndoRemovesIt)
     const QImage undone = window.canvas()->shownImage().convertToFormat(QImage::Format_RGB32);
     EXPECT_EQ(undone.pixel(640, 300), photo.pixel(640, 300));
     EXPECT_EQ(undone.pixel(600, 250), photo.pixel(600, 250));
+}
+
+namespace {
+
+QByteArray zipEntry(zip_t *z, const char *name)
+{
+    zip_stat_t st;
+    if (zip_stat(z, name, 0, &st) != 0)
+        return {};
+    zip_file_t *f = zip_fopen(z, name, 0);
+    if (!f)
+        return {};
+    QByteArray data(static_cast<qsizetype>(st.size), Qt::Uninitialized);
+    const zip_int64_t n = zip_fread(f, data.data(), st.size);
+    zip_fclose(f);
+    return n == static_cast<zip_int64_t>(st.size) ? data : QByteArray();
+}
+
+} // namespace
+
+TEST_F(Window, ExportsLayersThatReadBackRight)
+{
+    QTemporaryDir dir;
+    ASSERT_TRUE(window.openFile(kDemo));
+    QString error;
+    ASSERT_TRUE(window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr, &error));
+    ExportRequest request;
+    request.kind = ExportRequest::Kind::Layered;
+    request.path = dir.filePath(QStringLiteral("demo.ora"));
+    ASSERT_TRUE(window.runExportWithProgress(request)) << errors.join('\n').toStdString();
+
+    // A plain ZIP + XML reader, as GIMP and Krita read it.
+    int zerr = 0;
+    zip_t *z = zip_open(request.path.toLocal8Bit().constData(), ZIP_RDONLY, &zerr);
+    ASSERT_NE(z, nullptr);
+    EXPECT_STREQ(zip_get_name(z, 0, 0), "mimetype");
+    EXPECT_EQ(zipEntry(z, "mimetype"), QByteArray("image/openraster"));
+    QXmlStreamReader xml(zipEntry(z, "stack.xml"));
+    QStringList names, sources;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("layer")) {
+            names << xml.attributes().value(QLatin1String("name")).toString();
+            sources << xml.attributes().value(QLatin1String("src")).toString();
+        }
+    ASSERT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+    EXPECT_EQ(names, (QStringList{"Can", "Ball", "Background"})); // top first
+    // The can's layer shows the spiral where the can is, and is clear elsewhere.
+    const QImage can = QImage::fromData(zipEntry(z, sources[0].toUtf8().constData()));
+    ASSERT_FALSE(can.isNull());
+    EXPECT_LT(can.width(), 960);                 // just the region's bounds
+    EXPECT_GT(qAlpha(can.pixel(can.width() / 2, can.height() / 2)), 250);
+    const QImage merged = QImage::fromData(zipEntry(z, "mergedimage.png"));
+    EXPECT_EQ(merged.size(), QSize(960, 640));
+    const QImage background = QImage::fromData(zipEntry(z, sources[2].toUtf8().constData()));
+    EXPECT_EQ(background.convertToFormat(QImage::Format_RGB32),
+              window.document()->baseQImage().convertToFormat(QImage::Format_RGB32));
+    zip_close(z);
 }
