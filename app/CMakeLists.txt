@@ -30,3 +30,10 @@ add_executable(texsketch-cli cli/main.cpp)
 target_link_libraries(texsketch-cli PRIVATE texsketch_cli texsketch_warnings)
 
 install(TARGETS texsketch texsketch-cli RUNTIME DESTINATION bin)
+
+# Translations: Qt Linguist files under translations/, compiled into the
+# application's resources (:/i18n/texsketch_<lang>.qm).
+qt_add_translations(texsketch_app
+    TS_FILES ${PROJECT_SOURCE_DIR}/translations/texsketch_en.ts
+    RESOURCE_PREFIX /i18n
+    LUPDATE_OPTIONS -no-obsolete)

@@ -12,15 +12,8 @@ int nextMergeKey()
     return ++key;
 }
 
-namespace {
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Commands", text);
-}
-} // namespace
-
 AddRegion::AddRegion(Document *document, Region region, int index, QUndoCommand *parent)
-    : QUndoCommand(tr("Add region"), parent)
+    : QUndoCommand(QCoreApplication::translate("Commands", "Add region"), parent)
     , m_document(document)
     , m_region(std::move(region))
     , m_index(index < 0 ? static_cast<int>(document->project().regions.size()) : index)
@@ -38,7 +31,7 @@ void AddRegion::undo()
 }
 
 RemoveRegion::RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent)
-    : QUndoCommand(tr("Delete region"), parent)
+    : QUndoCommand(QCoreApplication::translate("Commands", "Delete region"), parent)
     , m_document(document)
     , m_index(document->regionIndex(regionId))
 {
@@ -61,7 +54,7 @@ void RemoveRegion::undo()
 }
 
 MoveRegion::MoveRegion(Document *document, int from, int to, QUndoCommand *parent)
-    : QUndoCommand(to > from ? tr("Move region down") : tr("Move region up"), parent)
+    : QUndoCommand(to > from ? QCoreApplication::translate("Commands", "Move region down") : QCoreApplication::translate("Commands", "Move region up"), parent)
     , m_document(document)
     , m_from(from)
     , m_to(to)
@@ -101,19 +94,19 @@ namespace edit {
 
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name)
 {
-    return new SetRegionValue<std::string>(d, id, &Region::name, name, RegionPart::Name, tr("Rename region"));
+    return new SetRegionValue<std::string>(d, id, &Region::name, name, RegionPart::Name, QCoreApplication::translate("Commands", "Rename region"));
 }
 
 QUndoCommand *setVisible(Document *d, const QString &id, bool visible)
 {
     return new SetRegionValue<bool>(d, id, &Region::visible, visible, RegionPart::Visibility,
-                                    visible ? tr("Show region") : tr("Hide region"));
+                                    visible ? QCoreApplication::translate("Commands", "Show region") : QCoreApplication::translate("Commands", "Hide region"));
 }
 
 QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey)
 {
     return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette), RegionPart::Silhouette,
-                                        tr("Edit silhouette"), mergeKey);
+                                        QCoreApplication::translate("Commands", "Edit silhouette"), mergeKey);
 }
 
 QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,
@@ -126,7 +119,7 @@ QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> split
 QUndoCommand *setSplitGaps(Document *d, const QString &id, std::vector<Split> splits, int mergeKey)
 {
     return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits), RegionPart::SplitGaps,
-                                                  tr("Change split gap"), mergeKey);
+                                                  QCoreApplication::translate("Commands", "Change split gap"), mergeKey);
 }
 
 QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements,
@@ -146,13 +139,13 @@ QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStrok
 QUndoCommand *setContour(Document *d, const QString &id, bool contour)
 {
     return new SetRegionValue<bool>(d, id, &Region::contour, contour, RegionPart::Contour,
-                                    contour ? tr("Use silhouette as contour") : tr("Stop using silhouette as contour"));
+                                    contour ? QCoreApplication::translate("Commands", "Use silhouette as contour") : QCoreApplication::translate("Commands", "Stop using silhouette as contour"));
 }
 
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey)
 {
     return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth, RegionPart::Depth,
-                                                         tr("Change depth"), mergeKey);
+                                                         QCoreApplication::translate("Commands", "Change depth"), mergeKey);
 }
 
 QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,
@@ -167,12 +160,12 @@ QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBi
 
 QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode)
 {
-    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, RegionPart::UvMode, tr("Change texture mapping"));
+    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, RegionPart::UvMode, QCoreApplication::translate("Commands", "Change texture mapping"));
 }
 
 QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey)
 {
-    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, RegionPart::Blend, tr("Change blending"), mergeKey);
+    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, RegionPart::Blend, QCoreApplication::translate("Commands", "Change blending"), mergeKey);
 }
 
 } // namespace edit

@@ -8,35 +8,28 @@
 
 namespace ts {
 
-namespace {
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Export", text);
-}
-} // namespace
-
 QString validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request)
 {
     if (!snapshot.baseImage)
-        return tr("There is no image to export.");
+        return QCoreApplication::translate("Export", "There is no image to export.");
     switch (request.kind) {
     case ExportRequest::Kind::Flattened:
         if (!flatFormatForPath(request.path))
-            return tr("\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path);
+            return QCoreApplication::translate("Export", "\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path);
         break;
     case ExportRequest::Kind::Layered:
         if (!layeredFormatForPath(request.path))
-            return tr("\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(request.path);
+            return QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(request.path);
         break;
     case ExportRequest::Kind::Maps: {
         const Region *region = snapshot.project.findRegion(request.regionId);
         if (!region)
-            return tr("There is no region \"%1\".").arg(QString::fromStdString(request.regionId));
+            return QCoreApplication::translate("Export", "There is no region \"%1\".").arg(QString::fromStdString(request.regionId));
         if (request.maps.empty())
-            return tr("Choose at least one map to export.");
+            return QCoreApplication::translate("Export", "Choose at least one map to export.");
         for (const auto &[path, kind] : request.maps)
             if (kind == MapKind::Uv && !region->texture)
-                return tr("Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId));
+                return QCoreApplication::translate("Export", "Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId));
         break;
     }
     }
@@ -71,7 +64,7 @@ ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &re
     case ExportRequest::Kind::Maps: {
         const std::optional<RegionMaps> maps = regionMaps(renderer, request.regionId);
         if (!maps) {
-            result.error = tr("Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId));
+            result.error = QCoreApplication::translate("Export", "Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId));
             return result;
         }
         // All or nothing: a later failure removes the maps already written.
