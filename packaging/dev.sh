@@ -7,7 +7,8 @@
 #   packaging/dev.sh deps    only install the Debian packages
 #   packaging/dev.sh build   install and build
 #
-# BUILD_DIR (default: build) and JOBS (default: the number of cores) can be set.
+# BUILD_DIR (default: build), BUILD_TYPE (default: Release, -O2 without debug
+# information, the quickest to build) and JOBS (default: the number of cores) can be set.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -40,7 +41,7 @@ install_deps() {
 
 build() {
     install_deps
-    cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}"
     cmake --build "$build_dir" -j "$jobs"
 }
 
