@@ -8,9 +8,13 @@
 #include "geometry/RegionStats.h"
 #include "palette/PalettePanel.h"
 #include "palette/ShapePalettes.h"
+#include "panels/DepthPanel.h"
 #include "panels/RegionsPanel.h"
+#include "panels/TextureTransformPanel.h"
+#include "textures/TexturePanel.h"
 #include "tools/DrawingTools.h"
 #include "tools/SelectTool.h"
+#include "tools/TextureTool.h"
 #include "tools/ToolEnvironment.h"
 #include "worker/DocumentPipeline.h"
 
@@ -39,6 +43,8 @@ void MainWindow::createTools()
 
     m_tools = {new SilhouetteTool(m_toolEnvironment, this), new SplitTool(m_toolEnvironment, this),
                new NormalStrokeTool(m_toolEnvironment, this), new SelectTool(m_toolEnvironment, this)};
+    auto *textureTool = new TextureTool(m_toolEnvironment, this);
+    m_tools.append(textureTool);
 
     m_toolBar = new QToolBar(tr("Tools"), this);
     m_toolBar->setObjectName(QStringLiteral("toolsToolBar"));
@@ -92,6 +98,38 @@ void MainWindow::createTools()
             && (e.parts & (RegionPart::Silhouette | RegionPart::Splits)))
             syncCanvasSelection();
     });
+    // The texture transform and the perspective of the current region, in docks under the palettes.
+    auto *transformPanel = new TextureTransformPanel(m_toolEnvironment, this);
+    auto *transformDock = new QDockWidget(tr("Texture Transform"), this);
+    transformDock->setObjectName(QStringLiteral("textureTransformDock"));
+    transformDock->setWidget(transformPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, transformDock);
+    m_viewMenu->addAction(transformDock->toggleViewAction());
+    auto *depthPanel = new DepthPanel(m_toolEnvironment, m_pipeline, this);
+    auto *depthDock = new QDockWidget(tr("Depth"), this);
+    depthDock->setObjectName(QStringLiteral("depthDock"));
+    depthDock->setWidget(depthPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, depthDock);
+    m_viewMenu->addAction(depthDock->toggleViewAction());
+
+    // Pinpoint: a point chosen on the texture preview, then a click on the canvas.
+    connect(m_texturePanel, &TexturePanel::pinpointChosen, this,
+            [this, textureTool](const QString &textureId, const QPointF &texturePoint) {
+                activateTool(textureTool);
+                textureTool->setPendingPin(textureId, texturePoint);
+                m_hintLabel->setText(textureTool->statusHint());
+            });
+    connect(textureTool, &TextureTool::pinRequested, this,
+            [this](const QString &regionId, const QString &textureId, const QPointF &texturePoint, const QPointF &imagePoint) {
+                QString error;
+                if (!m_texturePanel->pinTexture(textureId, texturePoint, regionId, imagePoint, &error))
+                    statusBar()->showMessage(error, 5000);
+            });
+    connect(m_canvas, &CanvasView::documentReplaced, textureTool, [this, textureTool] {
+        textureTool->clearPendingPin();
+        m_texturePanel->clearChosenPoint();
+    });
+
     connect(m_regionsPanel, &RegionsPanel::addRegionRequested, this, [this] {
         activateTool(m_tools.front());
         m_canvas->setFocus();

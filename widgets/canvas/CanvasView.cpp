@@ -26,7 +26,7 @@ constexpr double kMaxZoom = 64.0;
 class ToolPreviewItem : public QGraphicsItem
 {
 public:
-    explicit ToolPreviewItem(const CanvasView *view) : m_view(view) { setZValue(1e6); }
+    explicit ToolPreviewItem(const CanvasView *view, double z = 1e6) : m_view(view) { setZValue(z); }
 
     void setPreview(const ToolPreview &preview)
     {
@@ -58,9 +58,11 @@ public:
             halo.setCosmetic(true);
             QPen pen(s.color, s.width, s.dashed ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
             pen.setCosmetic(true);
+            bool first = true;
             for (const QPen &p : {halo, pen}) {
                 painter->setPen(p);
-                painter->setBrush(Qt::NoBrush);
+                painter->setBrush(first && s.closed && s.fill.alpha() > 0 ? QBrush(s.fill) : QBrush(Qt::NoBrush));
+                first = false;
                 if (s.closed)
                     painter->drawPolygon(s.points);
                 else
@@ -144,6 +146,9 @@ void CanvasView::rebuild()
     m_previewItem = new ToolPreviewItem(this);
     m_scene->addItem(m_previewItem);
     m_previewItem->setPreview(m_toolPreview);
+    m_markerItem = new ToolPreviewItem(this, 1e6 - 1);
+    m_scene->addItem(m_markerItem);
+    m_markerItem->setPreview(m_markers);
     if (!m_document) {
         m_scene->setSceneRect(QRectF());
         return;
@@ -269,6 +274,13 @@ void CanvasView::setToolPreview(const ToolPreview &preview)
     m_toolPreview = preview;
     if (m_previewItem)
         m_previewItem->setPreview(preview);
+}
+
+void CanvasView::setMarkers(const ToolPreview &markers)
+{
+    m_markers = markers;
+    if (m_markerItem)
+        m_markerItem->setPreview(markers);
 }
 
 void CanvasView::updateCursor()

@@ -64,6 +64,10 @@ public:
     /// What the active tool draws over the regions.
     void setToolPreview(const ToolPreview &preview);
     const ToolPreview &toolPreview() const { return m_toolPreview; }
+    /// Markers drawn over the regions whatever the tool (the estimated
+    /// nearest and furthest points, ...), in the same style as a tool preview.
+    void setMarkers(const ToolPreview &markers);
+    const ToolPreview &markers() const { return m_markers; }
     /// The selected part (stroke, split, point, subregion) drawn highlighted.
     void setSelection(const Selection &selection, const QImage &subregionMask = {},
                       const QPoint &maskTopLeft = {});
@@ -113,6 +117,8 @@ private:
     QPointer<AbstractTool> m_tool;
     ToolPreview m_toolPreview;
     ToolPreviewItem *m_previewItem = nullptr;
+    ToolPreview m_markers;
+    ToolPreviewItem *m_markerItem = nullptr;
     Selection m_selection;
     QImage m_subregionMask;
     QPoint m_maskTopLeft;

@@ -19,6 +19,7 @@ struct PreviewShape {
     bool handles = false;       ///< a square handle on every point
     int highlightPoint = -1;    ///< one handle drawn larger
     QString label;              ///< drawn at the first point
+    QColor fill = Qt::transparent; ///< inside of a closed shape
 };
 
 using ToolPreview = QVector<PreviewShape>;

@@ -1,2 +1,3 @@
 target_sources(texsketch_widgets PRIVATE
-    TexturePanel.h TexturePanel.cpp)
+    TexturePanel.h TexturePanel.cpp
+    TexturePointView.h TexturePointView.cpp)

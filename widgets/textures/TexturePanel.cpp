@@ -1,5 +1,7 @@
 #include "textures/TexturePanel.h"
 
+#include "textures/TexturePointView.h"
+
 #include "QImageConversion.h"
 #include "commands/RegionCommands.h"
 #include "commands/TextureCommands.h"
@@ -12,6 +14,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPainter>
@@ -100,6 +103,8 @@ TexturePanel::TexturePanel(QWidget *parent)
     , m_import(new QPushButton(tr("Import…"), this))
     , m_use(new QPushButton(tr("Use"), this))
     , m_remove(new QPushButton(tr("Remove"), this))
+    , m_pointView(new TexturePointView(this))
+    , m_pointHint(new QLabel(this))
 {
     setObjectName(QStringLiteral("texturePanel"));
     m_list->setObjectName(QStringLiteral("textureList"));
@@ -125,6 +130,22 @@ TexturePanel::TexturePanel(QWidget *parent)
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_list);
     layout->addLayout(buttons);
+    m_pointHint->setObjectName(QStringLiteral("pinpointHint"));
+    m_pointHint->setWordWrap(true);
+    m_pointHint->setText(tr("Pinpoint: click a point of the texture, then the point of the region that should show it."));
+    m_pointView->setToolTip(m_pointHint->text());
+    layout->addWidget(m_pointHint);
+    layout->addWidget(m_pointView, 1);
+    layout->setStretch(0, 2);
+    connect(m_pointView, &TexturePointView::pointPicked, this, [this](const QPointF &t) {
+        const QString id = selectedId();
+        if (id.isEmpty())
+            return;
+        emit pinpointChosen(id, t);
+        emit message(tr("Texture point (%1, %2) chosen: now click the point of the region that should show it.")
+                         .arg(t.x(), 0, 'f', 1)
+                         .arg(t.y(), 0, 'f', 1));
+    });
 
     connect(m_import, &QPushButton::clicked, this, &TexturePanel::importDialog);
     connect(m_use, &QPushButton::clicked, this, &TexturePanel::useSelected);
@@ -134,6 +155,7 @@ TexturePanel::TexturePanel(QWidget *parent)
         const QListWidgetItem *item = m_list->currentItem();
         m_remove->setEnabled(item && !item->data(kSampleRole).toBool());
         m_use->setEnabled(item && !m_currentRegion.isEmpty());
+        updatePointView();
     });
     rebuild();
 }
@@ -147,6 +169,8 @@ void TexturePanel::setDocument(Document *document)
         connect(m_document, &Document::changed, this, [this](const ChangeEvent &e) {
             if (e.type == ChangeEvent::Type::TexturesChanged || e.type == ChangeEvent::Type::Reset)
                 rebuild();
+            else if (e.regionId == m_currentRegion)
+                updatePointView();
         });
     rebuild();
 }
@@ -155,6 +179,44 @@ void TexturePanel::setCurrentRegion(const QString &regionId)
 {
     m_currentRegion = regionId;
     m_use->setEnabled(m_list->currentItem() && !regionId.isEmpty());
+    // Show the region's own texture, so that its pinned point can be seen and moved.
+    const Region *r = m_document ? m_document->region(regionId) : nullptr;
+    if (r && r->texture)
+        for (int row = 0; row < m_list->count(); ++row)
+            if (m_list->item(row)->data(kIdRole).toString() == QString::fromStdString(r->texture->id))
+                m_list->setCurrentRow(row);
+    updatePointView();
+}
+
+void TexturePanel::clearChosenPoint()
+{
+    m_pointView->setChosenPoint(std::nullopt);
+}
+
+void TexturePanel::updatePointView()
+{
+    const QString id = selectedId();
+    if (id != m_shownTexture) {
+        m_shownTexture = id;
+        m_pointView->setChosenPoint(std::nullopt);
+        QImage image;
+        const std::string sid = id.toStdString();
+        if (m_document && m_document->project().textures.count(sid)) {
+            const ProjectFile &file = m_document->projectFile();
+            auto it = file.images.find(file.project.textures.at(sid));
+            if (it != file.images.end() && it->second.pixels)
+                image = toQImage(*it->second.pixels);
+        } else if (const auto kind = sampleTextureFromId(sid)) {
+            // The same pixels a paste would add to the project.
+            image = toQImage(generateSampleTexture(*kind, kSampleSize, kSampleSize));
+        }
+        m_pointView->setImage(image);
+    }
+    const Region *r = m_document ? m_document->region(m_currentRegion) : nullptr;
+    if (r && r->texture && QString::fromStdString(r->texture->id) == id)
+        m_pointView->setPinnedPoint(QPointF(r->texture->pinTexture.x, r->texture->pinTexture.y));
+    else
+        m_pointView->setPinnedPoint(std::nullopt);
 }
 
 void TexturePanel::rebuild()
@@ -239,6 +301,24 @@ QString TexturePanel::importFile(const QString &path, QString *error)
 
 bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error)
 {
+    return paste(textureId, regionId, pinImage, nullptr, QCoreApplication::translate("Commands", "Paste texture"), error);
+}
+
+bool TexturePanel::pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
+                              const QPointF &pinImage, QString *error)
+{
+    const bool ok = paste(textureId, regionId, &pinImage, &pinTexture,
+                          QCoreApplication::translate("Commands", "Pin texture"), error);
+    if (ok) {
+        clearChosenPoint();
+        updatePointView();
+    }
+    return ok;
+}
+
+bool TexturePanel::paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
+                         const QPointF *pinTexture, const QString &text, QString *error)
+{
     const Region *region = m_document ? m_document->region(regionId) : nullptr;
     if (!region) {
         *error = tr("Select a region first: draw a silhouette around an object.");
@@ -255,7 +335,8 @@ bool TexturePanel::useTexture(const QString &textureId, const QString &regionId,
         const int i = static_cast<int>(std::floor(pin.x)) - grid.x0;
         const int j = static_cast<int>(std::floor(pin.y)) - grid.y0;
         if (!grid.isInside(i, j)) {
-            *error = tr("Drop the texture inside the region.");
+            *error = pinTexture ? tr("Click inside the region to pin the texture there.")
+                                : tr("Drop the texture inside the region.");
             return false;
         }
     } else {
@@ -271,7 +352,7 @@ bool TexturePanel::useTexture(const QString &textureId, const QString &regionId,
         return false;
     }
     QUndoStack *stack = m_document->undoStack();
-    stack->beginMacro(QCoreApplication::translate("Commands", "Paste texture"));
+    stack->beginMacro(text);
     if (!inProject) {
         ImageBuffer img = generateSampleTexture(*kind, kSampleSize, kSampleSize);
         auto bytes = std::make_shared<std::vector<std::uint8_t>>();
@@ -290,7 +371,9 @@ bool TexturePanel::useTexture(const QString &textureId, const QString &regionId,
         binding.rotation = 0.0;
         binding.wrap = TextureWrap::Repeat;
     }
-    stack->push(edit::setTexture(m_document, regionId, binding, QCoreApplication::translate("Commands", "Paste texture")));
+    if (pinTexture)
+        binding.pinTexture = {pinTexture->x(), pinTexture->y()};
+    stack->push(edit::setTexture(m_document, regionId, binding, text));
     stack->endMacro();
     return true;
 }

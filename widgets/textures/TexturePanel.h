@@ -5,6 +5,10 @@
 // OpenImageIO reads; "Use" (or a double-click, or dragging a thumbnail onto
 // a region) pastes a texture on a region, pinned at the region's middle.
 // Every change is a command on the document's undo stack.
+//
+// Pinpoint: below the thumbnails, an enlarged preview of the selected texture;
+// clicking it chooses a texture point (pinpointChosen()), and the next click in
+// a region pins that point there (pinTexture(), one "Pin texture" entry).
 
 #include "Document.h"
 
@@ -13,9 +17,12 @@
 
 class QListWidget;
 class QListWidgetItem;
+class QLabel;
 class QPushButton;
 
 namespace ts {
+
+class TexturePointView;
 
 class TexturePanel : public QWidget
 {
@@ -38,9 +45,23 @@ public:
     /// region, pinned at `pinImage`, or at the region's middle when null.
     /// One undo entry. Returns false with *error set when it cannot.
     bool useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error);
+    /// Pastes texture `textureId` on a region (if it is not there yet) so that
+    /// image point `pinImage` shows texture point `pinTexture`: one "Pin
+    /// texture" entry. Returns false with *error set when it cannot.
+    bool pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
+                    const QPointF &pinImage, QString *error);
+
+    /// The enlarged preview of the selected texture, where the pinpoint is chosen.
+    TexturePointView *pointView() const { return m_pointView; }
+    /// The texture selected in the list (a project texture or a sample id).
+    QString currentTexture() const { return selectedId(); }
+    /// Forgets the chosen texture point (after it was pinned, or on Esc).
+    void clearChosenPoint();
 
 signals:
     void message(const QString &text);
+    /// The user chose texture point `texturePoint` of `textureId` to pin.
+    void pinpointChosen(const QString &textureId, const QPointF &texturePoint);
 
 private:
     void rebuild();
@@ -48,6 +69,9 @@ private:
     void useSelected();
     void removeSelected();
     QString selectedId() const;
+    bool paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
+               const QPointF *pinTexture, const QString &text, QString *error);
+    void updatePointView();
 
     QPointer<Document> m_document;
     QString m_currentRegion;
@@ -55,6 +79,9 @@ private:
     QPushButton *m_import;
     QPushButton *m_use;
     QPushButton *m_remove;
+    TexturePointView *m_pointView;
+    QLabel *m_pointHint;
+    QString m_shownTexture;
 };
 
 } // namespace ts

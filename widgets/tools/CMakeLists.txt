@@ -5,4 +5,5 @@ target_sources(texsketch_widgets PRIVATE
     ToolIcons.h ToolIcons.cpp
     PolylineInput.h PolylineInput.cpp
     DrawingTools.h DrawingTools.cpp
-    SelectTool.h SelectTool.cpp)
+    SelectTool.h SelectTool.cpp
+    TextureTool.h TextureTool.cpp)

@@ -1,0 +1,461 @@
+// The texture controls as a new user meets them on the demo project (a ball
+// with a checker texture): the Texture tool's rotate, scale and move handles
+// and modifier shortcuts, the pinpoint from the texture panel, the numeric
+// fields, and the depth panel's sliders with the nearest/furthest markers.
+// Each edit is one undo entry; rotation and scale touch only the uv transform.
+
+#include "SketchingHarness.h"
+
+#include "geometry/RegionGrid.h"
+#include "panels/DepthPanel.h"
+#include "panels/RegionsPanel.h"
+#include "panels/TextureTransformPanel.h"
+#include "textures/TexturePanel.h"
+#include "textures/TexturePointView.h"
+#include "tools/TextureTool.h"
+#include "worker/DocumentPipeline.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSlider>
+#include <QApplication>
+#include <QWheelEvent>
+
+namespace ts::test {
+
+namespace {
+
+const QString kDemoProject = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+const QString kBall = QStringLiteral("ball");
+
+struct TextureControls : Sketching {
+    std::vector<ChangeEvent> events;
+
+    TextureControls()
+    {
+        EXPECT_TRUE(window.openFile(kDemoProject)) << errors.join('\n').toStdString();
+        canvas()->fitToWindow();
+        QCoreApplication::processEvents();
+        idle();
+        QObject::connect(doc(), &Document::changed, &window, [this](const ChangeEvent &e) { events.push_back(e); });
+    }
+
+    void idle() { ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000)); }
+    TextureTool *tool() const { return qobject_cast<TextureTool *>(canvas()->tool()); }
+    const TextureBinding &texture() const { return *doc()->region(kBall)->texture; }
+    QImage shown() const { return canvas()->shownImage().convertToFormat(QImage::Format_ARGB32); }
+
+    /// The Texture tool on the ball, chosen by clicking it.
+    void selectBall()
+    {
+        useTool(QStringLiteral("texture"));
+        ASSERT_NE(tool(), nullptr);
+        clickCanvas({230, 400});
+        ASSERT_EQ(env()->currentRegion(), kBall);
+    }
+
+    /// Only RegionChanged events of the ball, all with exactly `parts`.
+    void expectOnlyParts(RegionParts parts) const
+    {
+        ASSERT_FALSE(events.empty());
+        for (const ChangeEvent &e : events) {
+            EXPECT_EQ(e.type, ChangeEvent::Type::RegionChanged);
+            EXPECT_EQ(e.regionId, kBall);
+            EXPECT_EQ(e.parts, parts) << unsigned(e.parts);
+        }
+    }
+
+    std::shared_ptr<const RegionGrid> ballGrid() const { return env()->grid(kBall); }
+
+    /// Pixels that differ between two images inside the ball's mask.
+    int differingInBall(const QImage &a, const QImage &b) const
+    {
+        const auto g = ballGrid();
+        int n = 0;
+        for (int j = 0; j < g->height; ++j)
+            for (int i = 0; i < g->width; ++i)
+                if (g->isInside(i, j) && a.pixel(g->x0 + i, g->y0 + j) != b.pixel(g->x0 + i, g->y0 + j))
+                    ++n;
+        return n;
+    }
+
+    /// Pixels that differ from the photo away from the ball (3 px margin around its box).
+    int differingOutsideBall(const QImage &shownImage) const
+    {
+        const QImage photo = doc()->baseQImage().convertToFormat(QImage::Format_ARGB32);
+        const auto g = ballGrid();
+        const QRect box = QRect(g->x0, g->y0, g->width, g->height).adjusted(-3, -3, 3, 3);
+        int n = 0;
+        for (int y = 0; y < photo.height(); ++y)
+            for (int x = 0; x < photo.width(); ++x)
+                if (!box.contains(x, y) && photo.pixel(x, y) != shownImage.pixel(x, y))
+                    ++n;
+        return n;
+    }
+
+    /// Light/dark changes of the checker along rows and columns of the ball:
+    /// more changes mean more texels per pixel.
+    int checkerTransitions(const QImage &img) const
+    {
+        const auto g = ballGrid();
+        int n = 0;
+        const auto count = [&](int i0, int j0, int di, int dj) {
+            int last = -1;
+            for (int i = i0, j = j0; i >= 0 && j >= 0 && i < g->width && j < g->height; i += di, j += dj) {
+                if (!g->isInside(i, j))
+                    continue;
+                const int light = qGray(img.pixel(g->x0 + i, g->y0 + j)) > 128;
+                if (last >= 0 && light != last)
+                    ++n;
+                last = light;
+            }
+        };
+        // Many rows and columns, off the pin's own row and column (along a
+        // checker edge the filtered texture is grey).
+        for (int k = 5; k < g->height; k += 17)
+            count(0, k, 1, 0);
+        for (int k = 5; k < g->width; k += 17)
+            count(k, 0, 0, 1);
+        return n;
+    }
+
+    /// A drag on the canvas along an arc about `c` from angle a0 to a1 (degrees, counter-clockwise).
+    void dragArc(QPointF c, double radius, double a0, double a1, Qt::KeyboardModifiers mods = {})
+    {
+        std::vector<QPointF> pts;
+        for (int k = 0; k <= 12; ++k) {
+            const double a = (a0 + (a1 - a0) * k / 12.0) * M_PI / 180.0;
+            pts.push_back(c + radius * QPointF(std::cos(a), -std::sin(a)));
+        }
+        dragCanvasWith(pts, mods);
+    }
+
+    /// Like dragCanvas, with the modifiers held on every move too.
+    void dragCanvasWith(const std::vector<QPointF> &points, Qt::KeyboardModifiers mods)
+    {
+        QWidget *vp = canvas()->viewport();
+        QTest::mousePress(vp, Qt::LeftButton, mods, view(points.front()));
+        for (size_t k = 1; k < points.size(); ++k) {
+            QMouseEvent move(QEvent::MouseMove, view(points[k]), vp->mapToGlobal(view(points[k])), Qt::NoButton,
+                             Qt::LeftButton, mods);
+            QApplication::sendEvent(vp, &move);
+        }
+        QTest::mouseRelease(vp, Qt::LeftButton, mods, view(points.back()));
+    }
+
+    void wheel(QPointF at, int delta, Qt::KeyboardModifiers mods)
+    {
+        QWidget *vp = canvas()->viewport();
+        const QPointF v = view(at);
+        QWheelEvent e(v, vp->mapToGlobal(v), QPoint(), QPoint(0, delta), Qt::NoButton, mods, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(vp, &e);
+    }
+};
+
+} // namespace
+
+TEST_F(TextureControls, ToolHasShortcutIconAndHint)
+{
+    QAction *a = window.findChild<QAction *>(QStringLiteral("tool_texture"));
+    ASSERT_NE(a, nullptr);
+    EXPECT_EQ(a->shortcut(), QKeySequence(Qt::Key_T));
+    EXPECT_FALSE(a->icon().isNull());
+    selectBall();
+    const QString hint = window.findChild<QLabel *>(QStringLiteral("toolHint"))->text();
+    EXPECT_TRUE(hint.contains(QStringLiteral("rotate"))) << hint.toStdString();
+    // The handles are drawn around the pin: the preview has shapes near it.
+    EXPECT_FALSE(canvas()->toolPreview().isEmpty());
+    QPointF pin;
+    ASSERT_TRUE(tool()->handlePositions(&pin, nullptr, nullptr));
+    EXPECT_EQ(pin, QPointF(300, 330));
+}
+
+TEST_F(TextureControls, RotateHandleTurnsOnlyTheTransform)
+{
+    selectBall();
+    idle();
+    const QImage before = shown();
+    const int entries = stack()->count();
+    const TextureBinding start = texture();
+    QPointF pin, knob;
+    ASSERT_TRUE(tool()->handlePositions(&pin, &knob, nullptr));
+    EXPECT_EQ(tool()->hitTest(knob), TextureTool::Handle::Rotate);
+    events.clear();
+
+    const double radius = std::hypot(knob.x() - pin.x(), knob.y() - pin.y());
+    dragArc(pin, radius, 0.0, 40.0);
+
+    EXPECT_NEAR(texture().rotation, 40.0, 1.5);
+    EXPECT_EQ(texture().pinImage, start.pinImage);
+    EXPECT_EQ(texture().pinTexture, start.pinTexture);
+    EXPECT_EQ(texture().scale, start.scale);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Rotate texture"));
+    expectOnlyParts(RegionPart::TextureTransform);
+
+    idle();
+    const QImage after = shown();
+    EXPECT_GT(differingInBall(before, after), 1000);
+    EXPECT_EQ(differingOutsideBall(after), 0);
+
+    stack()->undo();
+    EXPECT_EQ(texture(), start);
+    idle();
+    EXPECT_EQ(differingInBall(before, shown()), 0);
+}
+
+TEST_F(TextureControls, ShiftSnapsTheRotationTo15Degrees)
+{
+    selectBall();
+    QPointF pin, knob;
+    ASSERT_TRUE(tool()->handlePositions(&pin, &knob, nullptr));
+    dragArc(pin, std::hypot(knob.x() - pin.x(), knob.y() - pin.y()), 0.0, -37.0, Qt::ShiftModifier);
+    EXPECT_DOUBLE_EQ(texture().rotation, -30.0);
+}
+
+TEST_F(TextureControls, ScaleHandleScalesOnlyTheTransform)
+{
+    selectBall();
+    idle();
+    const QImage before = shown();
+    const int entries = stack()->count();
+    const TextureBinding start = texture();
+    QPointF pin, handle;
+    ASSERT_TRUE(tool()->handlePositions(&pin, nullptr, &handle));
+    EXPECT_EQ(tool()->hitTest(handle), TextureTool::Handle::Scale);
+    events.clear();
+
+    // Twice as far from the pin: the texture looks twice as large, half the texels per pixel.
+    dragCanvas(line(handle, pin + 2.0 * (handle - pin), 10));
+
+    EXPECT_NEAR(texture().scale, 0.5 * start.scale, 0.02);
+    EXPECT_EQ(texture().pinImage, start.pinImage);
+    EXPECT_EQ(texture().rotation, start.rotation);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Scale texture"));
+    expectOnlyParts(RegionPart::TextureTransform);
+
+    idle();
+    const QImage after = shown();
+    EXPECT_GT(differingInBall(before, after), 1000);
+    EXPECT_LT(checkerTransitions(after), checkerTransitions(before));
+    EXPECT_EQ(differingOutsideBall(after), 0);
+
+    stack()->undo();
+    EXPECT_EQ(texture(), start);
+}
+
+TEST_F(TextureControls, DragInsideMovesThePin)
+{
+    selectBall();
+    idle();
+    const QImage before = shown();
+    const int entries = stack()->count();
+    const TextureBinding start = texture();
+    const QPointF from = QPointF(300, 330) + QPointF(1, 1) * (22.0 / canvas()->zoom());
+    ASSERT_EQ(tool()->hitTest(from), TextureTool::Handle::Inside);
+    events.clear();
+
+    dragCanvas(line(from, from + QPointF(40, 20), 8));
+
+    const double tol = 1.5 / canvas()->zoom();
+    EXPECT_NEAR(texture().pinImage.x, 340.0, tol);
+    EXPECT_NEAR(texture().pinImage.y, 350.0, tol);
+    EXPECT_EQ(texture().pinTexture, start.pinTexture);
+    EXPECT_EQ(texture().rotation, start.rotation);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Move texture"));
+    for (const ChangeEvent &e : events)
+        EXPECT_TRUE(e.parts & RegionPart::PinImage);
+
+    idle();
+    EXPECT_GT(differingInBall(before, shown()), 1000);
+    stack()->undo();
+    EXPECT_EQ(texture(), start);
+}
+
+TEST_F(TextureControls, ModifierDragsAndWheel)
+{
+    selectBall();
+    const TextureBinding start = texture();
+    const QPointF pin(300, 330);
+    const double r = 25.0 / canvas()->zoom(); // inside the ring, away from the handles
+
+    // Ctrl+drag rotates about the pin.
+    int entries = stack()->count();
+    dragArc(pin, r, 0.0, 30.0, Qt::ControlModifier);
+    EXPECT_NEAR(texture().rotation, 30.0, 3.0);
+    EXPECT_EQ(texture().pinImage, start.pinImage);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Rotate texture"));
+
+    // Alt+drag and Ctrl+Shift+drag scale.
+    entries = stack()->count();
+    dragCanvasWith(line(pin + QPointF(r, 0), pin + QPointF(2 * r, 0), 6), Qt::AltModifier);
+    EXPECT_NEAR(texture().scale, 0.5, 0.05);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Scale texture"));
+    dragCanvasWith(line(pin + QPointF(0, 2 * r), pin + QPointF(0, r), 6), Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_NEAR(texture().scale, 1.0, 0.1);
+    EXPECT_EQ(stack()->count(), entries + 2);
+
+    // Ctrl+wheel scales: two quick steps are one entry.
+    entries = stack()->count();
+    const double scale = texture().scale;
+    wheel(pin, 120, Qt::ControlModifier);
+    wheel(pin, 120, Qt::ControlModifier);
+    EXPECT_NEAR(texture().scale, scale / 1.21, 1e-9);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    // Shift+wheel rotates.
+    const double rotation = texture().rotation;
+    wheel(pin, 120, Qt::ShiftModifier);
+    EXPECT_NEAR(texture().rotation, rotation + 5.0, 1e-9);
+    // The pin never moved, so the propagation never reran.
+    EXPECT_EQ(texture().pinImage, start.pinImage);
+}
+
+TEST_F(TextureControls, PinpointFromTheTexturePanel)
+{
+    selectBall();
+    TexturePanel *panel = window.texturePanel();
+    window.regionsPanel()->setCurrentRegion(kBall);
+    ASSERT_EQ(panel->currentTexture(), QStringLiteral("checker"));
+    TexturePointView *pv = panel->pointView();
+    ASSERT_FALSE(pv->image().isNull());
+    const QImage tex = pv->image();
+    const QPointF texPoint(tex.width() * 0.25, tex.height() * 0.125);
+    useTool(QStringLiteral("select"));
+    const int entries = stack()->count();
+
+    QTest::mouseClick(pv, Qt::LeftButton, {}, pv->toWidget(texPoint).toPoint());
+    ASSERT_TRUE(pv->chosenPoint().has_value());
+    EXPECT_EQ(canvas()->tool()->id(), QStringLiteral("texture")); // the tool takes the next click
+    EXPECT_TRUE(tool()->hasPendingPin());
+    const double texTol = double(tex.width()) / pv->width() + 0.5;
+    EXPECT_NEAR(pv->chosenPoint()->x(), texPoint.x(), texTol);
+
+    clickCanvas({260, 300});
+    const double tol = 1.0 / canvas()->zoom();
+    EXPECT_NEAR(texture().pinImage.x, 260.0, tol);
+    EXPECT_NEAR(texture().pinImage.y, 300.0, tol);
+    EXPECT_NEAR(texture().pinTexture.x, texPoint.x(), texTol);
+    EXPECT_NEAR(texture().pinTexture.y, texPoint.y(), texTol);
+    EXPECT_EQ(stack()->count(), entries + 1);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Pin texture"));
+    EXPECT_FALSE(tool()->hasPendingPin());
+
+    stack()->undo();
+    EXPECT_EQ(texture().pinImage, (Vec2{300, 330}));
+    EXPECT_EQ(texture().pinTexture, (Vec2{0, 0}));
+}
+
+TEST_F(TextureControls, NumericFieldsPushCommandsAndFollowTheDocument)
+{
+    selectBall();
+    auto *panel = window.findChild<TextureTransformPanel *>();
+    ASSERT_NE(panel, nullptr);
+    EXPECT_TRUE(panel->rotationBox()->isEnabled());
+    EXPECT_DOUBLE_EQ(panel->scaleBox()->value(), 1.0);
+
+    events.clear();
+    panel->rotationBox()->setValue(30.0);
+    EXPECT_DOUBLE_EQ(texture().rotation, 30.0);
+    EXPECT_EQ(stack()->undoText(), QStringLiteral("Rotate texture"));
+    panel->scaleBox()->setValue(2.0);
+    panel->pinTextureS()->setValue(12.0);
+    EXPECT_DOUBLE_EQ(texture().scale, 2.0);
+    EXPECT_DOUBLE_EQ(texture().pinTexture.x, 12.0);
+    expectOnlyParts(RegionPart::TextureTransform);
+
+    panel->wrapBox()->setCurrentIndex(1);
+    EXPECT_EQ(texture().wrap, TextureWrap::Mirror);
+    panel->uvModeBox()->setCurrentIndex(1);
+    EXPECT_EQ(doc()->region(kBall)->uv, UvMode::Global);
+
+    // A pin outside the region is refused.
+    const int entries = stack()->count();
+    panel->pinImageX()->setValue(5.0);
+    EXPECT_EQ(stack()->count(), entries);
+    EXPECT_DOUBLE_EQ(panel->pinImageX()->value(), 300.0);
+
+    // The fields follow the document: a drag on the canvas, then undo.
+    for (int k = 0; k < 5; ++k)
+        stack()->undo();
+    EXPECT_DOUBLE_EQ(panel->rotationBox()->value(), 0.0);
+    EXPECT_DOUBLE_EQ(panel->scaleBox()->value(), 1.0);
+    EXPECT_EQ(panel->uvModeBox()->currentIndex(), 0);
+    EXPECT_EQ(panel->wrapBox()->currentIndex(), 0);
+}
+
+TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
+{
+    selectBall();
+    idle();
+    auto *depth = window.findChild<DepthPanel *>();
+    ASSERT_NE(depth, nullptr);
+    EXPECT_FALSE(depth->nearestSlider()->isEnabled());
+    // A finer checker, so that counting its squares measures texels per pixel.
+    window.findChild<TextureTransformPanel *>()->scaleBox()->setValue(4.0);
+    idle();
+    const QImage flat = shown();
+    const int entries = stack()->count();
+
+    // The nearest and furthest points are marked on the canvas.
+    const RegionResult *res = window.pipeline()->result(kBall);
+    ASSERT_TRUE(res && res->depth && res->depth->extremes.valid);
+    ASSERT_EQ(canvas()->markers().size(), 4);
+    EXPECT_TRUE(canvas()->markers()[3].label.startsWith(QStringLiteral("Nearest")));
+    EXPECT_EQ(canvas()->markers()[3].points.first(),
+              QPointF(res->depth->extremes.nearestPoint.x, res->depth->extremes.nearestPoint.y));
+    EXPECT_EQ(canvas()->markers()[1].points.first(),
+              QPointF(res->depth->extremes.furthestPoint.x, res->depth->extremes.furthestPoint.y));
+
+    depth->perspectiveBox()->click();
+    ASSERT_TRUE(doc()->region(kBall)->depth.has_value());
+    EXPECT_TRUE(depth->furthestSlider()->isEnabled());
+
+    // A drag of the furthest slider: live, one entry.
+    QSlider *far = depth->furthestSlider();
+    far->setSliderDown(true);
+    for (double ratio : {2.5, 3.0, 3.5, 4.0})
+        far->setValue(DepthPanel::sliderValue(ratio));
+    far->setSliderDown(false);
+    EXPECT_NEAR(doc()->region(kBall)->depth->furthest, 4.0, 0.03);
+    EXPECT_DOUBLE_EQ(doc()->region(kBall)->depth->nearest, 1.0);
+    EXPECT_NEAR(depth->furthestBox()->value(), 4.0, 0.03);
+    EXPECT_EQ(stack()->count(), entries + 2);
+    idle();
+    const QImage deep = shown();
+    if (qEnvironmentVariableIsSet("TEXSKETCH_TEST_DUMP")) {
+        flat.save(QStringLiteral("/tmp/tex-flat.png"));
+        deep.save(QStringLiteral("/tmp/tex-deep.png"));
+    }
+    EXPECT_GT(differingInBall(flat, deep), 1000);
+    // The texture shrinks with distance: more texels per pixel.
+    EXPECT_GT(checkerTransitions(deep), checkerTransitions(flat) * 11 / 10)
+        << checkerTransitions(deep) << " vs " << checkerTransitions(flat);
+    EXPECT_EQ(differingOutsideBall(deep), 0);
+
+    // Linked: the nearest slider pushes the furthest along.
+    QSlider *near = depth->nearestSlider();
+    near->setSliderDown(true);
+    near->setValue(DepthPanel::sliderValue(6.0));
+    near->setSliderDown(false);
+    EXPECT_NEAR(doc()->region(kBall)->depth->nearest, 6.0, 0.05);
+    EXPECT_DOUBLE_EQ(doc()->region(kBall)->depth->furthest, doc()->region(kBall)->depth->nearest);
+    EXPECT_EQ(far->value(), near->value());
+
+    // Undo each: back to no perspective, and to the flat composite.
+    stack()->undo();
+    EXPECT_NEAR(doc()->region(kBall)->depth->furthest, 4.0, 0.03);
+    stack()->undo();
+    EXPECT_DOUBLE_EQ(doc()->region(kBall)->depth->furthest, 2.0);
+    stack()->undo();
+    EXPECT_FALSE(doc()->region(kBall)->depth.has_value());
+    EXPECT_FALSE(depth->perspectiveBox()->isChecked());
+    idle();
+    EXPECT_EQ(differingInBall(flat, shown()), 0);
+}
+
+} // namespace ts::test
