@@ -324,8 +324,47 @@ void SilhouetteTool::updatePreview()
 
 // ---------------------------------------------------------------- Split
 
-SplitTool::SplitTool(ToolEnvironment *environment, QObject *parent)
+PolylineTool::PolylineTool(ToolEnvironment *environment, QObject *parent)
     : AbstractTool(environment, parent)
+{
+}
+
+void PolylineTool::mousePressed(const ToolMouseEvent &event)
+{
+    if (event.button == Qt::RightButton && m_input.isActive()) {
+        m_input.reset();
+        updatePreview();
+        return;
+    }
+    const PolylineInput::Result result = m_input.press(event);
+    if (result == PolylineInput::Result::Finished)
+        finish();
+    if (result != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void PolylineTool::mouseMoved(const ToolMouseEvent &event)
+{
+    if (m_input.move(event) != PolylineInput::Result::None)
+        updatePreview();
+}
+
+void PolylineTool::mouseReleased(const ToolMouseEvent &event)
+{
+    if (m_input.release(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+void PolylineTool::mouseDoubleClicked(const ToolMouseEvent &event)
+{
+    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+        finish();
+    updatePreview();
+}
+
+SplitTool::SplitTool(ToolEnvironment *environment, QObject *parent)
+    : PolylineTool(environment, parent)
 {
     setShortcut(QKeySequence(Qt::Key_X));
     setIcon(toolIcon(QStringLiteral("split")));
@@ -352,36 +391,7 @@ void SplitTool::mousePressed(const ToolMouseEvent &event)
         markFar(event.image);
         return;
     }
-    if (event.button == Qt::RightButton && m_input.isActive()) {
-        m_input.reset();
-        updatePreview();
-        return;
-    }
-    const PolylineInput::Result result = m_input.press(event);
-    if (result == PolylineInput::Result::Finished)
-        finish();
-    if (result != PolylineInput::Result::None)
-        updatePreview();
-}
-
-void SplitTool::mouseMoved(const ToolMouseEvent &event)
-{
-    if (m_input.move(event) != PolylineInput::Result::None)
-        updatePreview();
-}
-
-void SplitTool::mouseReleased(const ToolMouseEvent &event)
-{
-    if (m_input.release(event) == PolylineInput::Result::Finished)
-        finish();
-    updatePreview();
-}
-
-void SplitTool::mouseDoubleClicked(const ToolMouseEvent &event)
-{
-    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
-        finish();
-    updatePreview();
+    PolylineTool::mousePressed(event);
 }
 
 bool SplitTool::keyPressed(QKeyEvent *event)
@@ -493,7 +503,7 @@ void SplitTool::updatePreview()
 // ---------------------------------------------------------------- Normal stroke
 
 NormalStrokeTool::NormalStrokeTool(ToolEnvironment *environment, QObject *parent)
-    : AbstractTool(environment, parent)
+    : PolylineTool(environment, parent)
 {
     setShortcut(QKeySequence(Qt::Key_B));
     setIcon(toolIcon(QStringLiteral("stroke")));
@@ -530,39 +540,6 @@ void NormalStrokeTool::deactivate()
     AbstractTool::deactivate();
 }
 
-void NormalStrokeTool::mousePressed(const ToolMouseEvent &event)
-{
-    if (event.button == Qt::RightButton && m_input.isActive()) {
-        m_input.reset();
-        updatePreview();
-        return;
-    }
-    const PolylineInput::Result result = m_input.press(event);
-    if (result == PolylineInput::Result::Finished)
-        finish();
-    if (result != PolylineInput::Result::None)
-        updatePreview();
-}
-
-void NormalStrokeTool::mouseMoved(const ToolMouseEvent &event)
-{
-    if (m_input.move(event) != PolylineInput::Result::None)
-        updatePreview();
-}
-
-void NormalStrokeTool::mouseReleased(const ToolMouseEvent &event)
-{
-    if (m_input.release(event) == PolylineInput::Result::Finished)
-        finish();
-    updatePreview();
-}
-
-void NormalStrokeTool::mouseDoubleClicked(const ToolMouseEvent &event)
-{
-    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
-        finish();
-    updatePreview();
-}
 
 bool NormalStrokeTool::keyPressed(QKeyEvent *event)
 {

@@ -48,7 +48,29 @@ private:
     QString m_dragRegion;
 };
 
-class SplitTool : public AbstractTool
+/// A tool that draws one open polyline (freehand or click by click) and
+/// does something with it when it is finished: the mouse handling shared by
+/// the split and normal-stroke tools. A right click cancels the line.
+class PolylineTool : public AbstractTool
+{
+    Q_OBJECT
+
+public:
+    PolylineTool(ToolEnvironment *environment, QObject *parent = nullptr);
+
+    void mousePressed(const ToolMouseEvent &event) override;
+    void mouseMoved(const ToolMouseEvent &event) override;
+    void mouseReleased(const ToolMouseEvent &event) override;
+    void mouseDoubleClicked(const ToolMouseEvent &event) override;
+
+protected:
+    /// The line is complete: use m_input's points.
+    virtual void finish() = 0;
+
+    PolylineInput m_input{false};
+};
+
+class SplitTool : public PolylineTool
 {
     Q_OBJECT
 
@@ -57,24 +79,19 @@ public:
     QString id() const override { return QStringLiteral("split"); }
 
     void mousePressed(const ToolMouseEvent &event) override;
-    void mouseMoved(const ToolMouseEvent &event) override;
-    void mouseReleased(const ToolMouseEvent &event) override;
-    void mouseDoubleClicked(const ToolMouseEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void deactivate() override;
     void retranslate() override;
 
 protected:
     void updatePreview() override;
+    void finish() override;
 
 private:
-    void finish();
     void markFar(const QPointF &p);
-
-    PolylineInput m_input{false};
 };
 
-class NormalStrokeTool : public AbstractTool
+class NormalStrokeTool : public PolylineTool
 {
     Q_OBJECT
 
@@ -84,20 +101,12 @@ public:
 
     void activate() override;
     void deactivate() override;
-    void mousePressed(const ToolMouseEvent &event) override;
-    void mouseMoved(const ToolMouseEvent &event) override;
-    void mouseReleased(const ToolMouseEvent &event) override;
-    void mouseDoubleClicked(const ToolMouseEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void retranslate() override;
 
 protected:
     void updatePreview() override;
-
-private:
-    void finish();
-
-    PolylineInput m_input{false};
+    void finish() override;
 };
 
 } // namespace ts
