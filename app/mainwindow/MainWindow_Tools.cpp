@@ -110,6 +110,9 @@ void MainWindow::createTools()
     depthDock->setObjectName(QStringLiteral("depthDock"));
     depthDock->setWidget(depthPanel);
     addDockWidget(Qt::LeftDockWidgetArea, depthDock);
+    // One above the other they would squeeze the palettes: tabs, the transform first.
+    tabifyDockWidget(transformDock, depthDock);
+    transformDock->raise();
     m_viewMenu->addAction(depthDock->toggleViewAction());
 
     // Pinpoint: a point chosen on the texture preview, then a click on the canvas.
@@ -125,10 +128,11 @@ void MainWindow::createTools()
                 if (!m_texturePanel->pinTexture(textureId, texturePoint, regionId, imagePoint, &error))
                     statusBar()->showMessage(error, 5000);
             });
-    connect(m_canvas, &CanvasView::documentReplaced, textureTool, [this, textureTool] {
-        textureTool->clearPendingPin();
-        m_texturePanel->clearChosenPoint();
+    connect(textureTool, &TextureTool::pendingPinChanged, this, [this](bool pending) {
+        if (!pending)
+            m_texturePanel->clearChosenPoint();
     });
+    connect(m_canvas, &CanvasView::documentReplaced, textureTool, &TextureTool::clearPendingPin);
 
     connect(m_regionsPanel, &RegionsPanel::addRegionRequested, this, [this] {
         activateTool(m_tools.front());

@@ -17,6 +17,9 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QTemporaryDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSlider>
@@ -355,7 +358,7 @@ TEST_F(TextureControls, NumericFieldsPushCommandsAndFollowTheDocument)
     selectBall();
     auto *panel = window.findChild<TextureTransformPanel *>();
     ASSERT_NE(panel, nullptr);
-    EXPECT_TRUE(panel->rotationBox()->isEnabled());
+    EXPECT_TRUE(panel->rotationBox()->isVisibleTo(panel));
     EXPECT_DOUBLE_EQ(panel->scaleBox()->value(), 1.0);
 
     events.clear();
@@ -406,10 +409,11 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     ASSERT_TRUE(res && res->depth && res->depth->extremes.valid);
     ASSERT_EQ(canvas()->markers().size(), 4);
     EXPECT_TRUE(canvas()->markers()[3].label.startsWith(QStringLiteral("Nearest")));
-    EXPECT_EQ(canvas()->markers()[3].points.first(),
-              QPointF(res->depth->extremes.nearestPoint.x, res->depth->extremes.nearestPoint.y));
-    EXPECT_EQ(canvas()->markers()[1].points.first(),
-              QPointF(res->depth->extremes.furthestPoint.x, res->depth->extremes.furthestPoint.y));
+    const auto centre = [&](int k) { return canvas()->markers()[k].points.boundingRect().center(); };
+    const DepthExtremes &ex = res->depth->extremes;
+    EXPECT_LT(QLineF(centre(2), QPointF(ex.nearestPoint.x, ex.nearestPoint.y)).length(), 0.1);
+    EXPECT_LT(QLineF(centre(0), QPointF(ex.furthestPoint.x, ex.furthestPoint.y)).length(), 0.1);
+    EXPECT_TRUE(canvas()->markers()[1].label.startsWith(QStringLiteral("Furthest")));
 
     depth->perspectiveBox()->click();
     ASSERT_TRUE(doc()->region(kBall)->depth.has_value());
@@ -456,6 +460,59 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     EXPECT_FALSE(depth->perspectiveBox()->isChecked());
     idle();
     EXPECT_EQ(differingInBall(flat, shown()), 0);
+}
+
+// Screenshots of the texture controls in use; each grab must differ from the
+// one before. With TEXSKETCH_SCREENSHOT_DIR set (under Xvfb with
+// QT_QPA_PLATFORM=xcb) the PNGs are kept there for looking at by hand.
+TEST_F(TextureControls, Screenshots)
+{
+    QTemporaryDir scratch;
+    QString out = qEnvironmentVariable("TEXSKETCH_SCREENSHOT_DIR");
+    if (out.isEmpty())
+        out = scratch.path();
+    QDir().mkpath(out);
+    window.resize(1500, 950);
+    canvas()->fitToWindow();
+    QImage previous;
+    auto shot = [&](const char *name) {
+        QCoreApplication::processEvents();
+        idle();
+        const QImage image = window.grab().toImage();
+        ASSERT_FALSE(image.isNull()) << name;
+        EXPECT_NE(image, previous) << name << " shows nothing new";
+        previous = image;
+        ASSERT_TRUE(image.save(out + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"))) << name;
+    };
+    selectBall();
+    QTest::mouseMove(canvas()->viewport(), view({330, 300}));
+    shot("texture-1-handles");
+
+    // In the middle of a rotate drag: the angle shows by the knob.
+    QPointF pin, knob;
+    ASSERT_TRUE(tool()->handlePositions(&pin, &knob, nullptr));
+    QWidget *vp = canvas()->viewport();
+    QTest::mousePress(vp, Qt::LeftButton, {}, view(knob));
+    const double r = std::hypot(knob.x() - pin.x(), knob.y() - pin.y());
+    for (int a = 0; a <= 35; a += 5)
+        QTest::mouseMove(vp, view(pin + r * QPointF(std::cos(a * M_PI / 180), -std::sin(a * M_PI / 180))));
+    shot("texture-2-rotating");
+    QTest::mouseRelease(vp, Qt::LeftButton, {}, view(pin + r * QPointF(std::cos(35 * M_PI / 180), -std::sin(35 * M_PI / 180))));
+
+    // The pinpoint chosen on the texture preview.
+    TexturePointView *pv = window.texturePanel()->pointView();
+    QTest::mouseClick(pv, Qt::LeftButton, {}, pv->toWidget(QPointF(pv->image().width() * 0.3, pv->image().height() * 0.6)).toPoint());
+    shot("texture-3-pinpoint");
+    clickCanvas({250, 290});
+
+    // Perspective on, the depth panel shown, the markers on the canvas.
+    auto *depthDock = window.findChild<QDockWidget *>(QStringLiteral("depthDock"));
+    ASSERT_NE(depthDock, nullptr);
+    depthDock->raise();
+    auto *depth = window.findChild<DepthPanel *>();
+    depth->perspectiveBox()->click();
+    depth->furthestSlider()->setValue(DepthPanel::sliderValue(3.0));
+    shot("texture-4-depth");
 }
 
 } // namespace ts::test

@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QGridLayout>
 #include <QLabel>
 #include <QSlider>
@@ -43,8 +44,11 @@ int DepthPanel::sliderValue(double ratio)
 double DepthPanel::sliderRatio(int value)
 {
     const double f = static_cast<double>(value) / kSliderSteps;
-    // Rounded to the number fields' precision, so that slider and field agree.
-    return std::round(kMinRatio * std::pow(kMaxRatio / kMinRatio, f) * 1000.0) / 1000.0;
+    const double r = kMinRatio * std::pow(kMaxRatio / kMinRatio, f);
+    // Round numbers (steps of 0.01 below 1, 0.05 above): one slider step is
+    // about 0.7%, so every value is still reachable, and 3 reads 3, not 2.99.
+    const double step = r < 1.0 ? 0.01 : 0.05;
+    return std::clamp(std::round(r / step) * step, kMinRatio, kMaxRatio);
 }
 
 DepthPanel::DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline, QWidget *parent)
@@ -253,7 +257,16 @@ void DepthPanel::updateMarkers()
         ring.width = 1.5;
         markers << ring;
         PreviewShape text;
-        text.points = {c};
+        // Labels go up and right of their point; next to the texture pin,
+        // where the Texture tool draws its handles, they go to the left.
+        QPointF anchor = c;
+        if (r->texture && std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z < 70.0) {
+            QFont font = canvas->font();
+            font.setBold(true);
+            const QRectF box = QFontMetricsF(font).boundingRect(label).adjusted(-4, -2, 4, 2);
+            anchor = c + QPointF(-(box.width() + 30.0), box.height() / 2 + 10.0) / z;
+        }
+        text.points = {anchor};
         text.color = color.lighter(150);
         text.width = 0.0;
         text.label = label;

@@ -62,7 +62,8 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     m_wrap->addItems({QString(), QString(), QString()});
     m_uv->addItems({QString(), QString()});
 
-    auto *grid = new QGridLayout;
+    m_fields = new QWidget(this);
+    auto *grid = new QGridLayout(m_fields);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(4);
@@ -89,7 +90,7 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(m_textureLabel);
-    layout->addLayout(grid);
+    layout->addWidget(m_fields);
     layout->addStretch();
 
     connect(m_pinX, &QDoubleSpinBox::valueChanged, this, [this](double v) {
@@ -157,9 +158,8 @@ void TextureTransformPanel::refresh()
     const Region *r = m_env ? m_env->currentRegionData() : nullptr;
     const bool has = r && r->texture;
     m_updating = true;
-    for (QWidget *w : std::initializer_list<QWidget *>{m_pinX, m_pinY, m_pinS, m_pinT, m_scale, m_rotation, m_wrap})
-        w->setEnabled(has);
-    m_uv->setEnabled(r != nullptr);
+    // Without a texture there is nothing to show: the fields would only show made-up numbers.
+    m_fields->setVisible(has);
     if (!r)
         m_textureLabel->setText(tr("No region selected."));
     else if (!has)

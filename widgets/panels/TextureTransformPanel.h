@@ -46,6 +46,7 @@ private:
     void setUvMode(int index);
 
     QPointer<ToolEnvironment> m_env;
+    QWidget *m_fields;
     QLabel *m_textureLabel;
     QLabel *m_pinImageLabel;
     QLabel *m_pinTextureLabel;

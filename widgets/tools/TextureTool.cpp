@@ -164,6 +164,7 @@ void TextureTool::activate()
 
 void TextureTool::deactivate()
 {
+    clearPendingPin(); // another tool: the pinpoint is abandoned
     m_drag = Drag::None;
     m_hover = Handle::None;
     if (m_filtered)
@@ -232,6 +233,8 @@ void TextureTool::setPendingPin(const QString &textureId, const QPointF &texture
     m_pendingPoint = texturePoint;
     setCursor(Qt::CrossCursor);
     updateHint();
+    updatePreview();
+    emit pendingPinChanged(true);
 }
 
 void TextureTool::clearPendingPin()
@@ -241,6 +244,8 @@ void TextureTool::clearPendingPin()
     m_pendingTexture.clear();
     setCursor(Qt::ArrowCursor);
     updateHint();
+    updatePreview();
+    emit pendingPinChanged(false);
 }
 
 void TextureTool::apply(TextureBinding b, const char *text, int mergeKey)

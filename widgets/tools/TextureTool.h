@@ -62,6 +62,8 @@ public:
     void wheelRotate(double degrees);
 
 signals:
+    /// A pinpoint started (true) or ended, pinned or cancelled (false).
+    void pendingPinChanged(bool pending);
     /// A click at `imagePoint` in `regionId` while a pinpoint was pending.
     void pinRequested(const QString &regionId, const QString &textureId, const QPointF &texturePoint,
                       const QPointF &imagePoint);
