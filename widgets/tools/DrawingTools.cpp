@@ -343,6 +343,42 @@ void PolylineTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
 }
 
+bool PolylineTool::forwardKey(QKeyEvent *event, const QString &cancelledMessage)
+{
+    switch (m_input.key(event)) {
+    case PolylineInput::Result::Finished:
+        finish();
+        break;
+    case PolylineInput::Result::Cancelled:
+        m_input.reset();
+        env()->showMessage(cancelledMessage);
+        break;
+    case PolylineInput::Result::Updated:
+        break;
+    case PolylineInput::Result::None:
+        return false;
+    }
+    updatePreview();
+    return true;
+}
+
+bool PolylineTool::takeLine(const QString &outsideMessage, const QString &emptyMessage, Polyline &line,
+                            bool &clipped)
+{
+    Document *doc = env()->document();
+    line = cleaned(m_input, zoomOf(env()), false);
+    m_input.reset();
+    clipped = false;
+    if (!doc || doc->imageWidth() <= 0)
+        return false;
+    line = clipPolylineToRect(line, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clipped);
+    if (line.size() < 2 || polylineLength(line) <= 0.0) {
+        env()->showMessage(clipped ? outsideMessage : emptyMessage);
+        return false;
+    }
+    return true;
+}
+
 void PolylineTool::mouseMoved(const ToolMouseEvent &event)
 {
     if (m_input.move(event) != PolylineInput::Result::None)
@@ -396,37 +432,17 @@ void SplitTool::mousePressed(const ToolMouseEvent &event)
 
 bool SplitTool::keyPressed(QKeyEvent *event)
 {
-    switch (m_input.key(event)) {
-    case PolylineInput::Result::Finished:
-        finish();
-        break;
-    case PolylineInput::Result::Cancelled:
-        m_input.reset();
-        env()->showMessage(tr("Split cancelled."));
-        break;
-    case PolylineInput::Result::Updated:
-        break;
-    case PolylineInput::Result::None:
-        return false;
-    }
-    updatePreview();
-    return true;
+    return forwardKey(event, tr("Split cancelled."));
 }
 
 void SplitTool::finish()
 {
     Document *doc = env()->document();
-    Polyline stroke = cleaned(m_input, zoomOf(env()), false);
-    m_input.reset();
-    if (!doc || doc->imageWidth() <= 0)
-        return;
+    Polyline stroke;
     bool clipped = false;
-    stroke = clipPolylineToRect(stroke, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clipped);
-    if (stroke.size() < 2 || polylineLength(stroke) <= 0.0) {
-        env()->showMessage(clipped ? tr("The split lies outside the image.")
-                                   : tr("A split needs a stroke: drag across the region."));
+    if (!takeLine(tr("The split lies outside the image."), tr("A split needs a stroke: drag across the region."), stroke,
+                  clipped))
         return;
-    }
     const QString id = regionUnderStroke(env(), stroke);
     const Region *r = doc->region(id);
     if (!r) {
@@ -548,37 +564,16 @@ bool NormalStrokeTool::keyPressed(QKeyEvent *event)
         env()->showMessage(tr("Normal stroke cancelled."));
         return true;
     }
-    switch (m_input.key(event)) {
-    case PolylineInput::Result::Finished:
-        finish();
-        break;
-    case PolylineInput::Result::Cancelled:
-        m_input.reset();
-        env()->showMessage(tr("Normal stroke cancelled."));
-        break;
-    case PolylineInput::Result::Updated:
-        break;
-    case PolylineInput::Result::None:
-        return false;
-    }
-    updatePreview();
-    return true;
+    return forwardKey(event, tr("Normal stroke cancelled."));
 }
 
 void NormalStrokeTool::finish()
 {
-    Document *doc = env()->document();
-    Polyline stroke = cleaned(m_input, zoomOf(env()), false);
-    m_input.reset();
-    if (!doc || doc->imageWidth() <= 0)
-        return;
+    Polyline stroke;
     bool clipped = false;
-    stroke = clipPolylineToRect(stroke, QRectF(0, 0, doc->imageWidth(), doc->imageHeight()), &clipped);
-    if (stroke.size() < 2 || polylineLength(stroke) <= 0.0) {
-        env()->showMessage(clipped ? tr("The stroke lies outside the image.")
-                                   : tr("Drag to draw a normal stroke over a region."));
+    if (!takeLine(tr("The stroke lies outside the image."), tr("Drag to draw a normal stroke over a region."), stroke,
+                  clipped))
         return;
-    }
     const QString id = regionUnderStroke(env(), stroke);
     if (id.isEmpty()) {
         env()->showMessage(tr("The stroke does not pass over any region: draw normal strokes inside a "

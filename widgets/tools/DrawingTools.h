@@ -9,6 +9,7 @@
 //                       is then drawn on a shape palette.
 
 #include "tools/AbstractTool.h"
+#include "model/Vec2.h"
 #include "tools/PolylineInput.h"
 
 namespace ts {
@@ -66,6 +67,12 @@ public:
 protected:
     /// The line is complete: use m_input's points.
     virtual void finish() = 0;
+    /// Enter finishes, Esc cancels (showing `cancelledMessage`). True when used.
+    bool forwardKey(QKeyEvent *event, const QString &cancelledMessage);
+    /// The finished line, cleaned and clipped to the image (`clipped` says
+    /// whether anything was cut off), into `line`; the input is reset. False
+    /// (with a message) when nothing usable is left.
+    bool takeLine(const QString &outsideMessage, const QString &emptyMessage, Polyline &line, bool &clipped);
 
     PolylineInput m_input{false};
 };
