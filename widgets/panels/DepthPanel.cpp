@@ -257,14 +257,18 @@ void DepthPanel::updateMarkers()
         ring.width = 1.5;
         markers << ring;
         PreviewShape text;
-        // Labels go up and right of their point; next to the texture pin,
-        // where the Texture tool draws its handles, they go to the left.
+        // Labels go up and right of their point; inside the ring the Texture
+        // tool draws around the pin, they go left, out of the ring.
         QPointF anchor = c;
-        if (r->texture && std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z < 70.0) {
+        constexpr double kClear = 70.0; // screen pixels: the tool's ring and a margin
+        const double fromPin = r->texture ? std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z : 1e9;
+        if (fromPin < kClear) {
             QFont font = canvas->font();
             font.setBold(true);
             const QRectF box = QFontMetricsF(font).boundingRect(label).adjusted(-4, -2, 4, 2);
-            anchor = c + QPointF(-(box.width() + 30.0), box.height() / 2 + 10.0) / z;
+            // The label's box starts 10 px right of its anchor and ends 10 px above it.
+            const double right = (r->texture->pinImage.x - c.x()) * z - kClear;
+            anchor = c + QPointF(right - box.width() - 10.0, box.height() / 2 + 10.0) / z;
         }
         text.points = {anchor};
         text.color = color.lighter(150);
