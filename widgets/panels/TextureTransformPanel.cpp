@@ -161,7 +161,7 @@ void TextureTransformPanel::refresh()
     // Without a texture there is nothing to show: the fields would only show made-up numbers.
     m_fields->setVisible(has);
     if (!r)
-        m_textureLabel->setText(tr("No region selected."));
+        m_textureLabel->setText(tr("Select a region with a texture to set its pin, scale and rotation here."));
     else if (!has)
         m_textureLabel->setText(tr("%1 has no texture: paste one from the Textures panel.")
                                     .arg(QString::fromStdString(r->name.empty() ? r->id : r->name)));
