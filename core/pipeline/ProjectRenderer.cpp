@@ -125,23 +125,48 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
 
     if (control.composite && !dirty.isEmpty()) {
         dirty = dirty.intersected({0, 0, base->width(), base->height()});
-        std::vector<RegionLayer> layers;
-        for (const Region &r : project.regions)
-            layers.push_back(m_pipelines[r.id].layer());
-        // Bands of rows in parallel: each writes only its own pixels.
-        constexpr int kBand = 64;
-        const int bands = (dirty.height + kBand - 1) / kBand;
-        cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range &range) {
-            for (int b = range.start; b < range.end; ++b) {
-                const int y = dirty.y + b * kBand;
-                compositeRect(*base, layers, {dirty.x, y, dirty.width, std::min(kBand, dirty.y + dirty.height - y)},
-                              m_composite);
-            }
-        });
+        compositeBands(project, dirty, control.compositing, nullptr);
     }
     result.finished = true;
     result.dirty = dirty;
     return result;
+}
+
+bool ProjectRenderer::compositeBands(const Project &project, const PixelRect &rect, const CompositeOptions &options,
+                                     const std::atomic<bool> *cancel)
+{
+    if (!m_base || rect.isEmpty())
+        return true;
+    std::vector<RegionLayer> layers;
+    for (const Region &r : project.regions)
+        if (auto it = m_pipelines.find(r.id); it != m_pipelines.end())
+            layers.push_back(it->second.layer());
+    // Bands of rows in parallel: each writes only its own pixels.
+    constexpr int kBand = 64;
+    const int bands = (rect.height + kBand - 1) / kBand;
+    std::atomic<bool> stopped{false};
+    cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range &range) {
+        for (int b = range.start; b < range.end; ++b) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) {
+                stopped = true;
+                return;
+            }
+            const int y = rect.y + b * kBand;
+            compositeRect(*m_base, layers, {rect.x, y, rect.width, std::min(kBand, rect.y + rect.height - y)},
+                          m_composite, options);
+        }
+    });
+    return !stopped;
+}
+
+bool ProjectRenderer::refine(const Project &project, const PixelRect &rect, const CompositeOptions &options,
+                             const std::atomic<bool> *cancel)
+{
+    const PixelRect r = rect.intersected({0, 0, m_composite.width(), m_composite.height()});
+    if (compositeBands(project, r, options, cancel))
+        return true;
+    m_pending = m_pending.united(r); // the next update composites it again
+    return false;
 }
 
 } // namespace ts

@@ -27,6 +27,9 @@ struct ProjectRenderControl {
     std::function<void(const std::string &regionId, const RegionPipeline &)> regionDone;
     /// false: compute every stage but do not keep a composite (map exports).
     bool composite = true;
+    /// How the changed pixels are composited; the editor takes a quicker
+    /// filter while the user drags, then refine()s with the default.
+    CompositeOptions compositing;
 };
 
 struct ProjectRenderResult {
@@ -47,6 +50,11 @@ public:
                                const std::map<std::string, SharedImage> &textures,
                                const ProjectRenderControl &control = {});
 
+    /// Composites `rect` again with `options` (after a quick update). Returns
+    /// false when cancelled before the end; the rect is then partly refined.
+    bool refine(const Project &project, const PixelRect &rect, const CompositeOptions &options,
+                const std::atomic<bool> *cancel = nullptr);
+
     /// The composite at the base image's size, channels and pixel type.
     const ImageBuffer &composite() const { return m_composite; }
     /// The pipeline of a region, or null.
@@ -55,6 +63,8 @@ public:
     std::vector<std::pair<std::string, const RegionLayer *>> layers(const Project &project) const;
 
 private:
+    bool compositeBands(const Project &project, const PixelRect &rect, const CompositeOptions &options,
+                        const std::atomic<bool> *cancel);
     SharedMipTexture mipFor(const std::string &id, const std::map<std::string, SharedImage> &textures);
 
     std::map<std::string, RegionPipeline> m_pipelines;

@@ -109,15 +109,26 @@ private:
         for (auto it = m_delivered.begin(); it != m_delivered.end();)
             it = job.project.findRegion(it->first) ? std::next(it) : m_delivered.erase(it);
 
+        // First a quick composite (trilinear), so a drag follows the mouse;
+        // then, unless a newer edit is already waiting, the full quality one
+        // (anisotropic) over the same pixels.
+        control.compositing.sampling.filter = TextureFilter::Trilinear;
         const ProjectRenderResult r = m_renderer.update(job.project, job.baseImage, job.textures, control);
         if (!r.dirty.isEmpty()) {
-            const QRect rect(r.dirty.x, r.dirty.y, r.dirty.width, r.dirty.height);
-            QImage patch = toQImage(m_renderer.composite(), rect);
-            QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation] {
-                owner->acceptPatch(g, patch, at);
-            }, Qt::QueuedConnection);
+            sendPatch(r.dirty);
+            if (r.finished && !m_cancel && m_renderer.refine(job.project, r.dirty, CompositeOptions{}, &m_cancel))
+                sendPatch(r.dirty);
         }
         return r.finished;
+    }
+
+    void sendPatch(const PixelRect &dirty)
+    {
+        const QRect rect(dirty.x, dirty.y, dirty.width, dirty.height);
+        QImage patch = toQImage(m_renderer.composite(), rect);
+        QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation] {
+            owner->acceptPatch(g, patch, at);
+        }, Qt::QueuedConnection);
     }
 
     void deliver(const RegionResult &result)

@@ -76,13 +76,17 @@ int main(int argc, char **argv)
     const double first = now() - t0;
     const PipelineStats before = renderer.pipeline("ball")->stats();
 
+    // As the editor does during a drag: a quick (trilinear) composite a step;
+    // the full-quality (anisotropic) one follows when the drag pauses.
+    ProjectRenderControl quick;
+    quick.compositing.sampling.filter = TextureFilter::Trilinear;
     std::vector<double> times, cpu;
     for (int s = 1; s <= steps; ++s) {
         project.regions[0].texture->rotation = 3.0 * s;
         project.regions[0].texture->scale = 1.0 + 0.01 * s;
         t0 = now();
         const double c0 = cpuNow();
-        const ProjectRenderResult res = renderer.update(project, base, textures);
+        const ProjectRenderResult res = renderer.update(project, base, textures, quick);
         times.push_back(now() - t0);
         cpu.push_back(cpuNow() - c0);
         if (res.dirty.isEmpty()) {
@@ -91,6 +95,9 @@ int main(int argc, char **argv)
         }
     }
     const PipelineStats after = renderer.pipeline("ball")->stats();
+    t0 = now();
+    renderer.refine(project, renderer.pipeline("ball")->bounds(), CompositeOptions{});
+    const double refine = now() - t0;
     std::sort(times.begin(), times.end());
     std::sort(cpu.begin(), cpu.end());
     rusage usage{};
@@ -101,6 +108,7 @@ int main(int argc, char **argv)
     std::printf("drag step (rotation + scale), median of %d: %.1f ms; fastest %.1f ms; slowest %.1f ms\n", steps,
                 1e3 * times[times.size() / 2], 1e3 * times.front(), 1e3 * times.back());
     std::printf("drag step CPU time (both threads together), median: %.1f ms\n", 1e3 * cpu[cpu.size() / 2]);
+    std::printf("full-quality (anisotropic) refinement when the drag pauses: %.1f ms\n", 1e3 * refine);
     std::printf("work during the drag: normal solves %d, depth integrations %d, uv propagations %d, transforms %d\n",
                 after.normalSolves - before.normalSolves, after.depthIntegrations - before.depthIntegrations,
                 after.uvSolves - before.uvSolves, after.transforms - before.transforms);
