@@ -126,6 +126,7 @@ private:
     QProgressBar *m_progressBar = nullptr;
     QToolButton *m_cancelButton = nullptr;
     QAction *m_showNormalsAction = nullptr;
+    QAction *m_showDistortionAction = nullptr;
     QAction *m_clayAction = nullptr;
 
     TexturePanel *m_texturePanel = nullptr;

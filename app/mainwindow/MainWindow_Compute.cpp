@@ -5,6 +5,8 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
+#include "display/DistortionImage.h"
+#include "uv/UvDistortion.h"
 #include "display/LightControl.h"
 #include "display/NormalFieldImage.h"
 #include "geometry/RegionGrid.h"
@@ -55,6 +57,21 @@ void MainWindow::createCompute()
     m_showNormalsAction->setChecked(false);
     m_showNormalsAction->setShortcut(QKeySequence(Qt::Key_N));
     m_showNormalsAction->setObjectName(QStringLiteral("actionShowNormals"));
+    m_showDistortionAction = m_viewMenu->addAction(tr("Show Texture &Distortion"));
+    m_showDistortionAction->setCheckable(true);
+    m_showDistortionAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_D));
+    m_showDistortionAction->setObjectName(QStringLiteral("actionShowDistortion"));
+    m_showDistortionAction->setToolTip(tr("Heat map of how far the texture is from lying flat on the surface: "
+                                          "blue none, red a quarter off"));
+    // One overlay at a time.
+    connect(m_showNormalsAction, &QAction::toggled, this, [this](bool on) {
+        if (on)
+            m_showDistortionAction->setChecked(false);
+    });
+    connect(m_showDistortionAction, &QAction::toggled, this, [this](bool on) {
+        if (on)
+            m_showNormalsAction->setChecked(false);
+    });
     auto *modes = new QActionGroup(this);
     QAction *colors = m_viewMenu->addAction(tr("Normals as &Colours"));
     m_clayAction = m_viewMenu->addAction(tr("Normals as C&lay"));
@@ -76,6 +93,11 @@ void MainWindow::createCompute()
     // One region's overlay from its latest accepted result.
     auto showRegion = [this, light](const QString &id) {
         const RegionResult *res = m_pipeline->result(id);
+        if (m_showDistortionAction->isChecked() && res && res->distortion) {
+            m_canvas->setRegionOverlay(id, distortionImage(*res->distortion),
+                                       QPoint(res->distortion->x0, res->distortion->y0));
+            return;
+        }
         if (!m_showNormalsAction->isChecked() || !res || !res->normals || !res->grid) {
             m_canvas->setRegionOverlay(id, QImage(), QPoint());
             return;
@@ -90,6 +112,7 @@ void MainWindow::createCompute()
                 showRegion(QString::fromStdString(r.id));
     };
     connect(m_showNormalsAction, &QAction::toggled, this, showAll);
+    connect(m_showDistortionAction, &QAction::toggled, this, showAll);
     connect(modes, &QActionGroup::triggered, this, showAll);
     connect(light, &LightControl::lightChanged, this, [this, showAll] {
         if (m_clayAction->isChecked())

@@ -10,6 +10,7 @@
 #include "uv/PropagateUv.h"
 #include "uv/SolveUvGlobal.h"
 #include "uv/SurfaceCoords.h"
+#include "uv/UvDistortion.h"
 #include "uv/TextureTransform.h"
 #include "uv/UvLinks.h"
 
@@ -89,6 +90,7 @@ struct RegionPipeline::Impl {
     std::optional<DepthMap> baseDepth;  ///< before split gaps
     std::shared_ptr<const DepthMap> depth;
     std::shared_ptr<const SurfaceCoords> coords;
+    std::shared_ptr<const DistortionMap> distortion;
     std::shared_ptr<RegionUvMap> uv;
     SharedMipTexture texture;
     RegionLayer layer;
@@ -213,6 +215,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         if (cancelled())
             return false;
         d->coords.reset();
+        d->distortion.reset();
         if (region.texture && grid.pixelCount > 0) {
             if (control.progress)
                 control.progress(PipelineStage::Uv, 0.0);
@@ -224,6 +227,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 region.uv == UvMode::Global ? solveUvGlobal(links, region.texture->pinImage)
                                             : propagateUv(links, region.texture->pinImage));
             ++d->stats.uvSolves;
+            // In surface units: the set scale of the coordinates is 1.
+            d->distortion = std::make_shared<const DistortionMap>(measureUvDistortion(links, *d->coords, 1.0));
             // The renderer's uv map: surface coordinates, NaN where unknown.
             auto uv = std::make_shared<RegionUvMap>();
             uv->x0 = grid.x0;
@@ -276,6 +281,7 @@ std::shared_ptr<const RegionGrid> RegionPipeline::grid() const { return d->grid;
 std::shared_ptr<const NormalField> RegionPipeline::normals() const { return d->normals; }
 std::shared_ptr<const DepthMap> RegionPipeline::depth() const { return d->depth; }
 std::shared_ptr<const SurfaceCoords> RegionPipeline::surfaceCoords() const { return d->coords; }
+std::shared_ptr<const DistortionMap> RegionPipeline::distortion() const { return d->distortion; }
 
 std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
 {

@@ -26,6 +26,7 @@
 namespace ts {
 
 struct SurfaceCoords;
+struct DistortionMap;
 
 /// The stages, in order. Redoing one redoes every later one.
 enum class PipelineStage { Grid = 0, Normals, Depth, Uv, UvTransform, Composite, UpToDate };
@@ -82,6 +83,9 @@ public:
     std::shared_ptr<const DepthMap> depth() const;
     /// Surface coordinates relative to the pin; null without a texture.
     std::shared_ptr<const SurfaceCoords> surfaceCoords() const;
+    /// How far the map from surface to texture is from a rotation and from
+    /// the set scale, per pixel (uv/UvDistortion.h); null without a texture.
+    std::shared_ptr<const DistortionMap> distortion() const;
     /// The uv map (texture points before wrap) over the grid: surface
     /// coordinates through the texture transform. Null without a texture.
     std::shared_ptr<const RegionUvMap> uvMap() const;

@@ -23,6 +23,7 @@
 #include <QUndoView>
 
 #include "worker/ExportJob.h"
+#include "uv/UvDistortion.h"
 
 #include <QXmlStreamReader>
 
@@ -305,4 +306,27 @@ TEST_F(Window, ExportsLayersThatReadBackRight)
     EXPECT_EQ(background.convertToFormat(QImage::Format_RGB32),
               window.document()->baseQImage().convertToFormat(QImage::Format_RGB32));
     zip_close(z);
+}
+
+TEST_F(Window, TheDistortionHeatMapShowsOnTexturedRegions)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000));
+    const RegionResult *ball = window.pipeline()->result(QStringLiteral("ball"));
+    ASSERT_NE(ball, nullptr);
+    ASSERT_TRUE(ball->distortion);
+    EXPECT_GT(ball->distortion->summary.pixels, 50000);
+    EXPECT_EQ(window.pipeline()->result(QStringLiteral("can"))->distortion, nullptr); // no texture
+    auto *action = window.findChild<QAction *>(QStringLiteral("actionShowDistortion"));
+    ASSERT_NE(action, nullptr);
+    EXPECT_FALSE(window.canvas()->hasRegionOverlay(QStringLiteral("ball")));
+    action->trigger();
+    EXPECT_TRUE(window.canvas()->hasRegionOverlay(QStringLiteral("ball")));
+    EXPECT_FALSE(window.canvas()->hasRegionOverlay(QStringLiteral("can")));
+    // Normals and distortion take turns: one overlay at a time.
+    window.findChild<QAction *>(QStringLiteral("actionShowNormals"))->trigger();
+    EXPECT_FALSE(action->isChecked());
+    EXPECT_TRUE(window.canvas()->hasRegionOverlay(QStringLiteral("can")));
+    window.findChild<QAction *>(QStringLiteral("actionShowNormals"))->trigger();
+    EXPECT_FALSE(window.canvas()->hasRegionOverlay(QStringLiteral("ball")));
 }

@@ -95,15 +95,17 @@ private:
         };
         control.regionDone = [&](const std::string &id, const RegionPipeline &p) {
             Delivered &last = m_delivered[id];
-            if (last.grid == p.grid() && last.normals == p.normals() && last.depth == p.depth())
+            if (last.grid == p.grid() && last.normals == p.normals() && last.depth == p.depth()
+                && last.distortion == p.distortion())
                 return;
-            last = {p.grid(), p.normals(), p.depth()};
+            last = {p.grid(), p.normals(), p.depth(), p.distortion()};
             RegionResult result;
             result.revision = job.revision;
             result.regionId = QString::fromStdString(id);
             result.grid = p.grid();
             result.normals = p.normals();
             result.depth = p.depth();
+            result.distortion = p.distortion();
             deliver(result);
         };
         for (auto it = m_delivered.begin(); it != m_delivered.end();)
@@ -159,6 +161,7 @@ private:
         std::shared_ptr<const RegionGrid> grid;
         std::shared_ptr<const NormalField> normals;
         std::shared_ptr<const DepthMap> depth;
+        std::shared_ptr<const DistortionMap> distortion;
     };
     ProjectRenderer m_renderer;                     // worker thread only
     std::map<std::string, Delivered> m_delivered;   // worker thread only
@@ -269,7 +272,16 @@ void DocumentPipeline::accept(quint64 generation, const RegionResult &result)
     auto changed = m_changedAt.constFind(result.regionId);
     if (changed == m_changedAt.constEnd() || result.revision < changed.value())
         return;
-    m_results.insert(result.regionId, result);
+    RegionResult accepted = result;
+    if (result.normalsLevel > 0) {
+        // A coarse preview of the normals: keep what the last full result
+        // showed of the later stages until new ones arrive.
+        if (auto old = m_results.constFind(result.regionId); old != m_results.constEnd() && old->grid == result.grid) {
+            accepted.depth = old->depth;
+            accepted.distortion = old->distortion;
+        }
+    }
+    m_results.insert(result.regionId, accepted);
     emit regionUpdated(result.regionId);
 }
 

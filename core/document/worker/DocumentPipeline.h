@@ -27,6 +27,7 @@
 namespace ts {
 
 struct RegionGrid;
+struct DistortionMap;
 
 /// What the worker computed for one region.
 struct RegionResult {
@@ -36,6 +37,8 @@ struct RegionResult {
     std::shared_ptr<const NormalField> normals;
     int normalsLevel = 0;                     ///< 0: full resolution; > 0: a coarse preview
     std::shared_ptr<const DepthMap> depth;    ///< null until the depth stage ran
+    /// Texture distortion per pixel (uv/UvDistortion.h); null without a texture.
+    std::shared_ptr<const DistortionMap> distortion;
 };
 
 class DocumentPipeline : public QObject

@@ -1,6 +1,8 @@
 // The per-region pipeline reruns only the stages an edit made stale.
 
 #include "pipeline/RegionPipeline.h"
+#include "render/SampleTextures.h"
+#include "uv/UvDistortion.h"
 
 #include <gtest/gtest.h>
 
@@ -178,4 +180,47 @@ TEST(RegionPipeline, AnEmptyRegionGivesAnEmptyField)
     ASSERT_TRUE(pipeline.update(region, 100, 100));
     EXPECT_EQ(pipeline.grid()->pixelCount, 0);
     EXPECT_EQ(pipeline.normals()->width * pipeline.normals()->height, 0);
+}
+
+TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
+{
+    ImageBuffer base(120, 120, 3, PixelType::UInt8);
+    auto mip = std::make_shared<const MipTexture>(generateChecker(64, 64));
+    PipelineInputs inputs;
+    inputs.base = &base;
+    inputs.texture = [&](const std::string &) { return mip; };
+    RegionPipeline pipeline;
+    Region region = disc(60, 60, 40);
+    region.texture = TextureBinding{"checker", {60, 60}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
+    ASSERT_TRUE(pipeline.update(region, inputs));
+    ASSERT_TRUE(pipeline.depth());
+    ASSERT_TRUE(pipeline.uvMap());
+    ASSERT_TRUE(pipeline.distortion());
+    EXPECT_EQ(pipeline.stats().uvSolves, 1);
+    // The pin's pixel shows texture point (0, 0); at the sphere's front a
+    // pixel to the right is about one texel (scale 1) further along s.
+    const RegionUvMap &uv = *pipeline.uvMap();
+    const size_t pin = uv.index(60 - uv.x0, 60 - uv.y0);
+    EXPECT_FLOAT_EQ(uv.st[2 * pin], 0.0f);
+    EXPECT_FLOAT_EQ(uv.st[2 * pin + 1], 0.0f);
+    EXPECT_NEAR(uv.st[2 * (pin + 1)], 1.0, 0.1);
+    EXPECT_NEAR(uv.st[2 * (pin + 1) + 1], 0.0, 0.1);
+    const DistortionMap &dist = *pipeline.distortion();
+    EXPECT_GT(dist.summary.pixels, 3000);
+    // A sphere's surface is not flat, yet near the pin the texture lies on it
+    // with little stretch: the mean errors stay small.
+    EXPECT_LT(dist.summary.meanRotationError, 0.15);
+    EXPECT_LT(dist.summary.meanScaleError, 0.15);
+    EXPECT_FALSE(pipeline.bounds().isEmpty());
+
+    // Rotating the texture reruns no propagation and keeps the distortion.
+    const auto distortion = pipeline.distortion();
+    region.texture->rotation = 45;
+    ASSERT_TRUE(pipeline.update(region, inputs));
+    EXPECT_EQ(pipeline.stats().uvSolves, 1);
+    EXPECT_EQ(pipeline.distortion(), distortion);
+    // Moving the pin propagates again.
+    region.texture->pinImage = {55, 62};
+    ASSERT_TRUE(pipeline.update(region, inputs));
+    EXPECT_EQ(pipeline.stats().uvSolves, 2);
 }
