@@ -6,6 +6,7 @@
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
+#include <QStyleOptionGraphicsItem>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QFontMetricsF>
@@ -16,6 +17,50 @@
 #include <cmath>
 
 namespace ts {
+
+/// The shown image (the base with the composited textures). It keeps a
+/// QImage and draws only the exposed part, so a patch from the worker is
+/// painted in place and repaints only its rectangle: no copy of the whole
+/// photo per frame.
+class ImageItem : public QGraphicsItem
+{
+public:
+    explicit ImageItem(QImage image)
+        : m_image(std::move(image))
+    {
+        if (m_image.format() != QImage::Format_RGBA8888 && m_image.format() != QImage::Format_ARGB32_Premultiplied)
+            m_image = m_image.convertToFormat(QImage::Format_RGBA8888);
+        setFlag(QGraphicsItem::ItemUsesExtendedStyleOption); // exposedRect is the part to draw
+    }
+
+    QRectF boundingRect() const override { return QRectF(0, 0, m_image.width(), m_image.height()); }
+
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *) override
+    {
+        // Smooth when zoomed out; the pixels as they are when zoomed in.
+        const double scale = painter->worldTransform().m11();
+        painter->setRenderHint(QPainter::SmoothPixmapTransform, scale < 1.0);
+        const QRect exposed = option->exposedRect.toAlignedRect().intersected(m_image.rect());
+        if (!exposed.isEmpty())
+            painter->drawImage(exposed.topLeft(), m_image, exposed);
+    }
+
+    void replace(const QImage &patch, const QPoint &topLeft)
+    {
+        {
+            QPainter p(&m_image);
+            p.setCompositionMode(QPainter::CompositionMode_Source);
+            p.drawImage(topLeft, patch);
+        }
+        update(QRectF(topLeft, patch.size()));
+    }
+
+    const QImage &image() const { return m_image; }
+
+private:
+    QImage m_image;
+};
+
 
 namespace {
 constexpr double kMinZoom = 1.0 / 64.0;
@@ -154,10 +199,9 @@ void CanvasView::rebuild()
         return;
     }
     const QImage image = m_document->baseQImage();
-    m_imageItem = m_scene->addPixmap(QPixmap::fromImage(image));
-    m_imageItem->setTransformationMode(Qt::SmoothTransformation);
+    m_imageItem = new ImageItem(image);
+    m_scene->addItem(m_imageItem);
     m_imageItem->setZValue(0);
-    m_imageItem->setShapeMode(QGraphicsPixmapItem::BoundingRectShape);
     // Room to pan past the edges.
     const QRectF imageRect(0, 0, image.width(), image.height());
     m_scene->setSceneRect(imageRect.adjusted(-imageRect.width(), -imageRect.height(), imageRect.width(),
@@ -320,18 +364,12 @@ void CanvasView::updateImagePatch(const QImage &patch, const QPoint &topLeft)
 {
     if (!m_imageItem || patch.isNull())
         return;
-    QPixmap pm = m_imageItem->pixmap();
-    {
-        QPainter p(&pm);
-        p.setCompositionMode(QPainter::CompositionMode_Source);
-        p.drawImage(topLeft, patch);
-    }
-    m_imageItem->setPixmap(pm);
+    m_imageItem->replace(patch, topLeft);
 }
 
 QImage CanvasView::shownImage() const
 {
-    return m_imageItem ? m_imageItem->pixmap().toImage() : QImage();
+    return m_imageItem ? m_imageItem->image() : QImage();
 }
 
 void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft)

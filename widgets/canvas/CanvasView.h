@@ -106,7 +106,7 @@ private:
 
     QPointer<Document> m_document;
     QGraphicsScene *m_scene;
-    QGraphicsPixmapItem *m_imageItem = nullptr;
+    class ImageItem *m_imageItem = nullptr;
     QHash<QString, RegionItem *> m_regionItems;
     QHash<QString, QGraphicsPixmapItem *> m_overlays;
     QString m_selectedRegion;
