@@ -4,7 +4,7 @@ add_library(texsketch_app STATIC)
 target_include_directories(texsketch_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texsketch_app PUBLIC texsketch_widgets PRIVATE Qt6::Concurrent)
 target_compile_definitions(texsketch_app PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
-set_target_properties(texsketch_app PROPERTIES AUTOMOC ON AUTORCC ON)
+set_target_properties(texsketch_app PROPERTIES AUTOMOC ON)
 target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow.h
     mainwindow/MainWindow.cpp
@@ -13,8 +13,13 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow_Tools.cpp
     mainwindow/MainWindow_Compute.cpp
     mainwindow/MainWindow_Textures.cpp
-    mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp
-    ${PROJECT_SOURCE_DIR}/resources/texsketch.qrc)
+    mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp)
+# Resources as an object library (qt_add_resources), so that linking the
+# static library into the executables keeps them.
+qt_add_resources(texsketch_app "texsketch_icons"
+    PREFIX "/"
+    BASE ${PROJECT_SOURCE_DIR}/resources
+    FILES ${PROJECT_SOURCE_DIR}/resources/icons/texsketch.svg)
 
 add_executable(texsketch editor/main.cpp)
 target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)

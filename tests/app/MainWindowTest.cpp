@@ -87,6 +87,9 @@ TEST_F(Window, HasTheMenusAndPanels)
     EXPECT_NE(window.findChild<QUndoView *>(QStringLiteral("undoView")), nullptr);
     EXPECT_NE(window.findChild<RegionsPanel *>(), nullptr);
     EXPECT_FALSE(window.saveAction()->isEnabled()); // nothing to save yet
+    // The resources linked in from the static library are there.
+    EXPECT_TRUE(QFile::exists(QStringLiteral(":/icons/texsketch.svg")));
+    EXPECT_TRUE(QFile::exists(QStringLiteral(":/i18n/texsketch_en.qm")));
 }
 
 TEST_F(Window, OpensTheDemoProject)
