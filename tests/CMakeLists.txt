@@ -27,6 +27,7 @@ function(texsketch_add_test name)
         set(main GTest::gtest_main)
     endif()
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} texsketch_warnings GTest::gtest ${main})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}) # "support/..."
     target_compile_definitions(${name} PRIVATE
         TEXSKETCH_TEST_DATA_DIR="${TEXSKETCH_TEST_DATA_DIR}"
         TEXSKETCH_CLI_PATH="$<TARGET_FILE:texsketch-cli>")

@@ -4,6 +4,7 @@
 // fields from closed-form surfaces (no normal solver involved).
 
 #include "geometry/RegionGrid.h"
+#include "support/HandBuiltGrid.h"
 #include "geometry/Subregions.h"
 #include "normals/NormalField.h"
 
@@ -11,37 +12,6 @@
 #include <functional>
 
 namespace ts::test {
-
-/// A w x h grid at (x0, y0) whose inside pixels are those where inside(i, j)
-/// holds, all 4-neighbour links between inside pixels kept, labelled.
-inline RegionGrid makeGrid(int w, int h, const std::function<bool(int, int)> &inside, int x0 = 0, int y0 = 0)
-{
-    RegionGrid g;
-    g.x0 = x0;
-    g.y0 = y0;
-    g.width = w;
-    g.height = h;
-    const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-    g.inside.assign(n, 0);
-    g.linkRight.assign(n, 0);
-    g.linkDown.assign(n, 0);
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-            if (inside(i, j)) {
-                g.inside[static_cast<size_t>(g.index(i, j))] = 1;
-                ++g.pixelCount;
-            }
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            const size_t k = static_cast<size_t>(g.index(i, j));
-            if (!g.inside[k])
-                continue;
-            if (i + 1 < w && g.inside[k + 1]) g.linkRight[k] = 1;
-            if (j + 1 < h && g.inside[k + static_cast<size_t>(w)]) g.linkDown[k] = 1;
-        }
-    labelSubregions(g);
-    return g;
-}
 
 inline RegionGrid makeRect(int w, int h) { return makeGrid(w, h, [](int, int) { return true; }); }
 

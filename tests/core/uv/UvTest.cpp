@@ -78,7 +78,7 @@ TEST(TangentPlaneOffset, RotatesIntoTheImagePlaneKeepingLength)
 
 TEST(Uv, FacingPlaneGivesPixelOffsets)
 {
-    const RegionGrid g = test::makeGrid(30, 20, [](int i, int j) { return (i - 15) * (i - 15) + (j - 10) * (j - 10) < 80; }, 100, 50);
+    const RegionGrid g = test::makeGrid(30, 20, [](int i, int j) { return (i - 15) * (i - 15) + (j - 10) * (j - 10) < 80; }, {}, 100, 50);
     const Pipeline p = run(g, facing(g));
     for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
         const SurfaceCoords c = solve(p, mode, {115.2, 60.9});
@@ -148,7 +148,7 @@ TEST(Uv, CylinderFollowsArcLength)
 TEST(Uv, TiltedPlanePerspectiveDoublesTexelsAtTheFarEdge)
 {
     const int w = 60, h = 60;
-    const RegionGrid g = test::makeGrid(w, h, [](int, int) { return true; }, 20, 30);
+    const RegionGrid g = test::makeGrid(w, h, [](int, int) { return true; }, {}, 20, 30);
     const double a = std::numbers::pi / 4;
     const NormalField f = test::makeField(g, [&](int, int, double *n) {
         n[0] = 0;
