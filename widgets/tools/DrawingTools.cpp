@@ -109,6 +109,32 @@ QString regionName(const Region *r)
 
 } // namespace
 
+namespace {
+
+/// Enter finishes the line, Esc cancels it (with `cancelledMessage`).
+/// Returns whether the key was used.
+template <class Finish>
+bool handlePolylineKey(PolylineInput &input, QKeyEvent *event, ToolEnvironment *env, const QString &cancelledMessage,
+                       Finish finish)
+{
+    switch (input.key(event)) {
+    case PolylineInput::Result::Finished:
+        finish();
+        return true;
+    case PolylineInput::Result::Cancelled:
+        input.reset();
+        env->showMessage(cancelledMessage);
+        return true;
+    case PolylineInput::Result::Updated:
+        return true;
+    case PolylineInput::Result::None:
+        return false;
+    }
+    return false;
+}
+
+} // namespace
+
 double freehandTolerance(double zoom)
 {
     // 0.75 screen pixel, kept within 0.5..1 image pixel at ordinary zooms and
@@ -241,19 +267,8 @@ void SilhouetteTool::mouseDoubleClicked(const ToolMouseEvent &event)
 
 bool SilhouetteTool::keyPressed(QKeyEvent *event)
 {
-    switch (m_input.key(event)) {
-    case PolylineInput::Result::Finished:
-        finish();
-        break;
-    case PolylineInput::Result::Cancelled:
-        m_input.reset();
-        env()->showMessage(tr("Silhouette cancelled."));
-        break;
-    case PolylineInput::Result::Updated:
-        break;
-    case PolylineInput::Result::None:
+    if (!handlePolylineKey(m_input, event, env(), tr("Silhouette cancelled."), [this] { finish(); }))
         return false;
-    }
     updatePreview();
     retranslate();
     return true;
@@ -345,19 +360,8 @@ void PolylineTool::mousePressed(const ToolMouseEvent &event)
 
 bool PolylineTool::forwardKey(QKeyEvent *event, const QString &cancelledMessage)
 {
-    switch (m_input.key(event)) {
-    case PolylineInput::Result::Finished:
-        finish();
-        break;
-    case PolylineInput::Result::Cancelled:
-        m_input.reset();
-        env()->showMessage(cancelledMessage);
-        break;
-    case PolylineInput::Result::Updated:
-        break;
-    case PolylineInput::Result::None:
+    if (!handlePolylineKey(m_input, event, env(), cancelledMessage, [this] { finish(); }))
         return false;
-    }
     updatePreview();
     return true;
 }
