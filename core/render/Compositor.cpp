@@ -44,7 +44,14 @@ bool draws(const RegionLayer &l)
         && l.coverage->alpha.size() >= static_cast<std::size_t>(l.coverage->width) * static_cast<std::size_t>(l.coverage->height);
 }
 
-/// Writes premultiplied linear RGBA `w` to pixel (x, y) of `img` (straight alpha).
+} // namespace
+
+namespace detail {
+
+/// Writes premultiplied linear RGBA `w` to pixel (x, y) of `img` (straight
+/// alpha): the general encoder, every type and channel count. 8-bit RGB(A)
+/// rows go through the specialised row encoders (rowEncoder()), which give
+/// the same bits (tested).
 void encodePixel(const float *w, ImageBuffer &img, int x, int y)
 {
     const int nc = img.channels();
@@ -63,21 +70,12 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
     }
     const bool hasAlpha = nc == 2 || nc == 4;
     const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc);
-    static const Srgb8Encoder &enc8 = srgb8Encoder();
-    if (img.type() == PixelType::UInt8 && nc >= 3) {
-        std::uint8_t *p = img.line(y) + k;
-        p[0] = encodeSrgb8(enc8, v[0]);
-        p[1] = encodeSrgb8(enc8, v[1]);
-        p[2] = encodeSrgb8(enc8, v[2]);
-        if (nc == 4)
-            p[3] = static_cast<std::uint8_t>(v[3] * 255.0f + 0.5f);
-        return;
-    }
+    const Srgb8Encoder &enc8 = srgb8Encoder();
     switch (img.type()) {
     case PixelType::UInt8: {
         std::uint8_t *p = img.line(y) + k;
         for (int c = 0; c < nc; ++c)
-            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint8_t>(v[c] * 255.0f + 0.5f) : encodeSrgb8(enc8, v[c]);
+            p[c] = (hasAlpha && c == nc - 1) ? detail::alphaCode8(v[c]) : encodeSrgb8(enc8, v[c]);
         break;
     }
     case PixelType::UInt16: {
@@ -92,6 +90,10 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
         break;
     }
 }
+
+} // namespace detail
+
+namespace {
 
 /// The pass of `layer` over `rect` (r empty when it draws nothing there).
 LayerPass makePass(const RegionLayer &layer, float opacity, const PixelRect &rect, const SampleOptions &sampling,
@@ -127,8 +129,12 @@ LayerPass makePass(const RegionLayer &layer, float opacity, const PixelRect &rec
 /// stay in the cache) and writes the touched pixels to `out` at offset
 /// (-ox, -oy). `initFrom`: see LayerPass::row.
 void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const ImageBuffer *initFrom, ImageBuffer &out,
-                   int ox, int oy)
+                   int ox, int oy, bool useAvx2)
 {
+    detail::RowEncoder encodeRow = useAvx2 ? detail::rowEncoderAvx2(out.type(), out.channels()) : nullptr;
+    if (!encodeRow)
+        encodeRow = detail::rowEncoderSse2(out.type(), out.channels());
+    const std::size_t bpp = out.bytesPerPixel();
     RowScratch scratch;
     scratch.reserve(static_cast<std::size_t>(r.width));
     std::vector<float> wBuf(4 * static_cast<std::size_t>(r.width));
@@ -146,9 +152,14 @@ void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const 
             }
         if (!any)
             continue;
+        if (encodeRow) {
+            encodeRow(wRow, tRow, r.x, r.x + r.width,
+                      out.line(y - oy) + bpp * static_cast<std::size_t>(r.x - ox));
+            continue;
+        }
         for (int x = r.x; x < r.x + r.width; ++x)
             if (tRow[x])
-                encodePixel(wRow + 4 * static_cast<std::ptrdiff_t>(x), out, x - ox, y - oy);
+                detail::encodePixel(wRow + 4 * static_cast<std::ptrdiff_t>(x), out, x - ox, y - oy);
     }
 }
 
@@ -183,6 +194,11 @@ RowKernel rowKernelSse2(TextureFilter filter, bool fixed16, TextureWrap wrap)
     return rowKernel(filter, fixed16, wrap);
 }
 
+RowEncoder rowEncoderSse2(PixelType type, int channels)
+{
+    return rowEncoder(type, channels);
+}
+
 } // namespace detail
 
 PixelRect layerBounds(const RegionLayer &layer, int imageWidth, int imageHeight)
@@ -215,7 +231,7 @@ void compositeRectInto(const ImageBuffer &base, std::span<const RegionLayer> lay
     for (const RegionLayer &l : layers)
         if (draws(l))
             passes.push_back(makePass(l, std::clamp(l.opacity, 0.0f, 1.0f), r, options.sampling, options.useAvx2));
-    compositeRows(passes, r, &base, out, 0, 0);
+    compositeRows(passes, r, &base, out, 0, 0, options.useAvx2);
 }
 
 } // namespace
@@ -251,7 +267,7 @@ RenderedLayer renderRegionLayer(const RegionLayer &layer, int imageWidth, int im
     result.y0 = r.y;
     result.rgba = ImageBuffer(r.width, r.height, 4, type);
     const LayerPass pass = makePass(layer, 1.0f, r, options.sampling, options.useAvx2);
-    compositeRows(std::span(&pass, 1), r, nullptr, result.rgba, r.x, r.y);
+    compositeRows(std::span(&pass, 1), r, nullptr, result.rgba, r.x, r.y, options.useAvx2);
     return result;
 }
 

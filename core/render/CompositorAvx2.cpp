@@ -20,4 +20,16 @@ RowKernel rowKernelAvx2(TextureFilter filter, bool fixed16, TextureWrap wrap)
 #endif
 }
 
+RowEncoder rowEncoderAvx2(PixelType type, int channels)
+{
+#if defined(__AVX2__) && defined(__FMA__)
+    static const bool supported = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return supported ? rowEncoder(type, channels) : nullptr;
+#else
+    (void)type;
+    (void)channels;
+    return nullptr;
+#endif
+}
+
 } // namespace ts::detail

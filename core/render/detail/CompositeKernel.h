@@ -8,6 +8,7 @@
 // picks the AVX2 build at run time when the CPU has it.
 
 #include "image/ImageBuffer.h"
+#include "render/Compositor.h"
 #include "render/Lighting.h"
 #include "render/MipTexture.h"
 #include "render/RegionInputs.h"
@@ -17,10 +18,6 @@
 
 #include <cstdint>
 #include <vector>
-
-namespace ts {
-struct RegionLayer;
-}
 
 namespace ts::detail {
 
@@ -32,6 +29,11 @@ struct RowScratch;
 /// null (transparent start).
 using RowKernel = void (*)(const LayerPass &, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
                            RowScratch &scratch);
+
+/// Encodes the touched pixels (tRow[x] != 0) of working row wRow (indexed by
+/// image x, premultiplied linear RGBA) over [x0, x1) into an output row;
+/// `out` is the output pixel of x0. Untouched pixels are left as they are.
+using RowEncoder = void (*)(const float *wRow, const std::uint8_t *tRow, int x0, int x1, std::uint8_t *out);
 
 /// Per-row scratch of a row kernel: the drawn pixels of one row, gathered in
 /// a first pass so the texel loads of the second run back to back (the CPU
@@ -73,5 +75,18 @@ RowKernel rowKernelSse2(TextureFilter filter, bool fixed16, TextureWrap wrap);
 /// The same from the AVX2 + FMA build; null when the CPU lacks AVX2 or FMA,
 /// or the build has no such kernels.
 RowKernel rowKernelAvx2(TextureFilter filter, bool fixed16, TextureWrap wrap);
+
+/// The general encoder: premultiplied linear RGBA `w` to pixel (x, y) of
+/// `img`, any type and channel count (straight alpha; grey is the Rec. 709
+/// luminance; integer types sRGB-encoded, float linear).
+void encodePixel(const float *w, ImageBuffer &img, int x, int y);
+
+/// The row encoder specialised for 8-bit RGB and RGBA output (the same bits
+/// as the general per-pixel encoder), plain x86-64 build; null for other
+/// types and channel counts.
+RowEncoder rowEncoderSse2(PixelType type, int channels);
+/// The same from the AVX2 + FMA build (8 pixels at a time); null when the
+/// CPU lacks AVX2 or FMA, or for other types and channel counts.
+RowEncoder rowEncoderAvx2(PixelType type, int channels);
 
 } // namespace ts::detail

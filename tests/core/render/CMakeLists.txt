@@ -1,6 +1,7 @@
 texsketch_add_test(texsketch_render_tests
     SOURCES
         ColorSpaceTest.cpp
+        CompositeKernelTest.cpp
         CompositorTest.cpp
         LightingTest.cpp
         MipTextureTest.cpp
