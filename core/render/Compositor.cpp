@@ -177,6 +177,7 @@ namespace detail {
 
 void RowScratch::reserve(std::size_t n)
 {
+    n += 8;   // a last group of 8 padded
     if (x.size() >= n)
         return;
     x.resize(n);

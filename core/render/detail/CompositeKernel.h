@@ -36,17 +36,20 @@ using RowKernel = void (*)(const LayerPass &, int y, float *wRow, std::uint8_t *
 using RowEncoder = void (*)(const float *wRow, const std::uint8_t *tRow, int x0, int x1, std::uint8_t *out);
 
 /// Per-row scratch of a row kernel: the drawn pixels of one row, gathered in
-/// a first pass so the texel loads of the second run back to back (the CPU
-/// overlaps their cache misses) and the blend of the third is branch-free.
+/// a first pass so the texel loads that follow run back to back (the CPU
+/// overlaps their cache misses) with their addresses known ahead.
 struct RowScratch {
     std::vector<int> x;              ///< image x of each drawn pixel
     std::vector<float> s, t;         ///< texture point, wrapped into one period
     std::vector<float> footprint;    ///< trilinear: lod; anisotropic: 4 Jacobian entries
-    std::vector<const void *> prefetch;   ///< first texel row of the pixel's finer level
+    /// First texel row of the pixel's finer level (the kernels without the
+    /// AVX2 tap code, which prefetch from their own taps).
+    std::vector<const void *> prefetch;
     std::vector<float> k;            ///< coverage * opacity
     std::vector<float> gain;
-    std::vector<float> col;          ///< 4 floats a pixel: the sampled texel
-    /// Room for n pixels (called by the caller of the kernel, not by it).
+    std::vector<float> col;          ///< 4 floats a pixel: the sampled texel (kernels that blend in a third pass)
+    /// Room for n pixels and the padding of a last group of 8 (called by
+    /// the caller of the kernel, not by it).
     void reserve(std::size_t n);
 };
 

@@ -179,10 +179,273 @@ TS_ALWAYS_INLINE const void *texelAddress(const MipTexture::Level &L, float u, f
         return L.rgba.data() + k;
 }
 
+/// The base image's row y, for decoding the pixels a kernel first touches:
+/// 8-bit RGB(A) inline, other types through decodePixel().
+struct BaseRow {
+    const ImageBuffer *img = nullptr;   ///< null: transparent start
+    const std::uint8_t *line = nullptr;
+    int channels = 0;
+    bool rgb8 = false;                   ///< UInt8 with 3 or 4 channels
+    int y = 0;
+
+    BaseRow(const ImageBuffer *base, int row) : img(base), y(row)
+    {
+        if (!base)
+            return;
+        line = base->line(row);
+        channels = base->channels();
+        rgb8 = base->type() == PixelType::UInt8 && channels >= 3;
+    }
+    /// Pixel x as premultiplied linear RGBA (the same values as decodePixel()).
+    TS_ALWAYS_INLINE Vec4 decode(int x, const float *lut8) const
+    {
+        float o[4];
+        if (rgb8) {
+            const std::uint8_t *p = line + static_cast<std::size_t>(x) * static_cast<std::size_t>(channels);
+            const float a = channels == 4 ? p[3] * (1.0f / 255.0f) : 1.0f;
+            o[0] = lut8[p[0]] * a;
+            o[1] = lut8[p[1]] * a;
+            o[2] = lut8[p[2]] * a;
+            o[3] = a;
+        } else {
+            decodePixel(*img, x, y, o);
+        }
+        return Vec4::load(o);
+    }
+};
+
+/// Porter-Duff over of texel `t` (premultiplied) at weight k = coverage *
+/// opacity and shading gain g onto working pixel w, which is first set from
+/// the base (or transparent) when the row's layers have not touched it yet.
+/// Every kernel path blends through here, so the result depends only on the
+/// texel and the pixel's k and g.
+TS_ALWAYS_INLINE void blendPixel(Vec4 t, float k, float g, float *w, std::uint8_t &touched, const BaseRow &base,
+                                 int x, const float *lut8)
+{
+    const float kg = k * g;
+#if defined(__SSE2__)
+    const Vec4 src = t * Vec4(_mm_setr_ps(kg, kg, kg, k));   // lane 3: alpha = k * t.a
+    const float alpha = _mm_cvtss_f32(_mm_shuffle_ps(src.v, src.v, _MM_SHUFFLE(3, 3, 3, 3)));
+#else
+    const float m[4] = {kg, kg, kg, k};
+    const Vec4 src = t * Vec4::load(m);
+    const float alpha = src.v[3];
+#endif
+    const float keep = 1.0f - alpha;
+    if (!touched) {
+        touched = 1;
+        // An opaque texel hides what is under it: no need to decode the base.
+        if (!base.img || keep == 0.0f) {
+            src.store(w);
+            return;
+        }
+        madd(base.decode(x, lut8), Vec4(keep), src).store(w);
+        return;
+    }
+    madd(Vec4::load(w), Vec4(keep), src).store(w);
+}
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+/// wrapCoordinate() on 8 lanes, the same arithmetic.
+template <TextureWrap W>
+TS_ALWAYS_INLINE __m256 wrap8(__m256 s, __m256 period)
+{
+    if constexpr (W == TextureWrap::Clamp) {
+        (void)period;
+        return s;
+    } else {
+        const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_GE_OQ),
+                                            _mm256_cmp_ps(s, period, _CMP_LT_OQ));
+        if (_mm256_movemask_ps(inside) == 0xff)
+            return s;
+        const __m256 w = _mm256_fnmadd_ps(period, _mm256_floor_ps(_mm256_div_ps(s, period)), s);
+        const __m256 w0 = _mm256_and_ps(w, _mm256_cmp_ps(w, period, _CMP_LT_OQ));   // w < period ? w : 0
+        return _mm256_blendv_ps(w0, s, inside);
+    }
+}
+
+/// Entry idx (0..15) of a 16-float table, 8 lanes.
+TS_ALWAYS_INLINE __m256 lookup16(const float *table, __m256i idx)
+{
+    const __m256 lo = _mm256_permutevar8x32_ps(_mm256_loadu_ps(table), idx);
+    const __m256 hi = _mm256_permutevar8x32_ps(_mm256_loadu_ps(table + 8), idx);
+    return _mm256_blendv_ps(lo, hi, _mm256_castsi256_ps(_mm256_slli_epi32(idx, 28)));
+}
+TS_ALWAYS_INLINE __m256i lookup16(const std::int32_t *table, __m256i idx)
+{
+    return _mm256_castps_si256(lookup16(reinterpret_cast<const float *>(table), idx));
+}
+
+/// The 16-bit levels of a texture as the tap code reads them (at most 16).
+struct LevelTable {
+    float scaleS[16], scaleT[16];
+    std::int32_t width[16], maxX[16], maxY[16];   ///< maxX = width - 2: the last x of a 2 x 2 block
+    const std::uint16_t *texels[16];
+    int last = 0;
+    bool usable = false;                          ///< <= 16 levels, offsets fit in 32 bits
+
+    explicit LevelTable(const MipTexture &tex)
+    {
+        const int n = tex.levelCount();
+        if (n > 16 || n < 1)
+            return;
+        last = n - 1;
+        for (int k = 0; k < 16; ++k) {
+            const MipTexture::Level &L = tex.level(std::min(k, last));
+            scaleS[k] = L.scaleS;
+            scaleT[k] = L.scaleT;
+            width[k] = L.width;
+            maxX[k] = L.width - 2;
+            maxY[k] = L.height - 2;
+            texels[k] = L.rgba16.data();
+        }
+        const MipTexture::Level &L0 = tex.level(0);
+        usable = 4.0 * L0.width * (L0.height + 1.0) < 2147483647.0;
+    }
+};
+
+/// Bilinear (or trilinear) taps of 8 scratch pixels, computed together. A
+/// lane is "fast" when its 2 x 2 texel blocks lie inside their levels (no
+/// wrapping), "dual" when it blends two levels.
+struct alignas(32) TapGroup {
+    std::int32_t offA[8], offB[8];   ///< u16 offset of the block's top-left texel in level A / B
+    std::int32_t levA[8], levB[8];
+    float fxA[8], fyA[8], fxB[8], fyB[8], f[8];
+    int fast = 0, dual = 0;          ///< lane bit masks
+};
+
+/// Floor, fraction and block-in-level test of one axis: x = u - 1/2.
+TS_ALWAYS_INLINE __m256i axisTaps(__m256 x, __m256i maxI, __m256 &frac, __m256i &inRange)
+{
+    const __m256 fl = _mm256_floor_ps(x);
+    const __m256i i = _mm256_cvttps_epi32(fl);
+    frac = _mm256_sub_ps(x, fl);
+    inRange = _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i), _mm256_cmpgt_epi32(i, maxI)),
+                                  _mm256_set1_epi32(-1));
+    return i;
+}
+
+/// Taps of scratch pixels [i0, i0 + 8): level 0 (F == Bilinear) or the
+/// trilinear pair of levels from S.footprint (the rule of trilinear()).
+template <TextureFilter F>
+TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const LevelTable &T, TapGroup &g)
+{
+    const __m256 s = _mm256_loadu_ps(&S.s[i0]), t = _mm256_loadu_ps(&S.t[i0]);
+    const __m256 half = _mm256_set1_ps(0.5f);
+    __m256i levA, levB;
+    __m256 uA, vA, uB, vB, f;
+    __m256i dual;
+    if constexpr (F == TextureFilter::Bilinear) {
+        levA = levB = _mm256_setzero_si256();
+        uA = uB = _mm256_sub_ps(s, half);
+        vA = vB = _mm256_sub_ps(t, half);
+        f = _mm256_setzero_ps();
+        dual = _mm256_setzero_si256();
+    } else {
+        const __m256 lod = _mm256_loadu_ps(&S.footprint[i0]);
+        const __m256 lastF = _mm256_set1_ps(static_cast<float>(T.last));
+        const __m256i pos = _mm256_castps_si256(_mm256_cmp_ps(lod, _mm256_setzero_ps(), _CMP_GT_OQ));
+        const __m256i k = _mm256_cvttps_epi32(_mm256_min_ps(lod, lastF));   // lod > last: k = last
+        const __m256i lastI = _mm256_set1_epi32(T.last);
+        levA = _mm256_and_si256(pos, k);
+        const __m256i two = _mm256_and_si256(pos, _mm256_cmpgt_epi32(lastI, k));
+        const __m256 fr = _mm256_sub_ps(lod, _mm256_cvtepi32_ps(k));
+        dual = _mm256_and_si256(two, _mm256_castps_si256(_mm256_cmp_ps(fr, _mm256_set1_ps(1.0f / 256.0f), _CMP_GE_OQ)));
+        f = _mm256_and_ps(fr, _mm256_castsi256_ps(dual));
+        levB = _mm256_sub_epi32(levA, dual);   // dual lanes: k + 1
+        const __m256 sA = lookup16(T.scaleS, levA), tA = lookup16(T.scaleT, levA);
+        const __m256 sB = lookup16(T.scaleS, levB), tB = lookup16(T.scaleT, levB);
+        uA = _mm256_fmsub_ps(s, sA, half);
+        vA = _mm256_fmsub_ps(t, tA, half);
+        uB = _mm256_fmsub_ps(s, sB, half);
+        vB = _mm256_fmsub_ps(t, tB, half);
+    }
+    __m256 fxA, fyA;
+    __m256i inXA, inYA;
+    const __m256i ixA = axisTaps(uA, lookup16(T.maxX, levA), fxA, inXA);
+    const __m256i iyA = axisTaps(vA, lookup16(T.maxY, levA), fyA, inYA);
+    const __m256i widthA = lookup16(T.width, levA);
+    const __m256i offA = _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iyA, widthA), ixA), 2);
+    __m256i fast = _mm256_and_si256(inXA, inYA);
+    _mm256_store_si256(reinterpret_cast<__m256i *>(g.offA), offA);
+    _mm256_store_si256(reinterpret_cast<__m256i *>(g.levA), levA);
+    _mm256_store_ps(g.fxA, fxA);
+    _mm256_store_ps(g.fyA, fyA);
+    if constexpr (F != TextureFilter::Bilinear) {
+        __m256 fxB, fyB;
+        __m256i inXB, inYB;
+        const __m256i ixB = axisTaps(uB, lookup16(T.maxX, levB), fxB, inXB);
+        const __m256i iyB = axisTaps(vB, lookup16(T.maxY, levB), fyB, inYB);
+        const __m256i offB = _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iyB, lookup16(T.width, levB)), ixB), 2);
+        // A dual lane also needs level B's block inside.
+        fast = _mm256_and_si256(fast, _mm256_or_si256(_mm256_andnot_si256(dual, _mm256_set1_epi32(-1)),
+                                                      _mm256_and_si256(inXB, inYB)));
+        _mm256_store_si256(reinterpret_cast<__m256i *>(g.offB), offB);
+        _mm256_store_si256(reinterpret_cast<__m256i *>(g.levB), levB);
+        _mm256_store_ps(g.fxB, fxB);
+        _mm256_store_ps(g.fyB, fyB);
+        _mm256_store_ps(g.f, f);
+        g.dual = _mm256_movemask_ps(_mm256_castsi256_ps(dual));
+    } else {
+        (void)uB;
+        (void)vB;
+        (void)levB;
+        (void)f;
+        g.dual = 0;
+    }
+    g.fast = _mm256_movemask_ps(_mm256_castsi256_ps(fast));
+}
+
+/// Two neighbouring 16-bit texels widened to floats: [left | right].
+TS_ALWAYS_INLINE __m256 texelPair(const std::uint16_t *p)
+{
+    return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p))));
+}
+
+/// The lookup of lane i of a group whose blocks lie inside their levels.
+TS_ALWAYS_INLINE Vec4 fastLookup(const TapGroup &g, int i, const LevelTable &T)
+{
+    const std::uint16_t *a = T.texels[g.levA[i]] + g.offA[i];
+    const std::size_t rowA = 4 * static_cast<std::size_t>(T.width[g.levA[i]]);
+    const __m256 topA = texelPair(a), botA = texelPair(a + rowA);
+    const __m256 colA = _mm256_fmadd_ps(_mm256_sub_ps(botA, topA), _mm256_broadcast_ss(&g.fyA[i]), topA);   // [left | right]
+    if (!((g.dual >> i) & 1)) {
+        const __m128 l = _mm256_castps256_ps128(colA), r = _mm256_extractf128_ps(colA, 1);
+        return Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(r, l), _mm_broadcast_ss(&g.fxA[i]), l), _mm_set1_ps(1.0f / 65535.0f)));
+    }
+    const std::uint16_t *b = T.texels[g.levB[i]] + g.offB[i];
+    const std::size_t rowB = 4 * static_cast<std::size_t>(T.width[g.levB[i]]);
+    const __m256 topB = texelPair(b), botB = texelPair(b + rowB);
+    const __m256 colB = _mm256_fmadd_ps(_mm256_sub_ps(botB, topB), _mm256_broadcast_ss(&g.fyB[i]), topB);
+    const __m256 left = _mm256_permute2f128_ps(colA, colB, 0x20), right = _mm256_permute2f128_ps(colA, colB, 0x31);
+    const __m256 fx = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(&g.fxA[i])), _mm_broadcast_ss(&g.fxB[i]), 1);
+    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left);   // [level A | level B]
+    const __m128 va = _mm256_castps256_ps128(h), vb = _mm256_extractf128_ps(h, 1);
+    return Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(vb, va), _mm_broadcast_ss(&g.f[i]), va), _mm_set1_ps(1.0f / 65535.0f)));
+}
+
+/// Prefetches the texel rows the fast lanes of a group will read.
+TS_ALWAYS_INLINE void prefetchGroup(const TapGroup &g, int lanes, const LevelTable &T)
+{
+    for (int i = 0; i < lanes; ++i) {
+        const std::uint16_t *a = T.texels[g.levA[i]] + g.offA[i];
+        __builtin_prefetch(a);
+        __builtin_prefetch(a + 4 * static_cast<std::size_t>(T.width[g.levA[i]]));
+        if ((g.dual >> i) & 1) {
+            const std::uint16_t *b = T.texels[g.levB[i]] + g.offB[i];
+            __builtin_prefetch(b);
+            __builtin_prefetch(b + 4 * static_cast<std::size_t>(T.width[g.levB[i]]));
+        }
+    }
+}
+
+#endif // AVX2 + FMA
+
 /// The row kernel with the filter, the texel storage (16-bit fixed point or
 /// float) and the wrap mode fixed at compile time, so the inner loops have no
-/// branch on any of them. Three passes over the row: gather the drawn pixels'
-/// texture points and footprints, sample, blend.
+/// branch on any of them. Two or three passes over the row: gather the drawn
+/// pixels' texture points and footprints, then sample and blend.
 template <TextureFilter F, bool F16, TextureWrap W>
 void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, const ImageBuffer *initFrom,
                   RowScratch &S)
@@ -198,6 +461,12 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     constexpr bool needsFootprint = F == TextureFilter::Trilinear || F == TextureFilter::Anisotropic;
     const int texW = tex.width(), texH = tex.height();
     const int lastLevel = tex.levelCount() - 1;
+#if defined(__AVX2__) && defined(__FMA__)
+    // 16-bit texels, bilinear or trilinear: taps 8 pixels at a time (computeTaps).
+    constexpr bool kTaps = F16 && (F == TextureFilter::Bilinear || F == TextureFilter::Trilinear);
+#else
+    constexpr bool kTaps = false;
+#endif
 
     const float *covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
     const int uj = y - uv.y0;
@@ -224,12 +493,13 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     const int ux0 = stRow ? uv.x0 : 0, ux1 = stRow ? uv.x0 + uv.width : 0;
     const int xEnd = P.r.x + P.r.width;
 
-    // Pass 1: the drawn pixels, their texture points and footprints.
+    // Pass 1: the drawn pixels, their texture points and footprints. The
+    // vector form below (8 pixels with their own uv) computes the same bits.
     int n = 0;
-    for (int x = P.r.x; x < xEnd; ++x) {
+    auto gatherOne = [&](int x) __attribute__((always_inline)) {
         const float cv = covRow[x];
         if (!(cv > 0.0f))
-            continue;
+            return;
         float st[2], jac[4] = {0, 0, 0, 0};
         const int ui = x - uv.x0;
         const float *p = (x >= ux0 && x < ux1) ? stRow + 2 * ui : nullptr;
@@ -255,12 +525,12 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
                     jacobianFromRows(stUp, stRow, stDown, ui, uv.width, st[0], st[1], jac);
             }
         } else if (!fetchUv(uv, x, y, st, jac)) {
-            continue;
+            return;
         }
-        const float s2 = a * st[0] + b * st[1] + e;
-        const float t2 = c * st[0] + d * st[1] + f;
+        const float s2 = madd(a, st[0], madd(b, st[1], e));
+        const float t2 = madd(c, st[0], madd(d, st[1], f));
         if (!std::isfinite(s2) || !std::isfinite(t2))
-            continue;
+            return;
         const float ws = detail::wrapCoordinate(s2, texW, W), wt = detail::wrapCoordinate(t2, texH, W);
         S.x[static_cast<std::size_t>(n)] = x;
         S.s[static_cast<std::size_t>(n)] = ws;
@@ -285,14 +555,140 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
                                  c * jac[2] + d * jac[3]};
             std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
         }
-        const MipTexture::Level &L = tex.level(level);
-        S.prefetch[static_cast<std::size_t>(n)] = texelAddress<F16>(L, ws * L.scaleS, wt * L.scaleT);
+        if constexpr (!kTaps) {
+            const MipTexture::Level &L = tex.level(level);
+            S.prefetch[static_cast<std::size_t>(n)] = texelAddress<F16>(L, ws * L.scaleS, wt * L.scaleT);
+        } else {
+            (void)level;
+        }
         S.k[static_cast<std::size_t>(n)] = std::min(cv, 1.0f) * P.opacity;
-        S.gain[static_cast<std::size_t>(n)] = (lightRow && x >= lx0 && x < lx1) ? flat + shading * lightRow[x] : 1.0f;
+        S.gain[static_cast<std::size_t>(n)] = (lightRow && x >= lx0 && x < lx1) ? madd(shading, lightRow[x], flat) : 1.0f;
         ++n;
+    };
+    int x = P.r.x;
+#if defined(__AVX2__) && defined(__FMA__)
+    if constexpr (kTaps) {
+        if (stRow && (F == TextureFilter::Bilinear || (lodRow && P.similarity))) {
+            const __m256 A = _mm256_set1_ps(a), B = _mm256_set1_ps(b), C = _mm256_set1_ps(c), D = _mm256_set1_ps(d);
+            const __m256 E = _mm256_set1_ps(e), Fo = _mm256_set1_ps(f);
+            const __m256 periodS = _mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * texW : texW));
+            const __m256 periodT = _mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * texH : texH));
+            const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+            const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+            const __m256 inf = _mm256_set1_ps(INFINITY);
+            const __m256 opacity = _mm256_set1_ps(P.opacity);
+            const __m256 shadingV = _mm256_set1_ps(shading), flatV = _mm256_set1_ps(flat);
+            const __m256 biasV = _mm256_set1_ps(sampling.lodBias), logScaleV = _mm256_set1_ps(P.logScale);
+            const __m256 noFootprint = _mm256_set1_ps(kNoFootprint);
+            // Eight pixels at once; false (nothing stored) when one of them is
+            // not the common case, which the scalar code then does pixel by pixel.
+            auto gather8 = [&](int x8) __attribute__((always_inline)) -> bool {
+                const __m256 cv = _mm256_loadu_ps(covRow + x8);
+                const float *p = stRow + 2 * (x8 - uv.x0);
+                const __m256 q0 = _mm256_loadu_ps(p), q1 = _mm256_loadu_ps(p + 8);
+                const __m256 s = _mm256_castpd_ps(_mm256_permute4x64_pd(
+                    _mm256_castps_pd(_mm256_shuffle_ps(q0, q1, _MM_SHUFFLE(2, 0, 2, 0))), _MM_SHUFFLE(3, 1, 2, 0)));
+                const __m256 t = _mm256_castpd_ps(_mm256_permute4x64_pd(
+                    _mm256_castps_pd(_mm256_shuffle_ps(q0, q1, _MM_SHUFFLE(3, 1, 3, 1))), _MM_SHUFFLE(3, 1, 2, 0)));
+                const __m256 ok = _mm256_and_ps(_mm256_cmp_ps(cv, zero, _CMP_GT_OQ), _mm256_cmp_ps(s, t, _CMP_ORD_Q));
+                if (_mm256_movemask_ps(ok) != 0xff)
+                    return false;
+                const __m256 s2 = _mm256_fmadd_ps(A, s, _mm256_fmadd_ps(B, t, E));
+                const __m256 t2 = _mm256_fmadd_ps(C, s, _mm256_fmadd_ps(D, t, Fo));
+                const __m256 finite = _mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(s2, absMask), inf, _CMP_LT_OQ),
+                                                    _mm256_cmp_ps(_mm256_and_ps(t2, absMask), inf, _CMP_LT_OQ));
+                if (_mm256_movemask_ps(finite) != 0xff)
+                    return false;
+                __m256 gain = one;
+                if (lightRow && x8 + 8 > lx0 && x8 < lx1) {
+                    if (x8 < lx0 || x8 + 8 > lx1)
+                        return false;   // the lighting map ends inside the group
+                    gain = _mm256_fmadd_ps(shadingV, _mm256_loadu_ps(lightRow + x8), flatV);
+                }
+                const std::size_t q = static_cast<std::size_t>(n);
+                _mm256_storeu_si256(reinterpret_cast<__m256i *>(&S.x[q]),
+                                    _mm256_add_epi32(_mm256_set1_epi32(x8), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+                _mm256_storeu_ps(&S.s[q], wrap8<W>(s2, periodS));
+                _mm256_storeu_ps(&S.t[q], wrap8<W>(t2, periodT));
+                _mm256_storeu_ps(&S.k[q], _mm256_mul_ps(_mm256_min_ps(cv, one), opacity));
+                _mm256_storeu_ps(&S.gain[q], gain);
+                if constexpr (F == TextureFilter::Trilinear) {
+                    const __m256 lod0 = _mm256_loadu_ps(lodRow + (x8 - uv.x0));
+                    const __m256 lod = _mm256_add_ps(_mm256_add_ps(lod0, logScaleV), biasV);
+                    _mm256_storeu_ps(&S.footprint[q], _mm256_blendv_ps(lod, biasV, _mm256_cmp_ps(lod0, noFootprint, _CMP_EQ_OQ)));
+                }
+                n += 8;
+                return true;
+            };
+            const int vx0 = std::max(P.r.x, ux0), vx1 = std::min(xEnd, ux1);
+            for (; x < vx0; ++x)
+                gatherOne(x);
+            for (; x + 8 <= vx1; x += 8)
+                if (!gather8(x))
+                    for (int i = 0; i < 8; ++i)
+                        gatherOne(x + i);
+        }
     }
+#endif
+    for (; x < xEnd; ++x)
+        gatherOne(x);
     if (n == 0)
         return;
+
+    const BaseRow base(initFrom, y);
+    const float *lut8 = srgb8ToLinearTable();
+
+#if defined(__AVX2__) && defined(__FMA__)
+    if constexpr (kTaps) {
+        const LevelTable T(tex);
+        if (T.usable) {
+            // Pass 2: taps 8 pixels at a time, the next group's texels
+            // prefetched while this group is sampled and blended.
+            for (int i = n; i < ((n + 7) & ~7); ++i) {   // padding lanes: harmless taps, not blended
+                S.s[static_cast<std::size_t>(i)] = S.t[static_cast<std::size_t>(i)] = 0.0f;
+                if constexpr (F == TextureFilter::Trilinear)
+                    S.footprint[static_cast<std::size_t>(i)] = 0.0f;
+            }
+            TapGroup groups[2];
+            computeTaps<F>(S, 0, T, groups[0]);
+            for (int g0 = 0, cur = 0; g0 < n; g0 += 8, cur ^= 1) {
+                const TapGroup &g = groups[cur];
+                if (g0 + 8 < n) {
+                    computeTaps<F>(S, static_cast<std::size_t>(g0 + 8), T, groups[cur ^ 1]);
+                    prefetchGroup(groups[cur ^ 1], std::min(8, n - g0 - 8), T);
+                }
+                const int lanes = std::min(8, n - g0);
+                for (int i = 0; i < lanes; ++i) {
+                    const std::size_t q = static_cast<std::size_t>(g0 + i);
+                    Vec4 col;
+                    if ((g.fast >> i) & 1) {
+                        col = fastLookup(g, i, T);
+                    } else if constexpr (F == TextureFilter::Bilinear) {
+                        col = detail::bilinear<F16>(tex.level(0), S.s[q], S.t[q], W);
+                    } else {
+                        col = detail::trilinear<F16>(tex, S.s[q], S.t[q], S.footprint[q], W);
+                    }
+                    const int px = S.x[q];
+                    blendPixel(col, S.k[q], S.gain[q], wRow + 4 * static_cast<std::ptrdiff_t>(px), tRow[px], base, px, lut8);
+                }
+            }
+            return;
+        }
+        // Too many levels for the tap code: the general lookups below (their
+        // prefetch addresses were not gathered).
+        for (int i = 0; i < n; ++i) {
+            const std::size_t q = static_cast<std::size_t>(i);
+            Vec4 col;
+            if constexpr (F == TextureFilter::Bilinear)
+                col = detail::bilinear<F16>(tex.level(0), S.s[q], S.t[q], W);
+            else
+                col = detail::trilinear<F16>(tex, S.s[q], S.t[q], S.footprint[q], W);
+            const int px = S.x[q];
+            blendPixel(col, S.k[q], S.gain[q], wRow + 4 * static_cast<std::ptrdiff_t>(px), tRow[px], base, px, lut8);
+        }
+        return;
+    }
+#endif
 
     // Pass 2: the texel lookups, a few pixels' texels prefetched ahead.
     constexpr int kAhead = 8;
@@ -323,30 +719,9 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     // Pass 3: blend over what is under (Porter-Duff over, premultiplied).
     for (int i = 0; i < n; ++i) {
         const std::size_t q = static_cast<std::size_t>(i);
-        const int x = S.x[q];
-        const float *t = &S.col[4 * q];
-        const float k = S.k[q];
-        const float alpha = k * t[3];
-        const float keep = 1.0f - alpha;
-        const float kg = k * S.gain[q];
-        float *w = wRow + 4 * static_cast<std::ptrdiff_t>(x);
-        if (!tRow[x]) {
-            tRow[x] = 1;
-            // An opaque texel hides what is under it: no need to decode the base.
-            if (initFrom && keep != 0.0f) {
-                decodePixel(*initFrom, x, y, w);
-            } else {
-                w[0] = kg * t[0];
-                w[1] = kg * t[1];
-                w[2] = kg * t[2];
-                w[3] = alpha;
-                continue;
-            }
-        }
-        w[0] = w[0] * keep + kg * t[0];
-        w[1] = w[1] * keep + kg * t[1];
-        w[2] = w[2] * keep + kg * t[2];
-        w[3] = w[3] * keep + alpha;
+        const int px = S.x[q];
+        blendPixel(Vec4::load(&S.col[4 * q]), S.k[q], S.gain[q], wRow + 4 * static_cast<std::ptrdiff_t>(px), tRow[px],
+                   base, px, lut8);
     }
 }
 

@@ -62,6 +62,38 @@ struct Vec4 {
 
 inline Vec4 lerp(Vec4 a, Vec4 b, float t) { return a + (b - a) * t; }
 
+/// a * b + c: one rounding (a fused multiply-add) in the AVX2 + FMA build, two
+/// in the plain one. Written out where the compositor's vector and scalar
+/// code must give the same bits (the compiler may or may not fuse a * b + c).
+TS_ALWAYS_INLINE float madd(float a, float b, float c)
+{
+#if defined(__FMA__)
+    return __builtin_fmaf(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
+
+/// c - a * b, fused like madd().
+TS_ALWAYS_INLINE float nmadd(float a, float b, float c)
+{
+#if defined(__FMA__)
+    return __builtin_fmaf(-a, b, c);
+#else
+    return c - a * b;
+#endif
+}
+
+/// a * b + c on four lanes, fused like madd().
+TS_ALWAYS_INLINE Vec4 madd(Vec4 a, Vec4 b, Vec4 c)
+{
+#if defined(__FMA__)
+    return Vec4(_mm_fmadd_ps(a.v, b.v, c.v));
+#else
+    return a * b + c;
+#endif
+}
+
 inline int floorToInt(float x)
 {
     const int i = static_cast<int>(x);
@@ -300,7 +332,7 @@ TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
     const float period = static_cast<float>(wrap == TextureWrap::Repeat ? n : 2 * n);
     if (s >= 0.0f && s < period)
         return s;
-    const float w = s - period * std::floor(s / period);
+    const float w = nmadd(period, std::floor(s / period), s);   // the compositor's wrap8 does the same
     return w < period ? w : 0.0f;
 }
 

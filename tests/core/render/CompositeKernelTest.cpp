@@ -1,16 +1,19 @@
-// The compositor's row encoders (render/detail/CompositeKernel.h): the
-// specialised code paths give the same bits as the general ones.
+// The compositor's row kernels and row encoders (render/detail/CompositeKernel.h):
+// the specialised code paths give the same bits as the general ones.
 
 #include "render/detail/CompositeKernel.h"
 
 #include "RenderTestSupport.h"
 #include "render/ColorSpace.h"
+#include "render/Compositor.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <random>
+#include <string>
 
 namespace ts {
 namespace {
@@ -97,6 +100,101 @@ TEST(CompositeKernel, RowEncodersGiveTheGeneralEncodersBits)
     EXPECT_EQ(detail::rowEncoderSse2(PixelType::Float32, 4), nullptr);
     EXPECT_EQ(detail::rowEncoderSse2(PixelType::UInt8, 1), nullptr);
     EXPECT_EQ(detail::rowEncoderAvx2(PixelType::UInt8, 2), nullptr);
+}
+
+/// "" when a and b are equal, else where they first differ.
+std::string firstDifference(const ImageBuffer &a, const ImageBuffer &b)
+{
+    if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels() || a.type() != b.type())
+        return "different formats";
+    const std::size_t bpp = a.bytesPerPixel();
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            if (std::memcmp(a.line(y) + bpp * x, b.line(y) + bpp * x, bpp) != 0)
+                return "pixel " + std::to_string(x) + ", " + std::to_string(y);
+    return "";
+}
+
+/// compositeRect() over `base` cut into rectangles `w` x `h` pixels.
+ImageBuffer compositeInPieces(const ImageBuffer &base, std::span<const RegionLayer> layers, int w, int h,
+                              const CompositeOptions &o)
+{
+    ImageBuffer out = base;
+    for (int y = 0; y < base.height(); y += h)
+        for (int x = 0; x < base.width(); x += w)
+            compositeRect(base, layers, {x, y, w, h}, out, o);
+    return out;
+}
+
+TEST(CompositeKernel, ResultDoesNotDependOnHowTheImageIsCut)
+{
+    // The AVX2 kernels gather and sample 8 pixels at a time where they can and
+    // fall back to the per-pixel code elsewhere (a group off the uv map or
+    // the lighting map, the edge ring, blocks across a texture's edge). Cutting
+    // the image differently moves the groups: every pixel must keep its bits.
+    // An 8-bit base (the row encoders) and a float one, where every bit of
+    // the texture point and the blend shows in the output.
+    const ImageBuffer base8 = test::randomImage(150, 70, 3, PixelType::UInt8, 51u);
+    const ImageBuffer baseF = test::randomImage(150, 70, 3, PixelType::Float32, 53u);
+    const MipTexture tex(test::randomImage(64, 48, 4, PixelType::UInt8, 52u));   // with alpha, not a power of 2
+    RegionUvMap uv = test::uvFromFunction(9, 4, 130, 60, [](double x, double y, float &s, float &t) {
+        s = static_cast<float>(1.7 * x + 0.004 * x * x);
+        t = static_cast<float>(0.9 * y + 1.5 * std::sin(x / 7.0));
+    });
+    test::maskUvToDisk(uv, 75, 35, 31);
+    computeUvJacobian(uv);
+    const RegionCoverage cov = test::diskCoverage(75, 35, 32);
+    LightingMap light = estimateLighting(base8, cov);
+    // A lighting map narrower than the coverage: it ends inside groups.
+    LightingMap narrow = light;
+    narrow.x0 += 5;
+    narrow.width -= 13;
+    narrow.gain.clear();
+    for (int j = 0; j < narrow.height; ++j)
+        for (int i = 0; i < narrow.width; ++i)
+            narrow.gain.push_back(light.at(i + 5, j));
+    for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic})
+        for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp})
+            for (const UvAffine &A : {textureTransform(5, 7, 1.5, 33), textureTransform(-40, 300, 0.6, -10),
+                                      UvAffine{1.2, 0.3, -0.1, 0.8, 3, 4}})
+                for (const ImageBuffer *base : {&base8, &baseF}) {
+                    CompositeOptions o;
+                    o.sampling.filter = f;
+                    RegionLayer layer{&tex, &uv, &cov, &narrow, A, wrap, 0.85f, 0.6f, true};
+                    const ImageBuffer whole = compositeImage(*base, std::span(&layer, 1), o);
+                    EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 7, 5, o), whole), "")
+                        << static_cast<int>(f) << " " << static_cast<int>(wrap);
+                    EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 61, 70, o), whole), "")
+                        << static_cast<int>(f) << " " << static_cast<int>(wrap);
+                }
+}
+
+TEST(CompositeKernel, TexturesWithManyLevelsAgreeAcrossBuilds)
+{
+    // 70000 x 2 texels: 17 levels, more than the AVX2 tap code's table holds,
+    // so it takes the per-pixel lookups; both builds must still agree.
+    ImageBuffer texImg(70000, 2, 3, PixelType::UInt8);
+    std::mt19937 rng(61u);
+    for (std::size_t k = 0; k < texImg.byteCount(); ++k)
+        texImg.data()[k] = static_cast<std::uint8_t>(rng() & 0xff);
+    const MipTexture tex(texImg);
+    ASSERT_GT(tex.levelCount(), 16);
+    const ImageBuffer base = test::randomImage(60, 40, 3, PixelType::UInt8, 62u);
+    RegionUvMap uv = test::affineUv(0, 0, 60, 40, 37.0, 0.0, 0.0, 0.02);
+    computeUvJacobian(uv);
+    const RegionCoverage cov = test::constantCoverage(0, 0, 60, 40, 1.0f);
+    for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+        CompositeOptions sse2, avx2;
+        sse2.sampling.filter = avx2.sampling.filter = f;
+        sse2.useAvx2 = false;
+        RegionLayer layer{&tex, &uv, &cov, nullptr, {}, TextureWrap::Repeat, 1.0f, 0.0f, true};
+        const ImageBuffer a = compositeImage(base, std::span(&layer, 1), sse2);
+        const ImageBuffer b = compositeImage(base, std::span(&layer, 1), avx2);
+        int worst = 0;
+        for (std::size_t k = 0; k < a.byteCount(); ++k)
+            worst = std::max(worst, std::abs(static_cast<int>(a.data()[k]) - static_cast<int>(b.data()[k])));
+        EXPECT_LE(worst, 1) << static_cast<int>(f);
+    }
 }
 
 } // namespace
