@@ -138,7 +138,7 @@ void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 
 // bc = P^T (b - A x) (R = P^T given as P's rows), without storing the residual.
 template <int K, class VA, class VX>
-void residualRestrictK(Csr<VA> A, Csr<double> P, const VX *b, const VX *x, VX *bc, int nc)
+void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
     for (int i = 0; i < A.n; ++i) {
@@ -186,35 +186,282 @@ void gaussSeidelFromZero(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x
     if (K == 2) gaussSeidelZeroK<2>(A, invDiag, b, x); else gaussSeidelZeroK<3>(A, invDiag, b, x);
 }
 template <class VA, class VX>
-void residualRestrict(int K, Csr<VA> A, Csr<double> P, const VX *b, const VX *x, VX *bc, int nc)
+void residualRestrict(int K, Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
     if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
+// A CSR matrix with float values that owns its arrays (prolongations).
+struct CsrF {
+    int rows = 0, cols = 0;
+    std::vector<int> ptr, col;
+    std::vector<float> val;
+    Csr<float> view() const { return {rows, ptr.data(), col.data(), val.data()}; }
+    std::size_t bytes() const { return ptr.capacity() * sizeof(int) + col.capacity() * sizeof(int) + val.capacity() * sizeof(float); }
+};
+
+CsrF transposeCsr(const CsrF &A)
+{
+    CsrF T;
+    T.rows = A.cols;
+    T.cols = A.rows;
+    T.ptr.assign(static_cast<size_t>(T.rows) + 1, 0);
+    const int nnz = A.ptr.empty() ? 0 : A.ptr[static_cast<size_t>(A.rows)];
+    T.col.resize(static_cast<size_t>(nnz));
+    T.val.resize(static_cast<size_t>(nnz));
+    for (int e = 0; e < nnz; ++e)
+        ++T.ptr[static_cast<size_t>(A.col[static_cast<size_t>(e)]) + 1];
+    for (int j = 0; j < T.rows; ++j)
+        T.ptr[static_cast<size_t>(j) + 1] += T.ptr[static_cast<size_t>(j)];
+    std::vector<int> next(T.ptr.begin(), T.ptr.end() - 1);
+    for (int i = 0; i < A.rows; ++i)
+        for (int e = A.ptr[static_cast<size_t>(i)]; e < A.ptr[static_cast<size_t>(i) + 1]; ++e) {
+            const int k = next[static_cast<size_t>(A.col[static_cast<size_t>(e)])]++;
+            T.col[static_cast<size_t>(k)] = i;
+            T.val[static_cast<size_t>(k)] = A.val[static_cast<size_t>(e)];
+        }
+    return T;
+}
+
+// y = P^T x (restriction by scattering P's rows; y has nc rows).
+template <int K, class VX>
+void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
+{
+    std::fill(y, y + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
+    for (int i = 0; i < P.n; ++i)
+        for (int e = P.ptr[i]; e < P.ptr[i + 1]; ++e) {
+            VX *t = y + K * P.col[e];
+            const VX p = static_cast<VX>(P.val[e]);
+            for (int c = 0; c < K; ++c)
+                t[c] += p * x[K * i + c];
+        }
+}
+
+template <class VX>
+void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
+{
+    if (K == 2) restrictK<2>(P, x, y, nc); else restrictK<3>(P, x, y, nc);
+}
+
+// ---------------------------------------------------------------------------
+// The fine level without stored matrices.
+//
+// Nodes are numbered in row-major pixel order, so a node's linked left and
+// right neighbours are node - 1 and node + 1; up and down are stored. A node
+// whose 4 neighbours and itself all have 4 links is "interior": its row of the
+// W-free operator smoothness L + curvature Li^T Li is the constant 13-point
+// stencil (4s + 20c at the node, -s - 8c at the 4 neighbours, 2c at the 4
+// diagonal ones, c at the 4 two pixels away). Every other row (along the
+// outline, splits and holes: a thin band) keeps its off-diagonal entries in a
+// small CSR table. The diagonal (with W) is an array.
+
+enum : std::uint8_t { kRight = 1, kLeft = 2, kDown = 4, kUp = 8, kAllLinks = 15, kInterior = 16 };
+
+struct FineTopology {
+    int n = 0;
+    std::vector<int> up, down;          // linked node above / below, -1 none
+    std::vector<std::uint8_t> flags;    // kRight | kLeft | kDown | kUp, kInterior
+    // Off-diagonal W-free entries of the rows that are not interior.
+    std::vector<int> specialNode, specialPtr, specialCol;
+    std::vector<float> specialVal;
+    float cn = 0, cd = 0, c2 = 0;       // interior stencil: neighbours, diagonal neighbours, two away
+    std::vector<float> diag, invDiag;   // the operator's diagonal (with W), and its inverse
+
+    bool full(int a) const { return (flags[static_cast<size_t>(a)] & kAllLinks) == kAllLinks; }
+    int right(int a) const { return flags[static_cast<size_t>(a)] & kRight ? a + 1 : -1; }
+    int left(int a) const { return flags[static_cast<size_t>(a)] & kLeft ? a - 1 : -1; }
+    std::size_t bytes() const
+    {
+        return (up.capacity() + down.capacity() + specialNode.capacity() + specialPtr.capacity() + specialCol.capacity()) * sizeof(int)
+            + flags.capacity() + (specialVal.capacity() + diag.capacity() + invDiag.capacity()) * sizeof(float);
+    }
+};
+
+// s = sum over j != i of A_ij x_j (Lower: only j < i) for row i; `sp` is the
+// row's index in the special table, or -1 for an interior row. Dir (+1 for a
+// forward sweep, -1 backward, 0 otherwise) names the neighbour written just
+// before: its term is added last, so a sweep's dependency chain from one node
+// to the next is one multiply-add long.
+#if defined(__GNUC__)
+#define TS_NORMALS_INLINE inline __attribute__((always_inline))
+#else
+#define TS_NORMALS_INLINE inline
+#endif
+template <int K, bool Lower, int Dir>
+TS_NORMALS_INLINE void fineOffDiagonal(const FineTopology &A, int i, int sp, const float *x, float *s,
+                                       const float *near1 = nullptr, const float *near2 = nullptr)
+{
+    if (sp < 0) {
+        const int u = A.up[static_cast<size_t>(i)], d = A.down[static_cast<size_t>(i)];
+        const int uu = A.up[static_cast<size_t>(u)];
+        const float *xi = x + K * i, *xu = x + K * u, *xuu = x + K * uu;
+        // The row neighbours: near1 / near2 are the values of i - Dir and
+        // i - 2 Dir from the sweep's registers (a load right after the store
+        // would stall on store forwarding).
+        const float *m1 = Dir > 0 && near1 ? near1 : xi - K, *m2 = Dir > 0 && near2 ? near2 : xi - 2 * K;
+        const float *p1 = Dir < 0 && near1 ? near1 : xi + K, *p2 = Dir < 0 && near2 ? near2 : xi + 2 * K;
+        if constexpr (Lower) {
+            for (int c = 0; c < K; ++c)
+                s[c] = (A.cn * xu[c] + A.cd * (xu[c - K] + xu[c + K]) + A.c2 * (m2[c] + xuu[c])) + A.cn * m1[c];
+        } else {
+            const int dd = A.down[static_cast<size_t>(d)];
+            const float *xd = x + K * d, *xdd = x + K * dd;
+            for (int c = 0; c < K; ++c) {
+                const float rest = A.cn * (xu[c] + xd[c]) + A.cd * (xu[c - K] + xu[c + K] + xd[c - K] + xd[c + K])
+                    + A.c2 * (m2[c] + p2[c] + xuu[c] + xdd[c]);
+                if constexpr (Dir > 0)
+                    s[c] = (rest + A.cn * p1[c]) + A.cn * m1[c];
+                else
+                    s[c] = (rest + A.cn * m1[c]) + A.cn * p1[c];
+            }
+        }
+        return;
+    }
+    for (int c = 0; c < K; ++c)
+        s[c] = 0.0f;
+    for (int e = A.specialPtr[static_cast<size_t>(sp)]; e < A.specialPtr[static_cast<size_t>(sp) + 1]; ++e) {
+        const int j = A.specialCol[static_cast<size_t>(e)];
+        if (Lower && j > i)
+            break;
+        const float a = A.specialVal[static_cast<size_t>(e)];
+        for (int c = 0; c < K; ++c)
+            s[c] += a * x[K * j + c];
+    }
+}
+
+// One Gauss-Seidel sweep on the fine level; FromZero: the first forward
+// sweep from x = 0 (only the entries left of the diagonal contribute). The
+// last two values written stay in registers for the next rows.
+template <int K, bool FromZero>
+void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forward)
+{
+    const int ns = static_cast<int>(A.specialNode.size());
+    const int *sn = A.specialNode.data();
+    const float *inv = A.invDiag.data();
+    float v1[K] = {}, v2[K] = {};   // x at the previous and the one before (in sweep order)
+    if (forward) {
+        int sp = 0;
+        for (int i = 0; i < A.n; ++i) {
+            const bool special = sp < ns && sn[sp] == i;
+            float s[K];
+            fineOffDiagonal<K, FromZero, 1>(A, i, special ? sp : -1, x, s, v1, v2);
+            sp += special;
+            for (int c = 0; c < K; ++c) {
+                const float xi = (b[K * i + c] - s[c]) * inv[i];
+                x[K * i + c] = xi;
+                v2[c] = v1[c];
+                v1[c] = xi;
+            }
+        }
+    } else {
+        int sp = ns - 1;
+        for (int i = A.n - 1; i >= 0; --i) {
+            const bool special = sp >= 0 && sn[sp] == i;
+            float s[K];
+            fineOffDiagonal<K, false, -1>(A, i, special ? sp : -1, x, s, v1, v2);
+            sp -= special;
+            for (int c = 0; c < K; ++c) {
+                const float xi = (b[K * i + c] - s[c]) * inv[i];
+                x[K * i + c] = xi;
+                v2[c] = v1[c];
+                v1[c] = xi;
+            }
+        }
+    }
+}
+
+// bc = P^T (b - A x) on the fine level.
+template <int K>
+void fineResidualRestrictK(const FineTopology &A, Csr<float> P, const float *b, const float *x, float *bc, int nc)
+{
+    std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
+    const int ns = static_cast<int>(A.specialNode.size());
+    int sp = 0;
+    for (int i = 0; i < A.n; ++i) {
+        const bool special = sp < ns && A.specialNode[static_cast<size_t>(sp)] == i;
+        float s[K];
+        fineOffDiagonal<K, false, 0>(A, i, special ? sp : -1, x, s);
+        sp += special;
+        const float d = A.diag[static_cast<size_t>(i)];
+        for (int c = 0; c < K; ++c)
+            s[c] = b[K * i + c] - s[c] - d * x[K * i + c];
+        for (int e = P.ptr[i]; e < P.ptr[i + 1]; ++e) {
+            float *t = bc + K * P.col[e];
+            const float p = P.val[e];
+            for (int c = 0; c < K; ++c)
+                t[c] += p * s[c];
+        }
+    }
+}
+
+// b -= A x on the fine level (b and x distinct).
+template <int K>
+void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
+{
+    const int ns = static_cast<int>(A.specialNode.size());
+    int sp = 0;
+    for (int i = 0; i < A.n; ++i) {
+        const bool special = sp < ns && A.specialNode[static_cast<size_t>(sp)] == i;
+        float s[K];
+        fineOffDiagonal<K, false, 0>(A, i, special ? sp : -1, x, s);
+        sp += special;
+        const float d = A.diag[static_cast<size_t>(i)];
+        for (int c = 0; c < K; ++c)
+            b[K * i + c] -= s[c] + d * x[K * i + c];
+    }
+}
+
+void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
+{
+    if (K == 2) fineResidualInPlaceK<2>(A, x, b); else fineResidualInPlaceK<3>(A, x, b);
+}
+
+void fineGaussSeidel(int K, const FineTopology &A, const float *b, float *x, bool forward)
+{
+    if (K == 2) fineGaussSeidelK<2, false>(A, b, x, forward); else fineGaussSeidelK<3, false>(A, b, x, forward);
+}
+void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float *x)
+{
+    if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
+}
+void fineResidualRestrict(int K, const FineTopology &A, Csr<float> P, const float *b, const float *x, float *bc, int nc)
+{
+    if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
+}
+
 // The fine operator of NormalEnergy.h, matrix-free, in double:
 // y = W x + smoothness L x + curvature Li^T (Li x), from the 4 linked
-// neighbours of each node (nbr, -1 where there is no link; a node with all
-// four is in F). v is scratch (K per node). With b: y = b - A x instead.
+// neighbours of each node (a node with all four is in F). v is scratch (K per
+// node). With withRhs: y = W t - A x instead (t the data term's targets).
 template <int K>
-void applyFineK(int n, const int *nbr, const double *w, double s, double c, const double *x, double *v,
-                const double *b, double *y)
+void applyFineK(const FineTopology &T, const float *w, const float *target, double s, double c, const double *x,
+                double *v, bool withRhs, double *y)
 {
+    const int n = T.n;
+    auto neighbours = [&](int i, int *nb) {
+        nb[0] = T.right(i);
+        nb[1] = T.left(i);
+        nb[2] = T.down[static_cast<size_t>(i)];
+        nb[3] = T.up[static_cast<size_t>(i)];
+    };
     if (c != 0.0) {
         for (int i = 0; i < n; ++i) {
-            const int *nb = nbr + 4 * i;
             double *vi = v + K * i;
-            if (nb[0] < 0 || nb[1] < 0 || nb[2] < 0 || nb[3] < 0) {
+            if (!T.full(i)) {
                 for (int k = 0; k < K; ++k)
                     vi[k] = 0.0;
                 continue;
             }
+            int nb[4];
+            neighbours(i, nb);
             for (int k = 0; k < K; ++k)
                 vi[k] = 4.0 * x[K * i + k] - x[K * nb[0] + k] - x[K * nb[1] + k] - x[K * nb[2] + k] -
                         x[K * nb[3] + k];
         }
     }
     for (int i = 0; i < n; ++i) {
-        const int *nb = nbr + 4 * i;
+        int nb[4];
+        neighbours(i, nb);
         double sum[K] = {}, cs[K] = {};
         int deg = 0;
         for (int m = 0; m < 4; ++m) {
@@ -228,12 +475,13 @@ void applyFineK(int n, const int *nbr, const double *w, double s, double c, cons
                     cs[k] += v[K * j + k];
             }
         }
+        const double wi = w[i];
         for (int k = 0; k < K; ++k) {
             const double xi = x[K * i + k];
-            double a = w[i] * xi + s * (deg * xi - sum[k]);
+            double a = wi * xi + s * (deg * xi - sum[k]);
             if (c != 0.0)
                 a += c * (4.0 * v[K * i + k] - cs[k]);
-            y[K * i + k] = b ? b[K * i + k] - a : a;
+            y[K * i + k] = withRhs ? wi * static_cast<double>(target[K * i + k]) - a : a;
         }
     }
 }
@@ -251,11 +499,11 @@ double norm2(const std::vector<double> &v)
 // pattern of R X P for any X with A's pattern is inside C's. Row by row with
 // a dense accumulator, no intermediate A P; straight into C's arrays.
 template <class VA>
-void galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P, std::vector<int> &outPtr,
+void galerkinStructural(const CsrF &R, Csr<VA> A, const CsrF &P, std::vector<int> &outPtr,
                         std::vector<int> &outCol, std::vector<float> &outVal)
 {
-    const int nc = static_cast<int>(R.rows());
-    const Csr<double> r = view(R), p = view(P);
+    const int nc = R.rows;
+    const Csr<float> r = R.view(), p = P.view();
     std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
     std::vector<double> acc(static_cast<size_t>(nc), 0.0);
     outPtr.assign(static_cast<size_t>(nc) + 1, 0);
@@ -267,7 +515,7 @@ void galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P, std::vector<i
         cols.clear();
         for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
             const int i = r.col[e];
-            const double ri = r.val[e];
+            const double ri = static_cast<double>(r.val[e]);
             for (int f = A.ptr[i]; f < A.ptr[i + 1]; ++f) {
                 const int j = A.col[f];
                 const double ra = ri * static_cast<double>(A.val[f]);
@@ -278,7 +526,7 @@ void galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P, std::vector<i
                         acc[static_cast<size_t>(J)] = 0.0;
                         cols.push_back(J);
                     }
-                    acc[static_cast<size_t>(J)] += ra * p.val[g];
+                    acc[static_cast<size_t>(J)] += ra * static_cast<double>(p.val[g]);
                 }
             }
         }
@@ -289,31 +537,6 @@ void galerkinStructural(const SpMat &R, Csr<VA> A, const SpMat &P, std::vector<i
         }
         outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
     }
-}
-
-SpMat transposeSparse(const SpMat &A)
-{
-    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
-    SpMat T(m, n);
-    T.resizeNonZeros(A.nonZeros());
-    int *tp = T.outerIndexPtr();
-    std::fill(tp, tp + m + 1, 0);
-    const int *ap = A.outerIndexPtr(), *ai = A.innerIndexPtr();
-    const double *av = A.valuePtr();
-    for (int e = 0; e < ap[n]; ++e)
-        ++tp[ai[e] + 1];
-    for (int j = 0; j < m; ++j)
-        tp[j + 1] += tp[j];
-    std::vector<int> next(tp, tp + m);
-    int *ti = T.innerIndexPtr();
-    double *tv = T.valuePtr();
-    for (int i = 0; i < n; ++i)
-        for (int e = ap[i]; e < ap[i + 1]; ++e) {
-            const int k = next[static_cast<size_t>(ai[e])]++;
-            ti[k] = i;
-            tv[k] = av[e];
-        }
-    return T;
 }
 
 // The fine operator W + smoothness L + curvature Li^T Li of NormalEnergy.h
@@ -380,7 +603,7 @@ struct FineStencil {
 // arrays to fill.
 template <class V, class Alloc>
 void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
-                  const std::vector<double> &weight, double smoothness, double curvature, int *ptr, Alloc alloc)
+                  const float *weight, double smoothness, double curvature, int *ptr, Alloc alloc)
 {
     const FineStencil st(g, smoothness, curvature);
     const int W = g.width;
@@ -388,7 +611,7 @@ void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::
     double r[13];
     ptr[0] = 0;
     for (int a = 0; a < n; ++a) {
-        st.row(pixel[static_cast<size_t>(a)], weight[static_cast<size_t>(a)], r);
+        st.row(pixel[static_cast<size_t>(a)], weight ? weight[a] : 0.0, r);
         int c = 0;
         for (int k = 0; k < 13; ++k)
             c += r[k] != 0.0 || k == 6;  // the diagonal is always stored
@@ -398,7 +621,7 @@ void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::
     int out = 0;
     for (int a = 0; a < n; ++a) {
         const int p = pixel[static_cast<size_t>(a)];
-        st.row(p, weight[static_cast<size_t>(a)], r);
+        st.row(p, weight ? weight[a] : 0.0, r);
         for (int k = 0; k < 13; ++k) {
             if (r[k] == 0.0 && k != 6)
                 continue;
@@ -410,7 +633,7 @@ void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::
 }
 
 SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
-                           const std::vector<double> &weight, double smoothness, double curvature)
+                           const float *weight, double smoothness, double curvature)
 {
     const int n = static_cast<int>(pixel.size());
     SpMat A(n, n);
@@ -428,53 +651,67 @@ struct Level {
     int n = 0;
     std::vector<int> bx, by;   // block coordinates of each node (only while coarsening)
     SpMat L;                   // link Laplacian of this level (only while coarsening)
-    SpMat P;                   // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
-    SpMat R;                   // P^T
-    // Operator pattern. Coarse levels own it (Galerkin pattern, fixed per
-    // grid), the fine level too (13-point stencil).
+    CsrF P;                    // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
+    // Coarse levels (l >= 1): the Galerkin pattern (fixed per grid), the
+    // Galerkin projection abar of the W-independent smoothness L + curvature
+    // Li^T Li (once per grid and energy weights), and the operator af = abar
+    // + the projection of W (per constraint change, or updated in place), in
+    // float: they only feed the preconditioner. The fine level (l = 0) has
+    // none of these: see FineTopology.
     std::vector<int> ptr, col;
-    const int *ptrp = nullptr, *colp = nullptr;  // = ptr.data(), col.data()
     std::vector<int> diag;     // position of the diagonal entry of each row
-    // Coarse levels: A = abar + wv, where abar is the Galerkin projection of
-    // smoothness L + curvature Li^T Li (once per grid and energy weights) and
-    // wv that of W (per constraint change, or updated in place).
     std::vector<float> abar;
-    std::vector<float> wv;   // (float: it only feeds the preconditioner; see deltaUpdates)
-    // The operator as the V-cycle uses it (all levels), float.
     std::vector<float> af, invDf;
-    // Work vectors, K per node, float.
+    // Work vectors, K per node, float (t, s: nested iteration, coarse levels).
     std::vector<float> x, b;
-    std::vector<float> t, s;   // nested iteration: solution so far, saved right-hand side
+    std::vector<float> t, s;
 
-    Csr<float> op() const { return {n, ptrp, colp, af.data()}; }
+    Csr<float> op() const { return {n, ptr.data(), col.data(), af.data()}; }
+    std::size_t bytes() const
+    {
+        return (ptr.capacity() + col.capacity() + diag.capacity()) * sizeof(int)
+            + (abar.capacity() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity() + s.capacity()) * sizeof(float)
+            + P.bytes();
+    }
 };
+
+template <class T>
+std::size_t vectorBytes(const std::vector<T> &v)
+{
+    return v.capacity() * sizeof(T);
+}
+
+template <class T>
+void release(std::vector<T> &v)
+{
+    std::vector<T>().swap(v);
+}
 
 } // namespace
 
 struct NormalSolver::Impl {
     NormalSolverOptions options;
-    RegionGrid grid;
+    std::shared_ptr<const RegionGrid> gridPtr;
+    const RegionGrid &grid() const { return *gridPtr; }
     bool hasGrid = false;
     std::vector<Level> levels;  // reserved: Level moves are copies of big matrices
+    FineTopology fine;          // level 0 without stored matrices
     detail::DataTerm data;
     bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
     double baseSmoothness = 0.0, baseCurvature = 0.0;
     bool hasSystem = false;
-    std::vector<int> nbr;                       // fine: 4 linked neighbour nodes per node (-1: no link)
-    std::vector<double> lapTmp;                 // scratch of the matrix-free fine operator
-    std::vector<double> abarDiag0;              // diagonal of the fine W-independent part
     // The fine operator as an assembled double CSR matrix, exactly as before
     // the multigrid existed: built on demand for the Gauss-Seidel reference
     // (and a one-level hierarchy), not for the multigrid solve.
     SpMat A0;
     std::vector<double> invDiag0;               // 1 / diag(A0)
+    std::vector<double> rhs0;                   // W t, K per node, for A0
     bool hasA0 = false;
     void ensureA0();
-    void applyFine(const double *x, double *y, const double *b = nullptr);
-    std::vector<double> rhs;                    // W t, K per node
-    std::vector<double> cgR, cgZ, cgP, cgQ;     // CG work vectors, kept between solves
+    // Solve-time vectors (allocated by the first solve, kept for the next).
+    std::vector<double> lapTmp;                 // scratch of the matrix-free fine operator; preview buffer
+    std::vector<double> cgR, cgP, cgQ;          // CG work vectors (z is the fine level's float x)
     std::vector<double> u;                      // the unknowns, K per node
-    std::vector<double> shown;                  // preview buffer
     std::vector<int> scatter;                   // column -> position, for the Galerkin updates
     Eigen::SparseMatrix<double> coarseA;        // coarsest operator (pattern fixed per grid)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse;
@@ -486,22 +723,28 @@ struct NormalSolver::Impl {
 
     void buildTopology();
     void buildBase();
-    void buildOperators(const std::vector<double> &previousWeights, bool previousValid);
+    void buildOperators(const std::vector<float> &previousWeights, bool previousValid);
     void galerkinWFull();
-    void galerkinWDelta(const std::vector<double> &previousWeights, const std::vector<int> &changed);
-    void refreshLevel(size_t l);
+    void galerkinWDelta(const std::vector<float> &previousWeights, const std::vector<int> &changed);
+    void refreshInverseDiagonal(size_t l);
     void refactorCoarsest();
+    void ensureWorkVectors();
+    void releaseWorkVectors();
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
-    void applyPreconditioner(const std::vector<double> &r, std::vector<double> &z);
+    double fineBaseDiagonal(int a) const;
+    void applyFine(const double *x, double *y, bool withRhs);
+    double rhsNorm() const;
     NormalSolveResult solveMultigrid(std::vector<double> &u, const NormalSolveControl &control);
     NormalSolveResult solveGaussSeidel(std::vector<double> &u, const NormalSolveControl &control);
     double relResidual(const std::vector<double> &u, std::vector<double> &r);
+    std::size_t bytes() const;
 };
 
 void NormalSolver::Impl::buildTopology()
 {
     const auto t0 = Clock::now();
+    const RegionGrid &grid = this->grid();
     levels.clear();
     levels.reserve(32);
     hasSystem = false;
@@ -550,6 +793,7 @@ void NormalSolver::Impl::buildTopology()
         fine.L.outerIndexPtr()[fine.n] = out;
         fine.L.resizeNonZeros(out);
     }
+    release(node);
     levels.push_back(std::move(fine));
 
     // Coarsening: aggregate the linked nodes of each 2 x 2 block.
@@ -593,6 +837,7 @@ void NormalSolver::Impl::buildTopology()
             }
             agg[static_cast<size_t>(a)] = agg[static_cast<size_t>(r)];
         }
+        release(parent);
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = 2/3
@@ -604,11 +849,18 @@ void NormalSolver::Impl::buildTopology()
             const double omega = 2.0 / 3.0;
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
-            f.P = SpMat(n, c.n);
-            f.P.resizeNonZeros(f.L.nonZeros() + n);  // upper bound
-            int *pp = f.P.outerIndexPtr(), *pc = f.P.innerIndexPtr();
-            double *pv = f.P.valuePtr();
-            int out = 0;
+            CsrF &P = f.P;
+            P.rows = n;
+            P.cols = c.n;
+            P.ptr.assign(static_cast<size_t>(n) + 1, 0);
+            {
+                // Exact size: count first (each row: its own aggregate and its neighbours').
+                size_t bound = 0;
+                for (int a = 0; a < n; ++a)
+                    bound += static_cast<size_t>(lp[a + 1] - lp[a]) + 1;
+                P.col.reserve(bound);
+                P.val.reserve(bound);
+            }
             std::vector<std::pair<int, double>> ent;
             ent.reserve(8);
             for (int a = 0; a < n; ++a) {
@@ -637,18 +889,16 @@ void NormalSolver::Impl::buildTopology()
                         add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
                 }
                 std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
-                pp[a] = out;
                 for (const auto &x : ent)
                     if (x.second != 0.0) {
-                        pc[out] = x.first;
-                        pv[out] = x.second;
-                        ++out;
+                        P.col.push_back(x.first);
+                        P.val.push_back(static_cast<float>(x.second));
                     }
+                P.ptr[static_cast<size_t>(a) + 1] = static_cast<int>(P.col.size());
             }
-            pp[n] = out;
-            f.P.resizeNonZeros(out);
+            P.col.shrink_to_fit();
+            P.val.shrink_to_fit();
         }
-        f.R = transposeSparse(f.P);
         // Coarse link Laplacian P0^T L P0: the aggregate graph's.
         {
             std::vector<int> start(static_cast<size_t>(c.n) + 1, 0), members(static_cast<size_t>(n));
@@ -695,13 +945,14 @@ void NormalSolver::Impl::buildTopology()
             }
             cp[c.n] = out;
             c.L.resizeNonZeros(out);
+            c.L.data().squeeze();
         }
         levels.push_back(std::move(c));
     }
     for (auto &lv : levels) {
         lv.L = SpMat();
-        std::vector<int>().swap(lv.bx);
-        std::vector<int>().swap(lv.by);
+        release(lv.bx);
+        release(lv.by);
     }
     hasBase = false;
     pendingSetupSeconds += secondsSince(t0);
@@ -722,13 +973,29 @@ std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
 }
 } // namespace
 
+// The diagonal of the fine W-independent part at node a, in double:
+// smoothness * degree + curvature * (16 if a is in F, + 1 per neighbour in F).
+double NormalSolver::Impl::fineBaseDiagonal(int a) const
+{
+    const NormalEnergyOptions &e = options.energy;
+    const int nb[4] = {fine.right(a), fine.left(a), fine.down[static_cast<size_t>(a)], fine.up[static_cast<size_t>(a)]};
+    int deg = 0, cf = fine.full(a) ? 16 : 0;
+    for (int j : nb)
+        if (j >= 0) {
+            ++deg;
+            cf += fine.full(j) ? 1 : 0;
+        }
+    return e.smoothness * deg + (e.curvature != 0.0 ? e.curvature * cf : 0.0);
+}
+
 // The W-independent part of every level, once per grid (and per smoothness /
-// curvature): the fine smoothness L + curvature Li^T Li, its Galerkin
+// curvature): the fine level's links and special rows, the Galerkin
 // projections (with their patterns, which are also those of the full coarse
 // operators), and the symbolic analysis of the coarsest factorisation.
 void NormalSolver::Impl::buildBase()
 {
     const auto t0 = Clock::now();
+    const RegionGrid &grid = this->grid();
     const NormalEnergyOptions &e = options.energy;
     hasSystem = false;
     const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
@@ -740,136 +1007,169 @@ void NormalSolver::Impl::buildBase()
             pixel.push_back(static_cast<int>(p));
         }
     A0 = SpMat();
-    std::vector<double>().swap(invDiag0);
+    release(invDiag0);
+    release(rhs0);
     hasA0 = false;
+    const int n = levels.front().n;
     {
-        // The fine stencil without W, in float (the V-cycle's operator; the
-        // diagonal gets W in buildOperators), straight into the level.
-        Level &f = levels.front();
-        f.ptr.resize(static_cast<size_t>(f.n) + 1);
-        assembleFine<float>(grid, node, pixel, std::vector<double>(pixel.size(), 0.0), e.smoothness, e.curvature,
-                            f.ptr.data(), [&](int nnz) {
-                                f.col.resize(static_cast<size_t>(nnz));
-                                f.af.resize(static_cast<size_t>(nnz));
-                                return std::pair<int *, float *>(f.col.data(), f.af.data());
-                            });
-        f.ptrp = f.ptr.data();
-        f.colp = f.col.data();
-        f.diag = diagonalPositions(f.n, f.ptrp, f.colp);
-        f.invDf.assign(static_cast<size_t>(f.n), 0.0f);
-        // Linked neighbours for the matrix-free double operator.
+        // Links of every fine node.
         const int W = grid.width;
-        nbr.assign(4 * static_cast<size_t>(f.n), -1);
-        for (int a = 0; a < f.n; ++a) {
+        fine = FineTopology{};
+        fine.n = n;
+        fine.up.assign(static_cast<size_t>(n), -1);
+        fine.down.assign(static_cast<size_t>(n), -1);
+        fine.flags.assign(static_cast<size_t>(n), 0);
+        for (int a = 0; a < n; ++a) {
             const int p = pixel[static_cast<size_t>(a)];
             const auto q = static_cast<size_t>(p);
-            int *nb = nbr.data() + 4 * static_cast<size_t>(a);
-            if (grid.linkRight[q]) nb[0] = node[q + 1];
-            if (p % W > 0 && grid.linkRight[q - 1]) nb[1] = node[q - 1];
-            if (grid.linkDown[q]) nb[2] = node[q + static_cast<size_t>(W)];
-            if (p >= W && grid.linkDown[q - static_cast<size_t>(W)]) nb[3] = node[q - static_cast<size_t>(W)];
+            std::uint8_t f = 0;
+            if (grid.linkRight[q]) f |= kRight;
+            if (p % W > 0 && grid.linkRight[q - 1]) f |= kLeft;
+            if (grid.linkDown[q]) {
+                f |= kDown;
+                fine.down[static_cast<size_t>(a)] = node[q + static_cast<size_t>(W)];
+            }
+            if (p >= W && grid.linkDown[q - static_cast<size_t>(W)]) {
+                f |= kUp;
+                fine.up[static_cast<size_t>(a)] = node[q - static_cast<size_t>(W)];
+            }
+            fine.flags[static_cast<size_t>(a)] = f;
         }
-        // The exact diagonal without W, in double: smoothness * degree +
-        // curvature * (16 if the node is in F, + 1 per neighbour in F).
-        auto full = [&](int a) {
-            const int *nb = nbr.data() + 4 * static_cast<size_t>(a);
-            return nb[0] >= 0 && nb[1] >= 0 && nb[2] >= 0 && nb[3] >= 0;
-        };
-        abarDiag0.assign(static_cast<size_t>(f.n), 0.0);
-        for (int a = 0; a < f.n; ++a) {
-            const int *nb = nbr.data() + 4 * static_cast<size_t>(a);
-            int deg = 0, cf = full(a) ? 16 : 0;
-            for (int m = 0; m < 4; ++m)
-                if (nb[m] >= 0) {
-                    ++deg;
-                    cf += full(nb[m]) ? 1 : 0;
+        // Interior rows: the node and its 4 neighbours have all 4 links.
+        for (int a = 0; a < n; ++a) {
+            if (!fine.full(a))
+                continue;
+            if (fine.full(a - 1) && fine.full(a + 1) && fine.full(fine.up[static_cast<size_t>(a)])
+                && fine.full(fine.down[static_cast<size_t>(a)]))
+                fine.flags[static_cast<size_t>(a)] |= kInterior;
+        }
+        const double s = e.smoothness, c = e.curvature;
+        fine.cn = static_cast<float>(-s - 8.0 * c);
+        fine.cd = static_cast<float>(2.0 * c);
+        fine.c2 = static_cast<float>(c);
+        // The other rows, from the stencil (off-diagonal entries only).
+        const FineStencil st(grid, s, c);
+        double r[13];
+        fine.specialPtr.push_back(0);
+        for (int a = 0; a < n; ++a) {
+            if (fine.flags[static_cast<size_t>(a)] & kInterior)
+                continue;
+            const int p = pixel[static_cast<size_t>(a)];
+            st.row(p, 0.0, r);
+            fine.specialNode.push_back(a);
+            for (int k = 0; k < 13; ++k)
+                if (k != 6 && r[k] != 0.0) {
+                    fine.specialCol.push_back(node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])]);
+                    fine.specialVal.push_back(static_cast<float>(r[k]));
                 }
-            abarDiag0[static_cast<size_t>(a)] = e.smoothness * deg + (e.curvature != 0.0 ? e.curvature * cf : 0.0);
+            fine.specialPtr.push_back(static_cast<int>(fine.specialCol.size()));
         }
+        fine.specialNode.shrink_to_fit();
+        fine.specialPtr.shrink_to_fit();
+        fine.specialCol.shrink_to_fit();
+        fine.specialVal.shrink_to_fit();
+        fine.diag.assign(static_cast<size_t>(n), 0.0f);
+        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);
     }
-    std::vector<int>().swap(node);
-    std::vector<int>().swap(pixel);
     size_t maxCoarse = 0;
-    for (size_t l = 1; l < levels.size(); ++l) {
-        Level &f = levels[l - 1], &c = levels[l];
-        if (l == 1)
-            galerkinStructural(f.R, Csr<float>{f.n, f.ptrp, f.colp, f.af.data()}, f.P, c.ptr, c.col, c.abar);
-        else
-            galerkinStructural(f.R, Csr<float>{f.n, f.ptrp, f.colp, f.abar.data()}, f.P, c.ptr, c.col, c.abar);
-        c.ptrp = c.ptr.data();
-        c.colp = c.col.data();
-        const size_t nnz = c.col.size();
-        c.wv.assign(nnz, 0.0f);
-        c.af.assign(nnz, 0.0f);
-        c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
-        c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
-        maxCoarse = std::max(maxCoarse, static_cast<size_t>(c.n));
-    }
-    scatter.assign(maxCoarse, -1);
-    // Coarsest level: its pattern is symmetric, so its CSR arrays are also
-    // those of the column-major matrix Eigen factorises.
-    {
+    if (levels.size() == 1) {
+        // One level: the coarsest factorisation is of the fine operator itself.
+        const SpMat A = assembleFineOperator(grid, node, pixel, nullptr, e.smoothness, e.curvature);
+        coarseA = Eigen::SparseMatrix<double>(A.rows(), A.cols());
+        coarseA.resizeNonZeros(A.nonZeros());
+        std::copy(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1, coarseA.outerIndexPtr());
+        std::copy(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), coarseA.innerIndexPtr());
+        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + A.nonZeros(), 0.0);
+        coarse.analyzePattern(coarseA);
+    } else {
+        for (size_t l = 1; l < levels.size(); ++l) {
+            Level &f = levels[l - 1], &c = levels[l];
+            const CsrF R = transposeCsr(f.P);  // only while projecting
+            if (l == 1) {
+                // The fine W-free operator, assembled for the projection only.
+                std::vector<int> ptr(static_cast<size_t>(n) + 1), col;
+                std::vector<float> val;
+                assembleFine<float>(grid, node, pixel, nullptr, e.smoothness, e.curvature, ptr.data(), [&](int nnz) {
+                    col.resize(static_cast<size_t>(nnz));
+                    val.resize(static_cast<size_t>(nnz));
+                    return std::pair<int *, float *>(col.data(), val.data());
+                });
+                galerkinStructural(R, Csr<float>{n, ptr.data(), col.data(), val.data()}, f.P, c.ptr, c.col, c.abar);
+            } else {
+                galerkinStructural(R, Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}, f.P, c.ptr, c.col, c.abar);
+            }
+            c.col.shrink_to_fit();
+            c.abar.shrink_to_fit();
+            c.af.assign(c.abar.size(), 0.0f);
+            c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
+            c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
+            maxCoarse = std::max(maxCoarse, static_cast<size_t>(c.n));
+        }
+        // Coarsest level: its pattern is symmetric, so its CSR arrays are also
+        // those of the column-major matrix Eigen factorises.
         const Level &c = levels.back();
         coarseA = Eigen::SparseMatrix<double>(c.n, c.n);
-        const int nnz = c.ptrp[c.n];
+        const int nnz = c.ptr[static_cast<size_t>(c.n)];
         coarseA.resizeNonZeros(nnz);
-        std::copy(c.ptrp, c.ptrp + c.n + 1, coarseA.outerIndexPtr());
-        std::copy(c.colp, c.colp + nnz, coarseA.innerIndexPtr());
+        std::copy(c.ptr.begin(), c.ptr.begin() + c.n + 1, coarseA.outerIndexPtr());
+        std::copy(c.col.begin(), c.col.begin() + nnz, coarseA.innerIndexPtr());
         std::fill(coarseA.valuePtr(), coarseA.valuePtr() + nnz, 0.0);
         coarse.analyzePattern(coarseA);
     }
+    scatter.assign(maxCoarse, -1);
     hasBase = true;
     baseSmoothness = e.smoothness;
     baseCurvature = e.curvature;
     pendingSetupSeconds += secondsSince(t0);
 }
 
-void NormalSolver::Impl::refreshLevel(size_t l)
+void NormalSolver::Impl::refreshInverseDiagonal(size_t l)
 {
     Level &c = levels[l];
-    for (size_t k = 0; k < c.af.size(); ++k)
-        c.af[k] = c.abar[k] + c.wv[k];
     for (int I = 0; I < c.n; ++I) {
         const int e = c.diag[static_cast<size_t>(I)];
-        const double d = e < 0 ? 0.0 : static_cast<double>(c.abar[static_cast<size_t>(e)]) + static_cast<double>(c.wv[static_cast<size_t>(e)]);
+        const double d = e < 0 ? 0.0 : static_cast<double>(c.af[static_cast<size_t>(e)]);
         c.invDf[static_cast<size_t>(I)] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
     }
 }
 
-// All coarse W parts from scratch: W_1 = P_0^T W P_0 (W diagonal: one pass
-// over the rows of P_0 per coarse row), W_{l+1} = P_l^T W_l P_l, into the
-// fixed Galerkin patterns.
+// Every coarse operator from scratch: af_l = abar_l + W_l, with
+// W_1 = P_0^T W P_0 (W diagonal: one pass over the rows of P_0 per coarse
+// row) and W_{l+1} = P_l^T W_l P_l, W_l = af_l - abar_l, into the fixed
+// Galerkin patterns.
 void NormalSolver::Impl::galerkinWFull()
 {
     int *pos = scatter.data();
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
-        std::fill(c.wv.begin(), c.wv.end(), 0.0f);
-        const Csr<double> r = view(f.R), p = view(f.P);
-        float *wv = c.wv.data();
+        std::copy(c.abar.begin(), c.abar.end(), c.af.begin());
+        const CsrF R = transposeCsr(f.P);  // only while projecting
+        const Csr<float> r = R.view(), p = f.P.view();
+        float *af = c.af.data();
         for (int I = 0; I < c.n; ++I) {
             for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
                 pos[c.col[static_cast<size_t>(e)]] = e;
             for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
                 const int i = r.col[e];
-                const double ri = r.val[e];
+                const double ri = static_cast<double>(r.val[e]);
                 if (l == 1) {
-                    const double wi = ri * data.weight[static_cast<size_t>(i)];
+                    const double wi = ri * static_cast<double>(data.weight[static_cast<size_t>(i)]);
                     for (int g = p.ptr[i]; g < p.ptr[i + 1]; ++g)
-                        wv[pos[p.col[g]]] += static_cast<float>(wi * p.val[g]);
+                        af[pos[p.col[g]]] += static_cast<float>(wi * static_cast<double>(p.val[g]));
                 } else {
                     for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
-                        const double wij = ri * static_cast<double>(f.wv[static_cast<size_t>(h)]);
+                        const double w = static_cast<double>(f.af[static_cast<size_t>(h)]) - static_cast<double>(f.abar[static_cast<size_t>(h)]);
+                        const double wij = ri * w;
                         if (wij == 0.0)
                             continue;
                         const int j = f.col[static_cast<size_t>(h)];
                         for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
-                            wv[pos[p.col[g]]] += static_cast<float>(wij * p.val[g]);
+                            af[pos[p.col[g]]] += static_cast<float>(wij * static_cast<double>(p.val[g]));
                     }
                 }
             }
         }
-        refreshLevel(l);
+        refreshInverseDiagonal(l);
     }
 }
 
@@ -877,19 +1177,19 @@ void NormalSolver::Impl::galerkinWFull()
 // dw_i q_i q_i^T on every coarse level, q_i the row of the composite
 // prolongation (P_0 ... P_{l-1}) at fine node i. Cost grows with the
 // changed pixels only.
-void NormalSolver::Impl::galerkinWDelta(const std::vector<double> &previousWeights, const std::vector<int> &changed)
+void NormalSolver::Impl::galerkinWDelta(const std::vector<float> &previousWeights, const std::vector<int> &changed)
 {
     std::vector<std::pair<int, double>> q, qn;
     for (int i : changed) {
-        const double dw = data.weight[static_cast<size_t>(i)] - previousWeights[static_cast<size_t>(i)];
+        const double dw = static_cast<double>(data.weight[static_cast<size_t>(i)]) - static_cast<double>(previousWeights[static_cast<size_t>(i)]);
         q.assign(1, {i, 1.0});
         for (size_t l = 1; l < levels.size(); ++l) {
-            const Csr<double> p = view(levels[l - 1].P);
+            const Csr<float> p = levels[l - 1].P.view();
             qn.clear();
             for (const auto &[J0, v] : q)
                 for (int g = p.ptr[J0]; g < p.ptr[J0 + 1]; ++g) {
                     const int J = p.col[g];
-                    const double x = v * p.val[g];
+                    const double x = v * static_cast<double>(p.val[g]);
                     auto it = std::find_if(qn.begin(), qn.end(), [J](const auto &e) { return e.first == J; });
                     if (it == qn.end())
                         qn.emplace_back(J, x);
@@ -906,11 +1206,11 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<double> &previousWeigh
                     if (it == re || *it != J)
                         continue; // cannot happen: the pattern is structural
                     const auto e = static_cast<size_t>(it - c.col.data());
-                    c.wv[e] += static_cast<float>(dw * a * b);
-                    const double v = static_cast<double>(c.abar[e]) + static_cast<double>(c.wv[e]);
-                    c.af[e] = static_cast<float>(v);
-                    if (I == J)
+                    c.af[e] += static_cast<float>(dw * a * b);
+                    if (I == J) {
+                        const double v = c.af[e];
                         c.invDf[static_cast<size_t>(I)] = v > 0.0 ? static_cast<float>(1.0 / v) : 0.0f;
+                    }
                 }
             }
         }
@@ -926,32 +1226,21 @@ void NormalSolver::Impl::refactorCoarsest()
             std::copy(A0.valuePtr(), A0.valuePtr() + A0.nonZeros(), v);
     } else {
         const Level &c = levels.back();
-        for (size_t k = 0; k < c.wv.size(); ++k)
-            v[k] = static_cast<double>(c.abar[k]) + static_cast<double>(c.wv[k]);
+        for (size_t k = 0; k < c.af.size(); ++k)
+            v[k] = static_cast<double>(c.af[k]);
     }
     coarse.factorize(coarseA);
 }
 
-void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeights, bool previousValid)
+void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeights, bool previousValid)
 {
     const auto t0 = Clock::now();
     if (!hasBase || baseSmoothness != options.energy.smoothness || baseCurvature != options.energy.curvature) {
         buildBase();
         previousValid = false;
     }
-    const int K = this->K();
     const auto n = static_cast<size_t>(data.nodeCount);
-    rhs.resize(n * static_cast<size_t>(K));
-    for (size_t k = 0; k < n; ++k)
-        for (int c = 0; c < K; ++c)
-            rhs[k * static_cast<size_t>(K) + static_cast<size_t>(c)] =
-                data.weight[k] * data.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)];
-    // Buffers are kept across edits and solves (fresh pages are expensive).
-    for (auto &lv : levels)
-        for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
-            v->resize(static_cast<size_t>(lv.n) * static_cast<size_t>(K));
-    for (auto *v : {&cgR, &cgZ, &cgP, &cgQ, &lapTmp})
-        v->resize(rhs.size());
+    hasA0 = false;  // rebuilt on demand (Gauss-Seidel; one level)
     if (hasSystem && previousValid && previousWeights == data.weight) {
         pendingSetupSeconds += secondsSince(t0);
         return;
@@ -966,13 +1255,10 @@ void NormalSolver::Impl::buildOperators(const std::vector<double> &previousWeigh
             }
     }
     // Fine level: only the diagonal depends on W.
-    Level &f = levels.front();
-    hasA0 = false;  // rebuilt on demand (Gauss-Seidel)
     auto setFineDiagonal = [&](size_t i) {
-        const auto e = static_cast<size_t>(f.diag[i]);
-        const double d = abarDiag0[i] + data.weight[i];
-        f.af[e] = static_cast<float>(d);
-        f.invDf[i] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
+        const double d = fineBaseDiagonal(static_cast<int>(i)) + static_cast<double>(data.weight[i]);
+        fine.diag[i] = static_cast<float>(d);
+        fine.invDiag[i] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
     };
     if (delta) {
         for (int i : changed)
@@ -995,23 +1281,71 @@ void NormalSolver::Impl::ensureA0()
     if (hasA0)
         return;
     const NormalEnergyOptions &e = options.energy;
-    A0 = assembleFineOperator(grid, data.node, data.pixel, data.weight, e.smoothness, e.curvature);
+    A0 = assembleFineOperator(grid(), data.node, data.pixel, data.weight.data(), e.smoothness, e.curvature);
     invDiag0.assign(static_cast<size_t>(A0.rows()), 0.0);
     for (int i = 0; i < A0.rows(); ++i) {
         const double d = A0.coeff(i, i);
         invDiag0[static_cast<size_t>(i)] = d > 0.0 ? 1.0 / d : 0.0;
     }
+    const int K = this->K();
+    rhs0.resize(data.target.size());
+    for (size_t k = 0; k < data.weight.size(); ++k)
+        for (int c = 0; c < K; ++c)
+            rhs0[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = static_cast<double>(data.weight[k])
+                * static_cast<double>(data.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)]);
     hasA0 = true;
 }
 
-void NormalSolver::Impl::applyFine(const double *x, double *y, const double *b)
+void NormalSolver::Impl::ensureWorkVectors()
 {
-    const int n = levels.front().n;
+    const size_t K = static_cast<size_t>(this->K());
+    for (size_t l = 0; l < levels.size(); ++l) {
+        Level &lv = levels[l];
+        const size_t m = static_cast<size_t>(lv.n) * K;
+        lv.x.resize(m);
+        lv.b.resize(m);
+        if (l > 0) {
+            lv.t.resize(m);
+            lv.s.resize(m);
+        }
+    }
+    const size_t N = static_cast<size_t>(data.nodeCount) * K;
+    for (auto *v : {&cgR, &cgP, &cgQ, &lapTmp})
+        v->resize(N);
+}
+
+void NormalSolver::Impl::releaseWorkVectors()
+{
+    for (Level &lv : levels)
+        for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
+            release(*v);
+    for (auto *v : {&cgR, &cgP, &cgQ, &lapTmp, &u})
+        release(*v);
+    coarseB.resize(0, 0);
+    coarseX.resize(0, 0);
+}
+
+void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs)
+{
     const NormalEnergyOptions &e = options.energy;
     if (K() == 2)
-        applyFineK<2>(n, nbr.data(), data.weight.data(), e.smoothness, e.curvature, x, lapTmp.data(), b, y);
+        applyFineK<2>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapTmp.data(), withRhs, y);
     else
-        applyFineK<3>(n, nbr.data(), data.weight.data(), e.smoothness, e.curvature, x, lapTmp.data(), b, y);
+        applyFineK<3>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapTmp.data(), withRhs, y);
+}
+
+double NormalSolver::Impl::rhsNorm() const
+{
+    const size_t K = static_cast<size_t>(this->K());
+    double s = 0.0;
+    for (size_t k = 0; k < data.weight.size(); ++k) {
+        const double w = data.weight[k];
+        for (size_t c = 0; c < K; ++c) {
+            const double b = w * static_cast<double>(data.target[k * K + c]);
+            s += b * b;
+        }
+    }
+    return std::sqrt(s);
 }
 
 void NormalSolver::Impl::coarseSolve(Level &lv)
@@ -1036,35 +1370,36 @@ void NormalSolver::Impl::vcycle(size_t l)
         coarseSolve(lv);
         return;
     }
-    const Csr<float> A = lv.op();
     const int nu = std::max(1, options.smoothingSweeps);
+    Level &c = levels[l + 1];
+    if (l == 0) {
+        fineGaussSeidelFromZero(K, fine, lv.b.data(), lv.x.data());
+        for (int s = 1; s < nu; ++s)
+            fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), true);
+        fineResidualRestrict(K, fine, lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
+        vcycle(l + 1);
+        multiplyAdd(K, lv.P.view(), c.x.data(), lv.x.data());
+        for (int s = 0; s < nu; ++s)
+            fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), false);
+        return;
+    }
+    const Csr<float> A = lv.op();
     gaussSeidelFromZero(K, A, lv.invDf.data(), lv.b.data(), lv.x.data());
     for (int s = 1; s < nu; ++s)
         gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), true);
-    Level &c = levels[l + 1];
-    residualRestrict(K, A, view(lv.P), lv.b.data(), lv.x.data(), c.b.data(), c.n);
+    residualRestrict(K, A, lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
     vcycle(l + 1);
-    multiplyAdd(K, view(lv.P), c.x.data(), lv.x.data());
+    multiplyAdd(K, lv.P.view(), c.x.data(), lv.x.data());
     for (int s = 0; s < nu; ++s)
         gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), false);
-}
-
-// z = M^-1 r (one V-cycle); returns the per-component dots r . z in rz.
-void NormalSolver::Impl::applyPreconditioner(const std::vector<double> &r, std::vector<double> &z)
-{
-    Level &f = levels.front();
-    for (size_t k = 0; k < r.size(); ++k)
-        f.b[k] = static_cast<float>(r[k]);
-    vcycle(0);
-    for (size_t k = 0; k < r.size(); ++k)
-        z[k] = f.x[k];
 }
 
 double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r)
 {
     r.resize(u.size());
-    applyFine(u.data(), r.data(), rhs.data());
-    const double nb = norm2(rhs);
+    lapTmp.resize(u.size());
+    applyFine(u.data(), r.data(), true);
+    const double nb = rhsNorm();
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
 }
 
@@ -1085,22 +1420,25 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
     const int K = this->K();
     const size_t N = u.size();
     auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
+    ensureWorkVectors();
+    Level &f = levels.front();
 
     // Nested iteration from the coarsest level up (full multigrid) on the
     // residual equation A e = b - A u: a good start, cold or warm, and the
-    // coarse preview. In float, like the V-cycle (CG then works in double).
+    // coarse preview. In float, like the V-cycle, on the coarse levels; the
+    // fine level corrects u (double) directly.
     {
-        applyFine(u.data(), cgR.data(), rhs.data());
+        applyFine(u.data(), cgR.data(), true);
         for (size_t k = 0; k < N; ++k)
-            levels[0].b[k] = static_cast<float>(cgR[k]);
+            f.b[k] = static_cast<float>(cgR[k]);
         for (size_t l = 0; l + 1 < levels.size(); ++l)
-            multiply(K, view(levels[l].R), levels[l].b.data(), levels[l + 1].b.data());
+            restrictBy(K, levels[l].P.view(), levels[l].b.data(), levels[l + 1].b.data(), levels[l + 1].n);
         const size_t last = levels.size() - 1;
         const int pl = std::min(static_cast<int>(last), std::max(0, options.previewLevel));
-        for (size_t l = last + 1; l-- > 0;) {
+        for (size_t l = last; l >= 1; --l) {
             Level &lv = levels[l];
             if (l < last)
-                multiply(K, view(lv.P), levels[l + 1].t.data(), lv.t.data());
+                multiply(K, lv.P.view(), levels[l + 1].t.data(), lv.t.data());
             else
                 std::fill(lv.t.begin(), lv.t.end(), 0.0f);
             // one V-cycle on the residual of the prolongated coarse solution
@@ -1114,40 +1452,61 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 res.cancelled = true;
                 return res;
             }
-            if (control.preview && static_cast<int>(l) == pl && l > 0) {
+            if (control.preview && static_cast<int>(l) == pl) {
+                // Prolongated to the fine level through the free buffers
+                // (s of the finer coarse levels, then the fine b), plus u.
                 const std::vector<float> *up = &lv.t;
-                for (size_t m = l; m-- > 0;) {
-                    multiply(K, view(levels[m].P), up->data(), levels[m].s.data());
+                for (size_t m = l; m-- > 1;) {
+                    multiply(K, levels[m].P.view(), up->data(), levels[m].s.data());
                     up = &levels[m].s;
                 }
-                shown.resize(N);
+                multiply(K, f.P.view(), up->data(), f.b.data());
                 for (size_t k = 0; k < N; ++k)
-                    shown[k] = static_cast<double>((*up)[k]) + u[k];
-                control.preview(detail::toNormalField(grid, data, shown, options.energy.formulation), static_cast<int>(l));
+                    lapTmp[k] = static_cast<double>(f.b[k]) + u[k];
+                control.preview(detail::toNormalField(grid(), data, lapTmp, options.energy.formulation), static_cast<int>(l));
             }
         }
+        // The fine level: u += P t_1, the residual updated to match (in
+        // float, like the V-cycle), then one V-cycle on it.
+        if (levels.size() > 1) {
+            multiply(K, f.P.view(), levels[1].t.data(), f.x.data());
+            for (size_t k = 0; k < N; ++k)
+                u[k] += f.x[k];
+            for (size_t k = 0; k < N; ++k)
+                f.b[k] = static_cast<float>(cgR[k]);
+            fineResidualInPlace(K, fine, f.x.data(), f.b.data());
+        }
+        vcycle(0);
         for (size_t k = 0; k < N; ++k)
-            u[k] += levels.front().t[k];
+            u[k] += f.x[k];
     }
 
     // Preconditioned conjugate gradients, one column per component. The
-    // preconditioner runs in float, so it is symmetric only to float
-    // round-off: beta is the flexible (Polak-Ribiere) one, which keeps CG
-    // converging to tight tolerances with it.
-    std::vector<double> &r = cgR, &z = cgZ, &p = cgP, &q = cgQ;
+    // preconditioner (z = the fine level's x) runs in float, so it is
+    // symmetric only to float round-off: beta is the flexible
+    // (Polak-Ribiere) one, which keeps CG converging to tight tolerances.
+    std::vector<double> &r = cgR, &p = cgP, &q = cgQ;
+    const std::vector<float> &z = f.x;
+    auto precondition = [&] {
+        for (size_t k = 0; k < N; ++k)
+            f.b[k] = static_cast<float>(r[k]);
+        vcycle(0);
+    };
     double rel = relResidual(u, r);
-    const double nb = norm2(rhs) > 0.0 ? norm2(rhs) : 1.0;
-    auto colDot = [&](const std::vector<double> &a, const std::vector<double> &b, double *out) {
+    const double nbRaw = rhsNorm();
+    const double nb = nbRaw > 0.0 ? nbRaw : 1.0;
+    auto colDot = [&](const std::vector<double> &a, const auto &b, double *out) {
         for (int c = 0; c < K; ++c)
             out[c] = 0.0;
         for (size_t k = 0; k < N; k += static_cast<size_t>(K))
             for (int c = 0; c < K; ++c)
-                out[c] += a[k + static_cast<size_t>(c)] * b[k + static_cast<size_t>(c)];
+                out[c] += a[k + static_cast<size_t>(c)] * static_cast<double>(b[k + static_cast<size_t>(c)]);
     };
     int it = 0;
     if (rel > options.tolerance) {
-        applyPreconditioner(r, z);
-        std::copy(z.begin(), z.end(), p.begin());
+        precondition();
+        for (size_t k = 0; k < N; ++k)
+            p[k] = z[k];
         double rz[3], pq[3], rzNew[3], rzOld[3];
         colDot(r, z, rz);
         for (it = 1; it <= options.maxIterations; ++it) {
@@ -1156,7 +1515,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                 --it;
                 break;
             }
-            applyFine(p.data(), q.data());
+            applyFine(p.data(), q.data(), false);
             colDot(p, q, pq);
             double alpha[3];
             for (int c = 0; c < K; ++c)
@@ -1171,14 +1530,14 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                     const double rv = r[m] - alpha[c] * q[m];
                     r[m] = rv;
                     rr += rv * rv;
-                    rzOld[c] += rv * z[m];
+                    rzOld[c] += rv * static_cast<double>(z[m]);
                 }
             rel = std::sqrt(rr) / nb;
             if (control.progress)
                 control.progress(progressFraction(rel, options.tolerance), it, rel);
             if (rel <= options.tolerance)
                 break;
-            applyPreconditioner(r, z);
+            precondition();
             colDot(r, z, rzNew);
             double beta[3];
             for (int c = 0; c < K; ++c) {
@@ -1188,7 +1547,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
             for (size_t k = 0; k < N; k += static_cast<size_t>(K))
                 for (int c = 0; c < K; ++c) {
                     const size_t m = k + static_cast<size_t>(c);
-                    p[m] = z[m] + beta[c] * p[m];
+                    p[m] = static_cast<double>(z[m]) + beta[c] * p[m];
                 }
         }
         it = std::min(it, options.maxIterations);
@@ -1215,7 +1574,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
             res.cancelled = true;
             break;
         }
-        gaussSeidel(K, view(A0), invDiag0.data(), rhs.data(), u.data(), true);
+        gaussSeidel(K, view(A0), invDiag0.data(), rhs0.data(), u.data(), true);
         ++s;
         if (s % every == 0 || s == options.maxSweeps) {
             rel = relResidual(u, r);
@@ -1227,6 +1586,19 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
     res.relativeResidual = relResidual(u, r);
     res.converged = res.relativeResidual <= options.tolerance;
     return res;
+}
+
+std::size_t NormalSolver::Impl::bytes() const
+{
+    std::size_t b = fine.bytes() + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapTmp) + vectorBytes(cgR)
+        + vectorBytes(cgP) + vectorBytes(cgQ) + vectorBytes(u) + vectorBytes(scatter);
+    for (const Level &lv : levels)
+        b += lv.bytes();
+    b += vectorBytes(data.node) + vectorBytes(data.pixel) + vectorBytes(data.weight) + vectorBytes(data.target)
+        + vectorBytes(data.flat);
+    b += static_cast<std::size_t>(A0.nonZeros()) * (sizeof(double) + sizeof(int)) + static_cast<std::size_t>(A0.rows() + 1) * sizeof(int);
+    b += static_cast<std::size_t>(coarseA.nonZeros()) * (sizeof(double) + sizeof(int));
+    return b;
 }
 
 NormalSolver::NormalSolver() : d(std::make_unique<Impl>()) {}
@@ -1259,10 +1631,18 @@ const NormalSolverOptions &NormalSolver::options() const { return d->options; }
 
 void NormalSolver::setGrid(const RegionGrid &grid)
 {
-    d->grid = grid;
+    setGrid(std::make_shared<const RegionGrid>(grid));
+}
+
+void NormalSolver::setGrid(std::shared_ptr<const RegionGrid> grid)
+{
+    if (!grid)
+        return;
+    d->gridPtr = std::move(grid);
     d->hasGrid = true;
     d->hasSystem = false;
     d->data = {};
+    d->releaseWorkVectors();
     d->buildTopology();
 }
 
@@ -1270,8 +1650,8 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
 {
     if (!d->hasGrid)
         return;
-    detail::DataTerm next = detail::buildDataTerm(d->grid, constraints, d->options.energy);
-    std::vector<double> previous = std::move(d->data.weight);
+    detail::DataTerm next = detail::buildDataTerm(d->grid(), constraints, d->options.energy);
+    std::vector<float> previous = std::move(d->data.weight);
     const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
     d->buildOperators(previous, previousValid);
@@ -1283,10 +1663,10 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     if (!d->hasGrid)
         return res;
     if (!d->hasSystem)
-        setConstraints(NormalConstraints::emptyFor(d->grid));
+        setConstraints(NormalConstraints::emptyFor(d->grid()));
     const auto t0 = Clock::now();
     std::vector<double> &u = d->u;  // kept: no fresh pages on every solve
-    const bool warm = warmStart && detail::fromNormalField(d->grid, d->data, *warmStart, u);
+    const bool warm = warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
     if (!warm)
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
     if (d->data.nodeCount > 0) {
@@ -1299,11 +1679,25 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     }
     if (u.size() != static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()))
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
-    res.field = detail::toNormalField(d->grid, d->data, u, d->options.energy.formulation);
+    res.field = detail::toNormalField(d->grid(), d->data, u, d->options.energy.formulation);
     res.solveSeconds = secondsSince(t0);
     res.setupSeconds = d->pendingSetupSeconds;
     d->pendingSetupSeconds = 0.0;
     return res;
+}
+
+void NormalSolver::releaseSolveMemory()
+{
+    d->releaseWorkVectors();
+    d->A0 = SpMat();
+    release(d->invDiag0);
+    release(d->rhs0);
+    d->hasA0 = false;
+}
+
+std::size_t NormalSolver::memoryBytes() const
+{
+    return d->bytes();
 }
 
 double NormalSolver::timeGaussSeidelSweep(int sweeps)
@@ -1311,15 +1705,15 @@ double NormalSolver::timeGaussSeidelSweep(int sweeps)
     if (!d->hasGrid || d->data.nodeCount == 0)
         return 0.0;
     if (!d->hasSystem)
-        setConstraints(NormalConstraints::emptyFor(d->grid));
+        setConstraints(NormalConstraints::emptyFor(d->grid()));
     const int K = d->K();
     std::vector<double> u(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(K), 0.0);
     sweeps = std::max(1, sweeps);
     d->ensureA0();
-    gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs.data(), u.data(), true); // warm the caches
+    gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs0.data(), u.data(), true); // warm the caches
     const auto t0 = Clock::now();
     for (int s = 0; s < sweeps; ++s)
-        gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs.data(), u.data(), true);
+        gaussSeidel(K, view(d->A0), d->invDiag0.data(), d->rhs0.data(), u.data(), true);
     return secondsSince(t0) / sweeps;
 }
 

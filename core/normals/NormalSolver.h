@@ -96,6 +96,8 @@ public:
     void setOptions(const NormalSolverOptions &options);
     const NormalSolverOptions &options() const;
     void setGrid(const RegionGrid &grid);
+    /// The same without a copy: the solver keeps a reference to `grid`.
+    void setGrid(std::shared_ptr<const RegionGrid> grid);
     void setConstraints(const NormalConstraints &constraints);
 
     /// Solves from `warmStart` (a previous field on the same grid, e.g. before
@@ -105,6 +107,13 @@ public:
     /// Seconds one Gauss-Seidel sweep takes on the current system (averaged
     /// over `sweeps`); the benchmark's work unit.
     double timeGaussSeidelSweep(int sweeps = 5);
+
+    /// Frees what only a solve needs (work vectors, the Gauss-Seidel
+    /// reference's matrix); the set-up stays, and the next solve allocates
+    /// them again. For a caller that solves once and keeps the solver.
+    void releaseSolveMemory();
+    /// Bytes the solver holds now (its arrays' capacities).
+    std::size_t memoryBytes() const;
 
     int levelCount() const;          ///< multigrid levels (1 before setConstraints)
     long long unknownCount() const;  ///< inside pixels

@@ -20,8 +20,8 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
     }
     d.nodeCount = static_cast<long long>(d.pixel.size());
     const size_t n = d.pixel.size();
-    d.weight.assign(n, 0.0);
-    d.target.assign(n * static_cast<size_t>(K), 0.0);
+    d.weight.assign(n, 0.0f);
+    d.target.assign(n * static_cast<size_t>(K), 0.0f);
     d.flat.assign(n, 0);
 
     const bool sameGrid = constraints.width == grid.width && constraints.height == grid.height &&
@@ -48,9 +48,9 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
                     wt[c] += wp * constraints.prior[3 * p + static_cast<size_t>(c)];
             }
             if (w > 0.0) {
-                d.weight[k] = w;
+                d.weight[k] = static_cast<float>(w);
                 for (int c = 0; c < K; ++c)
-                    d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = wt[c] / w;
+                    d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = static_cast<float>(wt[c] / w);
                 const int label = grid.label.empty() ? 0 : grid.label[p];
                 if (label >= 0 && static_cast<size_t>(label) < hasData.size())
                     hasData[static_cast<size_t>(label)] = 1;
@@ -65,9 +65,9 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
         const bool data = label >= 0 && static_cast<size_t>(label) < hasData.size() && hasData[static_cast<size_t>(label)];
         if (!data) {
             d.flat[k] = 1;
-            d.weight[k] = flatWeight;
+            d.weight[k] = static_cast<float>(flatWeight);
             for (int c = 0; c < K; ++c)
-                d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = c == 2 ? 1.0 : 0.0;
+                d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = c == 2 ? 1.0f : 0.0f;
         }
     }
     return d;

@@ -18,8 +18,8 @@ struct DataTerm {
     long long nodeCount = 0;
     std::vector<int> node;              ///< grid pixel -> node (-1 outside)
     std::vector<int> pixel;             ///< node -> grid pixel
-    std::vector<double> weight;         ///< per node
-    std::vector<double> target;         ///< K per node (interleaved)
+    std::vector<float> weight;          ///< per node
+    std::vector<float> target;          ///< K per node (interleaved)
     std::vector<std::uint8_t> flat;     ///< per node: 1 in a subregion with no data (forced to (0, 0, 1))
 };
 

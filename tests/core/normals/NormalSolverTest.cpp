@@ -436,6 +436,55 @@ TEST(NormalSolver, IterationCountDoesNotGrowWithResolution)
     EXPECT_LE(iters[2], 10);
 }
 
+// The fine level's smoother keeps the rows along outlines, splits and holes
+// apart from the interior stencil: a wrong row there would weaken the
+// preconditioner and show as more iterations than on the plain disc.
+TEST(NormalSolver, SplitsAndHolesConvergeAsFastAsThePlainDisc)
+{
+    const Disc d{100.0};
+    const double hx = d.cx() + 40.0, hy = d.cy() - 30.0;
+    const RegionGrid plain = d.grid();
+    const RegionGrid cut = makeGrid(
+        d.size(), d.size(),
+        [&](int i, int j) {
+            const double dx = i + 0.5 - hx, dy = j + 0.5 - hy;
+            return d.inside(i, j) && dx * dx + dy * dy >= 15.0 * 15.0;   // a hole
+        },
+        [&](int i, int j, bool right) {
+            const int c = static_cast<int>(d.cx());
+            if (right)
+                return i == c && j < c + 20;                 // a vertical split, most of the way down
+            return j == c + 10 && i > c - 60 && i < c - 5;   // a horizontal one on the left
+        });
+    ASSERT_GE(cut.subregionCount, 1);
+    const NormalSolveResult a = solveNormalField(plain, fourStrokes(d, plain));
+    NormalSolver solver(cut);
+    solver.setConstraints(fourStrokes(d, cut));
+    const NormalSolveResult b = solver.solve();
+    ASSERT_TRUE(a.converged);
+    ASSERT_TRUE(b.converged);
+    EXPECT_LE(b.iterations, a.iterations + 1);
+    EXPECT_LE(b.iterations, 8);
+    expectUnitAndFinite(cut, b.field);
+}
+
+// What the solver holds after a solve, per pixel of the region (docs/performance.md).
+TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
+{
+    const Disc d{150.0};
+    const RegionGrid g = d.grid();
+    NormalSolver solver(g);
+    solver.setConstraints(fourStrokes(d, g));
+    ASSERT_TRUE(solver.solve().converged);
+    const double perPixel = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
+    EXPECT_LT(perPixel, 300.0);
+    EXPECT_GT(perPixel, 60.0);   // the count covers the real arrays (u alone is 16 bytes a pixel)
+    solver.releaseSolveMemory();
+    const double afterRelease = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
+    EXPECT_LT(afterRelease, perPixel - 60.0);
+    ASSERT_TRUE(solver.solve().converged);   // the next solve allocates them again
+}
+
 TEST(NormalSolver, ReportsProgressPreviewAndCancels)
 {
     const Disc d{60.0};
