@@ -326,24 +326,23 @@ TS_ALWAYS_INLINE __m256i axisTaps(__m256 x, __m256i maxI, __m256 &frac, __m256i 
     return i;
 }
 
-/// Taps of scratch pixels [i0, i0 + 8): level 0 (F == Bilinear) or the
-/// trilinear pair of levels from S.footprint (the rule of trilinear()).
-template <TextureFilter F>
-TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const LevelTable &T, TapGroup &g)
+/// Taps of 8 lookups at texture points (s, t): in level 0 (!Trilinear) or
+/// in the pair of levels of `lod` (the rule of trilinear()).
+template <bool Trilinear>
+TS_ALWAYS_INLINE void computeTaps(__m256 s, __m256 t, __m256 lod, const LevelTable &T, TapGroup &g)
 {
-    const __m256 s = _mm256_loadu_ps(&S.s[i0]), t = _mm256_loadu_ps(&S.t[i0]);
     const __m256 half = _mm256_set1_ps(0.5f);
     __m256i levA, levB;
     __m256 uA, vA, uB, vB, f;
     __m256i dual;
-    if constexpr (F == TextureFilter::Bilinear) {
+    if constexpr (!Trilinear) {
+        (void)lod;
         levA = levB = _mm256_setzero_si256();
         uA = uB = _mm256_sub_ps(s, half);
         vA = vB = _mm256_sub_ps(t, half);
         f = _mm256_setzero_ps();
         dual = _mm256_setzero_si256();
     } else {
-        const __m256 lod = _mm256_loadu_ps(&S.footprint[i0]);
         const __m256 lastF = _mm256_set1_ps(static_cast<float>(T.last));
         const __m256i pos = _mm256_castps_si256(_mm256_cmp_ps(lod, _mm256_setzero_ps(), _CMP_GT_OQ));
         const __m256i k = _mm256_cvttps_epi32(_mm256_min_ps(lod, lastF));   // lod > last: k = last
@@ -372,7 +371,7 @@ TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const Lev
     _mm256_store_si256(reinterpret_cast<__m256i *>(g.levA), levA);
     _mm256_store_ps(g.fxA, fxA);
     _mm256_store_ps(g.fyA, fyA);
-    if constexpr (F != TextureFilter::Bilinear) {
+    if constexpr (Trilinear) {
         __m256 fxB, fyB;
         __m256i inXB, inYB;
         const __m256i ixB = axisTaps(uB, lookup16(T.maxX, levB), fxB, inXB);
@@ -395,6 +394,95 @@ TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const Lev
         g.dual = 0;
     }
     g.fast = _mm256_movemask_ps(_mm256_castsi256_ps(fast));
+}
+
+/// The taps of scratch pixels [i0, i0 + 8) for filter F (bilinear or trilinear).
+template <TextureFilter F>
+TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const LevelTable &T, TapGroup &g)
+{
+    const __m256 s = _mm256_loadu_ps(&S.s[i0]), t = _mm256_loadu_ps(&S.t[i0]);
+    if constexpr (F == TextureFilter::Bilinear)
+        computeTaps<false>(s, t, _mm256_setzero_ps(), T, g);
+    else
+        computeTaps<true>(s, t, _mm256_loadu_ps(&S.footprint[i0]), T, g);
+}
+
+/// fastLog2() on 8 lanes (the same polynomial).
+TS_ALWAYS_INLINE __m256 fastLog2x8(__m256 x)
+{
+    const __m256i bits = _mm256_castps_si256(x);
+    const __m256 e = _mm256_cvtepi32_ps(
+        _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(0xff)), _mm256_set1_epi32(127)));
+    const __m256 m = _mm256_castsi256_ps(
+        _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+    __m256 p = _mm256_fmadd_ps(_mm256_set1_ps(0.15824871f), m, _mm256_set1_ps(-1.05187502f));
+    p = _mm256_fmadd_ps(p, m, _mm256_set1_ps(3.04788156f));
+    p = _mm256_fmadd_ps(p, m, _mm256_set1_ps(-2.15415694f));
+    return _mm256_add_ps(e, p);
+}
+
+/// The footprint assembly of sampleAnisotropic() for 8 pixels: tap count n,
+/// the taps' level, the first tap (ps, pt) and the step (dx, dy) between
+/// taps along the major axis. The same rules; n = 1 lanes tap (s, t) once.
+struct AnisoGroup {
+    alignas(32) std::int32_t n[8];
+    alignas(32) float invN[8];
+    __m256 lod, ps, pt, dx, dy;
+    int maxN = 1;   ///< the largest n of the group's lanes
+};
+
+/// j0..j3 = ds/dx, dt/dx, ds/dy, dt/dy of 8 pixels (their texture transform applied).
+TS_ALWAYS_INLINE void anisoFootprint(__m256 j0, __m256 j1, __m256 j2, __m256 j3, __m256 s, __m256 t, float lodBias,
+                                     int maxAnisotropy, int lanes, AnisoGroup &G)
+{
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), bias = _mm256_set1_ps(lodBias);
+    // Footprint ellipse: M = J J^T = [a b; b c] in texture space.
+    const __m256 a = _mm256_fmadd_ps(j0, j0, _mm256_mul_ps(j2, j2));
+    const __m256 b = _mm256_fmadd_ps(j0, j1, _mm256_mul_ps(j2, j3));
+    const __m256 c = _mm256_fmadd_ps(j1, j1, _mm256_mul_ps(j3, j3));
+    const __m256 h = _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(a, c));
+    const __m256 amc = _mm256_sub_ps(a, c);
+    const __m256 d = _mm256_sqrt_ps(_mm256_max_ps(zero, _mm256_fmadd_ps(_mm256_mul_ps(_mm256_set1_ps(0.25f), amc), amc,
+                                                                        _mm256_mul_ps(b, b))));
+    const __m256 lmax = _mm256_add_ps(h, d), lmin = _mm256_max_ps(zero, _mm256_sub_ps(h, d));
+    const __m256 magnified = _mm256_cmp_ps(lmax, one, _CMP_LE_OQ);   // no pyramid needed along either axis
+    const __m256 lodMag = _mm256_add_ps(
+        bias, _mm256_and_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), fastLog2x8(lmax)), _mm256_cmp_ps(lmax, zero, _CMP_GT_OQ)));
+    const __m256 smax = _mm256_sqrt_ps(lmax), smin = _mm256_sqrt_ps(lmin);
+    const int maxN = std::max(1, maxAnisotropy);
+    const __m256 maxNf = _mm256_set1_ps(static_cast<float>(maxN));
+    const __m256i ratio = _mm256_min_epi32(
+        _mm256_set1_epi32(maxN),
+        _mm256_cvttps_epi32(_mm256_ceil_ps(_mm256_sub_ps(_mm256_div_ps(smax, smin), _mm256_set1_ps(1e-3f)))));
+    const __m256 saturated = _mm256_cmp_ps(_mm256_mul_ps(smin, maxNf), smax, _CMP_LE_OQ);
+    const __m256i nAniso = _mm256_blendv_epi8(ratio, _mm256_set1_epi32(maxN), _mm256_castps_si256(saturated));
+    const __m256 nf = _mm256_cvtepi32_ps(nAniso);
+    const __m256 lodAniso = _mm256_add_ps(fastLog2x8(_mm256_div_ps(smax, nf)), bias);
+    const __m256i n = _mm256_blendv_epi8(nAniso, _mm256_set1_epi32(1), _mm256_castps_si256(magnified));
+    const __m256 single = _mm256_castsi256_ps(_mm256_cmpeq_epi32(n, _mm256_set1_epi32(1)));
+    G.lod = _mm256_blendv_ps(lodAniso, lodMag, magnified);
+    // Major axis direction: eigenvector of M for lmax.
+    const __m256 aGeC = _mm256_cmp_ps(a, c, _CMP_GE_OQ);
+    __m256 ex = _mm256_blendv_ps(b, _mm256_sub_ps(lmax, c), aGeC);
+    __m256 ey = _mm256_blendv_ps(_mm256_sub_ps(lmax, a), b, aGeC);
+    const __m256 len = _mm256_sqrt_ps(_mm256_fmadd_ps(ex, ex, _mm256_mul_ps(ey, ey)));
+    const __m256 lenPos = _mm256_cmp_ps(len, zero, _CMP_GT_OQ);
+    ex = _mm256_blendv_ps(one, _mm256_div_ps(ex, len), lenPos);
+    ey = _mm256_and_ps(_mm256_div_ps(ey, len), lenPos);
+    // n taps at offsets ((k + 0.5) / n - 0.5) * smax along the axis.
+    const __m256 step = _mm256_div_ps(smax, nf);
+    const __m256 dx = _mm256_mul_ps(ex, step), dy = _mm256_mul_ps(ey, step);
+    const __m256 back = _mm256_cvtepi32_ps(_mm256_sub_epi32(n, _mm256_set1_epi32(1)));
+    const __m256 half = _mm256_set1_ps(0.5f);
+    G.ps = _mm256_blendv_ps(_mm256_fnmadd_ps(_mm256_mul_ps(dx, half), back, s), s, single);
+    G.pt = _mm256_blendv_ps(_mm256_fnmadd_ps(_mm256_mul_ps(dy, half), back, t), t, single);
+    G.dx = _mm256_andnot_ps(single, dx);
+    G.dy = _mm256_andnot_ps(single, dy);
+    _mm256_store_si256(reinterpret_cast<__m256i *>(G.n), n);
+    _mm256_store_ps(G.invN, _mm256_div_ps(one, _mm256_cvtepi32_ps(n)));
+    G.maxN = 1;
+    for (int i = 0; i < lanes; ++i)
+        G.maxN = std::max(G.maxN, G.n[i]);
 }
 
 /// Two neighbouring 16-bit texels widened to floats: [left | right].
@@ -462,8 +550,8 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     const int texW = tex.width(), texH = tex.height();
     const int lastLevel = tex.levelCount() - 1;
 #if defined(__AVX2__) && defined(__FMA__)
-    // 16-bit texels, bilinear or trilinear: taps 8 pixels at a time (computeTaps).
-    constexpr bool kTaps = F16 && (F == TextureFilter::Bilinear || F == TextureFilter::Trilinear);
+    // 16-bit texels, bilinear, trilinear or anisotropic: taps 8 lookups at a time (computeTaps).
+    constexpr bool kTaps = F16 && F != TextureFilter::Nearest;
 #else
     constexpr bool kTaps = false;
 #endif
@@ -543,16 +631,17 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
                     lod0 = uvFootprintLog2(jac);
                 lod = lod0 == kNoFootprint ? sampling.lodBias : lod0 + P.logScale + sampling.lodBias;
             } else {
-                const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
-                                     c * jac[2] + d * jac[3]};
+                const float tj[4] = {madd(a, jac[0], b * jac[1]), madd(c, jac[0], d * jac[1]), madd(a, jac[2], b * jac[3]),
+                                     madd(c, jac[2], d * jac[3])};
                 const float l = uvFootprintLog2(tj);
                 lod = l == kNoFootprint ? sampling.lodBias : l + sampling.lodBias;
             }
             S.footprint[static_cast<std::size_t>(n)] = lod;
             level = lod <= 0.0f ? 0 : std::min(static_cast<int>(lod), lastLevel);
         } else if constexpr (F == TextureFilter::Anisotropic) {
-            const float tj[4] = {a * jac[0] + b * jac[1], c * jac[0] + d * jac[1], a * jac[2] + b * jac[3],
-                                 c * jac[2] + d * jac[3]};
+            // The same bits as gather8's vector form.
+            const float tj[4] = {madd(a, jac[0], b * jac[1]), madd(c, jac[0], d * jac[1]), madd(a, jac[2], b * jac[3]),
+                                 madd(c, jac[2], d * jac[3])};
             std::memcpy(&S.footprint[4 * static_cast<std::size_t>(n)], tj, sizeof tj);
         }
         if constexpr (!kTaps) {
@@ -568,7 +657,8 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     int x = P.r.x;
 #if defined(__AVX2__) && defined(__FMA__)
     if constexpr (kTaps) {
-        if (stRow && (F == TextureFilter::Bilinear || (lodRow && P.similarity))) {
+        if (stRow && (F == TextureFilter::Bilinear || (F == TextureFilter::Trilinear && lodRow && P.similarity)
+                      || (F == TextureFilter::Anisotropic && jacRow))) {
             const __m256 A = _mm256_set1_ps(a), B = _mm256_set1_ps(b), C = _mm256_set1_ps(c), D = _mm256_set1_ps(d);
             const __m256 E = _mm256_set1_ps(e), Fo = _mm256_set1_ps(f);
             const __m256 periodS = _mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * texW : texW));
@@ -616,6 +706,17 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
                     const __m256 lod0 = _mm256_loadu_ps(lodRow + (x8 - uv.x0));
                     const __m256 lod = _mm256_add_ps(_mm256_add_ps(lod0, logScaleV), biasV);
                     _mm256_storeu_ps(&S.footprint[q], _mm256_blendv_ps(lod, biasV, _mm256_cmp_ps(lod0, noFootprint, _CMP_EQ_OQ)));
+                } else if constexpr (F == TextureFilter::Anisotropic) {
+                    // A J, two pixels a register: [a c a c] [j0 j0 j2 j2] + [b d b d] [j1 j1 j3 j3].
+                    const float *jp = jacRow + 4 * (x8 - uv.x0);
+                    const __m256 AC = _mm256_setr_ps(a, c, a, c, a, c, a, c), BD = _mm256_setr_ps(b, d, b, d, b, d, b, d);
+                    for (int i = 0; i < 4; ++i) {
+                        const __m256 J = _mm256_loadu_ps(jp + 8 * i);
+                        const __m256 J02 = _mm256_permute_ps(J, _MM_SHUFFLE(2, 2, 0, 0));
+                        const __m256 J13 = _mm256_permute_ps(J, _MM_SHUFFLE(3, 3, 1, 1));
+                        _mm256_storeu_ps(&S.footprint[4 * q + 8 * static_cast<std::size_t>(i)],
+                                         _mm256_fmadd_ps(AC, J02, _mm256_mul_ps(BD, J13)));
+                    }
                 }
                 n += 8;
                 return true;
@@ -642,13 +743,61 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
     if constexpr (kTaps) {
         const LevelTable T(tex);
         if (T.usable) {
+            for (int i = n; i < ((n + 7) & ~7); ++i) {   // padding lanes: harmless taps, not blended
+                const std::size_t q = static_cast<std::size_t>(i);
+                S.s[q] = S.t[q] = 0.0f;
+                if constexpr (F == TextureFilter::Trilinear)
+                    S.footprint[q] = 0.0f;
+                else if constexpr (F == TextureFilter::Anisotropic)
+                    std::fill_n(&S.footprint[4 * q], 4, 0.0f);
+            }
+            if constexpr (F == TextureFilter::Anisotropic) {
+                // Pass 2: the footprints of 8 pixels at a time, then their
+                // k-th taps together (k < n of each pixel), summed per pixel
+                // in tap order as sampleAnisotropic() does.
+                for (int g0 = 0; g0 < n; g0 += 8) {
+                    const std::size_t q0 = static_cast<std::size_t>(g0);
+                    const int lanes = std::min(8, n - g0);
+                    // The 8 pixels' A J (4 floats each) as planes, natural lane order.
+                    const float *fp = &S.footprint[4 * q0];
+                    const __m256 p04 = _mm256_loadu2_m128(fp + 16, fp), p15 = _mm256_loadu2_m128(fp + 20, fp + 4);
+                    const __m256 p26 = _mm256_loadu2_m128(fp + 24, fp + 8), p37 = _mm256_loadu2_m128(fp + 28, fp + 12);
+                    const __m256 t0 = _mm256_unpacklo_ps(p04, p15), t1 = _mm256_unpackhi_ps(p04, p15);
+                    const __m256 t2 = _mm256_unpacklo_ps(p26, p37), t3 = _mm256_unpackhi_ps(p26, p37);
+                    AnisoGroup G;
+                    anisoFootprint(_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)),
+                                   _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+                                   _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)),
+                                   _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)), _mm256_loadu_ps(&S.s[q0]),
+                                   _mm256_loadu_ps(&S.t[q0]), sampling.lodBias, sampling.maxAnisotropy, lanes, G);
+                    Vec4 acc[8];
+                    alignas(32) float ps[8], pt[8], lod[8];
+                    _mm256_store_ps(lod, G.lod);
+                    __m256 tapS = G.ps, tapT = G.pt;
+                    for (int k = 0; k < G.maxN; ++k) {
+                        TapGroup g;
+                        computeTaps<true>(tapS, tapT, G.lod, T, g);
+                        _mm256_store_ps(ps, tapS);
+                        _mm256_store_ps(pt, tapT);
+                        for (int i = 0; i < lanes; ++i)
+                            if (k < G.n[i])
+                                acc[i] = acc[i]
+                                    + (((g.fast >> i) & 1) ? fastLookup(g, i, T)
+                                                           : detail::trilinear<F16>(tex, ps[i], pt[i], lod[i], W));
+                        tapS = _mm256_add_ps(tapS, G.dx);
+                        tapT = _mm256_add_ps(tapT, G.dy);
+                    }
+                    for (int i = 0; i < lanes; ++i) {
+                        const std::size_t q = q0 + static_cast<std::size_t>(i);
+                        const int px = S.x[q];
+                        blendPixel(acc[i] * G.invN[i], S.k[q], S.gain[q], wRow + 4 * static_cast<std::ptrdiff_t>(px),
+                                   tRow[px], base, px, lut8);
+                    }
+                }
+                return;
+            }
             // Pass 2: taps 8 pixels at a time, the next group's texels
             // prefetched while this group is sampled and blended.
-            for (int i = n; i < ((n + 7) & ~7); ++i) {   // padding lanes: harmless taps, not blended
-                S.s[static_cast<std::size_t>(i)] = S.t[static_cast<std::size_t>(i)] = 0.0f;
-                if constexpr (F == TextureFilter::Trilinear)
-                    S.footprint[static_cast<std::size_t>(i)] = 0.0f;
-            }
             TapGroup groups[2];
             computeTaps<F>(S, 0, T, groups[0]);
             for (int g0 = 0, cur = 0; g0 < n; g0 += 8, cur ^= 1) {
@@ -681,8 +830,10 @@ void compositeRow(const LayerPass &P, int y, float *wRow, std::uint8_t *tRow, co
             Vec4 col;
             if constexpr (F == TextureFilter::Bilinear)
                 col = detail::bilinear<F16>(tex.level(0), S.s[q], S.t[q], W);
-            else
+            else if constexpr (F == TextureFilter::Trilinear)
                 col = detail::trilinear<F16>(tex, S.s[q], S.t[q], S.footprint[q], W);
+            else
+                col = detail::sampleAnisotropic<F16>(tex, S.s[q], S.t[q], &S.footprint[4 * q], W, sampling);
             const int px = S.x[q];
             blendPixel(col, S.k[q], S.gain[q], wRow + 4 * static_cast<std::ptrdiff_t>(px), tRow[px], base, px, lut8);
         }

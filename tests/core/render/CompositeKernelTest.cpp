@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <cstring>
 #include <random>
@@ -167,6 +168,39 @@ TEST(CompositeKernel, ResultDoesNotDependOnHowTheImageIsCut)
                     EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 61, 70, o), whole), "")
                         << static_cast<int>(f) << " " << static_cast<int>(wrap);
                 }
+}
+
+TEST(CompositeKernel, AnisotropicTapsAgreeAcrossBuilds)
+{
+    // Footprints from isotropic to 8 : 1 and beyond (8 taps), turned, over a
+    // random texture: the AVX2 build's taps (8 pixels' footprints together,
+    // then their k-th taps together) against the plain build's per-pixel code.
+    const ImageBuffer base = test::randomImage(160, 60, 3, PixelType::UInt8, 71u);
+    const MipTexture tex(test::randomImage(128, 128, 3, PixelType::UInt8, 72u));
+    RegionUvMap uv = test::uvFromFunction(0, 0, 160, 60, [](double x, double y, float &s, float &t) {
+        const double stretch = 1.0 + x * x / 1500.0;   // 1 at the left, 18 at the right
+        s = static_cast<float>(stretch * x * 0.5);
+        t = static_cast<float>(1.1 * y + 0.3 * x);
+    });
+    computeUvJacobian(uv);
+    const RegionCoverage cov = test::constantCoverage(0, 0, 160, 60, 1.0f);
+    for (double angle : {0.0, 27.0, 90.0}) {
+        CompositeOptions sse2, avx2;
+        sse2.useAvx2 = false;
+        RegionLayer layer{&tex, &uv, &cov, nullptr, textureTransform(3, 4, 1.0, angle), TextureWrap::Repeat, 1.0f,
+                          0.0f, true};
+        const ImageBuffer a = compositeImage(base, std::span(&layer, 1), sse2);
+        const ImageBuffer b = compositeImage(base, std::span(&layer, 1), avx2);
+        int worst = 0, count = 0;
+        for (std::size_t k = 0; k < a.byteCount(); ++k) {
+            const int d = std::abs(static_cast<int>(a.data()[k]) - static_cast<int>(b.data()[k]));
+            worst = std::max(worst, d);
+            count += d != 0;
+        }
+        EXPECT_LE(worst, 1) << angle;
+        EXPECT_LT(count, static_cast<int>(a.byteCount() / 100)) << angle;
+        std::printf("angle %.0f: %d of %zu samples differ by one code\n", angle, count, a.byteCount());
+    }
 }
 
 TEST(CompositeKernel, TexturesWithManyLevelsAgreeAcrossBuilds)
