@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 namespace ts::detail {
@@ -910,6 +911,10 @@ TS_ALWAYS_INLINE void encodeSrgb8Pixel(const Srgb8Encoder &enc, const float *w, 
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
+// encodeSrgb8x8 reads start[] as 32-bit words at byte offsets up to 4096: the
+// 3 bytes after start[4096] must lie inside the struct (they do: threshold[]).
+static_assert(offsetof(Srgb8Encoder, threshold) >= sizeof(Srgb8Encoder::start) + 3);
+
 /// encodeSrgb8() on 8 lanes: two gathers from the same tables, the same codes.
 TS_ALWAYS_INLINE __m256i encodeSrgb8x8(const Srgb8Encoder &enc, __m256 l)
 {
