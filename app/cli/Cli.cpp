@@ -161,7 +161,9 @@ int cmdNew(const QStringList &args)
 
 std::unique_ptr<Document> loadProject(const QString &path, QString *error)
 {
-    return Document::load(path, error);
+    // The command line never saves the project: its images' file bytes would
+    // only double the memory of a large photo.
+    return Document::load(path, error, Document::ImageBytes::Drop);
 }
 
 int cmdInfo(const QStringList &args)
@@ -178,6 +180,7 @@ int cmdInfo(const QStringList &args)
     ProjectRenderer renderer;
     ProjectRenderControl control;
     control.composite = false;
+    control.keepSolvers = false;
     renderSnapshot(snapshot, renderer, control);
 
     QJsonObject image{{QStringLiteral("width"), doc->imageWidth()}, {QStringLiteral("height"), doc->imageHeight()}};

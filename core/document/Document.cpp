@@ -60,7 +60,7 @@ std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QStr
     return fromProjectFile(std::move(file));
 }
 
-std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error)
+std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error, ImageBytes bytes)
 {
     TskReadResult result = readTsk(tskPath);
     if (!result) {
@@ -68,6 +68,9 @@ std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error)
             *error = result.error;
         return nullptr;
     }
+    if (bytes == ImageBytes::Drop)
+        for (auto &[path, image] : result.file->images)
+            image.bytes.reset();
     return fromProjectFile(std::move(*result.file), QFileInfo(tskPath).absoluteFilePath());
 }
 

@@ -39,8 +39,13 @@ public:
 
     /// A new project around an image file. On failure returns null and sets *error.
     static std::unique_ptr<Document> fromImageFile(const QString &imagePath, QString *error);
+    /// What a loaded document keeps of its images' file bytes.
+    enum class ImageBytes {
+        Keep,   ///< saved again byte for byte (the editor)
+        Drop,   ///< pixels only, which halves the memory of a photo; a save re-encodes them (one-off renders)
+    };
     /// Opens a .tsk project. On failure returns null and sets *error.
-    static std::unique_ptr<Document> load(const QString &tskPath, QString *error);
+    static std::unique_ptr<Document> load(const QString &tskPath, QString *error, ImageBytes bytes = ImageBytes::Keep);
     /// Builds a document from an already read file (the undo stack starts clean).
     static std::unique_ptr<Document> fromProjectFile(ProjectFile file, const QString &fileName = {});
 

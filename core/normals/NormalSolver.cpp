@@ -277,6 +277,31 @@ struct FineTopology {
     }
 };
 
+// The fine W-free rows (diag holding the W-free diagonal) as
+// galerkinStructural visits them.
+struct FineRows {
+    const FineTopology &T;
+    template <class F>
+    void forEach(int i, F &&f) const
+    {
+        f(i, static_cast<double>(T.diag[static_cast<size_t>(i)]));
+        if (T.flags[static_cast<size_t>(i)] & kInterior) {
+            const int u = T.up[static_cast<size_t>(i)], d = T.down[static_cast<size_t>(i)];
+            const double cn = T.cn, cd = T.cd, c2 = T.c2;
+            for (int j : {i - 1, i + 1, u, d})
+                f(j, cn);
+            for (int j : {u - 1, u + 1, d - 1, d + 1})
+                f(j, cd);
+            for (int j : {i - 2, i + 2, T.up[static_cast<size_t>(u)], T.down[static_cast<size_t>(d)]})
+                f(j, c2);
+            return;
+        }
+        const auto sp = static_cast<size_t>(std::lower_bound(T.specialNode.begin(), T.specialNode.end(), i) - T.specialNode.begin());
+        for (int e = T.specialPtr[sp]; e < T.specialPtr[sp + 1]; ++e)
+            f(T.specialCol[static_cast<size_t>(e)], static_cast<double>(T.specialVal[static_cast<size_t>(e)]));
+    }
+};
+
 // s = sum over j != i of A_ij x_j (Lower: only j < i) for row i; `sp` is the
 // row's index in the special table, or -1 for an interior row. Dir (+1 for a
 // forward sweep, -1 backward, 0 otherwise) names the neighbour written just
@@ -498,8 +523,20 @@ double norm2(const std::vector<double> &v)
 // every product term gets an entry even when the values cancel, so the
 // pattern of R X P for any X with A's pattern is inside C's. Row by row with
 // a dense accumulator, no intermediate A P; straight into C's arrays.
+// The rows of a CSR matrix as galerkinStructural visits them.
 template <class VA>
-void galerkinStructural(const CsrF &R, Csr<VA> A, const CsrF &P, std::vector<int> &outPtr,
+struct CsrRows {
+    Csr<VA> A;
+    template <class F>
+    void forEach(int i, F &&f) const
+    {
+        for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e)
+            f(A.col[e], static_cast<double>(A.val[e]));
+    }
+};
+
+template <class Rows>
+void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr,
                         std::vector<int> &outCol, std::vector<float> &outVal)
 {
     const int nc = R.rows;
@@ -509,16 +546,15 @@ void galerkinStructural(const CsrF &R, Csr<VA> A, const CsrF &P, std::vector<int
     outPtr.assign(static_cast<size_t>(nc) + 1, 0);
     outCol.clear();
     outVal.clear();
-    outCol.reserve(static_cast<size_t>(nc) * 40);  // untouched capacity costs no pages
-    outVal.reserve(static_cast<size_t>(nc) * 40);
+    outCol.reserve(static_cast<size_t>(nc) * 48);  // untouched capacity costs no pages
+    outVal.reserve(static_cast<size_t>(nc) * 48);
     for (int I = 0; I < nc; ++I) {
         cols.clear();
         for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
             const int i = r.col[e];
             const double ri = static_cast<double>(r.val[e]);
-            for (int f = A.ptr[i]; f < A.ptr[i + 1]; ++f) {
-                const int j = A.col[f];
-                const double ra = ri * static_cast<double>(A.val[f]);
+            A.forEach(i, [&](int j, double a) {
+                const double ra = ri * a;
                 for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g) {
                     const int J = p.col[g];
                     if (mark[static_cast<size_t>(J)] != I) {
@@ -528,7 +564,7 @@ void galerkinStructural(const CsrF &R, Csr<VA> A, const CsrF &P, std::vector<int
                     }
                     acc[static_cast<size_t>(J)] += ra * static_cast<double>(p.val[g]);
                 }
-            }
+            });
         }
         std::sort(cols.begin(), cols.end());
         for (int J : cols) {
@@ -669,8 +705,9 @@ struct Level {
     Csr<float> op() const { return {n, ptr.data(), col.data(), af.data()}; }
     std::size_t bytes() const
     {
-        return (ptr.capacity() + col.capacity() + diag.capacity()) * sizeof(int)
-            + (abar.capacity() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity() + s.capacity()) * sizeof(float)
+        // (col and abar: the entries, not the reserved capacity beyond them, which has no pages)
+        return (ptr.capacity() + col.size() + diag.capacity()) * sizeof(int)
+            + (abar.size() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity() + s.capacity()) * sizeof(float)
             + P.bytes();
     }
 };
@@ -749,6 +786,8 @@ void NormalSolver::Impl::buildTopology()
     levels.reserve(32);
     hasSystem = false;
     const int W = grid.width, H = grid.height;
+    {
+    // (A block: Eigen's sparse matrices copy on a move, so the local must go.)
     std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
     Level fine;
     {
@@ -795,12 +834,13 @@ void NormalSolver::Impl::buildTopology()
     }
     release(node);
     levels.push_back(std::move(fine));
+    }
 
     // Coarsening: aggregate the linked nodes of each 2 x 2 block.
     const int maxCoarse = std::max(1, options.coarsestSize);
     while (levels.back().n > maxCoarse && levels.size() < 30) {
         if (levels.size() >= 2)
-            levels[levels.size() - 2].L = SpMat(); // only the last level's L is needed to go on
+            SpMat().swap(levels[levels.size() - 2].L); // only the last level's L is needed to go on
         Level &f = levels.back();
         const int n = f.n;
         // Union-find over links inside the same parent block.
@@ -950,7 +990,7 @@ void NormalSolver::Impl::buildTopology()
         levels.push_back(std::move(c));
     }
     for (auto &lv : levels) {
-        lv.L = SpMat();
+        SpMat().swap(lv.L);   // (assigning an empty matrix keeps the old buffer)
         release(lv.bx);
         release(lv.by);
     }
@@ -1006,7 +1046,7 @@ void NormalSolver::Impl::buildBase()
             node[p] = static_cast<int>(pixel.size());
             pixel.push_back(static_cast<int>(p));
         }
-    A0 = SpMat();
+    SpMat().swap(A0);
     release(invDiag0);
     release(rhs0);
     hasA0 = false;
@@ -1068,7 +1108,10 @@ void NormalSolver::Impl::buildBase()
         fine.specialPtr.shrink_to_fit();
         fine.specialCol.shrink_to_fit();
         fine.specialVal.shrink_to_fit();
-        fine.diag.assign(static_cast<size_t>(n), 0.0f);
+        // The W-free diagonal for the projections; buildOperators adds W.
+        fine.diag.resize(static_cast<size_t>(n));
+        for (int a = 0; a < n; ++a)
+            fine.diag[static_cast<size_t>(a)] = static_cast<float>(fineBaseDiagonal(a));
         fine.invDiag.assign(static_cast<size_t>(n), 0.0f);
     }
     size_t maxCoarse = 0;
@@ -1085,21 +1128,10 @@ void NormalSolver::Impl::buildBase()
         for (size_t l = 1; l < levels.size(); ++l) {
             Level &f = levels[l - 1], &c = levels[l];
             const CsrF R = transposeCsr(f.P);  // only while projecting
-            if (l == 1) {
-                // The fine W-free operator, assembled for the projection only.
-                std::vector<int> ptr(static_cast<size_t>(n) + 1), col;
-                std::vector<float> val;
-                assembleFine<float>(grid, node, pixel, nullptr, e.smoothness, e.curvature, ptr.data(), [&](int nnz) {
-                    col.resize(static_cast<size_t>(nnz));
-                    val.resize(static_cast<size_t>(nnz));
-                    return std::pair<int *, float *>(col.data(), val.data());
-                });
-                galerkinStructural(R, Csr<float>{n, ptr.data(), col.data(), val.data()}, f.P, c.ptr, c.col, c.abar);
-            } else {
-                galerkinStructural(R, Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}, f.P, c.ptr, c.col, c.abar);
-            }
-            c.col.shrink_to_fit();
-            c.abar.shrink_to_fit();
+            if (l == 1)
+                galerkinStructural(R, FineRows{fine}, f.P, c.ptr, c.col, c.abar);
+            else
+                galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
             c.af.assign(c.abar.size(), 0.0f);
             c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
             c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
@@ -1689,7 +1721,7 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
 void NormalSolver::releaseSolveMemory()
 {
     d->releaseWorkVectors();
-    d->A0 = SpMat();
+    SpMat().swap(d->A0);
     release(d->invDiag0);
     release(d->rhs0);
     d->hasA0 = false;

@@ -86,6 +86,7 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
         RegionPipeline &p = m_pipelines[region.id];
         PipelineControl pc;
         pc.cancel = control.cancel;
+        pc.keepSolver = control.keepSolvers;
         if (control.progress)
             pc.progress = [&](PipelineStage stage, double f) {
                 const double within = (static_cast<double>(stage) + f) / static_cast<double>(PipelineStage::UpToDate);

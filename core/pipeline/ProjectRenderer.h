@@ -27,6 +27,8 @@ struct ProjectRenderControl {
     std::function<void(const std::string &regionId, const RegionPipeline &)> regionDone;
     /// false: compute every stage but do not keep a composite (map exports).
     bool composite = true;
+    /// See PipelineControl::keepSolver: false for a one-off render.
+    bool keepSolvers = true;
     /// How the changed pixels are composited; the editor takes a quicker
     /// filter while the user drags, then refine()s with the default.
     CompositeOptions compositing;

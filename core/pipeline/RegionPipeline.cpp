@@ -160,7 +160,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 NormalField{grid.x0, grid.y0, 0, 0, {}});
         } else {
             if (!d->solverHasGrid) {
-                d->solver.setGrid(grid);
+                d->solver.setGrid(d->grid);
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
             }
@@ -185,6 +185,10 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             d->stats.lastIterations = result.iterations;
             d->stats.lastResidual = result.relativeResidual;
             d->normals = std::make_shared<const NormalField>(std::move(result.field));
+            if (!control.keepSolver) {
+                d->solver = NormalSolver();
+                d->solverHasGrid = false;
+            }
         }
         d->baseDepth.reset();
         d->valid = PipelineStage::Depth;

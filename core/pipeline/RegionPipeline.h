@@ -41,6 +41,11 @@ struct PipelineControl {
     std::function<void(PipelineStage stage, double fraction)> progress;
     /// A coarse normal field, shown while the full solve runs.
     std::function<void(std::shared_ptr<const NormalField> field, int level)> normalsPreview;
+    /// Keep the normal solver's set-up after a solve, so that the next stroke
+    /// edit re-solves from it in a fraction of the time (the editor). false:
+    /// free it once the normals are computed (a one-off render or export,
+    /// whose peak memory it would otherwise raise).
+    bool keepSolver = true;
 };
 
 /// Counts of the work done, for tests and benchmarks.

@@ -47,6 +47,7 @@ ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &re
     ProjectRenderControl rc;
     rc.cancel = control.cancel;
     rc.composite = request.kind != ExportRequest::Kind::Maps;
+    rc.keepSolvers = false;   // a one-off render: free each solver once its normals are done
     rc.progress = [&](double f, const std::string &) { control.report(0.7 * f); };
     if (!renderSnapshot(snapshot, renderer, rc)) {
         result.cancelled = true;

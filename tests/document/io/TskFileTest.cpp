@@ -3,6 +3,7 @@
 
 #include "IoTestSupport.h"
 
+#include "Document.h"
 #include "io/TskFile.h"
 #include "io/ZipArchive.h"
 
@@ -297,6 +298,35 @@ TEST_F(TskFileTest, EncodesAnImageThatHasPixelsButNoBytes)
     const TskReadResult r = readTsk(path("encoded.tsk"));
     ASSERT_TRUE(r) << r.error.toStdString();
     EXPECT_EQ(*r.file->baseImage()->pixels, *f.images.at("image.png").pixels);
+}
+
+// The command line loads projects without their images' file bytes (it
+// never saves); a document loaded so still has every pixel and saves them.
+TEST_F(TskFileTest, ADocumentLoadedWithoutImageBytesKeepsAndSavesItsPixels)
+{
+    const ProjectFile reference = loadValid();
+    QString error;
+    const auto doc = Document::load(validFile(), &error, Document::ImageBytes::Drop);
+    ASSERT_TRUE(doc) << error.toStdString();
+    for (const auto &[name, image] : doc->projectFile().images) {
+        EXPECT_FALSE(image.bytes) << name;
+        ASSERT_TRUE(image.pixels) << name;
+        EXPECT_EQ(*image.pixels, *reference.images.at(name).pixels) << name;
+    }
+    ASSERT_TRUE(doc->save(path("resaved.tsk"), &error)) << error.toStdString();
+    const TskReadResult r = readTsk(path("resaved.tsk"));
+    ASSERT_TRUE(r) << r.error.toStdString();
+    EXPECT_EQ(r.file->project, reference.project);
+    for (const auto &[name, image] : reference.images)
+        EXPECT_EQ(*r.file->images.at(name).pixels, *image.pixels) << name;
+
+    // The editor's default keeps the bytes, saved again unchanged.
+    const auto kept = Document::load(validFile(), &error);
+    ASSERT_TRUE(kept);
+    for (const auto &[name, image] : kept->projectFile().images) {
+        ASSERT_TRUE(image.bytes) << name;
+        EXPECT_EQ(*image.bytes, *reference.images.at(name).bytes) << name;
+    }
 }
 
 TEST_F(TskFileTest, TheWriterRefusesWhatTheReaderWouldReject)
