@@ -395,9 +395,111 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
     }
 }
 
-// bc = P^T (b - A x) on the fine level.
+// The fine prolongation P_0 without storage: row a of the smoothed
+// aggregation (I - omega D^-1 L) P0 of buildTopology, from a's links and the
+// aggregates: 1 - omega in a's own aggregate (1 without links) and
+// omega / degree in each linked neighbour's, merged; at most 5 entries.
+struct FineProlongation {
+    const FineTopology &T;
+    const int *agg;
+    template <class F>
+    TS_NORMALS_INLINE void forEach(int a, F &&f) const
+    {
+        const auto q = static_cast<size_t>(a);
+        const std::uint8_t fl = T.flags[q];
+        int nb[4], deg = 0;
+        if (fl & kUp) nb[deg++] = T.up[q];
+        if (fl & kLeft) nb[deg++] = a - 1;
+        if (fl & kRight) nb[deg++] = a + 1;
+        if (fl & kDown) nb[deg++] = T.down[q];
+        if (deg == 0) {
+            f(agg[q], 1.0f);
+            return;
+        }
+        const double dd = deg, sc = (2.0 / 3.0) / dd;
+        int cols[5];
+        double vals[5];
+        int m = 0;
+        auto add = [&](int J, double v) {
+            for (int k = 0; k < m; ++k)
+                if (cols[k] == J) {
+                    vals[k] += v;
+                    return;
+                }
+            cols[m] = J;
+            vals[m++] = v;
+        };
+        add(agg[q], 1.0 - sc * dd);
+        for (int k = 0; k < deg; ++k)
+            add(agg[static_cast<size_t>(nb[k])], sc);
+        for (int k = 0; k < m; ++k)
+            f(cols[k], static_cast<float>(vals[k]));
+    }
+    /// P_0 as a CSR matrix (sorted columns), for the set-up's products.
+    CsrF materialise(int nc) const
+    {
+        CsrF P;
+        P.rows = T.n;
+        P.cols = nc;
+        P.ptr.assign(static_cast<size_t>(T.n) + 1, 0);
+        P.col.reserve(static_cast<size_t>(T.n) * 4);
+        P.val.reserve(static_cast<size_t>(T.n) * 4);
+        std::pair<int, float> row[5];
+        for (int a = 0; a < T.n; ++a) {
+            int m = 0;
+            forEach(a, [&](int J, float v) { row[m++] = {J, v}; });
+            std::sort(row, row + m);
+            for (int k = 0; k < m; ++k) {
+                P.col.push_back(row[k].first);
+                P.val.push_back(row[k].second);
+            }
+            P.ptr[static_cast<size_t>(a) + 1] = static_cast<int>(P.col.size());
+        }
+        return P;
+    }
+};
+
+// y (+)= P_0 xc on the fine level.
+template <int K, class VX, class VY>
+void fineProlongK(const FineProlongation &P, const VX *xc, VY *y, bool add)
+{
+    for (int a = 0; a < P.T.n; ++a) {
+        VY s[K] = {};
+        P.forEach(a, [&](int J, float p) {
+            for (int c = 0; c < K; ++c)
+                s[c] += static_cast<VY>(p) * static_cast<VY>(xc[K * J + c]);
+        });
+        for (int c = 0; c < K; ++c)
+            y[K * a + c] = add ? y[K * a + c] + s[c] : s[c];
+    }
+}
+
+template <class VX, class VY>
+void fineProlong(int K, const FineProlongation &P, const VX *xc, VY *y, bool add)
+{
+    if (K == 2) fineProlongK<2>(P, xc, y, add); else fineProlongK<3>(P, xc, y, add);
+}
+
+// y = P_0^T x (y has nc rows).
 template <int K>
-void fineResidualRestrictK(const FineTopology &A, Csr<float> P, const float *b, const float *x, float *bc, int nc)
+void fineRestrictK(const FineProlongation &P, const float *x, float *y, int nc)
+{
+    std::fill(y, y + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
+    for (int a = 0; a < P.T.n; ++a)
+        P.forEach(a, [&](int J, float p) {
+            for (int c = 0; c < K; ++c)
+                y[K * J + c] += p * x[K * a + c];
+        });
+}
+
+void fineRestrict(int K, const FineProlongation &P, const float *x, float *y, int nc)
+{
+    if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
+}
+
+// bc = P_0^T (b - A x) on the fine level.
+template <int K>
+void fineResidualRestrictK(const FineTopology &A, const FineProlongation &P, const float *b, const float *x, float *bc, int nc)
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
     const int ns = static_cast<int>(A.specialNode.size());
@@ -410,12 +512,11 @@ void fineResidualRestrictK(const FineTopology &A, Csr<float> P, const float *b, 
         const float d = A.diag[static_cast<size_t>(i)];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c] - s[c] - d * x[K * i + c];
-        for (int e = P.ptr[i]; e < P.ptr[i + 1]; ++e) {
-            float *t = bc + K * P.col[e];
-            const float p = P.val[e];
+        P.forEach(i, [&](int J, float p) {
+            float *t = bc + K * J;
             for (int c = 0; c < K; ++c)
                 t[c] += p * s[c];
-        }
+        });
     }
 }
 
@@ -449,18 +550,21 @@ void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float
 {
     if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
 }
-void fineResidualRestrict(int K, const FineTopology &A, Csr<float> P, const float *b, const float *x, float *bc, int nc)
+void fineResidualRestrict(int K, const FineTopology &A, const FineProlongation &P, const float *b, const float *x, float *bc, int nc)
 {
     if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:
 // y = W x + smoothness L x + curvature Li^T (Li x), from the 4 linked
-// neighbours of each node (a node with all four is in F). v is scratch (K per
-// node). With withRhs: y = W t - A x instead (t the data term's targets).
+// neighbours of each node (a node with all four is in F). Li x is computed
+// one node ahead of its use into `ring` (K doubles per slot, ringMask + 1
+// slots: enough for the nodes between a row's up and down neighbours), not
+// stored for the whole grid. With withRhs: y = W t - A x instead (t the data
+// term's targets).
 template <int K>
 void applyFineK(const FineTopology &T, const float *w, const float *target, double s, double c, const double *x,
-                double *v, bool withRhs, double *y)
+                double *ring, int ringMask, bool withRhs, double *y)
 {
     const int n = T.n;
     auto neighbours = [&](int i, int *nb) {
@@ -469,24 +573,26 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, doub
         nb[2] = T.down[static_cast<size_t>(i)];
         nb[3] = T.up[static_cast<size_t>(i)];
     };
-    if (c != 0.0) {
-        for (int i = 0; i < n; ++i) {
-            double *vi = v + K * i;
-            if (!T.full(i)) {
-                for (int k = 0; k < K; ++k)
-                    vi[k] = 0.0;
-                continue;
-            }
-            int nb[4];
-            neighbours(i, nb);
-            for (int k = 0; k < K; ++k)
-                vi[k] = 4.0 * x[K * i + k] - x[K * nb[0] + k] - x[K * nb[1] + k] - x[K * nb[2] + k] -
-                        x[K * nb[3] + k];
-        }
-    }
+    auto slot = [&](int i) { return ring + K * (i & ringMask); };
+    int done = 0;   // Li x is in the ring for the nodes below `done`
     for (int i = 0; i < n; ++i) {
         int nb[4];
         neighbours(i, nb);
+        if (c != 0.0) {
+            const int need = std::min(n, std::max(i + 1, nb[2]) + 1);
+            for (; done < need; ++done) {
+                double *vi = slot(done);
+                if (!T.full(done)) {
+                    for (int k = 0; k < K; ++k)
+                        vi[k] = 0.0;
+                    continue;
+                }
+                const int u = T.up[static_cast<size_t>(done)], d = T.down[static_cast<size_t>(done)];
+                for (int k = 0; k < K; ++k)
+                    vi[k] = 4.0 * x[K * done + k] - x[K * (done + 1) + k] - x[K * (done - 1) + k] - x[K * d + k]
+                        - x[K * u + k];
+            }
+        }
         double sum[K] = {}, cs[K] = {};
         int deg = 0;
         for (int m = 0; m < 4; ++m) {
@@ -494,21 +600,41 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, doub
             if (j < 0)
                 continue;
             ++deg;
+            const double *vj = slot(j);
             for (int k = 0; k < K; ++k) {
                 sum[k] += x[K * j + k];
                 if (c != 0.0)
-                    cs[k] += v[K * j + k];
+                    cs[k] += vj[k];
             }
         }
         const double wi = w[i];
+        const double *vi = slot(i);
         for (int k = 0; k < K; ++k) {
             const double xi = x[K * i + k];
             double a = wi * xi + s * (deg * xi - sum[k]);
             if (c != 0.0)
-                a += c * (4.0 * v[K * i + k] - cs[k]);
+                a += c * (4.0 * vi[k] - cs[k]);
             y[K * i + k] = withRhs ? wi * static_cast<double>(target[K * i + k]) - a : a;
         }
     }
+}
+
+// The ring applyFineK needs: a power of two larger than the distance from
+// the lowest node still read (a row's up neighbour) to the highest computed
+// ahead (a down neighbour), found by running the same schedule.
+int fineRingMask(const FineTopology &T)
+{
+    int done = 0, span = 2;
+    for (int i = 0; i < T.n; ++i) {
+        const int d = T.down[static_cast<size_t>(i)], u = T.up[static_cast<size_t>(i)];
+        done = std::max(done, std::min(T.n, std::max(i + 1, d) + 1));
+        const int low = u >= 0 ? std::min(u, i - 1) : i - 1;
+        span = std::max(span, done - low + 1);
+    }
+    int size = 1;
+    while (size < span)
+        size <<= 1;
+    return size - 1;
 }
 
 double norm2(const std::vector<double> &v)
@@ -733,6 +859,8 @@ struct NormalSolver::Impl {
     bool hasGrid = false;
     std::vector<Level> levels;  // reserved: Level moves are copies of big matrices
     FineTopology fine;          // level 0 without stored matrices
+    std::vector<int> fineAgg;   // level-1 aggregate of each fine node (P_0 from it and the links)
+    FineProlongation P0() const { return {fine, fineAgg.data()}; }
     detail::DataTerm data;
     bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
     double baseSmoothness = 0.0, baseCurvature = 0.0;
@@ -746,7 +874,8 @@ struct NormalSolver::Impl {
     bool hasA0 = false;
     void ensureA0();
     // Solve-time vectors (allocated by the first solve, kept for the next).
-    std::vector<double> lapTmp;                 // scratch of the matrix-free fine operator; preview buffer
+    std::vector<double> lapRing;                // scratch of the matrix-free fine operator (fineRingMask + 1 slots)
+    int ringMask = 0;
     std::vector<double> cgR, cgP, cgQ;          // CG work vectors (z is the fine level's float x)
     std::vector<double> u;                      // the unknowns, K per node
     std::vector<int> scatter;                   // column -> position, for the Galerkin updates
@@ -784,6 +913,7 @@ void NormalSolver::Impl::buildTopology()
     const RegionGrid &grid = this->grid();
     levels.clear();
     levels.reserve(32);
+    release(fineAgg);
     hasSystem = false;
     const int W = grid.width, H = grid.height;
     {
@@ -880,12 +1010,15 @@ void NormalSolver::Impl::buildTopology()
         release(parent);
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
+        if (levels.size() == 1)
+            fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = 2/3
         // (rho(D^-1 L) <= 2 for a graph Laplacian), P0 the piecewise-constant
         // one (node -> its aggregate), built row by row: row a has
         // 1 - omega (1 if a has no link) in agg(a) and omega |L_aj| / L_aa in
-        // agg(j) for every linked j. L couples linked nodes only.
-        {
+        // agg(j) for every linked j. L couples linked nodes only. (Not stored
+        // for the fine level: FineProlongation computes its rows when needed.)
+        if (levels.size() > 1) {
             const double omega = 2.0 / 3.0;
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
@@ -1113,6 +1246,7 @@ void NormalSolver::Impl::buildBase()
         for (int a = 0; a < n; ++a)
             fine.diag[static_cast<size_t>(a)] = static_cast<float>(fineBaseDiagonal(a));
         fine.invDiag.assign(static_cast<size_t>(n), 0.0f);
+        ringMask = fineRingMask(fine);
     }
     size_t maxCoarse = 0;
     if (levels.size() == 1) {
@@ -1127,10 +1261,13 @@ void NormalSolver::Impl::buildBase()
     } else {
         for (size_t l = 1; l < levels.size(); ++l) {
             Level &f = levels[l - 1], &c = levels[l];
-            const CsrF R = transposeCsr(f.P);  // only while projecting
             if (l == 1)
+                f.P = P0().materialise(c.n);  // the same values the V-cycle computes on the fly
+            const CsrF R = transposeCsr(f.P);  // only while projecting
+            if (l == 1) {
                 galerkinStructural(R, FineRows{fine}, f.P, c.ptr, c.col, c.abar);
-            else
+                f.P = CsrF{};
+            } else
                 galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
             c.af.assign(c.abar.size(), 0.0f);
             c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
@@ -1175,8 +1312,10 @@ void NormalSolver::Impl::galerkinWFull()
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
         std::copy(c.abar.begin(), c.abar.end(), c.af.begin());
-        const CsrF R = transposeCsr(f.P);  // only while projecting
-        const Csr<float> r = R.view(), p = f.P.view();
+        const CsrF P = l == 1 ? P0().materialise(c.n) : CsrF{};  // only while projecting
+        const CsrF &Pl = l == 1 ? P : f.P;
+        const CsrF R = transposeCsr(Pl);
+        const Csr<float> r = R.view(), p = Pl.view();
         float *af = c.af.data();
         for (int I = 0; I < c.n; ++I) {
             for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
@@ -1216,18 +1355,23 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<float> &previousWeight
         const double dw = static_cast<double>(data.weight[static_cast<size_t>(i)]) - static_cast<double>(previousWeights[static_cast<size_t>(i)]);
         q.assign(1, {i, 1.0});
         for (size_t l = 1; l < levels.size(); ++l) {
-            const Csr<float> p = levels[l - 1].P.view();
             qn.clear();
-            for (const auto &[J0, v] : q)
-                for (int g = p.ptr[J0]; g < p.ptr[J0 + 1]; ++g) {
-                    const int J = p.col[g];
-                    const double x = v * static_cast<double>(p.val[g]);
-                    auto it = std::find_if(qn.begin(), qn.end(), [J](const auto &e) { return e.first == J; });
-                    if (it == qn.end())
-                        qn.emplace_back(J, x);
-                    else
-                        it->second += x;
-                }
+            auto add = [&](int J, double x) {
+                auto it = std::find_if(qn.begin(), qn.end(), [J](const auto &e) { return e.first == J; });
+                if (it == qn.end())
+                    qn.emplace_back(J, x);
+                else
+                    it->second += x;
+            };
+            if (l == 1) {
+                for (const auto &[J0, v] : q)
+                    P0().forEach(J0, [&](int J, float p) { add(J, v * static_cast<double>(p)); });
+            } else {
+                const Csr<float> p = levels[l - 1].P.view();
+                for (const auto &[J0, v] : q)
+                    for (int g = p.ptr[J0]; g < p.ptr[J0 + 1]; ++g)
+                        add(p.col[g], v * static_cast<double>(p.val[g]));
+            }
             std::swap(q, qn);
             Level &c = levels[l];
             for (const auto &[I, a] : q) {
@@ -1342,8 +1486,9 @@ void NormalSolver::Impl::ensureWorkVectors()
         }
     }
     const size_t N = static_cast<size_t>(data.nodeCount) * K;
-    for (auto *v : {&cgR, &cgP, &cgQ, &lapTmp})
+    for (auto *v : {&cgR, &cgP, &cgQ})
         v->resize(N);
+    lapRing.resize(K * (static_cast<size_t>(ringMask) + 1));
 }
 
 void NormalSolver::Impl::releaseWorkVectors()
@@ -1351,7 +1496,7 @@ void NormalSolver::Impl::releaseWorkVectors()
     for (Level &lv : levels)
         for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
             release(*v);
-    for (auto *v : {&cgR, &cgP, &cgQ, &lapTmp, &u})
+    for (auto *v : {&cgR, &cgP, &cgQ, &lapRing, &u})
         release(*v);
     coarseB.resize(0, 0);
     coarseX.resize(0, 0);
@@ -1361,9 +1506,9 @@ void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs)
 {
     const NormalEnergyOptions &e = options.energy;
     if (K() == 2)
-        applyFineK<2>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapTmp.data(), withRhs, y);
+        applyFineK<2>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
     else
-        applyFineK<3>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapTmp.data(), withRhs, y);
+        applyFineK<3>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
 }
 
 double NormalSolver::Impl::rhsNorm() const
@@ -1408,9 +1553,9 @@ void NormalSolver::Impl::vcycle(size_t l)
         fineGaussSeidelFromZero(K, fine, lv.b.data(), lv.x.data());
         for (int s = 1; s < nu; ++s)
             fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), true);
-        fineResidualRestrict(K, fine, lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
+        fineResidualRestrict(K, fine, P0(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
         vcycle(l + 1);
-        multiplyAdd(K, lv.P.view(), c.x.data(), lv.x.data());
+        fineProlong(K, P0(), c.x.data(), lv.x.data(), true);
         for (int s = 0; s < nu; ++s)
             fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), false);
         return;
@@ -1429,7 +1574,7 @@ void NormalSolver::Impl::vcycle(size_t l)
 double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r)
 {
     r.resize(u.size());
-    lapTmp.resize(u.size());
+    lapRing.resize(static_cast<size_t>(K()) * (static_cast<size_t>(ringMask) + 1));
     applyFine(u.data(), r.data(), true);
     const double nb = rhsNorm();
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
@@ -1463,8 +1608,12 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
         applyFine(u.data(), cgR.data(), true);
         for (size_t k = 0; k < N; ++k)
             f.b[k] = static_cast<float>(cgR[k]);
-        for (size_t l = 0; l + 1 < levels.size(); ++l)
-            restrictBy(K, levels[l].P.view(), levels[l].b.data(), levels[l + 1].b.data(), levels[l + 1].n);
+        for (size_t l = 0; l + 1 < levels.size(); ++l) {
+            if (l == 0)
+                fineRestrict(K, P0(), f.b.data(), levels[1].b.data(), levels[1].n);
+            else
+                restrictBy(K, levels[l].P.view(), levels[l].b.data(), levels[l + 1].b.data(), levels[l + 1].n);
+        }
         const size_t last = levels.size() - 1;
         const int pl = std::min(static_cast<int>(last), std::max(0, options.previewLevel));
         for (size_t l = last; l >= 1; --l) {
@@ -1492,16 +1641,17 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, con
                     multiply(K, levels[m].P.view(), up->data(), levels[m].s.data());
                     up = &levels[m].s;
                 }
-                multiply(K, f.P.view(), up->data(), f.b.data());
+                fineProlong(K, P0(), up->data(), f.b.data(), false);
+                std::vector<double> &shown = cgQ;  // free until the CG starts
                 for (size_t k = 0; k < N; ++k)
-                    lapTmp[k] = static_cast<double>(f.b[k]) + u[k];
-                control.preview(detail::toNormalField(grid(), data, lapTmp, options.energy.formulation), static_cast<int>(l));
+                    shown[k] = static_cast<double>(f.b[k]) + u[k];
+                control.preview(detail::toNormalField(grid(), data, shown, options.energy.formulation), static_cast<int>(l));
             }
         }
         // The fine level: u += P t_1, the residual updated to match (in
         // float, like the V-cycle), then one V-cycle on it.
         if (levels.size() > 1) {
-            multiply(K, f.P.view(), levels[1].t.data(), f.x.data());
+            fineProlong(K, P0(), levels[1].t.data(), f.x.data(), false);
             for (size_t k = 0; k < N; ++k)
                 u[k] += f.x[k];
             for (size_t k = 0; k < N; ++k)
@@ -1622,7 +1772,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
 
 std::size_t NormalSolver::Impl::bytes() const
 {
-    std::size_t b = fine.bytes() + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapTmp) + vectorBytes(cgR)
+    std::size_t b = fine.bytes() + vectorBytes(fineAgg) + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapRing) + vectorBytes(cgR)
         + vectorBytes(cgP) + vectorBytes(cgQ) + vectorBytes(u) + vectorBytes(scatter);
     for (const Level &lv : levels)
         b += lv.bytes();

@@ -477,7 +477,7 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     solver.setConstraints(fourStrokes(d, g));
     ASSERT_TRUE(solver.solve().converged);
     const double perPixel = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
-    EXPECT_LT(perPixel, 300.0);
+    EXPECT_LT(perPixel, 250.0);
     EXPECT_GT(perPixel, 60.0);   // the count covers the real arrays (u alone is 16 bytes a pixel)
     solver.releaseSolveMemory();
     const double afterRelease = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
