@@ -66,7 +66,19 @@ ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = pixelTypeFor(spec.format);
     ImageBuffer image(spec.width, spec.height, channels, type);
-    if (!in->read_image(0, 0, 0, channels, typeDescFor(type), image.data())) {
+    bool ok = true;
+    if (spec.tile_width == 0 && spec.depth <= 1) {
+        // Scanline files in bands straight into the buffer: read_image()
+        // would go through a scratch buffer of up to 64 MB for a large photo.
+        constexpr int band = 64;
+        for (int y = 0; y < spec.height && ok; y += band) {
+            const int yEnd = std::min(spec.height, y + band);
+            ok = in->read_scanlines(0, 0, spec.y + y, spec.y + yEnd, 0, 0, channels, typeDescFor(type), image.line(y));
+        }
+    } else {
+        ok = in->read_image(0, 0, 0, channels, typeDescFor(type), image.data());
+    }
+    if (!ok) {
         result.error = "cannot decode the image: " + lastError(in.get());
         return result;
     }

@@ -265,7 +265,27 @@ struct FineTopology {
     std::vector<int> specialNode, specialPtr, specialCol;
     std::vector<float> specialVal;
     float cn = 0, cd = 0, c2 = 0;       // interior stencil: neighbours, diagonal neighbours, two away
-    std::vector<float> diag, invDiag;   // the operator's diagonal (with W), and its inverse
+    std::vector<float> invDiag;         // 1 / the operator's diagonal (with W); 0 for an empty row
+
+    // The diagonal of the W-free part at node a: smoothness * degree +
+    // curvature * (16 if a is in F, + 1 per neighbour in F).
+    double baseDiagonal(int a, double smoothness, double curvature) const
+    {
+        const int nb[4] = {right(a), left(a), down[static_cast<size_t>(a)], up[static_cast<size_t>(a)]};
+        int deg = 0, cf = full(a) ? 16 : 0;
+        for (int j : nb)
+            if (j >= 0) {
+                ++deg;
+                cf += full(j) ? 1 : 0;
+            }
+        return smoothness * deg + (curvature != 0.0 ? curvature * cf : 0.0);
+    }
+    // The diagonal with W, from its stored inverse.
+    float diagonal(int a) const
+    {
+        const float inv = invDiag[static_cast<size_t>(a)];
+        return inv > 0.0f ? 1.0f / inv : 0.0f;
+    }
 
     bool full(int a) const { return (flags[static_cast<size_t>(a)] & kAllLinks) == kAllLinks; }
     int right(int a) const { return flags[static_cast<size_t>(a)] & kRight ? a + 1 : -1; }
@@ -273,18 +293,19 @@ struct FineTopology {
     std::size_t bytes() const
     {
         return (up.capacity() + down.capacity() + specialNode.capacity() + specialPtr.capacity() + specialCol.capacity()) * sizeof(int)
-            + flags.capacity() + (specialVal.capacity() + diag.capacity() + invDiag.capacity()) * sizeof(float);
+            + flags.capacity() + (specialVal.capacity() + invDiag.capacity()) * sizeof(float);
     }
 };
 
-// The fine W-free rows (diag holding the W-free diagonal) as
-// galerkinStructural visits them.
+// The fine W-free rows as galerkinStructural visits them (the diagonal as
+// the float operator stores it).
 struct FineRows {
     const FineTopology &T;
+    double smoothness, curvature;
     template <class F>
     void forEach(int i, F &&f) const
     {
-        f(i, static_cast<double>(T.diag[static_cast<size_t>(i)]));
+        f(i, static_cast<double>(static_cast<float>(T.baseDiagonal(i, smoothness, curvature))));
         if (T.flags[static_cast<size_t>(i)] & kInterior) {
             const int u = T.up[static_cast<size_t>(i)], d = T.down[static_cast<size_t>(i)];
             const double cn = T.cn, cd = T.cd, c2 = T.c2;
@@ -509,7 +530,7 @@ void fineResidualRestrictK(const FineTopology &A, const FineProlongation &P, con
         float s[K];
         fineOffDiagonal<K, false, 0>(A, i, special ? sp : -1, x, s);
         sp += special;
-        const float d = A.diag[static_cast<size_t>(i)];
+        const float d = A.diagonal(i);
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c] - s[c] - d * x[K * i + c];
         P.forEach(i, [&](int J, float p) {
@@ -531,7 +552,7 @@ void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
         float s[K];
         fineOffDiagonal<K, false, 0>(A, i, special ? sp : -1, x, s);
         sp += special;
-        const float d = A.diag[static_cast<size_t>(i)];
+        const float d = A.diagonal(i);
         for (int c = 0; c < K; ++c)
             b[K * i + c] -= s[c] + d * x[K * i + c];
     }
@@ -1146,19 +1167,9 @@ std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
 }
 } // namespace
 
-// The diagonal of the fine W-independent part at node a, in double:
-// smoothness * degree + curvature * (16 if a is in F, + 1 per neighbour in F).
 double NormalSolver::Impl::fineBaseDiagonal(int a) const
 {
-    const NormalEnergyOptions &e = options.energy;
-    const int nb[4] = {fine.right(a), fine.left(a), fine.down[static_cast<size_t>(a)], fine.up[static_cast<size_t>(a)]};
-    int deg = 0, cf = fine.full(a) ? 16 : 0;
-    for (int j : nb)
-        if (j >= 0) {
-            ++deg;
-            cf += fine.full(j) ? 1 : 0;
-        }
-    return e.smoothness * deg + (e.curvature != 0.0 ? e.curvature * cf : 0.0);
+    return fine.baseDiagonal(a, options.energy.smoothness, options.energy.curvature);
 }
 
 // The W-independent part of every level, once per grid (and per smoothness /
@@ -1241,11 +1252,7 @@ void NormalSolver::Impl::buildBase()
         fine.specialPtr.shrink_to_fit();
         fine.specialCol.shrink_to_fit();
         fine.specialVal.shrink_to_fit();
-        // The W-free diagonal for the projections; buildOperators adds W.
-        fine.diag.resize(static_cast<size_t>(n));
-        for (int a = 0; a < n; ++a)
-            fine.diag[static_cast<size_t>(a)] = static_cast<float>(fineBaseDiagonal(a));
-        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);
+        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);   // buildOperators sets it
         ringMask = fineRingMask(fine);
     }
     size_t maxCoarse = 0;
@@ -1265,7 +1272,7 @@ void NormalSolver::Impl::buildBase()
                 f.P = P0().materialise(c.n);  // the same values the V-cycle computes on the fly
             const CsrF R = transposeCsr(f.P);  // only while projecting
             if (l == 1) {
-                galerkinStructural(R, FineRows{fine}, f.P, c.ptr, c.col, c.abar);
+                galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar);
                 f.P = CsrF{};
             } else
                 galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
@@ -1433,7 +1440,6 @@ void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeight
     // Fine level: only the diagonal depends on W.
     auto setFineDiagonal = [&](size_t i) {
         const double d = fineBaseDiagonal(static_cast<int>(i)) + static_cast<double>(data.weight[i]);
-        fine.diag[i] = static_cast<float>(d);
         fine.invDiag[i] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
     };
     if (delta) {
@@ -1457,7 +1463,11 @@ void NormalSolver::Impl::ensureA0()
     if (hasA0)
         return;
     const NormalEnergyOptions &e = options.energy;
-    A0 = assembleFineOperator(grid(), data.node, data.pixel, data.weight.data(), e.smoothness, e.curvature);
+    // The pixel -> node map only while assembling (the solver keeps node -> pixel).
+    std::vector<int> node(static_cast<size_t>(grid().width) * static_cast<size_t>(grid().height), -1);
+    for (size_t k = 0; k < data.pixel.size(); ++k)
+        node[static_cast<size_t>(data.pixel[k])] = static_cast<int>(k);
+    A0 = assembleFineOperator(grid(), node, data.pixel, data.weight.data(), e.smoothness, e.curvature);
     invDiag0.assign(static_cast<size_t>(A0.rows()), 0.0);
     for (int i = 0; i < A0.rows(); ++i) {
         const double d = A0.coeff(i, i);
@@ -1836,6 +1846,7 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
     std::vector<float> previous = std::move(d->data.weight);
     const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
+    release(d->data.node);  // (pixel -> node: only the Gauss-Seidel reference needs it, and rebuilds it)
     d->buildOperators(previous, previousValid);
 }
 
@@ -1861,7 +1872,13 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     }
     if (u.size() != static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()))
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
-    res.field = detail::toNormalField(d->grid(), d->data, u, d->options.energy.formulation);
+    if (!d->options.keepWorkVectors) {
+        std::vector<double> kept = std::move(u);
+        d->releaseWorkVectors();
+        res.field = detail::toNormalField(d->grid(), d->data, kept, d->options.energy.formulation);
+    } else {
+        res.field = detail::toNormalField(d->grid(), d->data, u, d->options.energy.formulation);
+    }
     res.solveSeconds = secondsSince(t0);
     res.setupSeconds = d->pendingSetupSeconds;
     d->pendingSetupSeconds = 0.0;

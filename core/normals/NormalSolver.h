@@ -45,6 +45,10 @@ struct NormalSolverOptions {
     int coarsestSize = 2000;          ///< multigrid: stop coarsening at this many nodes
     int smoothingSweeps = 1;          ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
     int previewLevel = 2;             ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
+    /// Keep the solve's work vectors for the next solve (no fresh pages
+    /// then). false: free them before the result field is made, which lowers
+    /// the peak of a one-off solve by their size.
+    bool keepWorkVectors = true;
 };
 
 /// Run-time controls of one solve. All optional. Callbacks run on the

@@ -164,6 +164,11 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
             }
+            if (d->solver.options().keepWorkVectors != control.keepSolver) {
+                NormalSolverOptions o = d->solver.options();
+                o.keepWorkVectors = control.keepSolver;
+                d->solver.setOptions(o);
+            }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
             NormalSolveControl solveControl;
             solveControl.cancel = control.cancel;

@@ -62,6 +62,37 @@ TEST(ImageIO, SixteenBitAndFloatKeepTheirPrecision)
     EXPECT_EQ(backF.image->valueAt(1, 1, 2), -0.5f);
 }
 
+// Scanline files are read in bands of rows: every row lands where it
+// belongs, across band boundaries and in a last short band, in every format.
+TEST(ImageIO, TallImagesReadBackRowForRow)
+{
+    for (const char *name : {"tall.png", "tall.tif", "tall.exr", "tall.jpg"}) {
+        const bool exr = std::strstr(name, ".exr") != nullptr, jpg = std::strstr(name, ".jpg") != nullptr;
+        ImageBuffer img(5, 203, jpg ? 3 : 4, exr ? PixelType::Float32 : PixelType::UInt8);
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x)
+                for (int c = 0; c < img.channels(); ++c) {
+                    const int v = jpg ? (y * 5) % 200 + 20 : (y * 7 + x * 3 + c * 11) % 251;   // smooth rows for JPEG
+                    if (exr)
+                        put<float>(img, x, y, c, static_cast<float>(v) / 8.0f);
+                    else
+                        put<std::uint8_t>(img, x, y, c, static_cast<std::uint8_t>(v));
+                }
+        std::vector<std::uint8_t> bytes;
+        ASSERT_EQ(encodeImage(img, name, bytes), "") << name;
+        const ImageResult back = decodeImage(bytes, name);
+        ASSERT_TRUE(back) << name << ": " << back.error;
+        ASSERT_EQ(back.image->height(), img.height()) << name;
+        if (!jpg) {
+            EXPECT_EQ(*back.image, img) << name;
+            continue;
+        }
+        // JPEG is lossy: each row still has its own grey level.
+        for (int y = 0; y < img.height(); ++y)
+            EXPECT_NEAR(back.image->valueAt(2, y, 0) * 255.0, (y * 5) % 200 + 20, 6.0) << "row " << y;
+    }
+}
+
 TEST(ImageIO, BadDataAndLimitsGiveMessages)
 {
     const std::vector<std::uint8_t> junk{'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};

@@ -482,7 +482,18 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     solver.releaseSolveMemory();
     const double afterRelease = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
     EXPECT_LT(afterRelease, perPixel - 60.0);
-    ASSERT_TRUE(solver.solve().converged);   // the next solve allocates them again
+    const NormalSolveResult again = solver.solve();   // the next solve allocates them again
+    ASSERT_TRUE(again.converged);
+
+    // A one-off solve frees them before making the field: the same field.
+    NormalSolverOptions oneOff;
+    oneOff.keepWorkVectors = false;
+    NormalSolver lean(g, oneOff);
+    lean.setConstraints(fourStrokes(d, g));
+    const NormalSolveResult r = lean.solve();
+    ASSERT_TRUE(r.converged);
+    EXPECT_EQ(r.field.n, again.field.n);
+    EXPECT_LT(static_cast<double>(lean.memoryBytes()) / static_cast<double>(g.pixelCount), perPixel - 60.0);
 }
 
 TEST(NormalSolver, ReportsProgressPreviewAndCancels)
