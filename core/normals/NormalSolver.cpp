@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <span>
 
 namespace ts {
 
@@ -163,32 +164,32 @@ void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc
 template <class VA, class VX>
 void residual(int K, Csr<VA> A, const VX *b, const VX *x, VX *r)
 {
-    if (K == 2) residualK<2>(A, b, x, r); else residualK<3>(A, b, x, r);
+    if (K == 1) residualK<1>(A, b, x, r); else if (K == 2) residualK<2>(A, b, x, r); else residualK<3>(A, b, x, r);
 }
 template <class VA, class VX, class VY>
 void multiply(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 2) multiplyK<2>(A, x, y, false); else multiplyK<3>(A, x, y, false);
+    if (K == 1) multiplyK<1>(A, x, y, false); else if (K == 2) multiplyK<2>(A, x, y, false); else multiplyK<3>(A, x, y, false);
 }
 template <class VA, class VX, class VY>
 void multiplyAdd(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 2) multiplyK<2>(A, x, y, true); else multiplyK<3>(A, x, y, true);
+    if (K == 1) multiplyK<1>(A, x, y, true); else if (K == 2) multiplyK<2>(A, x, y, true); else multiplyK<3>(A, x, y, true);
 }
 template <class VA, class VX>
 void gaussSeidel(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
 {
-    if (K == 2) gaussSeidelK<2>(A, invDiag, b, x, forward); else gaussSeidelK<3>(A, invDiag, b, x, forward);
+    if (K == 1) gaussSeidelK<1>(A, invDiag, b, x, forward); else if (K == 2) gaussSeidelK<2>(A, invDiag, b, x, forward); else gaussSeidelK<3>(A, invDiag, b, x, forward);
 }
 template <class VA, class VX>
 void gaussSeidelFromZero(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
-    if (K == 2) gaussSeidelZeroK<2>(A, invDiag, b, x); else gaussSeidelZeroK<3>(A, invDiag, b, x);
+    if (K == 1) gaussSeidelZeroK<1>(A, invDiag, b, x); else if (K == 2) gaussSeidelZeroK<2>(A, invDiag, b, x); else gaussSeidelZeroK<3>(A, invDiag, b, x);
 }
 template <class VA, class VX>
 void residualRestrict(int K, Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
-    if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
+    if (K == 1) residualRestrictK<1>(A, P, b, x, bc, nc); else if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // A CSR matrix with float values that owns its arrays (prolongations).
@@ -240,7 +241,7 @@ void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
 template <class VX>
 void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
 {
-    if (K == 2) restrictK<2>(P, x, y, nc); else restrictK<3>(P, x, y, nc);
+    if (K == 1) restrictK<1>(P, x, y, nc); else if (K == 2) restrictK<2>(P, x, y, nc); else restrictK<3>(P, x, y, nc);
 }
 
 // ---------------------------------------------------------------------------
@@ -498,7 +499,7 @@ void fineProlongK(const FineProlongation &P, const VX *xc, VY *y, bool add)
 template <class VX, class VY>
 void fineProlong(int K, const FineProlongation &P, const VX *xc, VY *y, bool add)
 {
-    if (K == 2) fineProlongK<2>(P, xc, y, add); else fineProlongK<3>(P, xc, y, add);
+    if (K == 1) fineProlongK<1>(P, xc, y, add); else if (K == 2) fineProlongK<2>(P, xc, y, add); else fineProlongK<3>(P, xc, y, add);
 }
 
 // y = P_0^T x (y has nc rows).
@@ -515,7 +516,7 @@ void fineRestrictK(const FineProlongation &P, const float *x, float *y, int nc)
 
 void fineRestrict(int K, const FineProlongation &P, const float *x, float *y, int nc)
 {
-    if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
+    if (K == 1) fineRestrictK<1>(P, x, y, nc); else if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
 }
 
 // bc = P_0^T (b - A x) on the fine level.
@@ -560,20 +561,20 @@ void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
 
 void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
 {
-    if (K == 2) fineResidualInPlaceK<2>(A, x, b); else fineResidualInPlaceK<3>(A, x, b);
+    if (K == 1) fineResidualInPlaceK<1>(A, x, b); else if (K == 2) fineResidualInPlaceK<2>(A, x, b); else fineResidualInPlaceK<3>(A, x, b);
 }
 
 void fineGaussSeidel(int K, const FineTopology &A, const float *b, float *x, bool forward)
 {
-    if (K == 2) fineGaussSeidelK<2, false>(A, b, x, forward); else fineGaussSeidelK<3, false>(A, b, x, forward);
+    if (K == 1) fineGaussSeidelK<1, false>(A, b, x, forward); else if (K == 2) fineGaussSeidelK<2, false>(A, b, x, forward); else fineGaussSeidelK<3, false>(A, b, x, forward);
 }
 void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float *x)
 {
-    if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
+    if (K == 1) fineGaussSeidelK<1, true>(A, b, x, true); else if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
 }
 void fineResidualRestrict(int K, const FineTopology &A, const FineProlongation &P, const float *b, const float *x, float *bc, int nc)
 {
-    if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
+    if (K == 1) fineResidualRestrictK<1>(A, P, b, x, bc, nc); else if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:
@@ -584,8 +585,8 @@ void fineResidualRestrict(int K, const FineTopology &A, const FineProlongation &
 // stored for the whole grid. With withRhs: y = W t - A x instead (t the data
 // term's targets).
 template <int K>
-void applyFineK(const FineTopology &T, const float *w, const float *target, double s, double c, const double *x,
-                double *ring, int ringMask, bool withRhs, double *y)
+void applyFineK(const FineTopology &T, const float *w, const float *target, int targetStride, double s, double c,
+                const double *x, double *ring, int ringMask, bool withRhs, double *y)
 {
     const int n = T.n;
     auto neighbours = [&](int i, int *nb) {
@@ -635,7 +636,7 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, doub
             double a = wi * xi + s * (deg * xi - sum[k]);
             if (c != 0.0)
                 a += c * (4.0 * vi[k] - cs[k]);
-            y[K * i + k] = withRhs ? wi * static_cast<double>(target[K * i + k]) - a : a;
+            y[K * i + k] = withRhs ? wi * static_cast<double>(target[targetStride * i + k]) - a : a;
         }
     }
 }
@@ -907,6 +908,11 @@ struct NormalSolver::Impl {
     double pendingSetupSeconds = 0.0;
 
     int K() const { return detail::componentCount(options.energy.formulation); }
+    // The components the running multigrid solve works on: all K() together,
+    // or one (solveComponent) at a time (NormalSolverOptions::componentsTogether).
+    int solveK = 0, solveComponent = 0;
+    int VK() const { return solveK > 0 ? solveK : K(); }
+    int componentOffset() const { return solveK > 0 ? solveComponent : 0; }
 
     void buildTopology();
     void buildBase();
@@ -916,15 +922,17 @@ struct NormalSolver::Impl {
     void refreshInverseDiagonal(size_t l);
     void refactorCoarsest();
     void ensureWorkVectors();
-    void releaseWorkVectors();
+    /// Frees the work vectors (all but `keep`, when it is one of them).
+    void releaseWorkVectors(const std::vector<double> &keep = {});
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
     double fineBaseDiagonal(int a) const;
     void applyFine(const double *x, double *y, bool withRhs);
     double rhsNorm() const;
-    NormalSolveResult solveMultigrid(std::vector<double> &u, const NormalSolveControl &control);
+    NormalSolveResult solveMultigrid(std::span<double> u, const NormalSolveControl &control);
     NormalSolveResult solveGaussSeidel(std::vector<double> &u, const NormalSolveControl &control);
-    double relResidual(const std::vector<double> &u, std::vector<double> &r);
+    NormalSolveResult solveComponentsInTurn(std::vector<double> &u, const NormalSolveControl &control);
+    double relResidual(std::span<const double> u, std::vector<double> &r);
     std::size_t bytes() const;
 };
 
@@ -1319,31 +1327,52 @@ void NormalSolver::Impl::galerkinWFull()
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
         std::copy(c.abar.begin(), c.abar.end(), c.af.begin());
-        const CsrF P = l == 1 ? P0().materialise(c.n) : CsrF{};  // only while projecting
-        const CsrF &Pl = l == 1 ? P : f.P;
-        const CsrF R = transposeCsr(Pl);
-        const Csr<float> r = R.view(), p = Pl.view();
         float *af = c.af.data();
+        if (l == 1) {
+            // W_1 = P_0^T W P_0 by fine rows: w_a p_I p_J into (I, J) for
+            // every pair of row a's entries (no P_0 or P_0^T stored).
+            const FineProlongation P = P0();
+            for (int a = 0; a < f.n; ++a) {
+                const double w = data.weight[static_cast<size_t>(a)];
+                if (w == 0.0)
+                    continue;
+                int cols[5], m = 0;
+                double vals[5];
+                P.forEach(a, [&](int J, float v) {
+                    cols[m] = J;
+                    vals[m++] = static_cast<double>(v);
+                });
+                for (int x = 0; x < m; ++x) {
+                    const int I = cols[x];
+                    const int *rb = c.col.data() + c.ptr[static_cast<size_t>(I)];
+                    const int *re = c.col.data() + c.ptr[static_cast<size_t>(I) + 1];
+                    const double wi = w * vals[x];
+                    for (int y = 0; y < m; ++y) {
+                        const int *it = std::lower_bound(rb, re, cols[y]);
+                        if (it != re && *it == cols[y])   // always: the pattern is structural
+                            af[it - c.col.data()] += static_cast<float>(wi * vals[y]);
+                    }
+                }
+            }
+            refreshInverseDiagonal(l);
+            continue;
+        }
+        const CsrF R = transposeCsr(f.P);  // only while projecting
+        const Csr<float> r = R.view(), p = f.P.view();
         for (int I = 0; I < c.n; ++I) {
             for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
                 pos[c.col[static_cast<size_t>(e)]] = e;
             for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
                 const int i = r.col[e];
                 const double ri = static_cast<double>(r.val[e]);
-                if (l == 1) {
-                    const double wi = ri * static_cast<double>(data.weight[static_cast<size_t>(i)]);
-                    for (int g = p.ptr[i]; g < p.ptr[i + 1]; ++g)
-                        af[pos[p.col[g]]] += static_cast<float>(wi * static_cast<double>(p.val[g]));
-                } else {
-                    for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
-                        const double w = static_cast<double>(f.af[static_cast<size_t>(h)]) - static_cast<double>(f.abar[static_cast<size_t>(h)]);
-                        const double wij = ri * w;
-                        if (wij == 0.0)
-                            continue;
-                        const int j = f.col[static_cast<size_t>(h)];
-                        for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
-                            af[pos[p.col[g]]] += static_cast<float>(wij * static_cast<double>(p.val[g]));
-                    }
+                for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
+                    const double w = static_cast<double>(f.af[static_cast<size_t>(h)]) - static_cast<double>(f.abar[static_cast<size_t>(h)]);
+                    const double wij = ri * w;
+                    if (wij == 0.0)
+                        continue;
+                    const int j = f.col[static_cast<size_t>(h)];
+                    for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
+                        af[pos[p.col[g]]] += static_cast<float>(wij * static_cast<double>(p.val[g]));
                 }
             }
         }
@@ -1484,7 +1513,7 @@ void NormalSolver::Impl::ensureA0()
 
 void NormalSolver::Impl::ensureWorkVectors()
 {
-    const size_t K = static_cast<size_t>(this->K());
+    const size_t K = static_cast<size_t>(VK());
     for (size_t l = 0; l < levels.size(); ++l) {
         Level &lv = levels[l];
         const size_t m = static_cast<size_t>(lv.n) * K;
@@ -1501,13 +1530,14 @@ void NormalSolver::Impl::ensureWorkVectors()
     lapRing.resize(K * (static_cast<size_t>(ringMask) + 1));
 }
 
-void NormalSolver::Impl::releaseWorkVectors()
+void NormalSolver::Impl::releaseWorkVectors(const std::vector<double> &keep)
 {
     for (Level &lv : levels)
         for (auto *v : {&lv.x, &lv.b, &lv.t, &lv.s})
             release(*v);
     for (auto *v : {&cgR, &cgP, &cgQ, &lapRing, &u})
-        release(*v);
+        if (v != &keep)
+            release(*v);
     coarseB.resize(0, 0);
     coarseX.resize(0, 0);
 }
@@ -1515,20 +1545,25 @@ void NormalSolver::Impl::releaseWorkVectors()
 void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs)
 {
     const NormalEnergyOptions &e = options.energy;
-    if (K() == 2)
-        applyFineK<2>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+    const float *t = data.target.data() + componentOffset();
+    const int stride = K();
+    if (VK() == 1)
+        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+    else if (VK() == 2)
+        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
     else
-        applyFineK<3>(fine, data.weight.data(), data.target.data(), e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
 }
 
 double NormalSolver::Impl::rhsNorm() const
 {
-    const size_t K = static_cast<size_t>(this->K());
+    const size_t K = static_cast<size_t>(this->K()), V = static_cast<size_t>(VK());
+    const size_t off = static_cast<size_t>(componentOffset());
     double s = 0.0;
     for (size_t k = 0; k < data.weight.size(); ++k) {
         const double w = data.weight[k];
-        for (size_t c = 0; c < K; ++c) {
-            const double b = w * static_cast<double>(data.target[k * K + c]);
+        for (size_t c = 0; c < V; ++c) {
+            const double b = w * static_cast<double>(data.target[k * K + off + c]);
             s += b * b;
         }
     }
@@ -1537,7 +1572,7 @@ double NormalSolver::Impl::rhsNorm() const
 
 void NormalSolver::Impl::coarseSolve(Level &lv)
 {
-    const int K = this->K();
+    const int K = VK();
     coarseB.resize(lv.n, K);
     for (int a = 0; a < lv.n; ++a)
         for (int c = 0; c < K; ++c)
@@ -1551,7 +1586,7 @@ void NormalSolver::Impl::coarseSolve(Level &lv)
 // One symmetric V-cycle for levels[l].b, result in levels[l].x (starting from 0).
 void NormalSolver::Impl::vcycle(size_t l)
 {
-    const int K = this->K();
+    const int K = VK();
     Level &lv = levels[l];
     if (l + 1 == levels.size()) {
         coarseSolve(lv);
@@ -1581,10 +1616,10 @@ void NormalSolver::Impl::vcycle(size_t l)
         gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), false);
 }
 
-double NormalSolver::Impl::relResidual(const std::vector<double> &u, std::vector<double> &r)
+double NormalSolver::Impl::relResidual(std::span<const double> u, std::vector<double> &r)
 {
     r.resize(u.size());
-    lapRing.resize(static_cast<size_t>(K()) * (static_cast<size_t>(ringMask) + 1));
+    lapRing.resize(static_cast<size_t>(VK()) * (static_cast<size_t>(ringMask) + 1));
     applyFine(u.data(), r.data(), true);
     const double nb = rhsNorm();
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
@@ -1601,10 +1636,10 @@ double progressFraction(double rel, double tol)
 }
 } // namespace
 
-NormalSolveResult NormalSolver::Impl::solveMultigrid(std::vector<double> &u, const NormalSolveControl &control)
+NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const NormalSolveControl &control)
 {
     NormalSolveResult res;
-    const int K = this->K();
+    const int K = VK();
     const size_t N = u.size();
     auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
     ensureWorkVectors();
@@ -1780,6 +1815,62 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
     return res;
 }
 
+// The multigrid solve of each component in turn, on vectors of one
+// component (NormalSolverOptions::componentsTogether = false).
+NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> &u, const NormalSolveControl &control)
+{
+    NormalSolveResult res;
+    const int K = this->K();
+    const size_t n = static_cast<size_t>(data.nodeCount);
+    // u planar (each component's n values in a row) while solving, so that
+    // each component is a contiguous vector; interleaved again at the end.
+    {
+        std::vector<double> planar(u.size());
+        for (size_t i = 0; i < n; ++i)
+            for (int c = 0; c < K; ++c)
+                planar[static_cast<size_t>(c) * n + i] = u[i * static_cast<size_t>(K) + static_cast<size_t>(c)];
+        u.swap(planar);
+    }
+    double r2 = 0.0, b2 = 0.0;
+    res.converged = true;
+    for (int c = 0; c < K; ++c) {
+        solveK = 1;
+        solveComponent = c;
+        const std::span<double> uc(u.data() + static_cast<size_t>(c) * n, n);
+        NormalSolveControl cc;
+        cc.cancel = control.cancel;
+        if (control.progress)
+            cc.progress = [&](double f, int it, double rel) { control.progress((c + f) / K, it, rel); };
+        const double bc = rhsNorm();
+        const NormalSolveResult rc = solveMultigrid(uc, cc);
+        res.iterations = std::max(res.iterations, rc.iterations);
+        res.converged = res.converged && rc.converged;
+        // Back to |r_c|: rc's residual is relative to |b_c| (or absolute when b_c = 0).
+        const double rAbs = rc.relativeResidual * (bc > 0.0 ? bc : 1.0);
+        r2 += rAbs * rAbs;
+        b2 += bc * bc;
+        if (rc.cancelled) {
+            res.cancelled = true;
+            res.converged = false;
+            break;
+        }
+    }
+    solveK = 0;
+    solveComponent = 0;
+    res.relativeResidual = b2 > 0.0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
+    // Interleaved again, once the work vectors are gone (a one-off solve's peak).
+    if (!options.keepWorkVectors)
+        releaseWorkVectors(u);
+    {
+        std::vector<double> interleaved(u.size());
+        for (size_t i = 0; i < n; ++i)
+            for (int c = 0; c < K; ++c)
+                interleaved[i * static_cast<size_t>(K) + static_cast<size_t>(c)] = u[static_cast<size_t>(c) * n + i];
+        u.swap(interleaved);
+    }
+    return res;
+}
+
 std::size_t NormalSolver::Impl::bytes() const
 {
     std::size_t b = fine.bytes() + vectorBytes(fineAgg) + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapRing) + vectorBytes(cgR)
@@ -1865,8 +1956,10 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     if (d->data.nodeCount > 0) {
         if (d->options.method == NormalSolverOptions::Method::GaussSeidel)
             res = d->solveGaussSeidel(u, control);
-        else
+        else if (d->options.componentsTogether || d->K() == 1)
             res = d->solveMultigrid(u, control);
+        else
+            res = d->solveComponentsInTurn(u, control);
     } else {
         res.converged = true;
     }

@@ -49,6 +49,11 @@ struct NormalSolverOptions {
     /// then). false: free them before the result field is made, which lowers
     /// the peak of a one-off solve by their size.
     bool keepWorkVectors = true;
+    /// Multigrid: solve the components (nx, ny) together, in the same sweeps
+    /// (faster), or one after the other (false: half the work vectors; the
+    /// same result to the tolerance, no coarse preview). The relative
+    /// residual of each component's solve is then at most the tolerance.
+    bool componentsTogether = true;
 };
 
 /// Run-time controls of one solve. All optional. Callbacks run on the

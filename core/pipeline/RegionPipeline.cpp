@@ -165,8 +165,10 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 ++d->stats.solverSetups;
             }
             if (d->solver.options().keepWorkVectors != control.keepSolver) {
+                // A one-off render: the least memory (no preview, no next solve to keep vectors for).
                 NormalSolverOptions o = d->solver.options();
                 o.keepWorkVectors = control.keepSolver;
+                o.componentsTogether = control.keepSolver;
                 d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));

@@ -468,6 +468,38 @@ TEST(NormalSolver, SplitsAndHolesConvergeAsFastAsThePlainDisc)
     expectUnitAndFinite(cut, b.field);
 }
 
+// Solving nx and ny one after the other (a one-off render's least memory)
+// gives the field of solving them together, to the tolerance.
+TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
+{
+    const Disc d{90.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints c = fourStrokes(d, g);
+    NormalSolverOptions together, inTurn;
+    together.tolerance = inTurn.tolerance = 1e-9;
+    inTurn.componentsTogether = false;
+    const NormalSolveResult a = solveNormalField(g, c, together);
+    int calls = 0;
+    double lastFraction = 0.0;
+    NormalSolveControl ctl;
+    ctl.progress = [&](double f, int, double) {
+        ++calls;
+        EXPECT_GE(f, lastFraction - 1e-12);   // one bar across both components
+        lastFraction = f;
+    };
+    ctl.preview = [&](const NormalField &, int) { ADD_FAILURE() << "no preview when solving in turn"; };
+    NormalSolver solver(g, inTurn);
+    solver.setConstraints(c);
+    const NormalSolveResult b = solver.solve(nullptr, ctl);
+    ASSERT_TRUE(a.converged);
+    ASSERT_TRUE(b.converged);
+    EXPECT_LE(b.relativeResidual, 1e-9);
+    EXPECT_GT(calls, 2);
+    EXPECT_GT(lastFraction, 0.99);
+    EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-4);
+    EXPECT_LE(b.iterations, a.iterations + 1);
+}
+
 // What the solver holds after a solve, per pixel of the region (docs/performance.md).
 TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
 {
