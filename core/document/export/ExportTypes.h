@@ -3,9 +3,10 @@
 // What every export takes and gives: the layers of a layered file, progress
 // and cancel, and the result (an error message or success).
 //
-// Every export encodes the whole file in memory first and then writes it with
-// writeFileAtomically (QSaveFile: a temporary in the target's folder, renamed
-// over the target when complete). So a failed or cancelled export leaves no
+// Every export writes a temporary file in the target's folder and renames it
+// over the target when complete: images are encoded straight into it
+// (ImageEncoder.h), .ora files are built in memory and written with
+// writeFileAtomically (QSaveFile). So a failed or cancelled export leaves no
 // partial file and keeps a previous file at the path untouched.
 
 #include "image/ImageBuffer.h"

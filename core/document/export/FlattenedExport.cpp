@@ -37,12 +37,22 @@ ExportResult exportFlattened(const QString &path, const ImageBuffer &composite, 
         return result;
     }
     control.report(0.0);
-    ImageBuffer pixels;
+    // The composite itself when the format takes it as it is (no copy of a
+    // photo-sized buffer), else a converted one.
+    ImageBuffer converted;
+    const ImageBuffer *pixels = &composite;
+    const bool hasAlpha = composite.channels() == 2 || composite.channels() == 4;
     switch (*format) {
-    case FlatFormat::Png: pixels = exportdetail::toPngPixels(composite); break;
-    case FlatFormat::Jpeg: pixels = exportdetail::toUInt8(composite, true); break;
-    case FlatFormat::Tiff: pixels = composite; break;
-    case FlatFormat::Exr: pixels = exportdetail::toLinearFloat(composite, true); break;
+    case FlatFormat::Png:
+        if (composite.type() == PixelType::Float32)
+            pixels = &(converted = exportdetail::toPngPixels(composite));
+        break;
+    case FlatFormat::Jpeg:
+        if (composite.type() != PixelType::UInt8 || hasAlpha)
+            pixels = &(converted = exportdetail::toUInt8(composite, true));
+        break;
+    case FlatFormat::Tiff: break;
+    case FlatFormat::Exr: pixels = &(converted = exportdetail::toLinearFloat(composite, true)); break;
     }
     if (control.cancelled()) {
         result.cancelled = true;
@@ -50,7 +60,7 @@ ExportResult exportFlattened(const QString &path, const ImageBuffer &composite, 
     }
     control.report(0.2);
     exportdetail::EncodedPart part;
-    part.pixels = &pixels;
+    part.pixels = pixels;
     part.alphaChannel = -2;
     part.unassociatedAlpha = *format == FlatFormat::Tiff || *format == FlatFormat::Png;
     bool cancelled = false;

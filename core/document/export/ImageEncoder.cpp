@@ -125,21 +125,13 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         return e;
     const QFileInfo info(path);
     const std::string hint = "out." + info.suffix().toLower().toStdString();
-    if (parts.size() == 1) {
-        std::vector<std::uint8_t> bytes;
-        if (QString e = encodePart(parts.front(), hint, bytes, jpegQuality); !e.isEmpty())
-            return e;
-        if (cancel && cancel->load()) {
-            if (cancelled)
-                *cancelled = true;
-            return {};
-        }
-        return writeFileAtomically(path, bytes);
-    }
+    // Encoded straight into a temporary file next to the target, renamed over
+    // it at the end: never a partial file at `path`, and no copy of the
+    // encoded image in memory.
     auto probe = OIIO::ImageOutput::create(hint);
     if (!probe)
         return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
-    if (!probe->supports("multiimage"))
+    if (parts.size() > 1 && !probe->supports("multiimage"))
         return QStringLiteral("the %1 format cannot hold several images").arg(QString::fromStdString(probe->format_name()));
     const std::string fmt = probe->format_name();
     probe.reset();
@@ -160,6 +152,12 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         return e;   // the QTemporaryFile removes the temporary
     if (cancelled && *cancelled)
         return {};
+    // A temporary file is private (0600); the export gets the permissions of
+    // the file it replaces, or those of a new document (rw-r--r--).
+    const QFile::Permissions permissions = info.exists()
+        ? QFile::permissions(info.absoluteFilePath())
+        : (QFile::ReadOwner | QFile::WriteOwner | QFile::ReadUser | QFile::WriteUser | QFile::ReadGroup | QFile::ReadOther);
+    QFile::setPermissions(temp.fileName(), permissions);
     if (std::rename(tempName.c_str(), QFile::encodeName(info.absoluteFilePath()).constData()) != 0)
         return QStringLiteral("cannot write the file: %1").arg(QString::fromLocal8Bit(std::strerror(errno)));
     temp.setAutoRemove(false);   // renamed: nothing left to remove

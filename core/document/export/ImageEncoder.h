@@ -31,11 +31,10 @@ QString encodePart(const EncodedPart &part, const std::string &nameHint, std::ve
 
 /// Writes `parts` to `path` (format from its extension; more than one part
 /// needs exr or tif), all parts declared at open as multi-part OpenEXR needs,
-/// atomically: one part is encoded in memory and written with
-/// writeFileAtomically; several go to a temporary file in the target's folder
-/// renamed over `path` when complete (OpenImageIO 2.4 cannot write multi-part
-/// EXR or multi-page TIFF to memory), removed on failure. `cancel` is polled
-/// between parts.
+/// atomically: encoded straight into a temporary file in the target's folder
+/// (no copy of the encoded image in memory; OpenImageIO 2.4 cannot write
+/// multi-part EXR or multi-page TIFF to memory anyway), renamed over `path`
+/// when complete, removed on failure. `cancel` is polled between parts.
 QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
                    bool *cancelled, int jpegQuality = 92);
 

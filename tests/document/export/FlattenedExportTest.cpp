@@ -78,6 +78,26 @@ TEST(FlattenedExport, JpegQualityChangesTheSize)
     EXPECT_EQ(back.image->channels(), 3);   // JPEG has no alpha
 }
 
+// Written through a temporary file, an export still gets a document's
+// permissions (a temporary is private), or those of the file it replaces.
+TEST(FlattenedExport, AnExportIsReadableByOthersOrKeepsTheReplacedFilesPermissions)
+{
+    QTemporaryDir dir;
+    const ImageBuffer img = test::patternImage(8, 8, 3, PixelType::UInt8, 4u);
+    const QString fresh = dir.filePath(QStringLiteral("fresh.png"));
+    ASSERT_TRUE(exportFlattened(fresh, img).ok());
+    EXPECT_TRUE(QFile::permissions(fresh) & QFile::ReadOther);
+    EXPECT_TRUE(QFile::permissions(fresh) & QFile::WriteOwner);
+
+    const QString kept = dir.filePath(QStringLiteral("kept.tif"));
+    ASSERT_TRUE(exportFlattened(kept, img).ok());
+    ASSERT_TRUE(QFile::setPermissions(kept, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadUser | QFile::WriteUser));
+    ASSERT_TRUE(exportFlattened(kept, img).ok());
+    EXPECT_FALSE(QFile::permissions(kept) & QFile::ReadOther);
+    EXPECT_FALSE(QFile::permissions(kept) & QFile::ReadGroup);
+    EXPECT_EQ(test::filesIn(dir.path()).size(), 2);   // no temporary left behind
+}
+
 TEST(FlattenedExport, FailedExportLeavesNothing)
 {
     QTemporaryDir dir;
