@@ -267,6 +267,7 @@ struct FineTopology {
     std::vector<float> specialVal;
     float cn = 0, cd = 0, c2 = 0;       // interior stencil: neighbours, diagonal neighbours, two away
     std::vector<float> invDiag;         // 1 / the operator's diagonal (with W); 0 for an empty row
+    std::vector<float> diag;            // the diagonal itself (the residuals; empty in the low-memory mode)
 
     // The diagonal of the W-free part at node a: smoothness * degree +
     // curvature * (16 if a is in F, + 1 per neighbour in F).
@@ -284,6 +285,8 @@ struct FineTopology {
     // The diagonal with W, from its stored inverse.
     float diagonal(int a) const
     {
+        if (!diag.empty())
+            return diag[static_cast<size_t>(a)];
         const float inv = invDiag[static_cast<size_t>(a)];
         return inv > 0.0f ? 1.0f / inv : 0.0f;
     }
@@ -294,7 +297,7 @@ struct FineTopology {
     std::size_t bytes() const
     {
         return (up.capacity() + down.capacity() + specialNode.capacity() + specialPtr.capacity() + specialCol.capacity()) * sizeof(int)
-            + flags.capacity() + (specialVal.capacity() + invDiag.capacity()) * sizeof(float);
+            + flags.capacity() + (specialVal.capacity() + invDiag.capacity() + diag.capacity()) * sizeof(float);
     }
 };
 
@@ -424,6 +427,7 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
 struct FineProlongation {
     const FineTopology &T;
     const int *agg;
+    int rows() const { return T.n; }
     template <class F>
     TS_NORMALS_INLINE void forEach(int a, F &&f) const
     {
@@ -434,28 +438,37 @@ struct FineProlongation {
         if (fl & kLeft) nb[deg++] = a - 1;
         if (fl & kRight) nb[deg++] = a + 1;
         if (fl & kDown) nb[deg++] = T.down[q];
+        // omega = 2/3: the own entry 1 - omega = 1/3, each neighbour's omega / degree.
+        static constexpr float kNeighbour[5] = {0.0f, 2.0f / 3.0f, 1.0f / 3.0f, 2.0f / 9.0f, 1.0f / 6.0f};
+        const int own = agg[q];
         if (deg == 0) {
-            f(agg[q], 1.0f);
+            f(own, 1.0f);
             return;
         }
-        const double dd = deg, sc = (2.0 / 3.0) / dd;
-        int cols[5];
-        double vals[5];
+        const float w = kNeighbour[deg];
+        float ownValue = 1.0f / 3.0f;
+        int cols[4];
+        float vals[4];
         int m = 0;
-        auto add = [&](int J, double v) {
-            for (int k = 0; k < m; ++k)
-                if (cols[k] == J) {
-                    vals[k] += v;
-                    return;
-                }
-            cols[m] = J;
-            vals[m++] = v;
-        };
-        add(agg[q], 1.0 - sc * dd);
-        for (int k = 0; k < deg; ++k)
-            add(agg[static_cast<size_t>(nb[k])], sc);
+        for (int k = 0; k < deg; ++k) {
+            const int J = agg[static_cast<size_t>(nb[k])];
+            if (J == own) {
+                ownValue += w;
+                continue;
+            }
+            int e = 0;
+            while (e < m && cols[e] != J)
+                ++e;
+            if (e == m) {
+                cols[m] = J;
+                vals[m++] = w;
+            } else {
+                vals[e] += w;
+            }
+        }
+        f(own, ownValue);
         for (int k = 0; k < m; ++k)
-            f(cols[k], static_cast<float>(vals[k]));
+            f(cols[k], vals[k]);
     }
     /// P_0 as a CSR matrix (sorted columns), for the set-up's products.
     CsrF materialise(int nc) const
@@ -481,11 +494,24 @@ struct FineProlongation {
     }
 };
 
+// The stored P_0 with FineProlongation's interface (the default mode keeps
+// it: faster than recomputing its rows).
+struct StoredProlongation {
+    const CsrF &P;
+    int rows() const { return P.rows; }
+    template <class F>
+    TS_NORMALS_INLINE void forEach(int a, F &&f) const
+    {
+        for (int e = P.ptr[static_cast<size_t>(a)]; e < P.ptr[static_cast<size_t>(a) + 1]; ++e)
+            f(P.col[static_cast<size_t>(e)], P.val[static_cast<size_t>(e)]);
+    }
+};
+
 // y (+)= P_0 xc on the fine level.
-template <int K, class VX, class VY>
-void fineProlongK(const FineProlongation &P, const VX *xc, VY *y, bool add)
+template <int K, class Prol, class VX, class VY>
+void fineProlongK(const Prol &P, const VX *xc, VY *y, bool add)
 {
-    for (int a = 0; a < P.T.n; ++a) {
+    for (int a = 0; a < P.rows(); ++a) {
         VY s[K] = {};
         P.forEach(a, [&](int J, float p) {
             for (int c = 0; c < K; ++c)
@@ -496,32 +522,33 @@ void fineProlongK(const FineProlongation &P, const VX *xc, VY *y, bool add)
     }
 }
 
-template <class VX, class VY>
-void fineProlong(int K, const FineProlongation &P, const VX *xc, VY *y, bool add)
+template <class Prol, class VX, class VY>
+void fineProlong(int K, const Prol &P, const VX *xc, VY *y, bool add)
 {
     if (K == 1) fineProlongK<1>(P, xc, y, add); else if (K == 2) fineProlongK<2>(P, xc, y, add); else fineProlongK<3>(P, xc, y, add);
 }
 
 // y = P_0^T x (y has nc rows).
-template <int K>
-void fineRestrictK(const FineProlongation &P, const float *x, float *y, int nc)
+template <int K, class Prol>
+void fineRestrictK(const Prol &P, const float *x, float *y, int nc)
 {
     std::fill(y, y + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
-    for (int a = 0; a < P.T.n; ++a)
+    for (int a = 0; a < P.rows(); ++a)
         P.forEach(a, [&](int J, float p) {
             for (int c = 0; c < K; ++c)
                 y[K * J + c] += p * x[K * a + c];
         });
 }
 
-void fineRestrict(int K, const FineProlongation &P, const float *x, float *y, int nc)
+template <class Prol>
+void fineRestrict(int K, const Prol &P, const float *x, float *y, int nc)
 {
     if (K == 1) fineRestrictK<1>(P, x, y, nc); else if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
 }
 
 // bc = P_0^T (b - A x) on the fine level.
-template <int K>
-void fineResidualRestrictK(const FineTopology &A, const FineProlongation &P, const float *b, const float *x, float *bc, int nc)
+template <int K, class Prol>
+void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
     const int ns = static_cast<int>(A.specialNode.size());
@@ -572,17 +599,19 @@ void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float
 {
     if (K == 1) fineGaussSeidelK<1, true>(A, b, x, true); else if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
 }
-void fineResidualRestrict(int K, const FineTopology &A, const FineProlongation &P, const float *b, const float *x, float *bc, int nc)
+template <class Prol>
+void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
 {
     if (K == 1) fineResidualRestrictK<1>(A, P, b, x, bc, nc); else if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:
 // y = W x + smoothness L x + curvature Li^T (Li x), from the 4 linked
-// neighbours of each node (a node with all four is in F). Li x is computed
-// one node ahead of its use into `ring` (K doubles per slot, ringMask + 1
-// slots: enough for the nodes between a row's up and down neighbours), not
-// stored for the whole grid. With withRhs: y = W t - A x instead (t the data
+// neighbours of each node (a node with all four is in F). With ringMask < 0,
+// `ring` has a slot (K doubles) for every node and Li x is computed in a
+// first pass; otherwise Li x is computed just ahead of its use into ringMask
+// + 1 slots (enough for the nodes between a row's up and down neighbours:
+// the low-memory mode). With withRhs: y = W t - A x instead (t the data
 // term's targets).
 template <int K>
 void applyFineK(const FineTopology &T, const float *w, const float *target, int targetStride, double s, double c,
@@ -596,46 +625,54 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, int 
         nb[3] = T.up[static_cast<size_t>(i)];
     };
     auto slot = [&](int i) { return ring + K * (i & ringMask); };
-    int done = 0;   // Li x is in the ring for the nodes below `done`
+    auto laplacian = [&](int i, double *vi) {
+        if (!T.full(i)) {
+            for (int k = 0; k < K; ++k)
+                vi[k] = 0.0;
+            return;
+        }
+        const int u = T.up[static_cast<size_t>(i)], d = T.down[static_cast<size_t>(i)];
+        for (int k = 0; k < K; ++k)
+            vi[k] = 4.0 * x[K * i + k] - x[K * (i + 1) + k] - x[K * (i - 1) + k] - x[K * d + k] - x[K * u + k];
+    };
+    const bool wholeGrid = ringMask < 0;   // scratch for every node: two plain passes
+    if (wholeGrid) {
+        ringMask = -1;                     // (all bits: slot(i) = i)
+        if (c != 0.0)
+            for (int i = 0; i < n; ++i)
+                laplacian(i, ring + K * i);
+    }
+    int done = wholeGrid ? n : 0;   // Li x is in the ring for the nodes below `done`
     for (int i = 0; i < n; ++i) {
         int nb[4];
         neighbours(i, nb);
-        if (c != 0.0) {
+        if (c != 0.0 && !wholeGrid) {
             const int need = std::min(n, std::max(i + 1, nb[2]) + 1);
-            for (; done < need; ++done) {
-                double *vi = slot(done);
-                if (!T.full(done)) {
-                    for (int k = 0; k < K; ++k)
-                        vi[k] = 0.0;
-                    continue;
-                }
-                const int u = T.up[static_cast<size_t>(done)], d = T.down[static_cast<size_t>(done)];
-                for (int k = 0; k < K; ++k)
-                    vi[k] = 4.0 * x[K * done + k] - x[K * (done + 1) + k] - x[K * (done - 1) + k] - x[K * d + k]
-                        - x[K * u + k];
-            }
+            for (; done < need; ++done)
+                laplacian(done, slot(done));
         }
+        // (Without curvature the scratch stays zero, so its terms add nothing.)
         double sum[K] = {}, cs[K] = {};
         int deg = 0;
-        for (int m = 0; m < 4; ++m) {
-            const int j = nb[m];
+        auto gather = [&](int j) {
             if (j < 0)
-                continue;
+                return;
             ++deg;
-            const double *vj = slot(j);
+            const double *xj = x + K * j, *vj = slot(j);
             for (int k = 0; k < K; ++k) {
-                sum[k] += x[K * j + k];
-                if (c != 0.0)
-                    cs[k] += vj[k];
+                sum[k] += xj[k];
+                cs[k] += vj[k];
             }
-        }
+        };
+        gather(nb[0]);
+        gather(nb[1]);
+        gather(nb[2]);
+        gather(nb[3]);
         const double wi = w[i];
         const double *vi = slot(i);
         for (int k = 0; k < K; ++k) {
             const double xi = x[K * i + k];
-            double a = wi * xi + s * (deg * xi - sum[k]);
-            if (c != 0.0)
-                a += c * (4.0 * vi[k] - cs[k]);
+            const double a = wi * xi + s * (deg * xi - sum[k]) + c * (4.0 * vi[k] - cs[k]);
             y[K * i + k] = withRhs ? wi * static_cast<double>(target[targetStride * i + k]) - a : a;
         }
     }
@@ -883,6 +920,15 @@ struct NormalSolver::Impl {
     FineTopology fine;          // level 0 without stored matrices
     std::vector<int> fineAgg;   // level-1 aggregate of each fine node (P_0 from it and the links)
     FineProlongation P0() const { return {fine, fineAgg.data()}; }
+    // f(P_0): the stored one when there is one (the default mode), else recomputed.
+    template <class F>
+    void withP0(F &&f) const
+    {
+        if (!levels.empty() && !levels.front().P.ptr.empty())
+            f(StoredProlongation{levels.front().P});
+        else
+            f(P0());
+    }
     detail::DataTerm data;
     bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
     double baseSmoothness = 0.0, baseCurvature = 0.0;
@@ -898,6 +944,9 @@ struct NormalSolver::Impl {
     // Solve-time vectors (allocated by the first solve, kept for the next).
     std::vector<double> lapRing;                // scratch of the matrix-free fine operator (fineRingMask + 1 slots)
     int ringMask = 0;
+    // The scratch of applyFine: a ring in the low-memory mode, a slot per node otherwise.
+    size_t ringSlots() const { return options.lowMemory ? static_cast<size_t>(ringMask) + 1 : static_cast<size_t>(data.nodeCount); }
+    int ringArgument() const { return options.lowMemory ? ringMask : -1; }
     std::vector<double> cgR, cgP, cgQ;          // CG work vectors (z is the fine level's float x)
     std::vector<double> u;                      // the unknowns, K per node
     std::vector<int> scatter;                   // column -> position, for the Galerkin updates
@@ -909,7 +958,7 @@ struct NormalSolver::Impl {
 
     int K() const { return detail::componentCount(options.energy.formulation); }
     // The components the running multigrid solve works on: all K() together,
-    // or one (solveComponent) at a time (NormalSolverOptions::componentsTogether).
+    // or one (solveComponent) at a time (NormalSolverOptions::lowMemory).
     int solveK = 0, solveComponent = 0;
     int VK() const { return solveK > 0 ? solveK : K(); }
     int componentOffset() const { return solveK > 0 ? solveComponent : 0; }
@@ -1260,7 +1309,9 @@ void NormalSolver::Impl::buildBase()
         fine.specialPtr.shrink_to_fit();
         fine.specialCol.shrink_to_fit();
         fine.specialVal.shrink_to_fit();
-        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);   // buildOperators sets it
+        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);   // buildOperators sets them
+        if (!options.lowMemory)
+            fine.diag.assign(static_cast<size_t>(n), 0.0f);
         ringMask = fineRingMask(fine);
     }
     size_t maxCoarse = 0;
@@ -1281,7 +1332,8 @@ void NormalSolver::Impl::buildBase()
             const CsrF R = transposeCsr(f.P);  // only while projecting
             if (l == 1) {
                 galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar);
-                f.P = CsrF{};
+                if (options.lowMemory)
+                    f.P = CsrF{};   // recomputed where used
             } else
                 galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
             c.af.assign(c.abar.size(), 0.0f);
@@ -1331,7 +1383,7 @@ void NormalSolver::Impl::galerkinWFull()
         if (l == 1) {
             // W_1 = P_0^T W P_0 by fine rows: w_a p_I p_J into (I, J) for
             // every pair of row a's entries (no P_0 or P_0^T stored).
-            const FineProlongation P = P0();
+            withP0([&](const auto &P) {
             for (int a = 0; a < f.n; ++a) {
                 const double w = data.weight[static_cast<size_t>(a)];
                 if (w == 0.0)
@@ -1354,6 +1406,7 @@ void NormalSolver::Impl::galerkinWFull()
                     }
                 }
             }
+            });
             refreshInverseDiagonal(l);
             continue;
         }
@@ -1400,8 +1453,10 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<float> &previousWeight
                     it->second += x;
             };
             if (l == 1) {
-                for (const auto &[J0, v] : q)
-                    P0().forEach(J0, [&](int J, float p) { add(J, v * static_cast<double>(p)); });
+                withP0([&](const auto &P) {
+                    for (const auto &[J0, v] : q)
+                        P.forEach(J0, [&](int J, float p) { add(J, v * static_cast<double>(p)); });
+                });
             } else {
                 const Csr<float> p = levels[l - 1].P.view();
                 for (const auto &[J0, v] : q)
@@ -1470,6 +1525,8 @@ void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeight
     auto setFineDiagonal = [&](size_t i) {
         const double d = fineBaseDiagonal(static_cast<int>(i)) + static_cast<double>(data.weight[i]);
         fine.invDiag[i] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
+        if (!fine.diag.empty())
+            fine.diag[i] = static_cast<float>(d);
     };
     if (delta) {
         for (int i : changed)
@@ -1527,7 +1584,7 @@ void NormalSolver::Impl::ensureWorkVectors()
     const size_t N = static_cast<size_t>(data.nodeCount) * K;
     for (auto *v : {&cgR, &cgP, &cgQ})
         v->resize(N);
-    lapRing.resize(K * (static_cast<size_t>(ringMask) + 1));
+    lapRing.resize(K * ringSlots());
 }
 
 void NormalSolver::Impl::releaseWorkVectors(const std::vector<double> &keep)
@@ -1548,11 +1605,11 @@ void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs)
     const float *t = data.target.data() + componentOffset();
     const int stride = K();
     if (VK() == 1)
-        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
     else if (VK() == 2)
-        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
     else
-        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringMask, withRhs, y);
+        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
 }
 
 double NormalSolver::Impl::rhsNorm() const
@@ -1598,9 +1655,9 @@ void NormalSolver::Impl::vcycle(size_t l)
         fineGaussSeidelFromZero(K, fine, lv.b.data(), lv.x.data());
         for (int s = 1; s < nu; ++s)
             fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), true);
-        fineResidualRestrict(K, fine, P0(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
+        withP0([&](const auto &P) { fineResidualRestrict(K, fine, P, lv.b.data(), lv.x.data(), c.b.data(), c.n); });
         vcycle(l + 1);
-        fineProlong(K, P0(), c.x.data(), lv.x.data(), true);
+        withP0([&](const auto &P) { fineProlong(K, P, c.x.data(), lv.x.data(), true); });
         for (int s = 0; s < nu; ++s)
             fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), false);
         return;
@@ -1619,7 +1676,7 @@ void NormalSolver::Impl::vcycle(size_t l)
 double NormalSolver::Impl::relResidual(std::span<const double> u, std::vector<double> &r)
 {
     r.resize(u.size());
-    lapRing.resize(static_cast<size_t>(VK()) * (static_cast<size_t>(ringMask) + 1));
+    lapRing.resize(static_cast<size_t>(VK()) * ringSlots());
     applyFine(u.data(), r.data(), true);
     const double nb = rhsNorm();
     return nb > 0.0 ? norm2(r) / nb : norm2(r);
@@ -1655,7 +1712,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
             f.b[k] = static_cast<float>(cgR[k]);
         for (size_t l = 0; l + 1 < levels.size(); ++l) {
             if (l == 0)
-                fineRestrict(K, P0(), f.b.data(), levels[1].b.data(), levels[1].n);
+                withP0([&](const auto &P) { fineRestrict(K, P, f.b.data(), levels[1].b.data(), levels[1].n); });
             else
                 restrictBy(K, levels[l].P.view(), levels[l].b.data(), levels[l + 1].b.data(), levels[l + 1].n);
         }
@@ -1686,7 +1743,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
                     multiply(K, levels[m].P.view(), up->data(), levels[m].s.data());
                     up = &levels[m].s;
                 }
-                fineProlong(K, P0(), up->data(), f.b.data(), false);
+                withP0([&](const auto &P) { fineProlong(K, P, up->data(), f.b.data(), false); });
                 std::vector<double> &shown = cgQ;  // free until the CG starts
                 for (size_t k = 0; k < N; ++k)
                     shown[k] = static_cast<double>(f.b[k]) + u[k];
@@ -1696,7 +1753,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
         // The fine level: u += P t_1, the residual updated to match (in
         // float, like the V-cycle), then one V-cycle on it.
         if (levels.size() > 1) {
-            fineProlong(K, P0(), levels[1].t.data(), f.x.data(), false);
+            withP0([&](const auto &P) { fineProlong(K, P, levels[1].t.data(), f.x.data(), false); });
             for (size_t k = 0; k < N; ++k)
                 u[k] += f.x[k];
             for (size_t k = 0; k < N; ++k)
@@ -1816,7 +1873,7 @@ NormalSolveResult NormalSolver::Impl::solveGaussSeidel(std::vector<double> &u, c
 }
 
 // The multigrid solve of each component in turn, on vectors of one
-// component (NormalSolverOptions::componentsTogether = false).
+// component (NormalSolverOptions::lowMemory).
 NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> &u, const NormalSolveControl &control)
 {
     NormalSolveResult res;
@@ -1859,7 +1916,7 @@ NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> 
     solveComponent = 0;
     res.relativeResidual = b2 > 0.0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
     // Interleaved again, once the work vectors are gone (a one-off solve's peak).
-    if (!options.keepWorkVectors)
+    if (options.lowMemory)
         releaseWorkVectors(u);
     {
         std::vector<double> interleaved(u.size());
@@ -1956,7 +2013,7 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     if (d->data.nodeCount > 0) {
         if (d->options.method == NormalSolverOptions::Method::GaussSeidel)
             res = d->solveGaussSeidel(u, control);
-        else if (d->options.componentsTogether || d->K() == 1)
+        else if (!d->options.lowMemory || d->K() == 1)
             res = d->solveMultigrid(u, control);
         else
             res = d->solveComponentsInTurn(u, control);
@@ -1965,7 +2022,7 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     }
     if (u.size() != static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()))
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
-    if (!d->options.keepWorkVectors) {
+    if (d->options.lowMemory) {
         std::vector<double> kept = std::move(u);
         d->releaseWorkVectors();
         res.field = detail::toNormalField(d->grid(), d->data, kept, d->options.energy.formulation);

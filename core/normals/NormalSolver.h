@@ -45,15 +45,15 @@ struct NormalSolverOptions {
     int coarsestSize = 2000;          ///< multigrid: stop coarsening at this many nodes
     int smoothingSweeps = 1;          ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
     int previewLevel = 2;             ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
-    /// Keep the solve's work vectors for the next solve (no fresh pages
-    /// then). false: free them before the result field is made, which lowers
-    /// the peak of a one-off solve by their size.
-    bool keepWorkVectors = true;
-    /// Multigrid: solve the components (nx, ny) together, in the same sweeps
-    /// (faster), or one after the other (false: half the work vectors; the
-    /// same result to the tolerance, no coarse preview). The relative
-    /// residual of each component's solve is then at most the tolerance.
-    bool componentsTogether = true;
+    /// For a one-off solve (a render from the command line, an export):
+    /// the least memory, at some cost in time. The components (nx, ny) are
+    /// solved one after the other on one-component vectors, each to a
+    /// relative residual of at most the tolerance (the same field to the
+    /// tolerance; no coarse preview); the fine prolongation and the fine
+    /// operator's scratch are recomputed as they are used instead of stored;
+    /// the work vectors are freed before the result field is made. Set it
+    /// before setGrid.
+    bool lowMemory = false;
 };
 
 /// Run-time controls of one solve. All optional. Callbacks run on the

@@ -160,16 +160,13 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 NormalField{grid.x0, grid.y0, 0, 0, {}});
         } else {
             if (!d->solverHasGrid) {
+                // A one-off render: the least memory (no preview, no next solve to set up for).
+                NormalSolverOptions o = d->solver.options();
+                o.lowMemory = !control.keepSolver;
+                d->solver.setOptions(o);
                 d->solver.setGrid(d->grid);
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
-            }
-            if (d->solver.options().keepWorkVectors != control.keepSolver) {
-                // A one-off render: the least memory (no preview, no next solve to keep vectors for).
-                NormalSolverOptions o = d->solver.options();
-                o.keepWorkVectors = control.keepSolver;
-                o.componentsTogether = control.keepSolver;
-                d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
             NormalSolveControl solveControl;

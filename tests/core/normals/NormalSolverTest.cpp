@@ -477,7 +477,7 @@ TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
     const NormalConstraints c = fourStrokes(d, g);
     NormalSolverOptions together, inTurn;
     together.tolerance = inTurn.tolerance = 1e-9;
-    inTurn.componentsTogether = false;
+    inTurn.lowMemory = true;
     const NormalSolveResult a = solveNormalField(g, c, together);
     int calls = 0;
     double lastFraction = 0.0;
@@ -500,32 +500,39 @@ TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
     EXPECT_LE(b.iterations, a.iterations + 1);
 }
 
-// What the solver holds after a solve, per pixel of the region (docs/performance.md).
+// What the solver holds after a solve, per pixel of the region
+// (docs/performance.md), in the default mode and the low-memory one.
 TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
 {
     const Disc d{150.0};
     const RegionGrid g = d.grid();
+    const double pixels = static_cast<double>(g.pixelCount);
     NormalSolver solver(g);
     solver.setConstraints(fourStrokes(d, g));
-    ASSERT_TRUE(solver.solve().converged);
-    const double perPixel = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
-    EXPECT_LT(perPixel, 250.0);
-    EXPECT_GT(perPixel, 60.0);   // the count covers the real arrays (u alone is 16 bytes a pixel)
+    const NormalSolveResult first = solver.solve();
+    ASSERT_TRUE(first.converged);
+    const double perPixel = static_cast<double>(solver.memoryBytes()) / pixels;
+    EXPECT_LT(perPixel, 300.0);
+    EXPECT_GT(perPixel, 100.0);   // the count covers the real arrays (u and the CG's r, p, q alone are 64 bytes a pixel)
     solver.releaseSolveMemory();
-    const double afterRelease = static_cast<double>(solver.memoryBytes()) / static_cast<double>(g.pixelCount);
-    EXPECT_LT(afterRelease, perPixel - 60.0);
+    const double afterRelease = static_cast<double>(solver.memoryBytes()) / pixels;
+    EXPECT_LT(afterRelease, perPixel - 80.0);
     const NormalSolveResult again = solver.solve();   // the next solve allocates them again
     ASSERT_TRUE(again.converged);
+    EXPECT_EQ(again.field.n, first.field.n);
 
-    // A one-off solve frees them before making the field: the same field.
-    NormalSolverOptions oneOff;
-    oneOff.keepWorkVectors = false;
-    NormalSolver lean(g, oneOff);
+    // The low-memory mode: no stored fine prolongation or scratch, and the
+    // work vectors gone after the solve; the same field to the tolerance.
+    NormalSolverOptions lowMemory;
+    lowMemory.lowMemory = true;
+    NormalSolver lean(g, lowMemory);
     lean.setConstraints(fourStrokes(d, g));
+    const double leanSetUp = static_cast<double>(lean.memoryBytes()) / pixels;
     const NormalSolveResult r = lean.solve();
     ASSERT_TRUE(r.converged);
-    EXPECT_EQ(r.field.n, again.field.n);
-    EXPECT_LT(static_cast<double>(lean.memoryBytes()) / static_cast<double>(g.pixelCount), perPixel - 60.0);
+    EXPECT_LT(maxAngleBetween(g, r.field, first.field), 1e-3);
+    EXPECT_LT(leanSetUp, afterRelease - 20.0);
+    EXPECT_LT(static_cast<double>(lean.memoryBytes()) / pixels, leanSetUp + 20.0);   // u only is left
 }
 
 TEST(NormalSolver, ReportsProgressPreviewAndCancels)

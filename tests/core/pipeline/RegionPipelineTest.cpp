@@ -158,8 +158,9 @@ TEST(RegionPipeline, RerunsOnlyWhatAnEditMadeStale)
     EXPECT_EQ(pipeline.stats().normalSolves, 3);
 }
 
-// A one-off render frees the normal solver after the solve: the same normals,
-// and a later edit sets the solver up again.
+// A one-off render solves in the solver's low-memory mode and frees it after
+// the solve: the same normals to the tolerance, and a later edit sets the
+// solver up again.
 TEST(RegionPipeline, AOneOffRenderFreesTheSolverAndGivesTheSameNormals)
 {
     RegionPipeline kept, oneOff;
@@ -168,20 +169,23 @@ TEST(RegionPipeline, AOneOffRenderFreesTheSolverAndGivesTheSameNormals)
     Region region = disc(60, 60, 40);
     ASSERT_TRUE(kept.update(region, 120, 120));
     ASSERT_TRUE(oneOff.update(region, 120, 120, freeing));
-    ASSERT_EQ(kept.normals()->n, oneOff.normals()->n);
+    auto worstAngle = [&] {
+        const RegionGrid &g = *kept.grid();
+        double worst = 0;
+        for (int j = 0; j < g.height; ++j)
+            for (int i = 0; i < g.width; ++i)
+                if (g.isInside(i, j))
+                    worst = std::max(worst, angleDeg(kept.normals()->at(i, j), oneOff.normals()->at(i, j)));
+        return worst;
+    };
+    EXPECT_LT(worstAngle(), 0.05);
 
     region.strokes.push_back({{{30, 60}, {90, 60}}, PaletteKind::Convex, {{-0.9, 0}, {0.9, 0}}});
     ASSERT_TRUE(kept.update(region, 120, 120));
     ASSERT_TRUE(oneOff.update(region, 120, 120, freeing));
     EXPECT_EQ(kept.stats().solverSetups, 1);    // the stroke reused the set-up
     EXPECT_EQ(oneOff.stats().solverSetups, 2);  // it had been freed
-    const RegionGrid &g = *kept.grid();
-    double worst = 0;
-    for (int j = 0; j < g.height; ++j)
-        for (int i = 0; i < g.width; ++i)
-            if (g.isInside(i, j))
-                worst = std::max(worst, angleDeg(kept.normals()->at(i, j), oneOff.normals()->at(i, j)));
-    EXPECT_LT(worst, 0.05);   // both solved to 1e-6, from the same warm start
+    EXPECT_LT(worstAngle(), 0.05);   // both solved to 1e-6, from nearly the same warm start
 }
 
 TEST(RegionPipeline, ACancelledUpdateResumesLater)
