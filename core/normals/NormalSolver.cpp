@@ -615,8 +615,9 @@ void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const flo
 // term's targets).
 template <int K>
 void applyFineK(const FineTopology &T, const float *w, const float *target, int targetStride, double s, double c,
-                const double *x, double *ring, int ringMask, bool withRhs, double *y)
+                const double *x, double *ring, int ringMask, bool withRhs, double *y, double *dotXY)
 {
+    double dot[K] = {};
     const int n = T.n;
     auto neighbours = [&](int i, int *nb) {
         nb[0] = T.right(i);
@@ -673,9 +674,14 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, int 
         for (int k = 0; k < K; ++k) {
             const double xi = x[K * i + k];
             const double a = wi * xi + s * (deg * xi - sum[k]) + c * (4.0 * vi[k] - cs[k]);
-            y[K * i + k] = withRhs ? wi * static_cast<double>(target[targetStride * i + k]) - a : a;
+            const double yk = withRhs ? wi * static_cast<double>(target[targetStride * i + k]) - a : a;
+            y[K * i + k] = yk;
+            dot[k] += xi * yk;
         }
     }
+    if (dotXY)
+        for (int k = 0; k < K; ++k)
+            dotXY[k] = dot[k];
 }
 
 // The ring applyFineK needs: a power of two larger than the distance from
@@ -976,7 +982,8 @@ struct NormalSolver::Impl {
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
     double fineBaseDiagonal(int a) const;
-    void applyFine(const double *x, double *y, bool withRhs);
+    /// y = A x (withRhs: W t - A x); dotXY (K values): x . y per component.
+    void applyFine(const double *x, double *y, bool withRhs, double *dotXY = nullptr);
     double rhsNorm() const;
     NormalSolveResult solveMultigrid(std::span<double> u, const NormalSolveControl &control);
     NormalSolveResult solveGaussSeidel(std::vector<double> &u, const NormalSolveControl &control);
@@ -1599,17 +1606,17 @@ void NormalSolver::Impl::releaseWorkVectors(const std::vector<double> &keep)
     coarseX.resize(0, 0);
 }
 
-void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs)
+void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs, double *dotXY)
 {
     const NormalEnergyOptions &e = options.energy;
     const float *t = data.target.data() + componentOffset();
     const int stride = K();
     if (VK() == 1)
-        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
+        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
     else if (VK() == 2)
-        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
+        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
     else
-        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y);
+        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
 }
 
 double NormalSolver::Impl::rhsNorm() const
@@ -1799,20 +1806,22 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
                 --it;
                 break;
             }
-            applyFine(p.data(), q.data(), false);
-            colDot(p, q, pq);
+            applyFine(p.data(), q.data(), false, pq);   // q = A p and p . q in one pass
             double alpha[3];
             for (int c = 0; c < K; ++c)
                 alpha[c] = (pq[c] > 0.0 && std::isfinite(rz[c] / pq[c])) ? rz[c] / pq[c] : 0.0;
             double rr = 0.0;
             for (int c = 0; c < K; ++c)
                 rzOld[c] = 0.0;
+            // u, r updated, and r handed to the preconditioner (float) in the same pass.
+            float *rf = f.b.data();
             for (size_t k = 0; k < N; k += static_cast<size_t>(K))
                 for (int c = 0; c < K; ++c) {
                     const size_t m = k + static_cast<size_t>(c);
                     u[m] += alpha[c] * p[m];
                     const double rv = r[m] - alpha[c] * q[m];
                     r[m] = rv;
+                    rf[m] = static_cast<float>(rv);
                     rr += rv * rv;
                     rzOld[c] += rv * static_cast<double>(z[m]);
                 }
@@ -1821,7 +1830,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
                 control.progress(progressFraction(rel, options.tolerance), it, rel);
             if (rel <= options.tolerance)
                 break;
-            precondition();
+            vcycle(0);   // z = M^-1 r (f.b holds r)
             colDot(r, z, rzNew);
             double beta[3];
             for (int c = 0; c < K; ++c) {
