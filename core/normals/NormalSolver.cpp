@@ -1548,6 +1548,13 @@ void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeight
     }
     refactorCoarsest();
     hasSystem = true;
+    if (options.lowMemory) {
+        // A one-off solve needs the operators, not the W-free projections they
+        // were made from: another constraint change rebuilds the base first.
+        for (Level &lv : levels)
+            release(lv.abar);
+        hasBase = false;
+    }
     pendingSetupSeconds += secondsSince(t0);
 }
 

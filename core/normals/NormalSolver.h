@@ -51,7 +51,9 @@ struct NormalSolverOptions {
     /// relative residual of at most the tolerance (the same field to the
     /// tolerance; no coarse preview); the fine prolongation and the fine
     /// operator's scratch are recomputed as they are used instead of stored;
-    /// the work vectors are freed before the result field is made. Set it
+    /// the work vectors are freed before the result field is made, and the
+    /// coarse levels' W-free projections once the operators are made (a
+    /// later constraint change then redoes the set-up's projections). Set it
     /// before setGrid.
     bool lowMemory = false;
 };

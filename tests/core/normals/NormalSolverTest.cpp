@@ -498,6 +498,17 @@ TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
     EXPECT_GT(lastFraction, 0.99);
     EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-4);
     EXPECT_LE(b.iterations, a.iterations + 1);
+
+    // The low-memory solver drops its W-free projections after the set-up; a
+    // new constraint pattern (here: the exact placement, other weights) sets
+    // them up again and solves as a fresh solver does.
+    const NormalConstraints placed = exactPlacement(d, g);
+    solver.setConstraints(placed);
+    const NormalSolveResult again = solver.solve();
+    const NormalSolveResult fresh = solveNormalField(g, placed, together);
+    ASSERT_TRUE(again.converged);
+    ASSERT_TRUE(fresh.converged);
+    EXPECT_LT(maxAngleBetween(g, again.field, fresh.field), 1e-4);
 }
 
 // What the solver holds after a solve, per pixel of the region
