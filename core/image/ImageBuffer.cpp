@@ -5,16 +5,6 @@
 
 namespace ts {
 
-std::size_t bytesPerChannel(PixelType type)
-{
-    switch (type) {
-    case PixelType::UInt8: return 1;
-    case PixelType::UInt16: return 2;
-    case PixelType::Float32: return 4;
-    }
-    return 1;
-}
-
 ImageBuffer::ImageBuffer(int width, int height, int channels, PixelType type)
     : m_width(width), m_height(height), m_channels(channels), m_type(type)
 {

@@ -13,7 +13,16 @@ namespace ts {
 
 enum class PixelType { UInt8, UInt16, Float32 };
 
-std::size_t bytesPerChannel(PixelType type);
+/// 1, 2 or 4 (inline: line() and the per-pixel loops call it).
+inline std::size_t bytesPerChannel(PixelType type)
+{
+    switch (type) {
+    case PixelType::UInt8: return 1;
+    case PixelType::UInt16: return 2;
+    case PixelType::Float32: return 4;
+    }
+    return 1;
+}
 
 class ImageBuffer
 {
