@@ -81,7 +81,8 @@ struct RegionPipeline::Impl {
     PipelineStage valid = PipelineStage::Grid; ///< the first stage not cached
 
     std::shared_ptr<const RegionGrid> grid;
-    RegionCoverage coverage;
+    RegionCoverage coverage;            ///< made by the composite stage (after the solves' peak)
+    bool hasCoverage = false;
     std::optional<LightingMap> lighting;
     SplitLinks splitLinks;
     std::shared_ptr<const NormalField> normals;
@@ -140,8 +141,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         if (control.progress)
             control.progress(PipelineStage::Grid, 0.0);
         auto grid = std::make_shared<RegionGrid>(buildRegionGrid(region, imageWidth, imageHeight));
-        const CoverageMap cov = silhouetteCoverageForGrid(region.silhouette, *grid, imageWidth, imageHeight);
-        d->coverage = RegionCoverage{cov.x0, cov.y0, cov.width, cov.height, cov.alpha};
+        d->coverage = RegionCoverage{};
+        d->hasCoverage = false;
         d->splitLinks = findSplitLinks(*grid, region.splits);
         d->grid = std::move(grid);
         d->lighting.reset();
@@ -268,6 +269,11 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
 
     if (d->valid <= PipelineStage::Composite) {
         d->texture = region.texture && inputs->texture ? inputs->texture(region.texture->id) : nullptr;
+        if (!d->hasCoverage) {
+            CoverageMap cov = silhouetteCoverageForGrid(region.silhouette, grid, imageWidth, imageHeight);
+            d->coverage = RegionCoverage{cov.x0, cov.y0, cov.width, cov.height, std::move(cov.alpha)};
+            d->hasCoverage = true;
+        }
         if (region.blend.shading > 0 && (!d->lighting || d->base != inputs->base) && d->coverage.width > 0)
             d->lighting = estimateLighting(*inputs->base, d->coverage);
         d->base = inputs->base;
