@@ -546,11 +546,11 @@ void fineRestrict(int K, const Prol &P, const float *x, float *y, int nc)
     if (K == 1) fineRestrictK<1>(P, x, y, nc); else if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
 }
 
-// bc = P_0^T (b - A x) on the fine level.
-template <int K, class Prol>
-void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
+// f(i, r) for every fine row i, r = (b - A x)_i (K values); f may overwrite
+// row i of b, which is read before.
+template <int K, class F>
+void forEachFineResidual(const FineTopology &A, const float *b, const float *x, F &&f)
 {
-    std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
     const int ns = static_cast<int>(A.specialNode.size());
     int sp = 0;
     for (int i = 0; i < A.n; ++i) {
@@ -561,29 +561,32 @@ void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b,
         const float d = A.diagonal(i);
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c] - s[c] - d * x[K * i + c];
+        f(i, static_cast<const float *>(s));
+    }
+}
+
+// bc = P_0^T (b - A x) on the fine level.
+template <int K, class Prol>
+void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
+{
+    std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
+    forEachFineResidual<K>(A, b, x, [&](int i, const float *r) {
         P.forEach(i, [&](int J, float p) {
             float *t = bc + K * J;
             for (int c = 0; c < K; ++c)
-                t[c] += p * s[c];
+                t[c] += p * r[c];
         });
-    }
+    });
 }
 
 // b -= A x on the fine level (b and x distinct).
 template <int K>
 void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
 {
-    const int ns = static_cast<int>(A.specialNode.size());
-    int sp = 0;
-    for (int i = 0; i < A.n; ++i) {
-        const bool special = sp < ns && A.specialNode[static_cast<size_t>(sp)] == i;
-        float s[K];
-        fineOffDiagonal<K, false, 0>(A, i, special ? sp : -1, x, s);
-        sp += special;
-        const float d = A.diagonal(i);
+    forEachFineResidual<K>(A, b, x, [&](int i, const float *r) {
         for (int c = 0; c < K; ++c)
-            b[K * i + c] -= s[c] + d * x[K * i + c];
-    }
+            b[K * i + c] = r[c];
+    });
 }
 
 void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
