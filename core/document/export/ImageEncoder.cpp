@@ -150,6 +150,8 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         specs.push_back(specFor(p, fmt, jpegQuality));
     if (QString e = writeAll(output.get(), tempName, parts, specs, cancel, cancelled); !e.isEmpty())
         return e;   // the QTemporaryFile removes the temporary
+    if (cancel && cancel->load() && cancelled)
+        *cancelled = true;   // during the last part: the file is complete but unwanted
     if (cancelled && *cancelled)
         return {};
     // A temporary file is private (0600); the export gets the permissions of
