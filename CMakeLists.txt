@@ -29,7 +29,12 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent LinguistToo
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO REQUIRED)
-find_package(libzip REQUIRED)
+# libzip through pkg-config: Debian's libzip-dev also ships CMake targets for the
+# zipcmp, zipmerge and ziptool programs, and its libzip-config.cmake fails when
+# those packages are not installed. pkg-config only needs the library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip>=1.7)
+add_library(libzip::zip ALIAS PkgConfig::LIBZIP)
 
 # Warnings are a property of our targets, never global flags.
 add_library(texsketch_warnings INTERFACE)
