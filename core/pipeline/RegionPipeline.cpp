@@ -229,7 +229,10 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             if (control.progress)
                 control.progress(PipelineStage::Uv, 0.0);
             const std::vector<float> ratio = perspectiveRatioMap(*d->depth, grid.inside, region.depth);
-            const UvLinks links = buildUvLinks(grid, *d->normals, *d->depth, ratio, d->splitLinks, region.splits);
+            UvLinkOptions linkOptions;
+            linkOptions.principalPoint = Vec2{0.5 * imageWidth, 0.5 * imageHeight}; // section 4.2: the image centre
+            const UvLinks links
+                = buildUvLinks(grid, *d->normals, *d->depth, ratio, d->splitLinks, region.splits, linkOptions);
             if (cancelled())
                 return false;
             d->coords = std::make_shared<const SurfaceCoords>(

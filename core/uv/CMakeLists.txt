@@ -6,4 +6,5 @@ target_sources(texsketch_core PRIVATE
     PropagateUv.h PropagateUv.cpp
     SolveUvGlobal.h SolveUvGlobal.cpp
     TextureTransform.h TextureTransform.cpp
-    UvDistortion.h UvDistortion.cpp)
+    UvDistortion.h UvDistortion.cpp
+    detail/UvReach.h detail/UvReach.cpp)

@@ -1,37 +1,27 @@
 #include "uv/PropagateUv.h"
 
+#include "uv/detail/UvReach.h"
+
 #include <chrono>
 #include <cmath>
 #include <queue>
 
 namespace ts {
 
-SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
-{
-    const auto t0 = std::chrono::steady_clock::now();
-    SurfaceCoords out;
-    out.x0 = L.x0;
-    out.y0 = L.y0;
-    out.width = L.width;
-    out.height = L.height;
-    out.mode = UvMode::Propagate;
-    const int w = L.width, h = L.height;
-    const size_t n = L.pixels();
-    out.coords.assign(2 * n, 0.0f);
-    out.valid.assign(n, 0);
-    out.pinIndex = pinPixelIndex(L.x0, L.y0, w, h, L.inside, pinImage);
-    if (out.pinIndex < 0)
-        return out;
+namespace {
 
+// Settles every pixel reachable from `seed` (whose coordinates are already
+// set) that is not valid yet, in order of image distance from the seed.
+void propagateFrom(const UvLinks &L, size_t seed, SurfaceCoords &out, std::vector<std::uint8_t> &queued)
+{
+    const int w = L.width, h = L.height;
     const size_t W = static_cast<size_t>(w);
-    const size_t pin = static_cast<size_t>(out.pinIndex);
-    const double pi = static_cast<double>(pin % W), pj = static_cast<double>(pin / W);
+    const double pi = static_cast<double>(seed % W), pj = static_cast<double>(seed / W);
     auto distance = [&](size_t k) {
         const double dx = static_cast<double>(k % W) - pi, dy = static_cast<double>(k / W) - pj;
         return std::sqrt(dx * dx + dy * dy);
     };
-    std::vector<std::uint8_t> queued(n, 0);
-    using Item = std::pair<double, size_t>;   // (distance to pin, pixel)
+    using Item = std::pair<double, size_t>;   // (distance to the seed, pixel)
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
     auto pushNeighbours = [&](size_t k) {
         const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
@@ -47,10 +37,10 @@ SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
         if (j > 0 && L.down[k - W]) push(k - W);
     };
 
-    out.valid[pin] = 1;
-    queued[pin] = 1;
-    out.pixelsReached = 1;
-    pushNeighbours(pin);
+    out.valid[seed] = 1;
+    queued[seed] = 1;
+    ++out.pixelsReached;
+    pushNeighbours(seed);
     float *u = out.coords.data();
     while (!front.empty()) {
         const size_t k = front.top().second;
@@ -77,6 +67,44 @@ SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
         ++out.pixelsReached;
         pushNeighbours(k);
     }
+}
+
+} // namespace
+
+SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    SurfaceCoords out;
+    out.x0 = L.x0;
+    out.y0 = L.y0;
+    out.width = L.width;
+    out.height = L.height;
+    out.mode = UvMode::Propagate;
+    const size_t n = L.pixels();
+    out.coords.assign(2 * n, 0.0f);
+    out.valid.assign(n, 0);
+    const detail::PinPlacement pin = detail::placePin(L, pinImage);
+    out.pinIndex = pin.index;
+    out.pinPoint = pin.point;
+    out.pinMoved = pin.moved;
+    if (out.pinIndex < 0)
+        return out;
+
+    std::vector<std::uint8_t> queued(n, 0);
+    propagateFrom(L, static_cast<size_t>(pin.index), out, queued);
+    long long insideCount = 0;
+    for (std::uint8_t v : L.inside)
+        insideCount += v ? 1 : 0;
+    if (out.pixelsReached < insideCount) {
+        int count = 0;
+        const std::vector<int> component = detail::linkComponents(L, count);
+        for (const detail::IslandSeed &s : detail::islandSeeds(L, component, pin.index)) {
+            detail::continueAcross(L, out.coords.data() + 2 * static_cast<size_t>(s.from), s.from, s.to, out.coords.data() + 2 * static_cast<size_t>(s.to));
+            propagateFrom(L, static_cast<size_t>(s.to), out, queued);
+            ++out.islandsContinued;
+        }
+    }
+    detail::shiftToPinPoint(L, out, pin.point);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }

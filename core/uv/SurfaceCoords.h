@@ -19,11 +19,16 @@ struct SurfaceCoords {
     int width = 0, height = 0;
     /// Row-major, 2 floats per grid pixel; (0, 0) where not valid.
     std::vector<float> coords;
-    /// 1 where the coordinates are known: pixels reached from the pin through
-    /// usable links (uv/UvLinks.h). Subregions cut off by a gapped split with
-    /// no bridge, or islands of the region, stay 0.
+    /// 1 where the coordinates are known: every inside pixel once there is
+    /// a usable pin. The pin's own part is reached through usable links
+    /// (uv/UvLinks.h); a part it cannot reach (an island of the silhouette,
+    /// a subregion cut off by a gapped split with no bridge) continues from
+    /// the reached pixel nearest to it in the image (see below).
     std::vector<std::uint8_t> valid;
-    int pinIndex = -1;             ///< grid index of the pin pixel; -1 when the pin is outside the region
+    int pinIndex = -1;             ///< grid index of the pin pixel; -1 when there is no usable pin
+    Vec2 pinPoint;                 ///< the effective pin point: coordinates (0, 0) are exactly there
+    bool pinMoved = false;         ///< pin_image was outside the region: pinPoint is the nearest inside pixel centre
+    int islandsContinued = 0;      ///< parts the pin does not reach, continued across their gap
     UvMode mode = UvMode::Propagate;
 
     // Diagnostics.
@@ -34,6 +39,23 @@ struct SurfaceCoords {
 
     const float *at(int i, int j) const { return coords.data() + 2 * (static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)); }
 };
+
+// The pin. Coordinates (0, 0) are at the pin's image point itself, not at
+// its pixel's centre: once the pin pixel's coordinates are known, every
+// coordinate is shifted by -J (pinPoint - pin pixel centre), J the pin
+// pixel's image-to-surface map from the coordinates' own differences, so the
+// texture transform (uv/TextureTransform.h) puts pin_texture exactly at
+// pin_image and turns and scales about it. A pin outside the region (an
+// edited silhouette, a hand-written file) is moved to the nearest inside
+// pixel centre (ties: first in row-major order); pinMoved says so, and the
+// file keeps the given point.
+//
+// Parts the pin cannot reach. Repeatedly, the unreached inside pixel b
+// nearest in the image to any pixel a reached so far is entered with
+// u_b = u_a + J_a (p_b - p_a), J_a the link offsets seen from a (the texture
+// continues along a's tangent plane across the gap), then b's part is solved
+// from b as the pin's part was from the pin (propagated from b, or least
+// squares with b fixed). Only image distances choose the order.
 
 /// Grid index of the pixel whose square holds image point p, or -1 when it is
 /// outside the grid or not inside the region.

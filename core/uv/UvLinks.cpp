@@ -1,5 +1,7 @@
 #include "uv/UvLinks.h"
 
+#include "depth/DepthIntegration.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -92,18 +94,58 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     auto nrm = [&](size_t k) { return haveNormals ? normals.n.data() + 3 * k : facing; };
     auto rat = [&](size_t k) { return ratio.size() == n ? static_cast<double>(ratio[k]) : 1.0; };
 
+    // Eq. 3 about the principal point c: the lateral term (r_b - r_a) (m - c)
+    // of the link's midpoint m, its component across the depth gradient only.
+    const bool perspective = options.principalPoint.has_value() && ratio.size() == n;
+    const double cx = perspective ? options.principalPoint->x : 0.0;
+    const double cy = perspective ? options.principalPoint->y : 0.0;
+    auto slopeOf = [&](size_t k, double &gx, double &gy) {
+        const float *v = nrm(k);
+        float fx = 0.0f, fy = 0.0f;
+        depthSlope(v[0], v[1], v[2], options.maxSlope, fx, fy);
+        gx = fx;
+        gy = fy;
+    };
+
     // One link a -> b (b = a + 1 or a + w): both directions; length < 0 keeps |O|.
     auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
         const double r = 0.5 * (rat(a) + rat(b));
         const double dx = isRight ? 1.0 : 0.0, dy = isRight ? 0.0 : 1.0;
-        const double dd = static_cast<double>(depth.depth[b]) - depth.depth[a];
-        const double ox = r * dx, oy = -r * dy, oz = -r * dd;
-        const double len = length < 0.0 ? -1.0 : r * length;
         float *fwd = (isRight ? L.rightFwd : L.downFwd).data() + 2 * a;
         float *bwd = (isRight ? L.rightBwd : L.downBwd).data() + 2 * a;
-        tangentPlaneOffset(nrm(a), ox, oy, oz, len, fwd);
-        tangentPlaneOffset(nrm(b), -ox, -oy, -oz, len, bwd);
         (isRight ? L.right : L.down)[a] = kind;
+        if (kind == UvBridge) {
+            // The image direction of the link, lifted into each side's tangent
+            // plane (the tangent vector whose image projection is along it).
+            auto bridge = [&](size_t k, double sx, double sy, float *out) {
+                double gx, gy;
+                slopeOf(k, gx, gy);
+                tangentPlaneOffset(nrm(k), sx, -sy, -(gx * sx + gy * sy), r * length, out);
+            };
+            bridge(a, dx, dy, fwd);
+            bridge(b, -dx, -dy, bwd);
+            return;
+        }
+        const double dd = static_cast<double>(depth.depth[b]) - depth.depth[a];
+        double ox = r * dx, oy = -r * dy, oz = -r * dd;
+        if (perspective) {
+            const double dr = rat(b) - rat(a);
+            if (dr != 0.0) {
+                const double ka = static_cast<double>(a % static_cast<size_t>(w)), la = static_cast<double>(a / static_cast<size_t>(w));
+                const double vx = L.x0 + ka + 0.5 + 0.5 * dx - cx, vy = L.y0 + la + 0.5 + 0.5 * dy - cy;
+                double gax, gay, gbx, gby;
+                slopeOf(a, gax, gay);
+                slopeOf(b, gbx, gby);
+                const double gx = gax + gbx, gy = gay + gby, g2 = gx * gx + gy * gy;
+                if (g2 > 1e-18) {
+                    const double along = (vx * gx + vy * gy) / g2;
+                    ox += dr * (vx - along * gx);
+                    oy -= dr * (vy - along * gy);
+                }
+            }
+        }
+        tangentPlaneOffset(nrm(a), ox, oy, oz, -1.0, fwd);
+        tangentPlaneOffset(nrm(b), -ox, -oy, -oz, -1.0, bwd);
     };
 
     for (int j = 0; j < h; ++j) {

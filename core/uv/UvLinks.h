@@ -44,6 +44,7 @@
 #include "normals/NormalField.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace ts {
@@ -52,6 +53,13 @@ struct UvLinkOptions {
     /// Depth pixels above the smallest depth difference across a gapped split
     /// within which a cut link still counts as a bridge.
     double bridgeTolerance = 0.5;
+    /// The principal point c of Eq. 3 in image coordinates: the image centre
+    /// (section 4.2, the viewpoint is in front of it). The pipeline always
+    /// sets it; unset, the lateral term is left out (the local form only).
+    std::optional<Vec2> principalPoint;
+    /// Clamp of the depth slope taken from a normal (as DepthOptions::maxSlope):
+    /// the depth gradient's direction and a bridge's lift.
+    double maxSlope = 10.0;
 };
 
 /// Link kinds in UvLinks::right / down.

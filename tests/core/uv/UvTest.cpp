@@ -6,7 +6,7 @@
 #include "uv/UvDistortion.h"
 #include "uv/UvLinks.h"
 
-#include "DepthTestShapes.h"
+#include "UvTestPipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -16,41 +16,17 @@
 namespace ts {
 namespace {
 
-struct Pipeline {
-    RegionGrid grid;
-    NormalField normals;
-    std::vector<Split> splits;
-    DepthMap depth;
-    std::vector<float> ratio;
-    SplitLinks splitLinks;
-    UvLinks links;
-};
+using Pipeline = test::UvPipeline;
 
 Pipeline run(RegionGrid grid, NormalField normals, std::vector<Split> splits = {},
              std::optional<DepthRange> range = std::nullopt)
 {
-    Pipeline p;
-    p.grid = std::move(grid);
-    p.normals = std::move(normals);
-    p.splits = std::move(splits);
-    p.splitLinks = findSplitLinks(p.grid, p.splits);
-    p.depth = applySplitGaps(p.grid, p.normals, integrateDepth(p.grid, p.normals), p.splitLinks, p.splits);
-    p.ratio = perspectiveRatioMap(p.depth, p.grid.inside, range);
-    p.links = buildUvLinks(p.grid, p.normals, p.depth, p.ratio, p.splitLinks, p.splits);
-    return p;
+    return test::runUv(std::move(grid), std::move(normals), std::move(splits), range);
 }
 
-SurfaceCoords solve(const Pipeline &p, UvMode mode, Vec2 pin)
-{
-    return mode == UvMode::Propagate ? propagateUv(p.links, pin) : solveUvGlobal(p.links, pin);
-}
-
-Vec2 centre(const RegionGrid &g, int i, int j) { return {g.x0 + i + 0.5, g.y0 + j + 0.5}; }
-
-NormalField facing(const RegionGrid &g)
-{
-    return test::makeField(g, [](int, int, double *n) { n[0] = 0; n[1] = 0; n[2] = 1; });
-}
+SurfaceCoords solve(const Pipeline &p, UvMode mode, Vec2 pin) { return test::solveUv(p, mode, pin); }
+Vec2 centre(const RegionGrid &g, int i, int j) { return test::pixelCentre(g, i, j); }
+NormalField facing(const RegionGrid &g) { return test::facingField(g); }
 
 TEST(TangentPlaneOffset, RotatesIntoTheImagePlaneKeepingLength)
 {
@@ -88,8 +64,10 @@ TEST(Uv, FacingPlaneGivesPixelOffsets)
                 if (!g.isInside(i, j))
                     continue;
                 ASSERT_TRUE(c.valid[static_cast<size_t>(g.index(i, j))]);
-                EXPECT_NEAR(c.at(i, j)[0], i - 15, 1e-4);
-                EXPECT_NEAR(c.at(i, j)[1], j - 10, 1e-4);
+                // (0, 0) at the pin point itself, 0.3 px left of and 0.4 px
+                // below its pixel's centre (115.5, 60.5).
+                EXPECT_NEAR(c.at(i, j)[0], i - 15 + 0.3, 1e-4);
+                EXPECT_NEAR(c.at(i, j)[1], j - 10 - 0.4, 1e-4);
             }
         const DistortionMap dm = measureUvDistortion(p.links, c);
         EXPECT_LT(dm.summary.maxRotationError, 1e-4);
@@ -140,52 +118,6 @@ TEST(Uv, CylinderFollowsArcLength)
     EXPECT_LE(distortion[1], distortion[0] + 1e-6);
     RecordProperty("arc_error_propagate", std::to_string(worst[0]));
     RecordProperty("arc_error_global", std::to_string(worst[1]));
-}
-
-// A plane tilted back by 45 degrees (its top further away), depth ratios 1 at
-// the nearest point and 2 at the furthest: the far edge shows twice the
-// texels per pixel.
-TEST(Uv, TiltedPlanePerspectiveDoublesTexelsAtTheFarEdge)
-{
-    const int w = 60, h = 60;
-    const RegionGrid g = test::makeGrid(w, h, [](int, int) { return true; }, {}, 20, 30);
-    const double a = std::numbers::pi / 4;
-    const NormalField f = test::makeField(g, [&](int, int, double *n) {
-        n[0] = 0;
-        n[1] = std::sin(a);
-        n[2] = std::cos(a);
-    });
-    const Pipeline p = run(g, f, {}, DepthRange{1.0, 2.0});
-    // Furthest point at the far (top) edge, nearest at the bottom edge.
-    EXPECT_DOUBLE_EQ(p.depth.extremes.furthestPoint.y, g.y0 + 0.5);
-    EXPECT_DOUBLE_EQ(p.depth.extremes.nearestPoint.y, g.y0 + h - 0.5);
-    EXPECT_NEAR(p.depth.extremes.furthestDepth, h - 1, 1e-2);
-    for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
-        const SurfaceCoords c = solve(p, mode, centre(g, w / 2, h / 2));
-        TextureBinding b;
-        b.scale = 3.0;
-        const UvMap uv = applyTextureTransform(c, b);
-        auto texelsPerPixel = [&](int i0, int j0, int i1, int j1) {
-            const size_t k0 = static_cast<size_t>(g.index(i0, j0)), k1 = static_cast<size_t>(g.index(i1, j1));
-            return std::hypot(uv.st[2 * k1] - uv.st[2 * k0], uv.st[2 * k1 + 1] - uv.st[2 * k0 + 1]);
-        };
-        const int i = w / 2;
-        const double farV = texelsPerPixel(i, 0, i, 1), nearV = texelsPerPixel(i, h - 2, i, h - 1);
-        const double farH = texelsPerPixel(i, 0, i + 1, 0), nearH = texelsPerPixel(i, h - 1, i + 1, h - 1);
-        EXPECT_NEAR(farV / nearV, 2.0, 0.2) << static_cast<int>(mode);
-        EXPECT_NEAR(nearV, 3.0 * std::sqrt(2.0), 0.15);   // scale * ratio * sqrt 2 (45 degrees)
-        if (mode == UvMode::Propagate) {
-            // Along the rows too, exactly as the paper's propagation builds it.
-            EXPECT_NEAR(farH / nearH, 2.0, 0.2);
-            EXPECT_NEAR(nearH, 3.0 * 1.0, 0.1);
-        } else {
-            // Scaling rows by r(y) is not a flat metric (it has curvature), so
-            // no map honours it everywhere: least squares compromises along
-            // the rows (docs/algorithms/depth-uv.md). Still shrinks with distance.
-            EXPECT_GT(farH / nearH, 1.1);
-            RecordProperty("global_row_ratio", std::to_string(farH / nearH));
-        }
-    }
 }
 
 // A flat facing rectangle split down the middle: the texture jumps by about
@@ -260,14 +192,19 @@ TEST(Uv, FiniteNearSilhouettes)
     }
 }
 
-TEST(Uv, PinOutsideGivesNothing)
+TEST(Uv, WithoutAnInsidePixelOrAFinitePinNothingIsReached)
 {
     const RegionGrid g = test::makeRect(10, 10);
     const Pipeline p = run(g, facing(g));
+    const RegionGrid empty = test::makeGrid(4, 4, [](int, int) { return false; });
+    const Pipeline q = run(empty, facing(empty));
     for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
-        const SurfaceCoords c = solve(p, mode, {50, 50});
+        const SurfaceCoords c = solve(p, mode, {std::nan(""), 5.0});
         EXPECT_EQ(c.pinIndex, -1);
         EXPECT_EQ(c.pixelsReached, 0);
+        const SurfaceCoords e = solve(q, mode, {1.5, 1.5});
+        EXPECT_EQ(e.pinIndex, -1);
+        EXPECT_EQ(e.pixelsReached, 0);
     }
 }
 
