@@ -6,6 +6,7 @@
 #include "export/MapExport.h"
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
+#include "uv/SurfaceCoords.h"
 #include "worker/ExportJob.h"
 #include "worker/ProjectOutputs.h"
 
@@ -159,11 +160,34 @@ int cmdNew(const QStringList &args)
     return CliOk;
 }
 
+/// A pin outside its region (an edited silhouette, a hand-written file) is
+/// used at the nearest inside pixel centre (uv/SurfaceCoords.h); the file is
+/// not changed. One warning line per such region; the exit code stays 0.
+void warnMovedPins(const Document &doc)
+{
+    for (const Region &r : doc.project().regions) {
+        if (!r.texture)
+            continue;
+        const RegionGrid grid = buildRegionGrid(r, doc.imageWidth(), doc.imageHeight());
+        const PinPlacement pin = placePin(grid.x0, grid.y0, grid.width, grid.height, grid.inside, r.texture->pinImage);
+        if (!pin.moved)
+            continue;
+        std::fprintf(g_errorStream,
+                     "warning: region \"%s\": pin_image (%g, %g) is outside the region; the texture is pinned at "
+                     "the nearest inside point (%g, %g)\n",
+                     r.id.c_str(), r.texture->pinImage.x, r.texture->pinImage.y, pin.point.x, pin.point.y);
+    }
+    std::fflush(g_errorStream);
+}
+
 std::unique_ptr<Document> loadProject(const QString &path, QString *error)
 {
     // The command line never saves the project: its images' file bytes would
     // only double the memory of a large photo.
-    return Document::load(path, error, Document::ImageBytes::Drop);
+    auto doc = Document::load(path, error, Document::ImageBytes::Drop);
+    if (doc)
+        warnMovedPins(*doc);
+    return doc;
 }
 
 int cmdInfo(const QStringList &args)

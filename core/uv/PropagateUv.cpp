@@ -83,7 +83,7 @@ SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
     const size_t n = L.pixels();
     out.coords.assign(2 * n, 0.0f);
     out.valid.assign(n, 0);
-    const detail::PinPlacement pin = detail::placePin(L, pinImage);
+    const PinPlacement pin = detail::placePin(L, pinImage);
     out.pinIndex = pin.index;
     out.pinPoint = pin.point;
     out.pinMoved = pin.moved;

@@ -21,7 +21,7 @@ SurfaceCoords solveUvGlobal(const UvLinks &L, Vec2 pinImage, const UvGlobalOptio
     const size_t n = L.pixels();
     out.coords.assign(2 * n, 0.0f);
     out.valid.assign(n, 0);
-    const detail::PinPlacement placed = detail::placePin(L, pinImage);
+    const PinPlacement placed = detail::placePin(L, pinImage);
     out.pinIndex = placed.index;
     out.pinPoint = placed.point;
     out.pinMoved = placed.moved;

@@ -61,4 +61,12 @@ struct SurfaceCoords {
 /// outside the grid or not inside the region.
 int pinPixelIndex(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p);
 
+/// Where the pin of a grid with mask `inside` takes effect (the rule above).
+struct PinPlacement {
+    int index = -1;       ///< grid index of the pin pixel; -1: no inside pixel, or p not finite
+    Vec2 point;           ///< the effective pin point (image coordinates)
+    bool moved = false;   ///< p was outside: `point` is the nearest inside pixel centre
+};
+PinPlacement placePin(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p);
+
 } // namespace ts

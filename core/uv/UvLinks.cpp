@@ -1,6 +1,7 @@
 #include "uv/UvLinks.h"
 
 #include "depth/DepthIntegration.h"
+#include "uv/SurfaceCoords.h"
 
 #include <algorithm>
 #include <chrono>
@@ -65,6 +66,33 @@ int pinPixelIndex(int x0, int y0, int width, int height, const std::vector<std::
         return -1;
     const size_t k = static_cast<size_t>(fj) * static_cast<size_t>(width) + static_cast<size_t>(fi);
     return k < inside.size() && inside[k] ? static_cast<int>(k) : -1;
+}
+
+PinPlacement placePin(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p)
+{
+    PinPlacement out;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return out;
+    out.index = pinPixelIndex(x0, y0, width, height, inside, p);
+    if (out.index >= 0) {
+        out.point = p;
+        return out;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    const size_t W = static_cast<size_t>(std::max(width, 0));
+    for (size_t k = 0; k < inside.size() && W > 0; ++k) {
+        if (!inside[k])
+            continue;
+        const double cx = x0 + static_cast<double>(k % W) + 0.5, cy = y0 + static_cast<double>(k / W) + 0.5;
+        const double d = (cx - p.x) * (cx - p.x) + (cy - p.y) * (cy - p.y);
+        if (d < best) {
+            best = d;
+            out.index = static_cast<int>(k);
+            out.point = {cx, cy};
+        }
+    }
+    out.moved = out.index >= 0;
+    return out;
 }
 
 UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const DepthMap &depth,

@@ -13,6 +13,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "Document.h"
+#include "commands/RegionCommands.h"
 #include "image/ImageIO.h"
 
 #include <gtest/gtest.h>
@@ -291,4 +293,64 @@ TEST_F(Cli, InfoReportsTheNearestAndFurthestPoints)
     EXPECT_GT(std::hypot(furthest[0].toDouble() - 300, furthest[1].toDouble() - 330), 140.0);
     EXPECT_DOUBLE_EQ(ball[QStringLiteral("nearest_depth")].toDouble(), 0.0);
     EXPECT_GT(ball[QStringLiteral("furthest_depth")].toDouble(), 100.0);
+}
+
+// A pin outside its region (here after the silhouette was moved away from it)
+// is used at the nearest inside point: one warning line on stderr, exit 0,
+// and the region is still textured.
+TEST_F(Cli, APinOutsideItsRegionWarnsAndStillRenders)
+{
+    QString error;
+    auto doc = ts::Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT), &error);
+    ASSERT_TRUE(doc) << error.toStdString();
+    const ts::Region &ball = doc->project().regions[0];
+    ASSERT_TRUE(ball.texture);
+    ts::TextureBinding b = *ball.texture;
+    b.pinImage = {470.25, 331.5};   // right of the ball (radius 150.5 about (300, 330))
+    doc->undoStack()->push(ts::edit::setTexture(doc.get(), QStringLiteral("ball"), b, QStringLiteral("Move texture")));
+    const QString tsk = path(QStringLiteral("pin.tsk"));
+    ASSERT_TRUE(doc->save(tsk, &error)) << error.toStdString();
+    const QByteArray before = sha(tsk);
+
+    const QString out = path(QStringLiteral("out.png"));
+    CliRun r = cli({QStringLiteral("render"), tsk, QStringLiteral("-o"), out});
+    EXPECT_EQ(r.exitCode, 0) << r.err.constData();
+    EXPECT_TRUE(r.err.startsWith("warning: region \"ball\": pin_image (470.25, 331.5) is outside the region"))
+        << r.err.constData();
+    EXPECT_EQ(r.err.count('\n'), 1) << r.err.constData();
+    // The nearest inside pixel centre: the ball's rightmost pixel on row 331
+    // (the 48-gon of radius 150.5 about (300, 330), tested with Qt's even-odd rule).
+    QPolygonF poly;
+    for (int k = 0; k < 48; ++k) {
+        const double a = 2 * M_PI * k / 48;
+        poly << QPointF(std::round((300 + 150.5 * std::cos(a)) * 100) / 100,
+                        std::round((330 + 150.5 * std::sin(a)) * 100) / 100);
+    }
+    int rightmost = 0;
+    for (int x = 0; x < 960; ++x)
+        if (poly.containsPoint(QPointF(x + 0.5, 331.5), Qt::OddEvenFill))
+            rightmost = x;
+    const QByteArray expected = "nearest inside point (" + QByteArray::number(rightmost + 0.5) + ", 331.5)";
+    EXPECT_TRUE(r.err.contains(expected)) << r.err.constData() << " expected " << expected.constData();
+    EXPECT_EQ(sha(tsk), before);   // the file is not changed
+    QImage rendered(out), photo(QStringLiteral(TEXSKETCH_DEMO_PHOTO));
+    ASSERT_EQ(rendered.size(), photo.size());
+    rendered = rendered.convertToFormat(QImage::Format_RGB32);
+    photo = photo.convertToFormat(QImage::Format_RGB32);
+    long long differentInside = 0, inside = 0;
+    for (int y = 200; y < 460; ++y)
+        for (int x = 170; x < 430; ++x)
+            if (std::hypot(x + 0.5 - 300, y + 0.5 - 330) < 140) {
+                ++inside;
+                differentInside += rendered.pixel(x, y) != photo.pixel(x, y);
+            }
+    EXPECT_GT(differentInside, inside * 9 / 10);
+
+    // A pin inside: no warning at all.
+    CliRun ok = cli({QStringLiteral("info"), QStringLiteral(TEXSKETCH_DEMO_PROJECT)});
+    EXPECT_EQ(ok.exitCode, 0);
+    EXPECT_TRUE(ok.err.isEmpty()) << ok.err.constData();
+    CliRun info = cli({QStringLiteral("info"), tsk});
+    EXPECT_EQ(info.exitCode, 0);
+    EXPECT_TRUE(info.err.startsWith("warning: ")) << info.err.constData();
 }

@@ -17,30 +17,9 @@ Vec2 centreOf(const UvLinks &L, size_t k)
 
 } // namespace
 
-PinPlacement placePin(const UvLinks &L, Vec2 pinImage)
+ts::PinPlacement placePin(const UvLinks &L, Vec2 pinImage)
 {
-    PinPlacement p;
-    if (!std::isfinite(pinImage.x) || !std::isfinite(pinImage.y))
-        return p;
-    p.index = pinPixelIndex(L.x0, L.y0, L.width, L.height, L.inside, pinImage);
-    if (p.index >= 0) {
-        p.point = pinImage;
-        return p;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < L.inside.size(); ++k) {
-        if (!L.inside[k])
-            continue;
-        const Vec2 c = centreOf(L, k);
-        const double d = (c.x - pinImage.x) * (c.x - pinImage.x) + (c.y - pinImage.y) * (c.y - pinImage.y);
-        if (d < best) {
-            best = d;
-            p.index = static_cast<int>(k);
-            p.point = c;
-        }
-    }
-    p.moved = p.index >= 0;
-    return p;
+    return ts::placePin(L.x0, L.y0, L.width, L.height, L.inside, pinImage);
 }
 
 std::vector<int> linkComponents(const UvLinks &L, int &count)

@@ -13,13 +13,7 @@
 
 namespace ts::detail {
 
-struct PinPlacement {
-    int index = -1;       ///< grid index of the pin pixel; -1: the pin is unusable (no inside pixel, not finite)
-    Vec2 point;           ///< the effective pin point (image coordinates)
-    bool moved = false;   ///< the given point was outside and `point` is the nearest inside pixel centre
-};
-
-PinPlacement placePin(const UvLinks &links, Vec2 pinImage);
+ts::PinPlacement placePin(const UvLinks &links, Vec2 pinImage);
 
 /// Connected components over usable links (any kind): label per grid pixel,
 /// -1 outside the region.
