@@ -6,6 +6,7 @@
 #include "Document.h"
 #include "canvas/CanvasView.h"
 #include "display/DistortionImage.h"
+#include "uv/SurfaceCoords.h"
 #include "uv/UvDistortion.h"
 #include "display/LightControl.h"
 #include "display/NormalFieldImage.h"
@@ -19,6 +20,8 @@
 #include <QProgressBar>
 #include <QStatusBar>
 #include <QToolButton>
+
+#include <memory>
 
 namespace ts {
 
@@ -119,11 +122,36 @@ void MainWindow::createCompute()
             showAll();
     });
     connect(m_pipeline, &DocumentPipeline::compositeUpdated, m_canvas, &CanvasView::updateImagePatch);
-    connect(m_pipeline, &DocumentPipeline::regionUpdated, this, [this, showRegion](const QString &id) {
+    // A pin outside its region (after a silhouette edit, or in a file) is
+    // used at the nearest inside point (uv/SurfaceCoords.h); say so once per
+    // region and point. The document keeps the given pin.
+    auto warnedPins = std::make_shared<QHash<QString, QPointF>>();
+    connect(m_pipeline, &DocumentPipeline::regionUpdated, this, [this, showRegion, warnedPins](const QString &id) {
         showRegion(id);
         const RegionResult *res = m_pipeline->result(id);
         if (res && res->normalsLevel > 0)
             statusBar()->showMessage(tr("Showing a coarse preview of the normals…"), 1000);
+        const Region *region = m_document ? m_document->project().findRegion(id.toStdString()) : nullptr;
+        if (!res || !res->grid || !region || !region->texture) {
+            warnedPins->remove(id);
+            return;
+        }
+        const RegionGrid &g = *res->grid;
+        const PinPlacement pin = placePin(g.x0, g.y0, g.width, g.height, g.inside, region->texture->pinImage);
+        if (!pin.moved) {
+            warnedPins->remove(id);
+            return;
+        }
+        const QPointF at(pin.point.x, pin.point.y);
+        if (warnedPins->value(id, QPointF(-1e300, -1e300)) == at)
+            return;
+        warnedPins->insert(id, at);
+        statusBar()->showMessage(tr("Region “%1”: the texture's pin is outside the region, so the texture is pinned at "
+                                    "the nearest inside point (%2, %3).")
+                                     .arg(id)
+                                     .arg(pin.point.x, 0, 'f', 1)
+                                     .arg(pin.point.y, 0, 'f', 1),
+                                 8000);
     });
 }
 
