@@ -19,19 +19,16 @@
 // clamped to [nearest, furthest]; no DepthRange means r = 1 everywhere. When
 // the region is flat (d_far == d_near) r = nearest.
 //
-// How the texture stage uses r (uv/UvLinks.h). The photo has no camera
-// centre, so the offset between the 3D points of two neighbouring pixels a, b
-// is taken in its local (weak-perspective) form
-//
-//     P_b - P_a = r_ab * (x_b - x_a, -(y_b - y_a), -(d_b - d_a)),   r_ab = (r_a + r_b) / 2,
-//
-// in the normals' axes (X right, Y up, Z toward the viewer): lateral image
-// steps and depth steps both scale by r, so the offset stays in the tangent
-// plane the normals define and surface lengths grow by r. A pixel at ratio
-// 2 therefore covers twice the surface length of a pixel at ratio 1, and
-// shows twice the texels: the texture shrinks with distance. (The exact
-// difference r_b x_b - r_a x_a would add (r_b - r_a) x_a, a term that depends
-// on where the unknown principal point is; the local form drops it.)
+// How the texture stage uses r (uv/UvLinks.h). Eq. 3 about the principal
+// point c (the image centre: section 4.2 puts the viewpoint in front of it)
+// lifts pixel x to the lateral position r(x) (x - c). Between two
+// neighbouring pixels a, b that adds, to the local step r_ab (x_b - x_a),
+// the lateral term (r_b - r_a)(m - c), m the link's midpoint. The texture
+// stage keeps the part of that term across the depth gradient (along the
+// lines of equal depth, where it makes parallel texture lines converge to a
+// vanishing point) and leaves out the part along the gradient, whose
+// foreshortening the normals already give (docs/algorithms/depth-uv.md says
+// why). With no DepthRange, r = 1 and the term is 0.
 
 #include "depth/DepthMap.h"
 #include "model/Project.h"

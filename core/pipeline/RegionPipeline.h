@@ -86,7 +86,9 @@ public:
     std::shared_ptr<const NormalField> normals() const;
     /// Depth after split gaps; null before the depth stage ran.
     std::shared_ptr<const DepthMap> depth() const;
-    /// Surface coordinates relative to the pin; null without a texture.
+    /// Surface coordinates relative to the pin; null without a texture. Their
+    /// pinPoint / pinMoved say where the pin took effect (a pin outside the
+    /// region is held at the nearest inside pixel centre).
     std::shared_ptr<const SurfaceCoords> surfaceCoords() const;
     /// How far the map from surface to texture is from a rotation and from
     /// the set scale, per pixel (uv/UvDistortion.h); null without a texture.

@@ -7,7 +7,9 @@
 //     minimise  sum over usable links a -> b  | u_b - u_a - o_ab |^2,
 //     o_ab = (forward(a -> b) - backward(b -> a)) / 2,
 //
-// one scalar problem per component, over the pixels the pin reaches, solved
+// one scalar problem per component, with the pin fixed and each part the pin
+// cannot reach fixed at its entry pixel's continuation (uv/SurfaceCoords.h;
+// one solve for all parts, one anchor each), solved
 // by depth/LinkPoissonSolver.h (multigrid-preconditioned CG; one setup, two
 // solves). The error of inconsistent offsets spreads over the whole region
 // instead of piling up far from the pin (the paper's Fig. 15a).

@@ -9,8 +9,16 @@
 // offset between their inverse projections is, in the normals' axes (X right,
 // Y up, Z toward the viewer),
 //
-//     O_ab = r_ab * (x_b - x_a, -(y_b - y_a), -(d_b - d_a)),    r_ab = (r_a + r_b) / 2.
+//     O_ab = r_ab * (x_b - x_a, -(y_b - y_a), -(d_b - d_a))
+//            + (r_b - r_a) * (v_perp.x, -v_perp.y, 0),        r_ab = (r_a + r_b) / 2,
 //
+// with v = m - c the link's midpoint m from the principal point c
+// (UvLinkOptions::principalPoint, the image centre; Eq. 3) and v_perp its
+// part across the depth gradient g (the mean of the two pixels' clamped
+// slopes, depth/DepthIntegration.h): v_perp = v - (v . g) g / |g|^2. On a
+// plane the offsets are then exact differences of one flat map (both modes
+// agree); with no `depth` (r = 1) the second term is 0 and O is bit for bit
+// the local form.
 // The paper's step, seen from a known pixel a with unit normal n_a:
 //   1. rotate O_ab into the tangent plane of a, keeping its length: take its
 //      projection O - (O . n_a) n_a and rescale it to |O_ab|;
@@ -28,10 +36,14 @@
 //   - a split with gap > 0 and a usable `far` (in one of the two subregions):
 //     among the cut links between the two subregions, only the bridges are
 //     kept, the links whose depth difference |d_b - d_a| is within
-//     UvLinkOptions::bridgeTolerance of the smallest one; their offset keeps
-//     the tangent-plane direction of step 1 but its length is set to
-//     r_ab * (that smallest depth difference). The texture then misses the
-//     strip the near side occludes. Other cut links of that split are unusable;
+//     UvLinkOptions::bridgeTolerance of the smallest one. A bridge's step
+//     keeps the link's image direction e = (dx, dy) (section 4.3, Fig. 9):
+//     it is the tangent vector of each side whose image projection is along
+//     e, (dx, -dy, -(g . e)) with g that pixel's clamped depth slope, scaled
+//     to the length r_ab * (that smallest depth difference), then turned into
+//     the image plane as in step 2. The texture then misses the strip the
+//     near side occludes, across the split. Other cut links of that split are
+//     unusable;
 //   - a gapped split that does not separate (a crease within one subregion):
 //     its cut links are unusable, the coordinates go around it;
 //   - any other cut link (gap 0): used as if it were not cut, so the texture

@@ -240,7 +240,9 @@ int main(int argc, char **argv)
     const double tRatio = bestOf(3, [&] { ratio = perspectiveRatioMap(depth, g.inside, DepthRange{1.0, 2.0}); });
     std::printf("perspective ratio map         %8.3f s\n", tRatio);
     UvLinks links;
-    const double tLinks = bestOf(3, [&] { links = buildUvLinks(g, f, depth, ratio, splitLinks, {}); });
+    UvLinkOptions linkOptions;
+    linkOptions.principalPoint = Vec2{0.5 * size, 0.5 * size};   // the region fills the image
+    const double tLinks = bestOf(3, [&] { links = buildUvLinks(g, f, depth, ratio, splitLinks, {}, linkOptions); });
     std::printf("uv link offsets               %8.3f s\n", tLinks);
     const Vec2 pin{size * 0.5 + 0.3, size * 0.5 - 0.2};
     SurfaceCoords prop, glob;

@@ -2,10 +2,12 @@
 
 #include "pipeline/RegionPipeline.h"
 #include "render/SampleTextures.h"
+#include "uv/SurfaceCoords.h"
 #include "uv/UvDistortion.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace ts;
@@ -227,14 +229,24 @@ TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
     ASSERT_TRUE(pipeline.uvMap());
     ASSERT_TRUE(pipeline.distortion());
     EXPECT_EQ(pipeline.stats().uvSolves, 1);
-    // The pin's pixel shows texture point (0, 0); at the sphere's front a
-    // pixel to the right is about one texel (scale 1) further along s.
+    // The pin point (60, 60) is the corner of four pixels: it shows texture
+    // point (0, 0), the mean of their centres' points (the map is smooth at
+    // the sphere's front), and the pixel below right of it is about half a
+    // texel (scale 1) further along s and t. A pixel to the right is about
+    // one texel further along s.
     const RegionUvMap &uv = *pipeline.uvMap();
     const size_t pin = uv.index(60 - uv.x0, 60 - uv.y0);
-    EXPECT_FLOAT_EQ(uv.st[2 * pin], 0.0f);
-    EXPECT_FLOAT_EQ(uv.st[2 * pin + 1], 0.0f);
-    EXPECT_NEAR(uv.st[2 * (pin + 1)], 1.0, 0.1);
-    EXPECT_NEAR(uv.st[2 * (pin + 1) + 1], 0.0, 0.1);
+    const size_t W = static_cast<size_t>(uv.width);
+    for (int c = 0; c < 2; ++c) {
+        const double mean = 0.25 * (uv.st[2 * pin + c] + uv.st[2 * (pin - 1) + c] + uv.st[2 * (pin - W) + c]
+                                    + uv.st[2 * (pin - W - 1) + c]);
+        EXPECT_NEAR(mean, 0.0, 1e-3);
+        EXPECT_NEAR(uv.st[2 * pin + c], 0.5, 0.02);
+    }
+    EXPECT_TRUE(pipeline.surfaceCoords());
+    EXPECT_FALSE(pipeline.surfaceCoords()->pinMoved);
+    EXPECT_NEAR(uv.st[2 * (pin + 1)] - uv.st[2 * pin], 1.0, 0.1);
+    EXPECT_NEAR(uv.st[2 * (pin + 1) + 1] - uv.st[2 * pin + 1], 0.0, 0.1);
     const DistortionMap &dist = *pipeline.distortion();
     EXPECT_GT(dist.summary.pixels, 3000);
     // A sphere's surface is not flat, yet near the pin the texture lies on it
@@ -253,4 +265,48 @@ TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
     region.texture->pinImage = {55, 62};
     ASSERT_TRUE(pipeline.update(region, inputs));
     EXPECT_EQ(pipeline.stats().uvSolves, 2);
+}
+
+// A silhouette edit that leaves the pin outside: the pipeline holds the pin
+// at the nearest inside pixel centre and says so; the region keeps its pin,
+// so moving the silhouette back puts the texture where it was.
+TEST(RegionPipeline, APinLeftOutsideBySilhouetteEditIsHeldAtTheNearestInsidePoint)
+{
+    ImageBuffer base(120, 120, 3, PixelType::UInt8);
+    auto mip = std::make_shared<const MipTexture>(generateChecker(64, 64));
+    PipelineInputs inputs;
+    inputs.base = &base;
+    inputs.texture = [&](const std::string &) { return mip; };
+    RegionPipeline pipeline;
+    Region region = disc(60, 60, 30);
+    region.texture = TextureBinding{"checker", {80.25, 60.5}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
+    ASSERT_TRUE(pipeline.update(region, inputs));
+    EXPECT_FALSE(pipeline.surfaceCoords()->pinMoved);
+    const std::vector<float> before = pipeline.uvMap()->st;
+
+    Region moved = disc(40, 60, 12);   // the pin (80.25, 60.5) is now right of it
+    moved.texture = region.texture;
+    ASSERT_TRUE(pipeline.update(moved, inputs));
+    const SurfaceCoords &c = *pipeline.surfaceCoords();
+    EXPECT_TRUE(c.pinMoved);
+    EXPECT_EQ(c.pixelsReached, pipeline.grid()->pixelCount);
+    const RegionGrid &g = *pipeline.grid();
+    EXPECT_TRUE(g.isInside(static_cast<int>(c.pinPoint.x) - g.x0, static_cast<int>(c.pinPoint.y) - g.y0));
+    EXPECT_NEAR(c.pinPoint.y, 60.5, 1.0);
+    EXPECT_GT(c.pinPoint.x, 50.0);
+    EXPECT_FALSE(pipeline.bounds().isEmpty());
+
+    ASSERT_TRUE(pipeline.update(region, inputs));
+    EXPECT_FALSE(pipeline.surfaceCoords()->pinMoved);
+    // The same up to the normal solve's tolerance (it starts from the last field).
+    const auto afterMap = pipeline.uvMap();
+    const std::vector<float> &after = afterMap->st;
+    ASSERT_EQ(after.size(), before.size());
+    double worst = 0;
+    for (size_t k = 0; k < after.size(); ++k) {
+        ASSERT_EQ(std::isnan(after[k]), std::isnan(before[k]));
+        if (!std::isnan(after[k]))
+            worst = std::max(worst, std::abs(static_cast<double>(after[k]) - before[k]));
+    }
+    EXPECT_LT(worst, 0.05);
 }

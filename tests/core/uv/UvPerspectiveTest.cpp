@@ -55,6 +55,9 @@ TEST(UvPerspective, TiltedPlaneDoublesTexelsAtTheFarEdgeAlongRowsAndColumns)
             SCOPED_TRACE(testing::Message() << "mode " << static_cast<int>(mode) << " column " << i);
             EXPECT_NEAR(farH / nearH, 2.0, 0.2);
             EXPECT_NEAR(nearH, 3.0, 0.1);                    // scale * ratio
+            if (i == w / 2)
+                RecordProperty(std::string(mode == UvMode::Global ? "global" : "propagate") + "_ratios",
+                               std::to_string(farH / nearH) + "," + std::to_string(farV / nearV));
             if (i == w / 2) {
                 // On the principal point's column the vertical step has no lateral part.
                 EXPECT_NEAR(farV / nearV, 2.0, 0.2);
@@ -84,8 +87,8 @@ TEST(UvPerspective, TiltedPlaneDoublesTexelsAtTheFarEdgeAlongRowsAndColumns)
 // on the principal point's column, and stay straight. r is linear in the
 // estimated depth (the spec), which is linear in y on a plane, so an iso-line
 // is x - c_x = K / r(y): its bow from a straight line is at most
-// K (1/2 (1 + 1/R) - 1/r_mid) with R = furthest / nearest, 8.6 % of K at
-// R = 2 and 0.3 % at R = 1.25 (docs/algorithms/depth-uv.md).
+// K (1/2 (1 + 1/R) - 1/r_mid) with R = furthest / nearest, 8.3 % of K at
+// R = 2 and 1.1 % at R = 1.25 (docs/algorithms/depth-uv.md).
 TEST(UvPerspective, TextureLinesConvergeToAVanishingPointOnTheCentreColumn)
 {
     for (double R : {2.0, 1.25}) {
