@@ -127,16 +127,29 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     const bool perspective = options.principalPoint.has_value() && ratio.size() == n;
     const double cx = perspective ? options.principalPoint->x : 0.0;
     const double cy = perspective ? options.principalPoint->y : 0.0;
+    // The clamped depth slopes, once per pixel (only when something needs them).
+    std::vector<float> slopes;
+    auto computeSlopes = [&] {
+        if (!slopes.empty())
+            return;
+        slopes.assign(2 * n, 0.0f);
+        for (size_t k = 0; k < n; ++k)
+            if (grid.inside[k]) {
+                const float *v = nrm(k);
+                depthSlope(v[0], v[1], v[2], options.maxSlope, slopes[2 * k], slopes[2 * k + 1]);
+            }
+    };
+    if (perspective)
+        computeSlopes();
+    if (!links.links.empty())
+        computeSlopes();   // bridges
     auto slopeOf = [&](size_t k, double &gx, double &gy) {
-        const float *v = nrm(k);
-        float fx = 0.0f, fy = 0.0f;
-        depthSlope(v[0], v[1], v[2], options.maxSlope, fx, fy);
-        gx = fx;
-        gy = fy;
+        gx = slopes[2 * k];
+        gy = slopes[2 * k + 1];
     };
 
     // One link a -> b (b = a + 1 or a + w): both directions; length < 0 keeps |O|.
-    auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
+    auto setLinkAt = [&](size_t a, size_t b, int ia, int ja, bool isRight, UvLinkKind kind, double length) {
         const double r = 0.5 * (rat(a) + rat(b));
         const double dx = isRight ? 1.0 : 0.0, dy = isRight ? 0.0 : 1.0;
         float *fwd = (isRight ? L.rightFwd : L.downFwd).data() + 2 * a;
@@ -159,8 +172,7 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
         if (perspective) {
             const double dr = rat(b) - rat(a);
             if (dr != 0.0) {
-                const double ka = static_cast<double>(a % static_cast<size_t>(w)), la = static_cast<double>(a / static_cast<size_t>(w));
-                const double vx = L.x0 + ka + 0.5 + 0.5 * dx - cx, vy = L.y0 + la + 0.5 + 0.5 * dy - cy;
+                const double vx = L.x0 + ia + 0.5 + 0.5 * dx - cx, vy = L.y0 + ja + 0.5 + 0.5 * dy - cy;
                 double gax, gay, gbx, gby;
                 slopeOf(a, gax, gay);
                 slopeOf(b, gbx, gby);
@@ -175,14 +187,18 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
         tangentPlaneOffset(nrm(a), ox, oy, oz, -1.0, fwd);
         tangentPlaneOffset(nrm(b), -ox, -oy, -oz, -1.0, bwd);
     };
+    auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
+        setLinkAt(a, b, static_cast<int>(a % static_cast<size_t>(w)), static_cast<int>(a / static_cast<size_t>(w)), isRight,
+                  kind, length);
+    };
 
     for (int j = 0; j < h; ++j) {
         for (int i = 0; i < w; ++i) {
             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
             if (i + 1 < w && grid.linkRight[k])
-                setLink(k, k + 1, true, UvLink, -1.0);
+                setLinkAt(k, k + 1, i, j, true, UvLink, -1.0);
             if (j + 1 < h && grid.linkDown[k])
-                setLink(k, k + static_cast<size_t>(w), false, UvLink, -1.0);
+                setLinkAt(k, k + static_cast<size_t>(w), i, j, false, UvLink, -1.0);
         }
     }
 
