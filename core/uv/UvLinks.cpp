@@ -1,5 +1,8 @@
 #include "uv/UvLinks.h"
 
+#include "depth/DepthIntegration.h"
+#include "uv/SurfaceCoords.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,6 +68,33 @@ int pinPixelIndex(int x0, int y0, int width, int height, const std::vector<std::
     return k < inside.size() && inside[k] ? static_cast<int>(k) : -1;
 }
 
+PinPlacement placePin(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p)
+{
+    PinPlacement out;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return out;
+    out.index = pinPixelIndex(x0, y0, width, height, inside, p);
+    if (out.index >= 0) {
+        out.point = p;
+        return out;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    const size_t W = static_cast<size_t>(std::max(width, 0));
+    for (size_t k = 0; k < inside.size() && W > 0; ++k) {
+        if (!inside[k])
+            continue;
+        const double cx = x0 + static_cast<double>(k % W) + 0.5, cy = y0 + static_cast<double>(k / W) + 0.5;
+        const double d = (cx - p.x) * (cx - p.x) + (cy - p.y) * (cy - p.y);
+        if (d < best) {
+            best = d;
+            out.index = static_cast<int>(k);
+            out.point = {cx, cy};
+        }
+    }
+    out.moved = out.index >= 0;
+    return out;
+}
+
 UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const DepthMap &depth,
                      const std::vector<float> &ratio, const SplitLinks &links, const std::vector<Split> &splits,
                      const UvLinkOptions &options)
@@ -92,27 +122,83 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     auto nrm = [&](size_t k) { return haveNormals ? normals.n.data() + 3 * k : facing; };
     auto rat = [&](size_t k) { return ratio.size() == n ? static_cast<double>(ratio[k]) : 1.0; };
 
+    // Eq. 3 about the principal point c: the lateral term (r_b - r_a) (m - c)
+    // of the link's midpoint m, its component across the depth gradient only.
+    const bool perspective = options.principalPoint.has_value() && ratio.size() == n;
+    const double cx = perspective ? options.principalPoint->x : 0.0;
+    const double cy = perspective ? options.principalPoint->y : 0.0;
+    // The clamped depth slopes, once per pixel (only when something needs them).
+    std::vector<float> slopes;
+    auto computeSlopes = [&] {
+        if (!slopes.empty())
+            return;
+        slopes.assign(2 * n, 0.0f);
+        for (size_t k = 0; k < n; ++k)
+            if (grid.inside[k]) {
+                const float *v = nrm(k);
+                depthSlope(v[0], v[1], v[2], options.maxSlope, slopes[2 * k], slopes[2 * k + 1]);
+            }
+    };
+    if (perspective)
+        computeSlopes();
+    if (!links.links.empty())
+        computeSlopes();   // bridges
+    auto slopeOf = [&](size_t k, double &gx, double &gy) {
+        gx = slopes[2 * k];
+        gy = slopes[2 * k + 1];
+    };
+
     // One link a -> b (b = a + 1 or a + w): both directions; length < 0 keeps |O|.
-    auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
+    auto setLinkAt = [&](size_t a, size_t b, int ia, int ja, bool isRight, UvLinkKind kind, double length) {
         const double r = 0.5 * (rat(a) + rat(b));
         const double dx = isRight ? 1.0 : 0.0, dy = isRight ? 0.0 : 1.0;
-        const double dd = static_cast<double>(depth.depth[b]) - depth.depth[a];
-        const double ox = r * dx, oy = -r * dy, oz = -r * dd;
-        const double len = length < 0.0 ? -1.0 : r * length;
         float *fwd = (isRight ? L.rightFwd : L.downFwd).data() + 2 * a;
         float *bwd = (isRight ? L.rightBwd : L.downBwd).data() + 2 * a;
-        tangentPlaneOffset(nrm(a), ox, oy, oz, len, fwd);
-        tangentPlaneOffset(nrm(b), -ox, -oy, -oz, len, bwd);
         (isRight ? L.right : L.down)[a] = kind;
+        if (kind == UvBridge) {
+            // The image direction of the link, lifted into each side's tangent
+            // plane (the tangent vector whose image projection is along it).
+            auto bridge = [&](size_t k, double sx, double sy, float *out) {
+                double gx, gy;
+                slopeOf(k, gx, gy);
+                tangentPlaneOffset(nrm(k), sx, -sy, -(gx * sx + gy * sy), r * length, out);
+            };
+            bridge(a, dx, dy, fwd);
+            bridge(b, -dx, -dy, bwd);
+            return;
+        }
+        const double dd = static_cast<double>(depth.depth[b]) - depth.depth[a];
+        double ox = r * dx, oy = -r * dy, oz = -r * dd;
+        if (perspective) {
+            const double dr = rat(b) - rat(a);
+            if (dr != 0.0) {
+                const double vx = L.x0 + ia + 0.5 + 0.5 * dx - cx, vy = L.y0 + ja + 0.5 + 0.5 * dy - cy;
+                double gax, gay, gbx, gby;
+                slopeOf(a, gax, gay);
+                slopeOf(b, gbx, gby);
+                const double gx = gax + gbx, gy = gay + gby, g2 = gx * gx + gy * gy;
+                if (g2 > 1e-18) {
+                    const double along = (vx * gx + vy * gy) / g2;
+                    ox += dr * (vx - along * gx);
+                    oy -= dr * (vy - along * gy);
+                }
+            }
+        }
+        tangentPlaneOffset(nrm(a), ox, oy, oz, -1.0, fwd);
+        tangentPlaneOffset(nrm(b), -ox, -oy, -oz, -1.0, bwd);
+    };
+    auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
+        setLinkAt(a, b, static_cast<int>(a % static_cast<size_t>(w)), static_cast<int>(a / static_cast<size_t>(w)), isRight,
+                  kind, length);
     };
 
     for (int j = 0; j < h; ++j) {
         for (int i = 0; i < w; ++i) {
             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
             if (i + 1 < w && grid.linkRight[k])
-                setLink(k, k + 1, true, UvLink, -1.0);
+                setLinkAt(k, k + 1, i, j, true, UvLink, -1.0);
             if (j + 1 < h && grid.linkDown[k])
-                setLink(k, k + static_cast<size_t>(w), false, UvLink, -1.0);
+                setLinkAt(k, k + static_cast<size_t>(w), i, j, false, UvLink, -1.0);
         }
     }
 
