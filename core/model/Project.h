@@ -92,6 +92,14 @@ struct Region {
     UvMode uv = UvMode::Propagate;
     Blend blend;
     bool contour = false;
+    /// Stroke reach, in region sizes: how far a stroke's change to a
+    /// placement extends (docs/algorithms/normals.md). Saved under the
+    /// region's "x-texsketch" key as "stroke_reach".
+    double strokeReach = kDefaultStrokeReach;
+
+    static constexpr double kDefaultStrokeReach = 1.0;
+    static constexpr double kMinStrokeReach = 0.02;
+    static constexpr double kMaxStrokeReach = 20.0;
 
     friend bool operator==(const Region &, const Region &) = default;
 };

@@ -45,7 +45,13 @@ double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constr
     const detail::DataTerm data = detail::buildDataTerm(grid, constraints, options);
     const int K = detail::componentCount(options.formulation);
     const int W = grid.width, H = grid.height;
-    auto u = [&](int p, int c) { return static_cast<double>(field.n[3 * static_cast<size_t>(p) + static_cast<size_t>(c)]); };
+    const double smoothness = data.weights.smoothness, curvature = data.weights.curvature;
+    // The correction d = u - p (p the placement, 0 without one).
+    auto u = [&](int p, int c) {
+        const int k = data.node[static_cast<size_t>(p)];
+        return static_cast<double>(field.n[3 * static_cast<size_t>(p) + static_cast<size_t>(c)])
+            - data.offsetAt(static_cast<size_t>(k), c);
+    };
 
     double e = 0.0;
     for (int j = 0; j < H; ++j) {
@@ -58,25 +64,32 @@ double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constr
                 const double w = data.weight[static_cast<size_t>(node)];
                 const double r = u(p, c) - data.target[static_cast<size_t>(K * node + c)];
                 e += w * r * r;
-                double lap = 0.0;
-                int deg = 0;
-                auto nb = [&](int q) { lap += u(q, c) - u(p, c); ++deg; };
                 if (i + 1 < W && grid.linkRight[static_cast<size_t>(p)]) {
                     const double d = u(p + 1, c) - u(p, c);
-                    e += options.smoothness * d * d;
-                    nb(p + 1);
+                    e += smoothness * d * d;
                 }
                 if (j + 1 < H && grid.linkDown[static_cast<size_t>(p)]) {
                     const double d = u(p + W, c) - u(p, c);
-                    e += options.smoothness * d * d;
-                    nb(p + W);
+                    e += smoothness * d * d;
                 }
-                if (i > 0 && grid.linkRight[static_cast<size_t>(p - 1)])
-                    nb(p - 1);
-                if (j > 0 && grid.linkDown[static_cast<size_t>(p - W)])
-                    nb(p - W);
-                if (deg == 4)
-                    e += options.curvature * lap * lap;
+                // Curvature (thin plate, Hessian form): each second difference
+                // whose pixels are linked.
+                const bool left = i > 0 && grid.linkRight[static_cast<size_t>(p - 1)];
+                const bool right = i + 1 < W && grid.linkRight[static_cast<size_t>(p)];
+                const bool up = j > 0 && grid.linkDown[static_cast<size_t>(p - W)];
+                const bool down = j + 1 < H && grid.linkDown[static_cast<size_t>(p)];
+                if (left && right) {
+                    const double d = u(p - 1, c) - 2.0 * u(p, c) + u(p + 1, c);
+                    e += curvature * d * d;
+                }
+                if (up && down) {
+                    const double d = u(p - W, c) - 2.0 * u(p, c) + u(p + W, c);
+                    e += curvature * d * d;
+                }
+                if (right && down && grid.linkDown[static_cast<size_t>(p + 1)] && grid.linkRight[static_cast<size_t>(p + W)]) {
+                    const double d = u(p, c) - u(p + 1, c) - u(p + W, c) + u(p + W + 1, c);
+                    e += 2.0 * curvature * d * d;
+                }
             }
         }
     }

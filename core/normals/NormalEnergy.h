@@ -61,17 +61,51 @@ enum class NormalFormulation {
     ThreeComponents,  ///< solve nx, ny, nz; renormalise
 };
 
-/// Weights of Eq. 2 and the formulation. Defaults were chosen from the
-/// accuracy tests (tests/core/normals) and are documented in
+/// Weights of the energy and the formulation, in units of the region: the
+/// region's size L (NormalEnergyOptions::regionSize) is 1, a pixel is
+/// h = 1 / L. The discrete energy is that of the continuous one
+///   alpha * int |grad d|^2 + beta * int (Lap d)^2
+///   + gamma * int_strokes (u - t)^2 ds + lambda * int_placed d^2,
+/// d = u - p (p the placement's normal, 0 where there is none), so the
+/// same drawing at any resolution gives the same shape. Defaults were chosen
+/// from the accuracy tests (tests/core/normals) and are documented in
 /// docs/algorithms/normals.md.
 struct NormalEnergyOptions {
-    double strokeWeight = 100.0;   ///< data weight of a stroke pixel (strong)
-    double contourWeight = 100.0;  ///< data weight of an occluding-contour pixel
-    double priorWeight = 1.0;      ///< data weight of a placement pixel (weak prior)
-    double smoothness = 1.0;       ///< weight of the first-difference term
-    double curvature = 1.0;        ///< weight of the squared Laplacian term
+    double strokeWeight = 1.0e4;   ///< gamma of a stroke, per unit length (strong)
+    double contourWeight = 1.0e4;  ///< gamma of the occluding contour, per unit length
+    double smoothness = 1.0;       ///< alpha, the first-difference (membrane) term
+    double curvature = 0.0;        ///< beta, the thin-plate term at the region's scale
+    /// The thin-plate term's weight per pixel on top of beta L^2: a
+    /// regulariser at the scale of a pixel (curvature and smoothness
+    /// balance at sqrt(pixelCurvature / smoothness) pixels). The default
+    /// keeps the system as easy for the multigrid as a membrane
+    /// (docs/algorithms/normals.md, "Weights").
+    double pixelCurvature = 1.0;
+    /// Stroke reach r (region sizes): how far a stroke's change to a
+    /// placement extends. The prior holding the correction d toward 0 on a
+    /// placed subregion has lambda = alpha / r^2 per unit area (no prior
+    /// where there is no placement). Clamped to [kMinReach, kMaxReach].
+    double reach = 1.0;
+    /// L in pixels; 0 (default): sqrt(number of inside pixels of the grid).
+    double regionSize = 0.0;
     NormalFormulation formulation = NormalFormulation::ProjectedXY;
+
+    static constexpr double kMinReach = 0.02;
+    static constexpr double kMaxReach = 20.0;
 };
+
+/// The weights of NormalEnergyOptions per pixel of a grid whose region size
+/// is L pixels (h = 1 / L): smoothness alpha per link (|grad|^2 dA = squared
+/// difference), curvature beta L^2 per full-stencil pixel ((Lap)^2 dA =
+/// lap^2 / h^2; plus pixelCurvature), stroke / contour gamma / L per pixel (ds = h), prior
+/// alpha / (r L)^2 per pixel (dA = h^2).
+struct NormalPixelWeights {
+    double size = 1.0;             ///< L in pixels
+    double stroke = 0.0, contour = 0.0, prior = 0.0, smoothness = 0.0, curvature = 0.0;
+};
+NormalPixelWeights normalPixelWeights(const NormalEnergyOptions &options, double regionSizePixels);
+/// L for `grid` under `options` (regionSize, or sqrt of the inside pixels).
+double normalRegionSize(const NormalEnergyOptions &options, const RegionGrid &grid);
 
 /// Per-pixel constraints on a region grid (same x0, y0, width, height as the
 /// grid). Vectors are row-major, width * height entries (3 floats per pixel

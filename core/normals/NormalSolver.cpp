@@ -270,17 +270,51 @@ struct FineTopology {
     std::vector<float> diag;            // the diagonal itself (the residuals; empty in the low-memory mode)
 
     // The diagonal of the W-free part at node a: smoothness * degree +
-    // curvature * (16 if a is in F, + 1 per neighbour in F).
+    // curvature * (4 for a's own x and y second difference, 1 for each
+    // neighbour's, 2 for each of the 4 squares a is a corner of).
     double baseDiagonal(int a, double smoothness, double curvature) const
     {
-        const int nb[4] = {right(a), left(a), down[static_cast<size_t>(a)], up[static_cast<size_t>(a)]};
-        int deg = 0, cf = full(a) ? 16 : 0;
-        for (int j : nb)
-            if (j >= 0) {
-                ++deg;
-                cf += full(j) ? 1 : 0;
-            }
-        return smoothness * deg + (curvature != 0.0 ? curvature * cf : 0.0);
+        const auto q = static_cast<size_t>(a);
+        const std::uint8_t f = flags[q];
+        int deg = 0;
+        for (std::uint8_t b : {kRight, kLeft, kDown, kUp})
+            deg += (f & b) ? 1 : 0;
+        if (curvature == 0.0)
+            return smoothness * deg;
+        int cf = 0;
+        cf += rowTriple(a) ? 4 : 0;
+        cf += colTriple(a) ? 4 : 0;
+        if (f & kLeft) cf += rowTriple(a - 1) ? 1 : 0;
+        if (f & kRight) cf += rowTriple(a + 1) ? 1 : 0;
+        if (f & kUp) cf += colTriple(up[q]) ? 1 : 0;
+        if (f & kDown) cf += colTriple(down[q]) ? 1 : 0;
+        cf += 2 * squaresAt(a);
+        return smoothness * deg + curvature * cf;
+    }
+    // The x (y) second difference centred at a exists: a has both row (column) links.
+    bool rowTriple(int a) const { return (flags[static_cast<size_t>(a)] & (kLeft | kRight)) == (kLeft | kRight); }
+    bool colTriple(int a) const { return (flags[static_cast<size_t>(a)] & (kUp | kDown)) == (kUp | kDown); }
+    // The 2 x 2 square with a at its top left exists: its four edges are links.
+    bool square(int a) const
+    {
+        const auto q = static_cast<size_t>(a);
+        if ((flags[q] & (kRight | kDown)) != (kRight | kDown))
+            return false;
+        return (flags[q + 1] & kDown) && (flags[static_cast<size_t>(down[q])] & kRight);
+    }
+    // How many squares have a as a corner.
+    int squaresAt(int a) const
+    {
+        const auto q = static_cast<size_t>(a);
+        const std::uint8_t f = flags[q];
+        int k = square(a) ? 1 : 0;
+        if ((f & kLeft) && square(a - 1)) ++k;
+        if (f & kUp) {
+            const int u = up[q];
+            if (square(u)) ++k;
+            if ((flags[static_cast<size_t>(u)] & kLeft) && square(u - 1)) ++k;
+        }
+        return k;
     }
     // The diagonal with W, from its stored inverse.
     float diagonal(int a) const
@@ -420,6 +454,14 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
     }
 }
 
+// Damping of the prolongation's Jacobi step: omega = 1 makes the smoothed
+// 2 x 2 aggregation reproduce affine fields exactly inside the region (own
+// aggregate 1/2, each of the two outside neighbours' 1/4), which the thin
+// plate needs (its near-null space is the affine fields); with 2/3 the
+// region-scale thin plate took 22 iterations instead of 15 on a 100 px
+// sphere, and the default energy 5 instead of 4.
+constexpr double kOmega = 1.0;
+
 // The fine prolongation P_0 without storage: row a of the smoothed
 // aggregation (I - omega D^-1 L) P0 of buildTopology, from a's links and the
 // aggregates: 1 - omega in a's own aggregate (1 without links) and
@@ -438,15 +480,16 @@ struct FineProlongation {
         if (fl & kLeft) nb[deg++] = a - 1;
         if (fl & kRight) nb[deg++] = a + 1;
         if (fl & kDown) nb[deg++] = T.down[q];
-        // omega = 2/3: the own entry 1 - omega = 1/3, each neighbour's omega / degree.
-        static constexpr float kNeighbour[5] = {0.0f, 2.0f / 3.0f, 1.0f / 3.0f, 2.0f / 9.0f, 1.0f / 6.0f};
+        // The own entry 1 - omega, each neighbour's omega / degree.
+        static constexpr float kNeighbour[5] = {0.0f, float(kOmega), float(kOmega / 2), float(kOmega / 3),
+                                                float(kOmega / 4)};
         const int own = agg[q];
         if (deg == 0) {
             f(own, 1.0f);
             return;
         }
         const float w = kNeighbour[deg];
-        float ownValue = 1.0f / 3.0f;
+        float ownValue = float(1.0 - kOmega);
         int cols[4];
         float vals[4];
         int m = 0;
@@ -629,54 +672,76 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, int 
         nb[3] = T.up[static_cast<size_t>(i)];
     };
     auto slot = [&](int i) { return ring + K * (i & ringMask); };
-    auto laplacian = [&](int i, double *vi) {
-        if (!T.full(i)) {
+    // The scratch holds the mixed difference of the square at each node's
+    // top left (0 where there is none); the x and y second differences are
+    // formed where they are used.
+    auto mixed = [&](int i, double *vi) {
+        if (!T.square(i)) {
             for (int k = 0; k < K; ++k)
                 vi[k] = 0.0;
             return;
         }
-        const int u = T.up[static_cast<size_t>(i)], d = T.down[static_cast<size_t>(i)];
+        const int d = T.down[static_cast<size_t>(i)];
         for (int k = 0; k < K; ++k)
-            vi[k] = 4.0 * x[K * i + k] - x[K * (i + 1) + k] - x[K * (i - 1) + k] - x[K * d + k] - x[K * u + k];
+            vi[k] = x[K * i + k] - x[K * (i + 1) + k] - x[K * d + k] + x[K * (d + 1) + k];
+    };
+    auto rowSecond = [&](int i, int k) {
+        return T.rowTriple(i) ? x[K * (i - 1) + k] - 2.0 * x[K * i + k] + x[K * (i + 1) + k] : 0.0;
+    };
+    auto colSecond = [&](int i, int k) {
+        return T.colTriple(i) ? x[K * T.up[static_cast<size_t>(i)] + k] - 2.0 * x[K * i + k]
+                                    + x[K * T.down[static_cast<size_t>(i)] + k]
+                              : 0.0;
     };
     const bool wholeGrid = ringMask < 0;   // scratch for every node: two plain passes
     if (wholeGrid) {
         ringMask = -1;                     // (all bits: slot(i) = i)
         if (c != 0.0)
             for (int i = 0; i < n; ++i)
-                laplacian(i, ring + K * i);
+                mixed(i, ring + K * i);
     }
-    int done = wholeGrid ? n : 0;   // Li x is in the ring for the nodes below `done`
+    int done = wholeGrid ? n : 0;   // the mixed differences are in the ring for the nodes below `done`
     for (int i = 0; i < n; ++i) {
         int nb[4];
         neighbours(i, nb);
         if (c != 0.0 && !wholeGrid) {
-            const int need = std::min(n, std::max(i + 1, nb[2]) + 1);
+            const int need = std::min(n, i + 1);
             for (; done < need; ++done)
-                laplacian(done, slot(done));
+                mixed(done, slot(done));
         }
-        // (Without curvature the scratch stays zero, so its terms add nothing.)
         double sum[K] = {}, cs[K] = {};
         int deg = 0;
-        auto gather = [&](int j) {
+        for (int j : nb) {
             if (j < 0)
-                return;
+                continue;
             ++deg;
-            const double *xj = x + K * j, *vj = slot(j);
+            for (int k = 0; k < K; ++k)
+                sum[k] += x[K * j + k];
+        }
+        if (c != 0.0) {
+            // D_xx^T D_xx x + D_yy^T D_yy x + 2 D_xy^T D_xy x at row i.
+            const std::uint8_t f = T.flags[static_cast<size_t>(i)];
+            const int u = nb[3];
             for (int k = 0; k < K; ++k) {
-                sum[k] += xj[k];
-                cs[k] += vj[k];
+                double v = -2.0 * (rowSecond(i, k) + colSecond(i, k));
+                if (f & kLeft) v += rowSecond(i - 1, k);
+                if (f & kRight) v += rowSecond(i + 1, k);
+                if (f & kUp) v += colSecond(u, k);
+                if (f & kDown) v += colSecond(nb[2], k);
+                double m = slot(i)[k];
+                if (f & kLeft) m -= slot(i - 1)[k];
+                if (f & kUp) {
+                    m -= slot(u)[k];
+                    if (T.flags[static_cast<size_t>(u)] & kLeft)
+                        m += slot(u - 1)[k];
+                }
+                cs[k] = v + 2.0 * m;
             }
-        };
-        gather(nb[0]);
-        gather(nb[1]);
-        gather(nb[2]);
-        gather(nb[3]);
+        }
         const double wi = w[i];
-        const double *vi = slot(i);
         for (int k = 0; k < K; ++k) {
             const double xi = x[K * i + k];
-            const double a = wi * xi + s * (deg * xi - sum[k]) + c * (4.0 * vi[k] - cs[k]);
+            const double a = wi * xi + s * (deg * xi - sum[k]) + c * cs[k];
             const double yk = withRhs ? wi * static_cast<double>(target[targetStride * i + k]) - a : a;
             y[K * i + k] = yk;
             dot[k] += xi * yk;
@@ -809,22 +874,44 @@ struct FineStencil {
         r[6] += weight + smoothness * deg;
         for (int k = 0; k < deg; ++k)
             r[slotOf[(dy[k] + 2) * 5 + dx[k] + 2]] -= smoothness;
-        if (curvature != 0.0) {
-            // (Li^T Li) gets c_x(a) c_x(y) from every full-stencil node x in
-            // {a} + a's neighbours, y in {x} + x's neighbours; c = 4 at x, -1
-            // at its neighbours (NormalEnergy.h uses (L u)_x = sum (u_j - u_x),
-            // the opposite sign; squares agree).
-            for (int k = -1; k < deg; ++k) {
-                const int ox = k < 0 ? 0 : dx[k], oy = k < 0 ? 0 : dy[k];
-                int ex[4], ey[4];
-                if (neighbours(p + oy * W + ox, ex, ey) != 4)
-                    continue;
-                const double ca = k < 0 ? 4.0 : -1.0;
-                r[slotOf[(oy + 2) * 5 + ox + 2]] += curvature * ca * 4.0;
-                for (int m = 0; m < 4; ++m)
-                    r[slotOf[(oy + ey[m] + 2) * 5 + ox + ex[m] + 2]] -= curvature * ca;
+        if (curvature == 0.0)
+            return;
+        // The curvature terms that contain p (NormalEnergy.h): x and y second
+        // differences centred at p or a row / column neighbour, and the mixed
+        // difference of each 2 x 2 square p is a corner of (weight 2). Each
+        // adds c * weight * coef_p * coef_q at q.
+        const int H = g.height;
+        const int i = p % W, j = p / W;
+        auto in = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; };
+        auto linkR = [&](int x, int y) { return in(x, y) && g.linkRight[static_cast<size_t>(y * W + x)] != 0; };
+        auto linkD = [&](int x, int y) { return in(x, y) && g.linkDown[static_cast<size_t>(y * W + x)] != 0; };
+        auto add = [&](const int (*t)[3], int m, double weight) {
+            double cp = 0.0;
+            for (int k = 0; k < m; ++k)
+                if (t[k][0] == 0 && t[k][1] == 0)
+                    cp = t[k][2];
+            for (int k = 0; k < m; ++k)
+                r[slotOf[(t[k][1] + 2) * 5 + t[k][0] + 2]] += curvature * weight * cp * t[k][2];
+        };
+        for (int a = -1; a <= 1; ++a) {
+            // x second difference centred at (i + a, j): links (i+a-1 .. i+a+1).
+            if (linkR(i + a - 1, j) && linkR(i + a, j)) {
+                const int t[3][3] = {{a - 1, 0, 1}, {a, 0, -2}, {a + 1, 0, 1}};
+                add(t, 3, 1.0);
+            }
+            if (linkD(i, j + a - 1) && linkD(i, j + a)) {
+                const int t[3][3] = {{0, a - 1, 1}, {0, a, -2}, {0, a + 1, 1}};
+                add(t, 3, 1.0);
             }
         }
+        for (int b = -1; b <= 0; ++b)
+            for (int a = -1; a <= 0; ++a) {
+                const int x = i + a, y = j + b;   // the square's top left
+                if (linkR(x, y) && linkD(x, y) && linkD(x + 1, y) && linkR(x, y + 1)) {
+                    const int t[4][3] = {{a, b, 1}, {a + 1, b, -1}, {a, b + 1, -1}, {a + 1, b + 1, 1}};
+                    add(t, 4, 2.0);
+                }
+            }
     }
 };
 
@@ -966,6 +1053,13 @@ struct NormalSolver::Impl {
     double pendingSetupSeconds = 0.0;
 
     int K() const { return detail::componentCount(options.energy.formulation); }
+    // The energy's weights per pixel of this grid (NormalEnergy.h).
+    NormalPixelWeights pixelWeights() const
+    {
+        return normalPixelWeights(options.energy, normalRegionSize(options.energy, grid()));
+    }
+    double pixelSmoothness() const { return pixelWeights().smoothness; }
+    double pixelCurvature() const { return pixelWeights().curvature; }
     // The components the running multigrid solve works on: all K() together,
     // or one (solveComponent) at a time (NormalSolverOptions::lowMemory).
     int solveK = 0, solveComponent = 0;
@@ -1100,14 +1194,14 @@ void NormalSolver::Impl::buildTopology()
             break; // no useful coarsening left (e.g. a thin, split-up region)
         if (levels.size() == 1)
             fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
-        // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = 2/3
-        // (rho(D^-1 L) <= 2 for a graph Laplacian), P0 the piecewise-constant
+        // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = kOmega
+        // (affine fields reproduced on regular parts), P0 the piecewise-constant
         // one (node -> its aggregate), built row by row: row a has
         // 1 - omega (1 if a has no link) in agg(a) and omega |L_aj| / L_aa in
         // agg(j) for every linked j. L couples linked nodes only. (Not stored
         // for the fine level: FineProlongation computes its rows when needed.)
         if (levels.size() > 1) {
-            const double omega = 2.0 / 3.0;
+            const double omega = kOmega;
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
             CsrF &P = f.P;
@@ -1236,7 +1330,7 @@ std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
 
 double NormalSolver::Impl::fineBaseDiagonal(int a) const
 {
-    return fine.baseDiagonal(a, options.energy.smoothness, options.energy.curvature);
+    return fine.baseDiagonal(a, baseSmoothness, baseCurvature);  // (set by buildBase)
 }
 
 // The W-independent part of every level, once per grid (and per smoothness /
@@ -1247,7 +1341,7 @@ void NormalSolver::Impl::buildBase()
 {
     const auto t0 = Clock::now();
     const RegionGrid &grid = this->grid();
-    const NormalEnergyOptions &e = options.energy;
+    const NormalPixelWeights e = pixelWeights();
     hasSystem = false;
     const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
     std::vector<int> node(npix, -1), pixel;
@@ -1512,7 +1606,7 @@ void NormalSolver::Impl::refactorCoarsest()
 void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeights, bool previousValid)
 {
     const auto t0 = Clock::now();
-    if (!hasBase || baseSmoothness != options.energy.smoothness || baseCurvature != options.energy.curvature) {
+    if (!hasBase || baseSmoothness != pixelSmoothness() || baseCurvature != pixelCurvature()) {
         buildBase();
         previousValid = false;
     }
@@ -1565,7 +1659,7 @@ void NormalSolver::Impl::ensureA0()
 {
     if (hasA0)
         return;
-    const NormalEnergyOptions &e = options.energy;
+    const NormalPixelWeights e = pixelWeights();
     // The pixel -> node map only while assembling (the solver keeps node -> pixel).
     std::vector<int> node(static_cast<size_t>(grid().width) * static_cast<size_t>(grid().height), -1);
     for (size_t k = 0; k < data.pixel.size(); ++k)
@@ -1618,7 +1712,7 @@ void NormalSolver::Impl::releaseWorkVectors(const std::vector<double> &keep)
 
 void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs, double *dotXY)
 {
-    const NormalEnergyOptions &e = options.energy;
+    const NormalPixelWeights e = pixelWeights();
     const float *t = data.target.data() + componentOffset();
     const int stride = K();
     if (VK() == 1)
@@ -1977,8 +2071,9 @@ void NormalSolver::setOptions(const NormalSolverOptions &options)
     const bool topo = options.coarsestSize != d->options.coarsestSize;
     const NormalEnergyOptions &a = options.energy, &b = d->options.energy;
     const bool energy = a.strokeWeight != b.strokeWeight || a.contourWeight != b.contourWeight ||
-                        a.priorWeight != b.priorWeight || a.smoothness != b.smoothness ||
-                        a.curvature != b.curvature || a.formulation != b.formulation;
+                        a.reach != b.reach || a.regionSize != b.regionSize || a.smoothness != b.smoothness ||
+                        a.curvature != b.curvature || a.pixelCurvature != b.pixelCurvature ||
+                        a.formulation != b.formulation;
     d->options = options;
     if (topo && d->hasGrid)
         d->buildTopology();

@@ -1,5 +1,6 @@
 #include "normals/NormalSystem.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ts::detail {
@@ -29,28 +30,41 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
                           constraints.hasPrior.size() == npix && constraints.prior.size() == 3 * npix;
     std::vector<std::uint8_t> hasData(static_cast<size_t>(grid.subregionCount > 0 ? grid.subregionCount : 1), 0);
 
+    const double L = normalRegionSize(options, grid);
+    d.weights = normalPixelWeights(options, L);
+    const NormalPixelWeights &pw = d.weights;
+    bool anyPrior = false;
+    if (sameGrid)
+        for (size_t k = 0; k < n && !anyPrior; ++k)
+            anyPrior = constraints.hasPrior[static_cast<size_t>(d.pixel[k])] != 0;
+    if (anyPrior)
+        d.offset.assign(n * static_cast<size_t>(K), 0.0f);
+
     if (sameGrid) {
         for (size_t k = 0; k < n; ++k) {
             const auto p = static_cast<size_t>(d.pixel[k]);
             double w = 0.0;
             double wt[3] = {0.0, 0.0, 0.0};
-            if (constraints.kind[p] != NormalConstraints::None) {
-                const double ws = constraints.kind[p] == NormalConstraints::Contour ? options.contourWeight
-                                                                                   : options.strokeWeight;
-                w += ws;
-                for (int c = 0; c < 3; ++c)
-                    wt[c] += ws * constraints.specified[3 * p + static_cast<size_t>(c)];
-            }
+            double pc[3] = {0.0, 0.0, 0.0};
             if (constraints.hasPrior[p]) {
-                const double wp = options.priorWeight;
-                w += wp;
-                for (int c = 0; c < 3; ++c)
-                    wt[c] += wp * constraints.prior[3 * p + static_cast<size_t>(c)];
+                // The unknown is d = u - p: the prior pulls d toward 0.
+                for (int c = 0; c < K; ++c) {
+                    pc[c] = constraints.prior[3 * p + static_cast<size_t>(c)];
+                    d.offset[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = static_cast<float>(pc[c]);
+                }
+                w += pw.prior;
             }
-            if (w > 0.0) {
-                d.weight[k] = static_cast<float>(w);
+            if (constraints.kind[p] != NormalConstraints::None) {
+                const double ws = constraints.kind[p] == NormalConstraints::Contour ? pw.contour : pw.stroke;
+                w += ws;
                 for (int c = 0; c < K; ++c)
-                    d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = static_cast<float>(wt[c] / w);
+                    wt[c] += ws * (constraints.specified[3 * p + static_cast<size_t>(c)] - pc[c]);
+            }
+            if (w > 0.0 || constraints.hasPrior[p]) {
+                d.weight[k] = static_cast<float>(w);
+                if (w > 0.0)
+                    for (int c = 0; c < K; ++c)
+                        d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = static_cast<float>(wt[c] / w);
                 const int label = grid.label.empty() ? 0 : grid.label[p];
                 if (label >= 0 && static_cast<size_t>(label) < hasData.size())
                     hasData[static_cast<size_t>(label)] = 1;
@@ -58,7 +72,7 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
         }
     }
     // Subregions without any data: flat, facing the viewer.
-    const double flatWeight = options.priorWeight > 0.0 ? options.priorWeight : 1.0;
+    const double flatWeight = pw.smoothness > 0.0 ? pw.smoothness : 1.0;
     for (size_t k = 0; k < n; ++k) {
         const auto p = static_cast<size_t>(d.pixel[k]);
         const int label = grid.label.empty() ? 0 : grid.label[p];
@@ -85,7 +99,9 @@ NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const st
     const int K = data.K;
     for (size_t k = 0; k < data.pixel.size(); ++k) {
         float *out = f.n.data() + 3 * static_cast<size_t>(data.pixel[k]);
-        const double *x = u.data() + k * static_cast<size_t>(K);
+        const double *xd = u.data() + k * static_cast<size_t>(K);
+        double x[3] = {xd[0] + data.offsetAt(k, 0), xd[1] + data.offsetAt(k, 1),
+                       K > 2 ? xd[2] + data.offsetAt(k, 2) : 0.0};
         double nx = 0.0, ny = 0.0, nz = 1.0;
         if (!data.flat[k]) {
             if (formulation == NormalFormulation::ProjectedXY) {
@@ -136,10 +152,36 @@ bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalF
         const float *in = field.n.data() + 3 * static_cast<size_t>(data.pixel[k]);
         for (int c = 0; c < K; ++c) {
             const double v = in[c];
-            u[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = std::isfinite(v) ? v : 0.0;
+            u[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = (std::isfinite(v) ? v : 0.0) - data.offsetAt(k, c);
         }
     }
     return true;
 }
 
 } // namespace ts::detail
+
+namespace ts {
+
+double normalRegionSize(const NormalEnergyOptions &options, const RegionGrid &grid)
+{
+    if (options.regionSize > 0.0 && std::isfinite(options.regionSize))
+        return options.regionSize;
+    return std::sqrt(static_cast<double>(std::max<long long>(1, grid.pixelCount)));
+}
+
+NormalPixelWeights normalPixelWeights(const NormalEnergyOptions &o, double L)
+{
+    NormalPixelWeights w;
+    w.size = L > 0.0 && std::isfinite(L) ? L : 1.0;
+    double reach = std::isfinite(o.reach) ? o.reach : 1.0;
+    reach = std::clamp(reach, NormalEnergyOptions::kMinReach, NormalEnergyOptions::kMaxReach);
+    const double h = 1.0 / w.size;
+    w.smoothness = o.smoothness;
+    w.curvature = o.curvature / (h * h) + o.pixelCurvature;
+    w.stroke = o.strokeWeight * h;
+    w.contour = o.contourWeight * h;
+    w.prior = o.smoothness / (reach * reach) * h * h;
+    return w;
+}
+
+} // namespace ts

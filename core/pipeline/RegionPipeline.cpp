@@ -60,7 +60,8 @@ PipelineStage firstStaleStage(const Region &from, const Region &to)
 {
     if (from.silhouette != to.silhouette || !sameSplitCuts(from.splits, to.splits))
         return PipelineStage::Grid;
-    if (from.strokes != to.strokes || from.placements != to.placements || from.contour != to.contour)
+    if (from.strokes != to.strokes || from.placements != to.placements || from.contour != to.contour
+        || from.strokeReach != to.strokeReach)
         return PipelineStage::Normals;
     if (from.splits != to.splits) // only gaps or far points differ now
         return PipelineStage::Depth;
@@ -168,6 +169,11 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solver.setGrid(d->grid);
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
+            }
+            if (d->solver.options().energy.reach != region.strokeReach) {
+                NormalSolverOptions o = d->solver.options();
+                o.energy.reach = region.strokeReach;
+                d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
             NormalSolveControl solveControl;

@@ -104,6 +104,8 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     , m_texture(new QComboBox(this))
     , m_opacityLabel(new QLabel(this))
     , m_opacity(new QSpinBox(this))
+    , m_reachLabel(new QLabel(this))
+    , m_reach(new QDoubleSpinBox(this))
     , m_parts(new QTreeWidget(this))
     , m_deletePart(new QToolButton(this))
 {
@@ -119,6 +121,12 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     m_opacity->setRange(0, 100);
     m_opacity->setSuffix(QStringLiteral(" %"));
     m_opacity->setKeyboardTracking(false);
+    m_reach->setObjectName(QStringLiteral("regionStrokeReach"));
+    m_reach->setRange(Region::kMinStrokeReach, Region::kMaxStrokeReach);
+    m_reach->setDecimals(2);
+    m_reach->setSingleStep(0.1);
+    m_reach->setValue(Region::kDefaultStrokeReach);
+    m_reach->setKeyboardTracking(false);
     m_parts->setObjectName(QStringLiteral("regionParts"));
     m_parts->setColumnCount(3);
     m_parts->setRootIsDecorated(true);
@@ -147,6 +155,12 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     props->addWidget(m_opacityLabel);
     props->addWidget(m_opacity);
 
+    auto *shape = new QHBoxLayout;
+    shape->setContentsMargins(0, 0, 0, 0);
+    shape->addWidget(m_reachLabel);
+    shape->addWidget(m_reach);
+    shape->addStretch();
+
     auto *partButtons = new QHBoxLayout;
     partButtons->setContentsMargins(0, 0, 0, 0);
     partButtons->addStretch();
@@ -157,6 +171,7 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     layout->addWidget(m_list, 2);
     layout->addLayout(buttons);
     layout->addLayout(props);
+    layout->addLayout(shape);
     layout->addWidget(m_parts, 3);
     layout->addLayout(partButtons);
 
@@ -183,6 +198,7 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     connect(m_deletePart, &QToolButton::clicked, this, &RegionsPanel::deletePart);
     connect(m_texture, &QComboBox::activated, this, &RegionsPanel::setTextureChoice);
     connect(m_opacity, &QSpinBox::valueChanged, this, &RegionsPanel::setOpacity);
+    connect(m_reach, &QDoubleSpinBox::valueChanged, this, &RegionsPanel::setStrokeReach);
     retranslate();
     updateButtons();
 }
@@ -197,6 +213,11 @@ void RegionsPanel::retranslate()
     m_delete->setToolTip(tr("Delete the region"));
     m_textureLabel->setText(tr("Texture:"));
     m_opacityLabel->setText(tr("Opacity:"));
+    m_reachLabel->setText(tr("Stroke reach:"));
+    const QString reachTip = tr("How far a normal stroke reshapes the placed shape, in sizes of the region "
+                                "(1: the whole region; smaller: only near the stroke)");
+    m_reachLabel->setToolTip(reachTip);
+    m_reach->setToolTip(reachTip);
     m_parts->setHeaderLabels({tr("Part"), tr("Gap"), tr("Far side")});
     m_deletePart->setText(tr("Delete Part"));
     m_deletePart->setToolTip(tr("Delete the selected split, stroke or placement"));
@@ -283,7 +304,7 @@ void RegionsPanel::rebuild()
 void RegionsPanel::updateProperties()
 {
     const Region *r = m_document ? m_document->region(currentRegion()) : nullptr;
-    const QSignalBlocker b1(m_texture), b2(m_opacity);
+    const QSignalBlocker b1(m_texture), b2(m_opacity), b3(m_reach);
     m_texture->clear();
     m_texture->addItem(tr("None"), QString());
     if (m_document)
@@ -291,10 +312,14 @@ void RegionsPanel::updateProperties()
             m_texture->addItem(QString::fromStdString(id), QString::fromStdString(id));
     m_texture->setEnabled(r != nullptr);
     m_opacity->setEnabled(r != nullptr);
+    m_reach->setEnabled(r != nullptr);
     if (!r) {
         m_opacity->setValue(100);
+        m_reach->setValue(Region::kDefaultStrokeReach);
         return;
     }
+    m_reach->setValue(r->strokeReach);
+    m_reachKey = nextMergeKey();
     m_texture->setCurrentIndex(r->texture ? std::max(0, m_texture->findData(QString::fromStdString(r->texture->id))) : 0);
     m_opacity->setValue(qRound(r->blend.opacity * 100.0));
     m_opacityKey = nextMergeKey();
@@ -413,8 +438,13 @@ void RegionsPanel::onChanged(const ChangeEvent &event)
         && !(event.parts & (RegionPart::Name | RegionPart::Visibility | RegionPart::TextureChoice | RegionPart::Blend))) {
         // The parts of a region: only the current one is shown. Edits made in
         // this panel keep their widgets (the one being edited stays alive).
-        if (event.regionId == currentRegion() && !m_pushing)
+        if (event.regionId == currentRegion() && !m_pushing) {
             rebuildParts();
+            if (const Region *r = m_document ? m_document->region(event.regionId) : nullptr) {
+                const QSignalBlocker block(m_reach);
+                m_reach->setValue(r->strokeReach);  // an undo or redo of the reach
+            }
+        }
         return;
     }
     if (m_pushing && event.type == ChangeEvent::Type::RegionChanged)
@@ -635,6 +665,15 @@ void RegionsPanel::setOpacity(int percent)
     if (blend == r->blend)
         return;
     push(edit::setBlend(m_document, id, blend, m_opacityKey));
+}
+
+void RegionsPanel::setStrokeReach(double reach)
+{
+    const QString id = currentRegion();
+    const Region *r = m_document ? m_document->region(id) : nullptr;
+    if (!r || reach == r->strokeReach)
+        return;
+    push(edit::setStrokeReach(m_document, id, reach, m_reachKey));
 }
 
 } // namespace ts

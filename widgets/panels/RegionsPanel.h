@@ -1,7 +1,7 @@
 #pragma once
 
 // The regions: the list (name and visibility; rename in place, add, delete,
-// reorder), the current region's texture and opacity, and its parts — the
+// reorder), the current region's texture, opacity and stroke reach, and its parts — the
 // subregions, the splits with their gap and far side, the normal strokes and
 // the palette placements — selectable both here and on the canvas (through
 // the ToolEnvironment's selection). Every edit is a command on the
@@ -15,6 +15,7 @@
 #include <QWidget>
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QListWidgetItem;
@@ -45,6 +46,8 @@ public:
     QTreeWidget *parts() const { return m_parts; }
     QComboBox *textureBox() const { return m_texture; }
     QSpinBox *opacityBox() const { return m_opacity; }
+    /// The current region's stroke reach (Region::strokeReach).
+    QDoubleSpinBox *strokeReachBox() const { return m_reach; }
 
 signals:
     void currentRegionChanged(const QString &regionId);
@@ -72,6 +75,7 @@ private:
     void setFarSide(int split, int side);
     void setTextureChoice(int index);
     void setOpacity(int percent);
+    void setStrokeReach(double reach);
 
     QPointer<Document> m_document;
     QPointer<ToolEnvironment> m_env;
@@ -84,11 +88,14 @@ private:
     QComboBox *m_texture;
     QLabel *m_opacityLabel;
     QSpinBox *m_opacity;
+    QLabel *m_reachLabel;
+    QDoubleSpinBox *m_reach;
     QTreeWidget *m_parts;
     QToolButton *m_deletePart;
     bool m_rebuilding = false;
     bool m_pushing = false;
     int m_opacityKey = -1;
+    int m_reachKey = -1;
 };
 
 } // namespace ts

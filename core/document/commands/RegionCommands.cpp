@@ -142,6 +142,12 @@ QUndoCommand *setContour(Document *d, const QString &id, bool contour)
                                     contour ? QCoreApplication::translate("Commands", "Use silhouette as contour") : QCoreApplication::translate("Commands", "Stop using silhouette as contour"));
 }
 
+QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int mergeKey)
+{
+    return new SetRegionValue<double>(d, id, &Region::strokeReach, reach, RegionPart::Placements,
+                                      QCoreApplication::translate("Commands", "Change stroke reach"), mergeKey);
+}
+
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey)
 {
     return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth, RegionPart::Depth,

@@ -68,6 +68,9 @@ QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placemen
 QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes,
                          const QString &text, int mergeKey = -1);
 QUndoCommand *setContour(Document *d, const QString &id, bool contour);
+/// The region's stroke reach (Region::strokeReach): the normals change, as
+/// for a placement edit.
+QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int mergeKey = -1);
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey = -1);
 /// A new texture binding. Parts follow from what differs from the current one.
 QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,

@@ -368,7 +368,25 @@ public:
             && enumeration(o, path, "uv", uvModeFromString, "\"propagate\" or \"global\"", r.uv)
             && object(o, path, "blend", blend) && number(blend, member(path, "blend"), "opacity", r.blend.opacity)
             && number(blend, member(path, "blend"), "shading", r.blend.shading)
-            && boolean(o, path, "contour", r.contour, /*optional=*/true);
+            && boolean(o, path, "contour", r.contour, /*optional=*/true) && extension(o, path, r);
+    }
+
+    /// The region's own "x-texsketch" object (optional, and so is each key):
+    /// "stroke_reach", a number.
+    bool extension(const QJsonObject &o, const QString &path, Region &r)
+    {
+        QJsonValue v;
+        if (!field(o, path, "x-texsketch", v, /*optional=*/true))
+            return false;
+        if (v.isUndefined())
+            return true;  // an older file: the defaults
+        const QString p = member(path, "x-texsketch");
+        if (!expect(v.isObject(), p, QStringLiteral("an object"), v))
+            return false;
+        const QJsonObject x = v.toObject();
+        if (x.contains(QLatin1String("stroke_reach")))
+            return number(x, p, "stroke_reach", r.strokeReach);
+        return true;
     }
 
     bool header(const QJsonObject &o)
@@ -460,6 +478,10 @@ public:
 
     bool region(const Project &project, const Region &r, const QString &path)
     {
+        if (!(r.strokeReach >= Region::kMinStrokeReach && r.strokeReach <= Region::kMaxStrokeReach))
+            return fail(member(member(path, "x-texsketch"), "stroke_reach"),
+                        QStringLiteral("must be between %1 and %2, is %3")
+                            .arg(Region::kMinStrokeReach).arg(Region::kMaxStrokeReach).arg(r.strokeReach, 0, 'g', 17));
         if (!isValidRegionId(r.id))
             return fail(member(path, "id"),
                         QStringLiteral("\"%1\" is not a valid region id (1 to 64 of A-Z a-z 0-9 _ -)")
@@ -603,7 +625,8 @@ QJsonObject toJson(const Region &r)
                        {"texture", texture},
                        {"uv", toString(r.uv)},
                        {"blend", QJsonObject{{"opacity", r.blend.opacity}, {"shading", r.blend.shading}}},
-                       {"contour", r.contour}};
+                       {"contour", r.contour},
+                       {"x-texsketch", QJsonObject{{"stroke_reach", r.strokeReach}}}};
 }
 
 } // namespace
