@@ -18,35 +18,34 @@
 //     ((0, 0, 1) when |n| underflows). Closer to a naive reading of the paper,
 //     kept for comparison; it cannot inflate from a contour alone.
 //
-// Energy, for each component u (all sums over inside pixels of the grid):
-//   E(u) = sum_i w_i (u_i - t_i)^2                          data (Eq. 2, first term)
-//        + smoothness * sum_{(i,j) linked} (u_i - u_j)^2    smoothness
-//        + curvature  * sum_{i in F} ( sum_{j linked to i} (u_j - u_i) )^2   curvature
+// Energy, for each component u (all sums over inside pixels of the grid),
+// with p the placement's component (0 where none applies) and d = u - p the
+// strokes' correction to it (docs/algorithms/normals.md):
+//   E(u) = sum_{i in S} w_i (u_i - t_i)^2                  data (Eq. 2, first term)
+//        + prior * sum_{i placed} d_i^2                    reach prior
+//        + smoothness * sum_{(i,j) linked} (d_i - d_j)^2   smoothness
+//        + curvature * [ sum_x-triples (d_l - 2 d_i + d_r)^2
+//                      + sum_y-triples (d_u - 2 d_i + d_d)^2
+//                      + 2 sum_squares (d_00 - d_10 - d_01 + d_11)^2 ]   thin plate
 // "linked" means a 4-neighbour link of RegionGrid (linkRight / linkDown), so
-// nothing couples across a split: splits are sharp edges. The discrete
-// Laplacian (L u)_i = sum_{j linked to i} (u_j - u_i) uses only linked
-// neighbours. F is the set of pixels whose four links all exist: at a
-// silhouette or split pixel the 5-point Laplacian of an affine field is not 0,
-// and penalising it there bends the field near every outline (a sphere from
-// its contour came out 3 to 14 degrees off instead of 0.8). With F, constant
-// and affine fields cost no curvature, and the smoothness term (> 0) keeps
-// the problem well posed. Constants cost nothing at all.
+// nothing couples across a split: splits are sharp edges. A second difference
+// exists only where its pixels are linked (the thin plate in Hessian form), so
+// affine fields cost no curvature anywhere, outlines included. The weights
+// per pixel come from NormalEnergyOptions in units of the region
+// (normalPixelWeights).
 //
 // Data weight w_i and target t_i of a pixel:
-//   - specified pixels S (stroke pixels; contour pixels): strokeWeight or
-//     contourWeight, target = the specified normal;
-//   - prior (palette placement): priorWeight at every pixel of the placed
-//     subregion, target = the placement's normal. Weak on purpose: strokes
-//     win, yet a placement without strokes keeps its shape because a solver
-//     that converges fully would otherwise forget an initial guess;
-//   - both: the weights add (w = ws + wp, w t = ws ts + wp tp);
-//   - a subregion with no specified pixel and no prior is flat: every pixel is
-//     exactly (0, 0, 1), facing the viewer.
-// The minimiser solves the normal equations, per component,
-//   (W + smoothness * L + curvature * L^T L) u = W t,
+//   - specified pixels S (stroke pixels; contour pixels): the stroke or
+//     contour weight, target = the specified normal;
+//   - a placement: no data term, but the regularisers act on d = u - p, so
+//     a placement alone is reproduced exactly (d = 0) and strokes reshape it
+//     at the scale of the stroke reach;
+//   - a subregion with no specified pixel and no placement is flat: every
+//     pixel is exactly (0, 0, 1), facing the viewer.
+// The minimiser solves the normal equations, per component, for d:
+//   (W + prior + smoothness * L + curvature * H) d = W (t - p),
 // a symmetric positive definite system (each subregion has data) with at most
-// 13 non-zeros per row. Units: pixels of the grid (h = 1); weights are per
-// pixel and dimensionless.
+// 13 non-zeros per row.
 
 #include "geometry/RegionGrid.h"
 #include "normals/NormalField.h"

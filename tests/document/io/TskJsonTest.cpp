@@ -157,6 +157,30 @@ TEST(TskJson, ContourIsOptionalAndDefaultsToFalse)
                 "regions[0].contour: expected true or false, found a number");
 }
 
+TEST(TskJson, StrokeReachIsSavedUnderTheRegionsOwnKey)
+{
+    // An older file: the default.
+    TskJsonResult r = parse(example());
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r.project->regions[0].strokeReach, Region::kDefaultStrokeReach);
+    // Written under "x-texsketch" and read back.
+    Project p = *r.project;
+    p.regions[0].strokeReach = 0.35;
+    const QJsonObject region = projectToJsonObject(p)["regions"].toArray()[0].toObject();
+    EXPECT_EQ(region["x-texsketch"].toObject()["stroke_reach"].toDouble(), 0.35);
+    const TskJsonResult back = projectFromJson(projectToJson(p));
+    ASSERT_TRUE(back) << back.error.toStdString();
+    EXPECT_EQ(back.project->regions[0].strokeReach, 0.35);
+    // Other keys of the object are ignored; a wrong type or range is an error.
+    r = parse(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 2, \"zoom\": 3},"));
+    ASSERT_TRUE(r) << r.error.toStdString();
+    EXPECT_EQ(r.project->regions[0].strokeReach, 2.0);
+    expectError(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": \"far\"},"),
+                "regions[0].x-texsketch.stroke_reach: expected a number, found a string");
+    expectError(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 0},"),
+                "regions[0].x-texsketch.stroke_reach: must be between 0.02 and 20, is 0");
+}
+
 TEST(TskJson, FarIsOptionalWhenTheGapIsZeroAndRequiredWhenPositive)
 {
     ASSERT_TRUE(parse(replaced(example(), ", \"far\": null", "")));
