@@ -250,7 +250,8 @@ void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
 // Nodes are numbered in row-major pixel order, so a node's linked left and
 // right neighbours are node - 1 and node + 1; up and down are stored. A node
 // whose 4 neighbours and itself all have 4 links is "interior": its row of the
-// W-free operator smoothness L + curvature Li^T Li is the constant 13-point
+// W-free operator smoothness L + curvature H (H the thin plate in Hessian
+// form, NormalEnergy.h) is the constant 13-point
 // stencil (4s + 20c at the node, -s - 8c at the 4 neighbours, 2c at the 4
 // diagonal ones, c at the 4 two pixels away). Every other row (along the
 // outline, splits and holes: a thin band) keeps its off-diagonal entries in a
@@ -652,11 +653,10 @@ void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const flo
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:
-// y = W x + smoothness L x + curvature Li^T (Li x), from the 4 linked
-// neighbours of each node (a node with all four is in F). With ringMask < 0,
-// `ring` has a slot (K doubles) for every node and Li x is computed in a
-// first pass; otherwise Li x is computed just ahead of its use into ringMask
-// + 1 slots (enough for the nodes between a row's up and down neighbours:
+// y = W x + smoothness L x + curvature H x, from the links of each node. With
+// ringMask < 0, `ring` has a slot (K doubles) for every node and the squares'
+// mixed differences are computed in a first pass; otherwise just ahead of
+// their use into ringMask + 1 slots (enough for the nodes between a row's up and down neighbours:
 // the low-memory mode). With withRhs: y = W t - A x instead (t the data
 // term's targets).
 template <int K>
@@ -834,11 +834,10 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
     }
 }
 
-// The fine operator W + smoothness L + curvature Li^T Li of NormalEnergy.h
-// (called with W = 0 for its W-independent part),
+// The fine operator W + smoothness L + curvature H of NormalEnergy.h (H the
+// thin plate in Hessian form; called with W = 0 for its W-independent part),
 // assembled straight from the grid's links into its 13-point stencil (rows
-// and columns in node order = row-major pixel order). Li has the rows of the
-// link Laplacian L at the nodes with all four links, none elsewhere.
+// and columns in node order = row-major pixel order).
 // Row a of the stencil: its 13 values (slot order OX/OY below) into row.
 struct FineStencil {
     static constexpr int OX[13] = {0, -1, 0, 1, -2, -1, 0, 1, 2, -1, 0, 1, 0};
@@ -971,7 +970,7 @@ struct Level {
     CsrF P;                    // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
     // Coarse levels (l >= 1): the Galerkin pattern (fixed per grid), the
     // Galerkin projection abar of the W-independent smoothness L + curvature
-    // Li^T Li (once per grid and energy weights), and the operator af = abar
+    // H (once per grid and energy weights), and the operator af = abar
     // + the projection of W (per constraint change, or updated in place), in
     // float: they only feed the preconditioner. The fine level (l = 0) has
     // none of these: see FineTopology.

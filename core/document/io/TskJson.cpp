@@ -614,7 +614,7 @@ QJsonObject toJson(const Region &r)
                               {"scale", r.texture->scale},
                               {"rotation", r.texture->rotation},
                               {"wrap", toString(r.texture->wrap)}};
-    return QJsonObject{{"id", str(r.id)},
+    QJsonObject o{{"id", str(r.id)},
                        {"name", str(r.name)},
                        {"visible", r.visible},
                        {"silhouette", toJson(r.silhouette)},
@@ -625,8 +625,12 @@ QJsonObject toJson(const Region &r)
                        {"texture", texture},
                        {"uv", toString(r.uv)},
                        {"blend", QJsonObject{{"opacity", r.blend.opacity}, {"shading", r.blend.shading}}},
-                       {"contour", r.contour},
-                       {"x-texsketch", QJsonObject{{"stroke_reach", r.strokeReach}}}};
+                       {"contour", r.contour}};
+    // The editor's own settings, only where they differ from the defaults
+    // (so a file that had none keeps exactly the spec's fields).
+    if (r.strokeReach != Region::kDefaultStrokeReach)
+        o.insert(QStringLiteral("x-texsketch"), QJsonObject{{"stroke_reach", r.strokeReach}});
+    return o;
 }
 
 } // namespace
