@@ -378,11 +378,9 @@ public:
         QJsonValue v;
         if (!field(o, path, "x-texsketch", v, /*optional=*/true))
             return false;
-        if (v.isUndefined())
-            return true;  // an older file: the defaults
+        if (!v.isObject())
+            return true;  // an older file (or another writer's value): the defaults
         const QString p = member(path, "x-texsketch");
-        if (!expect(v.isObject(), p, QStringLiteral("an object"), v))
-            return false;
         const QJsonObject x = v.toObject();
         if (x.contains(QLatin1String("stroke_reach")))
             return number(x, p, "stroke_reach", r.strokeReach);
