@@ -368,7 +368,23 @@ public:
             && enumeration(o, path, "uv", uvModeFromString, "\"propagate\" or \"global\"", r.uv)
             && object(o, path, "blend", blend) && number(blend, member(path, "blend"), "opacity", r.blend.opacity)
             && number(blend, member(path, "blend"), "shading", r.blend.shading)
-            && boolean(o, path, "contour", r.contour, /*optional=*/true);
+            && boolean(o, path, "contour", r.contour, /*optional=*/true) && extension(o, path, r);
+    }
+
+    /// The region's own "x-texsketch" object (optional, and so is each key):
+    /// "stroke_reach", a number.
+    bool extension(const QJsonObject &o, const QString &path, Region &r)
+    {
+        QJsonValue v;
+        if (!field(o, path, "x-texsketch", v, /*optional=*/true))
+            return false;
+        if (!v.isObject())
+            return true;  // an older file (or another writer's value): the defaults
+        const QString p = member(path, "x-texsketch");
+        const QJsonObject x = v.toObject();
+        if (x.contains(QLatin1String("stroke_reach")))
+            return number(x, p, "stroke_reach", r.strokeReach);
+        return true;
     }
 
     bool header(const QJsonObject &o)
@@ -460,6 +476,10 @@ public:
 
     bool region(const Project &project, const Region &r, const QString &path)
     {
+        if (!(r.strokeReach >= Region::kMinStrokeReach && r.strokeReach <= Region::kMaxStrokeReach))
+            return fail(member(member(path, "x-texsketch"), "stroke_reach"),
+                        QStringLiteral("must be between %1 and %2, is %3")
+                            .arg(Region::kMinStrokeReach).arg(Region::kMaxStrokeReach).arg(r.strokeReach, 0, 'g', 17));
         if (!isValidRegionId(r.id))
             return fail(member(path, "id"),
                         QStringLiteral("\"%1\" is not a valid region id (1 to 64 of A-Z a-z 0-9 _ -)")
@@ -592,7 +612,7 @@ QJsonObject toJson(const Region &r)
                               {"scale", r.texture->scale},
                               {"rotation", r.texture->rotation},
                               {"wrap", toString(r.texture->wrap)}};
-    return QJsonObject{{"id", str(r.id)},
+    QJsonObject o{{"id", str(r.id)},
                        {"name", str(r.name)},
                        {"visible", r.visible},
                        {"silhouette", toJson(r.silhouette)},
@@ -604,6 +624,11 @@ QJsonObject toJson(const Region &r)
                        {"uv", toString(r.uv)},
                        {"blend", QJsonObject{{"opacity", r.blend.opacity}, {"shading", r.blend.shading}}},
                        {"contour", r.contour}};
+    // The editor's own settings, only where they differ from the defaults
+    // (so a file that had none keeps exactly the spec's fields).
+    if (r.strokeReach != Region::kDefaultStrokeReach)
+        o.insert(QStringLiteral("x-texsketch"), QJsonObject{{"stroke_reach", r.strokeReach}});
+    return o;
 }
 
 } // namespace
