@@ -33,10 +33,13 @@ std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QStr
             *error = QStringLiteral("\"%1\": %2").arg(imagePath, f.errorString());
         return nullptr;
     }
-    const qint64 maxBytes = 1LL << 30;
+    const qint64 maxBytes = FileLimits{}.maxImageFileBytes;
     if (f.size() > maxBytes) {
         if (error)
-            *error = QStringLiteral("\"%1\": the file is larger than 1 GiB").arg(imagePath);
+            *error = QStringLiteral("\"%1\": the file is %2 bytes, larger than the limit of %3 bytes")
+                         .arg(imagePath)
+                         .arg(f.size())
+                         .arg(maxBytes);
         return nullptr;
     }
     const QByteArray data = f.readAll();

@@ -1,9 +1,14 @@
 #include "image/ImageIO.h"
 
+#include "image/AtomicFile.h"
+#include "image/AtomicFileProxy.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 namespace ts {
 namespace {
@@ -51,16 +56,15 @@ ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
         result.error = "cannot decode the image: " + lastError(nullptr);
         return result;
     }
+    // The size from the header, before any pixel is allocated: OpenImageIO
+    // itself enforces no general limit.
     const OIIO::ImageSpec &spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-        result.error = "the image has no pixels";
+    if (spec.nchannels <= 0 || spec.depth > 1) {
+        result.error = spec.depth > 1 ? "the image is a volume (3D), not a picture" : "the image has no pixels";
         return result;
     }
-    if (spec.width > limits.maxSide || spec.height > limits.maxSide
-        || static_cast<long long>(spec.width) * spec.height > limits.maxPixels) {
-        result.error = "the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height)
-            + " pixels, larger than the limit of " + std::to_string(limits.maxSide) + " pixels a side and "
-            + std::to_string(limits.maxPixels / 1000000) + " megapixels";
+    if (std::string e = imageSizeError(spec.width, spec.height, limits); !e.empty()) {
+        result.error = e;
         return result;
     }
     const int channels = std::min(spec.nchannels, 4);
@@ -105,8 +109,16 @@ ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &
 
 ImageResult readImageFile(const std::string &path, const ImageLimits &limits)
 {
-    if (!OIIO::Filesystem::exists(path))
+    std::error_code ec;
+    const std::filesystem::path p(path);
+    if (!std::filesystem::exists(p, ec))
         return {std::nullopt, "no such file"};
+    if (!std::filesystem::is_regular_file(p, ec))
+        return {std::nullopt, "not a file"};
+    const auto bytes = std::filesystem::file_size(p, ec);
+    if (!ec && static_cast<std::int64_t>(bytes) > limits.maxImageFileBytes)
+        return {std::nullopt, "the file is " + std::to_string(bytes) + " bytes, larger than the limit of "
+                                  + std::to_string(limits.maxImageFileBytes) + " bytes"};
     const OIIO::ImageSpec config = straightAlphaConfig();
     auto in = OIIO::ImageInput::open(path, &config);
     return readFrom(std::move(in), limits);
@@ -173,7 +185,26 @@ std::string writeImageFile(const std::string &path, const ImageBuffer &image, co
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
         return "unsupported image format for '" + path + "'";
-    return writeTo(out.get(), path, image, options);
+    if (!out->supports("ioproxy"))
+        return "the format of '" + path + "' cannot be written safely";
+    // Encoded straight into the temporary of an AtomicFile, every write
+    // checked: OpenImageIO's own file output loses write errors (a full disk
+    // gives a truncated PNG or JPEG and "success").
+    AtomicFile file(path);
+    if (!file.open())
+        return file.error();
+    AtomicFileProxy proxy(file);
+    if (!out->set_ioproxy(&proxy))
+        return "the format of '" + path + "' cannot be written safely";
+    std::string error = writeTo(out.get(), path, image, options);
+    out.reset();
+    if (file.failed())
+        return file.error();   // the real reason, rather than the encoder's guess
+    if (!error.empty())
+        return error;
+    if (!file.commit())
+        return file.error();
+    return {};
 }
 
 std::string encodeImage(const ImageBuffer &image, const std::string &nameHint,

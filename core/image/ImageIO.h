@@ -3,6 +3,7 @@
 // Reading and writing image files through OpenImageIO. Errors come back as
 // values with a message for the user; nothing here throws.
 
+#include "image/FileLimits.h"
 #include "image/ImageBuffer.h"
 
 #include <cstdint>
@@ -12,11 +13,10 @@
 
 namespace ts {
 
-/// Limits on decoded images, so a hostile or broken file cannot exhaust memory.
-struct ImageLimits {
-    int maxSide = 32768;                       ///< pixels, each dimension
-    long long maxPixels = 300LL * 1000 * 1000; ///< width * height
-};
+/// Limits on decoded images, so a hostile or broken file cannot exhaust
+/// memory: the image fields of FileLimits (image/FileLimits.h), checked from
+/// the header (OpenImageIO's spec() after open) before any pixel is decoded.
+using ImageLimits = FileLimits;
 
 struct ImageResult {
     std::optional<ImageBuffer> image;
@@ -31,7 +31,7 @@ struct ImageResult {
 ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint,
                         const ImageLimits &limits = {});
 
-/// Reads an image file.
+/// Reads an image file: at most limits.maxImageFileBytes, then as decodeImage().
 ImageResult readImageFile(const std::string &path, const ImageLimits &limits = {});
 
 /// Reads only the size of an image file, without decoding its pixels.
@@ -46,8 +46,9 @@ struct WriteOptions {
 };
 
 /// Writes `image` to `path` in the format its extension names (png, jpg, tif,
-/// exr, ...). Returns an empty string on success, else a message. The caller
-/// decides about atomic replacement (write a temporary, then rename).
+/// exr, ...), atomically (image/AtomicFile.h): on any failure, a full disk
+/// included, `path` keeps its old content. Returns an empty string on
+/// success, else a message.
 std::string writeImageFile(const std::string &path, const ImageBuffer &image,
                            const WriteOptions &options = {});
 

@@ -4,15 +4,12 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 
 #include <QFile>
 #include <QFileInfo>
-#include <QTemporaryFile>
 
-#include "io/ZipArchive.h"
+#include "image/AtomicFile.h"
+#include "image/AtomicFileProxy.h"
 
 namespace ts::exportdetail {
 namespace {
@@ -101,6 +98,28 @@ QString checkParts(const std::vector<EncodedPart> &parts)
     return {};
 }
 
+/// Reads back every part of a file written by name, pixels included: a
+/// file that a full disk or an I/O error cut short fails here.
+QString verifyParts(const std::string &fileName, const std::vector<EncodedPart> &parts)
+{
+    auto in = OIIO::ImageInput::open(fileName);
+    if (!in)
+        return QStringLiteral("the file written cannot be read back (the disk may be full)");
+    std::vector<char> scratch;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (!in->seek_subimage(static_cast<int>(k), 0))
+            return QStringLiteral("the file written lacks part %1 (the disk may be full)").arg(k + 1);
+        const OIIO::ImageSpec &spec = in->spec();
+        if (spec.width != parts[k].pixels->width() || spec.height != parts[k].pixels->height())
+            return QStringLiteral("part %1 of the file written has the wrong size").arg(k + 1);
+        scratch.resize(spec.image_bytes());
+        if (!in->read_image(static_cast<int>(k), 0, 0, spec.nchannels, spec.format, scratch.data()))
+            return QStringLiteral("part %1 of the file written cannot be read back (the disk may be full)").arg(k + 1);
+    }
+    in->close();
+    return {};
+}
+
 } // namespace
 
 QString encodePart(const EncodedPart &part, const std::string &nameHint, std::vector<std::uint8_t> &out, int jpegQuality)
@@ -125,44 +144,64 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         return e;
     const QFileInfo info(path);
     const std::string hint = "out." + info.suffix().toLower().toStdString();
-    // Encoded straight into a temporary file next to the target, renamed over
-    // it at the end: never a partial file at `path`, and no copy of the
-    // encoded image in memory.
     auto probe = OIIO::ImageOutput::create(hint);
     if (!probe)
         return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
     if (parts.size() > 1 && !probe->supports("multiimage"))
         return QStringLiteral("the %1 format cannot hold several images").arg(QString::fromStdString(probe->format_name()));
+    if (!probe->supports("ioproxy"))
+        return QStringLiteral("the %1 format cannot be written safely").arg(QString::fromStdString(probe->format_name()));
     const std::string fmt = probe->format_name();
     probe.reset();
 
-    QTemporaryFile temp(info.absolutePath() + QStringLiteral("/.") + info.completeBaseName()
-                        + QStringLiteral("-XXXXXX.") + info.suffix());
-    if (!temp.open())
-        return QStringLiteral("cannot create the file: %1").arg(temp.errorString());
-    const std::string tempName = QFile::encodeName(temp.fileName()).toStdString();
-    temp.close();
-    auto output = OIIO::ImageOutput::create(fmt);
-    if (!output)
-        return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+    // Encoded straight into the temporary of an AtomicFile (no copy of the
+    // encoded image in memory), every write checked, renamed over `path`
+    // only when complete: never a partial file at `path`. OpenImageIO's own
+    // file output would lose a full disk's error for PNG and JPEG.
+    const QString target = info.absoluteFilePath();
+    auto failed = [&target](const std::string &why) {
+        return QStringLiteral("\"%1\": %2").arg(target, QString::fromStdString(why));
+    };
+    AtomicFile file(QFile::encodeName(target).toStdString());
+    if (!file.open())
+        return failed(file.error());
     std::vector<OIIO::ImageSpec> specs;
     for (const EncodedPart &p : parts)
         specs.push_back(specFor(p, fmt, jpegQuality));
-    if (QString e = writeAll(output.get(), tempName, parts, specs, cancel, cancelled); !e.isEmpty())
-        return e;   // the QTemporaryFile removes the temporary
+    QString error;
+    if (parts.size() == 1) {
+        AtomicFileProxy proxy(file);
+        auto output = OIIO::ImageOutput::create(fmt);
+        if (!output || !output->set_ioproxy(&proxy))
+            return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+        error = writeAll(output.get(), hint, parts, specs, cancel, cancelled);
+        output.reset();   // the encoder is done with the file
+    } else {
+        // OpenImageIO 2.4 writes only the first part of a multi-part EXR or
+        // multi-page TIFF through a proxy, so these go to the temporary by
+        // name. Their libraries check every write (OpenEXR throws, libtiff
+        // fails), and the file is read back whole before it may replace the
+        // target: a short or damaged file never does.
+        auto output = OIIO::ImageOutput::create(fmt);
+        if (!output)
+            return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+        error = writeAll(output.get(), file.temporaryPath(), parts, specs, cancel, cancelled);
+        output.reset();
+        if (error.isEmpty() && !(cancelled && *cancelled))
+            error = verifyParts(file.temporaryPath(), parts);
+        if (!error.isEmpty())
+            file.checkRoom();   // libtiff says "write error" only: find the system's reason
+    }
+    if (file.failed())
+        return failed(file.error());   // the system's reason, not the encoder's guess
+    if (!error.isEmpty())
+        return QStringLiteral("\"%1\": %2").arg(target, error);
     if (cancel && cancel->load() && cancelled)
         *cancelled = true;   // during the last part: the file is complete but unwanted
     if (cancelled && *cancelled)
-        return {};
-    // A temporary file is private (0600); the export gets the permissions of
-    // the file it replaces, or those of a new document (rw-r--r--).
-    const QFile::Permissions permissions = info.exists()
-        ? QFile::permissions(info.absoluteFilePath())
-        : (QFile::ReadOwner | QFile::WriteOwner | QFile::ReadUser | QFile::WriteUser | QFile::ReadGroup | QFile::ReadOther);
-    QFile::setPermissions(temp.fileName(), permissions);
-    if (std::rename(tempName.c_str(), QFile::encodeName(info.absoluteFilePath()).constData()) != 0)
-        return QStringLiteral("cannot write the file: %1").arg(QString::fromLocal8Bit(std::strerror(errno)));
-    temp.setAutoRemove(false);   // renamed: nothing left to remove
+        return {};           // the AtomicFile removes the temporary
+    if (!file.commit())
+        return failed(file.error());
     return {};
 }
 

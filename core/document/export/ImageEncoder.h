@@ -31,10 +31,11 @@ QString encodePart(const EncodedPart &part, const std::string &nameHint, std::ve
 
 /// Writes `parts` to `path` (format from its extension; more than one part
 /// needs exr or tif), all parts declared at open as multi-part OpenEXR needs,
-/// atomically: encoded straight into a temporary file in the target's folder
-/// (no copy of the encoded image in memory; OpenImageIO 2.4 cannot write
-/// multi-part EXR or multi-page TIFF to memory anyway), renamed over `path`
-/// when complete, removed on failure. `cancel` is polled between parts.
+/// atomically (image/AtomicFile.h): encoded straight into a temporary file in
+/// the target's folder through a proxy that checks every write (no copy of
+/// the encoded image in memory), renamed over `path` when complete, removed
+/// on failure or cancel. `cancel` is polled between parts. A failure's
+/// message names the file and the system's reason ("No space left on device").
 QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
                    bool *cancelled, int jpegQuality = 92);
 

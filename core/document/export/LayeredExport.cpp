@@ -278,7 +278,7 @@ ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, co
     if (control.cancelled())
         return cancelledResult();
     if (QString e = zip.write(path); !e.isEmpty())
-        return failed(e);
+        return failed(QStringLiteral("\"%1\": %2").arg(QFileInfo(path).absoluteFilePath(), e));
     control.report(1.0);
     return {};
 }

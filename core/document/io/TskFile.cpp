@@ -35,17 +35,6 @@ QString printable(const QByteArray &bytes)
     return bytes.size() > 64 ? s + QStringLiteral("...") : s;
 }
 
-ZipLimits zipLimits(const TskLimits &limits)
-{
-    ZipLimits z;
-    z.maxArchiveBytes = limits.maxArchiveBytes;
-    z.maxEntryBytes = limits.maxEntryBytes;
-    z.maxTotalBytes = limits.maxTotalBytes;
-    z.maxCompressionRatio = limits.maxCompressionRatio;
-    z.maxEntries = limits.maxEntries;
-    return z;
-}
-
 /// The image entries a project names, each once: the base image first, then
 /// the textures' entries in path order. The second of each pair is the JSON
 /// path that names it first, for messages.
@@ -129,7 +118,7 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
     auto fail = [&path](const QString &what) { return TskReadResult{std::nullopt, quoted(path) + QStringLiteral(": ") + what}; };
 
     ZipReader zip;
-    if (!zip.open(path, zipLimits(limits))) {
+    if (!zip.open(path, limits)) {
         if (zip.openError() == ZipReader::OpenError::NotAZip)
             return fail(QStringLiteral("not a TexSketch project: %1").arg(zip.errorString()));
         return fail(zip.errorString());
@@ -166,11 +155,12 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
     const QString badPath = pathRulesError(*parsed.project);
     if (!badPath.isEmpty())
         return fail(QStringLiteral("project.json: ") + badPath);
+    if (const QString tooBig = projectLimitsError(*parsed.project, limits); !tooBig.isEmpty())
+        return fail(QStringLiteral("project.json: ") + tooBig);
 
     // The images it names.
     ProjectFile file;
     file.project = std::move(*parsed.project);
-    const ImageLimits imageLimits{limits.maxImageSide, limits.maxImagePixels};
     qint64 totalPixels = 0;
     for (const auto &[entryPath, jsonPath] : namedEntries(file.project)) {
         const QString name = QString::fromStdString(entryPath);
@@ -188,22 +178,16 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
         const ImageInfo info = probeImage(data, entryPath);
         if (!info.error.empty())
             return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(info.error)));
+        if (const std::string e = imageSizeError(info.width, info.height, limits); !e.empty())
+            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(e)));
         const qint64 pixels = static_cast<qint64>(info.width) * info.height;
-        if (info.width > limits.maxImageSide || info.height > limits.maxImageSide || pixels > limits.maxImagePixels)
-            return fail(QStringLiteral("image %1 is %2 x %3 pixels, larger than the limit of %4 pixels a side "
-                                       "and %5 pixels in all")
-                            .arg(quoted(entryPath))
-                            .arg(info.width)
-                            .arg(info.height)
-                            .arg(limits.maxImageSide)
-                            .arg(limits.maxImagePixels));
         totalPixels += pixels;
         if (totalPixels > limits.maxTotalPixels)
             return fail(QStringLiteral("the images add up to more than the limit of %1 pixels (at image %2)")
                             .arg(limits.maxTotalPixels)
                             .arg(quoted(entryPath)));
 
-        ImageResult decoded = decodeImage(data, entryPath, imageLimits);
+        ImageResult decoded = decodeImage(data, entryPath, limits);
         if (!decoded)
             return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(decoded.error)));
         EncodedImage image;
@@ -251,6 +235,8 @@ QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thu
     const QString badPath = pathRulesError(file.project);
     if (!badPath.isEmpty())
         return fail(badPath);
+    if (const QString tooBig = projectLimitsError(file.project, FileLimits{}); !tooBig.isEmpty())
+        return fail(tooBig);
 
     ZipWriter writer;
     writer.add(QLatin1String(kTskMimeTypeEntry), Bytes(kTskMimeType, kTskMimeType + std::strlen(kTskMimeType)),

@@ -6,6 +6,7 @@
 //   - TskJson: Project <-> project.json (knows nothing of ZIP)
 //   - ZipArchive: the ZIP container over libzip, with its limits (knows nothing of JSON)
 
+#include "image/FileLimits.h"
 #include "io/ProjectFile.h"
 
 #include <QImage>
@@ -15,18 +16,9 @@
 
 namespace ts {
 
-/// Limits a reader enforces; documented in docs/file-format.md.
-struct TskLimits {
-    qint64 maxArchiveBytes = 4LL << 30;          ///< size of the .tsk file
-    qint64 maxEntryBytes = 1LL << 30;            ///< uncompressed size of one entry
-    qint64 maxTotalBytes = 4LL << 30;            ///< uncompressed size of all entries read
-    qint64 maxProjectJsonBytes = 64LL << 20;     ///< project.json
-    double maxCompressionRatio = 1000.0;         ///< uncompressed / compressed, per entry
-    int maxEntries = 10000;
-    int maxImageSide = 32768;                    ///< pixels
-    qint64 maxImagePixels = 300LL * 1000 * 1000; ///< per image
-    qint64 maxTotalPixels = 1000LL * 1000 * 1000;///< all images together
-};
+/// Limits a reader enforces: all of FileLimits (image/FileLimits.h, the one
+/// place they are defined; docs/file-format.md lists them).
+using TskLimits = FileLimits;
 
 struct TskReadResult {
     std::optional<ProjectFile> file;
@@ -38,8 +30,10 @@ struct TskReadResult {
 /// the spec lists comes back as a message.
 TskReadResult readTsk(const QString &path, const TskLimits &limits = {});
 
-/// Writes a .tsk file atomically (the old file stays until the new one is
-/// complete) and deterministically (the same ProjectFile gives the same bytes).
+/// Writes a .tsk file atomically (image/AtomicFile.h: the old file stays
+/// until the new one is complete, whatever happens during the save) and
+/// deterministically (the same ProjectFile gives the same bytes). Refuses a
+/// project that readTsk() would refuse with the default limits.
 /// `thumbnail`, when given, is scaled to at most 256 px on the long side.
 /// Returns an empty string on success, else a message for the user.
 QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail = {});

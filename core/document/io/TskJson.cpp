@@ -670,4 +670,46 @@ QString validateProject(const Project &project)
     return v.error;
 }
 
+QString projectLimitsError(const Project &project, const FileLimits &limits)
+{
+    auto tooMany = [](const QString &path, std::size_t n, const char *what, std::int64_t limit) {
+        return QStringLiteral("%1: %2 %3, more than the limit of %4").arg(path).arg(n).arg(QLatin1String(what)).arg(limit);
+    };
+    if (project.regions.size() > static_cast<std::size_t>(limits.maxRegions))
+        return tooMany(QStringLiteral("regions"), project.regions.size(), "regions", limits.maxRegions);
+    if (project.textures.size() > static_cast<std::size_t>(limits.maxTextures))
+        return tooMany(QStringLiteral("textures"), project.textures.size(), "textures", limits.maxTextures);
+    std::int64_t total = 0;
+    QString error;
+    auto points = [&](const Polyline &line, const QString &path) {
+        total += static_cast<std::int64_t>(line.size());
+        if (line.size() > static_cast<std::size_t>(limits.maxPointsPerPolyline))
+            error = tooMany(path, line.size(), "points", limits.maxPointsPerPolyline);
+        else if (total > limits.maxTotalPoints)
+            error = QStringLiteral("%1: the project has more than the limit of %2 points in all").arg(path).arg(limits.maxTotalPoints);
+        return error.isEmpty();
+    };
+    auto count = [&](const QString &rp, const char *key, std::size_t n) {
+        if (n > static_cast<std::size_t>(limits.maxPolylinesPerRegion))
+            error = tooMany(member(rp, key), n, key, limits.maxPolylinesPerRegion);
+        return error.isEmpty();
+    };
+    for (std::size_t i = 0; i < project.regions.size(); ++i) {
+        const Region &r = project.regions[i];
+        const QString rp = element(QStringLiteral("regions"), static_cast<qsizetype>(i));
+        if (!count(rp, "splits", r.splits.size()) || !count(rp, "placements", r.placements.size())
+            || !count(rp, "strokes", r.strokes.size()) || !points(r.silhouette, member(rp, "silhouette")))
+            return error;
+        for (std::size_t k = 0; k < r.splits.size(); ++k)
+            if (!points(r.splits[k].points, member(element(member(rp, "splits"), static_cast<qsizetype>(k)), "points")))
+                return error;
+        for (std::size_t k = 0; k < r.strokes.size(); ++k) {
+            const QString sp = element(member(rp, "strokes"), static_cast<qsizetype>(k));
+            if (!points(r.strokes[k].canvas, member(sp, "canvas")) || !points(r.strokes[k].path, member(sp, "path")))
+                return error;
+        }
+    }
+    return {};
+}
+
 } // namespace ts

@@ -9,6 +9,7 @@
 // numbers`; a syntax error gives `line 3, column 7: ...` (both 1-based, the
 // column counted in characters).
 
+#include "image/FileLimits.h"
 #include "model/Project.h"
 
 #include <QByteArray>
@@ -55,5 +56,12 @@ QByteArray projectToJson(const Project &project);
 /// valid, else `path: problem` for the first problem found. Entry path rules
 /// are TskFile's (see entryPathError()).
 QString validateProject(const Project &project);
+
+/// The counts of FileLimits (image/FileLimits.h): regions, textures, splits,
+/// placements and strokes per region, points per polyline and in all.
+/// Returns an empty string when `project` is within them, else `path:
+/// problem` ("regions[3].strokes: 20000 strokes, more than the limit of
+/// 10000").
+QString projectLimitsError(const Project &project, const FileLimits &limits);
 
 } // namespace ts

@@ -2,8 +2,9 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QSet>
+
+#include "image/AtomicFile.h"
 
 #include <zip.h>
 
@@ -21,6 +22,31 @@ QString zipErrorString(zip_error_t *error)
 QString bytesText(qint64 n)
 {
     return QStringLiteral("%1 bytes").arg(n);
+}
+
+/// An entry name for a one-line message: at most 64 characters, control
+/// characters shown as '?'.
+QString printableName(const QString &name)
+{
+    QString s = name.left(64);
+    for (QChar &c : s)
+        if (c.category() == QChar::Other_Control)
+            c = QLatin1Char('?');
+    return name.size() > 64 ? s + QStringLiteral("...") : s;
+}
+
+/// Why a name in the central directory is refused, or empty: absolute paths
+/// ("/x", "\\x", "C:x") and ".." segments ('/' or '\\' separated).
+QString entryNameError(const QString &name)
+{
+    if (name.startsWith(QLatin1Char('/')) || name.startsWith(QLatin1Char('\\')))
+        return QStringLiteral("is absolute");
+    if (name.size() >= 2 && name[1] == QLatin1Char(':') && name[0].isLetter() && name[0].unicode() < 128)
+        return QStringLiteral("is absolute (starts with a drive letter)");
+    const QStringList segments = QString(name).replace(QLatin1Char('\\'), QLatin1Char('/')).split(QLatin1Char('/'));
+    if (segments.contains(QStringLiteral("..")))
+        return QStringLiteral("contains \"..\"");
+    return {};
 }
 
 } // namespace
@@ -92,6 +118,8 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
             return failOpen(OpenError::NotAZip, QStringLiteral("not a valid ZIP archive (%1)").arg(what));
         if (code == ZIP_ER_NOENT)
             return failOpen(OpenError::NoSuchFile, QStringLiteral("no such file"));
+        if (code == ZIP_ER_EXISTS)   // libzip's own check of the central directory
+            return failOpen(OpenError::BadEntryName, QStringLiteral("the archive has two entries of the same name"));
         return failOpen(OpenError::Other, QStringLiteral("cannot open the ZIP archive: %1").arg(what));
     }
     m_zip = std::make_unique<Archive>();
@@ -123,6 +151,20 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
         e.encrypted = (st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE;
         m_entries.push_back(std::move(e));
     }
+
+    // Entry names that could reach outside a folder the archive is unpacked
+    // into, or that make "the entry named N" ambiguous, are refused outright,
+    // whether or not the caller would read them.
+    QSet<QString> seen;
+    for (const ZipEntryInfo &e : m_entries) {
+        if (const QString why = entryNameError(e.name); !why.isEmpty())
+            return failOpen(OpenError::BadEntryName, QStringLiteral("the archive has an entry \"%1\" whose path %2")
+                                                         .arg(printableName(e.name), why));
+        if (seen.contains(e.name))
+            return failOpen(OpenError::BadEntryName,
+                            QStringLiteral("the archive has two entries named \"%1\"").arg(printableName(e.name)));
+        seen.insert(e.name);
+    }
     return true;
 }
 
@@ -152,7 +194,7 @@ ZipReadResult ZipReader::read(const ZipEntryInfo &entry, qint64 maxBytes)
     if (!zip_compression_method_supported(entry.compressionMethod, 0))
         return fail(QStringLiteral("the entry uses an unsupported compression method (%1)").arg(entry.compressionMethod));
 
-    const qint64 limit = maxBytes >= 0 ? std::min(maxBytes, m_limits.maxEntryBytes) : m_limits.maxEntryBytes;
+    const qint64 limit = maxBytes >= 0 ? std::min<qint64>(maxBytes, m_limits.maxEntryBytes) : m_limits.maxEntryBytes;
     if (entry.size > limit)
         return fail(QStringLiteral("the entry is %1 uncompressed, larger than the limit of %2")
                         .arg(bytesText(entry.size), bytesText(limit)));
@@ -314,19 +356,8 @@ QString ZipWriter::write(const QString &path) const
 
 QString writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes)
 {
-    QSaveFile file(path);
-    file.setDirectWriteFallback(false);  // never write in place
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot create the file: %1").arg(file.errorString());
-    const auto size = static_cast<qint64>(bytes.size());
-    if (file.write(reinterpret_cast<const char *>(bytes.data()), size) != size) {
-        const QString what = file.errorString();
-        file.cancelWriting();
-        return QStringLiteral("cannot write the file: %1").arg(what);
-    }
-    if (!file.commit())
-        return QStringLiteral("cannot write the file: %1").arg(file.errorString());
-    return {};
+    // Not QSaveFile: it reports a full disk as "Unknown error".
+    return QString::fromLocal8Bit(ts::writeFileAtomically(QFile::encodeName(path).toStdString(), bytes));
 }
 
 } // namespace ts

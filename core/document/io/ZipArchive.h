@@ -11,6 +11,8 @@
 // order added) and atomic (a temporary file in the target's folder, renamed
 // over the target only when complete).
 
+#include "image/FileLimits.h"
+
 #include <QString>
 
 #include <cstdint>
@@ -23,15 +25,10 @@ namespace ts {
 
 using Bytes = std::vector<std::uint8_t>;
 
-/// Limits a ZipReader enforces. The defaults are generous; TskFile passes its
-/// own (TskLimits).
-struct ZipLimits {
-    qint64 maxArchiveBytes = 4LL << 30;   ///< size of the archive file
-    qint64 maxEntryBytes = 1LL << 30;     ///< uncompressed size of one entry
-    qint64 maxTotalBytes = 4LL << 30;     ///< uncompressed bytes of all entries read by one reader
-    double maxCompressionRatio = 1000.0;  ///< uncompressed / compressed size, per entry
-    int maxEntries = 10000;               ///< entries in the central directory
-};
+/// Limits a ZipReader enforces: the container fields of FileLimits
+/// (maxArchiveBytes, maxEntries, maxEntryBytes, maxTotalBytes,
+/// maxCompressionRatio), defined in image/FileLimits.h.
+using ZipLimits = FileLimits;
 
 /// One entry as the central directory describes it.
 struct ZipEntryInfo {
@@ -54,7 +51,7 @@ class ZipReader
 {
 public:
     /// Why open() failed, for callers that word the message themselves.
-    enum class OpenError { None, NoSuchFile, NotAFile, TooLarge, NotAZip, TooManyEntries, Other };
+    enum class OpenError { None, NoSuchFile, NotAFile, TooLarge, NotAZip, TooManyEntries, BadEntryName, Other };
 
     ZipReader();
     ~ZipReader();
@@ -62,7 +59,9 @@ public:
     ZipReader &operator=(const ZipReader &) = delete;
 
     /// Opens `path` read-only and reads its central directory. On failure
-    /// returns false; see openError() and errorString().
+    /// returns false; see openError() and errorString(). An archive with an
+    /// entry whose name is absolute or has a ".." segment, or with two
+    /// entries of the same name, is refused (BadEntryName).
     bool open(const QString &path, const ZipLimits &limits = {});
     void close();
     bool isOpen() const;
@@ -132,8 +131,10 @@ private:
     std::vector<Entry> m_entries;
 };
 
-/// Writes `bytes` to `path` atomically (QSaveFile). Returns an empty string
-/// on success, else a message.
+/// Writes `bytes` to `path` atomically (image/AtomicFile.h: a checked write
+/// into a temporary, fsync, rename). Returns an empty string on success, else
+/// a message with the system's reason ("cannot write the file: No space left
+/// on device").
 QString writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes);
 
 } // namespace ts

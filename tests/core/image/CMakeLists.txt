@@ -1,1 +1,1 @@
-texsketch_add_test(texsketch_image_tests SOURCES ImageIOTest.cpp LIBS texsketch_core)
+texsketch_add_test(texsketch_image_tests SOURCES ImageIOTest.cpp AtomicFileTest.cpp LIBS texsketch_core)

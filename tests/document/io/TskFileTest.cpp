@@ -493,8 +493,11 @@ TEST_F(TskFileTest, NaNAndInfinity)
 TEST_F(TskFileTest, AbsolutePath)
 {
     std::vector<RawEntry> entries = validEntries(replaced(specExampleJson(), "\"image\": \"image.png\"", "\"image\": \"/image.png\""));
-    entries.push_back({"/image.png", pngBytes(4, 4), false});
     expectReadError(raw("abs.tsk", entries), "project.json: image: \"/image.png\" is not a valid entry path: it is absolute");
+    // The archive itself holding an absolute entry is refused before
+    // anything is read from it.
+    entries.push_back({"/image.png", pngBytes(4, 4), false});
+    expectReadError(raw("abs.tsk", entries), "the archive has an entry \"/image.png\" whose path is absolute");
     expectJsonError(replaced(specExampleJson(), "\"textures/checker.png\"", "\"C:/checker.png\""),
                     "textures.checker: \"C:/checker.png\" is not a valid entry path: it is absolute");
 }
@@ -540,16 +543,17 @@ TEST_F(TskFileTest, UndecodableImage)
 TEST_F(TskFileTest, TooLargeImageDimensions)
 {
     expectReadError(raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(100000, 100000))),
-                    "image \"image.png\" is 100000 x 100000 pixels, larger than the limit of 32768 pixels a side");
+                    "image \"image.png\": the image is 100000 x 100000 pixels, larger than the limit of 32768 pixels a side");
     expectReadError(raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(30000, 30000))),
-                    "image \"image.png\" is 30000 x 30000 pixels, larger than the limit");
+                    "image \"image.png\": the image is 30000 x 30000 pixels (900 000 000 in all), more than the limit of "
+                    "80 000 000 pixels");
 
     TskLimits limits;
     limits.maxImageSide = 31;
-    expectReadError(validFile(), "image \"image.png\" is 32 x 24 pixels", limits);
+    expectReadError(validFile(), "image \"image.png\": the image is 32 x 24 pixels, larger than the limit of 31 pixels a side", limits);
     limits = {};
     limits.maxImagePixels = 32 * 24 - 1;
-    expectReadError(validFile(), "image \"image.png\" is 32 x 24 pixels", limits);
+    expectReadError(validFile(), "image \"image.png\": the image is 32 x 24 pixels (768 in all), more than the limit of 767 pixels", limits);
     limits = {};
     limits.maxTotalPixels = 32 * 24 + 63;
     expectReadError(validFile(), "the images add up to more than the limit of 831 pixels (at image \"textures/checker.png\")", limits);
@@ -614,4 +618,107 @@ TEST_F(TskFileTest, UnknownTextureId)
 {
     expectJsonError(replaced(specExampleJson(), "\"id\": \"checker\"", "\"id\": \"brick\""),
                     "project.json: regions[0].texture.id: unknown texture id \"brick\"");
+}
+
+// ---------------------------------------------------------------------------
+// Hardened loading: the archive's own entry names, and the limits of
+// image/FileLimits.h on what project.json holds.
+
+TEST_F(TskFileTest, ArchiveEntryNamesThatEscapeAreRefused)
+{
+    // Whether or not project.json names them: an unpacker would write them
+    // outside its folder.
+    expectReadError(raw("dots.tsk", with(validEntries(), "../evil.png", pngBytes(4, 4))),
+                    "the archive has an entry \"../evil.png\" whose path contains \"..\"");
+    expectReadError(raw("dots.tsk", with(validEntries(), "textures/../../evil.png", pngBytes(4, 4))),
+                    "the archive has an entry \"textures/../../evil.png\" whose path contains \"..\"");
+    expectReadError(raw("dots.tsk", with(validEntries(), "notes\\..\\evil.txt", toBytes(std::string("x")))),
+                    "whose path contains \"..\"");
+    expectReadError(raw("abs.tsk", with(validEntries(), "/etc/evil.png", pngBytes(4, 4))),
+                    "the archive has an entry \"/etc/evil.png\" whose path is absolute");
+    expectReadError(raw("abs.tsk", with(validEntries(), "C:/evil.png", pngBytes(4, 4))),
+                    "whose path is absolute (starts with a drive letter)");
+    // Names that only look alike are fine.
+    EXPECT_TRUE(readTsk(raw("ok.tsk", with(validEntries(), "notes/a..b/..c", toBytes(std::string("x"))))));
+}
+
+TEST_F(TskFileTest, DuplicateArchiveEntriesAreRefused)
+{
+    // libzip will not write two entries of one name, so the file is made
+    // with a stand-in name of the same length, patched in the local header
+    // and the central directory alike.
+    const QString file = raw("dup.tsk", with(validEntries(), "image.pnX", pngBytes(8, 8, 3)));
+    QByteArray bytes = toQByteArray(readAll(file));
+    ASSERT_EQ(bytes.count("image.pnX"), 2);
+    bytes.replace("image.pnX", "image.png");
+    writeAll(file, toBytes(bytes));
+    // libzip refuses it itself; ZipReader has the same check for any that would not.
+    expectReadError(file, "the archive has two entries");
+}
+
+TEST_F(TskFileTest, CountLimitsOfTheProject)
+{
+    // The spec example: 1 region, 1 texture, 1 split, 1 placement, 1 stroke;
+    // 3 + 2 + 2 + 2 = 9 points.
+    const QString file = validFile();
+    TskLimits limits;
+    limits.maxRegions = 0;
+    expectReadError(file, "project.json: regions: 1 regions, more than the limit of 0", limits);
+    limits = {};
+    limits.maxTextures = 0;
+    expectReadError(file, "project.json: textures: 1 textures, more than the limit of 0", limits);
+    limits = {};
+    limits.maxPolylinesPerRegion = 0;
+    expectReadError(file, "project.json: regions[0].splits: 1 splits, more than the limit of 0", limits);
+    limits = {};
+    limits.maxPointsPerPolyline = 2;
+    expectReadError(file, "project.json: regions[0].silhouette: 3 points, more than the limit of 2", limits);
+    limits = {};
+    limits.maxTotalPoints = 8;
+    expectReadError(file, "project.json: regions[0].strokes[0].path: the project has more than the limit of 8 points in all",
+                    limits);
+    limits.maxTotalPoints = 9;
+    EXPECT_TRUE(readTsk(file, limits));
+
+    // A stroke count past the default limit, in a real file.
+    std::string json = specExampleJson();
+    const std::string stroke = "{ \"canvas\": [[130, 115], [170, 115]], \"palette\": \"convex\", \"path\": [[-0.8, 0.0], [0.8, 0.0]] }";
+    std::string many;
+    for (int i = 0; i < FileLimits{}.maxPolylinesPerRegion + 1; ++i)
+        many += (i ? ", " : "") + stroke;
+    const auto at = json.find("\"strokes\": [");
+    ASSERT_NE(at, std::string::npos);
+    const auto close = json.find(']', json.find("]]", json.find("\"path\"", at)) + 2);
+    json = json.substr(0, at) + "\"strokes\": [" + many + json.substr(close);
+    expectJsonError(json, "project.json: regions[0].strokes: 10001 strokes, more than the limit of 10000");
+}
+
+TEST_F(TskFileTest, TheWriterRefusesAProjectPastTheLimits)
+{
+    ProjectFile file = loadValid();
+    const Region first = file.project.regions.front();
+    for (int i = 0; i < FileLimits{}.maxRegions; ++i) {
+        Region r = first;
+        r.id = "r" + std::to_string(i);
+        file.project.regions.push_back(r);
+    }
+    const QString target = dir.filePath(QStringLiteral("many.tsk"));
+    const QString error = writeTsk(target, file);
+    EXPECT_TRUE(error.contains(QStringLiteral("regions: 1001 regions, more than the limit of 1000"))) << error.toStdString();
+    EXPECT_FALSE(QFile::exists(target));
+}
+
+TEST_F(TskFileTest, AHundredMegapixelImageIsRefusedFromItsHeader)
+{
+    // 11648 x 8736 (101.8 megapixels, a medium-format camera's photo). The
+    // PNG holds a header only: the size is refused before any decoding (the
+    // data would not decode).
+    expectReadError(raw("huge.tsk", with(validEntries(), "image.png", pngHeaderClaiming(11648, 8736))),
+                    "image \"image.png\": the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of "
+                    "80 000 000 pixels");
+    expectReadError(raw("huge.tsk", with(validEntries(), "textures/checker.png", pngHeaderClaiming(10000, 10000))),
+                    "image \"textures/checker.png\": the image is 10000 x 10000 pixels (100 000 000 in all)");
+    // At the limit, the size passes and the decoder has its say.
+    expectReadError(raw("huge.tsk", with(validEntries(), "image.png", pngHeaderClaiming(10000, 8000))),
+                    "image \"image.png\": cannot decode the image");
 }
