@@ -2,3 +2,8 @@
 texsketch_add_test(texsketch_mainwindow_tests SOURCES MainWindowTest.cpp LIBS texsketch_app Qt6::Test libzip::zip GUI)
 target_compile_definitions(texsketch_mainwindow_tests PRIVATE
     TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk")
+# Saving and exporting from the editor when the disk is full or the folder
+# read-only.
+texsketch_add_test(texsketch_mainwindow_save_tests SOURCES MainWindowSaveTest.cpp LIBS texsketch_app GUI)
+target_compile_definitions(texsketch_mainwindow_save_tests PRIVATE
+    TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk")

@@ -17,6 +17,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <functional>
+
+#include <grp.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace {
 
 struct CliRun {
@@ -34,6 +45,39 @@ CliRun cli(const QStringList &args)
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
+    return r;
+}
+
+/// What the child process gets before it runs texsketch-cli.
+struct ChildSetup {
+    qint64 fileSizeLimit = -1;   ///< RLIMIT_FSIZE in bytes, SIGXFSZ ignored: writes past it fail with EFBIG
+    bool dropPrivileges = false; ///< when root: run as nobody (65534), so permission bits apply
+};
+
+CliRun cli(const QStringList &args, const ChildSetup &setup)
+{
+    QProcess p;
+    p.setChildProcessModifier([setup] {
+        if (setup.fileSizeLimit >= 0) {
+            std::signal(SIGXFSZ, SIG_IGN);   // ignored stays ignored across exec
+            rlimit rl{};
+            ::getrlimit(RLIMIT_FSIZE, &rl);
+            rl.rlim_cur = static_cast<rlim_t>(setup.fileSizeLimit);
+            if (::setrlimit(RLIMIT_FSIZE, &rl) != 0)
+                ::_exit(97);
+        }
+        if (setup.dropPrivileges && ::geteuid() == 0
+            && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0))
+            ::_exit(98);
+    });
+    p.start(QStringLiteral(TEXSKETCH_CLI_PATH), args);
+    EXPECT_TRUE(p.waitForFinished(120000));
+    CliRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    EXPECT_NE(r.exitCode, 97) << "setrlimit failed in the child";
+    EXPECT_NE(r.exitCode, 98) << "could not drop privileges in the child";
     return r;
 }
 
@@ -291,4 +335,194 @@ TEST_F(Cli, InfoReportsTheNearestAndFurthestPoints)
     EXPECT_GT(std::hypot(furthest[0].toDouble() - 300, furthest[1].toDouble() - 330), 140.0);
     EXPECT_DOUBLE_EQ(ball[QStringLiteral("nearest_depth")].toDouble(), 0.0);
     EXPECT_GT(ball[QStringLiteral("furthest_depth")].toDouble(), 100.0);
+}
+
+// ---------------------------------------------------------------------------
+// Writing when the disk is full or the folder cannot be written: every
+// command that writes gives one clear error line, leaves no partial or
+// temporary file, and keeps an old file at the target as it was.
+
+namespace {
+
+/// Every writer of the command line, writing to `target` (its extension is
+/// the format).
+struct Writer {
+    const char *name;
+    const char *file;
+    std::function<QStringList(const QString &target)> args;
+};
+
+std::vector<Writer> allWriters()
+{
+    const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+    const QString photo = QStringLiteral(TEXSKETCH_DEMO_PHOTO);
+    auto render = [demo](const QString &t) { return QStringList{QStringLiteral("render"), demo, QStringLiteral("-o"), t}; };
+    auto layers = [demo](const QString &t) {
+        return QStringList{QStringLiteral("export-layers"), demo, QStringLiteral("-o"), t};
+    };
+    auto map = [demo](const char *kind) {
+        return [demo, kind](const QString &t) {
+            return QStringList{QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball"),
+                               QLatin1String(kind), t};
+        };
+    };
+    return {
+        {"render png", "out.png", render},
+        {"render jpg", "out.jpg", render},
+        {"render tif", "out.tif", render},
+        {"render exr", "out.exr", render},
+        {"export-layers ora", "layers.ora", layers},
+        {"export-layers exr", "layers.exr", layers},
+        {"export-layers tif", "layers.tif", layers},
+        {"export-maps normals exr", "normals.exr", map("--normals")},
+        {"export-maps depth png", "depth.png", map("--depth")},
+        {"new tsk", "p.tsk", [photo](const QString &t) { return QStringList{QStringLiteral("new"), photo, QStringLiteral("-o"), t}; }},
+    };
+}
+
+QStringList entriesOf(const QString &folder)
+{
+    return QDir(folder).entryList(QDir::NoDotAndDotDot | QDir::AllEntries | QDir::Hidden | QDir::System, QDir::Name);
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeFile(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly)) << path.toStdString();
+    ASSERT_EQ(f.write(bytes), bytes.size());
+}
+
+/// Runs every writer into `folder`, with an old file at the target (kept
+/// whole) and without one (nothing appears), and expects one error line
+/// containing `reason` and the target's name. `extra` lists the files that
+/// are in the folder anyway (a filler).
+void expectEveryWriterFails(const QString &folder, const ChildSetup &setup, const char *reason,
+                            const QStringList &extra = {})
+{
+    for (const Writer &w : allWriters()) {
+        SCOPED_TRACE(w.name);
+        const QString target = folder + QLatin1Char('/') + QLatin1String(w.file);
+        for (const bool withOld : {true, false}) {
+            const QByteArray old = QByteArray("the old file, which must survive\n").repeated(20);
+            if (withOld) {
+                ::chmod(QFile::encodeName(folder).constData(), 0755);
+                writeFile(target, old);
+            }
+            if (setup.dropPrivileges)
+                ::chmod(QFile::encodeName(folder).constData(), 0555);
+            const CliRun r = cli(w.args(target), setup);
+            EXPECT_EQ(r.exitCode, 1) << r.err.constData();
+            expectOneErrorLine(r);
+            EXPECT_TRUE(r.err.contains(reason)) << r.err.constData();
+            EXPECT_TRUE(r.err.contains(w.file)) << r.err.constData();
+            QStringList expected = extra;
+            if (withOld) {
+                expected << QLatin1String(w.file);
+                EXPECT_EQ(readAll(target), old) << "the old file was changed";
+            }
+            expected.sort();
+            EXPECT_EQ(entriesOf(folder), expected) << "a partial or temporary file was left behind";
+            ::chmod(QFile::encodeName(folder).constData(), 0755);
+            QFile::remove(target);
+        }
+    }
+}
+
+} // namespace
+
+TEST_F(Cli, AFileSizeLimitIsAnErrorForEveryWriter)
+{
+    // RLIMIT_FSIZE works for any user on any Linux: writes past it fail with
+    // EFBIG, as a full disk fails with ENOSPC.
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("out")));
+    ChildSetup setup;
+    setup.fileSizeLimit = 4096;
+    expectEveryWriterFails(path(QStringLiteral("out")), setup, "File too large");
+}
+
+TEST_F(Cli, AFullDiskIsAnErrorForEveryWriter)
+{
+    // A real full file system: a 256 KiB tmpfs, filled up. Mounting needs
+    // privileges; without them the same writers meet a file-size limit
+    // instead, so the test never passes without trying a full write.
+    const QString folder = path(QStringLiteral("full"));
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("full")));
+    const QByteArray mountPoint = QFile::encodeName(folder);
+    if (::mount("tmpfs", mountPoint.constData(), "tmpfs", MS_NOSUID | MS_NODEV, "size=256k,mode=0755") != 0) {
+        const int e = errno;
+        RecordProperty("mechanism", "RLIMIT_FSIZE (tmpfs cannot be mounted here)");
+        std::fprintf(stderr, "note: cannot mount a tmpfs (%s); using a file-size limit\n", std::strerror(e));
+        ChildSetup setup;
+        setup.fileSizeLimit = 4096;
+        expectEveryWriterFails(folder, setup, "File too large");
+        return;
+    }
+    RecordProperty("mechanism", "a full tmpfs");
+    struct Unmount {
+        QByteArray at;
+        ~Unmount() { ::umount2(at.constData(), MNT_DETACH); }
+    } unmount{mountPoint};
+    // Fill it, leaving room for the old files only (one page each).
+    {
+        QFile filler(folder + QStringLiteral("/filler"));
+        ASSERT_TRUE(filler.open(QIODevice::WriteOnly));
+        const QByteArray block(4096, 'x');
+        qint64 total = 0;
+        while (filler.write(block) == block.size() && filler.flush())
+            total += block.size();
+        filler.close();
+        ASSERT_GT(total, 100 * 1024);
+        ASSERT_TRUE(filler.resize(total - 2 * 4096));
+    }
+    expectEveryWriterFails(folder, ChildSetup{}, "No space left on device", {QStringLiteral("filler")});
+}
+
+TEST_F(Cli, AReadOnlyFolderIsAnErrorForEveryWriter)
+{
+    // Permission bits do not stop root: as root, the child drops to nobody
+    // (65534) before it runs the tool. The folder is r-x for everyone.
+    const QString folder = path(QStringLiteral("readonly"));
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("readonly")));
+    ::chmod(QFile::encodeName(dir.path()).constData(), 0755);   // nobody may enter the test folder
+    ChildSetup setup;
+    setup.dropPrivileges = true;
+    expectEveryWriterFails(folder, setup, "Permission denied");
+}
+
+TEST_F(Cli, AHundredMegapixelImageIsRefusedWithAMessage)
+{
+    // A TIFF header declaring 11648 x 8736 8-bit grey (101.8 megapixels) and
+    // no pixel data: the size is refused from the header, before decoding.
+    QByteArray tiff("II*\0\x08\0\0\0", 8);
+    auto le = [&tiff](quint32 v, int bytes) {
+        for (int i = 0; i < bytes; ++i)
+            tiff.append(static_cast<char>((v >> (8 * i)) & 0xff));
+    };
+    const std::pair<quint16, quint32> tags[] = {{256, 11648}, {257, 8736}, {258, 8}, {259, 1}, {262, 1},
+                                                {273, 0},     {277, 1},    {278, 8736}, {279, 11648u * 8736u}};
+    le(std::size(tags), 2);
+    for (const auto &[tag, value] : tags) {
+        const bool isShort = tag == 258 || tag == 259 || tag == 262 || tag == 277;
+        le(tag, 2);
+        le(isShort ? 3 : 4, 2);
+        le(1, 4);
+        le(value, 4);
+    }
+    le(0, 4);
+    const QString huge = path(QStringLiteral("huge.tif"));
+    writeFile(huge, tiff);
+    const QString out = path(QStringLiteral("p.tsk"));
+    const CliRun r = cli({QStringLiteral("new"), huge, QStringLiteral("-o"), out});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r);
+    EXPECT_TRUE(r.err.contains("huge.tif")) << r.err.constData();
+    EXPECT_TRUE(r.err.contains("the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels"))
+        << r.err.constData();
+    EXPECT_FALSE(QFile::exists(out));
 }
