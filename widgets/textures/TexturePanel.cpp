@@ -276,8 +276,8 @@ QString TexturePanel::importFile(const QString &path, QString *error)
         *error = tr("\"%1\": %2").arg(path, f.errorString());
         return {};
     }
-    if (f.size() > (1LL << 30)) {
-        *error = tr("\"%1\": the file is larger than 1 GiB").arg(path);
+    if (f.size() > FileLimits{}.maxImageFileBytes) {
+        *error = tr("\"%1\": the file is larger than the limit of %2 bytes").arg(path).arg(FileLimits{}.maxImageFileBytes);
         return {};
     }
     const QByteArray data = f.readAll();

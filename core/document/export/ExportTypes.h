@@ -4,10 +4,11 @@
 // and cancel, and the result (an error message or success).
 //
 // Every export writes a temporary file in the target's folder and renames it
-// over the target when complete: images are encoded straight into it
-// (ImageEncoder.h), .ora files are built in memory and written with
-// writeFileAtomically (QSaveFile). So a failed or cancelled export leaves no
-// partial file and keeps a previous file at the path untouched.
+// over the target when complete (image/AtomicFile.h): images are encoded
+// straight into it (ImageEncoder.h), .ora files are built in memory and
+// written with writeFileAtomically. Every write is checked, so a failed
+// (full disk included) or cancelled export leaves no partial file and keeps a
+// previous file at the path untouched.
 
 #include "image/ImageBuffer.h"
 
