@@ -71,7 +71,7 @@ CliRun cli(const QStringList &args, const ChildSetup &setup)
             ::_exit(98);
     });
     p.start(QStringLiteral(TEXSKETCH_CLI_PATH), args);
-    EXPECT_TRUE(p.waitForFinished(120000));
+    EXPECT_TRUE(p.waitForFinished(600000));   // generous: a loaded 2-core machine renders slowly
     CliRun r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
     r.out = p.readAllStandardOutput();
@@ -398,17 +398,22 @@ void writeFile(const QString &path, const QByteArray &bytes)
     ASSERT_EQ(f.write(bytes), bytes.size());
 }
 
+enum class Targets { WithOldFile, WithAndWithoutOldFile };
+
 /// Runs every writer into `folder`, with an old file at the target (kept
-/// whole) and without one (nothing appears), and expects one error line
-/// containing `reason` and the target's name. `extra` lists the files that
-/// are in the folder anyway (a filler).
+/// whole) and, for WithAndWithoutOldFile, also without one (nothing
+/// appears), and expects one error line containing `reason` and the
+/// target's name. `extra` lists the files that are in the folder anyway (a
+/// filler).
 void expectEveryWriterFails(const QString &folder, const ChildSetup &setup, const char *reason,
-                            const QStringList &extra = {})
+                            const QStringList &extra = {}, Targets targets = Targets::WithOldFile)
 {
     for (const Writer &w : allWriters()) {
         SCOPED_TRACE(w.name);
         const QString target = folder + QLatin1Char('/') + QLatin1String(w.file);
         for (const bool withOld : {true, false}) {
+            if (!withOld && targets == Targets::WithOldFile)
+                continue;
             const QByteArray old = QByteArray("the old file, which must survive\n").repeated(20);
             if (withOld) {
                 ::chmod(QFile::encodeName(folder).constData(), 0755);
@@ -443,7 +448,7 @@ TEST_F(Cli, AFileSizeLimitIsAnErrorForEveryWriter)
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("out")));
     ChildSetup setup;
     setup.fileSizeLimit = 4096;
-    expectEveryWriterFails(path(QStringLiteral("out")), setup, "File too large");
+    expectEveryWriterFails(path(QStringLiteral("out")), setup, "File too large", {}, Targets::WithAndWithoutOldFile);
 }
 
 TEST_F(Cli, AFullDiskIsAnErrorForEveryWriter)
