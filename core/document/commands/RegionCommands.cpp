@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <atomic>
 
 namespace ts {
@@ -16,18 +17,29 @@ AddRegion::AddRegion(Document *document, Region region, int index, QUndoCommand 
     : QUndoCommand(QCoreApplication::translate("Commands", "Add region"), parent)
     , m_document(document)
     , m_region(std::move(region))
-    , m_index(index < 0 ? static_cast<int>(document->project().regions.size()) : index)
+    , m_index(index < 0 ? static_cast<int>(document->project().regions.size())
+                        : std::min(index, static_cast<int>(document->project().regions.size())))
 {
+    // Undo takes the region back from where redo put it, so the index is
+    // the one insertRegion() really uses. Two regions with one id would make
+    // every later command ambiguous: such an add does nothing.
+    if (document->region(QString::fromStdString(m_region.id))) {
+        m_index = -1;
+        setObsolete(true);
+    }
 }
 
 void AddRegion::redo()
 {
-    m_document->insertRegion(m_index, m_region);
+    // Also as the child of a parent command, which redoes obsolete children too.
+    if (m_index >= 0)
+        m_document->insertRegion(m_index, m_region);
 }
 
 void AddRegion::undo()
 {
-    m_document->takeRegion(m_index);
+    if (m_index >= 0)
+        m_document->takeRegion(m_index);
 }
 
 RemoveRegion::RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent)

@@ -45,6 +45,9 @@ public:
             || o->m_mergeKey != m_mergeKey)
             return false;
         m_newValue = o->m_newValue;
+        // The merged entry changes what either step changed: its undo and
+        // redo must name every part, not only the first step's.
+        m_parts |= o->m_parts;
         setObsolete(m_newValue == m_oldValue);
         return true;
     }

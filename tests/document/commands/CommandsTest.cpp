@@ -283,3 +283,48 @@ TEST_F(Fixture, UndoingEverythingGivesTheOriginalBack)
         stack->redo();
     EXPECT_EQ(doc->project(), end);
 }
+
+TEST_F(Fixture, AddRegionPastTheEndIsUndoneFromWhereItWent)
+{
+    stack->push(new AddRegion(doc.get(), test::squareRegion("c", 1, 1, 5), 7));
+    ASSERT_EQ(doc->project().regions.size(), 3u);
+    EXPECT_EQ(doc->project().regions[2].id, "c");
+    stack->undo();
+    EXPECT_EQ(doc->project(), original);
+    stack->redo();
+    EXPECT_EQ(doc->project().regions[2].id, "c");
+}
+
+TEST_F(Fixture, AddingARegionWhoseIdExistsDoesNothing)
+{
+    auto *parent = new QUndoCommand(QStringLiteral("Draw silhouette"));
+    new AddRegion(doc.get(), test::squareRegion("a", 1, 1, 5), -1, parent);
+    stack->push(parent);
+    EXPECT_EQ(doc->project(), original);
+    stack->undo();
+    EXPECT_EQ(doc->project(), original);
+}
+
+TEST_F(Fixture, AMergedTextureDragNamesEveryPartItChanged)
+{
+    TextureBinding b;
+    b.id = "t";
+    stack->push(new AddTexture(doc.get(), "t", "textures/t.png", test::makeImage(4, 4)));
+    stack->push(edit::setTexture(doc.get(), A, b, QStringLiteral("Paste")));
+    const int key = nextMergeKey();
+    TextureBinding rotated = b;
+    rotated.rotation = 30;
+    stack->push(edit::setTexture(doc.get(), A, rotated, QStringLiteral("Move"), key));
+    EXPECT_EQ(lastParts(), RegionParts(RegionPart::TextureTransform));
+    TextureBinding moved = rotated;
+    moved.pinImage = {10, 10};
+    stack->push(edit::setTexture(doc.get(), A, moved, QStringLiteral("Move"), key));
+    EXPECT_EQ(lastParts(), RegionParts(RegionPart::PinImage));
+    ASSERT_EQ(stack->count(), 3); // one entry for the drag
+    // Its undo brings back both the rotation and the pin: both parts are named.
+    stack->undo();
+    EXPECT_EQ(a().texture, b);
+    EXPECT_EQ(lastParts(), RegionPart::TextureTransform | RegionPart::PinImage);
+    stack->redo();
+    EXPECT_EQ(lastParts(), RegionPart::TextureTransform | RegionPart::PinImage);
+}
