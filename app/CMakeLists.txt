@@ -13,6 +13,8 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow_Tools.cpp
     mainwindow/MainWindow_Compute.cpp
     mainwindow/MainWindow_Textures.cpp
+    mainwindow/MainWindow_Recovery.cpp
+    mainwindow/Recovery.h mainwindow/Recovery.cpp
     mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp)
 # Resources as an object library (qt_add_resources), so that linking the
 # static library into the executables keeps them.

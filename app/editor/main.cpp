@@ -1,4 +1,5 @@
 #include "mainwindow/MainWindow.h"
+#include "mainwindow/Recovery.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -32,6 +33,10 @@ int main(int argc, char *argv[])
 
     ts::MainWindow window;
     window.show();
+    ts::installTerminationHandler([&window](int signal) { window.handleTerminationSignal(signal); });
+    // Work left by an editor that crashed comes first; a file named on the
+    // command line opens after it (asking about the restored work).
+    window.offerRecovery();
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().constFirst());
     return app.exec();

@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
+#include "mainwindow/Recovery.h"
 #include "panels/RegionsPanel.h"
 #include "textures/TexturePanel.h"
 
@@ -40,6 +41,7 @@ MainWindow::MainWindow(QWidget *parent)
     createCompute();
     createTextures();
     createTools();
+    createRecovery();
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About TexSketch"), this, [this] {
@@ -53,7 +55,10 @@ MainWindow::MainWindow(QWidget *parent)
     readSettings();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    waitForAutosave(); // the copy being written stays: this is no clean exit
+}
 
 void MainWindow::createDocks()
 {
@@ -119,6 +124,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::fileNameChanged, this, &MainWindow::updateTitle);
     onDocumentReplaced();
+    followDocumentForRecovery();
     m_texturePanel->setDocument(m_document.get());
     const bool hasImage = m_document->imageWidth() > 0;
     m_saveAction->setEnabled(hasImage);
@@ -170,6 +176,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
         return;
     }
     writeSettings();
+    endRecoverySession();
     event->accept();
 }
 

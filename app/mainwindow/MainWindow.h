@@ -10,8 +10,11 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
+template <typename T> class QFutureWatcher;
 class QAction;
+class QTimer;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -27,6 +30,8 @@ class DocumentPipeline;
 class RegionsPanel;
 class TexturePanel;
 struct ExportRequest;
+struct RecoveryCopy;
+class RecoveryStore;
 
 class MainWindow : public QMainWindow
 {
@@ -65,6 +70,37 @@ public:
     using ErrorSink = std::function<void(const QString &message)>;
     void setErrorSink(ErrorSink sink) { m_errorSink = std::move(sink); }
 
+    // ---- Autosave and recovery (MainWindow_Recovery.cpp) ----
+
+    /// Seconds between recovery copies; 0: none. The "autosave/intervalSeconds"
+    /// setting (default 120), or TEXSKETCH_AUTOSAVE_SECONDS when set.
+    int autosaveInterval() const;
+    void setAutosaveInterval(int seconds);
+    /// Another recovery folder (tests); this session's copy moves with it.
+    void setRecoveryDirectory(const QString &dir);
+    RecoveryStore *recoveryStore() const { return m_recovery.get(); }
+    /// Starts writing a recovery copy off the GUI thread when the document
+    /// has unsaved changes made since the last copy. True when one started.
+    bool autosaveNow();
+    /// Waits for a copy being written. For tests and the end of the program.
+    void waitForAutosave();
+    /// Copies written so far by this window.
+    int autosaveCount() const { return m_autosaveCount; }
+    /// The copy the start would offer: the newest left by an editor that
+    /// did not close properly.
+    std::optional<RecoveryCopy> recoveryOffer();
+    /// The question the start asks about `copy`, with its time.
+    static QString recoveryQuestion(const RecoveryCopy &copy);
+    /// At start: offers the copy, restores it (true) or deletes it.
+    bool offerRecovery();
+    /// Opens a recovery copy as the unsaved work on its own file.
+    bool restoreRecovery(const RecoveryCopy &copy);
+    /// SIGTERM, SIGHUP, SIGINT: write the copy now, then end the program.
+    void handleTerminationSignal(int signal);
+    /// Where the recovery question goes: tests answer it (true: restore).
+    using RecoveryPrompt = std::function<bool(const QString &question)>;
+    void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
+
 protected:
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
@@ -92,6 +128,23 @@ private:
 
     // MainWindow_Edit.cpp
     void createEditActions(QMenu *menu);
+
+    // MainWindow_Recovery.cpp
+    void createRecovery();
+    void followDocumentForRecovery();
+    void onAutosaveFinished();
+    void endRecoverySession();
+    std::unique_ptr<RecoveryStore> m_recovery;
+    QTimer *m_autosaveTimer = nullptr;
+    QFutureWatcher<QString> *m_autosaveWatcher = nullptr;
+    quint64 m_documentGeneration = 0;        ///< documents shown so far
+    quint64 m_writingGeneration = 0;         ///< of the copy being written
+    quint64 m_writingRevision = 0;
+    std::optional<std::pair<quint64, quint64>> m_copied; ///< (generation, revision) of the copy on disk
+    int m_autosaveCount = 0;
+    bool m_writeInFlight = false;
+    bool m_autosaveErrorShown = false;
+    RecoveryPrompt m_recoveryPrompt;
 
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();

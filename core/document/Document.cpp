@@ -100,6 +100,19 @@ bool Document::save(const QString &path, QString *error)
     return true;
 }
 
+void Document::setFileName(const QString &path)
+{
+    if (path == m_fileName)
+        return;
+    m_fileName = path;
+    emit fileNameChanged(m_fileName);
+}
+
+void Document::setModified()
+{
+    m_undoStack->resetClean();
+}
+
 QString Document::displayName() const
 {
     return m_fileName.isEmpty() ? tr("Untitled") : QFileInfo(m_fileName).fileName();

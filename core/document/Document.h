@@ -54,6 +54,12 @@ public:
     bool save(const QString &path, QString *error);
 
     QString fileName() const { return m_fileName; }
+    /// The file a save writes to (a document restored from a recovery copy
+    /// is the work on its own file). Emits fileNameChanged().
+    void setFileName(const QString &path);
+    /// Marks the document modified although no command was pushed (restored
+    /// work that is not in its file yet); a save makes it clean.
+    void setModified();
     /// The name to show: the file's base name, or "Untitled".
     QString displayName() const;
     bool isModified() const;

@@ -2,3 +2,12 @@
 texsketch_add_test(texsketch_mainwindow_tests SOURCES MainWindowTest.cpp LIBS texsketch_app Qt6::Test libzip::zip GUI)
 target_compile_definitions(texsketch_mainwindow_tests PRIVATE
     TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk")
+
+# Autosave and crash recovery, with a real editor process that is killed.
+add_executable(texsketch_recovery_child RecoveryChild.cpp)
+target_link_libraries(texsketch_recovery_child PRIVATE texsketch_app texsketch_warnings)
+texsketch_add_test(texsketch_recovery_tests SOURCES RecoveryTest.cpp LIBS texsketch_app Qt6::Test GUI)
+add_dependencies(texsketch_recovery_tests texsketch_recovery_child)
+target_compile_definitions(texsketch_recovery_tests PRIVATE
+    TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk"
+    TEXSKETCH_RECOVERY_CHILD="$<TARGET_FILE:texsketch_recovery_child>")
