@@ -117,6 +117,9 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     if (m_document)
         m_undoGroup->removeStack(m_document->undoStack());
     m_document = std::move(document);
+    // The undo history's memory budget (docs/architecture.md): "undo/budgetMiB", 256 by default; 0: none.
+    const qint64 budgetMiB = QSettings().value(QStringLiteral("undo/budgetMiB"), 256).toLongLong();
+    m_document->setUndoBudget(static_cast<std::size_t>(std::max<qint64>(0, budgetMiB)) << 20);
     m_undoGroup->addStack(m_document->undoStack());
     m_undoGroup->setActiveStack(m_document->undoStack());
     m_canvas->setDocument(m_document.get());

@@ -1,6 +1,7 @@
 #include "Document.h"
 
 #include "QImageConversion.h"
+#include "commands/UndoBudget.h"
 
 #include "image/ImageIO.h"
 #include "io/TskFile.h"
@@ -21,6 +22,31 @@ Document::Document(QObject *parent)
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) {
         emit modifiedChanged(!clean);
     });
+    connect(m_undoStack, &QUndoStack::indexChanged, this, [this] {
+        if (m_undoBudget == 0 || m_budgetCheckQueued || m_replayingHistory)
+            return;
+        m_budgetCheckQueued = true;
+        QMetaObject::invokeMethod(this, [this] {
+            m_budgetCheckQueued = false;
+            applyUndoBudget();
+        }, Qt::QueuedConnection);
+    });
+}
+
+void Document::setUndoBudget(std::size_t bytes)
+{
+    m_undoBudget = bytes;
+    applyUndoBudget();
+}
+
+std::size_t Document::undoHistoryBytes() const
+{
+    return ts::undoHistoryBytes(*this);
+}
+
+int Document::applyUndoBudget()
+{
+    return m_undoBudget == 0 ? 0 : trimUndoHistory(this, m_undoBudget);
 }
 
 Document::~Document() = default;
@@ -181,6 +207,8 @@ Region *Document::mutableRegion(const QString &id)
 
 void Document::insertRegion(int index, Region region)
 {
+    if (m_replayingHistory)
+        return;
     auto &regions = m_file.project.regions;
     index = std::clamp(index, 0, static_cast<int>(regions.size()));
     const QString id = QString::fromStdString(region.id);
@@ -190,6 +218,8 @@ void Document::insertRegion(int index, Region region)
 
 Region Document::takeRegion(int index)
 {
+    if (m_replayingHistory)
+        return {};
     auto &regions = m_file.project.regions;
     Q_ASSERT(index >= 0 && index < static_cast<int>(regions.size()));
     Region r = std::move(regions[static_cast<size_t>(index)]);
@@ -200,6 +230,8 @@ Region Document::takeRegion(int index)
 
 void Document::moveRegion(int from, int to)
 {
+    if (m_replayingHistory)
+        return;
     auto &regions = m_file.project.regions;
     const int n = static_cast<int>(regions.size());
     if (from < 0 || from >= n || to < 0 || to >= n || from == to)
@@ -213,6 +245,8 @@ void Document::moveRegion(int from, int to)
 
 void Document::addTexture(const std::string &id, const std::string &entryPath, EncodedImage image)
 {
+    if (m_replayingHistory)
+        return;
     m_file.project.textures[id] = entryPath;
     m_file.images[entryPath] = std::move(image);
     emitChange({ChangeEvent::Type::TexturesChanged, {}, -1, -1, RegionPart::None});
@@ -220,6 +254,8 @@ void Document::addTexture(const std::string &id, const std::string &entryPath, E
 
 void Document::removeTexture(const std::string &id)
 {
+    if (m_replayingHistory)
+        return;
     auto it = m_file.project.textures.find(id);
     if (it == m_file.project.textures.end())
         return;

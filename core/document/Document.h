@@ -81,6 +81,23 @@ public:
     const Region *region(const QString &id) const;
     int regionIndex(const QString &id) const;
 
+    // ---- The undo history's memory budget (commands/UndoBudget.h) ----
+
+    /// Bytes the undo history may hold beyond the document; 0: no limit.
+    /// Checked after every change of the stack's index (queued, so that a
+    /// push or a macro is never rebuilt under itself).
+    void setUndoBudget(std::size_t bytes);
+    std::size_t undoBudget() const { return m_undoBudget; }
+    /// Bytes the history holds now beyond the document.
+    std::size_t undoHistoryBytes() const;
+    /// Applies the budget now. Returns the number of entries dropped.
+    int applyUndoBudget();
+    /// True while the history is rebuilt: the mutators then do nothing,
+    /// because the commands pushed again are already done (or undone).
+    bool isReplayingHistory() const { return m_replayingHistory; }
+    /// For the rebuild only (UndoBudget.cpp).
+    void setReplayingHistory(bool replaying) { m_replayingHistory = replaying; }
+
     // ---- Low-level mutators, for commands only. Each emits changed(). ----
 
     void insertRegion(int index, Region region);
@@ -90,7 +107,7 @@ public:
     template <typename T>
     void setRegionField(const QString &id, T Region::*field, T value, RegionParts parts)
     {
-        Region *r = mutableRegion(id);
+        Region *r = m_replayingHistory ? nullptr : mutableRegion(id);
         if (!r)
             return;
         r->*field = std::move(value);
@@ -114,6 +131,9 @@ private:
     QUndoStack *m_undoStack;
     quint64 m_revision = 0;
     mutable QImage m_baseQImage;
+    std::size_t m_undoBudget = 0;
+    bool m_budgetCheckQueued = false;
+    bool m_replayingHistory = false;
 };
 
 } // namespace ts

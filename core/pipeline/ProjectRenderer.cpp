@@ -29,6 +29,14 @@ const RegionPipeline *ProjectRenderer::pipeline(const std::string &regionId) con
     return it == m_pipelines.end() ? nullptr : &it->second;
 }
 
+std::size_t ProjectRenderer::memoryBytes() const
+{
+    std::size_t n = m_composite.byteCount();
+    for (const auto &[id, p] : m_pipelines)
+        n += p.memoryBytes();
+    return n;
+}
+
 std::vector<std::pair<std::string, const RegionLayer *>> ProjectRenderer::layers(const Project &project) const
 {
     std::vector<std::pair<std::string, const RegionLayer *>> out;

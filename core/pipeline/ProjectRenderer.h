@@ -61,6 +61,8 @@ public:
     const ImageBuffer &composite() const { return m_composite; }
     /// The pipeline of a region, or null.
     const RegionPipeline *pipeline(const std::string &regionId) const;
+    /// Bytes the region pipelines and the composite hold (tests).
+    std::size_t memoryBytes() const;
     /// The layers in project order (for layered exports).
     std::vector<std::pair<std::string, const RegionLayer *>> layers(const Project &project) const;
 

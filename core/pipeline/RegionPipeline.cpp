@@ -321,4 +321,31 @@ PixelRect RegionPipeline::bounds() const
 
 const PipelineStats &RegionPipeline::stats() const { return d->stats; }
 
+namespace {
+template <typename T>
+std::size_t bytesOf(const std::vector<T> &v) { return v.capacity() * sizeof(T); }
+} // namespace
+
+std::size_t RegionPipeline::memoryBytes() const
+{
+    std::size_t n = d->solver.memoryBytes() + bytesOf(d->coverage.alpha);
+    if (d->grid)
+        n += bytesOf(d->grid->inside) + bytesOf(d->grid->linkRight) + bytesOf(d->grid->linkDown) + bytesOf(d->grid->label);
+    if (d->normals)
+        n += bytesOf(d->normals->n);
+    if (d->baseDepth)
+        n += bytesOf(d->baseDepth->depth);
+    if (d->depth)
+        n += bytesOf(d->depth->depth);
+    if (d->coords)
+        n += bytesOf(d->coords->coords) + bytesOf(d->coords->valid);
+    if (d->distortion)
+        n += bytesOf(d->distortion->rotationError) + bytesOf(d->distortion->scaleError) + bytesOf(d->distortion->measured);
+    if (d->uv)
+        n += bytesOf(d->uv->st) + bytesOf(d->uv->jacobian);
+    if (d->lighting)
+        n += bytesOf(d->lighting->gain);
+    return n;
+}
+
 } // namespace ts

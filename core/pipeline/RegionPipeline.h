@@ -99,6 +99,9 @@ public:
     /// Image pixels the region's layer can change (empty when it draws nothing).
     PixelRect bounds() const;
     const PipelineStats &stats() const;
+    /// Bytes the cached stages and the normal solver hold (their arrays'
+    /// capacities), for tests of what a cancelled or superseded job frees.
+    std::size_t memoryBytes() const;
 
 private:
     bool run(const Region &region, int imageWidth, int imageHeight, const PipelineInputs *inputs,

@@ -2,4 +2,5 @@ target_sources(texsketch_document PRIVATE
     CommandIds.h
     SetRegionValue.h
     RegionCommands.h RegionCommands.cpp
-    TextureCommands.h TextureCommands.cpp)
+    TextureCommands.h TextureCommands.cpp
+    UndoBudget.h UndoBudget.cpp)

@@ -7,6 +7,16 @@
 
 namespace ts {
 
+namespace {
+
+std::size_t regionHeapBytes(const Region &r)
+{
+    return heapBytesOf(r.id) + heapBytesOf(r.name) + heapBytesOf(r.silhouette) + heapBytesOf(r.splits)
+        + heapBytesOf(r.placements) + heapBytesOf(r.strokes) + heapBytesOf(r.texture);
+}
+
+} // namespace
+
 int nextMergeKey()
 {
     static std::atomic<int> key{0};
@@ -42,6 +52,20 @@ void AddRegion::undo()
         m_document->takeRegion(m_index);
 }
 
+QUndoCommand *AddRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new AddRegion(m_document, m_region, 0, parent);
+    c->setText(text());
+    c->m_index = m_index;
+    c->setObsolete(false);
+    return c;
+}
+
+void AddRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this) + regionHeapBytes(m_region));
+}
+
 RemoveRegion::RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent)
     : QUndoCommand(QCoreApplication::translate("Commands", "Delete region"), parent)
     , m_document(document)
@@ -65,6 +89,21 @@ void RemoveRegion::undo()
         m_document->insertRegion(m_index, m_region);
 }
 
+QUndoCommand *RemoveRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new RemoveRegion(m_document, QString(), parent);
+    c->setText(text());
+    c->m_region = m_region;
+    c->m_index = m_index;
+    c->setObsolete(false);
+    return c;
+}
+
+void RemoveRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this) + regionHeapBytes(m_region));
+}
+
 MoveRegion::MoveRegion(Document *document, int from, int to, QUndoCommand *parent)
     : QUndoCommand(to > from ? QCoreApplication::translate("Commands", "Move region down") : QCoreApplication::translate("Commands", "Move region up"), parent)
     , m_document(document)
@@ -84,6 +123,19 @@ void MoveRegion::redo()
 void MoveRegion::undo()
 {
     m_document->moveRegion(m_to, m_from);
+}
+
+QUndoCommand *MoveRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new MoveRegion(m_document, m_from, m_to, parent);
+    c->setText(text());
+    c->setObsolete(false);
+    return c;
+}
+
+void MoveRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this));
 }
 
 RegionParts textureParts(const std::optional<TextureBinding> &from, const std::optional<TextureBinding> &to)

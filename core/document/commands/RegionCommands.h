@@ -6,6 +6,7 @@
 
 #include "Document.h"
 #include "SetRegionValue.h"
+#include "UndoBudget.h"
 
 #include <QUndoCommand>
 
@@ -13,12 +14,14 @@
 
 namespace ts {
 
-class AddRegion : public QUndoCommand
+class AddRegion : public QUndoCommand, public HistoryEntry
 {
 public:
     AddRegion(Document *document, Region region, int index = -1, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
+    QUndoCommand *cloneEntry(QUndoCommand *parent) const override;
+    void addCost(HistoryCost &cost) const override;
 
 private:
     Document *m_document;
@@ -26,12 +29,14 @@ private:
     int m_index;
 };
 
-class RemoveRegion : public QUndoCommand
+class RemoveRegion : public QUndoCommand, public HistoryEntry
 {
 public:
     RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
+    QUndoCommand *cloneEntry(QUndoCommand *parent) const override;
+    void addCost(HistoryCost &cost) const override;
 
 private:
     Document *m_document;
@@ -39,12 +44,14 @@ private:
     int m_index;
 };
 
-class MoveRegion : public QUndoCommand
+class MoveRegion : public QUndoCommand, public HistoryEntry
 {
 public:
     MoveRegion(Document *document, int from, int to, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
+    QUndoCommand *cloneEntry(QUndoCommand *parent) const override;
+    void addCost(HistoryCost &cost) const override;
 
 private:
     Document *m_document;

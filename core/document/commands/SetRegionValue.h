@@ -6,14 +6,32 @@
 
 #include "CommandIds.h"
 #include "Document.h"
+#include "UndoBudget.h"
 
 #include <QCoreApplication>
 #include <QUndoCommand>
 
 namespace ts {
 
+// Heap bytes a value holds (its sizeof is the command's), by size: a
+// copy of the command costs what the original did.
+inline std::size_t heapBytesOf(const std::string &s) { return s.size() > 15 ? s.size() : 0; }
+template <typename T> std::size_t heapBytesOf(const T &) { return 0; }
+template <typename T> std::size_t heapBytesOf(const std::vector<T> &v);
+template <typename T> std::size_t heapBytesOf(const std::optional<T> &v) { return v ? heapBytesOf(*v) : 0; }
+inline std::size_t heapBytesOf(const Split &s) { return heapBytesOf(s.points); }
+inline std::size_t heapBytesOf(const NormalStroke &s) { return heapBytesOf(s.canvas) + heapBytesOf(s.path); }
+inline std::size_t heapBytesOf(const TextureBinding &b) { return heapBytesOf(b.id); }
+template <typename T> std::size_t heapBytesOf(const std::vector<T> &v)
+{
+    std::size_t n = v.size() * sizeof(T);
+    for (const T &e : v)
+        n += heapBytesOf(e);
+    return n;
+}
+
 template <typename T>
-class SetRegionValue : public QUndoCommand
+class SetRegionValue : public QUndoCommand, public HistoryEntry
 {
 public:
     /// `parts` is what the change means for the pipeline (ChangeEvent.h).
@@ -36,7 +54,26 @@ public:
     void redo() override { m_document->setRegionField(m_regionId, m_field, m_newValue, m_parts); }
     void undo() override { m_document->setRegionField(m_regionId, m_field, m_oldValue, m_parts); }
 
-    int id() const override { return m_mergeKey < 0 ? -1 : static_cast<int>(CommandId::SetRegionValue); }
+    int id() const override
+    {
+        // A history being rebuilt pushes its entries again: they must not merge.
+        if (m_mergeKey < 0 || m_document->isReplayingHistory())
+            return -1;
+        return static_cast<int>(CommandId::SetRegionValue);
+    }
+
+    QUndoCommand *cloneEntry(QUndoCommand *parent) const override
+    {
+        auto *c = new SetRegionValue(m_document, m_regionId, m_field, m_newValue, m_parts, text(), m_mergeKey, parent);
+        c->m_oldValue = m_oldValue;
+        return c;
+    }
+
+    void addCost(HistoryCost &cost) const override
+    {
+        cost.add(sizeof(*this) + static_cast<std::size_t>(m_regionId.size()) * sizeof(QChar)
+                 + heapBytesOf(m_oldValue) + heapBytesOf(m_newValue));
+    }
 
     bool mergeWith(const QUndoCommand *other) override
     {

@@ -55,6 +55,7 @@ public:
     }
 
     void cancel() { m_cancel = true; }
+    std::size_t memoryBytes() const { return m_memoryBytes.load(std::memory_order_relaxed); }
 
 private:
     void run()
@@ -70,8 +71,16 @@ private:
                 m_pending.reset();
                 m_cancel = false;
             }
+            if (next.generation != m_generation || !m_renderer) {
+                // Another document: nothing computed for the last one is of
+                // use, and none of it is kept (its solvers, its composite).
+                m_renderer.emplace();
+                m_delivered.clear();
+            }
             m_generation = next.generation;
+            m_revision = next.snapshot.revision;
             const bool finished = runJob(next.snapshot);
+            m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
             QMetaObject::invokeMethod(m_owner, [owner = m_owner, serial = next.serial, finished] {
                 owner->onJobDone(serial, !finished);
             }, Qt::QueuedConnection);
@@ -87,7 +96,7 @@ private:
             RegionResult preview;
             preview.revision = job.revision;
             preview.regionId = QString::fromStdString(id);
-            if (const RegionPipeline *p = m_renderer.pipeline(id))
+            if (const RegionPipeline *p = m_renderer->pipeline(id))
                 preview.grid = p->grid();
             preview.normals = std::move(field);
             preview.normalsLevel = level;
@@ -115,10 +124,10 @@ private:
         // then, unless a newer edit is already waiting, the full quality one
         // (anisotropic) over the same pixels.
         control.compositing.sampling.filter = TextureFilter::Trilinear;
-        const ProjectRenderResult r = m_renderer.update(job.project, job.baseImage, job.textures, control);
+        const ProjectRenderResult r = m_renderer->update(job.project, job.baseImage, job.textures, control);
         if (!r.dirty.isEmpty()) {
             sendPatch(r.dirty);
-            if (r.finished && !m_cancel && m_renderer.refine(job.project, r.dirty, CompositeOptions{}, &m_cancel))
+            if (r.finished && !m_cancel && m_renderer->refine(job.project, r.dirty, CompositeOptions{}, &m_cancel))
                 sendPatch(r.dirty);
         }
         return r.finished;
@@ -127,10 +136,10 @@ private:
     void sendPatch(const PixelRect &dirty)
     {
         const QRect rect(dirty.x, dirty.y, dirty.width, dirty.height);
-        QImage patch = toQImage(m_renderer.composite(), rect);
-        QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation] {
-            owner->acceptPatch(g, patch, at);
-        }, Qt::QueuedConnection);
+        QImage patch = toQImage(m_renderer->composite(), rect);
+        QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation,
+                                             r = m_revision] { owner->acceptPatch(g, r, patch, at); },
+                                  Qt::QueuedConnection);
     }
 
     void deliver(const RegionResult &result)
@@ -155,6 +164,8 @@ private:
     std::condition_variable m_wake;
     std::optional<Job> m_pending;
     quint64 m_generation = 0;                       // worker thread only
+    quint64 m_revision = 0;                         // worker thread only: of the running job
+    std::atomic<std::size_t> m_memoryBytes{0};
     std::atomic<bool> m_cancel{false};
     bool m_quit = false;
     struct Delivered {
@@ -163,7 +174,7 @@ private:
         std::shared_ptr<const DepthMap> depth;
         std::shared_ptr<const DistortionMap> distortion;
     };
-    ProjectRenderer m_renderer;                     // worker thread only
+    std::optional<ProjectRenderer> m_renderer;      // worker thread only; one per document
     std::map<std::string, Delivered> m_delivered;   // worker thread only
     QElapsedTimer m_progressTimer;
     std::thread m_thread; // last: starts after the members above exist
@@ -187,13 +198,18 @@ void DocumentPipeline::setDocument(Document *document)
         disconnect(m_document, nullptr, this, nullptr);
     m_document = document;
     ++m_generation; // results still coming for the old document are dropped
+    m_patchRevision = 0;
     const QList<QString> ids = m_results.keys();
     m_results.clear();
     m_changedAt.clear();
     for (const QString &id : ids)
         emit regionUpdated(id);
-    if (!m_document)
+    if (!m_document) {
+        // An empty job of the new generation: the worker lets go of what it
+        // computed for the old document.
+        m_worker->post({DocumentSnapshot{}, m_generation, ++m_postedSerial});
         return;
+    }
     connect(m_document, &Document::changed, this, &DocumentPipeline::onDocumentChanged);
     for (const Region &r : m_document->project().regions)
         m_changedAt.insert(QString::fromStdString(r.id), m_document->revision());
@@ -285,11 +301,19 @@ void DocumentPipeline::accept(quint64 generation, const RegionResult &result)
     emit regionUpdated(result.regionId);
 }
 
-void DocumentPipeline::acceptPatch(quint64 generation, const QImage &patch, const QPoint &topLeft)
+std::size_t DocumentPipeline::workerMemoryBytes() const
 {
-    if (generation != m_generation)
+    return m_worker->memoryBytes();
+}
+
+void DocumentPipeline::acceptPatch(quint64 generation, quint64 revision, const QImage &patch, const QPoint &topLeft)
+{
+    // Patches come in the order the single worker made them, so an older
+    // one after a newer one cannot happen; were it to, it would be dropped.
+    if (generation != m_generation || revision < m_patchRevision)
         return;
-    emit compositeUpdated(patch, topLeft);
+    m_patchRevision = revision;
+    emit compositeUpdated(patch, topLeft, revision);
 }
 
 void DocumentPipeline::onJobDone(quint64 serial, bool cancelled)

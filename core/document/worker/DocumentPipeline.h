@@ -64,13 +64,18 @@ public:
 
     /// Jobs the worker finished or cancelled (for tests and diagnostics).
     int jobsRun() const { return m_jobsRun; }
+    /// Bytes the worker's caches held when its last job ended: the region
+    /// pipelines (solvers included) and the composite. A job for another
+    /// document first drops everything computed for the previous one.
+    std::size_t workerMemoryBytes() const;
 
 signals:
     /// A region's result changed (also when it was removed: result() is null).
     void regionUpdated(const QString &regionId);
     /// Pixels of the composite changed: `patch` (8-bit RGBA) goes at image
-    /// pixel `topLeft`. Patches arrive in order; each is right for its job.
-    void compositeUpdated(const QImage &patch, const QPoint &topLeft);
+    /// pixel `topLeft`, computed from the document at `revision`. Patches
+    /// arrive in order, their revisions never decrease; each is right for its job.
+    void compositeUpdated(const QImage &patch, const QPoint &topLeft, quint64 revision);
     /// Progress of the running job: a fraction in [0, 1] and a short text.
     void progress(double fraction, const QString &text);
     void busyChanged(bool busy);
@@ -81,7 +86,7 @@ private:
     void post();
     void onDocumentChanged(const ChangeEvent &event);
     void accept(quint64 generation, const RegionResult &result);
-    void acceptPatch(quint64 generation, const QImage &patch, const QPoint &topLeft);
+    void acceptPatch(quint64 generation, quint64 revision, const QImage &patch, const QPoint &topLeft);
     void onJobDone(quint64 serial, bool cancelled);
 
     QPointer<Document> m_document;
@@ -91,6 +96,7 @@ private:
     quint64 m_postedRevision = 0;
     quint64 m_postedSerial = 0;               ///< jobs posted; busy until the last is done
     quint64 m_generation = 0;                 ///< documents followed; older results are dropped
+    quint64 m_patchRevision = 0;              ///< of the last composite patch shown
     bool m_busy = false;
     int m_jobsRun = 0;
 };

@@ -9,6 +9,7 @@
 
 #include "commands/RegionCommands.h"
 #include "commands/TextureCommands.h"
+#include "commands/UndoBudget.h"
 #include "io/TskFile.h"
 #include "io/TskJson.h"
 
@@ -79,15 +80,17 @@ public:
     }
 
     /// One random user action: an edit (maybe a drag of several merged
-    /// steps, maybe a macro), an undo or a redo.
-    void step()
+    /// steps, maybe a macro), an undo or a redo. True for an undo or a redo.
+    bool step()
     {
         QUndoStack *stack = m_doc->undoStack();
         const int what = uniform(0, 99);
         if (what < 8) {
             stack->undo();
+            return true;
         } else if (what < 12) {
             stack->redo();
+            return true;
         } else if (what < 17) {
             addRegion();
         } else if (what < 20) {
@@ -110,6 +113,7 @@ public:
             if (!id.isEmpty())
                 editRegion(id, what);
         }
+        return false;
     }
 
 private:
@@ -438,3 +442,79 @@ TEST_P(UndoProperty, UndoingEverythingGivesTheSameBytesAndRedoingGivesTheEnd)
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, UndoProperty, ::testing::Values(1u, 2u, 20251216u));
+
+namespace {
+
+/// The document as data: project.json and every image's bytes.
+std::string state(const Document &doc)
+{
+    std::string s = projectToJson(doc.project()).toStdString();
+    for (const auto &[path, image] : doc.projectFile().images) {
+        s += "\n" + path + ":";
+        if (image.bytes)
+            s.append(image.bytes->begin(), image.bytes->end());
+    }
+    return s;
+}
+
+class UndoPropertyWithBudget : public ::testing::TestWithParam<unsigned>
+{
+};
+
+} // namespace
+
+// The same random editing with a small memory budget, which keeps dropping
+// the oldest entries: every undo and redo must still land exactly on the
+// state that position had, and the drops never change the document.
+TEST_P(UndoPropertyWithBudget, DroppingOldEntriesNeverChangesWhatUndoGives)
+{
+    std::unique_ptr<Document> doc = test::makeDocument();
+    doc->addTexture("start", "textures/start.png", test::makeImage(5, 7));
+    QUndoStack *stack = doc->undoStack();
+    RandomEditor editor(doc.get(), GetParam());
+    std::vector<std::string> states{state(*doc)}; // states[i]: the document at index i
+    int drops = 0;
+    int checked = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const int indexBefore = stack->index();
+        const bool undoOrRedo = editor.step();
+        const std::string now = state(*doc);
+        if (undoOrRedo && stack->index() != indexBefore) {
+            // An undo or a redo: it must give the state that position had.
+            ASSERT_EQ(now, states[static_cast<size_t>(stack->index())]) << "step " << k;
+            ++checked;
+        }
+        states.resize(static_cast<size_t>(stack->count()) + 1);
+        states[static_cast<size_t>(stack->index())] = now;
+
+        const int index = stack->index();
+        const int count = stack->count();
+        const int dropped = trimUndoHistory(doc.get(), 6000);
+        if (dropped > 0) {
+            ++drops;
+            ASSERT_EQ(state(*doc), now) << "a drop changed the document";
+            const int from = index - stack->index();
+            ASSERT_GE(from, 0);
+            ASSERT_EQ(dropped, count - stack->count());
+            states.erase(states.begin(), states.begin() + from);
+            states.resize(static_cast<size_t>(stack->count()) + 1);
+            // What is kept fits 3/4 of the budget, unless the two entries
+            // always kept (the last done, the next to redo) are larger alone.
+            if (stack->count() > 2) {
+                ASSERT_LE(undoHistoryBytes(*doc), std::size_t(6000 / 4 * 3))
+                    << "step " << k << ", " << stack->count() << " entries kept of " << count;
+            }
+        }
+    }
+    EXPECT_GT(drops, 10);
+    EXPECT_GT(checked, 100);
+    // Everything still in the history undoes to the oldest kept state and back.
+    const std::string end = state(*doc);
+    const int endIndex = stack->index();
+    stack->setIndex(0);
+    EXPECT_EQ(state(*doc), states.front());
+    stack->setIndex(endIndex);
+    EXPECT_EQ(state(*doc), end);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UndoPropertyWithBudget, ::testing::Values(5u, 6u));
