@@ -153,8 +153,9 @@ TEST_F(Recovery, AStoreOffersOnlyCopiesNoLiveEditorHolds)
     EXPECT_TRUE(third.orphans().isEmpty());
 
     other.discard(orphans[0]);
-    EXPECT_EQ(filesIn(dir), QStringList{other.session() + ".lock"}
-                                + QStringList{third.session() + ".lock"});
+    QStringList locks{other.session() + ".lock", third.session() + ".lock"};
+    locks.sort();
+    EXPECT_EQ(filesIn(dir), locks);
 }
 
 TEST_F(Recovery, TheNewestCopyIsOffered)
