@@ -54,6 +54,12 @@ public:
     bool save(const QString &path, QString *error);
 
     QString fileName() const { return m_fileName; }
+    /// The file a save writes to (a document restored from a recovery copy
+    /// is the work on its own file). Emits fileNameChanged().
+    void setFileName(const QString &path);
+    /// Marks the document modified although no command was pushed (restored
+    /// work that is not in its file yet); a save makes it clean.
+    void setModified();
     /// The name to show: the file's base name, or "Untitled".
     QString displayName() const;
     bool isModified() const;
@@ -75,6 +81,23 @@ public:
     const Region *region(const QString &id) const;
     int regionIndex(const QString &id) const;
 
+    // ---- The undo history's memory budget (commands/UndoBudget.h) ----
+
+    /// Bytes the undo history may hold beyond the document; 0: no limit.
+    /// Checked after every change of the stack's index (queued, so that a
+    /// push or a macro is never rebuilt under itself).
+    void setUndoBudget(std::size_t bytes);
+    std::size_t undoBudget() const { return m_undoBudget; }
+    /// Bytes the history holds now beyond the document.
+    std::size_t undoHistoryBytes() const;
+    /// Applies the budget now. Returns the number of entries dropped.
+    int applyUndoBudget();
+    /// True while the history is rebuilt: the mutators then do nothing,
+    /// because the commands pushed again are already done (or undone).
+    bool isReplayingHistory() const { return m_replayingHistory; }
+    /// For the rebuild only (UndoBudget.cpp).
+    void setReplayingHistory(bool replaying) { m_replayingHistory = replaying; }
+
     // ---- Low-level mutators, for commands only. Each emits changed(). ----
 
     void insertRegion(int index, Region region);
@@ -84,7 +107,7 @@ public:
     template <typename T>
     void setRegionField(const QString &id, T Region::*field, T value, RegionParts parts)
     {
-        Region *r = mutableRegion(id);
+        Region *r = m_replayingHistory ? nullptr : mutableRegion(id);
         if (!r)
             return;
         r->*field = std::move(value);
@@ -108,6 +131,9 @@ private:
     QUndoStack *m_undoStack;
     quint64 m_revision = 0;
     mutable QImage m_baseQImage;
+    std::size_t m_undoBudget = 0;
+    bool m_budgetCheckQueued = false;
+    bool m_replayingHistory = false;
 };
 
 } // namespace ts

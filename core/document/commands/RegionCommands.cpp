@@ -2,9 +2,20 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <atomic>
 
 namespace ts {
+
+namespace {
+
+std::size_t regionHeapBytes(const Region &r)
+{
+    return heapBytesOf(r.id) + heapBytesOf(r.name) + heapBytesOf(r.silhouette) + heapBytesOf(r.splits)
+        + heapBytesOf(r.placements) + heapBytesOf(r.strokes) + heapBytesOf(r.texture);
+}
+
+} // namespace
 
 int nextMergeKey()
 {
@@ -16,18 +27,43 @@ AddRegion::AddRegion(Document *document, Region region, int index, QUndoCommand 
     : QUndoCommand(QCoreApplication::translate("Commands", "Add region"), parent)
     , m_document(document)
     , m_region(std::move(region))
-    , m_index(index < 0 ? static_cast<int>(document->project().regions.size()) : index)
+    , m_index(index < 0 ? static_cast<int>(document->project().regions.size())
+                        : std::min(index, static_cast<int>(document->project().regions.size())))
 {
+    // Undo takes the region back from where redo put it, so the index is
+    // the one insertRegion() really uses. Two regions with one id would make
+    // every later command ambiguous: such an add does nothing.
+    if (document->region(QString::fromStdString(m_region.id))) {
+        m_index = -1;
+        setObsolete(true);
+    }
 }
 
 void AddRegion::redo()
 {
-    m_document->insertRegion(m_index, m_region);
+    // Also as the child of a parent command, which redoes obsolete children too.
+    if (m_index >= 0)
+        m_document->insertRegion(m_index, m_region);
 }
 
 void AddRegion::undo()
 {
-    m_document->takeRegion(m_index);
+    if (m_index >= 0)
+        m_document->takeRegion(m_index);
+}
+
+QUndoCommand *AddRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new AddRegion(m_document, m_region, 0, parent);
+    c->setText(text());
+    c->m_index = m_index;
+    c->setObsolete(false);
+    return c;
+}
+
+void AddRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this) + regionHeapBytes(m_region));
 }
 
 RemoveRegion::RemoveRegion(Document *document, const QString &regionId, QUndoCommand *parent)
@@ -53,6 +89,21 @@ void RemoveRegion::undo()
         m_document->insertRegion(m_index, m_region);
 }
 
+QUndoCommand *RemoveRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new RemoveRegion(m_document, QString(), parent);
+    c->setText(text());
+    c->m_region = m_region;
+    c->m_index = m_index;
+    c->setObsolete(false);
+    return c;
+}
+
+void RemoveRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this) + regionHeapBytes(m_region));
+}
+
 MoveRegion::MoveRegion(Document *document, int from, int to, QUndoCommand *parent)
     : QUndoCommand(to > from ? QCoreApplication::translate("Commands", "Move region down") : QCoreApplication::translate("Commands", "Move region up"), parent)
     , m_document(document)
@@ -72,6 +123,19 @@ void MoveRegion::redo()
 void MoveRegion::undo()
 {
     m_document->moveRegion(m_to, m_from);
+}
+
+QUndoCommand *MoveRegion::cloneEntry(QUndoCommand *parent) const
+{
+    auto *c = new MoveRegion(m_document, m_from, m_to, parent);
+    c->setText(text());
+    c->setObsolete(false);
+    return c;
+}
+
+void MoveRegion::addCost(HistoryCost &cost) const
+{
+    cost.add(sizeof(*this));
 }
 
 RegionParts textureParts(const std::optional<TextureBinding> &from, const std::optional<TextureBinding> &to)
