@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <optional>
 
 namespace ts {
@@ -93,6 +94,10 @@ struct RegionPipeline::Impl {
     std::shared_ptr<const SurfaceCoords> coords;
     std::shared_ptr<const DistortionMap> distortion;
     std::shared_ptr<RegionUvMap> uv;
+    /// uv through layer.transform, made on the first uvMap() after the uv or
+    /// the transform changed; reset by those stages.
+    mutable std::mutex textureUvMutex;
+    mutable std::shared_ptr<const RegionUvMap> textureUv;
     SharedMipTexture texture;
     RegionLayer layer;
     PipelineStats stats;
@@ -263,6 +268,10 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
     if (d->valid <= PipelineStage::UvTransform) {
         if (region.texture)
             d->layer.transform = affineOf(*region.texture);
+        {
+            const std::lock_guard lock(d->textureUvMutex);
+            d->textureUv.reset();
+        }
         ++d->stats.transforms;
         d->valid = PipelineStage::Composite;
     }
@@ -301,6 +310,9 @@ std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
 {
     if (!d->uv || !d->region || !d->region->texture)
         return d->uv;
+    const std::lock_guard lock(d->textureUvMutex);
+    if (d->textureUv)
+        return d->textureUv;
     // Texture points: the affine applied, as the renderer will see them.
     auto out = std::make_shared<RegionUvMap>(*d->uv);
     const UvAffine &a = d->layer.transform;
@@ -309,7 +321,8 @@ std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
         out->st[k] = static_cast<float>(a.a * s + a.b * t + a.e);
         out->st[k + 1] = static_cast<float>(a.c * s + a.d * t + a.f);
     }
-    return out;
+    d->textureUv = std::move(out);
+    return d->textureUv;
 }
 
 const RegionLayer &RegionPipeline::layer() const { return d->layer; }

@@ -93,6 +93,9 @@ public:
     std::shared_ptr<const DistortionMap> distortion() const;
     /// The uv map (texture points before wrap) over the grid: surface
     /// coordinates through the texture transform. Null without a texture.
+    /// Made once per uv solve or texture transform, on the first call, and
+    /// cached like the other stages: every call until the next update()
+    /// returns the same map.
     std::shared_ptr<const RegionUvMap> uvMap() const;
     /// The region as the compositor sees it; valid until the next update().
     const RegionLayer &layer() const;

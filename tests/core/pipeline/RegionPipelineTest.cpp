@@ -243,12 +243,29 @@ TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
     EXPECT_LT(dist.summary.meanScaleError, 0.15);
     EXPECT_FALSE(pipeline.bounds().isEmpty());
 
+    // The map is the pipeline's cached stage, not a copy per call: the
+    // reference above stays valid until the next update().
+    const auto held = pipeline.uvMap();
+    EXPECT_EQ(held.get(), &uv);
+    EXPECT_EQ(pipeline.uvMap(), held);
+    const size_t uvValues = uv.st.size();
+
     // Rotating the texture reruns no propagation and keeps the distortion.
     const auto distortion = pipeline.distortion();
     region.texture->rotation = 45;
     ASSERT_TRUE(pipeline.update(region, inputs));
     EXPECT_EQ(pipeline.stats().uvSolves, 1);
     EXPECT_EQ(pipeline.distortion(), distortion);
+    // The new transform shows in the map: [s, t] = Rot(45) [1, 0] one pixel
+    // right of the pin (uv/TextureTransform.h), the pin still at (0, 0).
+    const RegionUvMap &turned = *pipeline.uvMap();
+    ASSERT_EQ(turned.st.size(), uvValues);
+    EXPECT_NEAR(turned.st[2 * pin], 0.0, 1e-5);
+    EXPECT_NEAR(turned.st[2 * pin + 1], 0.0, 1e-5);
+    EXPECT_NEAR(turned.st[2 * (pin + 1)], std::sqrt(0.5), 0.1);
+    EXPECT_NEAR(turned.st[2 * (pin + 1) + 1], std::sqrt(0.5), 0.1);
+    EXPECT_NE(pipeline.uvMap(), held);
+    EXPECT_EQ(pipeline.uvMap().get(), &turned);
     // Moving the pin propagates again.
     region.texture->pinImage = {55, 62};
     ASSERT_TRUE(pipeline.update(region, inputs));
