@@ -1,0 +1,31 @@
+#pragma once
+
+// The two entry points the fuzzers drive, shared with the replay test so a
+// file that once crashed a fuzzer is replayed through exactly the same code
+// by the normal suite (docs/testing.md).
+//   - loadProjectBytes: the bytes as a .tsk file through Document::load, the
+//     loader the editor and the command line use (ZIP, JSON, every image).
+//   - decodeImageBytes: the bytes as an image through decodeImage, the reader
+//     every image in a project and every imported image goes through.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace ts::fuzz {
+
+struct Outcome {
+    bool loaded = false;   ///< accepted and fully read
+    std::string error;     ///< the user's message when refused (never empty then)
+};
+
+Outcome loadProjectBytes(std::span<const std::uint8_t> bytes);
+
+/// The format is told by the leading bytes as a file name hint would be
+/// (png, jpg, tif, exr, bmp, gif, ...; anything else is offered as png).
+Outcome decodeImageBytes(std::span<const std::uint8_t> bytes);
+/// The file name hint decodeImageBytes uses for `bytes`.
+std::string imageNameHint(std::span<const std::uint8_t> bytes);
+
+} // namespace ts::fuzz
