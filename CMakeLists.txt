@@ -22,8 +22,36 @@ if(TEXSKETCH_CCACHE)
     set(CMAKE_CXX_COMPILER_LAUNCHER "${TEXSKETCH_CCACHE}")
 endif()
 
+# Sanitizer builds (docs/testing.md). The flags go to every target, so the
+# libraries a test links are instrumented with it; Qt and the other system
+# libraries are not.
+set(TEXSKETCH_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, as for -fsanitize=: address,undefined or thread (empty: none)")
+if(TEXSKETCH_SANITIZE)
+    add_compile_options(-fsanitize=${TEXSKETCH_SANITIZE} -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=${TEXSKETCH_SANITIZE})
+    if(TEXSKETCH_SANITIZE MATCHES "undefined")
+        add_compile_options(-fno-sanitize-recover=undefined) # a finding fails the test
+    endif()
+endif()
+# The libFuzzer targets (tests/fuzz) need clang; the code they reach gets
+# libFuzzer's coverage instrumentation.
+option(TEXSKETCH_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+if(TEXSKETCH_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "TEXSKETCH_BUILD_FUZZERS needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-16)")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 option(TEXSKETCH_BUILD_TESTS "Build the test suite" ON)
-option(TEXSKETCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Benchmarks measure nothing useful under a sanitizer: off there by default.
+if(TEXSKETCH_SANITIZE OR TEXSKETCH_BUILD_FUZZERS)
+    set(texsketch_benchmarks_default OFF)
+else()
+    set(texsketch_benchmarks_default ON)
+endif()
+option(TEXSKETCH_BUILD_BENCHMARKS "Build the benchmarks" ${texsketch_benchmarks_default})
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent LinguistTools)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
