@@ -15,12 +15,21 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc)}
 
+# What a clean Debian 12 needs, each for a reason (docs/testing.md):
 packages=(
+    # the build: compiler, generator, the cache that keeps rebuilds quick;
+    # pkg-config finds libzip (its CMake files want the zip tool packages)
     cmake ninja-build g++ ccache pkg-config
-    qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
-    libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libzip-dev
+    # Qt 6: moc/uic/rcc, LinguistTools (lrelease) for the translations, GL headers for Qt6::Gui
+    qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-l10n-tools libgl-dev
+    # the engine and the file formats
+    libopencv-dev libeigen3-dev libopenimageio-dev libzip-dev
+    # tests and benchmarks
     libgtest-dev libbenchmark-dev
-    xvfb xauth imagemagick
+    # .ci/run's fuzz stage: clang 16 (clang 14 cannot capture structured bindings) and libFuzzer
+    clang-16 libclang-rt-16-dev
+    # the editor on a virtual display: xvfb-run packaging/dev.sh demo
+    xvfb xauth
 )
 
 install_deps() {

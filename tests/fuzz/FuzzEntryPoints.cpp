@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "image/ImageIO.h"
+#include "io/TskFile.h"
 #include "io/TskJson.h"
 
 #include <QCoreApplication>
@@ -23,6 +24,26 @@ QString scratchPath()
     return path;
 }
 
+TskLimits fuzzTskLimits()
+{
+    TskLimits l;
+    l.maxEntryBytes = 64LL << 20;
+    l.maxTotalBytes = 128LL << 20;
+    l.maxProjectJsonBytes = 8LL << 20;
+    l.maxImageSide = 8192;
+    l.maxImagePixels = 16LL * 1000 * 1000;
+    l.maxTotalPixels = 32LL * 1000 * 1000;
+    return l;
+}
+
+ImageLimits fuzzImageLimits()
+{
+    ImageLimits l;
+    l.maxSide = 8192;
+    l.maxPixels = 16LL * 1000 * 1000;
+    return l;
+}
+
 bool startsWith(std::span<const std::uint8_t> bytes, const char *magic, size_t n)
 {
     return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
@@ -39,11 +60,14 @@ Outcome loadProjectBytes(std::span<const std::uint8_t> bytes)
             return {false, "cannot write the scratch file " + path.toStdString()};
         f.write(reinterpret_cast<const char *>(bytes.data()), static_cast<qint64>(bytes.size()));
     }
-    QString error;
-    std::unique_ptr<Document> doc = Document::load(path, &error);
+    // Document::load's own steps, with limits small enough that an accepted
+    // input never needs more memory than the fuzzer allows; the checks are
+    // the same code at any limit.
+    TskReadResult read = readTsk(path, fuzzTskLimits());
     QFile::remove(path);
-    if (!doc)
-        return {false, error.isEmpty() ? std::string("refused without a message") : error.toStdString()};
+    if (!read)
+        return {false, read.error.isEmpty() ? std::string("refused without a message") : read.error.toStdString()};
+    std::unique_ptr<Document> doc = Document::fromProjectFile(std::move(*read.file), path);
     // What was read is what a save writes back: the serialiser must take it.
     const QByteArray json = projectToJson(doc->project());
     if (json.isEmpty())
@@ -72,7 +96,7 @@ std::string imageNameHint(std::span<const std::uint8_t> bytes)
 
 Outcome decodeImageBytes(std::span<const std::uint8_t> bytes)
 {
-    ImageResult r = decodeImage(bytes, imageNameHint(bytes));
+    ImageResult r = decodeImage(bytes, imageNameHint(bytes), fuzzImageLimits());
     if (!r)
         return {false, r.error.empty() ? std::string("refused without a message") : r.error};
     const ImageBuffer &img = *r.image;
