@@ -22,8 +22,9 @@ packages=(
     cmake ninja-build g++ ccache pkg-config
     # Qt 6: moc/uic/rcc, LinguistTools (lrelease) for the translations, GL headers for Qt6::Gui
     qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-l10n-tools libgl-dev
-    # the engine and the file formats
-    libopencv-dev libeigen3-dev libopenimageio-dev libzip-dev
+    # the engine and the file formats; OpenImageIO's CMake package declares
+    # targets for its programs (iconvert, oiiotool, ...) and fails without them
+    libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libzip-dev
     # tests and benchmarks
     libgtest-dev libbenchmark-dev
     # .ci/run's fuzz stage: clang 16 (clang 14 cannot capture structured bindings) and libFuzzer
