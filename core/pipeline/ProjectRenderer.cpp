@@ -1,5 +1,7 @@
 #include "pipeline/ProjectRenderer.h"
 
+#include "render/detail/ParallelFor.h"
+
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -153,7 +155,7 @@ bool ProjectRenderer::compositeBands(const Project &project, const PixelRect &re
     constexpr int kBand = 64;
     const int bands = (rect.height + kBand - 1) / kBand;
     std::atomic<bool> stopped{false};
-    cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range &range) {
+    ts::detail::parallelFor(cv::Range(0, bands), [&](const cv::Range &range) {
         for (int b = range.start; b < range.end; ++b) {
             if (cancel && cancel->load(std::memory_order_relaxed)) {
                 stopped = true;

@@ -2,6 +2,7 @@
 
 #include "render/ColorSpace.h"
 #include "render/detail/CompositeKernelImpl.h"
+#include "render/detail/ParallelFor.h"
 
 #include <opencv2/core.hpp>
 
@@ -248,7 +249,7 @@ ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer>
     ImageBuffer out = base;   // one copy; the tiles then write only the pixels layers touch
     constexpr int tile = 256;
     const int tx = (base.width() + tile - 1) / tile, ty = (base.height() + tile - 1) / tile;
-    cv::parallel_for_(cv::Range(0, tx * ty), [&](const cv::Range &range) {
+    ts::detail::parallelFor(cv::Range(0, tx * ty), [&](const cv::Range &range) {
         for (int k = range.start; k < range.end; ++k) {
             const PixelRect r{(k % tx) * tile, (k / tx) * tile, tile, tile};
             compositeRectInto(base, layers, r, out, options, true);

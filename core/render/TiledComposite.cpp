@@ -1,5 +1,7 @@
 #include "render/TiledComposite.h"
 
+#include "render/detail/ParallelFor.h"
+
 #include <opencv2/core.hpp>
 
 #include <algorithm>
@@ -55,7 +57,7 @@ std::vector<int> TiledComposite::update(std::span<const RegionLayer> layers, std
             done.push_back(k);
     std::sort(done.begin(), done.end());
     done.erase(std::unique(done.begin(), done.end()), done.end());
-    cv::parallel_for_(cv::Range(0, static_cast<int>(done.size())), [&](const cv::Range &range) {
+    ts::detail::parallelFor(cv::Range(0, static_cast<int>(done.size())), [&](const cv::Range &range) {
         for (int n = range.start; n < range.end; ++n)
             compositeRect(*m_base, layers, tileRect(done[static_cast<std::size_t>(n)]), m_image, options);
     });
