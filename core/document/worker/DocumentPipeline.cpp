@@ -49,12 +49,20 @@ public:
         {
             std::lock_guard lock(m_mutex);
             m_pending = std::move(job);
+            m_cancelPending = false;
             m_cancel = true; // the running job is stale now
         }
         m_wake.notify_one();
     }
 
-    void cancel() { m_cancel = true; }
+    /// Stops the running job, and the waiting one when the thread has not
+    /// taken it yet (it then ends at once, as cancelled).
+    void cancel()
+    {
+        std::lock_guard lock(m_mutex);
+        m_cancelPending = m_pending.has_value();
+        m_cancel = true;
+    }
 
 private:
     void run()
@@ -68,7 +76,8 @@ private:
                     return;
                 next = std::move(*m_pending);
                 m_pending.reset();
-                m_cancel = false;
+                m_cancel = m_cancelPending;
+                m_cancelPending = false;
             }
             m_generation = next.generation;
             const bool finished = runJob(next.snapshot);
@@ -156,6 +165,7 @@ private:
     std::optional<Job> m_pending;
     quint64 m_generation = 0;                       // worker thread only
     std::atomic<bool> m_cancel{false};
+    bool m_cancelPending = false;                   // guarded by m_mutex
     bool m_quit = false;
     struct Delivered {
         std::shared_ptr<const RegionGrid> grid;
