@@ -49,10 +49,10 @@ install_deps() {
     "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-build() {
+build() { # [targets...]: all of them when none is named
     install_deps
     cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}"
-    cmake --build "$build_dir" -j "$jobs"
+    cmake --build "$build_dir" -j "$jobs" ${1:+--target "$@"}
 }
 
 run_tests() {
@@ -64,7 +64,8 @@ run_tests() {
 }
 
 demo() {
-    build
+    # Only the two programs: a first start need not wait for the test suite.
+    build texsketch texsketch-cli
     local project="$here/resources/demo/demo.tsk"
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
         exec "$build_dir/app/texsketch" "$project"
