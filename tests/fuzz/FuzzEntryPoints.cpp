@@ -39,8 +39,8 @@ TskLimits fuzzTskLimits()
 ImageLimits fuzzImageLimits()
 {
     ImageLimits l;
-    l.maxSide = 8192;
-    l.maxPixels = 16LL * 1000 * 1000;
+    l.maxImageSide = 8192;
+    l.maxImagePixels = 16LL * 1000 * 1000;
     return l;
 }
 
