@@ -268,14 +268,22 @@ TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
     ASSERT_TRUE(pipeline.update(region, inputs));
     EXPECT_EQ(pipeline.stats().uvSolves, 1);
     EXPECT_EQ(pipeline.distortion(), distortion);
-    // The new transform shows in the map: [s, t] = Rot(45) [1, 0] one pixel
-    // right of the pin (uv/TextureTransform.h), the pin still at (0, 0).
+    // The new transform shows in the map: [s, t] = Rot(45) [a, b] about the
+    // pin point (uv/TextureTransform.h). `held` keeps the unrotated map: the
+    // pin pixel's (0.5, 0.5) turns to (0, sqrt(1/2)), and the pixel right of
+    // it, about (1.5, 0.5), to about (sqrt(1/2), sqrt(2)).
     const RegionUvMap &turned = *pipeline.uvMap();
     ASSERT_EQ(turned.st.size(), uvValues);
-    EXPECT_NEAR(turned.st[2 * pin], 0.0, 1e-5);
-    EXPECT_NEAR(turned.st[2 * pin + 1], 0.0, 1e-5);
-    EXPECT_NEAR(turned.st[2 * (pin + 1)], std::sqrt(0.5), 0.1);
-    EXPECT_NEAR(turned.st[2 * (pin + 1) + 1], std::sqrt(0.5), 0.1);
+    const double c45 = std::sqrt(0.5);
+    for (size_t k : {pin, pin + 1, pin + W, pin - W - 1}) {
+        const double a = uv.st[2 * k], b = uv.st[2 * k + 1];
+        EXPECT_NEAR(turned.st[2 * k], c45 * (a - b), 1e-4);
+        EXPECT_NEAR(turned.st[2 * k + 1], c45 * (a + b), 1e-4);
+    }
+    EXPECT_NEAR(turned.st[2 * pin], 0.0, 0.03);
+    EXPECT_NEAR(turned.st[2 * pin + 1], c45, 0.03);
+    EXPECT_NEAR(turned.st[2 * (pin + 1)], c45, 0.1);
+    EXPECT_NEAR(turned.st[2 * (pin + 1) + 1], std::sqrt(2.0), 0.1);
     EXPECT_NE(pipeline.uvMap(), held);
     EXPECT_EQ(pipeline.uvMap().get(), &turned);
     // Moving the pin propagates again.

@@ -10,9 +10,11 @@
 #include "io/TskFile.h"
 
 #include <QCryptographicHash>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QThread>
 
+#include <algorithm>
 #include <functional>
 #include <random>
 
@@ -36,6 +38,13 @@ ProjectFile projectAround(const Bytes &png)
     image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
     file.images.emplace("image.png", std::move(image));
     return file;
+}
+
+/// The kill delays span about four saves, however fast this machine saves:
+/// `oneSaveMs` is one save timed here, and at least `floorMs`.
+int delaySpan(qint64 oneSaveMs, int floorMs)
+{
+    return static_cast<int>(std::max<qint64>(floorMs, 4 * oneSaveMs));
 }
 
 struct KillCounts {
@@ -97,8 +106,12 @@ TEST(SaveKill, AKilledProjectSaveLeavesTheOldFileOrTheNewOne)
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("target")));
     const QString target = dir.filePath(QStringLiteral("target/project-a-b.tsk"));
     ASSERT_TRUE(QFile::copy(a, target));
+    QElapsedTimer timer;
+    timer.start();
+    ASSERT_EQ(writeTsk(dir.filePath(QStringLiteral("timed.tsk")), projectAround(noisePng(900, 700))), QString());
+    const int span = delaySpan(timer.elapsed(), 250);
 
-    const KillCounts counts = killRepeatedly(QStringLiteral("tsk"), a, b, target, 60, 250, [](const QString &t) {
+    const KillCounts counts = killRepeatedly(QStringLiteral("tsk"), a, b, target, 60, span, [](const QString &t) {
         const TskReadResult r = readTsk(t);
         EXPECT_TRUE(r) << r.error.toStdString();
     });
@@ -119,16 +132,19 @@ TEST(SaveKill, AKilledImageExportLeavesTheOldFileOrTheNewOne)
     writeAll(b, noisePng(700, 501));
     // The loop writes what exportFlattened encodes; the reference files are
     // made the same way, so that the bytes can be compared.
+    QElapsedTimer timer;
+    timer.start();
     for (const QString &p : {a, b}) {
         ImageResult img = readImageFile(p.toStdString());
         ASSERT_TRUE(img) << img.error;
         ASSERT_TRUE(exportFlattened(p, *img.image));
     }
+    const int span = delaySpan(timer.elapsed() / 2, 250);
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("target")));
     const QString target = dir.filePath(QStringLiteral("target/render.png"));
     ASSERT_TRUE(QFile::copy(a, target));
 
-    const KillCounts counts = killRepeatedly(QStringLiteral("png"), a, b, target, 50, 250, [](const QString &t) {
+    const KillCounts counts = killRepeatedly(QStringLiteral("png"), a, b, target, 50, span, [](const QString &t) {
         const ImageResult r = readImageFile(t.toStdString());
         EXPECT_TRUE(r) << r.error;
     });
