@@ -74,37 +74,26 @@ void propagateFrom(const UvLinks &L, size_t seed, SurfaceCoords &out, std::vecto
 SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    SurfaceCoords out;
-    out.x0 = L.x0;
-    out.y0 = L.y0;
-    out.width = L.width;
-    out.height = L.height;
-    out.mode = UvMode::Propagate;
-    const size_t n = L.pixels();
-    out.coords.assign(2 * n, 0.0f);
-    out.valid.assign(n, 0);
-    const PinPlacement pin = detail::placePin(L, pinImage);
-    out.pinIndex = pin.index;
-    out.pinPoint = pin.point;
-    out.pinMoved = pin.moved;
+    SurfaceCoords out = detail::startSurfaceCoords(L, UvMode::Propagate, pinImage);
     if (out.pinIndex < 0)
         return out;
+    const size_t n = L.pixels();
 
     std::vector<std::uint8_t> queued(n, 0);
-    propagateFrom(L, static_cast<size_t>(pin.index), out, queued);
+    propagateFrom(L, static_cast<size_t>(out.pinIndex), out, queued);
     long long insideCount = 0;
     for (std::uint8_t v : L.inside)
         insideCount += v ? 1 : 0;
     if (out.pixelsReached < insideCount) {
         int count = 0;
         const std::vector<int> component = detail::linkComponents(L, count);
-        for (const detail::IslandSeed &s : detail::islandSeeds(L, component, pin.index)) {
+        for (const detail::IslandSeed &s : detail::islandSeeds(L, component, out.pinIndex)) {
             detail::continueAcross(L, out.coords.data() + 2 * static_cast<size_t>(s.from), s.from, s.to, out.coords.data() + 2 * static_cast<size_t>(s.to));
             propagateFrom(L, static_cast<size_t>(s.to), out, queued);
             ++out.islandsContinued;
         }
     }
-    detail::shiftToPinPoint(L, out, pin.point);
+    detail::shiftToPinPoint(L, out, out.pinPoint);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }

@@ -11,20 +11,9 @@ namespace ts {
 SurfaceCoords solveUvGlobal(const UvLinks &L, Vec2 pinImage, const UvGlobalOptions &options)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    SurfaceCoords out;
-    out.x0 = L.x0;
-    out.y0 = L.y0;
-    out.width = L.width;
-    out.height = L.height;
-    out.mode = UvMode::Global;
+    SurfaceCoords out = detail::startSurfaceCoords(L, UvMode::Global, pinImage);
     const int w = L.width, h = L.height;
     const size_t n = L.pixels();
-    out.coords.assign(2 * n, 0.0f);
-    out.valid.assign(n, 0);
-    const PinPlacement placed = detail::placePin(L, pinImage);
-    out.pinIndex = placed.index;
-    out.pinPoint = placed.point;
-    out.pinMoved = placed.moved;
     if (out.pinIndex < 0)
         return out;
     const size_t pin = static_cast<size_t>(out.pinIndex);
@@ -100,7 +89,7 @@ SurfaceCoords solveUvGlobal(const UvLinks &L, Vec2 pinImage, const UvGlobalOptio
         if (out.valid[k])
             for (int c = 0; c < 2; ++c)
                 out.coords[2 * k + c] = static_cast<float>(xs[c][k] + shift[c][static_cast<size_t>(component[k])]);
-    detail::shiftToPinPoint(L, out, placed.point);
+    detail::shiftToPinPoint(L, out, out.pinPoint);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }

@@ -17,6 +17,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include "support/FileSizeLimit.h"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -26,6 +28,7 @@
 #include <unistd.h>
 
 using namespace ts;
+using ts::test::FileSizeLimit;
 
 namespace {
 
@@ -36,27 +39,6 @@ QByteArray sha(const QString &path)
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256) : QByteArray();
 }
-
-/// While it lives, writes past `bytes` fail with EFBIG ("File too large"),
-/// as a full disk's fail with ENOSPC. SIGXFSZ is ignored, else the kernel
-/// would end the test.
-struct FileSizeLimit {
-    rlimit saved{};
-    void (*savedHandler)(int) = nullptr;
-    explicit FileSizeLimit(rlim_t bytes)
-    {
-        savedHandler = std::signal(SIGXFSZ, SIG_IGN);
-        ::getrlimit(RLIMIT_FSIZE, &saved);
-        rlimit rl = saved;
-        rl.rlim_cur = bytes;
-        EXPECT_EQ(::setrlimit(RLIMIT_FSIZE, &rl), 0);
-    }
-    ~FileSizeLimit()
-    {
-        ::setrlimit(RLIMIT_FSIZE, &saved);
-        std::signal(SIGXFSZ, savedHandler);
-    }
-};
 
 /// While it lives, permission bits apply: root (which they do not stop)
 /// acts as nobody (65534). Other users are left as they are.

@@ -22,6 +22,24 @@ ts::PinPlacement placePin(const UvLinks &L, Vec2 pinImage)
     return ts::placePin(L.x0, L.y0, L.width, L.height, L.inside, pinImage);
 }
 
+SurfaceCoords startSurfaceCoords(const UvLinks &L, UvMode mode, Vec2 pinImage)
+{
+    SurfaceCoords out;
+    out.x0 = L.x0;
+    out.y0 = L.y0;
+    out.width = L.width;
+    out.height = L.height;
+    out.mode = mode;
+    const size_t n = L.pixels();
+    out.coords.assign(2 * n, 0.0f);
+    out.valid.assign(n, 0);
+    const PinPlacement pin = placePin(L, pinImage);
+    out.pinIndex = pin.index;
+    out.pinPoint = pin.point;
+    out.pinMoved = pin.moved;
+    return out;
+}
+
 std::vector<int> linkComponents(const UvLinks &L, int &count)
 {
     const int w = L.width, h = L.height;

@@ -15,6 +15,10 @@ namespace ts::detail {
 
 ts::PinPlacement placePin(const UvLinks &links, Vec2 pinImage);
 
+/// Empty coordinates over the links' grid, in `mode`, with the pin placed
+/// (placePin): pinIndex < 0 when the region has no inside pixel.
+ts::SurfaceCoords startSurfaceCoords(const UvLinks &links, UvMode mode, Vec2 pinImage);
+
 /// Connected components over usable links (any kind): label per grid pixel,
 /// -1 outside the region.
 std::vector<int> linkComponents(const UvLinks &links, int &count);

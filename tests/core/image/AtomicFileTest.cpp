@@ -4,6 +4,8 @@
 #include "image/AtomicFile.h"
 #include "image/ImageIO.h"
 
+#include "support/FileSizeLimit.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <sys/stat.h>
 
 using namespace ts;
+using ts::test::FileSizeLimit;
 namespace fs = std::filesystem;
 
 namespace {
@@ -55,27 +58,6 @@ void put(const std::string &path, const std::string &bytes)
 {
     std::ofstream(path, std::ios::binary) << bytes;
 }
-
-/// Writes past `bytes` fail with EFBIG while it lives (a full disk fails
-/// the same way with ENOSPC). SIGXFSZ is ignored, else the kernel would
-/// kill the test.
-struct FileSizeLimit {
-    rlimit saved{};
-    void (*savedHandler)(int) = nullptr;
-    explicit FileSizeLimit(rlim_t bytes)
-    {
-        savedHandler = std::signal(SIGXFSZ, SIG_IGN);
-        ::getrlimit(RLIMIT_FSIZE, &saved);
-        rlimit rl = saved;
-        rl.rlim_cur = bytes;
-        EXPECT_EQ(::setrlimit(RLIMIT_FSIZE, &rl), 0);
-    }
-    ~FileSizeLimit()
-    {
-        ::setrlimit(RLIMIT_FSIZE, &saved);
-        std::signal(SIGXFSZ, savedHandler);
-    }
-};
 
 ImageBuffer noise(int w, int h)
 {
