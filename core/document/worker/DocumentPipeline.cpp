@@ -1,6 +1,7 @@
 #include "worker/DocumentPipeline.h"
 
 #include "QImageConversion.h"
+#include "detail/TsanSync.h"
 #include "pipeline/ProjectRenderer.h"
 
 #include <QCoreApplication>
@@ -15,6 +16,36 @@
 #include <thread>
 
 namespace ts {
+
+namespace {
+
+/// A call queued to the GUI thread, with the hand-off visible to
+/// ThreadSanitizer: Qt's event queue (not instrumented) orders the worker's
+/// construction of the call before the GUI thread runs it. The call's final
+/// copy, the one Qt stores and posts, releases its own sync point when it is
+/// made; running it acquires that point before reading what it carries.
+template <class F>
+struct QueuedCall {
+    F call;
+    char sync = 0;
+    explicit QueuedCall(F f) : call(std::move(f)) { detail::tsanRelease(&sync); }
+    QueuedCall(QueuedCall &&o) : call(std::move(o.call)) { detail::tsanRelease(&sync); }
+    QueuedCall(const QueuedCall &o) : call(o.call) { detail::tsanRelease(&sync); }
+    QueuedCall &operator=(const QueuedCall &) = delete;
+    void operator()()
+    {
+        detail::tsanAcquire(&sync);
+        call();
+    }
+};
+
+template <class F>
+void postToGui(QObject *context, F f)
+{
+    QMetaObject::invokeMethod(context, QueuedCall<F>(std::move(f)), Qt::QueuedConnection);
+}
+
+} // namespace
 
 // The worker thread, after Qt's Mandelbrot example: it copies its input,
 // restarts on a new request, aborts on a flag and reports by queued signal.
@@ -90,9 +121,9 @@ private:
             m_revision = next.snapshot.revision;
             const bool finished = runJob(next.snapshot);
             m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
-            QMetaObject::invokeMethod(m_owner, [owner = m_owner, serial = next.serial, finished] {
+            postToGui(m_owner, [owner = m_owner, serial = next.serial, finished] {
                 owner->onJobDone(serial, !finished);
-            }, Qt::QueuedConnection);
+            });
         }
     }
 
@@ -146,15 +177,14 @@ private:
     {
         const QRect rect(dirty.x, dirty.y, dirty.width, dirty.height);
         QImage patch = toQImage(m_renderer->composite(), rect);
-        QMetaObject::invokeMethod(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation,
-                                             r = m_revision] { owner->acceptPatch(g, r, patch, at); },
-                                  Qt::QueuedConnection);
+        postToGui(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation, r = m_revision] {
+            owner->acceptPatch(g, r, patch, at);
+        });
     }
 
     void deliver(const RegionResult &result)
     {
-        QMetaObject::invokeMethod(m_owner, [owner = m_owner, result, g = m_generation] { owner->accept(g, result); },
-                                  Qt::QueuedConnection);
+        postToGui(m_owner, [owner = m_owner, result, g = m_generation] { owner->accept(g, result); });
     }
 
     void emitProgress(double fraction, const QString &regionId)
@@ -163,9 +193,9 @@ private:
         if (m_progressTimer.isValid() && m_progressTimer.elapsed() < 33)
             return;
         m_progressTimer.start();
-        QMetaObject::invokeMethod(m_owner, [owner = m_owner, fraction, regionId] {
+        postToGui(m_owner, [owner = m_owner, fraction, regionId] {
             emit owner->progress(fraction, QCoreApplication::translate("DocumentPipeline", "Computing %1…").arg(regionId));
-        }, Qt::QueuedConnection);
+        });
     }
 
     DocumentPipeline *m_owner;

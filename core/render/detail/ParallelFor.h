@@ -13,16 +13,7 @@
 
 #include <opencv2/core/utility.hpp>
 
-#if defined(__SANITIZE_THREAD__)
-#define TEXSKETCH_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define TEXSKETCH_TSAN 1
-#endif
-#endif
-#ifdef TEXSKETCH_TSAN
-#include <sanitizer/tsan_interface.h>
-#endif
+#include "detail/TsanSync.h"
 
 namespace ts::detail {
 
@@ -37,22 +28,14 @@ void parallelFor(const cv::Range &range, const Body &body)
         explicit Loop(const Body &b) : body(b) {}
         void operator()(const cv::Range &r) const override
         {
-#ifdef TEXSKETCH_TSAN
-            __tsan_acquire(&start);
+            tsanAcquire(&start);
             body(r);
-            __tsan_release(&end);
-#else
-            body(r);
-#endif
+            tsanRelease(&end);
         }
     } loop(body);
-#ifdef TEXSKETCH_TSAN
-    __tsan_release(&loop.start);
-#endif
+    tsanRelease(&loop.start);
     cv::parallel_for_(range, loop);
-#ifdef TEXSKETCH_TSAN
-    __tsan_acquire(&loop.end);
-#endif
+    tsanAcquire(&loop.end);
 }
 
 } // namespace ts::detail
