@@ -240,7 +240,9 @@ TEST(WorkerStress, EditsUndosAndTextureDragsWhileSolvesRun)
     ASSERT_TRUE(pipeline.waitUntilIdle(180000));
     EXPECT_EQ(consumer.failures, 0);
     EXPECT_GT(busyEdits, 100); // most edits came while a job was running
-    EXPECT_GT(consumer.results, 10);
+    // Each region's final result at least; how many arrive during the edits
+    // depends on the machine's speed (under ThreadSanitizer, a handful).
+    EXPECT_GE(consumer.results, static_cast<int>(ids.size()));
     EXPECT_GT(consumer.patches, 0); // few: superseded jobs send none
 
     // What is shown at the end is right for the document as it is.
