@@ -2,6 +2,7 @@
 
 #include "normals/NormalSystem.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -257,7 +258,11 @@ void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
 // outline, splits and holes: a thin band) keeps its off-diagonal entries in a
 // small CSR table. The diagonal (with W) is an array.
 
-enum : std::uint8_t { kRight = 1, kLeft = 2, kDown = 4, kUp = 8, kAllLinks = 15, kInterior = 16 };
+enum : std::uint8_t {
+    kRight = 1, kLeft = 2, kDown = 4, kUp = 8, kAllLinks = 15,
+    kInterior = 16,          // the operator's row is the constant stencil
+    kProlongationRow = 32,   // P_0's row is a stored one (ProlongationRows)
+};
 
 struct FineTopology {
     int n = 0;
@@ -463,19 +468,97 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
 // sphere, and the default energy 5 instead of 4.
 constexpr double kOmega = 1.0;
 
+// Makes one row of a prolongation reproduce affine fields exactly: the
+// weights w_J of the coarse nodes J (positions c_J, the centroids of their
+// aggregates, in fine pixels) must satisfy sum w_J = 1 and
+// sum w_J c_J = x (the fine node's position). The smoothed aggregation meets
+// this wherever the node and its neighbours' aggregates are whole 2 x 2
+// blocks; along outlines, splits and holes it does not, and the thin plate
+// (whose near-null space is the affine fields) then converged more slowly
+// the larger the region: a two-bump field took 17, 26, 41 and 63 iterations
+// at 100, 200, 400 and 800 px across, and 8, 9, 11 and 12 with these rows.
+// The row is moved the least (in the weighted norm sum (w_J - w0_J)^2 /
+// rho_J) that meets the three conditions, with the aggregates within two
+// links of the node as candidates (rho = 1 for the row's own entries, 1/2 for
+// the added ones; links never cross a split, so neither does the row). A
+// condition the candidates cannot meet (all of them on a line: a strip one
+// node wide) is met in the least-squares sense. Returns false when the row
+// already meets them; `addCandidates(ent)` appends (J, 0) for the candidates
+// not in the row.
+template <class Centre, class AddCandidates>
+bool makeRowAffine(std::vector<std::pair<int, double>> &ent, double x, double y, double spacing, Centre &&centre,
+                   AddCandidates &&addCandidates)
+{
+    auto basis = [&](int J) {
+        double cx = 0.0, cy = 0.0;
+        centre(J, cx, cy);
+        return Eigen::Vector3d(1.0, (cx - x) / spacing, (cy - y) / spacing);
+    };
+    Eigen::Vector3d r(1.0, 0.0, 0.0);
+    for (const auto &[J, w] : ent)
+        r -= w * basis(J);
+    if (r.lpNorm<1>() <= 1e-6)
+        return false;
+    const size_t own = ent.size();
+    addCandidates(ent);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (size_t k = 0; k < ent.size(); ++k) {
+        const Eigen::Vector3d b = basis(ent[k].first);
+        M += (k < own ? 1.0 : 0.5) * b * b.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(M);
+    const Eigen::Vector3d ev = eig.eigenvalues();
+    Eigen::Vector3d lambda = eig.eigenvectors().transpose() * r;
+    for (int k = 0; k < 3; ++k)
+        lambda[k] = ev[k] > 1e-9 * ev.maxCoeff() ? lambda[k] / ev[k] : 0.0;
+    lambda = eig.eigenvectors() * lambda;
+    for (size_t k = 0; k < ent.size(); ++k) {
+        double &w = ent[k].second;
+        w += (k < own ? 1.0 : 0.5) * basis(ent[k].first).dot(lambda);
+        if (std::abs(w) < 1e-7)
+            w = 0.0;
+    }
+    std::erase_if(ent, [](const auto &e) { return e.second == 0.0; });
+    return true;
+}
+
 // The fine prolongation P_0 without storage: row a of the smoothed
 // aggregation (I - omega D^-1 L) P0 of buildTopology, from a's links and the
 // aggregates: 1 - omega in a's own aggregate (1 without links) and
 // omega / degree in each linked neighbour's, merged; at most 5 entries.
+//
+// The rows along outlines, splits and holes that makeRowAffine changed
+// are stored (ProlongationRows, flagged kProlongationRow); a row has at most
+// kMaxProlongationRow entries (the aggregates within two links).
+constexpr int kMaxProlongationRow = 16;
+
+struct ProlongationRows {
+    std::vector<int> node;       // sorted
+    std::vector<int> ptr{0}, col;
+    std::vector<float> val;
+    std::size_t bytes() const
+    {
+        return (node.capacity() + ptr.capacity() + col.capacity()) * sizeof(int) + val.capacity() * sizeof(float);
+    }
+};
+
 struct FineProlongation {
     const FineTopology &T;
     const int *agg;
+    const ProlongationRows *stored = nullptr;
     int rows() const { return T.n; }
     template <class F>
     TS_NORMALS_INLINE void forEach(int a, F &&f) const
     {
         const auto q = static_cast<size_t>(a);
         const std::uint8_t fl = T.flags[q];
+        if ((fl & kProlongationRow) && stored) {
+            const auto k = static_cast<size_t>(std::lower_bound(stored->node.begin(), stored->node.end(), a) - stored->node.begin());
+            for (int e = stored->ptr[k]; e < stored->ptr[k + 1]; ++e)
+                f(stored->col[static_cast<size_t>(e)], stored->val[static_cast<size_t>(e)]);
+            return;
+        }
         int nb[4], deg = 0;
         if (fl & kUp) nb[deg++] = T.up[q];
         if (fl & kLeft) nb[deg++] = a - 1;
@@ -523,7 +606,7 @@ struct FineProlongation {
         P.ptr.assign(static_cast<size_t>(T.n) + 1, 0);
         P.col.reserve(static_cast<size_t>(T.n) * 4);
         P.val.reserve(static_cast<size_t>(T.n) * 4);
-        std::pair<int, float> row[5];
+        std::pair<int, float> row[kMaxProlongationRow];
         for (int a = 0; a < T.n; ++a) {
             int m = 0;
             forEach(a, [&](int J, float v) { row[m++] = {J, v}; });
@@ -782,6 +865,14 @@ double norm2(const std::vector<double> &v)
 // every product term gets an entry even when the values cancel, so the
 // pattern of R X P for any X with A's pattern is inside C's. Row by row with
 // a dense accumulator, no intermediate A P; straight into C's arrays.
+// It projects the W-free operators only, which annihilate constants (every
+// term of the membrane and the thin plate is a difference) while P's rows
+// sum to 1, so every row of C sums to 0 exactly. Each row's diagonal is set
+// to minus its off-diagonal sum (in double, from the float values kept):
+// without it the float round-off of each level, passed on and multiplied by
+// about 4 per level, while the thin plate's entries shrink by 4 per level,
+// left a spurious mass term of either sign; at 800 px with the region-scale
+// thin plate the coarsest operator had negative pivots and CG diverged.
 // The rows of a CSR matrix as galerkinStructural visits them.
 template <class VA>
 struct CsrRows {
@@ -826,10 +917,19 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
             });
         }
         std::sort(cols.begin(), cols.end());
+        double offDiagonal = 0.0;
+        size_t diagonal = outVal.size();
         for (int J : cols) {
+            const float v = static_cast<float>(acc[static_cast<size_t>(J)]);
+            if (J == I)
+                diagonal = outVal.size();
+            else
+                offDiagonal += static_cast<double>(v);
             outCol.push_back(J);
-            outVal.push_back(static_cast<float>(acc[static_cast<size_t>(J)]));
+            outVal.push_back(v);
         }
+        if (diagonal < outVal.size())   // (always: a row's own aggregate is in its pattern)
+            outVal[diagonal] = static_cast<float>(-offDiagonal);
         outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
     }
 }
@@ -1014,7 +1114,9 @@ struct NormalSolver::Impl {
     std::vector<Level> levels;  // reserved: Level moves are copies of big matrices
     FineTopology fine;          // level 0 without stored matrices
     std::vector<int> fineAgg;   // level-1 aggregate of each fine node (P_0 from it and the links)
-    FineProlongation P0() const { return {fine, fineAgg.data()}; }
+    ProlongationRows fineRows;  // P_0's stored rows (along outlines, splits and holes)
+    FineProlongation P0() const { return {fine, fineAgg.data(), &fineRows}; }
+    void buildFineProlongationRows(const std::vector<int> &pixel);
     // f(P_0): the stored one when there is one (the default mode), else recomputed.
     template <class F>
     void withP0(F &&f) const
@@ -1147,6 +1249,10 @@ void NormalSolver::Impl::buildTopology()
     levels.push_back(std::move(fine));
     }
 
+    // Positions (fine pixels) of the nodes of the level being coarsened:
+    // pixels, then the centroids of the aggregates (makeRowAffine).
+    std::vector<double> posX(levels.back().bx.begin(), levels.back().bx.end());
+    std::vector<double> posY(levels.back().by.begin(), levels.back().by.end());
     // Coarsening: aggregate the linked nodes of each 2 x 2 block.
     const int maxCoarse = std::max(1, options.coarsestSize);
     while (levels.back().n > maxCoarse && levels.size() < 30) {
@@ -1193,6 +1299,20 @@ void NormalSolver::Impl::buildTopology()
             break; // no useful coarsening left (e.g. a thin, split-up region)
         if (levels.size() == 1)
             fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
+        std::vector<double> centreX(static_cast<size_t>(c.n), 0.0), centreY(static_cast<size_t>(c.n), 0.0);
+        {
+            std::vector<int> members(static_cast<size_t>(c.n), 0);
+            for (int a = 0; a < n; ++a) {
+                const auto I = static_cast<size_t>(agg[static_cast<size_t>(a)]);
+                centreX[I] += posX[static_cast<size_t>(a)];
+                centreY[I] += posY[static_cast<size_t>(a)];
+                ++members[I];
+            }
+            for (size_t I = 0; I < centreX.size(); ++I) {
+                centreX[I] /= members[I];
+                centreY[I] /= members[I];
+            }
+        }
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = kOmega
         // (affine fields reproduced on regular parts), P0 the piecewise-constant
         // one (node -> its aggregate), built row by row: row a has
@@ -1201,6 +1321,7 @@ void NormalSolver::Impl::buildTopology()
         // for the fine level: FineProlongation computes its rows when needed.)
         if (levels.size() > 1) {
             const double omega = kOmega;
+            const double spacing = static_cast<double>(1 << std::min<size_t>(levels.size() - 1, 20));
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
             CsrF &P = f.P;
@@ -1242,6 +1363,29 @@ void NormalSolver::Impl::buildTopology()
                     if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
                         add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
                 }
+                makeRowAffine(
+                    ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing,
+                    [&](int J, double &x, double &y) {
+                        x = centreX[static_cast<size_t>(J)];
+                        y = centreY[static_cast<size_t>(J)];
+                    },
+                    [&](std::vector<std::pair<int, double>> &row) {
+                        // The aggregates of the nodes within two links of a.
+                        auto visit = [&](int b) {
+                            const int J = agg[static_cast<size_t>(b)];
+                            if (std::none_of(row.begin(), row.end(), [J](const auto &x) { return x.first == J; }))
+                                row.emplace_back(J, 0.0);
+                        };
+                        for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                            if (li[e] == a || lv[e] == 0.0)
+                                continue;
+                            const int b = li[e];
+                            visit(b);
+                            for (int g = lp[b]; g < lp[b + 1]; ++g)
+                                if (lv[g] != 0.0)
+                                    visit(li[g]);
+                        }
+                    });
                 std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
                 for (const auto &x : ent)
                     if (x.second != 0.0) {
@@ -1302,6 +1446,8 @@ void NormalSolver::Impl::buildTopology()
             c.L.data().squeeze();
         }
         levels.push_back(std::move(c));
+        posX.swap(centreX);
+        posY.swap(centreY);
     }
     for (auto &lv : levels) {
         SpMat().swap(lv.L);   // (assigning an empty matrix keeps the old buffer)
@@ -1311,6 +1457,77 @@ void NormalSolver::Impl::buildTopology()
     hasBase = false;
     pendingSetupSeconds += secondsSince(t0);
     buildBase();
+}
+
+// The rows of P_0 that do not reproduce affine fields, made to
+// (makeRowAffine) and stored; FineProlongation reads them from there.
+void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel)
+{
+    fineRows = ProlongationRows{};
+    if (levels.size() < 2)
+        return;
+    const int n = fine.n, W = grid().width;
+    const auto nc = static_cast<size_t>(levels[1].n);
+    std::vector<double> centreX(nc, 0.0), centreY(nc, 0.0);
+    {
+        std::vector<int> members(nc, 0);
+        for (int a = 0; a < n; ++a) {
+            const auto I = static_cast<size_t>(fineAgg[static_cast<size_t>(a)]);
+            centreX[I] += pixel[static_cast<size_t>(a)] % W;
+            centreY[I] += pixel[static_cast<size_t>(a)] / W;
+            ++members[I];
+        }
+        for (size_t I = 0; I < nc; ++I) {
+            centreX[I] /= members[I];
+            centreY[I] /= members[I];
+        }
+    }
+    const FineProlongation smoothed{fine, fineAgg.data(), nullptr};
+    std::vector<std::pair<int, double>> ent;
+    ent.reserve(kMaxProlongationRow);
+    auto linked = [&](int a, auto &&f) {
+        const auto q = static_cast<size_t>(a);
+        const std::uint8_t fl = fine.flags[q];
+        if (fl & kUp) f(fine.up[q]);
+        if (fl & kLeft) f(a - 1);
+        if (fl & kRight) f(a + 1);
+        if (fl & kDown) f(fine.down[q]);
+    };
+    for (int a = 0; a < n; ++a) {
+        ent.clear();
+        smoothed.forEach(a, [&](int J, float v) { ent.emplace_back(J, static_cast<double>(v)); });
+        const bool changed = makeRowAffine(
+            ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0,
+            [&](int J, double &x, double &y) {
+                x = centreX[static_cast<size_t>(J)];
+                y = centreY[static_cast<size_t>(J)];
+            },
+            [&](std::vector<std::pair<int, double>> &row) {
+                auto visit = [&](int b) {
+                    const int J = fineAgg[static_cast<size_t>(b)];
+                    if (std::none_of(row.begin(), row.end(), [J](const auto &x) { return x.first == J; }))
+                        row.emplace_back(J, 0.0);
+                };
+                linked(a, [&](int b) {
+                    visit(b);
+                    linked(b, visit);
+                });
+            });
+        if (!changed)
+            continue;
+        std::sort(ent.begin(), ent.end());
+        fine.flags[static_cast<size_t>(a)] |= kProlongationRow;
+        fineRows.node.push_back(a);
+        for (const auto &[J, w] : ent) {
+            fineRows.col.push_back(J);
+            fineRows.val.push_back(static_cast<float>(w));
+        }
+        fineRows.ptr.push_back(static_cast<int>(fineRows.col.size()));
+    }
+    fineRows.node.shrink_to_fit();
+    fineRows.ptr.shrink_to_fit();
+    fineRows.col.shrink_to_fit();
+    fineRows.val.shrink_to_fit();
 }
 
 namespace {
@@ -1416,6 +1633,7 @@ void NormalSolver::Impl::buildBase()
         if (!options.lowMemory)
             fine.diag.assign(static_cast<size_t>(n), 0.0f);
         ringMask = fineRingMask(fine);
+        buildFineProlongationRows(pixel);
     }
     size_t maxCoarse = 0;
     if (levels.size() == 1) {
@@ -1491,8 +1709,8 @@ void NormalSolver::Impl::galerkinWFull()
                 const double w = data.weight[static_cast<size_t>(a)];
                 if (w == 0.0)
                     continue;
-                int cols[5], m = 0;
-                double vals[5];
+                int cols[kMaxProlongationRow], m = 0;
+                double vals[kMaxProlongationRow];
                 P.forEach(a, [&](int J, float v) {
                     cols[m] = J;
                     vals[m++] = static_cast<double>(v);
@@ -2042,7 +2260,7 @@ NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> 
 
 std::size_t NormalSolver::Impl::bytes() const
 {
-    std::size_t b = fine.bytes() + vectorBytes(fineAgg) + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapRing) + vectorBytes(cgR)
+    std::size_t b = fine.bytes() + vectorBytes(fineAgg) + fineRows.bytes() + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapRing) + vectorBytes(cgR)
         + vectorBytes(cgP) + vectorBytes(cgQ) + vectorBytes(u) + vectorBytes(scatter);
     for (const Level &lv : levels)
         b += lv.bytes();

@@ -11,7 +11,11 @@
 //     the cold solves, and for the whole run (edits, Gauss-Seidel reference).
 // Plain main; prints a Markdown table (docs/performance.md).
 //
-//   texsketch_bench_normals [--mp 0.25,1,4] [--gs-sweeps 10000]
+//   texsketch_bench_normals [--mp 0.25,1,4] [--gs-sweeps 10000] [--curvature BETA]
+//
+// --curvature BETA solves the energy with the thin plate at the region's
+// scale (NormalEnergyOptions::curvature = BETA, pixelCurvature = 0) instead
+// of the default weights.
 
 #include "geometry/RegionGrid.h"
 #include "normals/NormalSolver.h"
@@ -91,10 +95,14 @@ double now()
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void runSize(double mp, int gsSweeps)
+void runSize(double mp, int gsSweeps, double regionCurvature)
 {
     const Problem p = makeProblem(mp);
     NormalSolverOptions opt;
+    if (regionCurvature > 0.0) {
+        opt.energy.curvature = regionCurvature;
+        opt.energy.pixelCurvature = 0.0;
+    }
     const double t0 = now();
     NormalSolver solver(p.grid, opt);
     const double gridSetup = now() - t0;
@@ -171,6 +179,7 @@ int main(int argc, char **argv)
 {
     std::vector<double> sizes = {0.25, 1.0, 4.0};
     int gsSweeps = 10000;
+    double regionCurvature = 0.0;
     for (int a = 1; a < argc; ++a) {
         if (!std::strcmp(argv[a], "--mp") && a + 1 < argc) {
             sizes.clear();
@@ -185,8 +194,10 @@ int main(int argc, char **argv)
             }
         } else if (!std::strcmp(argv[a], "--gs-sweeps") && a + 1 < argc) {
             gsSweeps = std::atoi(argv[++a]);
+        } else if (!std::strcmp(argv[a], "--curvature") && a + 1 < argc) {
+            regionCurvature = std::atof(argv[++a]);
         } else {
-            std::fprintf(stderr, "usage: %s [--mp 0.25,1,4] [--gs-sweeps 10000]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--mp 0.25,1,4] [--gs-sweeps 10000] [--curvature BETA]\n", argv[0]);
             return 2;
         }
     }
@@ -196,7 +207,7 @@ int main(int argc, char **argv)
     for (double mp : sizes) {
         const pid_t pid = fork();
         if (pid == 0) {
-            runSize(mp, gsSweeps);
+            runSize(mp, gsSweeps, regionCurvature);
             std::_Exit(0);
         }
         int status = 0;

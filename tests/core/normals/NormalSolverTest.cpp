@@ -520,7 +520,12 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     const Disc d{150.0};
     const RegionGrid g = d.grid();
     const double pixels = static_cast<double>(g.pixelCount);
-    NormalSolver solver(g);
+    // A tolerance well below the default, so the two modes' fields are
+    // compared, not where each happened to stop (at 1e-6 either is about
+    // 0.005 degrees from the exact one).
+    NormalSolverOptions tight;
+    tight.tolerance = 1e-8;
+    NormalSolver solver(g, tight);
     solver.setConstraints(fourStrokes(d, g));
     const NormalSolveResult first = solver.solve();
     ASSERT_TRUE(first.converged);
@@ -536,7 +541,7 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
 
     // The low-memory mode: no stored fine prolongation or scratch, and the
     // work vectors gone after the solve; the same field to the tolerance.
-    NormalSolverOptions lowMemory;
+    NormalSolverOptions lowMemory = tight;
     lowMemory.lowMemory = true;
     NormalSolver lean(g, lowMemory);
     lean.setConstraints(fourStrokes(d, g));
