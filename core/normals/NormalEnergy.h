@@ -71,15 +71,23 @@ enum class NormalFormulation {
 /// docs/algorithms/normals.md.
 struct NormalEnergyOptions {
     double strokeWeight = 1.0e4;   ///< gamma of a stroke, per unit length (strong)
-    double contourWeight = 1.0e4;  ///< gamma of the occluding contour, per unit length
+    /// gamma of the occluding contour, per unit length. Softer than a
+    /// stroke: its target (nz = 0) holds on the outline, but it is set on
+    /// pixel centres up to a pixel inside it, and the thin plate carried
+    /// that jitter inward (a sphere from its contour alone: 4.2, 2.4, 1.0
+    /// degrees at radius 30, 60, 120 px with 1e4; 2.0, 0.8, 0.25 with 1e3).
+    double contourWeight = 1.0e3;
     double smoothness = 1.0;       ///< alpha, the first-difference (membrane) term
-    double curvature = 0.0;        ///< beta, the thin-plate term at the region's scale
-    /// The thin-plate term's weight per pixel on top of beta L^2: a
-    /// regulariser at the scale of a pixel (curvature and smoothness
-    /// balance at sqrt(pixelCurvature / smoothness) pixels). The default
-    /// keeps the system as easy for the multigrid as a membrane
+    /// beta, the thin-plate term at the region's scale: curvature and
+    /// smoothness balance at sqrt(beta / alpha) = a tenth of the region. It
+    /// makes a sphere from four strokes 2.4 degrees off instead of 6.9, and
+    /// two bumps from six lines 1.1 instead of 3.2, at any size
     /// (docs/algorithms/normals.md, "Weights").
-    double pixelCurvature = 1.0;
+    double curvature = 0.01;
+    /// The thin-plate term's weight per pixel on top of beta L^2 (0: none):
+    /// a regulariser at the scale of a pixel, not of the region, so it
+    /// makes the shape depend on the resolution. Kept for comparisons.
+    double pixelCurvature = 0.0;
     /// Stroke reach r (region sizes): how far a stroke's change to a
     /// placement extends. The prior holding the correction d toward 0 on a
     /// placed subregion has lambda = alpha / r^2 per unit area (no prior

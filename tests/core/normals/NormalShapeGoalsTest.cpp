@@ -105,18 +105,6 @@ struct Bumps {
     }
 };
 
-/// The energy with the thin plate at the region's scale (beta = 0.01, so
-/// curvature and smoothness balance at a tenth of the region) instead of the
-/// pixel's: the shape goals' energy (docs/algorithms/normals.md).
-NormalSolverOptions regionScaleThinPlate()
-{
-    NormalSolverOptions o;
-    o.energy.curvature = 0.01;
-    o.energy.pixelCurvature = 0.0;
-    o.maxIterations = 300;
-    return o;
-}
-
 /// Mean angle (degrees) between two fields of the same disc at two
 /// resolutions, at the same points of the region (nearest pixel of d0),
 /// within 0.9 r.
@@ -141,30 +129,48 @@ double fieldDifference(const Disc &d0, const NormalField &f0, const Disc &d1, co
 
 } // namespace
 
-// The thin plate at the region's scale gets a sphere from four strokes and
-// two bumps from six lines within the goals (the paper's energy: 5.4-6.0 and
-// 4.5-5.8 degrees).
-TEST(NormalShapeGoals, SphereFromFourStrokesWithTheRegionScaleThinPlate)
+// The default energy (the thin plate at the region's scale) gets a sphere
+// from four strokes and two bumps from six lines within the goals at every
+// size (the paper's energy: 5.4-6.0 and 4.5-5.8 degrees; the membrane, 6.9
+// and 3.2).
+TEST(NormalShapeGoals, SphereFromFourStrokesAtEverySize)
+{
+    for (const double across : {100.0, 400.0}) {
+        const Disc d{0.5 * across};
+        const RegionGrid g = d.grid();
+        const NormalSolveResult r = solveNormalField(g, sphereStrokes(d, g, NormalConstraints::emptyFor(g)));
+        ASSERT_TRUE(r.converged);
+        const double e = meanError(g, r.field, [&](int i, int j) { return d.normal(i, j); });
+        std::printf("sphere, %g px: %.2f deg, %d iterations\n", across, e, r.iterations);
+        EXPECT_LT(e, 4.0) << across;
+    }
+}
+
+TEST(NormalShapeGoals, TwoBumpsFromSixLinesAtEverySize)
+{
+    for (const int across : {100, 400}) {
+        const Bumps b{across};
+        const RegionGrid g = b.grid();
+        const NormalSolveResult r = solveNormalField(g, b.strokes(g));
+        ASSERT_TRUE(r.converged);
+        const double e = meanError(g, r.field, [&](int i, int j) { return b.normal(i, j); });
+        std::printf("bumps, %d px: %.2f deg, %d iterations\n", across, e, r.iterations);
+        EXPECT_LT(e, 3.5) << across;
+    }
+}
+
+// The membrane alone (no thin plate at the region's scale) misses the
+// sphere: its natural boundary condition bends nx = x flat along the rim.
+TEST(NormalShapeGoals, TheMembraneAloneMissesTheSphere)
 {
     const Disc d{50.0};
     const RegionGrid g = d.grid();
-    const NormalSolveResult r =
-        solveNormalField(g, sphereStrokes(d, g, NormalConstraints::emptyFor(g)), regionScaleThinPlate());
+    NormalSolverOptions membrane;
+    membrane.energy.curvature = 0.0;
+    membrane.energy.pixelCurvature = 1.0;
+    const NormalSolveResult r = solveNormalField(g, sphereStrokes(d, g, NormalConstraints::emptyFor(g)), membrane);
     ASSERT_TRUE(r.converged);
-    const double e = meanError(g, r.field, [&](int i, int j) { return d.normal(i, j); });
-    std::printf("sphere, region-scale thin plate: %.2f deg, %d iterations\n", e, r.iterations);
-    EXPECT_LT(e, 4.0);
-}
-
-TEST(NormalShapeGoals, TwoBumpsFromSixLinesWithTheRegionScaleThinPlate)
-{
-    const Bumps b{100};
-    const RegionGrid g = b.grid();
-    const NormalSolveResult r = solveNormalField(g, b.strokes(g), regionScaleThinPlate());
-    ASSERT_TRUE(r.converged);
-    const double e = meanError(g, r.field, [&](int i, int j) { return b.normal(i, j); });
-    std::printf("bumps, region-scale thin plate: %.2f deg, %d iterations\n", e, r.iterations);
-    EXPECT_LT(e, 3.5);
+    EXPECT_GT(meanError(g, r.field, [&](int i, int j) { return d.normal(i, j); }), 5.0);
 }
 
 // The same drawing (a too-flat placement and four strokes) at 100 and 400 px

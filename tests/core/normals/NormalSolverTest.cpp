@@ -423,19 +423,48 @@ TEST(NormalSolver, ScalingAllWeightsChangesNothing)
     EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-3);
 }
 
-TEST(NormalSolver, IterationCountDoesNotGrowWithResolution)
+// With the membrane (no thin plate at the region's scale) the multigrid's
+// iteration count does not grow with the resolution.
+TEST(NormalSolver, MembraneIterationCountDoesNotGrowWithResolution)
 {
+    NormalSolverOptions membrane;
+    membrane.energy.curvature = 0.0;
+    membrane.energy.pixelCurvature = 1.0;
     int iters[3] = {};
     int k = 0;
     for (double r : {50.0, 100.0, 200.0}) {
         const Disc d{r};
         const RegionGrid g = d.grid();
-        const NormalSolveResult res = solveNormalField(g, fourStrokes(d, g));
+        const NormalSolveResult res = solveNormalField(g, fourStrokes(d, g), membrane);
         ASSERT_TRUE(res.converged);
         iters[k++] = res.iterations;
     }
     EXPECT_LE(iters[2], iters[0] + 2);
     EXPECT_LE(iters[2], 10);
+}
+
+// The default energy is fourth order at every scale below the region's; for
+// sparse strokes its iteration count grows, but slowly (measured: 6, 10, 15,
+// 21 at 100, 200, 400, 800 px across; docs/algorithms/normals.md). Before the
+// coarse operators kept their zero row sums and the outline rows their
+// affine fields, 800 px did not converge at all and 400 px took 41.
+TEST(NormalSolver, ThinPlateIterationCountGrowsSlowlyWithResolution)
+{
+    int iters[4] = {};
+    int k = 0;
+    for (double r : {50.0, 100.0, 200.0, 400.0}) {
+        const Disc d{r};
+        const RegionGrid g = d.grid();
+        NormalSolverOptions o;
+        o.maxIterations = 60;
+        const NormalSolveResult res = solveNormalField(g, fourStrokes(d, g), o);
+        ASSERT_TRUE(res.converged) << r;
+        EXPECT_LT(res.relativeResidual, 1e-6) << r;
+        iters[k++] = res.iterations;
+    }
+    for (int i = 1; i < 4; ++i)
+        EXPECT_LE(iters[i], 1.7 * iters[i - 1] + 1.0) << i;
+    EXPECT_LE(iters[3], 26);
 }
 
 // The fine level's smoother keeps the rows along outlines, splits and holes
@@ -466,7 +495,7 @@ TEST(NormalSolver, SplitsAndHolesConvergeAsFastAsThePlainDisc)
     ASSERT_TRUE(a.converged);
     ASSERT_TRUE(b.converged);
     EXPECT_LE(b.iterations, a.iterations + 1);
-    EXPECT_LE(b.iterations, 8);
+    EXPECT_LE(b.iterations, 12);   // measured: 10 on both
     expectUnitAndFinite(cut, b.field);
 }
 
