@@ -208,4 +208,22 @@ std::string writeFileAtomically(const std::string &path, std::span<const std::ui
     return {};
 }
 
+AtomicFile &AtomicFileSet::add(std::string path)
+{
+    m_files.push_back(std::make_unique<AtomicFile>(std::move(path)));
+    return *m_files.back();
+}
+
+bool AtomicFileSet::commitAll()
+{
+    for (auto &file : m_files)
+        if (!file->commit()) {
+            m_error = file->error();
+            m_files.clear();   // abandons the rest
+            return false;
+        }
+    m_files.clear();
+    return true;
+}
+
 } // namespace ts

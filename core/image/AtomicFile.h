@@ -21,8 +21,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace ts {
 
@@ -78,6 +80,29 @@ private:
     std::uint64_t m_pos = 0;
     std::uint64_t m_size = 0;
     bool m_committed = false;
+};
+
+/// Several files replaced together (an export of several maps): each is
+/// written to its own temporary, and commitAll() renames them over their
+/// targets only once every one is complete. Until then no target is
+/// touched; destroying the set without commitAll() removes the temporaries
+/// and leaves every target as it was. (The renames themselves are one after
+/// the other: a failure among them, which a full disk cannot cause since
+/// the data are already on it, leaves the earlier targets replaced.)
+class AtomicFileSet
+{
+public:
+    /// A new member for `path`, to open() and write; owned by the set.
+    AtomicFile &add(std::string path);
+    /// Commits every member in order; false at the first failure, with
+    /// error() set (the later members are then abandoned).
+    bool commitAll();
+    const std::string &error() const { return m_error; }
+    std::size_t size() const { return m_files.size(); }
+
+private:
+    std::vector<std::unique_ptr<AtomicFile>> m_files;
+    std::string m_error;
 };
 
 /// All of `bytes` to `path` through an AtomicFile. Returns an empty string on

@@ -453,6 +453,50 @@ TEST_F(Cli, AFileSizeLimitIsAnErrorForEveryWriter)
     expectEveryWriterFails(path(QStringLiteral("out")), setup, "File too large", {}, Targets::WithAndWithoutOldFile);
 }
 
+// Several maps replace their files together: when a later one cannot be
+// written (here the depth map, past a file-size limit that the normal map
+// fits under), the normal map already written replaces nothing, and every
+// old file stays whole; without old files, none appears.
+TEST_F(Cli, ExportMapsReplacesNoFileUnlessEveryMapIsWritten)
+{
+    const QString folder = path(QStringLiteral("maps"));
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("maps")));
+    const QString n = folder + QStringLiteral("/n.png"), d = folder + QStringLiteral("/d.exr"),
+                  uv = folder + QStringLiteral("/uv.exr");
+    const QStringList args{QStringLiteral("export-maps"), QStringLiteral(TEXSKETCH_DEMO_PROJECT), QStringLiteral("--region"),
+                           QStringLiteral("ball"), QStringLiteral("--normals"), n, QStringLiteral("--depth"), d,
+                           QStringLiteral("--uv"), uv};
+    // Unlimited, for the sizes: the limit lies between the normal map's and
+    // the depth map's.
+    const CliRun free = cli(args);
+    ASSERT_EQ(free.exitCode, 0) << free.err.constData();
+    const qint64 normalSize = QFileInfo(n).size(), depthSize = QFileInfo(d).size();
+    ASSERT_LT(normalSize + 8192, depthSize);
+    ChildSetup setup;
+    setup.fileSizeLimit = (normalSize + depthSize) / 2;
+    for (const bool withOld : {true, false}) {
+        SCOPED_TRACE(withOld ? "with old files" : "without old files");
+        const QByteArray old = QByteArray("an old map, which must survive\n").repeated(20);
+        for (const QString &f : {n, d, uv}) {
+            QFile::remove(f);
+            if (withOld)
+                writeFile(f, old);
+        }
+        const CliRun r = cli(args, setup);
+        EXPECT_EQ(r.exitCode, 1) << r.err.constData();
+        expectOneErrorLine(r);
+        EXPECT_TRUE(r.err.contains("File too large")) << r.err.constData();
+        EXPECT_TRUE(r.err.contains("d.exr")) << r.err.constData();
+        if (withOld) {
+            for (const QString &f : {n, d, uv})
+                EXPECT_EQ(readAll(f), old) << f.toStdString();
+            EXPECT_EQ(entriesOf(folder), (QStringList{QStringLiteral("d.exr"), QStringLiteral("n.png"), QStringLiteral("uv.exr")}));
+        } else {
+            EXPECT_EQ(entriesOf(folder), QStringList{}) << "a map or a temporary file was left behind";
+        }
+    }
+}
+
 TEST_F(Cli, AFullDiskIsAnErrorForEveryWriter)
 {
     // A real full file system: a 256 KiB tmpfs, filled up. Mounting needs

@@ -11,6 +11,8 @@
 #include "image/AtomicFile.h"
 #include "image/AtomicFileProxy.h"
 
+#include <optional>
+
 namespace ts::exportdetail {
 namespace {
 
@@ -136,7 +138,7 @@ QString encodePart(const EncodedPart &part, const std::string &nameHint, std::ve
 }
 
 QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
-                   bool *cancelled, int jpegQuality)
+                   bool *cancelled, int jpegQuality, AtomicFileSet *batch)
 {
     if (cancelled)
         *cancelled = false;
@@ -162,7 +164,9 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
     auto failed = [&target](const std::string &why) {
         return QStringLiteral("\"%1\": %2").arg(target, QString::fromStdString(why));
     };
-    AtomicFile file(QFile::encodeName(target).toStdString());
+    std::optional<AtomicFile> own;
+    AtomicFile &file = batch ? batch->add(QFile::encodeName(target).toStdString())
+                             : own.emplace(QFile::encodeName(target).toStdString());
     if (!file.open())
         return failed(file.error());
     std::vector<OIIO::ImageSpec> specs;
@@ -200,6 +204,8 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         *cancelled = true;   // during the last part: the file is complete but unwanted
     if (cancelled && *cancelled)
         return {};           // the AtomicFile removes the temporary
+    if (batch)
+        return {};           // committed with the rest of the batch
     if (!file.commit())
         return failed(file.error());
     return {};

@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace ts {
+class AtomicFileSet;
+}
+
 namespace ts::exportdetail {
 
 struct EncodedPart {
@@ -36,7 +40,9 @@ QString encodePart(const EncodedPart &part, const std::string &nameHint, std::ve
 /// the encoded image in memory), renamed over `path` when complete, removed
 /// on failure or cancel. `cancel` is polled between parts. A failure's
 /// message names the file and the system's reason ("No space left on device").
+/// With `batch`, the complete file stays a member of it, uncommitted (the
+/// caller commits the batch).
 QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
-                   bool *cancelled, int jpegQuality = 92);
+                   bool *cancelled, int jpegQuality = 92, AtomicFileSet *batch = nullptr);
 
 } // namespace ts::exportdetail

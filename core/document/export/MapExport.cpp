@@ -36,7 +36,8 @@ std::uint16_t q16(double v) { return static_cast<std::uint16_t>(std::clamp(v, 0.
 } // namespace
 
 ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
-                       const MapExportOptions &options, const ExportControl &control)
+                       const MapExportOptions &options, const ExportControl &control,
+                       AtomicFileSet *batch)
 {
     const QString ext = QFileInfo(path).suffix().toLower();
     const bool exr = ext == QLatin1String("exr");
@@ -132,7 +133,7 @@ ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps
         part.unassociatedAlpha = true;
     }
     bool cancelled = false;
-    if (QString e = exportdetail::writeParts({part}, path, control.cancel, &cancelled); !e.isEmpty())
+    if (QString e = exportdetail::writeParts({part}, path, control.cancel, &cancelled, 92, batch); !e.isEmpty())
         return failed(e);
     if (cancelled) {
         ExportResult c;

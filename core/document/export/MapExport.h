@@ -25,6 +25,8 @@
 
 namespace ts {
 
+class AtomicFileSet;
+
 /// One region's maps over its bounding box (the uv/depth/normal stages'
 /// results). Pixel (i, j) is image pixel (x0 + i, y0 + j). Arrays that are
 /// not exported may be empty.
@@ -48,8 +50,10 @@ struct MapExportOptions {
 enum class MapKind { Normals, Depth, Uv };
 
 /// Writes one map of `maps` over an image of imageWidth x imageHeight to `path`
-/// (.exr or .png).
+/// (.exr or .png). With `batch`, the file is left complete but uncommitted in
+/// it (several maps replace their files together: AtomicFileSet).
 ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
-                       const MapExportOptions &options = {}, const ExportControl &control = {});
+                       const MapExportOptions &options = {}, const ExportControl &control = {},
+                       AtomicFileSet *batch = nullptr);
 
 } // namespace ts

@@ -3,8 +3,9 @@
 #include "export/LayeredExport.h"
 #include "worker/ProjectOutputs.h"
 
+#include "image/AtomicFile.h"
+
 #include <QCoreApplication>
-#include <QFile>
 
 namespace ts {
 
@@ -68,18 +69,18 @@ ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &re
             result.error = QCoreApplication::translate("Export", "Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId));
             return result;
         }
-        // All or nothing: a later failure removes the maps already written.
-        std::vector<QString> written;
+        // All or nothing: every map is written complete before any file is
+        // replaced, so a failure (a full disk at the third map) or a cancel
+        // leaves every earlier file, old or absent, as it was.
+        AtomicFileSet batch;
         for (const auto &[path, kind] : request.maps) {
             ExportResult r = exportMap(path, kind, *maps, snapshot.baseImage->width(), snapshot.baseImage->height(),
-                                       request.mapOptions, write);
-            if (!r) {
-                for (const QString &w : written)
-                    QFile::remove(w);
-                return r;
-            }
-            written.push_back(path);
+                                       request.mapOptions, write, &batch);
+            if (!r)
+                return r;   // (an error or a cancel)
         }
+        if (!batch.commitAll())
+            result.error = QCoreApplication::translate("Export", "cannot replace the maps: %1").arg(QString::fromStdString(batch.error()));
         return result;
     }
     }
