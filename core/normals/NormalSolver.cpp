@@ -485,14 +485,48 @@ constexpr double kOmega = 1.0;
 // node wide) is met in the least-squares sense. Returns false when the row
 // already meets them; `addCandidates(ent)` appends (J, 0) for the candidates
 // not in the row.
-template <class Centre, class AddCandidates>
-bool makeRowAffine(std::vector<std::pair<int, double>> &ent, double x, double y, double spacing, Centre &&centre,
-                   AddCandidates &&addCandidates)
+struct AggregateCentres {
+    std::vector<double> x, y;
+};
+
+// The centroid of each of the nc aggregates (agg[a] of node a, at position
+// pos(a, x, y)).
+template <class Position>
+AggregateCentres aggregateCentres(int n, const int *agg, int nc, Position &&pos)
+{
+    AggregateCentres c;
+    c.x.assign(static_cast<size_t>(nc), 0.0);
+    c.y.assign(static_cast<size_t>(nc), 0.0);
+    std::vector<int> members(static_cast<size_t>(nc), 0);
+    for (int a = 0; a < n; ++a) {
+        const auto I = static_cast<size_t>(agg[static_cast<size_t>(a)]);
+        double x = 0.0, y = 0.0;
+        pos(a, x, y);
+        c.x[I] += x;
+        c.y[I] += y;
+        ++members[I];
+    }
+    for (size_t I = 0; I < members.size(); ++I) {
+        c.x[I] /= members[I];
+        c.y[I] /= members[I];
+    }
+    return c;
+}
+
+// Appends (J, 0) to a prolongation row that does not have J yet.
+inline void addAggregate(std::vector<std::pair<int, double>> &row, int J)
+{
+    if (std::none_of(row.begin(), row.end(), [J](const auto &e) { return e.first == J; }))
+        row.emplace_back(J, 0.0);
+}
+
+template <class AddCandidates>
+bool makeRowAffine(std::vector<std::pair<int, double>> &ent, double x, double y, double spacing,
+                   const AggregateCentres &centre, AddCandidates &&addCandidates)
 {
     auto basis = [&](int J) {
-        double cx = 0.0, cy = 0.0;
-        centre(J, cx, cy);
-        return Eigen::Vector3d(1.0, (cx - x) / spacing, (cy - y) / spacing);
+        const auto j = static_cast<size_t>(J);
+        return Eigen::Vector3d(1.0, (centre.x[j] - x) / spacing, (centre.y[j] - y) / spacing);
     };
     Eigen::Vector3d r(1.0, 0.0, 0.0);
     for (const auto &[J, w] : ent)
@@ -1299,20 +1333,10 @@ void NormalSolver::Impl::buildTopology()
             break; // no useful coarsening left (e.g. a thin, split-up region)
         if (levels.size() == 1)
             fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
-        std::vector<double> centreX(static_cast<size_t>(c.n), 0.0), centreY(static_cast<size_t>(c.n), 0.0);
-        {
-            std::vector<int> members(static_cast<size_t>(c.n), 0);
-            for (int a = 0; a < n; ++a) {
-                const auto I = static_cast<size_t>(agg[static_cast<size_t>(a)]);
-                centreX[I] += posX[static_cast<size_t>(a)];
-                centreY[I] += posY[static_cast<size_t>(a)];
-                ++members[I];
-            }
-            for (size_t I = 0; I < centreX.size(); ++I) {
-                centreX[I] /= members[I];
-                centreY[I] /= members[I];
-            }
-        }
+        AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {
+            x = posX[static_cast<size_t>(a)];
+            y = posY[static_cast<size_t>(a)];
+        });
         // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = kOmega
         // (affine fields reproduced on regular parts), P0 the piecewise-constant
         // one (node -> its aggregate), built row by row: row a has
@@ -1364,18 +1388,10 @@ void NormalSolver::Impl::buildTopology()
                         add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
                 }
                 makeRowAffine(
-                    ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing,
-                    [&](int J, double &x, double &y) {
-                        x = centreX[static_cast<size_t>(J)];
-                        y = centreY[static_cast<size_t>(J)];
-                    },
+                    ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
                     [&](std::vector<std::pair<int, double>> &row) {
                         // The aggregates of the nodes within two links of a.
-                        auto visit = [&](int b) {
-                            const int J = agg[static_cast<size_t>(b)];
-                            if (std::none_of(row.begin(), row.end(), [J](const auto &x) { return x.first == J; }))
-                                row.emplace_back(J, 0.0);
-                        };
+                        auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
                         for (int e = lp[a]; e < lp[a + 1]; ++e) {
                             if (li[e] == a || lv[e] == 0.0)
                                 continue;
@@ -1446,8 +1462,8 @@ void NormalSolver::Impl::buildTopology()
             c.L.data().squeeze();
         }
         levels.push_back(std::move(c));
-        posX.swap(centreX);
-        posY.swap(centreY);
+        posX.swap(centres.x);
+        posY.swap(centres.y);
     }
     for (auto &lv : levels) {
         SpMat().swap(lv.L);   // (assigning an empty matrix keeps the old buffer)
@@ -1467,21 +1483,10 @@ void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel
     if (levels.size() < 2)
         return;
     const int n = fine.n, W = grid().width;
-    const auto nc = static_cast<size_t>(levels[1].n);
-    std::vector<double> centreX(nc, 0.0), centreY(nc, 0.0);
-    {
-        std::vector<int> members(nc, 0);
-        for (int a = 0; a < n; ++a) {
-            const auto I = static_cast<size_t>(fineAgg[static_cast<size_t>(a)]);
-            centreX[I] += pixel[static_cast<size_t>(a)] % W;
-            centreY[I] += pixel[static_cast<size_t>(a)] / W;
-            ++members[I];
-        }
-        for (size_t I = 0; I < nc; ++I) {
-            centreX[I] /= members[I];
-            centreY[I] /= members[I];
-        }
-    }
+    const AggregateCentres centres = aggregateCentres(n, fineAgg.data(), levels[1].n, [&](int a, double &x, double &y) {
+        x = pixel[static_cast<size_t>(a)] % W;
+        y = pixel[static_cast<size_t>(a)] / W;
+    });
     const FineProlongation smoothed{fine, fineAgg.data(), nullptr};
     std::vector<std::pair<int, double>> ent;
     ent.reserve(kMaxProlongationRow);
@@ -1497,17 +1502,9 @@ void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel
         ent.clear();
         smoothed.forEach(a, [&](int J, float v) { ent.emplace_back(J, static_cast<double>(v)); });
         const bool changed = makeRowAffine(
-            ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0,
-            [&](int J, double &x, double &y) {
-                x = centreX[static_cast<size_t>(J)];
-                y = centreY[static_cast<size_t>(J)];
-            },
+            ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0, centres,
             [&](std::vector<std::pair<int, double>> &row) {
-                auto visit = [&](int b) {
-                    const int J = fineAgg[static_cast<size_t>(b)];
-                    if (std::none_of(row.begin(), row.end(), [J](const auto &x) { return x.first == J; }))
-                        row.emplace_back(J, 0.0);
-                };
+                auto visit = [&](int b) { addAggregate(row, fineAgg[static_cast<size_t>(b)]); };
                 linked(a, [&](int b) {
                     visit(b);
                     linked(b, visit);
