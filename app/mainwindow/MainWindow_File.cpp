@@ -134,8 +134,8 @@ bool MainWindow::saveTo(const QString &path)
 {
     QString error;
     if (!m_document->save(path, &error)) {
-        showError(tr("Could not save the project. Your work is still open; "
-                     "try another location.\n\n%1").arg(error));
+        showError(tr("Could not save the project. Your work is still open and nothing was changed "
+                     "on the disk. If the folder is full or read-only, save to another place.\n\n%1").arg(error));
         return false;
     }
     addRecentFile(m_document->fileName());

@@ -10,7 +10,9 @@
 #include "geometry/PolylineSimplify.h"
 #include "panels/RegionsPanel.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QStatusBar>
 #include <QTreeWidget>
 
 namespace ts::test {
@@ -203,6 +205,61 @@ TEST_F(Sketching, FromPhotoToDesignAndBack)
     const auto reloaded = Document::load(saved, &error);
     ASSERT_TRUE(reloaded) << error.toStdString();
     EXPECT_EQ(reloaded->project(), designed);
+}
+
+} // namespace ts::test
+
+namespace ts::test {
+
+// A gap typed for a split that has no far side yet takes the smaller side as
+// the far one at once, so the document always saves; "Not set" under Far
+// side clears the gap with it. (Before, the gap alone was accepted and Save
+// failed: a gap > 0 needs a "far" point.)
+TEST_F(Sketching, AGapAlwaysComesWithAFarSideSoTheProjectSaves)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    canvas()->fitToWindow();
+    QCoreApplication::processEvents();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 120));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    auto region = [&]() -> const Region & { return *doc()->region(id); };
+    // A split right of the middle: the right part is the smaller one.
+    useTool(QStringLiteral("split"));
+    dragCanvas(line({115, 20}, {115, 130}, 40));
+    ASSERT_EQ(region().splits.size(), 1u);
+    ASSERT_FALSE(region().splits[0].far.has_value());
+
+    auto *gap = window.regionsPanel()->findChild<QDoubleSpinBox *>(QStringLiteral("splitGap0"));
+    ASSERT_NE(gap, nullptr);
+    const int before = stack()->count();
+    gap->setValue(12.0);
+    EXPECT_EQ(stack()->count(), before + 1);   // one step, gap and far side together
+    ASSERT_EQ(region().splits[0].gap, 12.0);
+    ASSERT_TRUE(region().splits[0].far.has_value());
+    EXPECT_GT(region().splits[0].far->x, 115.0);   // the smaller, right-hand part
+    EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("Right side")))
+        << window.statusBar()->currentMessage().toStdString();
+    const QString saved = dir.filePath(QStringLiteral("gap.tsk"));
+    ASSERT_TRUE(window.saveTo(saved)) << errors.join('\n').toStdString();
+    QString error;
+    const auto reloaded = Document::load(saved, &error);
+    ASSERT_TRUE(reloaded) << error.toStdString();
+    EXPECT_EQ(reloaded->project(), project());
+
+    // Undo takes both back; "Not set" clears the far side and the gap.
+    stack()->undo();
+    EXPECT_EQ(region().splits[0].gap, 0.0);
+    EXPECT_FALSE(region().splits[0].far.has_value());
+    stack()->redo();
+    auto *far = window.regionsPanel()->findChild<QComboBox *>(QStringLiteral("splitFar0"));
+    ASSERT_NE(far, nullptr);
+    far->setCurrentIndex(0);
+    emit far->activated(0);
+    EXPECT_FALSE(region().splits[0].far.has_value());
+    EXPECT_EQ(region().splits[0].gap, 0.0);
+    EXPECT_TRUE(window.saveTo(saved)) << errors.join('\n').toStdString();
 }
 
 } // namespace ts::test

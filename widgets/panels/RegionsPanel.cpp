@@ -91,6 +91,32 @@ SplitSides splitSides(const Split &split, const RegionGrid &grid)
     return sides;
 }
 
+/// The side a gap puts behind when the user has not chosen one: the one of
+/// the smaller subregion (a split usually cuts a smaller part off a larger
+/// one, and the smaller part is the one that folds away). Side 0 or 1, or -1
+/// when neither side is inside the region.
+int defaultFarSide(const SplitSides &sides, const RegionGrid &grid)
+{
+    long long area[2] = {-1, -1};
+    for (int side = 0; side < 2; ++side) {
+        if (!sides.point[side])
+            continue;
+        const int sub = subregionAt(grid, *sides.point[side]);
+        if (sub < 0)
+            continue;
+        area[side] = 0;
+        for (const int label : grid.label)
+            area[side] += label == sub;
+    }
+    if (area[0] < 0 && area[1] < 0)
+        return -1;
+    if (area[0] < 0)
+        return 1;
+    if (area[1] < 0)
+        return 0;
+    return area[1] < area[0] ? 1 : 0;
+}
+
 } // namespace
 
 RegionsPanel::RegionsPanel(QWidget *parent)
@@ -592,8 +618,34 @@ void RegionsPanel::setGap(int split, double gap, int mergeKey)
     if (!r || split >= static_cast<int>(r->splits.size()) || r->splits[static_cast<size_t>(split)].gap == gap)
         return;
     std::vector<Split> splits = r->splits;
-    splits[static_cast<size_t>(split)].gap = gap;
+    Split &s = splits[static_cast<size_t>(split)];
+    s.gap = gap;
+    // A gap needs a far side (the spec's "far"): take one at once, so the
+    // document never holds a split that cannot be saved.
+    QString note;
+    if (gap > 0.0 && !s.far) {
+        const auto grid = regionGrid(id, *r);
+        const SplitSides sides = splitSides(s, *grid);
+        const int side = defaultFarSide(sides, *grid);
+        if (side < 0) {
+            if (m_env)
+                m_env->showMessage(tr("Neither side of this split is inside the region, so it cannot have a gap."));
+            rebuildParts();
+            return;
+        }
+        s.far = sides.point[side];
+        note = tr("%1 is behind. To put the other side behind, choose it under Far side, or Shift-click it "
+                  "with the Split tool.").arg(sides.name[side]);
+    }
     push(edit::setSplitGaps(m_document, id, std::move(splits), mergeKey));
+    if (!note.isEmpty() && m_env)
+        m_env->showMessage(note);
+}
+
+std::shared_ptr<const RegionGrid> RegionsPanel::regionGrid(const QString &id, const Region &r) const
+{
+    return m_env ? m_env->grid(id)
+                 : std::make_shared<const RegionGrid>(buildRegionGrid(r, m_document->imageWidth(), m_document->imageHeight()));
 }
 
 void RegionsPanel::setFarSide(int split, int side)
@@ -607,15 +659,15 @@ void RegionsPanel::setFarSide(int split, int side)
     if (side == 0) {
         if (!s.far)
             return;
+        // No far side, no occlusion: the gap goes too (a gap without a far
+        // side cannot be saved).
         s.far.reset();
+        s.gap = 0.0;
         m_document->undoStack()->push(new SetRegionValue<std::vector<Split>>(
             m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd("Clear far side")));
         return;
     }
-    const auto grid = m_env ? m_env->grid(id)
-                            : std::make_shared<const RegionGrid>(
-                                  buildRegionGrid(*r, m_document->imageWidth(), m_document->imageHeight()));
-    const SplitSides sides = splitSides(s, *grid);
+    const SplitSides sides = splitSides(s, *regionGrid(id, *r));
     if (!sides.point[side - 1]) {
         if (m_env)
             m_env->showMessage(tr("That side of the split is outside the region."));

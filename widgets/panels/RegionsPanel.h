@@ -14,6 +14,8 @@
 #include <QPointer>
 #include <QWidget>
 
+#include <memory>
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -28,6 +30,8 @@ class QUndoCommand;
 namespace ts {
 
 class ToolEnvironment;
+
+struct RegionGrid;
 
 class RegionsPanel : public QWidget
 {
@@ -73,6 +77,8 @@ private:
     void push(QUndoCommand *command);
     void setGap(int split, double gap, int mergeKey);
     void setFarSide(int split, int side);
+    /// The region's grid (the tools' cache when there is one).
+    std::shared_ptr<const RegionGrid> regionGrid(const QString &id, const Region &r) const;
     void setTextureChoice(int index);
     void setOpacity(int percent);
     void setStrokeReach(double reach);
