@@ -7,6 +7,7 @@
 #include "geometry/RegionGrid.h"
 #include "panels/RegionsPanel.h"
 #include "textures/TexturePanel.h"
+#include "tools/ToolEnvironment.h"
 
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -62,6 +63,8 @@ bool MainWindow::eventFilter(QObject *watched, QEvent *event)
                 statusBar()->showMessage(tr("Drop the texture on a region."), 5000);
             else if (!m_texturePanel->useTexture(textureId, target, &at, &error))
                 statusBar()->showMessage(error, 5000);
+            else
+                m_toolEnvironment->setCurrentRegion(target);   // the panels now edit the region that got it
             drop->acceptProposedAction();
             return true;
         }

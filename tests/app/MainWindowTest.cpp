@@ -12,11 +12,14 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDropEvent>
 #include <QListWidget>
+#include <QMimeData>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -271,6 +274,31 @@ QByteArray zipEntry(zip_t *z, const char *name)
 }
 
 } // namespace
+
+// A texture dropped on a region that is not the selected one selects it,
+// so the texture panels edit the region that got the texture.
+TEST_F(Window, ATextureDroppedOnAnotherRegionSelectsIt)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    window.regionsPanel()->setCurrentRegion(QStringLiteral("ball"));
+    ASSERT_EQ(window.regionsPanel()->currentRegion(), QStringLiteral("ball"));
+    window.canvas()->fitToWindow();
+    QCoreApplication::processEvents();
+    // The can covers image point (640, 300) in the demo. A drag enters the
+    // canvas before it drops, as a real one does (Qt delivers no drop without).
+    const QPoint at = window.canvas()->mapFromScene(QPointF(640.5, 300.5));
+    QMimeData data;
+    data.setData(QString::fromLatin1(TexturePanel::kMimeType), QByteArrayLiteral("spiral"));
+    QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.canvas()->viewport(), &enter);
+    QDropEvent drop(QPointF(at), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.canvas()->viewport(), &drop);
+    EXPECT_TRUE(drop.isAccepted());
+    ASSERT_TRUE(window.document()->region(QStringLiteral("can"))->texture.has_value())
+        << window.statusBar()->currentMessage().toStdString();
+    EXPECT_EQ(window.document()->region(QStringLiteral("can"))->texture->id, "spiral");
+    EXPECT_EQ(window.regionsPanel()->currentRegion(), QStringLiteral("can"));
+}
 
 TEST_F(Window, ExportsLayersThatReadBackRight)
 {
