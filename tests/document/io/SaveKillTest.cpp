@@ -53,8 +53,15 @@ struct KillCounts {
     int sawA = 0, sawB = 0;
 };
 
-/// Starts the loop `runs` times, kills it after 0 to `maxDelayMs` ms, and
-/// checks the target after each kill with `valid`.
+/// How many kills must land in the middle of a save (leave a temporary).
+constexpr int kMinInterrupted = 10;
+
+/// Starts the loop at least `runs` times, kills it after 0 to `maxDelayMs`
+/// ms, and checks the target after each kill with `valid`; goes on (up to
+/// four times `runs`) until kMinInterrupted kills have landed in the middle
+/// of a save. Where a save's file is written varies with the machine and its
+/// load (a loaded 2-core CI machine spends more of each save encoding in
+/// memory, before the temporary exists): 7 of 60 kills once.
 KillCounts killRepeatedly(const QString &mode, const QString &a, const QString &b, const QString &target, int runs,
                           int maxDelayMs, const std::function<void(const QString &)> &valid)
 {
@@ -64,7 +71,7 @@ KillCounts killRepeatedly(const QString &mode, const QString &a, const QString &
     std::mt19937 random(20240611);
     std::uniform_int_distribution<int> delay(0, maxDelayMs);
     KillCounts counts;
-    for (int run = 0; run < runs; ++run) {
+    for (int run = 0; run < 4 * runs && (run < runs || counts.interrupted < kMinInterrupted); ++run) {
         SCOPED_TRACE(run);
         QProcess child;
         child.start(QStringLiteral(TEXSKETCH_SAVE_LOOP_PATH), {mode, a, b, target});
@@ -119,7 +126,7 @@ TEST(SaveKill, AKilledProjectSaveLeavesTheOldFileOrTheNewOne)
     std::printf("%d kills, %d in the middle of a save; target was A %d times, B %d times\n", counts.kills,
                 counts.interrupted, counts.sawA, counts.sawB);
     // The kills did land inside saves, and saves did complete between them.
-    EXPECT_GE(counts.interrupted, 10);
+    EXPECT_GE(counts.interrupted, kMinInterrupted);
     EXPECT_GE(counts.sawA, 5);
     EXPECT_GE(counts.sawB, 5);
 }
@@ -150,7 +157,7 @@ TEST(SaveKill, AKilledImageExportLeavesTheOldFileOrTheNewOne)
     });
     std::printf("%d kills, %d in the middle of an export; target was A %d times, B %d times\n", counts.kills,
                 counts.interrupted, counts.sawA, counts.sawB);
-    EXPECT_GE(counts.interrupted, 10);
+    EXPECT_GE(counts.interrupted, kMinInterrupted);
     EXPECT_GE(counts.sawA, 3);
     EXPECT_GE(counts.sawB, 3);
 }
