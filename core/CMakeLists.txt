@@ -9,7 +9,7 @@ target_include_directories(texsketch_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(texsketch_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Each folder adds its own sources with target_sources().
-foreach(part model image geometry normals depth uv render pipeline)
+foreach(part model image geometry edges normals depth uv render pipeline)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

@@ -1,5 +1,5 @@
 # One subdirectory per subject of the engine.
-foreach(subject model image geometry normals depth uv render pipeline)
+foreach(subject model image geometry edges normals depth uv render pipeline)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subject}/CMakeLists.txt)
         add_subdirectory(${subject})
     endif()

@@ -1,0 +1,178 @@
+// Snapping lines to the photo's edges (edges/EdgeSnap.h), on generated photos
+// whose outline is known.
+
+#include "EdgeScenes.h"
+
+#include "edges/EdgeImage.h"
+#include "edges/EdgeSnap.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace ts {
+namespace {
+
+using test::Shape;
+
+/// A rough outline of about 12 points (the fewest from 12 on), each off by
+/// up to 6 px (less when the chords would cut further in), whose every point
+/// is within 8 px of the truth.
+Polyline roughWithin8(const Polyline &truth, std::uint32_t seed, int *count = nullptr)
+{
+    for (int n = 12; n < 24; ++n)
+        for (double offset : {6.0, 5.0, 4.0, 3.0}) {
+            Polyline rough = test::roughOutline(truth, n, offset, seed);
+            if (test::maxDistance(rough, truth) <= 8.0) {
+                if (count)
+                    *count = n;
+                return rough;
+            }
+        }
+    if (count)
+        *count = 24;
+    return {};
+}
+
+const char *nameOf(Shape s)
+{
+    return s == Shape::Disc ? "disc" : s == Shape::Ellipse ? "ellipse" : "cup";
+}
+
+TEST(EdgeSnap, RoughOutlinesSnapOntoTheObject)
+{
+    for (Shape shape : {Shape::Disc, Shape::Ellipse, Shape::Cup})
+        for (std::uint32_t seed : {1u, 2u, 3u}) {
+            test::SceneOptions options;
+            options.shape = shape;
+            options.seed = seed;
+            const test::EdgeScene scene = test::makeEdgeScene(options);
+            const EdgeImage edges(scene.image);
+            int count = 0;
+            const Polyline rough = roughWithin8(scene.truth, seed * 7, &count);
+            ASSERT_LE(count, 16) << nameOf(shape);
+            ASSERT_LE(test::maxDistance(rough, scene.truth), 8.0);
+            const Polyline snapped = snapToEdges(edges, rough);
+            const double iou = test::intersectionOverUnion(snapped, scene.truth, 320, 280);
+            const double mean = test::meanDistance(snapped, scene.truth);
+            const std::string summary = (testing::Message()
+                                         << nameOf(shape) << " seed " << seed << ": " << count << " points, IoU "
+                                         << test::intersectionOverUnion(rough, scene.truth, 320, 280) << " -> " << iou
+                                         << ", mean distance " << test::meanDistance(rough, scene.truth) << " -> "
+                                         << mean << " px, max " << test::maxDistance(snapped, scene.truth))
+                                            .GetString();
+            std::printf("%s\n", summary.c_str());
+            SCOPED_TRACE(summary);
+            EXPECT_GE(iou, 0.98);
+            EXPECT_LE(mean, 1.0);
+            EXPECT_GE(snapped.size(), 8u);
+        }
+}
+
+TEST(EdgeSnap, AWeakEdgeDoesNotPullTheOutlineOntoTheBackground)
+{
+    // The disc's right side fades to the background's colour, leaving an
+    // edge of 15% contrast against a background textured at 60 levels. The
+    // user drew that side within 2 px: it must stay near the truth there,
+    // not jump to the background's blobs.
+    test::SceneOptions options;
+    options.shape = Shape::Disc;
+    options.weakEdge = 0.15;
+    options.background = 60;
+    for (std::uint32_t seed : {1u, 2u, 3u}) {
+        options.seed = seed;
+        const test::EdgeScene scene = test::makeEdgeScene(options);
+        const EdgeImage edges(scene.image);
+        const Polyline rough = test::roughOutline(scene.truth, 32, 2.0, seed);
+        const Polyline snapped = snapToEdges(edges, rough);
+        Polyline weakSide, weakTruth;
+        for (const Vec2 &p : resampleByLength(snapped, 0.5, true))
+            if (p.x > 160 + 0.5 * 90)
+                weakSide.push_back(p);
+        double worst = 0;
+        for (const Vec2 &p : weakSide)
+            worst = std::max(worst, std::abs(length(p - Vec2{160, 140}) - 90.0));
+        const std::string summary = (testing::Message() << "seed " << seed << ": worst on the weak side " << worst
+                                                        << " px, IoU "
+                                                        << test::intersectionOverUnion(snapped, scene.truth, 320, 280))
+                                        .GetString();
+        std::printf("%s\n", summary.c_str());
+        SCOPED_TRACE(summary);
+        ASSERT_GT(weakSide.size(), 50u);
+        EXPECT_LE(worst, 3.0);
+        EXPECT_GE(test::intersectionOverUnion(snapped, scene.truth, 320, 280), 0.97);
+    }
+}
+
+TEST(EdgeSnap, NeverMovesFurtherThanItsDistance)
+{
+    test::SceneOptions options;
+    const test::EdgeScene scene = test::makeEdgeScene(options);
+    const EdgeImage edges(scene.image);
+    // A circle 15 px outside the disc, snapped within 10 px: the disc's edge
+    // is out of reach, so every point stays within 10 px of where it was.
+    Polyline outside;
+    for (int k = 0; k < 64; ++k)
+        outside.push_back({160 + 105 * std::cos(k * 2 * M_PI / 64), 140 + 105 * std::sin(k * 2 * M_PI / 64)});
+    EdgeSnapOptions snap;
+    snap.distance = 10;
+    const Polyline snapped = snapToEdges(edges, outside, snap);
+    EXPECT_LE(test::maxDistance(snapped, outside), 10.5);
+    // With 20 px it reaches the disc.
+    snap.distance = 20;
+    EXPECT_LE(test::meanDistance(snapToEdges(edges, outside, snap), scene.truth), 1.0);
+}
+
+TEST(EdgeSnap, OnAFlatPhotoTheLineStays)
+{
+    ImageBuffer flat(200, 200, 3, PixelType::UInt8);
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 600; ++x)
+            flat.line(y)[x] = static_cast<std::uint8_t>(120 + (x * 7 + y * 13) % 3); // noise of a level
+    const EdgeImage edges(flat);
+    const Polyline square{{50, 50}, {150, 50}, {150, 150}, {50, 150}};
+    EXPECT_LE(test::maxDistance(snapToEdges(edges, square), square), 0.75);
+}
+
+TEST(EdgeSnap, AnOpenLineSnapsToACrease)
+{
+    // Two faces of an object meet along the line y = 100 + 0.3 (x - 100):
+    // lighter above, darker below. A split drawn up to 5 px off snaps to it.
+    ImageBuffer image(240, 200, 3, PixelType::UInt8);
+    auto crease = [](double x) { return 100 + 0.3 * (x - 100); };
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 240; ++x) {
+            // Coverage of the darker face by the pixel, exactly.
+            const double c = std::clamp(y + 1.0 - crease(x + 0.5), 0.0, 1.0);
+            for (int k = 0; k < 3; ++k)
+                image.line(y)[x * 3 + k] = static_cast<std::uint8_t>(std::lround((1 - c) * 180 + c * 110 + 10 * k));
+        }
+    const EdgeImage edges(image);
+    const Polyline drawn{{20, crease(20) + 4}, {90, crease(90) - 5}, {160, crease(160) + 3}, {220, crease(220) - 4}};
+    EdgeSnapOptions snap;
+    snap.closed = false;
+    const Polyline snapped = snapToEdges(edges, drawn, snap);
+    double worst = 0;
+    for (const Vec2 &p : resampleByLength(snapped, 0.5, false))
+        worst = std::max(worst, std::abs(p.y - crease(p.x)) / std::hypot(1.0, 0.3));
+    EXPECT_LE(worst, 0.5);
+    EXPECT_NEAR(snapped.front().x, 20, 2.0);
+    EXPECT_NEAR(snapped.back().x, 220, 2.0);
+}
+
+TEST(EdgeSnap, ResamplingKeepsTheLine)
+{
+    const Polyline square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    const Polyline closed = resampleByLength(square, 1.0, true);
+    EXPECT_EQ(closed.size(), 40u);
+    EXPECT_LE(test::maxDistance(closed, square), 1e-9);
+    const Polyline open = resampleByLength({{0, 0}, {3, 4}}, 1.0, false);
+    ASSERT_EQ(open.size(), 6u);
+    EXPECT_DOUBLE_EQ(open.back().x, 3);
+    EXPECT_DOUBLE_EQ(open[1].x, 0.6);
+}
+
+} // namespace
+} // namespace ts
