@@ -148,6 +148,8 @@ private:
 
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();
+    void createEdgeActions(class QMenu *toolsMenu);
+    void snapToEdges(bool split);
 
     // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
     void createTextures();

@@ -4,6 +4,11 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
+#include "commands/RegionCommands.h"
+#include "edges/EdgeImage.h"
+#include "edges/EdgeSnap.h"
+#include "geometry/PolylineSimplify.h"
+#include "tools/ToolGeometry.h"
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
 #include "palette/PalettePanel.h"
@@ -16,9 +21,14 @@
 #include "tools/SelectTool.h"
 #include "tools/TextureTool.h"
 #include "tools/ToolEnvironment.h"
+#include "tools/ToolIcons.h"
 #include "worker/DocumentPipeline.h"
 
 #include <QAction>
+#include <QCoreApplication>
+#include <QSettings>
+#include <QSpinBox>
+#include <QUndoStack>
 #include <QActionGroup>
 #include <QDockWidget>
 #include <QLabel>
@@ -27,6 +37,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ts {
@@ -71,6 +82,8 @@ void MainWindow::createTools()
                 m_hintLabel->setText(hint);
         });
     }
+
+    createEdgeActions(toolsMenu);
 
     m_hintLabel = new QLabel(this);
     m_hintLabel->setObjectName(QStringLiteral("toolHint"));
@@ -140,6 +153,120 @@ void MainWindow::createTools()
     });
 
     activateTool(m_tools.front());
+}
+
+void MainWindow::createEdgeActions(QMenu *toolsMenu)
+{
+    // Magnetic outlines (on by default, remembered) and the snap commands.
+    QSettings settings;
+    m_toolEnvironment->setMagnetic(settings.value(QStringLiteral("tools/magnetic"), true).toBool());
+    m_toolEnvironment->setSnapDistance(
+        std::clamp(settings.value(QStringLiteral("tools/snapDistance"), 10).toInt(), 1, 50));
+
+    toolsMenu->addSeparator();
+    QAction *magnetic = toolsMenu->addAction(tr("&Magnetic Outlines"));
+    magnetic->setObjectName(QStringLiteral("magneticOutlines"));
+    magnetic->setCheckable(true);
+    magnetic->setChecked(m_toolEnvironment->isMagnetic());
+    magnetic->setShortcut(QKeySequence(Qt::Key_M));
+    magnetic->setIcon(toolIcon(QStringLiteral("magnet")));
+    magnetic->setToolTip(tr("Magnetic outlines (M): silhouettes and splits follow the photo's edges. "
+                            "Hold Ctrl for a straight segment."));
+    connect(magnetic, &QAction::toggled, this, [this](bool on) {
+        m_toolEnvironment->setMagnetic(on);
+        QSettings().setValue(QStringLiteral("tools/magnetic"), on);
+        statusBar()->showMessage(on ? tr("Silhouettes and splits follow the photo's edges.")
+                                    : tr("Silhouettes and splits are drawn freely."),
+                                 4000);
+    });
+    QAction *snapOutline = toolsMenu->addAction(tr("Snap &Outline to Edges"));
+    snapOutline->setObjectName(QStringLiteral("snapOutline"));
+    snapOutline->setStatusTip(tr("Moves the selected region's outline onto the photo's nearest strong edges."));
+    connect(snapOutline, &QAction::triggered, this, [this] { snapToEdges(false); });
+    QAction *snapSplit = toolsMenu->addAction(tr("Snap S&plit to Edges"));
+    snapSplit->setObjectName(QStringLiteral("snapSplit"));
+    snapSplit->setStatusTip(tr("Moves the selected split onto the photo's nearest strong edge (a crease)."));
+    connect(snapSplit, &QAction::triggered, this, [this] { snapToEdges(true); });
+
+    m_toolBar->addSeparator();
+    m_toolBar->addAction(magnetic);
+    auto *distance = new QSpinBox(this);
+    distance->setObjectName(QStringLiteral("snapDistance"));
+    distance->setRange(1, 50);
+    distance->setValue(static_cast<int>(m_toolEnvironment->snapDistance()));
+    distance->setSuffix(tr(" px"));
+    distance->setPrefix(tr("Snap within "));
+    distance->setToolTip(tr("How far Snap Outline to Edges and Snap Split to Edges may move a line, in image pixels."));
+    connect(distance, &QSpinBox::valueChanged, this, [this](int px) {
+        m_toolEnvironment->setSnapDistance(px);
+        QSettings().setValue(QStringLiteral("tools/snapDistance"), px);
+    });
+    m_toolBar->addWidget(distance);
+}
+
+void MainWindow::snapToEdges(bool split)
+{
+    const QString id = m_toolEnvironment->currentRegion();
+    const Region *r = m_document->region(id);
+    if (!r) {
+        statusBar()->showMessage(split ? tr("Select a region's split first (Select tool, click the split).")
+                                       : tr("Select a region first: its outline will snap to the photo's edges."),
+                                 5000);
+        return;
+    }
+    const Selection s = m_toolEnvironment->selection();
+    int index = -1;
+    if (split) {
+        if (s.kind == Selection::Kind::Split && s.index >= 0 && s.index < static_cast<int>(r->splits.size()))
+            index = s.index;
+        else if (r->splits.size() == 1)
+            index = 0;
+        if (index < 0) {
+            statusBar()->showMessage(r->splits.empty() ? tr("\"%1\" has no split to snap.").arg(QString::fromStdString(r->name))
+                                                       : tr("Select the split to snap (Select tool, click the split)."),
+                                     5000);
+            return;
+        }
+    }
+    const auto edges = m_toolEnvironment->edges();
+    if (!edges) {
+        // Being prepared in the background: snap as soon as they are ready.
+        statusBar()->showMessage(tr("Finding the photo's edges…"));
+        connect(
+            m_toolEnvironment, &ToolEnvironment::edgesReady, this, [this, split] { snapToEdges(split); },
+            Qt::SingleShotConnection);
+        return;
+    }
+    EdgeSnapOptions options;
+    options.distance = m_toolEnvironment->snapDistance();
+    options.closed = !split;
+    const Polyline &from = split ? r->splits[static_cast<std::size_t>(index)].points : r->silhouette;
+    const Polyline snapped = ts::snapToEdges(*edges, from, options);
+    if (snapped.size() < (split ? 2u : 3u) || (!split && std::abs(polygonArea(snapped)) < 1.0)) {
+        statusBar()->showMessage(tr("No outline was found along the photo's edges here; nothing changed."), 5000);
+        return;
+    }
+    // How far it moved, for the message.
+    double moved = 0;
+    for (const Vec2 &p : resampleByLength(from, 2.0, !split)) {
+        double best = 1e300;
+        for (std::size_t k = 0; k + 1 < snapped.size() + (split ? 0 : 1); ++k)
+            best = std::min(best, distanceToSegment(p, snapped[k], snapped[(k + 1) % snapped.size()]));
+        moved = std::max(moved, best);
+    }
+    if (split) {
+        std::vector<Split> splits = r->splits;
+        splits[static_cast<std::size_t>(index)].points = snapped;
+        m_document->undoStack()->push(
+            edit::setSplits(m_document.get(), id, std::move(splits), QCoreApplication::translate("Commands", "Snap split to edges")));
+        m_toolEnvironment->setSelection({id, Selection::Kind::Split, index, -1});
+    } else {
+        m_document->undoStack()->push(edit::setSilhouette(m_document.get(), id, snapped, -1,
+                                                          QCoreApplication::translate("Commands", "Snap outline to edges")));
+    }
+    statusBar()->showMessage(tr("Snapped to the photo's edges (moved up to %1 px). Undo restores the line as drawn.")
+                                 .arg(moved, 0, 'f', 1),
+                             6000);
 }
 
 void MainWindow::activateTool(AbstractTool *tool)

@@ -1,5 +1,5 @@
 # Benchmarks: separate executables, run by hand (docs/performance.md), not by CTest.
-foreach(subject normals render uv pipeline)
+foreach(subject normals render uv pipeline edges)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subject}/CMakeLists.txt)
         add_subdirectory(${subject})
     endif()

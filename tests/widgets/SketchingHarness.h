@@ -44,6 +44,21 @@ struct Sketching : ::testing::Test {
         window.resize(1400, 900);
         window.show();
         (void)QTest::qWaitForWindowExposed(&window);
+        // Lines land exactly where they are drawn: the magnetic tests turn
+        // magnetism on (setMagnetic) and wait for the photo's edges.
+        setMagnetic(false);
+    }
+
+    void setMagnetic(bool on)
+    {
+        QAction *a = window.findChild<QAction *>(QStringLiteral("magneticOutlines"));
+        ASSERT_NE(a, nullptr);
+        a->setChecked(on);
+    }
+    /// Waits until the photo's edges are ready for the magnetic tools.
+    bool waitForEdges()
+    {
+        return QTest::qWaitFor([this] { return env()->edges() != nullptr; }, 20000);
     }
 
     /// A generated photo: a lit ball on a gradient.

@@ -114,13 +114,14 @@ public:
                     painter->drawPolyline(s.points);
             }
             if (s.handles) {
-                for (int k = 0; k < s.points.size(); ++k) {
+                const QPolygonF &at = s.handlePoints.isEmpty() ? s.points : s.handlePoints;
+                for (int k = 0; k < at.size(); ++k) {
                     const double h = (k == s.highlightPoint ? 5.0 : 3.5) / z;
                     QPen hp(Qt::black, 1.0);
                     hp.setCosmetic(true);
                     painter->setPen(hp);
                     painter->setBrush(k == s.highlightPoint ? QColor(255, 230, 60) : QColor(255, 255, 255));
-                    painter->drawRect(QRectF(s.points[k].x() - h, s.points[k].y() - h, 2 * h, 2 * h));
+                    painter->drawRect(QRectF(at[k].x() - h, at[k].y() - h, 2 * h, 2 * h));
                 }
             }
             if (!s.label.isEmpty()) {

@@ -16,7 +16,8 @@ struct PreviewShape {
     double width = 2.0;         ///< screen pixels
     bool closed = false;
     bool dashed = false;
-    bool handles = false;       ///< a square handle on every point
+    bool handles = false;       ///< a square handle on every point (or of handlePoints)
+    QPolygonF handlePoints;     ///< when not empty: the handles go here, not on the points
     int highlightPoint = -1;    ///< one handle drawn larger
     QString label;              ///< drawn at the first point
     QColor fill = Qt::transparent; ///< inside of a closed shape

@@ -4,6 +4,8 @@ target_sources(texsketch_widgets PRIVATE
     ToolGeometry.h ToolGeometry.cpp
     ToolIcons.h ToolIcons.cpp
     PolylineInput.h PolylineInput.cpp
+    MagneticInput.h MagneticInput.cpp
+    LineInput.h LineInput.cpp
     DrawingTools.h DrawingTools.cpp
     SelectTool.h SelectTool.cpp
     TextureTool.h TextureTool.cpp)

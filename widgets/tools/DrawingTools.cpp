@@ -7,6 +7,7 @@
 #include "geometry/FreehandCleanup.h"
 #include "geometry/RegionStats.h"
 #include "geometry/StrokePixels.h"
+#include "edges/EdgeImage.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
 #include "tools/ToolIcons.h"
@@ -22,14 +23,19 @@ namespace ts {
 
 namespace {
 
+// Screen pixels: how far the cursor is drawn to an edge, and the length of
+// wire after which a drag drops an anchor.
+constexpr double kSnapRadius = 10.0;
+constexpr double kAnchorSpacing = 48.0;
+
 QString cmd(const char *text)
 {
     return QCoreApplication::translate("Commands", text);
 }
 
-/// The preview of a polyline being drawn: the points, the rubber band to the
-/// cursor, and for a closed outline the dashed closing edge.
-ToolPreview inputPreview(const PolylineInput &input, const QColor &color, bool closed, const QString &label = {})
+/// The preview of a line being drawn freely: the points, the rubber band to
+/// the cursor, and for a closed outline the dashed closing edge.
+ToolPreview freePreview(const PolylineInput &input, const QColor &color, bool closed, const QString &label)
 {
     ToolPreview preview;
     if (!input.isActive())
@@ -67,14 +73,44 @@ ToolPreview inputPreview(const PolylineInput &input, const QColor &color, bool c
     return preview;
 }
 
-Polyline cleaned(const PolylineInput &input, double zoom, bool closed)
+/// The preview of a magnetic line: the committed part with its anchors, the
+/// live wire to the cursor, and for a closed outline the dashed way back.
+ToolPreview magneticPreview(const MagneticInput &input, const QColor &color, bool closed, const QString &label)
 {
-    if (!input.isFreehand())
-        return input.points();
-    FreehandCleanupOptions options;
-    options.tolerance = freehandTolerance(zoom);
-    options.closed = closed;
-    return cleanFreehand(input.points(), options);
+    ToolPreview preview;
+    if (!input.isActive())
+        return preview;
+    PreviewShape line;
+    line.points = toQPolygon(input.committed());
+    line.color = color;
+    line.width = 2.5;
+    line.handles = true;
+    line.handlePoints = toQPolygon(input.anchors());
+    line.label = label;
+    preview << line;
+    if (input.wire().size() >= 2) {
+        PreviewShape wire;
+        wire.points = toQPolygon(input.wire());
+        wire.color = color.lighter(130);
+        wire.width = 2.0;
+        preview << wire;
+    }
+    if (closed) {
+        const QPointF end = input.wire().size() >= 2 ? toQPointF(input.wire().back()) : line.points.last();
+        PreviewShape closing;
+        closing.points << end << line.points.first();
+        closing.color = QColor(255, 255, 255, 150);
+        closing.width = 1.0;
+        closing.dashed = true;
+        preview << closing;
+    }
+    return preview;
+}
+
+ToolPreview inputPreview(const LineInput &input, const QColor &color, const QString &label = {})
+{
+    return input.isMagnetic() ? magneticPreview(input.magnetic(), color, input.isClosed(), label)
+                              : freePreview(input.free(), color, input.isClosed(), label);
 }
 
 double zoomOf(ToolEnvironment *env)
@@ -107,6 +143,24 @@ QString regionName(const Region *r)
     return r ? QString::fromStdString(r->name.empty() ? r->id : r->name) : QString();
 }
 
+/// Before a line's first press: along the photo's edges when the tool's
+/// lines may follow them, the user wants that (Tools > Magnetic Outlines)
+/// and the edges are ready; else drawn freely.
+void beginLine(ToolEnvironment *env, LineInput &input, bool edgesWanted, double zoom)
+{
+    if (input.isActive())
+        return;
+    std::shared_ptr<const EdgeImage> edges;
+    if (edgesWanted && env->isMagnetic()) {
+        edges = env->edges();
+        if (!edges)
+            env->showMessage(QCoreApplication::translate(
+                "ts::SilhouetteTool", "Finding the photo's edges for magnetic outlines: this line is drawn freely."));
+    }
+    const double z = zoom > 0 ? zoom : 1.0;
+    input.begin(std::move(edges), kSnapRadius / z, kAnchorSpacing / z);
+}
+
 } // namespace
 
 namespace {
@@ -114,20 +168,20 @@ namespace {
 /// Enter finishes the line, Esc cancels it (with `cancelledMessage`).
 /// Returns whether the key was used.
 template <class Finish>
-bool handlePolylineKey(PolylineInput &input, QKeyEvent *event, ToolEnvironment *env, const QString &cancelledMessage,
+bool handlePolylineKey(LineInput &input, QKeyEvent *event, ToolEnvironment *env, const QString &cancelledMessage,
                        Finish finish)
 {
     switch (input.key(event)) {
-    case PolylineInput::Result::Finished:
+    case LineInput::Result::Finished:
         finish();
         return true;
-    case PolylineInput::Result::Cancelled:
+    case LineInput::Result::Cancelled:
         input.reset();
         env->showMessage(cancelledMessage);
         return true;
-    case PolylineInput::Result::Updated:
+    case LineInput::Result::Updated:
         return true;
-    case PolylineInput::Result::None:
+    case LineInput::Result::None:
         return false;
     }
     return false;
@@ -151,15 +205,23 @@ SilhouetteTool::SilhouetteTool(ToolEnvironment *environment, QObject *parent)
     setShortcut(QKeySequence(Qt::Key_S));
     setIcon(toolIcon(QStringLiteral("silhouette")));
     setCursor(Qt::CrossCursor);
+    connect(environment, &ToolEnvironment::magneticChanged, this, [this] { retranslate(); });
     retranslate();
 }
 
 void SilhouetteTool::retranslate()
 {
     setName(tr("Silhouette"));
-    if (m_input.isActive() && !m_input.isFreehand())
+    if (m_input.isActive() && m_input.isMagnetic())
+        setStatusHint(tr("Silhouette: the line follows the photo's edges. Click to add an anchor (Ctrl: a straight "
+                         "segment); click the first anchor, double-click or press Enter to close. Backspace removes "
+                         "the last anchor, Esc cancels."));
+    else if (m_input.isActive() && !m_input.isFreehand())
         setStatusHint(tr("Silhouette: click the next point; click the first point, double-click or press Enter "
                          "to close it. Backspace removes a point, Esc cancels."));
+    else if (env()->isMagnetic())
+        setStatusHint(tr("Silhouette: click around an object, or drag around it: the outline follows its edges "
+                         "(Tools ▸ Magnetic Outlines turns that off). Drag a point of the selected region to move it."));
     else
         setStatusHint(tr("Silhouette: drag around an object to outline it, or click point by point. "
                          "Drag a point of the selected region to move it."));
@@ -167,6 +229,8 @@ void SilhouetteTool::retranslate()
 
 void SilhouetteTool::activate()
 {
+    if (env()->isMagnetic())
+        env()->edges(); // prepared in the background while the user aims
     if (env()->canvas())
         env()->canvas()->setSilhouetteHandlesVisible(true);
     AbstractTool::activate();
@@ -207,14 +271,17 @@ void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
             return;
         }
     }
-    const PolylineInput::Result result = m_input.press(event);
-    if (result == PolylineInput::Result::Finished)
+    const bool startedLine = !m_input.isActive() && event.button == Qt::LeftButton;
+    if (startedLine)
+        beginLine(env(), m_input, true, zoomOf(env()));
+    const LineInput::Result result = m_input.press(event);
+    if (result == LineInput::Result::Finished)
         finish();
-    if (result != PolylineInput::Result::None) {
+    if (result != LineInput::Result::None) {
         updatePreview();
         retranslate();
     }
-    if (m_input.isActive() && env()->canvas() && m_input.points().size() == 1
+    if (m_input.isActive() && env()->canvas() && startedLine
         && !env()->canvas()->imageRect().contains(event.image))
         env()->showMessage(tr("The outline is kept inside the image: points outside it move to its edge."));
 }
@@ -242,7 +309,7 @@ void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
             setCursor(c);
         return;
     }
-    if (m_input.move(event) != PolylineInput::Result::None)
+    if (m_input.move(event) != LineInput::Result::None)
         updatePreview();
 }
 
@@ -253,14 +320,14 @@ void SilhouetteTool::mouseReleased(const ToolMouseEvent &event)
             m_dragPoint = -1;
         return;
     }
-    if (m_input.release(event) == PolylineInput::Result::Finished)
+    if (m_input.release(event) == LineInput::Result::Finished)
         finish();
     updatePreview();
 }
 
 void SilhouetteTool::mouseDoubleClicked(const ToolMouseEvent &event)
 {
-    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+    if (m_input.doubleClick(event) == LineInput::Result::Finished)
         finish();
     updatePreview();
 }
@@ -278,8 +345,7 @@ void SilhouetteTool::finish()
 {
     Document *doc = env()->document();
     const bool freehand = m_input.isFreehand();
-    Polyline outline = cleaned(m_input, zoomOf(env()), true);
-    m_input.reset();
+    Polyline outline = m_input.take(freehandTolerance(zoomOf(env())));
     retranslate();
     if (!doc || doc->imageWidth() <= 0) {
         env()->showMessage(tr("Open a photo first (File ▸ New from Image)."));
@@ -330,9 +396,8 @@ void SilhouetteTool::updatePreview()
 {
     if (!isActive() || !env()->canvas())
         return;
-    ToolPreview preview = inputPreview(m_input, QColor(120, 220, 255), true);
-    if (!preview.isEmpty() && m_input.hasHover()
-        && m_input.nearFirstPoint(env()->canvas()->mapFromScene(m_input.hover())))
+    ToolPreview preview = inputPreview(m_input, QColor(120, 220, 255));
+    if (!preview.isEmpty() && m_input.nearFirstPoint(m_input.hoverView()))
         preview.first().highlightPoint = 0;
     env()->canvas()->setToolPreview(preview);
 }
@@ -351,10 +416,12 @@ void PolylineTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         return;
     }
-    const PolylineInput::Result result = m_input.press(event);
-    if (result == PolylineInput::Result::Finished)
+    if (event.button == Qt::LeftButton)
+        beginLine(env(), m_input, followsEdges(), zoomOf(env()));
+    const LineInput::Result result = m_input.press(event);
+    if (result == LineInput::Result::Finished)
         finish();
-    if (result != PolylineInput::Result::None)
+    if (result != LineInput::Result::None)
         updatePreview();
 }
 
@@ -370,8 +437,7 @@ bool PolylineTool::takeLine(const QString &outsideMessage, const QString &emptyM
                             bool &clipped)
 {
     Document *doc = env()->document();
-    line = cleaned(m_input, zoomOf(env()), false);
-    m_input.reset();
+    line = m_input.take(freehandTolerance(zoomOf(env())));
     clipped = false;
     if (!doc || doc->imageWidth() <= 0)
         return false;
@@ -385,20 +451,20 @@ bool PolylineTool::takeLine(const QString &outsideMessage, const QString &emptyM
 
 void PolylineTool::mouseMoved(const ToolMouseEvent &event)
 {
-    if (m_input.move(event) != PolylineInput::Result::None)
+    if (m_input.move(event) != LineInput::Result::None)
         updatePreview();
 }
 
 void PolylineTool::mouseReleased(const ToolMouseEvent &event)
 {
-    if (m_input.release(event) == PolylineInput::Result::Finished)
+    if (m_input.release(event) == LineInput::Result::Finished)
         finish();
     updatePreview();
 }
 
 void PolylineTool::mouseDoubleClicked(const ToolMouseEvent &event)
 {
-    if (m_input.doubleClick(event) == PolylineInput::Result::Finished)
+    if (m_input.doubleClick(event) == LineInput::Result::Finished)
         finish();
     updatePreview();
 }
@@ -409,14 +475,27 @@ SplitTool::SplitTool(ToolEnvironment *environment, QObject *parent)
     setShortcut(QKeySequence(Qt::Key_X));
     setIcon(toolIcon(QStringLiteral("split")));
     setCursor(Qt::CrossCursor);
+    connect(environment, &ToolEnvironment::magneticChanged, this, [this] { retranslate(); });
     retranslate();
 }
 
 void SplitTool::retranslate()
 {
     setName(tr("Split"));
-    setStatusHint(tr("Split: drag a stroke across the region (or click points, Enter to end). "
-                     "Shift-click the side that lies behind to mark it far."));
+    if (env()->isMagnetic())
+        setStatusHint(tr("Split: click or drag across the region; the stroke follows the photo's edges (Ctrl: a "
+                         "straight segment). Double-click or Enter ends it. Shift-click the side that lies behind "
+                         "to mark it far."));
+    else
+        setStatusHint(tr("Split: drag a stroke across the region (or click points, Enter to end). "
+                         "Shift-click the side that lies behind to mark it far."));
+}
+
+void SplitTool::activate()
+{
+    if (env()->isMagnetic())
+        env()->edges();
+    PolylineTool::activate();
 }
 
 void SplitTool::deactivate()
@@ -517,7 +596,7 @@ void SplitTool::markFar(const QPointF &p)
 void SplitTool::updatePreview()
 {
     if (isActive() && env()->canvas())
-        env()->canvas()->setToolPreview(inputPreview(m_input, QColor(255, 170, 60), false));
+        env()->canvas()->setToolPreview(inputPreview(m_input, QColor(255, 170, 60)));
 }
 
 // ---------------------------------------------------------------- Normal stroke
@@ -599,7 +678,7 @@ void NormalStrokeTool::updatePreview()
     const Region *r = env()->currentRegionData();
     const int next = r ? static_cast<int>(r->strokes.size()) : 0;
     const QColor color = RegionItem::strokeColor(next);
-    ToolPreview preview = inputPreview(m_input, color, false, QString::number(next + 1));
+    ToolPreview preview = inputPreview(m_input, color, QString::number(next + 1));
     if (const auto &pending = env()->pendingStroke(); pending && !m_input.isActive()) {
         const Region *pr = env()->document()->region(pending->region);
         const int n = pr ? static_cast<int>(pr->strokes.size()) : 0;

@@ -10,7 +10,7 @@
 
 #include "tools/AbstractTool.h"
 #include "model/Vec2.h"
-#include "tools/PolylineInput.h"
+#include "tools/LineInput.h"
 
 namespace ts {
 
@@ -43,7 +43,7 @@ private:
     void finish();
     int vertexAt(const ToolMouseEvent &event) const;
 
-    PolylineInput m_input{true};
+    LineInput m_input{true};
     int m_dragPoint = -1;
     int m_mergeKey = -1;
     QString m_dragRegion;
@@ -67,6 +67,9 @@ public:
 protected:
     /// The line is complete: use m_input's points.
     virtual void finish() = 0;
+    /// Whether this tool's lines may follow the photo's edges (a split does,
+    /// a normal stroke does not).
+    virtual bool followsEdges() const { return false; }
     /// Enter finishes, Esc cancels (showing `cancelledMessage`). True when used.
     bool forwardKey(QKeyEvent *event, const QString &cancelledMessage);
     /// The finished line, cleaned and clipped to the image (`clipped` says
@@ -74,7 +77,7 @@ protected:
     /// (with a message) when nothing usable is left.
     bool takeLine(const QString &outsideMessage, const QString &emptyMessage, Polyline &line, bool &clipped);
 
-    PolylineInput m_input{false};
+    LineInput m_input{false};
 };
 
 class SplitTool : public PolylineTool
@@ -85,6 +88,7 @@ public:
     explicit SplitTool(ToolEnvironment *environment, QObject *parent = nullptr);
     QString id() const override { return QStringLiteral("split"); }
 
+    void activate() override;
     void mousePressed(const ToolMouseEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void deactivate() override;
@@ -93,6 +97,7 @@ public:
 protected:
     void updatePreview() override;
     void finish() override;
+    bool followsEdges() const override { return true; }
 
 private:
     void markFar(const QPointF &p);

@@ -1,7 +1,11 @@
 #include "tools/ToolEnvironment.h"
 
+#include "edges/EdgeImage.h"
 #include "geometry/RegionStats.h"
 
+#include <QCoreApplication>
+#include <QPointer>
+#include <QThreadPool>
 #include <QUndoStack>
 
 namespace ts {
@@ -23,6 +27,46 @@ void ToolEnvironment::setDocument(Document *document)
     setSelection({});
     emit pendingStrokeChanged();
     emit documentChanged(ChangeEvent{});
+}
+
+std::shared_ptr<const EdgeImage> ToolEnvironment::edges()
+{
+    const SharedImage image = m_document ? m_document->baseImage() : nullptr;
+    if (!image || image->isEmpty())
+        return nullptr;
+    const bool same = m_edgesOf.lock() == image;
+    if (same && m_edges)
+        return m_edges;
+    if (same && m_edgesPending)
+        return nullptr;
+    m_edgesOf = image;
+    m_edges.reset();
+    m_edgesPending = true;
+    // The job keeps the photo alive; the result comes back on this thread,
+    // and is dropped if the environment or its photo is gone by then.
+    QPointer<ToolEnvironment> self(this);
+    QThreadPool::globalInstance()->start([self, image] {
+        auto edges = std::make_shared<const EdgeImage>(*image);
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, image, edges] {
+                if (!self || self->m_edgesOf.lock() != image)
+                    return;
+                self->m_edges = edges;
+                self->m_edgesPending = false;
+                emit self->edgesReady();
+            },
+            Qt::QueuedConnection);
+    });
+    return nullptr;
+}
+
+void ToolEnvironment::setMagnetic(bool on)
+{
+    if (on == m_magnetic)
+        return;
+    m_magnetic = on;
+    emit magneticChanged(on);
 }
 
 void ToolEnvironment::push(QUndoCommand *command)

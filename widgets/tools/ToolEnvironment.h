@@ -21,6 +21,7 @@ class QUndoCommand;
 namespace ts {
 
 class CanvasView;
+class EdgeImage;
 
 /// A canvas stroke drawn with the normal stroke tool, waiting for its partner path.
 struct PendingStroke {
@@ -63,6 +64,17 @@ public:
     bool placeForAllSubregions() const { return m_placeForAll; }
     void setPlaceForAllSubregions(bool all) { m_placeForAll = all; }
 
+    /// The photo's edges, for the magnetic tools and the snap commands. Null
+    /// while they are being prepared: the first call starts that on a worker
+    /// thread (about a second for 12 MP) and edgesReady() follows.
+    std::shared_ptr<const EdgeImage> edges();
+    /// Whether the Silhouette and Split tools follow the photo's edges.
+    bool isMagnetic() const { return m_magnetic; }
+    void setMagnetic(bool on);
+    /// How far, in image pixels, Snap to Edges may move a line.
+    double snapDistance() const { return m_snapDistance; }
+    void setSnapDistance(double pixels) { m_snapDistance = pixels; }
+
     /// A message for the status bar (timeout in ms, 0: until replaced).
     void showMessage(const QString &message, int timeoutMs = 4000);
 
@@ -72,6 +84,8 @@ signals:
     /// Forwarded from the document (after the environment updated itself).
     void documentChanged(const ts::ChangeEvent &event);
     void message(const QString &message, int timeoutMs);
+    void edgesReady();
+    void magneticChanged(bool on);
 
 private:
     void onDocumentChanged(const ChangeEvent &event);
@@ -88,6 +102,11 @@ private:
     std::optional<PendingStroke> m_pending;
     QHash<QString, CachedGrid> m_grids;
     bool m_placeForAll = false;
+    bool m_magnetic = true;
+    double m_snapDistance = 10.0;
+    std::weak_ptr<const ImageBuffer> m_edgesOf;   // the photo the edges (or the job) are for
+    std::shared_ptr<const EdgeImage> m_edges;
+    bool m_edgesPending = false;
 };
 
 } // namespace ts

@@ -37,6 +37,22 @@ QPixmap draw(const QString &id, int size)
         cut.setDashPattern({2, 1.5});
         p.setPen(cut);
         p.drawLine(QPointF(8, 1.5), QPointF(15, 22.5));
+    } else if (id == QLatin1String("magnet")) {
+        // A horseshoe magnet, red with silver tips.
+        QPainterPath u;
+        u.moveTo(5, 4);
+        u.lineTo(5, 12);
+        u.arcTo(QRectF(5, 5, 14, 14), 180, 180);
+        u.lineTo(19, 4);
+        p.setBrush(Qt::NoBrush);
+        p.setPen(QPen(QColor(40, 40, 40), 6.4, Qt::SolidLine, Qt::FlatCap, Qt::RoundJoin));
+        p.drawPath(u);
+        p.setPen(QPen(QColor(215, 45, 45), 4.4, Qt::SolidLine, Qt::FlatCap, Qt::RoundJoin));
+        p.drawPath(u);
+        p.setPen(QPen(QColor(40, 40, 40), 1.0));
+        p.setBrush(QColor(225, 225, 230));
+        p.drawRect(QRectF(2.8, 2, 4.4, 4));
+        p.drawRect(QRectF(16.8, 2, 4.4, 4));
     } else if (id == QLatin1String("stroke")) {
         QRadialGradient g(QPointF(9, 8), 12);
         g.setColorAt(0, Qt::white);

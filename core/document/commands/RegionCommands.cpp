@@ -167,10 +167,12 @@ QUndoCommand *setVisible(Document *d, const QString &id, bool visible)
                                     visible ? QCoreApplication::translate("Commands", "Show region") : QCoreApplication::translate("Commands", "Hide region"));
 }
 
-QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey)
+QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey, const QString &text)
 {
     return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette), RegionPart::Silhouette,
-                                        QCoreApplication::translate("Commands", "Edit silhouette"), mergeKey);
+                                        text.isEmpty() ? QCoreApplication::translate("Commands", "Edit silhouette")
+                                                       : text,
+                                        mergeKey);
 }
 
 QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,

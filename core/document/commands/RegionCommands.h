@@ -65,7 +65,9 @@ namespace edit {
 
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name);
 QUndoCommand *setVisible(Document *d, const QString &id, bool visible);
-QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey = -1);
+/// `text`: the undo entry's name (default "Edit silhouette").
+QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey = -1,
+                            const QString &text = {});
 QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,
                         int mergeKey = -1);
 /// Only a split's gap or far point changed: the normals stay.
