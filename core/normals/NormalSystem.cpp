@@ -29,6 +29,7 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
                           constraints.kind.size() == npix && constraints.specified.size() == 3 * npix &&
                           constraints.hasPrior.size() == npix && constraints.prior.size() == 3 * npix;
     std::vector<std::uint8_t> hasData(static_cast<size_t>(grid.subregionCount > 0 ? grid.subregionCount : 1), 0);
+    std::vector<std::uint8_t> hasSpecified(hasData.size(), 0);  // a stroke or contour pixel
 
     const double L = normalRegionSize(options, grid);
     d.weights = normalPixelWeights(options, L);
@@ -55,6 +56,9 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
                 w += pw.prior;
             }
             if (constraints.kind[p] != NormalConstraints::None) {
+                const int label = grid.label.empty() ? 0 : grid.label[p];
+                if (label >= 0 && static_cast<size_t>(label) < hasSpecified.size())
+                    hasSpecified[static_cast<size_t>(label)] = 1;
                 const double ws = constraints.kind[p] == NormalConstraints::Contour ? pw.contour : pw.stroke;
                 w += ws;
                 for (int c = 0; c < K; ++c)
@@ -76,7 +80,21 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
     for (size_t k = 0; k < n; ++k) {
         const auto p = static_cast<size_t>(d.pixel[k]);
         const int label = grid.label.empty() ? 0 : grid.label[p];
-        const bool data = label >= 0 && static_cast<size_t>(label) < hasData.size() && hasData[static_cast<size_t>(label)];
+        const bool known = label >= 0 && static_cast<size_t>(label) < hasData.size();
+        const bool data = known && hasData[static_cast<size_t>(label)];
+        if (data && !hasSpecified[static_cast<size_t>(label)]) {
+            // Placed, with no stroke or contour: the correction is exactly
+            // d = 0 here (no term couples across a split, and W (t - p) is 0
+            // on the whole subregion). The weak reach prior alone would
+            // leave that block's lowest mode at ~1e-9 of its largest, below
+            // the float multigrid's round-off, and a warm start there made
+            // the iteration diverge; the smoothness weight as the data
+            // weight, target 0, gives the same d = 0 on a well-conditioned
+            // block.
+            d.weight[k] = static_cast<float>(std::max(flatWeight, static_cast<double>(d.weight[k])));
+            for (int c = 0; c < K; ++c)
+                d.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)] = 0.0f;
+        }
         if (!data) {
             d.flat[k] = 1;
             d.weight[k] = static_cast<float>(flatWeight);

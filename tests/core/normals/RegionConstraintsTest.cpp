@@ -187,3 +187,56 @@ TEST(RegionConstraints, PlacementSeedsPickSubregionsAndNullSeedTakesTheRest)
     const NormalSolveResult withStroke = solveNormalField(g, buildNormalConstraints(region, g));
     EXPECT_NEAR(withStroke.field.at(30, 10)[2], 1.0, 0.02);
 }
+
+TEST(RegionConstraints, AWarmStartFromTheFieldBeforeAPlacementConvergesToIt)
+{
+    // The editor's order: a disc drawn (flat), then placed on the convex
+    // palette, re-solved from the flat field. A split cuts it in two; the
+    // upper half is placed, the lower half has a stroke. The placed half
+    // has no stroke or contour: its correction is exactly 0, so the warm
+    // solve must give the placement there, as a cold solve does.
+    Region region;
+    region.id = "disc";
+    region.silhouette = circle({150, 150}, 125);
+    region.splits.push_back(Split{{{0, 150}, {300, 150}}, 0.0, std::nullopt});
+    Placement placed;
+    placed.seed = Vec2{150, 80};
+    placed.anchor = {150, 150};
+    placed.center = {0.0, 0.0};
+    placed.scale = 1.0 / 125.0;
+    NormalStroke stroke;
+    stroke.canvas = {{90, 210}, {210, 210}};
+    stroke.path = {{-0.5, 0.2}, {0.5, 0.2}};
+    const RegionGrid g = buildRegionGrid(region, 300, 300);
+    ASSERT_EQ(g.subregionCount, 2);
+    auto shared = std::make_shared<const RegionGrid>(g);
+    for (bool withStroke : {false, true}) {
+        Region r = region;
+        r.placements = {placed};
+        if (withStroke)
+            r.strokes = {stroke};
+        NormalSolver solver;
+        solver.setGrid(shared);
+        solver.setConstraints(buildNormalConstraints(region, g));
+        const NormalSolveResult before = solver.solve(nullptr, {});  // flat: no data
+        solver.setConstraints(buildNormalConstraints(r, g));
+        const NormalSolveResult warm = solver.solve(&before.field, {});
+        NormalSolver fresh;
+        fresh.setGrid(shared);
+        fresh.setConstraints(buildNormalConstraints(r, g));
+        const NormalSolveResult cold = fresh.solve(nullptr, {});
+        SCOPED_TRACE(testing::Message() << (withStroke ? "with a stroke below the split" : "the placement alone"));
+        EXPECT_TRUE(warm.converged) << warm.iterations << " iterations, residual " << warm.relativeResidual;
+        EXPECT_LE(warm.iterations, 30);
+        double worst = 0;
+        for (int j = 0; j < g.height; ++j)
+            for (int i = 0; i < g.width; ++i)
+                if (g.isInside(i, j))
+                    worst = std::max(worst, angleDeg(warm.field.at(i, j), cold.field.at(i, j)));
+        EXPECT_LE(worst, 0.01);
+        // The placed half is the convex palette under the disc: a sphere.
+        const Vec2 p{150.5, 60.5};
+        const auto n = sphereNormal({150, 150}, 125, p);
+        EXPECT_LE(angleDeg(warm.field.at(static_cast<int>(p.x) - g.x0, static_cast<int>(p.y) - g.y0), n), 0.5);
+    }
+}
