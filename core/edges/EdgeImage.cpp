@@ -184,8 +184,10 @@ Vec2 EdgeImage::snapPoint(Vec2 p, double radius) const
             if (d2 > radius * radius + 1e-9)
                 continue;
             const int s = m_strength[static_cast<std::size_t>(y) * m_workWidth + x];
-            // The strongest, and of two as strong the nearer.
-            const double score = s - 1e-3 * std::sqrt(d2);
+            // The strongest, weighed by nearness: at the radius an edge
+            // counts half, so a click goes to the edge it was meant for
+            // rather than a stronger one further away.
+            const double score = s * (1.0 - 0.5 * std::sqrt(d2) / std::max(radius, 1e-9));
             if (s >= 64 && score > bestScore) {
                 bestScore = score;
                 best = y * m_workWidth + x;

@@ -48,6 +48,74 @@ Polyline resampleByLength(const Polyline &line, double spacing, bool closed)
 
 namespace {
 
+/// Where segments a-b and c-d cross (not at a shared end), if they do.
+bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 &at)
+{
+    const Vec2 r = b - a, s = d - c;
+    const double denom = cross(r, s);
+    if (std::abs(denom) < 1e-12)
+        return false;
+    const double t = cross(c - a, s) / denom;
+    const double u = cross(c - a, r) / denom;
+    if (t <= 0 || t >= 1 || u <= 0 || u >= 1)
+        return false;
+    at = a + t * r;
+    return true;
+}
+
+} // namespace
+
+Polyline removeLoops(const Polyline &line, bool closed)
+{
+    Polyline p = line;
+    bool changed = true;
+    // Segments before `start` crossed nothing when they were checked; after a
+    // cut only the new segments can, so the search resumes just before it.
+    std::size_t start = 0;
+    while (changed && p.size() >= 4) {
+        changed = false;
+        const std::size_t n = p.size();
+        const std::size_t segments = closed ? n : n - 1;
+        for (std::size_t i = std::min(start, segments); i < segments && !changed; ++i) {
+            const Vec2 a = p[i], b = p[(i + 1) % n];
+            // Bounding box of a-b, to skip most pairs quickly.
+            const double minX = std::min(a.x, b.x), maxX = std::max(a.x, b.x);
+            const double minY = std::min(a.y, b.y), maxY = std::max(a.y, b.y);
+            for (std::size_t j = i + 2; j < segments; ++j) {
+                if (closed && i == 0 && j == segments - 1)
+                    continue; // neighbours across the closing point
+                const Vec2 c = p[j], d = p[(j + 1) % n];
+                if (std::max(c.x, d.x) < minX || std::min(c.x, d.x) > maxX || std::max(c.y, d.y) < minY
+                    || std::min(c.y, d.y) > maxY)
+                    continue;
+                Vec2 at;
+                if (!crossing(a, b, c, d, at))
+                    continue;
+                // The loop is points i+1..j; on a closed line its other side
+                // is j+1..i (around), and the smaller one goes.
+                const std::size_t inner = j - i;
+                Polyline next;
+                if (!closed || inner <= n - inner) {
+                    next.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(i + 1));
+                    next.push_back(at);
+                    next.insert(next.end(), p.begin() + static_cast<std::ptrdiff_t>(j + 1), p.end());
+                } else {
+                    next.push_back(at);
+                    next.insert(next.end(), p.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                                p.begin() + static_cast<std::ptrdiff_t>(j + 1));
+                }
+                p = std::move(next);
+                changed = true;
+                start = (!closed || inner <= n - inner) && i > 0 ? i - 1 : 0;
+                break;
+            }
+        }
+    }
+    return p;
+}
+
+namespace {
+
 constexpr double kStep = 0.25;      // offset step, image pixels
 constexpr int kMaxJump = 4;         // offset steps between neighbours: 1 px per px of line
 constexpr double kCap = 1.5;        // an edge counts at most 1.5 times the line's typical edge
@@ -236,6 +304,7 @@ Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSna
         fine.distance = 2;
         out = snapOnce(edges, out, fine, 2);
     }
+    out = removeLoops(out, options.closed);
     if (options.simplifyTolerance > 0 && out.size() >= 3) {
         SimplifyOptions simplify;
         simplify.tolerance = options.simplifyTolerance;

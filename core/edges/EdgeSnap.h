@@ -39,6 +39,12 @@ struct EdgeSnapOptions {
 /// fewer than 2 points (3 when closed) or no length.
 Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSnapOptions &options = {});
 
+/// The line with its loops cut out: where two of its segments that are not
+/// neighbours cross, the points between them are replaced by the crossing
+/// (on a closed line, the side with fewer points). A line snapped across a
+/// sharp corner can fold over itself; a silhouette that does makes islands.
+Polyline removeLoops(const Polyline &line, bool closed);
+
 /// The line resampled every `spacing` image pixels of arc length (closed: the
 /// last sample does not repeat the first), keeping its first point.
 Polyline resampleByLength(const Polyline &line, double spacing, bool closed);

@@ -20,7 +20,7 @@ constexpr float kDiagonal = 1.41421356f;
 // much the step crosses the edge rather than running along it. On the
 // strongest edges a step costs 1/30 of one over a flat area, so the wire
 // prefers a long way round on an edge to a short cut across the object.
-constexpr float kBase = 0.03f;
+constexpr float kBase = 0.15f;
 constexpr float kAlong = 0.3f;
 
 } // namespace

@@ -116,6 +116,7 @@ Polyline MagneticPath::finish(double simplifyTolerance)
         if (line.size() < 3)
             return {};
     }
+    line = removeLoops(line, m_closed);
     if (m_wire->isValid()) {
         // The joins of the segments, once more onto the edge.
         EdgeSnapOptions snap;

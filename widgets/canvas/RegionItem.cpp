@@ -1,6 +1,7 @@
 #include "canvas/RegionItem.h"
 
 #include <QCoreApplication>
+#include <QLineF>
 #include <QPainter>
 #include <QPainterPath>
 #include <QStyleOptionGraphicsItem>
@@ -26,10 +27,20 @@ QPen cosmeticPen(const QColor &color, double width, Qt::PenStyle style = Qt::Sol
     return pen;
 }
 
-/// Square handles on every point, in screen pixels at zoom z.
+/// Square handles on the points, in screen pixels at zoom z. Where points
+/// lie closer than 10 screen pixels (a magnetic outline has one every few
+/// pixels) only every so many get a handle, so the line stays visible;
+/// zooming in shows them all. The highlighted one is always drawn.
 void drawHandles(QPainter *painter, const QPolygonF &points, double z, int highlight)
 {
+    const double spacing = 10.0 / z;
+    QPointF last;
+    bool any = false;
     for (int k = 0; k < points.size(); ++k) {
+        if (k != highlight && any && QLineF(points[k], last).length() < spacing)
+            continue;
+        last = points[k];
+        any = true;
         const double h = (k == highlight ? 5.0 : 3.5) / z;
         painter->setPen(cosmeticPen(Qt::black, 1.0));
         painter->setBrush(k == highlight ? QColor(255, 230, 60) : QColor(255, 255, 255));

@@ -27,6 +27,8 @@ void ToolEnvironment::setDocument(Document *document)
     setSelection({});
     emit pendingStrokeChanged();
     emit documentChanged(ChangeEvent{});
+    if (m_magnetic)
+        edges(); // prepared while the user looks at the photo, ready for the first click
 }
 
 std::shared_ptr<const EdgeImage> ToolEnvironment::edges()
@@ -66,6 +68,8 @@ void ToolEnvironment::setMagnetic(bool on)
     if (on == m_magnetic)
         return;
     m_magnetic = on;
+    if (on)
+        edges();
     emit magneticChanged(on);
 }
 
@@ -155,6 +159,8 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
         m_pending.reset();
         emit pendingStrokeChanged();
         setSelection({});
+        if (m_magnetic)
+            edges();
         break;
     case ChangeEvent::Type::RegionRemoved:
         m_grids.remove(event.regionId);

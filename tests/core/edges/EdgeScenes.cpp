@@ -185,6 +185,26 @@ double meanDistance(const Polyline &line, const Polyline &truth)
     return d.empty() ? 0.0 : sum / static_cast<double>(d.size());
 }
 
+int selfCrossings(const Polyline &line, bool closed)
+{
+    const std::size_t n = line.size();
+    if (n < 4)
+        return 0;
+    const std::size_t segments = closed ? n : n - 1;
+    int count = 0;
+    for (std::size_t i = 0; i < segments; ++i)
+        for (std::size_t j = i + 2; j < segments; ++j) {
+            if (closed && i == 0 && j == segments - 1)
+                continue;
+            const Vec2 a = line[i], b = line[(i + 1) % n], c = line[j], d = line[(j + 1) % n];
+            const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+            const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+            if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+                ++count;
+        }
+    return count;
+}
+
 double intersectionOverUnion(const Polyline &a, const Polyline &b, int width, int height)
 {
     std::vector<std::uint8_t> inA(static_cast<std::size_t>(width * height), 0), inB = inA;

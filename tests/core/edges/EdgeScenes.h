@@ -39,6 +39,8 @@ Polyline roughOutline(const Polyline &truth, int count, double maxOffset, std::u
 double maxDistance(const Polyline &line, const Polyline &truth);
 /// Mean distance of `line` (closed, sampled every 0.25 px) from `truth`.
 double meanDistance(const Polyline &line, const Polyline &truth);
+/// How many pairs of segments of `line` that are not neighbours cross.
+int selfCrossings(const Polyline &line, bool closed);
 /// Intersection over union of the pixel masks of two closed outlines.
 double intersectionOverUnion(const Polyline &a, const Polyline &b, int width, int height);
 

@@ -68,6 +68,7 @@ TEST(EdgeSnap, RoughOutlinesSnapOntoTheObject)
             EXPECT_GE(iou, 0.98);
             EXPECT_LE(mean, 1.0);
             EXPECT_GE(snapped.size(), 8u);
+            EXPECT_EQ(test::selfCrossings(snapped, true), 0);
         }
 }
 
@@ -172,6 +173,35 @@ TEST(EdgeSnap, ResamplingKeepsTheLine)
     ASSERT_EQ(open.size(), 6u);
     EXPECT_DOUBLE_EQ(open.back().x, 3);
     EXPECT_DOUBLE_EQ(open[1].x, 0.6);
+}
+
+} // namespace
+} // namespace ts
+
+namespace ts {
+namespace {
+
+TEST(EdgeSnap, LoopsAreCutOut)
+{
+    // A square whose bottom edge folds over itself in a small loop.
+    const Polyline folded{{0, 0}, {10, 0}, {10, 10}, {6, 10}, {4, 12}, {4, 9}, {5, 9}, {3, 10}, {0, 10}};
+    const Polyline cut = removeLoops(folded, true);
+    EXPECT_LT(cut.size(), folded.size());
+    EXPECT_EQ(test::selfCrossings(cut, true), 0);
+    // Its area is the square's, less the sliver between the loop's chords.
+    double area = 0;
+    for (std::size_t k = 0; k < cut.size(); ++k)
+        area += cross(cut[k], cut[(k + 1) % cut.size()]);
+    EXPECT_NEAR(std::abs(area) / 2, 100.0, 2.0);
+    // A simple line is left as it is.
+    const Polyline square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    EXPECT_EQ(removeLoops(square, true), square);
+    // An open line that crosses itself loses the loop.
+    const Polyline open{{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, -5}, {20, -5}};
+    const Polyline openCut = removeLoops(open, false);
+    EXPECT_EQ(test::selfCrossings(openCut, false), 0);
+    EXPECT_EQ(openCut.front(), open.front());
+    EXPECT_EQ(openCut.back(), open.back());
 }
 
 } // namespace

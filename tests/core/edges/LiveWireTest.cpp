@@ -104,6 +104,7 @@ TEST(MagneticPath, TwelveClicksOutlineTheObject)
             SCOPED_TRACE(summary);
             EXPECT_GE(iou, 0.98);
             EXPECT_LE(mean, 1.0);
+            EXPECT_EQ(test::selfCrossings(outline, true), 0);
         }
 }
 
