@@ -2335,23 +2335,10 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
         setConstraints(NormalConstraints::emptyFor(d->grid()));
     const auto t0 = Clock::now();
     std::vector<double> &u = d->u;  // kept: no fresh pages on every solve
-    // With no data but placements (and flat subregions) the right-hand side
-    // W (t - p) is 0, and so is the exact correction d: the placement itself,
-    // whatever the warm start. Iterating there from a warm start (the field
-    // before the placement) is not only wasted: the reach prior is then the
-    // system's only mass, far weaker than a stroke's, and the multigrid
-    // preconditioner made from it let the iteration diverge.
-    bool zeroRhs = true;
-    for (size_t k = 0; k < d->data.weight.size() && zeroRhs; ++k)
-        if (d->data.weight[k] != 0.0f)
-            for (int c = 0; c < d->K() && zeroRhs; ++c)
-                zeroRhs = d->data.target[k * static_cast<size_t>(d->K()) + static_cast<size_t>(c)] == 0.0f;
-    const bool warm = !zeroRhs && warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
+    const bool warm = warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
     if (!warm)
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
-    if (zeroRhs) {
-        res.converged = true;
-    } else if (d->data.nodeCount > 0) {
+    if (d->data.nodeCount > 0) {
         if (d->options.method == NormalSolverOptions::Method::GaussSeidel)
             res = d->solveGaussSeidel(u, control);
         else if (!d->options.lowMemory || d->K() == 1)
