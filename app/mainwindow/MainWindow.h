@@ -150,6 +150,7 @@ private:
     void createTools();
     void createEdgeActions(class QMenu *toolsMenu);
     void snapToEdges(bool split);
+    QMetaObject::Connection m_pendingSnap;  // a snap waiting for the photo's edges
 
     // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
     void createTextures();

@@ -232,7 +232,8 @@ void MainWindow::snapToEdges(bool split)
     if (!edges) {
         // Being prepared in the background: snap as soon as they are ready.
         statusBar()->showMessage(tr("Finding the photo's edges…"));
-        connect(
+        disconnect(m_pendingSnap); // asked twice while waiting: one snap
+        m_pendingSnap = connect(
             m_toolEnvironment, &ToolEnvironment::edgesReady, this, [this, split] { snapToEdges(split); },
             Qt::SingleShotConnection);
         return;

@@ -37,7 +37,7 @@ cv::Mat toRgb8(const ImageBuffer &image)
         cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
         break;
     }
-    case 3: rgb = bytes.clone(); break;
+    case 3: rgb = bytes; break;  // the photo itself when 8-bit RGB: read, never written
     default: cv::cvtColor(bytes, rgb, cv::COLOR_RGBA2RGB); break;
     }
     return rgb;
@@ -53,13 +53,11 @@ EdgeImage::EdgeImage(const ImageBuffer &image, long maxWorkingPixels)
         return;
     m_width = image.width();
     m_height = image.height();
-    cv::Mat rgb = toRgb8(image);
-    cv::GaussianBlur(rgb, rgb, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
     const std::size_t bytes = static_cast<std::size_t>(m_width) * static_cast<std::size_t>(m_height) * 3;
     m_rgb = std::make_unique<std::uint8_t[]>(bytes);
-    for (int y = 0; y < m_height; ++y)
-        std::copy_n(rgb.ptr<std::uint8_t>(y), static_cast<std::size_t>(m_width) * 3,
-                    m_rgb.get() + static_cast<std::size_t>(y) * static_cast<std::size_t>(m_width) * 3);
+    // Smoothed straight into the kept buffer (an 80 MP photo: 240 MB, once).
+    cv::Mat rgb(m_height, m_width, CV_8UC3, m_rgb.get());
+    cv::GaussianBlur(toRgb8(image), rgb, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
 
     // The working level.
     const double pixels = static_cast<double>(m_width) * m_height;

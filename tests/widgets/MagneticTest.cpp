@@ -118,9 +118,11 @@ TEST_F(Magnetic, SnapOutlineToEdgesIsOneUndoStep)
     EXPECT_EQ(project().regions[0].silhouette, drawn);
 }
 
-TEST_F(Magnetic, SnapSplitToEdgesFindsTheCrease)
+namespace {
+
+/// A disc whose lower right part is darker beyond the crease x + y = 300.
+ImageBuffer creasedDisc()
 {
-    // A disc whose lower right part is darker beyond the crease x + y = 320.
     ImageBuffer image(320, 280, 3, PixelType::UInt8);
     for (int y = 0; y < 280; ++y)
         for (int x = 0; x < 320; ++x) {
@@ -131,8 +133,43 @@ TEST_F(Magnetic, SnapSplitToEdgesFindsTheCrease)
             for (int c = 0; c < 3; ++c)
                 image.line(y)[3 * x + c] = static_cast<std::uint8_t>(v - 10 * c);
         }
-    scene.truth.clear();
-    ASSERT_TRUE(window.openFile(savePhoto(image, dir.filePath(QStringLiteral("crease.png")))));
+    return image;
+}
+
+/// Largest distance from the crease x + y = 300 of a split's points inside the disc.
+double offCrease(const Polyline &split)
+{
+    double worst = 0;
+    for (const Vec2 &p : resampleByLength(split, 1.0, false))
+        if (std::hypot(p.x - 160, p.y - 140) < 90)
+            worst = std::max(worst, std::abs(p.x + p.y - 300) / std::sqrt(2.0));
+    return worst;
+}
+
+} // namespace
+
+TEST_F(Magnetic, TheSplitToolFollowsACrease)
+{
+    ASSERT_TRUE(window.openFile(savePhoto(creasedDisc(), dir.filePath(QStringLiteral("crease.png")))));
+    useTool(QStringLiteral("silhouette"));
+    setMagnetic(false);
+    dragCanvas(circle({160, 140}, 99, 90));
+    ASSERT_EQ(project().regions.size(), 1u);
+    setMagnetic(true);
+    ASSERT_TRUE(waitForEdges());
+    useTool(QStringLiteral("split"));
+    // Three clicks within 4 px of the crease, from outside the disc across it.
+    clickCanvas({42, 262});
+    clickCanvas({152, 145});
+    clickCanvas({262, 42});
+    QTest::keyClick(canvas()->viewport(), Qt::Key_Return);
+    ASSERT_EQ(project().regions[0].splits.size(), 1u);
+    EXPECT_LE(offCrease(project().regions[0].splits[0].points), 1.0);
+}
+
+TEST_F(Magnetic, SnapSplitToEdgesFindsTheCrease)
+{
+    ASSERT_TRUE(window.openFile(savePhoto(creasedDisc(), dir.filePath(QStringLiteral("crease.png")))));
     useTool(QStringLiteral("silhouette"));
     dragCanvas(circle({160, 140}, 99, 90));
     ASSERT_EQ(project().regions.size(), 1u);
@@ -142,13 +179,11 @@ TEST_F(Magnetic, SnapSplitToEdgesFindsTheCrease)
     ASSERT_EQ(project().regions[0].splits.size(), 1u);
     setMagnetic(true);
     ASSERT_TRUE(waitForEdges());
+    ASSERT_GE(offCrease(project().regions[0].splits[0].points), 2.5);
+    const int steps = stack()->count();
     window.findChild<QAction *>(QStringLiteral("snapSplit"))->trigger();
-    const Polyline &split = project().regions[0].splits[0].points;
-    double worst = 0;
-    for (const Vec2 &p : resampleByLength(split, 1.0, false))
-        if (std::hypot(p.x - 160, p.y - 140) < 90) // inside the disc, where the crease is
-            worst = std::max(worst, std::abs(p.x + p.y - 300) / std::sqrt(2.0));
-    EXPECT_LE(worst, 1.0);
+    EXPECT_EQ(stack()->count(), steps + 1);
+    EXPECT_LE(offCrease(project().regions[0].splits[0].points), 1.0);
 }
 
 } // namespace ts::test
