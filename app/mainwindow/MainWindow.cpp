@@ -110,6 +110,19 @@ void MainWindow::createViewActions(QMenu *menu)
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     QAction *actual = menu->addAction(tr("&Actual Pixels"), m_canvas, &CanvasView::resetZoom);
     actual->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+    menu->addSeparator();
+    // The result alone, as it will be exported: a photo editor's "hide extras".
+    QAction *result = menu->addAction(tr("Show &Result Only"));
+    result->setObjectName(QStringLiteral("showResultOnly"));
+    result->setCheckable(true);
+    result->setShortcut(QKeySequence(Qt::Key_H));
+    result->setStatusTip(tr("Hides outlines, strokes, markers and overlays to show the picture as it will be exported."));
+    connect(result, &QAction::toggled, this, [this](bool on) {
+        m_canvas->setResultOnly(on);
+        statusBar()->showMessage(on ? tr("Showing the result only. Press H to show outlines and strokes again.")
+                                    : tr("Outlines and strokes are shown."),
+                                 5000);
+    });
 }
 
 void MainWindow::setDocument(std::unique_ptr<Document> document)

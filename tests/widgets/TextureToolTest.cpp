@@ -214,7 +214,9 @@ TEST_F(TextureControls, ShiftSnapsTheRotationTo15Degrees)
     selectBall();
     QPointF pin, knob;
     ASSERT_TRUE(tool()->handlePositions(&pin, &knob, nullptr));
-    dragArc(pin, std::hypot(knob.x() - pin.x(), knob.y() - pin.y()), 0.0, -37.0, Qt::ShiftModifier);
+    // -34 degrees, 3.5 from the half-way mark to -45: whole view pixels at
+    // the knob's radius move the measured angle by well under that.
+    dragArc(pin, std::hypot(knob.x() - pin.x(), knob.y() - pin.y()), 0.0, -34.0, Qt::ShiftModifier);
     EXPECT_DOUBLE_EQ(texture().rotation, -30.0);
 }
 

@@ -78,17 +78,29 @@ public:
         prepareGeometryChange();
         m_preview = preview;
         QRectF r;
-        for (const PreviewShape &s : m_preview)
+        m_screenMargin = 40.0;
+        QFont bold;
+        bold.setBold(true);
+        const QFontMetricsF metrics(bold);
+        for (const PreviewShape &s : m_preview) {
             r |= s.points.boundingRect();
+            r |= s.handlePoints.boundingRect();
+            if (!s.label.isEmpty()) // drawn 10 px right of and above its point
+                m_screenMargin = std::max(m_screenMargin, metrics.boundingRect(s.label).width() + 30.0);
+        }
         m_bounds = r;
         update();
     }
+
+    /// The view's zoom changed: what is drawn in screen pixels covers
+    /// another area of the scene.
+    void zoomChanged() { prepareGeometryChange(); }
 
     QRectF boundingRect() const override
     {
         // Handles and labels are drawn in screen pixels: grow by their size at this zoom.
         const double z = m_view->zoom() > 0 ? m_view->zoom() : 1.0;
-        const double m = 40.0 / z;
+        const double m = m_screenMargin / z;
         return m_bounds.isNull() && m_preview.isEmpty() ? QRectF() : m_bounds.adjusted(-m, -m, m, m);
     }
 
@@ -148,6 +160,7 @@ private:
     const CanvasView *m_view;
     ToolPreview m_preview;
     QRectF m_bounds;
+    double m_screenMargin = 40.0;   // screen pixels around the points: handles and labels
 };
 
 CanvasView::CanvasView(QWidget *parent)
@@ -192,9 +205,11 @@ void CanvasView::rebuild()
     m_previewItem = new ToolPreviewItem(this);
     m_scene->addItem(m_previewItem);
     m_previewItem->setPreview(m_toolPreview);
+    m_previewItem->setVisible(!m_resultOnly);
     m_markerItem = new ToolPreviewItem(this, 1e6 - 1);
     m_scene->addItem(m_markerItem);
     m_markerItem->setPreview(m_markers);
+    m_markerItem->setVisible(!m_resultOnly);
     if (!m_document) {
         m_scene->setSceneRect(QRectF());
         return;
@@ -224,10 +239,12 @@ void CanvasView::syncRegion(const QString &regionId)
     }
     if (!item) {
         item = new RegionItem;
+        item->setViewZoom(zoom());
         m_scene->addItem(item);
         m_regionItems.insert(regionId, item);
     }
     item->setRegion(*region);
+    item->setVisible(region->visible && !m_resultOnly);
     item->setZValue(10 + m_document->regionIndex(regionId));
     applySelection(item, regionId);
 }
@@ -390,8 +407,26 @@ void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, 
     }
     item->setPixmap(QPixmap::fromImage(image));
     item->setPos(topLeft);
+    item->setVisible(!m_resultOnly);
     // Above the base image, below every region's outline.
     item->setZValue(1 + 0.001 * m_document->regionIndex(regionId));
+}
+
+void CanvasView::setResultOnly(bool on)
+{
+    if (on == m_resultOnly)
+        return;
+    m_resultOnly = on;
+    for (auto it = m_regionItems.cbegin(); it != m_regionItems.cend(); ++it) {
+        const Region *r = m_document ? m_document->region(it.key()) : nullptr;
+        it.value()->setVisible(r && r->visible && !on);
+    }
+    for (QGraphicsPixmapItem *overlay : std::as_const(m_overlays))
+        overlay->setVisible(!on);
+    if (m_previewItem)
+        m_previewItem->setVisible(!on);
+    if (m_markerItem)
+        m_markerItem->setVisible(!on);
 }
 
 RegionItem *CanvasView::regionItem(const QString &regionId) const
@@ -415,7 +450,22 @@ void CanvasView::setZoom(double factor, const QPointF &anchorViewPos)
     const QPointF delta = moved - anchor;
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() + static_cast<int>(std::lround(delta.x())));
     verticalScrollBar()->setValue(verticalScrollBar()->value() + static_cast<int>(std::lround(delta.y())));
+    updateScreenSizedItems();
     emit zoomChanged(factor);
+}
+
+void CanvasView::updateScreenSizedItems()
+{
+    // Handles, badges and labels are drawn in screen pixels: at a new zoom
+    // they cover another part of the scene, and the items must say so, or
+    // they are clipped and leave trails.
+    const double z = zoom();
+    for (RegionItem *item : std::as_const(m_regionItems))
+        item->setViewZoom(z);
+    if (m_previewItem)
+        m_previewItem->zoomChanged();
+    if (m_markerItem)
+        m_markerItem->zoomChanged();
 }
 
 void CanvasView::fitToWindow()
@@ -430,6 +480,7 @@ void CanvasView::fitToWindow()
     const double factor = std::clamp(std::min(sx, sy), kMinZoom, kMaxZoom);
     setTransform(QTransform::fromScale(factor, factor));
     centerOn(r.center());
+    updateScreenSizedItems();
     emit zoomChanged(factor);
 }
 

@@ -75,6 +75,10 @@ public:
     void setSilhouetteHandlesVisible(bool visible);
     /// The image rectangle in image pixels (empty without an image).
     QRectF imageRect() const;
+    /// Shows the result alone, as it will be exported: no outlines, strokes,
+    /// markers, tool preview or normal and distortion overlays.
+    void setResultOnly(bool on);
+    bool isResultOnly() const { return m_resultOnly; }
 
 signals:
     void zoomChanged(double factor);
@@ -108,6 +112,8 @@ private:
     QGraphicsScene *m_scene;
     class ImageItem *m_imageItem = nullptr;
     QHash<QString, RegionItem *> m_regionItems;
+    void updateScreenSizedItems();
+    bool m_resultOnly = false;
     QHash<QString, QGraphicsPixmapItem *> m_overlays;
     QString m_selectedRegion;
     bool m_spaceHeld = false;

@@ -86,11 +86,17 @@ void RegionItem::setRegion(const Region &region)
         bounds |= toPolygon(s.points).boundingRect();
     for (const NormalStroke &s : region.strokes)
         bounds |= toPolygon(s.canvas).boundingRect();
-    // Room for handles and labels drawn in screen pixels.
-    const double margin = std::max(40.0, 0.1 * std::max(bounds.width(), bounds.height()));
-    m_bounds = bounds.adjusted(-margin, -margin, margin, margin);
+    m_bounds = bounds;
     setVisible(region.visible);
     update();
+}
+
+void RegionItem::setViewZoom(double zoom)
+{
+    if (!(zoom > 0) || zoom == m_viewZoom)
+        return;
+    prepareGeometryChange();
+    m_viewZoom = zoom;
 }
 
 void RegionItem::setSelected(bool selected)
@@ -113,7 +119,11 @@ void RegionItem::setHighlight(const Selection &selection, const QImage &subregio
 
 QRectF RegionItem::boundingRect() const
 {
-    return m_bounds;
+    // Handles, badges ("gap 12.5", "far", stroke numbers) and pens are drawn
+    // in screen pixels: room for the widest of them at the view's zoom.
+    constexpr double kScreenMargin = 120.0;
+    const double m = kScreenMargin / m_viewZoom;
+    return m_bounds.adjusted(-m, -m, m, m);
 }
 
 QColor RegionItem::strokeColor(int index)
@@ -135,14 +145,14 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
     path.addPolygon(outline);
     path.closeSubpath();
     path.setFillRule(Qt::OddEvenFill);
-    if (m_selected)
-        painter->fillPath(path, QColor(80, 160, 255, 40));
     if (m_selected && m_highlight.kind == Kind::Subregion && !m_subregionMask.isNull())
         painter->drawImage(m_maskTopLeft, m_subregionMask);
-    painter->setPen(cosmeticPen(QColor(0, 0, 0, 170), 3.5));
+    // The selected region is told by its outline alone (brighter, wider),
+    // never by a tint over its texture.
+    painter->setPen(cosmeticPen(QColor(0, 0, 0, 170), m_selected ? 4.5 : 3.5));
     painter->setBrush(Qt::NoBrush);
     painter->drawPath(path);
-    painter->setPen(cosmeticPen(m_selected ? QColor(90, 180, 255) : QColor(255, 255, 255, 230), 1.5));
+    painter->setPen(cosmeticPen(m_selected ? QColor(90, 190, 255) : QColor(255, 255, 255, 230), m_selected ? 2.5 : 1.5));
     painter->drawPath(path);
 
     // Splits: dashed orange, the selected one thicker; gap and far side marked.

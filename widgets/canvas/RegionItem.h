@@ -19,6 +19,8 @@ public:
     void setRegion(const Region &region);
     const Region &region() const { return m_region; }
     void setSelected(bool selected);
+    /// The view's zoom, for what is drawn in screen pixels (the bounds).
+    void setViewZoom(double zoom);
     bool isRegionSelected() const { return m_selected; }
     /// The selected part, drawn highlighted with handles on its points; a
     /// subregion as a tinted mask (image pixels, top-left at maskTopLeft).
@@ -34,7 +36,8 @@ public:
 
 private:
     Region m_region;
-    QRectF m_bounds;
+    QRectF m_bounds;            ///< of the outline, splits and strokes, image pixels
+    double m_viewZoom = 1.0;
     bool m_selected = false;
     Selection m_highlight;
     QImage m_subregionMask;

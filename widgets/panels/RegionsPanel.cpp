@@ -132,6 +132,8 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     , m_opacity(new QSpinBox(this))
     , m_reachLabel(new QLabel(this))
     , m_reach(new QDoubleSpinBox(this))
+    , m_shadingLabel(new QLabel(this))
+    , m_shading(new QSpinBox(this))
     , m_parts(new QTreeWidget(this))
     , m_deletePart(new QToolButton(this))
 {
@@ -153,6 +155,10 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     m_reach->setSingleStep(0.1);
     m_reach->setValue(Region::kDefaultStrokeReach);
     m_reach->setKeyboardTracking(false);
+    m_shading->setObjectName(QStringLiteral("regionShading"));
+    m_shading->setRange(0, 100);
+    m_shading->setSuffix(QStringLiteral(" %"));
+    m_shading->setKeyboardTracking(false);
     m_parts->setObjectName(QStringLiteral("regionParts"));
     m_parts->setColumnCount(3);
     m_parts->setRootIsDecorated(true);
@@ -186,6 +192,8 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     shape->addWidget(m_reachLabel);
     shape->addWidget(m_reach);
     shape->addStretch();
+    shape->addWidget(m_shadingLabel);
+    shape->addWidget(m_shading);
 
     auto *partButtons = new QHBoxLayout;
     partButtons->setContentsMargins(0, 0, 0, 0);
@@ -225,6 +233,7 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     connect(m_texture, &QComboBox::activated, this, &RegionsPanel::setTextureChoice);
     connect(m_opacity, &QSpinBox::valueChanged, this, &RegionsPanel::setOpacity);
     connect(m_reach, &QDoubleSpinBox::valueChanged, this, &RegionsPanel::setStrokeReach);
+    connect(m_shading, &QSpinBox::valueChanged, this, &RegionsPanel::setShading);
     retranslate();
     updateButtons();
 }
@@ -244,6 +253,11 @@ void RegionsPanel::retranslate()
                                 "(1: the whole region; smaller: only near the stroke)");
     m_reachLabel->setToolTip(reachTip);
     m_reach->setToolTip(reachTip);
+    m_shadingLabel->setText(tr("Photo's light:"));
+    const QString shadingTip = tr("How much of the photo's own light and shadow shows on the texture "
+                                  "(0: pasted flat, like a sticker; 100: all of it)");
+    m_shadingLabel->setToolTip(shadingTip);
+    m_shading->setToolTip(shadingTip);
     m_parts->setHeaderLabels({tr("Part"), tr("Gap"), tr("Far side")});
     m_deletePart->setText(tr("Delete Part"));
     m_deletePart->setToolTip(tr("Delete the selected split, stroke or placement"));
@@ -330,7 +344,7 @@ void RegionsPanel::rebuild()
 void RegionsPanel::updateProperties()
 {
     const Region *r = m_document ? m_document->region(currentRegion()) : nullptr;
-    const QSignalBlocker b1(m_texture), b2(m_opacity), b3(m_reach);
+    const QSignalBlocker b1(m_texture), b2(m_opacity), b3(m_reach), b4(m_shading);
     m_texture->clear();
     m_texture->addItem(tr("None"), QString());
     if (m_document)
@@ -339,8 +353,10 @@ void RegionsPanel::updateProperties()
     m_texture->setEnabled(r != nullptr);
     m_opacity->setEnabled(r != nullptr);
     m_reach->setEnabled(r != nullptr);
+    m_shading->setEnabled(r != nullptr);
     if (!r) {
         m_opacity->setValue(100);
+        m_shading->setValue(0);
         m_reach->setValue(Region::kDefaultStrokeReach);
         return;
     }
@@ -349,6 +365,8 @@ void RegionsPanel::updateProperties()
     m_texture->setCurrentIndex(r->texture ? std::max(0, m_texture->findData(QString::fromStdString(r->texture->id))) : 0);
     m_opacity->setValue(qRound(r->blend.opacity * 100.0));
     m_opacityKey = nextMergeKey();
+    m_shading->setValue(qRound(r->blend.shading * 100.0));
+    m_shadingKey = nextMergeKey();
 }
 
 void RegionsPanel::rebuildParts()
@@ -717,6 +735,19 @@ void RegionsPanel::setOpacity(int percent)
     if (blend == r->blend)
         return;
     push(edit::setBlend(m_document, id, blend, m_opacityKey));
+}
+
+void RegionsPanel::setShading(int percent)
+{
+    const QString id = currentRegion();
+    const Region *r = m_document ? m_document->region(id) : nullptr;
+    if (!r)
+        return;
+    Blend blend = r->blend;
+    blend.shading = percent / 100.0;
+    if (blend == r->blend)
+        return;
+    push(edit::setBlend(m_document, id, blend, m_shadingKey));
 }
 
 void RegionsPanel::setStrokeReach(double reach)

@@ -50,6 +50,7 @@ public:
     QTreeWidget *parts() const { return m_parts; }
     QComboBox *textureBox() const { return m_texture; }
     QSpinBox *opacityBox() const { return m_opacity; }
+    QSpinBox *shadingBox() const { return m_shading; }
     /// The current region's stroke reach (Region::strokeReach).
     QDoubleSpinBox *strokeReachBox() const { return m_reach; }
 
@@ -81,6 +82,7 @@ private:
     std::shared_ptr<const RegionGrid> regionGrid(const QString &id, const Region &r) const;
     void setTextureChoice(int index);
     void setOpacity(int percent);
+    void setShading(int percent);
     void setStrokeReach(double reach);
 
     QPointer<Document> m_document;
@@ -96,11 +98,14 @@ private:
     QSpinBox *m_opacity;
     QLabel *m_reachLabel;
     QDoubleSpinBox *m_reach;
+    QLabel *m_shadingLabel;
+    QSpinBox *m_shading;
     QTreeWidget *m_parts;
     QToolButton *m_deletePart;
     bool m_rebuilding = false;
     bool m_pushing = false;
     int m_opacityKey = -1;
+    int m_shadingKey = -1;
     int m_reachKey = -1;
 };
 

@@ -28,6 +28,9 @@ namespace {
 constexpr double kSnapRadius = 10.0;
 constexpr double kAnchorSpacing = 48.0;
 
+// How much of the photo's lighting a new region's texture takes.
+constexpr double kNewRegionShading = 0.7;
+
 QString cmd(const char *text)
 {
     return QCoreApplication::translate("Commands", text);
@@ -377,6 +380,10 @@ void SilhouetteTool::finish()
     while (nameTaken(name));
     region.name = name;
     region.silhouette = std::move(outline);
+    // The photo's own light and shadow show through the texture, so that it
+    // looks printed on the object rather than stuck over it (the file's
+    // default, 0, is a flat paste; Regions panel, "Photo's light").
+    region.blend.shading = kNewRegionShading;
     const QString id = QString::fromStdString(region.id);
     auto *command = new QUndoCommand(cmd("Draw silhouette"));
     new AddRegion(doc, std::move(region), -1, command);

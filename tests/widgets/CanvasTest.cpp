@@ -1,0 +1,146 @@
+// What the canvas draws over the photo: the result-only view, the selected
+// region without a tint, badges that stay inside their items' bounds, and
+// the photo's own light on new regions.
+
+#include "SketchingHarness.h"
+
+#include "canvas/RegionItem.h"
+#include "commands/RegionCommands.h"
+#include "panels/RegionsPanel.h"
+
+#include <QPainter>
+#include <QSpinBox>
+#include <QStyleOptionGraphicsItem>
+
+namespace ts::test {
+
+namespace {
+
+/// The box of the pixels `item` paints, in scene units, when painted without
+/// any clipping at `zoom` (looking up to 300 screen pixels past its bounds).
+QRectF paintedBox(RegionItem *item, double zoom)
+{
+    const double m = 300.0 / zoom;
+    const QRectF around = item->boundingRect().adjusted(-m, -m, m, m);
+    QImage image((around.size() * zoom).toSize(), QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    {
+        QPainter painter(&image);
+        painter.scale(zoom, zoom);
+        painter.translate(-around.topLeft());
+        QStyleOptionGraphicsItem option;
+        item->paint(&painter, &option, nullptr);
+    }
+    int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (qAlpha(image.pixel(x, y)) > 0) {
+                x0 = std::min(x0, x);
+                y0 = std::min(y0, y);
+                x1 = std::max(x1, x);
+                y1 = std::max(y1, y);
+            }
+    if (x1 < 0)
+        return {};
+    return QRectF(around.left() + x0 / zoom, around.top() + y0 / zoom, (x1 - x0 + 1) / zoom, (y1 - y0 + 1) / zoom);
+}
+
+} // namespace
+
+TEST_F(Sketching, ShowResultOnlyHidesEverythingDrawnOverThePhoto)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    ASSERT_NE(canvas()->regionItem(id), nullptr);
+    EXPECT_TRUE(canvas()->regionItem(id)->isVisible());
+
+    QAction *result = window.findChild<QAction *>(QStringLiteral("showResultOnly"));
+    ASSERT_NE(result, nullptr);
+    EXPECT_EQ(result->shortcut(), QKeySequence(Qt::Key_H));
+    QTest::keyClick(canvas()->viewport(), Qt::Key_H);
+    EXPECT_TRUE(result->isChecked());
+    EXPECT_TRUE(canvas()->isResultOnly());
+    EXPECT_FALSE(canvas()->regionItem(id)->isVisible());
+    // The canvas then shows exactly the picture that is exported.
+    const QImage shown = canvas()->shownImage();
+    const QImage grabbed = canvas()->viewport()->grab().toImage();
+    const QPoint at = canvas()->mapFromScene(QPointF(140.5, 75.5)); // on the outline
+    EXPECT_EQ(QColor(grabbed.pixel(at)).rgb() & 0xffffff, QColor(shown.pixel(140, 75)).rgb() & 0xffffff);
+    // An edit made meanwhile stays hidden until H again.
+    stack()->undo();
+    stack()->redo();
+    EXPECT_FALSE(canvas()->regionItem(id)->isVisible());
+    QTest::keyClick(canvas()->viewport(), Qt::Key_H);
+    EXPECT_TRUE(canvas()->regionItem(id)->isVisible());
+}
+
+TEST_F(Sketching, TheSelectedRegionIsNotTinted)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    RegionItem *item = canvas()->regionItem(QString::fromStdString(project().regions[0].id));
+    ASSERT_TRUE(item->isRegionSelected());
+    // Painted alone, the item leaves the inside of the region untouched.
+    QImage image(200, 150, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    {
+        QPainter painter(&image);
+        QStyleOptionGraphicsItem option;
+        item->paint(&painter, &option, nullptr);
+    }
+    EXPECT_EQ(qAlpha(image.pixel(100, 75)), 0);
+    EXPECT_EQ(qAlpha(image.pixel(80, 60)), 0);
+}
+
+TEST_F(Sketching, BadgesStayInsideTheirItemsBoundsAtEveryZoom)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    useTool(QStringLiteral("split"));
+    dragCanvas(line({50, 75}, {150, 75}, 20));
+    ASSERT_EQ(project().regions[0].splits.size(), 1u);
+    std::vector<Split> splits = project().regions[0].splits;
+    splits[0].gap = 12.5;
+    splits[0].far = Vec2{100, 60};
+    stack()->push(edit::setSplitGaps(doc(), QString::fromStdString(project().regions[0].id), splits));
+    RegionItem *item = canvas()->regionItem(QString::fromStdString(project().regions[0].id));
+    for (double zoom : {0.125, 0.25, 0.5, 1.0, 4.0}) {
+        canvas()->setZoom(zoom);
+        const QRectF painted = paintedBox(item, zoom);
+        const QRectF bounds = item->boundingRect();
+        SCOPED_TRACE(testing::Message() << "zoom " << zoom);
+        ASSERT_FALSE(painted.isEmpty());
+        EXPECT_TRUE(bounds.contains(painted))
+            << "painted " << painted.left() << "," << painted.top() << " " << painted.width() << "x"
+            << painted.height() << " outside bounds " << bounds.left() << "," << bounds.top() << " "
+            << bounds.width() << "x" << bounds.height();
+    }
+}
+
+TEST_F(Sketching, ANewRegionTakesThePhotosLight)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    EXPECT_GT(project().regions[0].blend.shading, 0.5);
+    // The Regions panel shows it and changes it, one undo step.
+    auto *panel = window.findChild<RegionsPanel *>();
+    ASSERT_NE(panel, nullptr);
+    EXPECT_EQ(panel->shadingBox()->value(), qRound(project().regions[0].blend.shading * 100));
+    const int steps = stack()->count();
+    panel->shadingBox()->setValue(25);
+    EXPECT_DOUBLE_EQ(project().regions[0].blend.shading, 0.25);
+    EXPECT_EQ(stack()->count(), steps + 1);
+    stack()->undo();
+    EXPECT_GT(project().regions[0].blend.shading, 0.5);
+    EXPECT_EQ(panel->shadingBox()->value(), qRound(project().regions[0].blend.shading * 100));
+}
+
+} // namespace ts::test
