@@ -116,6 +116,68 @@ Polyline removeLoops(const Polyline &line, bool closed)
 
 namespace {
 
+/// One pass of removeSpurs.
+Polyline removeSpursOnce(const Polyline &line, bool closed, double width)
+{
+    const std::size_t n = line.size();
+    if (n < (closed ? 6u : 4u))
+        return line;
+    constexpr std::size_t kWindow = 40;
+    std::vector<char> dropped(n, 0);
+    const std::size_t last = closed ? n : n - 1;
+    for (std::size_t i = 0; i < last; ++i) {
+        if (dropped[i])
+            continue;
+        // The farthest j within the window that comes back to i.
+        std::size_t best = 0;
+        double arc = 0, area = 0;
+        for (std::size_t k = 1; k <= kWindow && k < n - 1; ++k) {
+            const std::size_t j = (i + k) % n;
+            if (!closed && i + k >= n)
+                break;
+            const Vec2 a = line[(i + k - 1) % n], b = line[j];
+            arc += length(b - a);
+            area += cross(a - line[i], b - line[i]);
+            if (k >= 3 && length(line[j] - line[i]) < width && std::abs(area) / 2 < width * arc / 2)
+                best = k;
+        }
+        if (best == 0)
+            continue;
+        // Keep at least a triangle.
+        std::size_t kept = 0;
+        for (char d : dropped)
+            kept += !d;
+        if (kept - (best - 1) < 3)
+            continue;
+        for (std::size_t k = 1; k < best; ++k)
+            dropped[(i + k) % n] = 1;
+    }
+    Polyline out;
+    out.reserve(n);
+    for (std::size_t k = 0; k < n; ++k)
+        if (!dropped[k])
+            out.push_back(line[k]);
+    return out;
+}
+
+} // namespace
+
+Polyline removeSpurs(const Polyline &line, bool closed, double width)
+{
+    // A cut spur leaves its base, which may be a shorter spur: again, until
+    // nothing changes (a few passes).
+    Polyline out = line;
+    for (int pass = 0; pass < 8; ++pass) {
+        Polyline next = removeSpursOnce(out, closed, width);
+        if (next.size() == out.size())
+            break;
+        out = std::move(next);
+    }
+    return out;
+}
+
+namespace {
+
 constexpr double kStep = 0.25;      // offset step, image pixels
 constexpr int kMaxJump = 4;         // offset steps between neighbours: 1 px per px of line
 constexpr double kCap = 1.5;        // an edge counts at most 1.5 times the line's typical edge
@@ -304,7 +366,7 @@ Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSna
         fine.distance = 2;
         out = snapOnce(edges, out, fine, 2);
     }
-    out = removeLoops(out, options.closed);
+    out = removeSpurs(removeLoops(out, options.closed), options.closed);
     if (options.simplifyTolerance > 0 && out.size() >= 3) {
         SimplifyOptions simplify;
         simplify.tolerance = options.simplifyTolerance;

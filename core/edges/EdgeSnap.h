@@ -45,6 +45,14 @@ Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSna
 /// sharp corner can fold over itself; a silhouette that does makes islands.
 Polyline removeLoops(const Polyline &line, bool closed);
 
+/// The line with its spurs cut out: where it runs out and comes back along
+/// itself (two of its points within `width` pixels of each other, at most 40
+/// points apart, with no more area between them than a strip `width` wide),
+/// the points between are dropped. A snapped line can double back on itself
+/// where it is closed or where a click overshot an edge; a silhouette that
+/// does cuts off a sliver of a pixel or two as its own subregion.
+Polyline removeSpurs(const Polyline &line, bool closed, double width = 1.5);
+
 /// The line resampled every `spacing` image pixels of arc length (closed: the
 /// last sample does not repeat the first), keeping its first point.
 Polyline resampleByLength(const Polyline &line, double spacing, bool closed);

@@ -206,3 +206,39 @@ TEST(EdgeSnap, LoopsAreCutOut)
 
 } // namespace
 } // namespace ts
+
+namespace ts {
+namespace {
+
+TEST(EdgeSnap, SpursAreCutOut)
+{
+    // A square traced a point a pixel, with a spur: 5 px out from the top
+    // edge and back along itself, 0.4 px apart.
+    Polyline square;
+    for (int x = 0; x < 20; ++x) {
+        square.push_back({double(x), 0});
+        if (x == 10) {
+            for (int k = 1; k <= 5; ++k)
+                square.push_back({10.0, -double(k)});
+            for (int k = 5; k >= 1; --k)
+                square.push_back({10.4, -double(k)});
+        }
+    }
+    for (int y = 0; y < 20; ++y)
+        square.push_back({20, double(y)});
+    for (int x = 20; x > 0; --x)
+        square.push_back({double(x), 20});
+    for (int y = 20; y > 0; --y)
+        square.push_back({0, double(y)});
+    const Polyline cut = removeSpurs(square, true);
+    EXPECT_EQ(cut.size(), square.size() - 10);
+    for (const Vec2 &p : cut)
+        EXPECT_GE(p.y, 0.0);
+    // A narrow but real part (a 3 px wide tab) stays.
+    Polyline tab{{0, 0}, {10, 0}, {10, -8}, {13, -8}, {13, 0}, {20, 0}, {20, 20}, {0, 20}};
+    tab = resampleByLength(tab, 1.0, true);
+    EXPECT_EQ(removeSpurs(tab, true).size(), tab.size());
+}
+
+} // namespace
+} // namespace ts
