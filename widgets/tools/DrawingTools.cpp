@@ -36,6 +36,28 @@ QString cmd(const char *text)
     return QCoreApplication::translate("Commands", text);
 }
 
+/// The line being drawn, 2.5 px wide.
+PreviewShape drawnLine(const QPolygonF &points, const QColor &color, const QString &label)
+{
+    PreviewShape line;
+    line.points = points;
+    line.color = color;
+    line.width = 2.5;
+    line.label = label;
+    return line;
+}
+
+/// The dashed, faint edge that will close an outline.
+PreviewShape closingEdge(const QPointF &from, const QPointF &to)
+{
+    PreviewShape closing;
+    closing.points << from << to;
+    closing.color = QColor(255, 255, 255, 150);
+    closing.width = 1.0;
+    closing.dashed = true;
+    return closing;
+}
+
 /// The preview of a line being drawn freely: the points, the rubber band to
 /// the cursor, and for a closed outline the dashed closing edge.
 ToolPreview freePreview(const PolylineInput &input, const QColor &color, bool closed, const QString &label)
@@ -43,12 +65,8 @@ ToolPreview freePreview(const PolylineInput &input, const QColor &color, bool cl
     ToolPreview preview;
     if (!input.isActive())
         return preview;
-    PreviewShape line;
-    line.points = toQPolygon(input.points());
-    line.color = color;
-    line.width = 2.5;
+    PreviewShape line = drawnLine(toQPolygon(input.points()), color, label);
     line.handles = !input.isFreehand();
-    line.label = label;
     preview << line;
     if (input.hasHover()) {
         PreviewShape band;
@@ -57,21 +75,10 @@ ToolPreview freePreview(const PolylineInput &input, const QColor &color, bool cl
         band.width = 1.5;
         band.dashed = true;
         preview << band;
-        if (closed && line.points.size() >= 2) {
-            PreviewShape closing;
-            closing.points << input.hover() << line.points.first();
-            closing.color = QColor(255, 255, 255, 150);
-            closing.width = 1.0;
-            closing.dashed = true;
-            preview << closing;
-        }
+        if (closed && line.points.size() >= 2)
+            preview << closingEdge(input.hover(), line.points.first());
     } else if (closed && input.isFreehand() && line.points.size() >= 2) {
-        PreviewShape closing;
-        closing.points << line.points.last() << line.points.first();
-        closing.color = QColor(255, 255, 255, 150);
-        closing.width = 1.0;
-        closing.dashed = true;
-        preview << closing;
+        preview << closingEdge(line.points.last(), line.points.first());
     }
     return preview;
 }
@@ -83,29 +90,18 @@ ToolPreview magneticPreview(const MagneticInput &input, const QColor &color, boo
     ToolPreview preview;
     if (!input.isActive())
         return preview;
-    PreviewShape line;
-    line.points = toQPolygon(input.committed());
-    line.color = color;
-    line.width = 2.5;
+    PreviewShape line = drawnLine(toQPolygon(input.committed()), color, label);
     line.handles = true;
     line.handlePoints = toQPolygon(input.anchors());
-    line.label = label;
     preview << line;
     if (input.wire().size() >= 2) {
-        PreviewShape wire;
-        wire.points = toQPolygon(input.wire());
-        wire.color = color.lighter(130);
+        PreviewShape wire = drawnLine(toQPolygon(input.wire()), color.lighter(130), {});
         wire.width = 2.0;
         preview << wire;
     }
     if (closed) {
         const QPointF end = input.wire().size() >= 2 ? toQPointF(input.wire().back()) : line.points.last();
-        PreviewShape closing;
-        closing.points << end << line.points.first();
-        closing.color = QColor(255, 255, 255, 150);
-        closing.width = 1.0;
-        closing.dashed = true;
-        preview << closing;
+        preview << closingEdge(end, line.points.first());
     }
     return preview;
 }
