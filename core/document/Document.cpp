@@ -170,6 +170,15 @@ SharedImage Document::baseImage() const
     return img ? img->pixels : nullptr;
 }
 
+SharedImage Document::textureImage(const std::string &id) const
+{
+    const auto entry = m_file.project.textures.find(id);
+    if (entry == m_file.project.textures.end())
+        return nullptr;
+    const auto image = m_file.images.find(entry->second);
+    return image == m_file.images.end() ? nullptr : image->second.pixels;
+}
+
 QImage Document::baseQImage() const
 {
     if (m_baseQImage.isNull()) {

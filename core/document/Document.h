@@ -71,6 +71,8 @@ public:
     int imageWidth() const;
     int imageHeight() const;
     SharedImage baseImage() const;
+    /// The pixels of texture `id`, or null when the project has no such texture.
+    SharedImage textureImage(const std::string &id) const;
     /// The base image for display (8-bit RGBA), converted once and cached.
     QImage baseQImage() const;
 

@@ -7,6 +7,9 @@
 #include "canvas/RegionItem.h"
 #include "commands/RegionCommands.h"
 #include "panels/RegionsPanel.h"
+#include "panels/TextureTransformPanel.h"
+#include "textures/TexturePanel.h"
+#include "geometry/RegionGrid.h"
 
 #include <QPainter>
 #include <QSpinBox>
@@ -141,6 +144,33 @@ TEST_F(Sketching, ANewRegionTakesThePhotosLight)
     stack()->undo();
     EXPECT_GT(project().regions[0].blend.shading, 0.5);
     EXPECT_EQ(panel->shadingBox()->value(), qRound(project().regions[0].blend.shading * 100));
+}
+
+TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSize)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    QString error;
+    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("bricks"), id, nullptr, &error))
+        << error.toStdString();
+    const TextureBinding &b = *project().regions[0].texture;
+    const double texels = doc()->textureImage(b.id)->width();
+    const RegionGrid grid = buildRegionGrid(project().regions[0], 200, 150);
+    // A tile is a quarter of the region's larger side: four repeats across.
+    const double tile = texels / b.scale;
+    EXPECT_NEAR(tile, std::max(grid.width, grid.height) / 4.0, 0.5);
+    // The Texture Transform panel shows that size, in pixels, and a bigger
+    // size gives a bigger texture (a smaller scale).
+    auto *panel = window.findChild<TextureTransformPanel *>();
+    EXPECT_NEAR(panel->tileSizeBox()->value(), tile, 0.05);
+    const double before = b.scale;
+    const int steps = stack()->count();
+    panel->tileSizeBox()->setValue(2 * tile);
+    EXPECT_EQ(stack()->count(), steps + 1) << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
+    EXPECT_NEAR(project().regions[0].texture->scale, before / 2, before * 1e-3);
 }
 
 } // namespace ts::test

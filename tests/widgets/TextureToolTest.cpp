@@ -361,13 +361,19 @@ TEST_F(TextureControls, NumericFieldsPushCommandsAndFollowTheDocument)
     auto *panel = window.findChild<TextureTransformPanel *>();
     ASSERT_NE(panel, nullptr);
     EXPECT_TRUE(panel->rotationBox()->isVisibleTo(panel));
-    EXPECT_DOUBLE_EQ(panel->scaleBox()->value(), 1.0);
+    // The tile size: the texture's width in texels over the scale (texels
+    // per pixel), so at scale 1 a tile is as many pixels as the texture is wide.
+    const SharedImage pixels = doc()->textureImage(texture().id);
+    ASSERT_TRUE(pixels);
+    const double width = pixels->width();
+    EXPECT_NEAR(panel->tileSizeBox()->value(), width / texture().scale, 0.05);
+    const double startTile = panel->tileSizeBox()->value();
 
     events.clear();
     panel->rotationBox()->setValue(30.0);
     EXPECT_DOUBLE_EQ(texture().rotation, 30.0);
     EXPECT_EQ(stack()->undoText(), QStringLiteral("Rotate texture"));
-    panel->scaleBox()->setValue(2.0);
+    panel->tileSizeBox()->setValue(width / 2);  // half as big: twice the texels a pixel
     panel->pinTextureS()->setValue(12.0);
     EXPECT_DOUBLE_EQ(texture().scale, 2.0);
     EXPECT_DOUBLE_EQ(texture().pinTexture.x, 12.0);
@@ -388,7 +394,7 @@ TEST_F(TextureControls, NumericFieldsPushCommandsAndFollowTheDocument)
     for (int k = 0; k < 5; ++k)
         stack()->undo();
     EXPECT_DOUBLE_EQ(panel->rotationBox()->value(), 0.0);
-    EXPECT_DOUBLE_EQ(panel->scaleBox()->value(), 1.0);
+    EXPECT_DOUBLE_EQ(panel->tileSizeBox()->value(), startTile);
     EXPECT_EQ(panel->uvModeBox()->currentIndex(), 0);
     EXPECT_EQ(panel->wrapBox()->currentIndex(), 0);
 }
@@ -401,7 +407,10 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     ASSERT_NE(depth, nullptr);
     EXPECT_FALSE(depth->nearestSlider()->isEnabled());
     // A finer checker, so that counting its squares measures texels per pixel.
-    window.findChild<TextureTransformPanel *>()->scaleBox()->setValue(4.0);
+    // (Scale 4: a tile a quarter of the texture's width in pixels.)
+    window.findChild<TextureTransformPanel *>()->tileSizeBox()->setValue(
+        doc()->textureImage(texture().id)->width() / 4.0);
+    ASSERT_DOUBLE_EQ(texture().scale, 4.0);
     idle();
     const QImage flat = shown();
     const int entries = stack()->count();

@@ -48,7 +48,7 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     , m_pinY(spinBox(this, "pinImageY", -1e6, 1e6, 1, 1.0))
     , m_pinS(spinBox(this, "pinTextureS", -1e6, 1e6, 1, 1.0))
     , m_pinT(spinBox(this, "pinTextureT", -1e6, 1e6, 1, 1.0))
-    , m_scale(spinBox(this, "textureScale", 0.01, 100.0, 3, 0.05))
+    , m_scale(spinBox(this, "textureTileSize", 0.1, 1e6, 1, 5.0))
     , m_rotation(spinBox(this, "textureRotation", -180.0, 180.0, 1, 5.0))
     , m_wrap(new QComboBox(this))
     , m_uv(new QComboBox(this))
@@ -105,8 +105,14 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     connect(m_pinT, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         editBinding(QT_TRANSLATE_NOOP("Commands", "Shift texture"), [](TextureBinding &b, double t) { b.pinTexture.y = t; }, v);
     });
-    connect(m_scale, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Scale texture"), [](TextureBinding &b, double s) { b.scale = s; }, v);
+    // The file's scale is texels per pixel; the field shows the size of one
+    // tile of the texture on a surface facing the viewer, in image pixels:
+    // a bigger number, a bigger texture.
+    connect(m_scale, &QDoubleSpinBox::valueChanged, this, [this](double tile) {
+        if (tile <= 0)
+            return;
+        editBinding(QT_TRANSLATE_NOOP("Commands", "Scale texture"),
+                    [](TextureBinding &b, double s) { b.scale = s; }, textureWidth() / tile);
     });
     connect(m_rotation, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         editBinding(QT_TRANSLATE_NOOP("Commands", "Rotate texture"), [](TextureBinding &b, double r) { b.rotation = r; }, v);
@@ -132,7 +138,7 @@ void TextureTransformPanel::retranslate()
 {
     m_pinImageLabel->setText(tr("Pin (image)"));
     m_pinTextureLabel->setText(tr("Pin (texture)"));
-    m_scaleLabel->setText(tr("Scale"));
+    m_scaleLabel->setText(tr("Tile size"));
     m_rotationLabel->setText(tr("Rotation"));
     m_wrapLabel->setText(tr("Wrap"));
     m_uvLabel->setText(tr("Mapping"));
@@ -140,7 +146,8 @@ void TextureTransformPanel::retranslate()
     m_pinY->setToolTip(tr("y of the image point that shows the pinned texture point, in image pixels"));
     m_pinS->setToolTip(tr("s of the texture point shown at the pin, in texture pixels"));
     m_pinT->setToolTip(tr("t of the texture point shown at the pin, in texture pixels"));
-    m_scale->setToolTip(tr("Texels per unit of surface length: larger values make the texture look smaller"));
+    m_scale->setToolTip(tr("How wide one tile of the texture is on the object where it faces you, in image pixels"));
+    m_scale->setSuffix(tr(" px"));
     m_rotation->setToolTip(tr("Counter-clockwise turn of the texture about the pin"));
     m_rotation->setSuffix(tr("°"));
     m_wrap->setItemText(0, tr("Repeat"));
@@ -151,6 +158,14 @@ void TextureTransformPanel::retranslate()
     m_uv->setToolTip(tr("Propagate: the paper's method, spreading from the pin. Global: all pixels at once, so "
                         "that the error does not pile up far from the pin."));
     refresh();
+}
+
+double TextureTransformPanel::textureWidth() const
+{
+    const Region *r = m_env ? m_env->currentRegionData() : nullptr;
+    const SharedImage image = r && r->texture && m_env->document() ? m_env->document()->textureImage(r->texture->id)
+                                                                    : nullptr;
+    return image && image->width() > 0 ? image->width() : 1.0;
 }
 
 void TextureTransformPanel::refresh()
@@ -175,7 +190,7 @@ void TextureTransformPanel::refresh()
         m_pinY->setValue(b.pinImage.y);
         m_pinS->setValue(b.pinTexture.x);
         m_pinT->setValue(b.pinTexture.y);
-        m_scale->setValue(b.scale);
+        m_scale->setValue(b.scale > 0 ? textureWidth() / b.scale : 0.0);
         m_rotation->setValue(b.rotation);
         m_wrap->setCurrentIndex(static_cast<int>(b.wrap));
     }

@@ -30,7 +30,9 @@ public:
     QDoubleSpinBox *pinImageY() const { return m_pinY; }
     QDoubleSpinBox *pinTextureS() const { return m_pinS; }
     QDoubleSpinBox *pinTextureT() const { return m_pinT; }
-    QDoubleSpinBox *scaleBox() const { return m_scale; }
+    /// One tile of the texture on the object, in image pixels (the file's
+    /// scale is the texture's width over it).
+    QDoubleSpinBox *tileSizeBox() const { return m_scale; }
     QDoubleSpinBox *rotationBox() const { return m_rotation; }
     QComboBox *wrapBox() const { return m_wrap; }
     QComboBox *uvModeBox() const { return m_uv; }
@@ -59,6 +61,8 @@ private:
     QDoubleSpinBox *m_pinS;
     QDoubleSpinBox *m_pinT;
     QDoubleSpinBox *m_scale;
+    /// The current region's texture's width in texels (1 when unknown).
+    double textureWidth() const;
     QDoubleSpinBox *m_rotation;
     QComboBox *m_wrap;
     QComboBox *m_uv;

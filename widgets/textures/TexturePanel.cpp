@@ -32,6 +32,8 @@ constexpr int kIdRole = Qt::UserRole + 1;
 constexpr int kSampleRole = Qt::UserRole + 2;
 constexpr int kThumb = 72;
 constexpr int kSampleSize = 512;
+// Repeats of a newly pasted texture across its region's larger side.
+constexpr double kRepeatsAcross = 4.0;
 
 QIcon thumbnailIcon(const ImageBuffer &img)
 {
@@ -367,7 +369,11 @@ bool TexturePanel::paste(const QString &textureId, const QString &regionId, cons
     binding.pinImage = pin;
     if (!region->texture) {
         binding.pinTexture = {0, 0};
-        binding.scale = 1.0;
+        // A few repeats across the region: one tile a quarter of its larger side.
+        const SharedImage pixels = m_document->textureImage(id);
+        const double texels = pixels ? pixels->width() : kSampleSize;
+        const double extent = std::max(grid.width, grid.height);
+        binding.scale = extent > 0 ? std::clamp(texels / (extent / kRepeatsAcross), 0.01, 100.0) : 1.0;
         binding.rotation = 0.0;
         binding.wrap = TextureWrap::Repeat;
     }
