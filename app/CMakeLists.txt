@@ -22,6 +22,12 @@ qt_add_resources(texsketch_app "texsketch_icons"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}/resources
     FILES ${PROJECT_SOURCE_DIR}/resources/icons/texsketch.svg)
+# The user guide (docs/guide.md and its pictures), shown by Help > User Guide.
+file(GLOB texsketch_guide_images CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/images/magnetic-*.jpg)
+qt_add_resources(texsketch_app "texsketch_guide"
+    PREFIX "/"
+    BASE ${PROJECT_SOURCE_DIR}
+    FILES ${PROJECT_SOURCE_DIR}/docs/guide.md ${texsketch_guide_images})
 
 add_executable(texsketch editor/main.cpp)
 target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)

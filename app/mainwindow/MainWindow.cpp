@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QTextBrowser>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -44,6 +45,10 @@ MainWindow::MainWindow(QWidget *parent)
     createRecovery();
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    QAction *guide = help->addAction(tr("&User Guide"), this, &MainWindow::showUserGuide);
+    guide->setObjectName(QStringLiteral("userGuide"));
+    guide->setShortcut(QKeySequence::HelpContents);
+    help->addSeparator();
     help->addAction(tr("&About TexSketch"), this, [this] {
         QMessageBox::about(this, tr("About TexSketch"),
                            tr("<h3>TexSketch %1</h3><p>Paste textures onto objects in photos and drawings, "
@@ -53,6 +58,24 @@ MainWindow::MainWindow(QWidget *parent)
 
     setDocument(std::make_unique<Document>());
     readSettings();
+}
+
+void MainWindow::showUserGuide()
+{
+    // One window, raised when asked again; the guide is in the resources, so
+    // it is there wherever the program is installed.
+    if (!m_guide) {
+        m_guide = new QTextBrowser(this);
+        m_guide->setWindowFlag(Qt::Window);
+        m_guide->setObjectName(QStringLiteral("userGuideBrowser"));
+        m_guide->setWindowTitle(tr("TexSketch User Guide"));
+        m_guide->setOpenExternalLinks(true);
+        m_guide->setSource(QUrl(QStringLiteral("qrc:/docs/guide.md")), QTextDocument::MarkdownResource);
+        m_guide->resize(760, 820);
+    }
+    m_guide->show();
+    m_guide->raise();
+    m_guide->activateWindow();
 }
 
 MainWindow::~MainWindow()

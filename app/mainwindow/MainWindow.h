@@ -16,6 +16,7 @@ template <typename T> class QFutureWatcher;
 class QAction;
 class QTimer;
 class QLabel;
+class QTextBrowser;
 class QMenu;
 class QProgressBar;
 class QToolButton;
@@ -149,6 +150,14 @@ private:
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();
     void createEdgeActions(class QMenu *toolsMenu);
+    void showUserGuide();
+    // MainWindow_File.cpp: where file dialogs open
+    QString lastFolder() const;
+    void rememberFolder(const QString &filePath);
+    /// A file name with `suffix` beside the project or the photo it came from.
+    QString suggestedPath(const QString &suffix) const;
+    QString m_sourcePhoto;   ///< the photo the open document was made from (empty: a project)
+    QTextBrowser *m_guide = nullptr;   // Help > User Guide, made when first shown
     void snapToEdges(bool split);
     QMetaObject::Connection m_pendingSnap;  // a snap waiting for the photo's edges
 

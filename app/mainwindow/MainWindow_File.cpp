@@ -74,16 +74,40 @@ void MainWindow::createFileActions(QMenu *menu)
     quit->setMenuRole(QAction::QuitRole);
 }
 
+QString MainWindow::lastFolder() const
+{
+    const QString dir = QSettings().value(QStringLiteral("files/lastFolder")).toString();
+    return !dir.isEmpty() && QFileInfo(dir).isDir() ? dir : QDir::homePath();
+}
+
+void MainWindow::rememberFolder(const QString &filePath)
+{
+    QSettings().setValue(QStringLiteral("files/lastFolder"), QFileInfo(filePath).absolutePath());
+}
+
+QString MainWindow::suggestedPath(const QString &suffix) const
+{
+    // Beside the project, else beside the photo it was made from, with its
+    // name; else in the last folder used.
+    QString from = m_document->fileName();
+    if (from.isEmpty())
+        from = m_sourcePhoto;
+    if (from.isEmpty())
+        return QDir(lastFolder()).filePath(tr("untitled") + suffix);
+    const QFileInfo info(from);
+    return info.dir().filePath(info.completeBaseName() + suffix);
+}
+
 void MainWindow::newFromImage()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("New Project from Image"), QString(), imageFilter());
+    const QString path = QFileDialog::getOpenFileName(this, tr("New Project from Image"), lastFolder(), imageFilter());
     if (!path.isEmpty())
         openFile(path);
 }
 
 void MainWindow::openDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), lastFolder(),
                                                       projectFilter() + QStringLiteral(";;") + imageFilter());
     if (!path.isEmpty())
         openFile(path);
@@ -91,15 +115,19 @@ void MainWindow::openDialog()
 
 bool MainWindow::openFile(const QString &path)
 {
-    if (!maybeSave())
-        return false;
+    // The file first: one that cannot be opened must not cost the user a
+    // question about the work they have open.
     QString error;
-    std::unique_ptr<Document> doc = isProjectPath(path) ? Document::load(path, &error)
-                                                        : Document::fromImageFile(path, &error);
+    const bool project = isProjectPath(path);
+    std::unique_ptr<Document> doc = project ? Document::load(path, &error) : Document::fromImageFile(path, &error);
     if (!doc) {
         showError(tr("Could not open the file.\n\n%1").arg(error));
         return false;
     }
+    if (!maybeSave())
+        return false;
+    m_sourcePhoto = project ? QString() : QFileInfo(path).absoluteFilePath();
+    rememberFolder(path);
     setDocument(std::move(doc));
     addRecentFile(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1 (%2 × %3 pixels)")
@@ -121,7 +149,7 @@ bool MainWindow::saveAs()
 {
     QString suggestion = m_document->fileName();
     if (suggestion.isEmpty())
-        suggestion = tr("untitled.tsk");
+        suggestion = suggestedPath(QStringLiteral(".tsk"));
     QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), suggestion, projectFilter());
     if (path.isEmpty())
         return false;
@@ -139,19 +167,29 @@ bool MainWindow::saveTo(const QString &path)
         return false;
     }
     addRecentFile(m_document->fileName());
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
+    rememberFolder(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 6000);
     return true;
 }
 
 void MainWindow::exportDialog()
 {
-    QString base = m_document->fileName();
-    if (base.isEmpty())
-        base = QDir::home().filePath(tr("untitled.png"));
+    const QString base = suggestedPath(QStringLiteral(".png"));
     ExportDialog dialog(m_document->project(), base, this);
+    // The kind and the folder of the last export come back.
+    QSettings settings;
+    const int kind = settings.value(QStringLiteral("export/kind"), -1).toInt();
+    if (kind >= 0 && kind <= int(ExportRequest::Kind::Maps))
+        dialog.setKind(ExportRequest::Kind(kind));
+    const QString folder = settings.value(QStringLiteral("export/folder")).toString();
+    if (!folder.isEmpty() && QFileInfo(folder).isDir())
+        dialog.setPath(QDir(folder).filePath(QFileInfo(dialog.request().path).fileName()));
     if (dialog.exec() != QDialog::Accepted)
         return;
-    runExportWithProgress(dialog.request());
+    const ExportRequest request = dialog.request();
+    settings.setValue(QStringLiteral("export/kind"), int(request.kind));
+    settings.setValue(QStringLiteral("export/folder"), QFileInfo(request.path).absolutePath());
+    runExportWithProgress(request);
 }
 
 bool MainWindow::runExportWithProgress(const ExportRequest &request)

@@ -41,6 +41,17 @@ OIIO::ImageSpec straightAlphaConfig()
     return config;
 }
 
+/// No reader took the bytes. OpenImageIO's own message then speaks of a file
+/// named after the format hint ("image.md does not exist") and of itself,
+/// which would only mislead: said in the user's terms instead, and its error
+/// state cleared.
+std::string notAnImage()
+{
+    (void)OIIO::geterror();
+    return "cannot decode the image: it is not a picture in a format TexSketch reads (PNG, JPEG, TIFF, "
+           "OpenEXR, BMP, WebP, Targa, Radiance HDR), or it is damaged";
+}
+
 std::string lastError(const OIIO::ImageInput *in)
 {
     std::string e = in ? in->geterror() : OIIO::geterror();
@@ -53,7 +64,7 @@ ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
 {
     ImageResult result;
     if (!in) {
-        result.error = "cannot decode the image: " + lastError(nullptr);
+        result.error = notAnImage();
         return result;
     }
     // The size from the header, before any pixel is allocated: OpenImageIO
@@ -134,7 +145,7 @@ ImageInfo probeImage(std::span<const std::uint8_t> bytes, const std::string &nam
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
     auto in = OIIO::ImageInput::open(nameHint, nullptr, &reader);
     if (!in) {
-        info.error = "cannot decode the image: " + lastError(nullptr);
+        info.error = notAnImage();
         return info;
     }
     info.width = in->spec().width;

@@ -1,7 +1,7 @@
 # Tests of the widgets layer, driven through the real widgets as a user would,
 # and the command line's region counts on shapes with known answers.
 texsketch_add_test(texsketch_widgets_tests
-    SOURCES SketchingTest.cpp ToolsTest.cpp CliCountsTest.cpp ScreenshotTest.cpp TextureToolTest.cpp MagneticTest.cpp CanvasTest.cpp
+    SOURCES SketchingTest.cpp ToolsTest.cpp CliCountsTest.cpp ScreenshotTest.cpp TextureToolTest.cpp MagneticTest.cpp CanvasTest.cpp OnboardingTest.cpp
     LIBS texsketch_app texsketch_edge_scenes Qt6::Test GUI)
 add_dependencies(texsketch_widgets_tests texsketch-cli)
 target_compile_definitions(texsketch_widgets_tests PRIVATE

@@ -1,0 +1,73 @@
+// What a new user meets around the canvas: the user guide inside the
+// program, and a file that cannot be opened explained before anything is
+// asked about the work that is open.
+
+#include "SketchingHarness.h"
+
+#include <QTextBrowser>
+
+namespace ts::test {
+
+TEST_F(Sketching, HelpUserGuideShowsTheGuideWithItsPictures)
+{
+    QAction *guide = window.findChild<QAction *>(QStringLiteral("userGuide"));
+    ASSERT_NE(guide, nullptr);
+    EXPECT_EQ(guide->shortcut(), QKeySequence(QKeySequence::HelpContents));
+    guide->trigger();
+    auto *browser = window.findChild<QTextBrowser *>(QStringLiteral("userGuideBrowser"));
+    ASSERT_NE(browser, nullptr);
+    EXPECT_TRUE(browser->isVisible());
+    const QString text = browser->toPlainText();
+    EXPECT_TRUE(text.contains(QStringLiteral("Outlining an object"))) << text.left(200).toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("Snap Outline to Edges")));
+    // The pictures come from the program's resources, beside the guide.
+    const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/magnetic-wire.jpg")));
+    QImage image;
+    if (picture.canConvert<QImage>())
+        image = picture.value<QImage>();
+    else
+        image.loadFromData(picture.toByteArray());
+    EXPECT_FALSE(image.isNull());
+    EXPECT_GT(image.width(), 100);
+    // Asked again, the same window comes to the front.
+    guide->trigger();
+    EXPECT_EQ(window.findChildren<QTextBrowser *>(QStringLiteral("userGuideBrowser")).size(), 1);
+}
+
+TEST_F(Sketching, AFileThatIsNoPictureIsExplainedBeforeAnyQuestionAndNothingIsLost)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    ASSERT_TRUE(doc()->isModified());
+    int prompts = 0;
+    window.setSavePrompt([&prompts](const QString &) {
+        ++prompts;
+        return 0x00400000; /* QMessageBox::Cancel */
+    });
+    const QString text = dir.filePath(QStringLiteral("notes.md"));
+    {
+        QFile f(text);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("# Notes\n\nNot a picture.\n");
+    }
+    errors.clear();
+    EXPECT_FALSE(window.openFile(text));
+    EXPECT_EQ(prompts, 0);
+    ASSERT_EQ(errors.size(), 1);
+    const QString message = errors.front();
+    EXPECT_TRUE(message.contains(QStringLiteral("notes.md"))) << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("not a picture"))) << message.toStdString();
+    EXPECT_FALSE(message.contains(QStringLiteral("image.md"))) << message.toStdString();
+    EXPECT_FALSE(message.contains(QStringLiteral("OpenImageIO"))) << message.toStdString();
+    // The work that was open is still there, unsaved changes and all.
+    EXPECT_EQ(project().regions.size(), 1u);
+    EXPECT_TRUE(doc()->isModified());
+    // A file that opens still asks first.
+    EXPECT_FALSE(window.openFile(makePhoto()));
+    EXPECT_EQ(prompts, 1);
+    EXPECT_EQ(project().regions.size(), 1u);
+}
+
+} // namespace ts::test
