@@ -4,6 +4,7 @@
 
 #include "SketchingHarness.h"
 
+#include <QStatusBar>
 #include <QTextBrowser>
 
 namespace ts::test {
@@ -68,6 +69,31 @@ TEST_F(Sketching, AFileThatIsNoPictureIsExplainedBeforeAnyQuestionAndNothingIsLo
     EXPECT_FALSE(window.openFile(makePhoto()));
     EXPECT_EQ(prompts, 1);
     EXPECT_EQ(project().regions.size(), 1u);
+}
+
+TEST_F(Sketching, AStrayClickIsExplainedAndATinyOutlineIsRefused)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    clickCanvas({30, 30});
+    EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("First point placed")))
+        << window.statusBar()->currentMessage().toStdString();
+    QTest::keyClick(canvas()->viewport(), Qt::Key_Escape);
+    // Three clicks a few pixels apart and Enter: a slip, not an object.
+    clickCanvas({30, 30});
+    clickCanvas({33, 30});
+    clickCanvas({31.5, 33});
+    QTest::keyClick(canvas()->viewport(), Qt::Key_Return);
+    EXPECT_TRUE(project().regions.empty());
+    EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("too few for a region")))
+        << window.statusBar()->currentMessage().toStdString();
+    // The split tool says what comes next too.
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    useTool(QStringLiteral("split"));
+    clickCanvas({50, 75});
+    EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("Enter")))
+        << window.statusBar()->currentMessage().toStdString();
 }
 
 } // namespace ts::test

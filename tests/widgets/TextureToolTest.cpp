@@ -337,7 +337,8 @@ TEST_F(TextureControls, PinpointFromTheTexturePanel)
     ASSERT_TRUE(pv->chosenPoint().has_value());
     EXPECT_EQ(canvas()->tool()->id(), QStringLiteral("texture")); // the tool takes the next click
     EXPECT_TRUE(tool()->hasPendingPin());
-    const double texTol = double(tex.width()) / pv->width() + 0.5;
+    // One widget pixel in texels, whichever side fits the texture in the view.
+    const double texTol = std::max(double(tex.width()) / pv->width(), double(tex.height()) / pv->height()) + 0.5;
     EXPECT_NEAR(pv->chosenPoint()->x(), texPoint.x(), texTol);
 
     clickCanvas({260, 300});

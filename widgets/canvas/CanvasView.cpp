@@ -261,6 +261,10 @@ void CanvasView::applySelection(RegionItem *item, const QString &regionId)
 
 void CanvasView::onDocumentChanged(const ChangeEvent &event)
 {
+    // The first steps' text (drawForeground) comes and goes with the first region.
+    if (event.type == ChangeEvent::Type::Reset || event.type == ChangeEvent::Type::RegionAdded
+        || event.type == ChangeEvent::Type::RegionRemoved)
+        viewport()->update();
     switch (event.type) {
     case ChangeEvent::Type::Reset:
         rebuild();
@@ -417,6 +421,7 @@ void CanvasView::setResultOnly(bool on)
     if (on == m_resultOnly)
         return;
     m_resultOnly = on;
+    viewport()->update();
     for (auto it = m_regionItems.cbegin(); it != m_regionItems.cend(); ++it) {
         const Region *r = m_document ? m_document->region(it.key()) : nullptr;
         it.value()->setVisible(r && r->visible && !on);
@@ -627,6 +632,43 @@ void CanvasView::drawBackground(QPainter *painter, const QRectF &rect)
 {
     // A neutral grey that judges colours fairly, as photo editors use.
     painter->fillRect(rect, QColor(0x3c, 0x3c, 0x3c));
+}
+
+QString CanvasView::firstStepText() const
+{
+    if (!m_document || m_document->imageWidth() <= 0)
+        return tr("Open a photo to begin: File ▸ New from Image (Ctrl+N), or drop a photo here.");
+    if (m_document->project().regions.empty() && !m_resultOnly)
+        return tr("Outline the object to texture: with the Silhouette tool (S), click around it, or drag "
+                  "around it. The outline follows the photo's edges.");
+    return {};
+}
+
+void CanvasView::drawForeground(QPainter *painter, const QRectF &)
+{
+    // The first steps, in screen pixels over the canvas: in the middle of an
+    // empty canvas, on a band at the top of a photo with no region yet.
+    const QString text = firstStepText();
+    if (text.isEmpty())
+        return;
+    painter->save();
+    painter->resetTransform();
+    painter->setRenderHint(QPainter::Antialiasing);
+    const bool empty = !m_document || m_document->imageWidth() <= 0;
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * (empty ? 1.3 : 1.05));
+    painter->setFont(f);
+    const QRect area = viewport()->rect().adjusted(24, 12, -24, -12);
+    const int width = std::min(area.width(), empty ? 520 : 640);
+    QRect box = painter->fontMetrics().boundingRect(QRect(0, 0, width, 1000), Qt::AlignCenter | Qt::TextWordWrap, text);
+    box.adjust(-14, -10, 14, 10);
+    box.moveCenter(QPoint(area.center().x(), empty ? area.center().y() : area.top() + box.height() / 2));
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(0, 0, 0, empty ? 0 : 170));
+    painter->drawRoundedRect(box, 6, 6);
+    painter->setPen(empty ? QColor(200, 200, 200) : QColor(255, 255, 255));
+    painter->drawText(box.adjusted(14, 10, -14, -10), Qt::AlignCenter | Qt::TextWordWrap, text);
+    painter->restore();
 }
 
 } // namespace ts

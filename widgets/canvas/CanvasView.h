@@ -79,6 +79,9 @@ public:
     /// markers, tool preview or normal and distortion overlays.
     void setResultOnly(bool on);
     bool isResultOnly() const { return m_resultOnly; }
+    /// What to do first, drawn over the canvas (empty: nothing to say): open
+    /// a photo, then outline an object.
+    QString firstStepText() const;
 
 signals:
     void zoomChanged(double factor);
@@ -99,6 +102,7 @@ protected:
     void focusOutEvent(QFocusEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void drawBackground(QPainter *painter, const QRectF &rect) override;
+    void drawForeground(QPainter *painter, const QRectF &rect) override;
 
 private:
     void onDocumentChanged(const ChangeEvent &event);

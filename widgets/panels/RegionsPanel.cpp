@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QListWidget>
 #include <QPainter>
 #include <QPixmap>
@@ -166,10 +167,12 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     // The part names take what is left; the gap and far side stay visible.
     m_parts->header()->setStretchLastSection(false);
     m_parts->header()->setSectionResizeMode(0, QHeaderView::Interactive);
-    m_parts->header()->resizeSection(0, 150);
+    m_parts->header()->resizeSection(0, 190);
     m_parts->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     m_parts->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     m_parts->setTextElideMode(Qt::ElideRight);
+    // Room for the parts of a typical region (about six rows) before it scrolls.
+    m_parts->setMinimumHeight(6 * m_parts->fontMetrics().height() + 24);
     m_deletePart->setObjectName(QStringLiteral("deletePart"));
 
     auto *buttons = new QHBoxLayout;
@@ -392,9 +395,13 @@ void RegionsPanel::rebuildParts()
     const RegionPixelCounts counts = regionPixelCounts(*grid);
 
     auto *subs = add(nullptr, tr("Subregions (%1)").arg(grid->subregionCount), Selection::Kind::Region, -1);
-    for (int k = 0; k < grid->subregionCount; ++k)
-        add(subs, tr("Subregion %1").arg(k + 1), Selection::Kind::Subregion, k)
-            ->setText(1, tr("%1 px").arg(counts.perSubregion[static_cast<size_t>(k)]));
+    for (int k = 0; k < grid->subregionCount; ++k) {
+        // Its size belongs with its name, not under "Gap".
+        const long long pixels = counts.perSubregion[static_cast<size_t>(k)];
+        QTreeWidgetItem *sub = add(subs, tr("Subregion %1 (%2 px)").arg(k + 1).arg(QLocale().toString(pixels)),
+                                   Selection::Kind::Subregion, k);
+        sub->setToolTip(0, tr("Subregion %1: %2 pixels").arg(k + 1).arg(QLocale().toString(pixels)));
+    }
 
     auto *splits = add(nullptr, tr("Splits (%1)").arg(r->splits.size()), Selection::Kind::Region, -1);
     for (size_t k = 0; k < r->splits.size(); ++k) {

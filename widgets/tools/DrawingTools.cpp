@@ -6,6 +6,7 @@
 #include "geometry/ArcLength.h"
 #include "geometry/FreehandCleanup.h"
 #include "geometry/RegionStats.h"
+#include "geometry/SilhouetteMask.h"
 #include "geometry/StrokePixels.h"
 #include "edges/EdgeImage.h"
 #include "tools/ToolEnvironment.h"
@@ -30,6 +31,17 @@ constexpr double kAnchorSpacing = 48.0;
 
 // How much of the photo's lighting a new region's texture takes.
 constexpr double kNewRegionShading = 0.7;
+// Fewer pixels than this inside a new outline: a slip, refused with a word.
+constexpr long long kMinRegionPixels = 9;
+
+/// A line drawn click by click that has just its first point: the moment to
+/// say what comes next (a stray click otherwise leaves a lone point unexplained).
+bool isFirstClick(const LineInput &input)
+{
+    if (!input.isActive() || input.isFreehand())
+        return false;
+    return input.isMagnetic() ? input.magnetic().anchors().size() == 1 : input.free().points().size() == 1;
+}
 
 QString cmd(const char *text)
 {
@@ -321,6 +333,12 @@ void SilhouetteTool::mouseReleased(const ToolMouseEvent &event)
     }
     if (m_input.release(event) == LineInput::Result::Finished)
         finish();
+    else if (isFirstClick(m_input))
+        env()->showMessage(m_input.isMagnetic()
+                               ? tr("First anchor placed: move along the object's edge and click again; "
+                                    "Esc cancels.")
+                               : tr("First point placed: click the next point around the object; Esc cancels."),
+                           6000);
     updatePreview();
 }
 
@@ -358,6 +376,14 @@ void SilhouetteTool::finish()
     if (outline.size() < 3 || polygonArea(outline) < 1.0) {
         env()->showMessage(freehand ? tr("The outline is too small to make a region; drag around the object.")
                                     : tr("A silhouette needs at least three points around an area."));
+        return;
+    }
+    // A handful of pixels is a slip of the hand, not an object.
+    const long long pixels = rasterizeSilhouette(outline, doc->imageWidth(), doc->imageHeight()).pixelCount;
+    if (pixels < kMinRegionPixels) {
+        env()->showMessage(tr("The outline holds only %n pixel(s), too few for a region: draw around the object.",
+                              nullptr, static_cast<int>(pixels)),
+                           6000);
         return;
     }
     const Project &project = doc->project();
@@ -462,6 +488,10 @@ void PolylineTool::mouseReleased(const ToolMouseEvent &event)
 {
     if (m_input.release(event) == LineInput::Result::Finished)
         finish();
+    else if (isFirstClick(m_input))
+        env()->showMessage(tr("First point placed: click the next points, then double-click or press Enter to "
+                              "end the line; Esc cancels."),
+                           6000);
     updatePreview();
 }
 
