@@ -162,6 +162,10 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     m_regionsPanel->setDocument(m_document.get());
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::fileNameChanged, this, &MainWindow::updateTitle);
+    connect(m_document.get(), &Document::changed, this, [this](const ChangeEvent &e) {
+        if (m_onVisibilityChanged)
+            m_onVisibilityChanged(e);
+    });
     onDocumentReplaced();
     followDocumentForRecovery();
     m_texturePanel->setDocument(m_document.get());

@@ -25,6 +25,7 @@ class QUndoView;
 
 namespace ts {
 
+struct ChangeEvent;
 class CanvasView;
 class Document;
 class DocumentPipeline;
@@ -157,6 +158,7 @@ private:
     /// A file name with `suffix` beside the project or the photo it came from.
     QString suggestedPath(const QString &suffix) const;
     QString m_sourcePhoto;   ///< the photo the open document was made from (empty: a project)
+    std::function<void(const ChangeEvent &)> m_onVisibilityChanged;  ///< MainWindow_Compute.cpp: overlays follow
     QTextBrowser *m_guide = nullptr;   // Help > User Guide, made when first shown
     void snapToEdges(bool split);
     QMetaObject::Connection m_pendingSnap;  // a snap waiting for the photo's edges

@@ -16,7 +16,9 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenu>
+#include <QVBoxLayout>
 #include <QProgressBar>
 #include <QStatusBar>
 #include <QToolButton>
@@ -85,17 +87,36 @@ void MainWindow::createCompute()
     m_clayAction->setChecked(true);
     m_clayAction->setObjectName(QStringLiteral("actionClay"));
 
+    // The light of the clay preview only: a view setting, not part of the
+    // project or its history; the result's lighting is the photo's own
+    // (Regions panel, "Photo's light").
     auto *light = new LightControl(this);
     light->setObjectName(QStringLiteral("lightControl"));
-    auto *lightDock = new QDockWidget(tr("Light"), this);
+    auto *lightPanel = new QWidget(this);
+    auto *lightLayout = new QVBoxLayout(lightPanel);
+    lightLayout->setContentsMargins(4, 4, 4, 4);
+    auto *lightNote = new QLabel(tr("Lights the clay preview of the shape (View ▸ Show Normals). It does not "
+                                    "change the picture: for that, set Photo's light in Regions."),
+                                 lightPanel);
+    lightNote->setObjectName(QStringLiteral("lightNote"));
+    lightNote->setWordWrap(true);
+    lightLayout->addWidget(light, 1);
+    lightLayout->addWidget(lightNote);
+    auto *lightDock = new QDockWidget(tr("Clay Preview Light"), this);
     lightDock->setObjectName(QStringLiteral("lightDock"));
-    lightDock->setWidget(light);
+    lightDock->setWidget(lightPanel);
     addDockWidget(Qt::RightDockWidgetArea, lightDock);
     m_viewMenu->addAction(lightDock->toggleViewAction());
 
     // One region's overlay from its latest accepted result.
     auto showRegion = [this, light](const QString &id) {
         const RegionResult *res = m_pipeline->result(id);
+        // A hidden region shows no overlay either.
+        const Region *region = m_document ? m_document->region(id) : nullptr;
+        if (!region || !region->visible) {
+            m_canvas->setRegionOverlay(id, QImage(), QPoint());
+            return;
+        }
         if (m_showDistortionAction->isChecked() && res && res->distortion) {
             m_canvas->setRegionOverlay(id, distortionImage(*res->distortion),
                                        QPoint(res->distortion->x0, res->distortion->y0));
@@ -113,6 +134,11 @@ void MainWindow::createCompute()
         if (m_document)
             for (const Region &r : m_document->project().regions)
                 showRegion(QString::fromStdString(r.id));
+    };
+    // Hiding or showing a region hides or shows its overlay at once.
+    m_onVisibilityChanged = [showRegion](const ChangeEvent &e) {
+        if (e.type == ChangeEvent::Type::RegionChanged && (e.parts & RegionPart::Visibility))
+            showRegion(e.regionId);
     };
     connect(m_showNormalsAction, &QAction::toggled, this, showAll);
     connect(m_showDistortionAction, &QAction::toggled, this, showAll);

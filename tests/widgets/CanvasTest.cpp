@@ -9,6 +9,9 @@
 #include "panels/RegionsPanel.h"
 #include "panels/TextureTransformPanel.h"
 #include "textures/TexturePanel.h"
+#include "worker/DocumentPipeline.h"
+
+#include <QListWidget>
 #include "geometry/RegionGrid.h"
 
 #include <QPainter>
@@ -171,6 +174,53 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     panel->tileSizeBox()->setValue(2 * tile);
     EXPECT_EQ(stack()->count(), steps + 1) << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
     EXPECT_NEAR(project().regions[0].texture->scale, before / 2, before * 1e-3);
+}
+
+TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    auto *panel = window.findChild<TexturePanel *>();
+    auto ids = [panel] {
+        QStringList out;
+        for (int k = 0; k < panel->list()->count(); ++k)
+            out << panel->list()->item(k)->data(Qt::UserRole + 1).toString(); // the texture id
+        return out;
+    };
+    const QStringList before = ids();
+    ASSERT_GE(before.size(), 2);
+    // The built-in samples say so.
+    EXPECT_TRUE(panel->list()->item(0)->text().contains(QStringLiteral("built-in")))
+        << panel->list()->item(0)->text().toStdString();
+    QString error;
+    ASSERT_TRUE(panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr, &error))
+        << error.toStdString();
+    EXPECT_EQ(ids(), before);
+    // Now in the project, "bricks" is no longer marked built-in.
+    const int row = static_cast<int>(before.indexOf(QStringLiteral("bricks")));
+    ASSERT_GE(row, 0);
+    EXPECT_EQ(panel->list()->item(row)->text(), QStringLiteral("bricks"));
+}
+
+TEST_F(Sketching, AHiddenRegionShowsNoNormalsOverlay)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    window.findChild<QAction *>(QStringLiteral("actionShowNormals"))->setChecked(true);
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(60000));
+    QCoreApplication::processEvents();
+    EXPECT_TRUE(canvas()->hasRegionOverlay(id));
+    stack()->push(edit::setVisible(doc(), id, false));
+    EXPECT_FALSE(canvas()->hasRegionOverlay(id));
+    stack()->undo();
+    ASSERT_TRUE(window.pipeline()->waitUntilIdle(60000));
+    QCoreApplication::processEvents();
+    EXPECT_TRUE(canvas()->hasRegionOverlay(id));
 }
 
 } // namespace ts::test

@@ -225,6 +225,10 @@ void TexturePanel::rebuild()
 {
     const QString current = selectedId();
     m_list->clear();
+    // One list in name order, the project's textures and the built-in samples
+    // it does not hold yet together, so that using a sample (which copies it
+    // into the project) never moves it.
+    std::vector<QListWidgetItem *> items;
     if (m_document) {
         const ProjectFile &file = m_document->projectFile();
         for (const auto &[id, path] : file.project.textures) {
@@ -234,10 +238,9 @@ void TexturePanel::rebuild()
             auto *item = new QListWidgetItem(thumbnailIcon(*it->second.pixels), QString::fromStdString(id));
             item->setData(kIdRole, QString::fromStdString(id));
             item->setToolTip(tr("%1 (%2 × %3)").arg(QString::fromStdString(path)).arg(it->second.pixels->width()).arg(it->second.pixels->height()));
-            m_list->addItem(item);
+            items.push_back(item);
         }
     }
-    // The samples the project does not hold yet.
     static const std::vector<std::pair<SampleTexture, QIcon>> samples = [] {
         std::vector<std::pair<SampleTexture, QIcon>> s;
         for (SampleTexture kind : allSampleTextures())
@@ -248,12 +251,18 @@ void TexturePanel::rebuild()
         const QString id = QString::fromLatin1(sampleTextureId(kind));
         if (m_document && m_document->project().textures.count(id.toStdString()))
             continue;
-        auto *item = new QListWidgetItem(icon, id);
+        // "(built-in)": not to be taken for an imported texture of a like name.
+        auto *item = new QListWidgetItem(icon, tr("%1 (built-in)").arg(id));
         item->setData(kIdRole, id);
         item->setData(kSampleRole, true);
         item->setToolTip(tr("Built-in sample: %1").arg(id));
-        m_list->addItem(item);
+        items.push_back(item);
     }
+    std::stable_sort(items.begin(), items.end(), [](const QListWidgetItem *a, const QListWidgetItem *b) {
+        return QString::compare(a->data(kIdRole).toString(), b->data(kIdRole).toString(), Qt::CaseInsensitive) < 0;
+    });
+    for (QListWidgetItem *item : items)
+        m_list->addItem(item);
     for (int row = 0; row < m_list->count(); ++row)
         if (m_list->item(row)->data(kIdRole).toString() == current)
             m_list->setCurrentRow(row);
