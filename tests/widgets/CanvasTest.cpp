@@ -11,6 +11,7 @@
 #include "textures/TexturePanel.h"
 #include "worker/DocumentPipeline.h"
 
+#include <QLabel>
 #include <QListWidget>
 #include "geometry/RegionGrid.h"
 
@@ -221,6 +222,23 @@ TEST_F(Sketching, AHiddenRegionShowsNoNormalsOverlay)
     ASSERT_TRUE(window.pipeline()->waitUntilIdle(60000));
     QCoreApplication::processEvents();
     EXPECT_TRUE(canvas()->hasRegionOverlay(id));
+}
+
+TEST_F(Sketching, TheTextureToolsHintFollowsATexturePastedOnTheSelectedRegion)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    useTool(QStringLiteral("texture"));
+    const QString id = QString::fromStdString(project().regions[0].id);
+    ASSERT_EQ(env()->currentRegion(), id);
+    auto hint = [this] { return window.findChild<QLabel *>(QStringLiteral("toolHint"))->text(); };
+    EXPECT_TRUE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
+    QString error;
+    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr, &error));
+    EXPECT_FALSE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
+    EXPECT_TRUE(hint().contains(QStringLiteral("rotate"))) << hint().toStdString();
 }
 
 } // namespace ts::test

@@ -118,8 +118,10 @@ TextureTool::TextureTool(ToolEnvironment *environment, QObject *parent)
     setCursor(Qt::ArrowCursor);
     retranslate();
     connect(environment, &ToolEnvironment::documentChanged, this, [this] {
-        if (isActive() && m_drag == Drag::None)
+        if (isActive() && m_drag == Drag::None) {
             updatePreview();
+            updateHint(); // a texture pasted on, or taken off, the selected region
+        }
     });
     connect(environment, &ToolEnvironment::selectionChanged, this, [this] {
         if (isActive()) {
