@@ -166,8 +166,7 @@ RegionsPanel::RegionsPanel(QWidget *parent)
     m_parts->setUniformRowHeights(false);
     // The part names take what is left; the gap and far side stay visible.
     m_parts->header()->setStretchLastSection(false);
-    m_parts->header()->setSectionResizeMode(0, QHeaderView::Interactive);
-    m_parts->header()->resizeSection(0, 190);
+    m_parts->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_parts->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     m_parts->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     m_parts->setTextElideMode(Qt::ElideRight);
