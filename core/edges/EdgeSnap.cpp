@@ -20,6 +20,8 @@ Polyline resampleByLength(const Polyline &line, double spacing, bool closed)
     double total = 0.0;
     for (std::size_t k = 0; k < segments; ++k)
         total += length(line[(k + 1) % n] - line[k]);
+    if (!std::isfinite(total))
+        return line;
     if (total <= 0)
         return {line.front()};
     const std::size_t count = std::max<std::size_t>(closed ? 3 : 2,
@@ -181,6 +183,7 @@ namespace {
 constexpr double kStep = 0.25;      // offset step, image pixels
 constexpr int kMaxJump = 4;         // offset steps between neighbours: 1 px per px of line
 constexpr double kCap = 1.5;        // an edge counts at most 1.5 times the line's typical edge
+constexpr double kMaxSamples = 250000;
 
 /// Unit normals of the samples, from tangents over +-w samples (so that the
 /// corners of a rough polygon do not swing them).
@@ -284,7 +287,13 @@ Polyline snapOnce(const EdgeImage &edges, const Polyline &line, const EdgeSnapOp
     const std::size_t minimum = options.closed ? 3 : 2;
     if (line.size() < minimum || edges.isEmpty() || !(options.distance > 0))
         return line;
-    Polyline samples = resampleByLength(line, 1.0, options.closed);
+    // A sample a pixel, or fewer on a line so long (a zig-zag over a huge
+    // photo) that the programme would need more than ~100 MB.
+    double total = 0;
+    for (std::size_t k = 0; k + 1 < line.size() + (options.closed ? 1 : 0); ++k)
+        total += length(line[(k + 1) % line.size()] - line[k]);
+    const double spacing = std::max(1.0, total / kMaxSamples);
+    Polyline samples = resampleByLength(line, spacing, options.closed);
     if (samples.size() < minimum)
         return line;
     const int n = static_cast<int>(samples.size());
@@ -353,8 +362,26 @@ Polyline snapOnce(const EdgeImage &edges, const Polyline &line, const EdgeSnapOp
 
 } // namespace
 
-Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSnapOptions &options)
+Polyline snapToEdges(const EdgeImage &edges, const Polyline &lineIn, const EdgeSnapOptions &optionsIn)
 {
+    const std::size_t minimum = optionsIn.closed ? 3 : 2;
+    if (lineIn.size() < minimum || edges.isEmpty() || !(optionsIn.distance > 0) || std::isnan(optionsIn.distance))
+        return lineIn;
+    for (const Vec2 &p : lineIn)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+            return lineIn; // not a line: left for the caller to refuse
+    // At most 200 px: the programme's states grow with the distance.
+    const EdgeSnapOptions options = [&] {
+        EdgeSnapOptions o = optionsIn;
+        o.distance = std::min(o.distance, 200.0);
+        return o;
+    }();
+    // Beyond the photo by more than the distance there is nothing to snap
+    // to: the points are held there, which also bounds the line's length.
+    const double m = options.distance + 1;
+    Polyline line = lineIn;
+    for (Vec2 &p : line)
+        p = {std::clamp(p.x, -m, edges.width() + m), std::clamp(p.y, -m, edges.height() + m)};
     // Normals from tangents over about half the distance, so that the
     // corners of a rough polygon do not swing them; then, when the line may
     // have moved far, a second pass within 2 px with the snapped line's own

@@ -26,7 +26,7 @@ namespace ts {
 class EdgeImage;
 
 struct EdgeSnapOptions {
-    double distance = 10.0;     ///< image pixels a point may move, > 0
+    double distance = 10.0;     ///< image pixels a point may move, > 0 (at most 200 are used)
     bool closed = true;         ///< a silhouette; else an open line (a split)
     bool keepEnds = false;      ///< open line: its first and last points stay
     double smoothness = 0.5;    ///< per squared pixel of offset change per pixel of line
@@ -36,7 +36,10 @@ struct EdgeSnapOptions {
 };
 
 /// The line moved onto the edges. Returns the input unchanged when it has
-/// fewer than 2 points (3 when closed) or no length.
+/// fewer than 2 points (3 when closed), no length, or a point that is not a
+/// number. Points further outside the photo than the distance are first
+/// brought to that margin; a line longer than 250 000 px is sampled more
+/// sparsely than a pixel.
 Polyline snapToEdges(const EdgeImage &edges, const Polyline &line, const EdgeSnapOptions &options = {});
 
 /// The line with its loops cut out: where two of its segments that are not

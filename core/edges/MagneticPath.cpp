@@ -36,6 +36,8 @@ Polyline MagneticPath::committed() const
 
 Vec2 MagneticPath::addAnchor(Vec2 p, double snapRadius, bool magnetic)
 {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return m_anchors.empty() ? p : m_anchors.back(); // no such point: nothing added
     const bool edges = magnetic && m_wire->isValid();
     if (m_anchors.empty()) {
         const Vec2 a = edges ? m_edges->snapPoint(p, snapRadius) : p;
@@ -63,6 +65,8 @@ Polyline MagneticPath::wireTo(Vec2 p, double snapRadius, bool magnetic)
 {
     if (m_anchors.empty())
         return {};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return {m_anchors.back()};
     if (!magnetic || !m_wire->isValid()) {
         if (length(p - m_anchors.back()) <= 0)
             return {m_anchors.back()};

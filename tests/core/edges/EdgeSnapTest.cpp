@@ -242,3 +242,53 @@ TEST(EdgeSnap, SpursAreCutOut)
 
 } // namespace
 } // namespace ts
+
+#include "edges/MagneticPath.h"
+
+#include <limits>
+#include <memory>
+
+namespace ts {
+namespace {
+
+TEST(EdgeSnap, OddInputGivesALineOrNothingNeverACrash)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 40}, std::pair{40, 1}, std::pair{3, 3}}) {
+        ImageBuffer tiny(w, h, 3, PixelType::UInt8);
+        auto edges = std::make_shared<const EdgeImage>(tiny);
+        EXPECT_FALSE(edges->isEmpty());
+        // Points all alike, far outside, or not numbers.
+        const Polyline same{{0.5, 0.5}, {0.5, 0.5}, {0.5, 0.5}};
+        EXPECT_EQ(snapToEdges(*edges, same).size(), same.size());
+        const Polyline outside{{-1e6, -1e6}, {1e6, -1e6}, {1e6, 1e6}, {-1e6, 1e6}};
+        const Polyline snapped = snapToEdges(*edges, outside, {.distance = 5});
+        EXPECT_GE(snapped.size(), 3u);
+        EXPECT_LE(snapped.size(), 64u);  // the long line, simplified back to a few points
+        const Polyline broken{{nan, 1}, {2, nan}, {3, 3}};
+        EXPECT_EQ(snapToEdges(*edges, broken).size(), broken.size()); // given back, for the caller to refuse
+        // A distance beyond reason is held to 200 px.
+        EXPECT_GE(snapToEdges(*edges, outside, {.distance = 1e12}).size(), 3u);
+        MagneticPath path(edges, true);
+        path.addAnchor({nan, nan}, 10);
+        EXPECT_TRUE(path.isEmpty());
+        path.addAnchor({0.2, 0.2}, 10);
+        EXPECT_EQ(path.anchors().size(), 1u);
+        const Polyline far = path.wireTo({1e9, -1e9}, 10);
+        ASSERT_FALSE(far.empty());
+        for (const Vec2 &p : far)
+            EXPECT_TRUE(p.x >= 0 && p.x <= w && p.y >= 0 && p.y <= h);
+        (void)path.finish();
+    }
+    // An empty photo: nothing to follow, lines drawn straight.
+    auto none = std::make_shared<const EdgeImage>(ImageBuffer{});
+    EXPECT_TRUE(none->isEmpty());
+    MagneticPath path(none, false);
+    path.addAnchor({1, 1}, 10);
+    EXPECT_EQ(path.wireTo({5, 1}, 10), (Polyline{{1, 1}, {5, 1}}));
+    path.addAnchor({5, 1}, 10);
+    EXPECT_EQ(path.finish(), (Polyline{{1, 1}, {5, 1}}));
+}
+
+} // namespace
+} // namespace ts
