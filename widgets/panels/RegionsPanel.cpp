@@ -732,28 +732,25 @@ void RegionsPanel::setTextureChoice(int index)
 
 void RegionsPanel::setOpacity(int percent)
 {
-    const QString id = currentRegion();
-    const Region *r = m_document ? m_document->region(id) : nullptr;
-    if (!r)
-        return;
-    Blend blend = r->blend;
-    blend.opacity = percent / 100.0;
-    if (blend == r->blend)
-        return;
-    push(edit::setBlend(m_document, id, blend, m_opacityKey));
+    setBlendPercent(&Blend::opacity, percent, m_opacityKey);
 }
 
 void RegionsPanel::setShading(int percent)
+{
+    setBlendPercent(&Blend::shading, percent, m_shadingKey);
+}
+
+void RegionsPanel::setBlendPercent(double Blend::*field, int percent, int mergeKey)
 {
     const QString id = currentRegion();
     const Region *r = m_document ? m_document->region(id) : nullptr;
     if (!r)
         return;
     Blend blend = r->blend;
-    blend.shading = percent / 100.0;
+    blend.*field = percent / 100.0;
     if (blend == r->blend)
         return;
-    push(edit::setBlend(m_document, id, blend, m_shadingKey));
+    push(edit::setBlend(m_document, id, blend, mergeKey));
 }
 
 void RegionsPanel::setStrokeReach(double reach)

@@ -83,6 +83,8 @@ private:
     void setTextureChoice(int index);
     void setOpacity(int percent);
     void setShading(int percent);
+    /// One of the region's blend values, from a percentage (one undo step a drag).
+    void setBlendPercent(double Blend::*field, int percent, int mergeKey);
     void setStrokeReach(double reach);
 
     QPointer<Document> m_document;
