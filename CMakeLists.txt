@@ -57,6 +57,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent LinguistToo
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO REQUIRED)
+# Layered TIFF pages with names and positions (core/document/export).
+find_package(TIFF REQUIRED)
 # libzip through pkg-config: Debian's libzip-dev also ships CMake targets for the
 # zipcmp, zipmerge and ziptool programs, and its libzip-config.cmake fails when
 # those packages are not installed. pkg-config only needs the library.

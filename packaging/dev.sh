@@ -24,7 +24,7 @@ packages=(
     qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-l10n-tools libgl-dev
     # the engine and the file formats; OpenImageIO's CMake package declares
     # targets for its programs (iconvert, oiiotool, ...) and fails without them
-    libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libzip-dev
+    libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libtiff-dev libzip-dev
     # tests and benchmarks
     libgtest-dev libbenchmark-dev
     # .ci/run's fuzz stage: clang 16 (clang 14 cannot capture structured bindings) and libFuzzer

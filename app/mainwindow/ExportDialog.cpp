@@ -54,7 +54,7 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
     setWindowTitle(tr("Export"));
     setObjectName(QStringLiteral("exportDialog"));
     m_kind->addItem(tr("Flattened image (PNG, JPEG, TIFF, EXR)"), int(ExportRequest::Kind::Flattened));
-    m_kind->addItem(tr("Layers for GIMP and Krita (OpenRaster .ora, EXR, TIFF)"), int(ExportRequest::Kind::Layered));
+    m_kind->addItem(tr("Layers for GIMP, Krita and Photoshop (PSD, TIFF, OpenRaster, EXR)"), int(ExportRequest::Kind::Layered));
     m_kind->addItem(tr("Maps of a region (normals, depth, uv)"), int(ExportRequest::Kind::Maps));
     m_path->setText(withSuffix(suggestedBase, QStringLiteral("png")));
     auto *browse = new QPushButton(tr("Browse…"), this);
@@ -144,7 +144,7 @@ void ExportDialog::browse()
 {
     const auto kind = ExportRequest::Kind(m_kind->currentData().toInt());
     const QString filter = kind == ExportRequest::Kind::Layered
-        ? tr("OpenRaster (*.ora);;Multi-part OpenEXR (*.exr);;Multi-page TIFF (*.tif *.tiff)")
+        ? tr("Photoshop (*.psd);;Layered TIFF (*.tif *.tiff);;OpenRaster (*.ora);;Multi-part OpenEXR (*.exr)")
         : kind == ExportRequest::Kind::Maps ? tr("Maps (*.exr *.png)")
                                             : tr("PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff);;OpenEXR (*.exr)");
     const QString path = QFileDialog::getSaveFileName(this, tr("Export To"), m_path->text(), filter);
@@ -208,7 +208,7 @@ void ExportDialog::accept()
     else if (r.kind == ExportRequest::Kind::Flattened && !flatFormatForPath(r.path))
         problem = tr("Use a file name ending in .png, .jpg, .tif or .exr.");
     else if (r.kind == ExportRequest::Kind::Layered && !layeredFormatForPath(r.path))
-        problem = tr("Use a file name ending in .ora, .exr or .tif.");
+        problem = tr("Use a file name ending in .psd, .tif, .ora or .exr.");
     else if (r.kind == ExportRequest::Kind::Maps)
         problem = validateExport(probe, r);
     if (!problem.isEmpty()) {

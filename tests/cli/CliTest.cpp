@@ -376,6 +376,7 @@ std::vector<Writer> allWriters()
         {"export-layers ora", "layers.ora", layers},
         {"export-layers exr", "layers.exr", layers},
         {"export-layers tif", "layers.tif", layers},
+        {"export-layers psd", "layers.psd", layers},
         {"export-maps normals exr", "normals.exr", map("--normals")},
         {"export-maps depth png", "depth.png", map("--depth")},
         {"new tsk", "p.tsk", [photo](const QString &t) { return QStringList{QStringLiteral("new"), photo, QStringLiteral("-o"), t}; }},

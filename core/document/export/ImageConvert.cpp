@@ -89,6 +89,79 @@ ImageBuffer toLinearFloat(const ImageBuffer &img, bool premultiply)
     return out;
 }
 
+ImageBuffer toRgba(const ImageBuffer &img, PixelType type)
+{
+    const int nc = img.channels();
+    if (img.type() == type && nc == 4)
+        return img;
+    const bool alphaCh = hasAlpha(img);
+    const bool grey = nc <= 2;
+    const float top = type == PixelType::UInt16 ? 65535.0f : 255.0f;
+    ImageBuffer out(img.width(), img.height(), 4, type);
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            std::uint16_t q[4];
+            for (int c = 0; c < 4; ++c) {
+                if (c == 3 && !alphaCh) {
+                    q[c] = static_cast<std::uint16_t>(top);
+                    continue;
+                }
+                const int src = c == 3 ? nc - 1 : (grey ? 0 : c);
+                const float v = img.valueAt(x, y, src);
+                if (img.type() == PixelType::Float32 && c < 3)
+                    q[c] = type == PixelType::UInt16 ? linearToSrgb16(v) : linearToSrgb8(v);
+                else
+                    q[c] = static_cast<std::uint16_t>(std::clamp(v, 0.0f, 1.0f) * top + 0.5f);
+            }
+            std::uint8_t *o = out.line(y) + out.bytesPerPixel() * static_cast<std::size_t>(x);
+            if (type == PixelType::UInt16)
+                std::memcpy(o, q, 8);
+            else
+                for (int c = 0; c < 4; ++c)
+                    o[c] = static_cast<std::uint8_t>(q[c]);
+        }
+    return out;
+}
+
+void multiplyAlpha(ImageBuffer &rgba, float k)
+{
+    if (k >= 1.0f || rgba.channels() != 4)
+        return;
+    for (int y = 0; y < rgba.height(); ++y)
+        for (int x = 0; x < rgba.width(); ++x) {
+            std::uint8_t *p = rgba.line(y) + rgba.bytesPerPixel() * static_cast<std::size_t>(x);
+            switch (rgba.type()) {
+            case PixelType::UInt8: p[3] = static_cast<std::uint8_t>(p[3] * k + 0.5f); break;
+            case PixelType::UInt16: {
+                std::uint16_t a;
+                std::memcpy(&a, p + 6, 2);
+                a = static_cast<std::uint16_t>(a * k + 0.5f);
+                std::memcpy(p + 6, &a, 2);
+                break;
+            }
+            case PixelType::Float32: {
+                float a;
+                std::memcpy(&a, p + 12, 4);
+                a *= k;
+                std::memcpy(p + 12, &a, 4);
+                break;
+            }
+            }
+        }
+}
+
+bool hasTransparency(const ImageBuffer &img)
+{
+    if (!hasAlpha(img))
+        return false;
+    const int a = img.channels() - 1;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            if (img.valueAt(x, y, a) < 1.0f)
+                return true;
+    return false;
+}
+
 ImageBuffer placeOnCanvas(const ImageBuffer &layer, int x, int y, int width, int height)
 {
     ImageBuffer out(width, height, layer.channels(), layer.type());

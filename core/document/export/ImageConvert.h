@@ -19,6 +19,15 @@ ImageBuffer toUInt8(const ImageBuffer &img, bool dropAlpha);
 /// `img` as linear float for EXR: integer types sRGB-decoded; with
 /// `premultiply`, colour is multiplied by alpha (EXR's associated alpha).
 ImageBuffer toLinearFloat(const ImageBuffer &img, bool premultiply);
+/// `img` (grey, grey + alpha, RGB or RGBA, any type) as RGBA in `type`
+/// (UInt8 or UInt16), sRGB-encoded, straight alpha (opaque when `img` has
+/// none): the pixels of PSD and TIFF layers.
+ImageBuffer toRgba(const ImageBuffer &img, PixelType type);
+/// Multiplies the alpha of an RGBA image (any type) by `k` in 0..1 (a
+/// layer's opacity, 0 for a hidden layer, in formats without either).
+void multiplyAlpha(ImageBuffer &rgba, float k);
+/// True when some pixel's alpha is below full (false without alpha).
+bool hasTransparency(const ImageBuffer &img);
 /// `layer` placed at (x, y) on a transparent canvas of width x height (same
 /// type and channels).
 ImageBuffer placeOnCanvas(const ImageBuffer &layer, int x, int y, int width, int height);

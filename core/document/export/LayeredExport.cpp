@@ -2,6 +2,8 @@
 
 #include "export/ImageConvert.h"
 #include "export/ImageEncoder.h"
+#include "export/LayeredTiffExport.h"
+#include "export/PsdExport.h"
 #include "image/ImageIO.h"
 #include "io/ZipArchive.h"
 
@@ -60,76 +62,26 @@ std::vector<std::string> uniqueNames(const std::vector<QString> &names)
     return out;
 }
 
-/// A layer converted to `type` (float: linear; integers: sRGB).
-ImageBuffer convertTo(const ImageBuffer &img, PixelType type)
+/// A layer as a full-canvas linear float RGBA image with the opacity
+/// multiplied into alpha (after the conversion, so float keeps the precision).
+ImageBuffer flattenLayer(const ExportLayer &l, int w, int h)
 {
-    if (img.type() == type)
-        return img;
-    if (type == PixelType::Float32)
-        return exportdetail::toLinearFloat(img, false);
-    if (type == PixelType::UInt8)
-        return exportdetail::toUInt8(img, false);
-    // to UInt16
-    if (img.type() == PixelType::Float32)
-        return exportdetail::toPngPixels(img);
-    ImageBuffer out(img.width(), img.height(), img.channels(), PixelType::UInt16);
-    for (int y = 0; y < img.height(); ++y) {
-        auto *o = reinterpret_cast<std::uint16_t *>(out.line(y));
-        for (int x = 0; x < img.width() * img.channels(); ++x) {
-            const std::uint16_t v = static_cast<std::uint16_t>(img.line(y)[x] * 257);
-            std::memcpy(o + x, &v, 2);
-        }
-    }
-    return out;
-}
-
-/// A layer as a full-canvas RGBA image in `type` (float: linear, integers:
-/// sRGB) with the opacity multiplied into alpha (after the conversion, so
-/// float keeps the precision).
-ImageBuffer flattenLayer(const ExportLayer &l, int w, int h, PixelType type)
-{
-    ImageBuffer canvas = convertTo(l.rgba.isEmpty() ? ImageBuffer(w, h, 4, type)
-                                                    : exportdetail::placeOnCanvas(l.rgba, l.x, l.y, w, h),
-                                   type);
-    const float k = l.visible ? std::clamp(l.opacity, 0.0f, 1.0f) : 0.0f;
-    if (k == 1.0f)
-        return canvas;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            std::uint8_t *p = canvas.line(y) + canvas.bytesPerPixel() * static_cast<std::size_t>(x);
-            switch (canvas.type()) {
-            case PixelType::UInt8: p[3] = static_cast<std::uint8_t>(p[3] * k + 0.5f); break;
-            case PixelType::UInt16: {
-                std::uint16_t a;
-                std::memcpy(&a, p + 6, 2);
-                a = static_cast<std::uint16_t>(a * k + 0.5f);
-                std::memcpy(p + 6, &a, 2);
-                break;
-            }
-            case PixelType::Float32: {
-                float a;
-                std::memcpy(&a, p + 12, 4);
-                a *= k;
-                std::memcpy(p + 12, &a, 4);
-                break;
-            }
-            }
-        }
+    ImageBuffer canvas = l.rgba.isEmpty() ? ImageBuffer(w, h, 4, PixelType::Float32)
+                                          : exportdetail::toLinearFloat(
+                                                exportdetail::placeOnCanvas(l.rgba, l.x, l.y, w, h), false);
+    exportdetail::multiplyAlpha(canvas, l.visible ? std::clamp(l.opacity, 0.0f, 1.0f) : 0.0f);
     return canvas;
 }
 
-/// Composite, base, layers: as the pages/parts of EXR and TIFF, in `type`.
-ExportResult writeSubimages(const QString &path, const LayeredImage &image, const ExportControl &control, bool exr)
+/// Composite, base, layers: as the parts of a multi-part EXR.
+ExportResult writeExrParts(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     if (QString e = checkInput(image); !e.isEmpty())
         return failed(e);
     const int w = image.base.width(), h = image.base.height();
-    const PixelType type = exr ? PixelType::Float32 : image.base.type();
     std::vector<ImageBuffer> pixels;
     std::vector<QString> names{QStringLiteral("Composite"), image.baseLayerName()};
-    auto prepare = [&](const ImageBuffer &img) {
-        return exr ? exportdetail::toLinearFloat(img, true) : convertTo(img, type);
-    };
+    auto prepare = [](const ImageBuffer &img) { return exportdetail::toLinearFloat(img, true); };
     pixels.push_back(prepare(image.composite));
     pixels.push_back(prepare(image.base));
     const double steps = static_cast<double>(image.layers.size() + 3);
@@ -137,7 +89,7 @@ ExportResult writeSubimages(const QString &path, const LayeredImage &image, cons
     for (std::size_t k = 0; k < image.layers.size(); ++k) {
         if (control.cancelled())
             return cancelledResult();
-        pixels.push_back(prepare(flattenLayer(image.layers[k], w, h, type)));
+        pixels.push_back(prepare(flattenLayer(image.layers[k], w, h)));
         names.push_back(image.layers[k].name);
         control.report(static_cast<double>(k + 3) / steps);
     }
@@ -148,7 +100,6 @@ ExportResult writeSubimages(const QString &path, const LayeredImage &image, cons
         p.pixels = &pixels[k];
         p.name = unique[k];
         p.alphaChannel = -2;
-        p.unassociatedAlpha = !exr;
         parts.push_back(p);
     }
     if (control.cancelled())
@@ -182,21 +133,29 @@ std::optional<LayeredFormat> layeredFormatForPath(const QString &path)
     if (ext == QLatin1String("exr"))
         return LayeredFormat::MultiPartExr;
     if (ext == QLatin1String("tif") || ext == QLatin1String("tiff"))
-        return LayeredFormat::MultiPageTiff;
+        return LayeredFormat::LayeredTiff;
+    if (ext == QLatin1String("psd"))
+        return LayeredFormat::Psd;
     return std::nullopt;
-}
-
-QString tiffLayerNamesNote()
-{
-    return QCoreApplication::translate(
-        "Export", "TIFF pages have no names: the layers lose their names. Pages are in this order: the "
-                  "composite, the base image, then the regions bottom to top. Use OpenRaster (.ora) or "
-                  "OpenEXR (.exr) to keep the names.");
 }
 
 QString layeredFormatNote(LayeredFormat format)
 {
-    return format == LayeredFormat::MultiPageTiff ? tiffLayerNamesNote() : QString();
+    switch (format) {
+    case LayeredFormat::LayeredTiff:
+        return QCoreApplication::translate(
+            "Export", "TIFF has no layer opacity: each region's opacity is applied to its pixels, and hidden "
+                      "regions are left clear. The first page is the finished picture.");
+    case LayeredFormat::Psd:
+        return QCoreApplication::translate(
+            "Export", "Photoshop documents hold at most 30 000 pixels a side.");
+    case LayeredFormat::MultiPartExr:
+        return QCoreApplication::translate(
+            "Export", "Each layer is a full-size part in linear light; most image viewers show only the first, "
+                      "the finished picture.");
+    case LayeredFormat::OpenRaster: break;
+    }
+    return {};
 }
 
 QByteArray openRasterStackXml(const LayeredImage &image)
@@ -285,24 +244,20 @@ ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, co
 
 ExportResult exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
-    return writeSubimages(path, image, control, true);
-}
-
-ExportResult exportMultiPageTiff(const QString &path, const LayeredImage &image, const ExportControl &control)
-{
-    return writeSubimages(path, image, control, false);
+    return writeExrParts(path, image, control);
 }
 
 ExportResult exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     const std::optional<LayeredFormat> f = layeredFormatForPath(path);
     if (!f)
-        return failed(QStringLiteral("unsupported layered file type for '%1': use .ora, .exr or .tif")
+        return failed(QStringLiteral("unsupported layered file type for '%1': use .psd, .ora, .tif or .exr")
                           .arg(QFileInfo(path).fileName()));
     switch (*f) {
     case LayeredFormat::OpenRaster: return exportOpenRaster(path, image, control);
     case LayeredFormat::MultiPartExr: return exportMultiPartExr(path, image, control);
-    case LayeredFormat::MultiPageTiff: return exportMultiPageTiff(path, image, control);
+    case LayeredFormat::LayeredTiff: return exportLayeredTiff(path, image, control);
+    case LayeredFormat::Psd: return exportPsd(path, image, control);
     }
     return failed(QStringLiteral("unsupported layered format"));
 }

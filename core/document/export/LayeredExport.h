@@ -22,11 +22,14 @@
 // a region's opacity is multiplied into its alpha. Readers that show only one
 // part show the composite.
 //
-// Multi-page TIFF (.tif): pages in the same order (composite, base, regions),
-// full size, the base's bit depth (8/16-bit sRGB or float linear), straight
-// alpha, opacity multiplied into alpha. OpenImageIO writes no TIFF page
-// names (the name goes into each page's ImageDescription, which GIMP and
-// Krita do not show): tiffLayerNamesNote() says so for the export dialog.
+// Photoshop (.psd, export/PsdExport.h): the base and the regions as layers
+// bottom to top, each region at its bounds, named, with its opacity and
+// visibility; the composite as the merged image.
+//
+// Layered TIFF (.tif, .tiff, export/LayeredTiffExport.h): pages composite,
+// base, regions bottom to top, each region at its bounds, with PageName and
+// XPosition / YPosition (GIMP names and places the layers); opacity
+// multiplied into alpha.
 
 #include "export/ExportTypes.h"
 
@@ -34,23 +37,20 @@
 
 namespace ts {
 
-enum class LayeredFormat { OpenRaster, MultiPartExr, MultiPageTiff };
+enum class LayeredFormat { OpenRaster, Psd, LayeredTiff, MultiPartExr };
 
-/// ora; exr; tif, tiff (case-insensitive), or none.
+/// ora; psd; tif, tiff; exr (case-insensitive), or none.
 std::optional<LayeredFormat> layeredFormatForPath(const QString &path);
 
-/// A note for the export dialog about what a format loses; empty when nothing.
-/// For TIFF: tiffLayerNamesNote().
+/// A note for the export dialog about what a format loses or limits
+/// (translated, context "Export"); empty when nothing.
 QString layeredFormatNote(LayeredFormat format);
-/// "TIFF pages have no names: ..." (translated, context "Export").
-QString tiffLayerNamesNote();
 
 /// Writes `image` in the format `path`'s extension names.
 ExportResult exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
 ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 ExportResult exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control = {});
-ExportResult exportMultiPageTiff(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
 /// The stack.xml of an OpenRaster file for `image` (layer sources
 /// data/layer-N.png as above). Exposed for tests.

@@ -1,6 +1,7 @@
 #include "worker/ExportJob.h"
 
 #include "export/LayeredExport.h"
+#include "export/PsdExport.h"
 #include "worker/ProjectOutputs.h"
 
 #include "image/AtomicFile.h"
@@ -20,7 +21,10 @@ QString validateExport(const DocumentSnapshot &snapshot, const ExportRequest &re
         break;
     case ExportRequest::Kind::Layered:
         if (!layeredFormatForPath(request.path))
-            return QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .ora, .exr or .tif)").arg(request.path);
+            return QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .psd, .tif, .ora or .exr)").arg(request.path);
+        if (layeredFormatForPath(request.path) == LayeredFormat::Psd)
+            if (QString e = psdSizeProblem(snapshot.baseImage->width(), snapshot.baseImage->height()); !e.isEmpty())
+                return e;
         break;
     case ExportRequest::Kind::Maps: {
         const Region *region = snapshot.project.findRegion(request.regionId);

@@ -23,7 +23,11 @@ LayeredImage layeredImage(const DocumentSnapshot &snapshot, const ProjectRendere
         const RegionPipeline *p = renderer.pipeline(r.id);
         if (!p)
             continue;
-        RenderedLayer rendered = renderRegionLayer(p->layer(), w, h, snapshot.baseImage->type());
+        // A hidden region's layer keeps its pixels (the file marks it
+        // hidden), so it can be shown again where the file is opened.
+        RegionLayer shown = p->layer();
+        shown.visible = true;
+        RenderedLayer rendered = renderRegionLayer(shown, w, h, snapshot.baseImage->type());
         ExportLayer layer;
         layer.name = QString::fromStdString(r.name.empty() ? r.id : r.name);
         layer.x = rendered.x0;

@@ -6,5 +6,5 @@ texsketch_add_test(texsketch_export_tests
         ExportTestSupport.h
     LIBS texsketch_document QT)
 # The tests read the files back with plain readers: libzip, Qt's XML reader,
-# OpenImageIO.
-target_link_libraries(texsketch_export_tests PRIVATE libzip::zip OpenImageIO::OpenImageIO)
+# OpenImageIO, libtiff.
+target_link_libraries(texsketch_export_tests PRIVATE libzip::zip OpenImageIO::OpenImageIO TIFF::TIFF)
