@@ -30,11 +30,12 @@
 
 #include <QXmlStreamReader>
 
-#include <zip.h>
+#include "support/ZipEntry.h"
 
 #include <gtest/gtest.h>
 
 using namespace ts;
+using ts::test::zipEntry;
 
 namespace {
 
@@ -256,24 +257,6 @@ TEST_F(Window, PastingATextureShowsItOnTheCanvasAndUndoRemovesIt)
     EXPECT_EQ(undone.pixel(640, 300), photo.pixel(640, 300));
     EXPECT_EQ(undone.pixel(600, 250), photo.pixel(600, 250));
 }
-
-namespace {
-
-QByteArray zipEntry(zip_t *z, const char *name)
-{
-    zip_stat_t st;
-    if (zip_stat(z, name, 0, &st) != 0)
-        return {};
-    zip_file_t *f = zip_fopen(z, name, 0);
-    if (!f)
-        return {};
-    QByteArray data(static_cast<qsizetype>(st.size), Qt::Uninitialized);
-    const zip_int64_t n = zip_fread(f, data.data(), st.size);
-    zip_fclose(f);
-    return n == static_cast<zip_int64_t>(st.size) ? data : QByteArray();
-}
-
-} // namespace
 
 // A texture dropped on a region that is not the selected one selects it,
 // so the texture panels edit the region that got the texture.

@@ -7,12 +7,15 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
+#include "geometry/RegionGrid.h"
 #include "palette/PalettePanel.h"
 #include "palette/ShapePalettes.h"
 #include "tools/ToolEnvironment.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QImage>
+#include <QMouseEvent>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -104,6 +107,54 @@ struct Sketching : ::testing::Test {
     void clickCanvas(QPointF p, Qt::KeyboardModifiers mods = {})
     {
         QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, mods, view(p));
+    }
+    /// Like dragCanvas, with the modifiers held on every move too.
+    void dragCanvasWith(const std::vector<QPointF> &points, Qt::KeyboardModifiers mods)
+    {
+        QWidget *vp = canvas()->viewport();
+        QTest::mousePress(vp, Qt::LeftButton, mods, view(points.front()));
+        for (size_t k = 1; k < points.size(); ++k) {
+            QMouseEvent move(QEvent::MouseMove, view(points[k]), vp->mapToGlobal(view(points[k])), Qt::NoButton,
+                             Qt::LeftButton, mods);
+            QApplication::sendEvent(vp, &move);
+        }
+        QTest::mouseRelease(vp, Qt::LeftButton, mods, view(points.back()));
+    }
+    /// A drag on the canvas along an arc about `c` from angle a0 to a1 (degrees, counter-clockwise).
+    void dragArc(QPointF c, double radius, double a0, double a1, Qt::KeyboardModifiers mods = {})
+    {
+        std::vector<QPointF> pts;
+        for (int k = 0; k <= 12; ++k) {
+            const double a = (a0 + (a1 - a0) * k / 12.0) * M_PI / 180.0;
+            pts.push_back(c + radius * QPointF(std::cos(a), -std::sin(a)));
+        }
+        dragCanvasWith(pts, mods);
+    }
+
+    /// Pixels that differ between two images inside a region's mask.
+    int differingInRegion(const QString &regionId, const QImage &a, const QImage &b) const
+    {
+        const auto g = env()->grid(regionId);
+        int n = 0;
+        for (int j = 0; j < g->height; ++j)
+            for (int i = 0; i < g->width; ++i)
+                if (g->isInside(i, j) && a.pixel(g->x0 + i, g->y0 + j) != b.pixel(g->x0 + i, g->y0 + j))
+                    ++n;
+        return n;
+    }
+    /// Pixels of `shownImage` that differ from the photo away from a region
+    /// (3 px margin around its box).
+    int differingOutsideRegion(const QString &regionId, const QImage &shownImage) const
+    {
+        const QImage photo = doc()->baseQImage().convertToFormat(QImage::Format_ARGB32);
+        const auto g = env()->grid(regionId);
+        const QRect box = QRect(g->x0, g->y0, g->width, g->height).adjusted(-3, -3, 3, 3);
+        int n = 0;
+        for (int y = 0; y < photo.height(); ++y)
+            for (int x = 0; x < photo.width(); ++x)
+                if (!box.contains(x, y) && photo.pixel(x, y) != shownImage.pixel(x, y))
+                    ++n;
+        return n;
     }
 
     QPoint paletteView(PaletteKind kind, Vec2 uv) const { return palettes()->toWidget(kind, uv).toPoint(); }

@@ -72,32 +72,6 @@ struct TextureControls : Sketching {
 
     std::shared_ptr<const RegionGrid> ballGrid() const { return env()->grid(kBall); }
 
-    /// Pixels that differ between two images inside the ball's mask.
-    int differingInBall(const QImage &a, const QImage &b) const
-    {
-        const auto g = ballGrid();
-        int n = 0;
-        for (int j = 0; j < g->height; ++j)
-            for (int i = 0; i < g->width; ++i)
-                if (g->isInside(i, j) && a.pixel(g->x0 + i, g->y0 + j) != b.pixel(g->x0 + i, g->y0 + j))
-                    ++n;
-        return n;
-    }
-
-    /// Pixels that differ from the photo away from the ball (3 px margin around its box).
-    int differingOutsideBall(const QImage &shownImage) const
-    {
-        const QImage photo = doc()->baseQImage().convertToFormat(QImage::Format_ARGB32);
-        const auto g = ballGrid();
-        const QRect box = QRect(g->x0, g->y0, g->width, g->height).adjusted(-3, -3, 3, 3);
-        int n = 0;
-        for (int y = 0; y < photo.height(); ++y)
-            for (int x = 0; x < photo.width(); ++x)
-                if (!box.contains(x, y) && photo.pixel(x, y) != shownImage.pixel(x, y))
-                    ++n;
-        return n;
-    }
-
     /// Light/dark changes of the checker along rows and columns of the ball:
     /// more changes mean more texels per pixel.
     int checkerTransitions(const QImage &img) const
@@ -122,30 +96,6 @@ struct TextureControls : Sketching {
         for (int k = 5; k < g->width; k += 17)
             count(k, 0, 0, 1);
         return n;
-    }
-
-    /// A drag on the canvas along an arc about `c` from angle a0 to a1 (degrees, counter-clockwise).
-    void dragArc(QPointF c, double radius, double a0, double a1, Qt::KeyboardModifiers mods = {})
-    {
-        std::vector<QPointF> pts;
-        for (int k = 0; k <= 12; ++k) {
-            const double a = (a0 + (a1 - a0) * k / 12.0) * M_PI / 180.0;
-            pts.push_back(c + radius * QPointF(std::cos(a), -std::sin(a)));
-        }
-        dragCanvasWith(pts, mods);
-    }
-
-    /// Like dragCanvas, with the modifiers held on every move too.
-    void dragCanvasWith(const std::vector<QPointF> &points, Qt::KeyboardModifiers mods)
-    {
-        QWidget *vp = canvas()->viewport();
-        QTest::mousePress(vp, Qt::LeftButton, mods, view(points.front()));
-        for (size_t k = 1; k < points.size(); ++k) {
-            QMouseEvent move(QEvent::MouseMove, view(points[k]), vp->mapToGlobal(view(points[k])), Qt::NoButton,
-                             Qt::LeftButton, mods);
-            QApplication::sendEvent(vp, &move);
-        }
-        QTest::mouseRelease(vp, Qt::LeftButton, mods, view(points.back()));
     }
 
     void wheel(QPointF at, int delta, Qt::KeyboardModifiers mods)
@@ -200,13 +150,13 @@ TEST_F(TextureControls, RotateHandleTurnsOnlyTheTransform)
 
     idle();
     const QImage after = shown();
-    EXPECT_GT(differingInBall(before, after), 1000);
-    EXPECT_EQ(differingOutsideBall(after), 0);
+    EXPECT_GT(differingInRegion(kBall, before, after), 1000);
+    EXPECT_EQ(differingOutsideRegion(kBall, after), 0);
 
     stack()->undo();
     EXPECT_EQ(texture(), start);
     idle();
-    EXPECT_EQ(differingInBall(before, shown()), 0);
+    EXPECT_EQ(differingInRegion(kBall, before, shown()), 0);
 }
 
 TEST_F(TextureControls, ShiftSnapsTheRotationTo15Degrees)
@@ -244,9 +194,9 @@ TEST_F(TextureControls, ScaleHandleScalesOnlyTheTransform)
 
     idle();
     const QImage after = shown();
-    EXPECT_GT(differingInBall(before, after), 1000);
+    EXPECT_GT(differingInRegion(kBall, before, after), 1000);
     EXPECT_LT(checkerTransitions(after), checkerTransitions(before));
-    EXPECT_EQ(differingOutsideBall(after), 0);
+    EXPECT_EQ(differingOutsideRegion(kBall, after), 0);
 
     stack()->undo();
     EXPECT_EQ(texture(), start);
@@ -276,7 +226,7 @@ TEST_F(TextureControls, DragInsideMovesThePin)
         EXPECT_TRUE(e.parts & RegionPart::PinImage);
 
     idle();
-    EXPECT_GT(differingInBall(before, shown()), 1000);
+    EXPECT_GT(differingInRegion(kBall, before, shown()), 1000);
     stack()->undo();
     EXPECT_EQ(texture(), start);
 }
@@ -447,11 +397,11 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
         flat.save(QStringLiteral("/tmp/tex-flat.png"));
         deep.save(QStringLiteral("/tmp/tex-deep.png"));
     }
-    EXPECT_GT(differingInBall(flat, deep), 1000);
+    EXPECT_GT(differingInRegion(kBall, flat, deep), 1000);
     // The texture shrinks with distance: more texels per pixel.
     EXPECT_GT(checkerTransitions(deep), checkerTransitions(flat) * 11 / 10)
         << checkerTransitions(deep) << " vs " << checkerTransitions(flat);
-    EXPECT_EQ(differingOutsideBall(deep), 0);
+    EXPECT_EQ(differingOutsideRegion(kBall, deep), 0);
 
     // Linked: the nearest slider pushes the furthest along.
     QSlider *near = depth->nearestSlider();
@@ -471,7 +421,7 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     EXPECT_FALSE(doc()->region(kBall)->depth.has_value());
     EXPECT_FALSE(depth->perspectiveBox()->isChecked());
     idle();
-    EXPECT_EQ(differingInBall(flat, shown()), 0);
+    EXPECT_EQ(differingInRegion(kBall, flat, shown()), 0);
 }
 
 // Screenshots of the texture controls in use; each grab must differ from the
