@@ -94,6 +94,7 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
     m_options->addWidget(layerPage);
     m_options->addWidget(mapPage);
 
+    m_note->setObjectName(QStringLiteral("exportNote"));
     m_note->setWordWrap(true);
     m_note->setStyleSheet(QStringLiteral("color: palette(dark);"));
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -113,7 +114,7 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
     connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
     connect(m_kind, &QComboBox::currentIndexChanged, this, [this] {
         const auto kind = ExportRequest::Kind(m_kind->currentData().toInt());
-        const QString suffix = kind == ExportRequest::Kind::Layered ? QStringLiteral("ora")
+        const QString suffix = kind == ExportRequest::Kind::Layered ? QStringLiteral("psd")
             : kind == ExportRequest::Kind::Maps                     ? m_mapFormat->currentData().toString()
                                                                      : QStringLiteral("png");
         m_path->setText(withSuffix(m_path->text(), suffix));

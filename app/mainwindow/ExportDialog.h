@@ -1,7 +1,7 @@
 #pragma once
 
-// File ▸ Export…: what to export (the flattened image, layers for GIMP and
-// Krita, or a region's normal, depth and uv maps) and where. It only builds
+// File ▸ Export…: what to export (the flattened image, layers for Photoshop,
+// GIMP and Krita, or a region's normal, depth and uv maps) and where. It only builds
 // the request; MainWindow runs it off the GUI thread.
 
 #include "worker/ExportJob.h"

@@ -106,6 +106,12 @@ void MainWindow::createCompute()
     lightDock->setObjectName(QStringLiteral("lightDock"));
     lightDock->setWidget(lightPanel);
     addDockWidget(Qt::RightDockWidgetArea, lightDock);
+    // Behind the Undo History, in one place of the column: both are looked
+    // at now and then, and the Regions and Textures panels need the height.
+    if (auto *history = findChild<QDockWidget *>(QStringLiteral("historyDock"))) {
+        tabifyDockWidget(history, lightDock);
+        history->raise();
+    }
     m_viewMenu->addAction(lightDock->toggleViewAction());
 
     // One region's overlay from its latest accepted result.

@@ -181,14 +181,23 @@ void MainWindow::exportDialog()
     const int kind = settings.value(QStringLiteral("export/kind"), -1).toInt();
     if (kind >= 0 && kind <= int(ExportRequest::Kind::Maps))
         dialog.setKind(ExportRequest::Kind(kind));
-    const QString folder = settings.value(QStringLiteral("export/folder")).toString();
-    if (!folder.isEmpty() && QFileInfo(folder).isDir())
-        dialog.setPath(QDir(folder).filePath(QFileInfo(dialog.request().path).fileName()));
+    // The kind's default file type (.png, .psd, .exr) gives way to the last
+    // one used for that kind (a .tif for layers, say).
+    QFileInfo suggested(dialog.request().path);
+    QString folder = settings.value(QStringLiteral("export/folder")).toString();
+    if (folder.isEmpty() || !QFileInfo(folder).isDir())
+        folder = suggested.absolutePath();
+    const QString suffix = settings.value(QStringLiteral("export/suffix")).toString();
+    const bool sameKind = kind == int(dialog.request().kind);
+    dialog.setPath(QDir(folder).filePath(sameKind && !suffix.isEmpty()
+                                             ? suggested.completeBaseName() + QLatin1Char('.') + suffix
+                                             : suggested.fileName()));
     if (dialog.exec() != QDialog::Accepted)
         return;
     const ExportRequest request = dialog.request();
     settings.setValue(QStringLiteral("export/kind"), int(request.kind));
     settings.setValue(QStringLiteral("export/folder"), QFileInfo(request.path).absolutePath());
+    settings.setValue(QStringLiteral("export/suffix"), QFileInfo(request.path).suffix());
     runExportWithProgress(request);
 }
 

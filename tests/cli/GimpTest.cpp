@@ -7,6 +7,7 @@
 // (tests/cli/CMakeLists.txt).
 
 #include "io/TskFile.h"
+#include "support/ZipEntry.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +16,6 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
-
-#include <zip.h>
 
 #include <cmath>
 
@@ -37,15 +36,7 @@ QByteArray zipEntry(const QString &path, const char *name)
     zip_t *z = zip_open(path.toLocal8Bit().constData(), ZIP_RDONLY, &err);
     if (!z)
         return {};
-    QByteArray data;
-    zip_stat_t st;
-    if (zip_stat(z, name, 0, &st) == 0) {
-        zip_file_t *f = zip_fopen(z, name, 0);
-        data.resize(static_cast<qsizetype>(st.size));
-        if (zip_fread(f, data.data(), st.size) != static_cast<zip_int64_t>(st.size))
-            data.clear();
-        zip_fclose(f);
-    }
+    const QByteArray data = test::zipEntry(z, name);
     zip_discard(z);
     return data;
 }

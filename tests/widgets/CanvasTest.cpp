@@ -203,6 +203,14 @@ TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
     const int row = static_cast<int>(before.indexOf(QStringLiteral("bricks")));
     ASSERT_GE(row, 0);
     EXPECT_EQ(panel->list()->item(row)->text(), QStringLiteral("bricks"));
+
+    // Two rows of thumbnails with their names show at once, in the window
+    // as it opens (not one row of two).
+    const QListWidget *list = panel->list();
+    ASSERT_TRUE(list->isVisible());
+    EXPECT_GE(list->viewport()->height(), 2 * list->gridSize().height());
+    const QRect first = list->visualItemRect(list->item(0));
+    EXPECT_GE(list->viewport()->width() / first.width(), 3) << "thumbnails in a row";
 }
 
 TEST_F(Sketching, AHiddenRegionShowsNoNormalsOverlay)

@@ -4,6 +4,16 @@
 
 #include "SketchingHarness.h"
 
+#include "mainwindow/ExportDialog.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QTimer>
+
+#include <functional>
+
 #include <QStatusBar>
 #include <QTextBrowser>
 
@@ -94,6 +104,52 @@ TEST_F(Sketching, AStrayClickIsExplainedAndATinyOutlineIsRefused)
     clickCanvas({50, 75});
     EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("Enter")))
         << window.statusBar()->currentMessage().toStdString();
+}
+
+} // namespace ts::test
+
+namespace ts::test {
+
+/// Runs File ▸ Export… and, once its dialog is up, `drive` on it.
+void exportThroughTheDialog(MainWindow &window, const std::function<void(ExportDialog &)> &drive)
+{
+    bool driven = false;
+    QTimer::singleShot(0, [&] {
+        auto *dialog = qobject_cast<ExportDialog *>(QApplication::activeModalWidget());
+        ASSERT_NE(dialog, nullptr);
+        drive(*dialog);
+        driven = true;
+        if (dialog->isVisible())
+            dialog->reject();
+    });
+    QAction *action = window.findChild<QAction *>(QStringLiteral("actionExport"));
+    ASSERT_NE(action, nullptr);
+    action->trigger();
+    EXPECT_TRUE(driven);
+}
+
+TEST_F(Sketching, TheExportDialogOffersPhotoshopLayersAndRemembersTheFileTypeAndFolder)
+{
+    ASSERT_TRUE(window.openFile(makePhoto()));
+    QTemporaryDir out;
+    exportThroughTheDialog(window, [&](ExportDialog &d) {
+        d.setKind(ExportRequest::Kind::Layered);
+        // Layers go to a Photoshop document unless the user says otherwise.
+        EXPECT_TRUE(d.request().path.endsWith(QLatin1String("photo.psd"))) << d.request().path.toStdString();
+        auto *note = d.findChild<QLabel *>(QStringLiteral("exportNote"));
+        ASSERT_NE(note, nullptr);
+        EXPECT_TRUE(note->text().contains(QStringLiteral("30 000"))) << note->text().toStdString();
+        d.setPath(QDir(out.path()).filePath(QStringLiteral("layers.tif")));
+        EXPECT_TRUE(note->text().contains(QStringLiteral("opacity"))) << note->text().toStdString();
+        d.accept();
+    });
+    EXPECT_TRUE(QFileInfo::exists(QDir(out.path()).filePath(QStringLiteral("layers.tif")))) << errors.join('\n').toStdString();
+    // The next time: layers again, as a TIFF, in that folder.
+    exportThroughTheDialog(window, [&](ExportDialog &d) {
+        EXPECT_EQ(d.request().kind, ExportRequest::Kind::Layered);
+        EXPECT_EQ(QFileInfo(d.request().path).absolutePath(), QFileInfo(out.path()).absoluteFilePath());
+        EXPECT_EQ(QFileInfo(d.request().path).fileName(), QStringLiteral("photo.tif"));
+    });
 }
 
 } // namespace ts::test

@@ -23,6 +23,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QApplication>
 #include <QWheelEvent>
 
@@ -406,9 +408,9 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     // Linked: the nearest slider pushes the furthest along.
     QSlider *near = depth->nearestSlider();
     near->setSliderDown(true);
-    near->setValue(DepthPanel::sliderValue(6.0));
+    near->setValue(DepthPanel::sliderValue(4.5));
     near->setSliderDown(false);
-    EXPECT_NEAR(doc()->region(kBall)->depth->nearest, 6.0, 0.05);
+    EXPECT_NEAR(doc()->region(kBall)->depth->nearest, 4.5, 0.05);
     EXPECT_DOUBLE_EQ(doc()->region(kBall)->depth->furthest, doc()->region(kBall)->depth->nearest);
     EXPECT_EQ(far->value(), near->value());
 
@@ -427,6 +429,43 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
 // Screenshots of the texture controls in use; each grab must differ from the
 // one before. With TEXSKETCH_SCREENSHOT_DIR set (under Xvfb with
 // QT_QPA_PLATFORM=xcb) the PNGs are kept there for looking at by hand.
+TEST_F(TextureControls, AShortDragOfADepthSliderIsASmallChange)
+{
+    selectBall();
+    auto *depth = window.findChild<DepthPanel *>();
+    ASSERT_NE(depth, nullptr);
+    for (QWidget *w = depth; w; w = w->parentWidget())
+        if (auto *dock = qobject_cast<QDockWidget *>(w))
+            dock->raise();   // the Depth tab in front
+    depth->perspectiveBox()->click();
+    ASSERT_TRUE(doc()->region(kBall)->depth.has_value());
+    QSlider *far = depth->furthestSlider();
+    ASSERT_TRUE(far->isVisible());
+    EXPECT_GE(far->width(), 200);
+    const double before = doc()->region(kBall)->depth->furthest;
+
+    // Grab the handle and drag it 10 px to the right, as a user does.
+    QStyleOptionSlider opt;
+    opt.initFrom(far);
+    opt.orientation = far->orientation();
+    opt.minimum = far->minimum();
+    opt.maximum = far->maximum();
+    opt.sliderPosition = far->sliderPosition();
+    opt.sliderValue = far->value();
+    const QPoint handle = far->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, far).center();
+    QTest::mousePress(far, Qt::LeftButton, {}, handle);
+    for (int dx = 1; dx <= 10; ++dx) {
+        QMouseEvent move(QEvent::MouseMove, QPointF(handle + QPoint(dx, 0)), far->mapToGlobal(QPointF(handle + QPoint(dx, 0))),
+                         Qt::NoButton, Qt::LeftButton, {});
+        QApplication::sendEvent(far, &move);
+    }
+    QTest::mouseRelease(far, Qt::LeftButton, {}, handle + QPoint(10, 0));
+    const double after = doc()->region(kBall)->depth->furthest;
+    EXPECT_GT(after, before);               // the drag did change it
+    EXPECT_LT(after / before, 1.09);        // by at most 9 %: 2 becomes at most 2.18
+    EXPECT_NEAR(after, depth->furthestBox()->value(), 1e-9);
+}
+
 TEST_F(TextureControls, Screenshots)
 {
     QTemporaryDir scratch;

@@ -79,7 +79,7 @@ DepthPanel::DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline,
         s->setRange(0, kSliderSteps);
         s->setPageStep(kSliderSteps / 10);
         s->setSingleStep(5);
-        s->setMinimumWidth(110);
+        s->setMinimumWidth(200);
     }
     for (QDoubleSpinBox *b : {m_nearBox, m_farBox}) {
         b->setRange(0.05, 20.0);
@@ -90,13 +90,15 @@ DepthPanel::DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline,
 
     auto *grid = new QGridLayout;
     grid->setContentsMargins(0, 0, 0, 0);
+    // Each slider has the panel's whole width under its label and box, so
+    // that a short drag is a small change (DepthPanel.h: kMinRatio).
     grid->addWidget(m_nearLabel, 0, 0);
-    grid->addWidget(m_nearSlider, 0, 1);
-    grid->addWidget(m_nearBox, 0, 2);
-    grid->addWidget(m_farLabel, 1, 0);
-    grid->addWidget(m_farSlider, 1, 1);
-    grid->addWidget(m_farBox, 1, 2);
-    grid->setColumnStretch(1, 1);
+    grid->addWidget(m_nearBox, 0, 1);
+    grid->addWidget(m_nearSlider, 1, 0, 1, 2);
+    grid->addWidget(m_farLabel, 2, 0);
+    grid->addWidget(m_farBox, 2, 1);
+    grid->addWidget(m_farSlider, 3, 0, 1, 2);
+    grid->setColumnStretch(0, 1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(m_perspective);

@@ -25,9 +25,11 @@ class DepthPanel : public QWidget
     Q_OBJECT
 
 public:
-    /// The slider range of the ratios.
-    static constexpr double kMinRatio = 0.25;
-    static constexpr double kMaxRatio = 8.0;
+    /// The slider range of the ratios, on a log scale: 3.3 doublings over
+    /// the panel's width (at least 200 px), so 10 px of drag change a ratio
+    /// by about 8 % at the narrowest. The boxes take 0.05 to 20 typed.
+    static constexpr double kMinRatio = 0.5;
+    static constexpr double kMaxRatio = 5.0;
     static constexpr int kSliderSteps = 500;
 
     DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline, QWidget *parent = nullptr);

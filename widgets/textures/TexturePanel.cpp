@@ -112,7 +112,9 @@ TexturePanel::TexturePanel(QWidget *parent)
     m_list->setObjectName(QStringLiteral("textureList"));
     m_list->setViewMode(QListView::IconMode);
     m_list->setIconSize(QSize(kThumb, kThumb));
-    m_list->setGridSize(QSize(kThumb + 24, kThumb + 30));
+    m_list->setGridSize(QSize(kThumb + 24, kThumb + 40));
+    // Two rows of thumbnails with their names, whatever the docks around.
+    m_list->setMinimumHeight(2 * (kThumb + 40) + 2 * m_list->frameWidth() + 4);
     m_list->setResizeMode(QListView::Adjust);
     m_list->setMovement(QListView::Static);
     m_list->setDragEnabled(true);
