@@ -15,7 +15,9 @@ target_sources(texsketch_app PRIVATE
     mainwindow/MainWindow_Textures.cpp
     mainwindow/MainWindow_Recovery.cpp
     mainwindow/Recovery.h mainwindow/Recovery.cpp
-    mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp)
+    mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp
+    mainwindow/Preferences.h mainwindow/Preferences.cpp
+    mainwindow/PreferencesDialog.h mainwindow/PreferencesDialog.cpp)
 # Resources as an object library (qt_add_resources), so that linking the
 # static library into the executables keeps them.
 qt_add_resources(texsketch_app "texsketch_icons"

@@ -2,7 +2,10 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
+#include "mainwindow/PreferencesDialog.h"
 #include "mainwindow/Recovery.h"
+#include "tools/ToolEnvironment.h"
+#include "worker/DocumentPipeline.h"
 #include "panels/RegionsPanel.h"
 #include "textures/TexturePanel.h"
 
@@ -34,7 +37,8 @@ MainWindow::MainWindow(QWidget *parent)
     setWindowIcon(QIcon(QStringLiteral(":/icons/texsketch.svg")));
 
     createFileActions(menuBar()->addMenu(tr("&File")));
-    createEditActions(menuBar()->addMenu(tr("&Edit")));
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    createEditActions(edit);
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     createViewActions(m_viewMenu);
     createDocks();
@@ -43,6 +47,11 @@ MainWindow::MainWindow(QWidget *parent)
     createTextures();
     createTools();
     createRecovery();
+    edit->addSeparator();
+    QAction *preferences = edit->addAction(tr("&Preferences…"), this, &MainWindow::preferencesDialog);
+    preferences->setObjectName(QStringLiteral("actionPreferences"));
+    preferences->setShortcut(QKeySequence::Preferences);
+    preferences->setMenuRole(QAction::PreferencesRole);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     QAction *guide = help->addAction(tr("&User Guide"), this, &MainWindow::showUserGuide);
@@ -58,6 +67,26 @@ MainWindow::MainWindow(QWidget *parent)
 
     setDocument(std::make_unique<Document>());
     readSettings();
+    applyPreferences(Preferences::load());
+}
+
+void MainWindow::applyPreferences(const Preferences &preferences)
+{
+    m_preferences = preferences;
+    m_preferences.save();
+    m_pipeline->setNormalTolerance(Preferences::normalTolerance(preferences.quality));
+    m_canvas->setBackgroundColor(preferences.canvasBackground);
+    m_canvas->setOverlayOpacity(preferences.overlayOpacity / 100.0);
+    if (m_toolEnvironment)
+        m_toolEnvironment->setFirstGuessPalette(preferences.firstGuessPalette);
+    setAutosaveInterval(preferences.autosaveSeconds);
+}
+
+void MainWindow::preferencesDialog()
+{
+    PreferencesDialog dialog(m_preferences, this);
+    if (dialog.exec() == QDialog::Accepted)
+        applyPreferences(dialog.preferences());
 }
 
 void MainWindow::showUserGuide()
@@ -182,6 +211,7 @@ void MainWindow::updateTitle()
     setWindowTitle(tr("%1[*] — TexSketch").arg(m_document->displayName()));
     setWindowFilePath(m_document->fileName());
     setWindowModified(m_document->isModified());
+    updateFileActions();
 }
 
 void MainWindow::readSettings()

@@ -6,6 +6,8 @@
 // MainWindow_File.cpp (new, open, save, export, recent files, drops),
 // MainWindow_Edit.cpp (undo, redo, history).
 
+#include "mainwindow/Preferences.h"
+
 #include <QMainWindow>
 
 #include <functional>
@@ -50,6 +52,18 @@ public:
     bool save();
     bool saveAs();
     bool saveTo(const QString &path);
+    /// File ▸ Close: asks about unsaved work, then shows the empty start.
+    /// False when the user cancelled.
+    bool closeDocument();
+    /// File ▸ Revert: reopens the project's file as saved, after asking to
+    /// drop the unsaved changes. False when cancelled, not possible (never
+    /// saved, nothing changed) or the file cannot be read (the work stays).
+    bool revert();
+
+    /// Edit ▸ Preferences…: the preferences in effect, and applying new ones
+    /// (applyPreferences also stores them).
+    const Preferences &preferences() const { return m_preferences; }
+    void applyPreferences(const Preferences &preferences);
     /// Runs an export off the GUI thread with a progress dialog that can
     /// cancel it. Returns true when the files were written.
     bool runExportWithProgress(const ExportRequest &request);
@@ -124,6 +138,8 @@ private:
     void newFromImage();
     void openDialog();
     void exportDialog();
+    void preferencesDialog();
+    void updateFileActions();
     bool maybeSave();
     void addRecentFile(const QString &path);
     void updateRecentMenu();
@@ -152,9 +168,7 @@ private:
     void createTools();
     void createEdgeActions(class QMenu *toolsMenu);
     void showUserGuide();
-    // MainWindow_File.cpp: where file dialogs open
-    QString lastFolder() const;
-    void rememberFolder(const QString &filePath);
+    // MainWindow_File.cpp
     /// A file name with `suffix` beside the project or the photo it came from.
     QString suggestedPath(const QString &suffix) const;
     QString m_sourcePhoto;   ///< the photo the open document was made from (empty: a project)
@@ -181,6 +195,9 @@ private:
     QAction *m_saveAction = nullptr;
     QAction *m_saveAsAction = nullptr;
     QAction *m_exportAction = nullptr;
+    QAction *m_closeAction = nullptr;
+    QAction *m_revertAction = nullptr;
+    Preferences m_preferences;
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
     QLabel *m_positionLabel = nullptr;

@@ -23,6 +23,7 @@
 #include <QStatusBar>
 #include <QToolButton>
 
+#include <cmath>
 #include <memory>
 
 namespace ts {
@@ -153,6 +154,27 @@ void MainWindow::createCompute()
         if (m_clayAction->isChecked())
             showAll();
     });
+    // The View menu's overlay choices and the clay light come back in the
+    // next session (Preferences.h: ViewOptions).
+    const ViewOptions view = ViewOptions::load();
+    m_showNormalsAction->setChecked(view.showNormals);
+    m_showDistortionAction->setChecked(view.showDistortion);
+    (view.normalsAsClay ? m_clayAction : colors)->setChecked(true);
+    light->setLight(QVector3D(float(view.lightX), float(view.lightY),
+                              float(std::sqrt(std::max(0.0, 1.0 - view.lightX * view.lightX - view.lightY * view.lightY)))));
+    auto saveView = [this, light] {
+        ViewOptions v;
+        v.showNormals = m_showNormalsAction->isChecked();
+        v.showDistortion = m_showDistortionAction->isChecked();
+        v.normalsAsClay = m_clayAction->isChecked();
+        v.lightX = light->light().x();
+        v.lightY = light->light().y();
+        v.save();
+    };
+    connect(m_showNormalsAction, &QAction::toggled, this, saveView);
+    connect(m_showDistortionAction, &QAction::toggled, this, saveView);
+    connect(modes, &QActionGroup::triggered, this, saveView);
+    connect(light, &LightControl::lightChanged, this, saveView);
     connect(m_pipeline, &DocumentPipeline::compositeUpdated, m_canvas, &CanvasView::updateImagePatch);
     // A pin outside its region (after a silhouette edit, or in a file) is
     // used at the nearest inside point (uv/SurfaceCoords.h); say so once per

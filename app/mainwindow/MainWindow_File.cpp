@@ -64,25 +64,64 @@ void MainWindow::createFileActions(QMenu *menu)
     m_saveAsAction = menu->addAction(tr("Save &As…"), this, [this] { saveAs(); });
     m_saveAsAction->setShortcut(QKeySequence::SaveAs);
     m_saveAsAction->setObjectName(QStringLiteral("actionSaveAs"));
+    m_revertAction = menu->addAction(tr("Re&vert"), this, [this] { revert(); });
+    m_revertAction->setObjectName(QStringLiteral("actionRevert"));
+    m_revertAction->setStatusTip(tr("Go back to the project as it was last saved"));
     menu->addSeparator();
     m_exportAction = menu->addAction(tr("&Export…"), this, &MainWindow::exportDialog);
     m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     m_exportAction->setObjectName(QStringLiteral("actionExport"));
     menu->addSeparator();
+    m_closeAction = menu->addAction(tr("&Close"), this, [this] { closeDocument(); });
+    m_closeAction->setShortcut(QKeySequence::Close);
+    m_closeAction->setObjectName(QStringLiteral("actionClose"));
     QAction *quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
 }
 
-QString MainWindow::lastFolder() const
+void MainWindow::updateFileActions()
 {
-    const QString dir = QSettings().value(QStringLiteral("files/lastFolder")).toString();
-    return !dir.isEmpty() && QFileInfo(dir).isDir() ? dir : QDir::homePath();
+    const bool open = m_document && m_document->imageWidth() > 0;
+    if (m_closeAction)
+        m_closeAction->setEnabled(open);
+    if (m_revertAction)
+        m_revertAction->setEnabled(m_document && !m_document->fileName().isEmpty() && m_document->isModified());
 }
 
-void MainWindow::rememberFolder(const QString &filePath)
+bool MainWindow::closeDocument()
 {
-    QSettings().setValue(QStringLiteral("files/lastFolder"), QFileInfo(filePath).absolutePath());
+    if (!maybeSave())
+        return false;
+    m_sourcePhoto.clear();
+    setDocument(std::make_unique<Document>());
+    statusBar()->showMessage(tr("Closed"), 3000);
+    return true;
+}
+
+bool MainWindow::revert()
+{
+    if (!m_document || m_document->fileName().isEmpty() || !m_document->isModified())
+        return false;
+    const QString path = m_document->fileName();
+    const QString question = tr("Go back to “%1” as it was last saved? The changes since then cannot be "
+                                "undone afterwards.")
+                                 .arg(m_document->displayName());
+    const int answer = m_savePrompt ? m_savePrompt(question)
+                                    : QMessageBox::question(this, tr("Revert"), question,
+                                                            QMessageBox::Discard | QMessageBox::Cancel,
+                                                            QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard)
+        return false;
+    QString error;
+    std::unique_ptr<Document> doc = Document::load(path, &error);
+    if (!doc) {
+        showError(tr("Could not read the saved project, so your work stays as it is.\n\n%1").arg(error));
+        return false;
+    }
+    setDocument(std::move(doc));
+    statusBar()->showMessage(tr("Reverted to %1 as saved").arg(QFileInfo(path).fileName()), 5000);
+    return true;
 }
 
 QString MainWindow::suggestedPath(const QString &suffix) const
@@ -93,21 +132,22 @@ QString MainWindow::suggestedPath(const QString &suffix) const
     if (from.isEmpty())
         from = m_sourcePhoto;
     if (from.isEmpty())
-        return QDir(lastFolder()).filePath(tr("untitled") + suffix);
+        return QDir(rememberedFolder(FileFolder::Save)).filePath(tr("untitled") + suffix);
     const QFileInfo info(from);
     return info.dir().filePath(info.completeBaseName() + suffix);
 }
 
 void MainWindow::newFromImage()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("New Project from Image"), lastFolder(), imageFilter());
+    const QString path = QFileDialog::getOpenFileName(this, tr("New Project from Image"),
+                                                      rememberedFolder(FileFolder::Open), imageFilter());
     if (!path.isEmpty())
         openFile(path);
 }
 
 void MainWindow::openDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), lastFolder(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), rememberedFolder(FileFolder::Open),
                                                       projectFilter() + QStringLiteral(";;") + imageFilter());
     if (!path.isEmpty())
         openFile(path);
@@ -127,7 +167,7 @@ bool MainWindow::openFile(const QString &path)
     if (!maybeSave())
         return false;
     m_sourcePhoto = project ? QString() : QFileInfo(path).absoluteFilePath();
-    rememberFolder(path);
+    rememberFolder(FileFolder::Open, path);
     setDocument(std::move(doc));
     addRecentFile(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1 (%2 × %3 pixels)")
@@ -167,7 +207,7 @@ bool MainWindow::saveTo(const QString &path)
         return false;
     }
     addRecentFile(m_document->fileName());
-    rememberFolder(path);
+    rememberFolder(FileFolder::Save, path);
     statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 6000);
     return true;
 }
@@ -184,9 +224,9 @@ void MainWindow::exportDialog()
     // The kind's default file type (.png, .psd, .exr) gives way to the last
     // one used for that kind (a .tif for layers, say).
     QFileInfo suggested(dialog.request().path);
-    QString folder = settings.value(QStringLiteral("export/folder")).toString();
-    if (folder.isEmpty() || !QFileInfo(folder).isDir())
-        folder = suggested.absolutePath();
+    // Beside the picture the first time, then where the last export went.
+    const QString folder = hasRememberedFolder(FileFolder::Export) ? rememberedFolder(FileFolder::Export)
+                                                                   : suggested.absolutePath();
     const QString suffix = settings.value(QStringLiteral("export/suffix")).toString();
     const bool sameKind = kind == int(dialog.request().kind);
     dialog.setPath(QDir(folder).filePath(sameKind && !suffix.isEmpty()
@@ -196,7 +236,7 @@ void MainWindow::exportDialog()
         return;
     const ExportRequest request = dialog.request();
     settings.setValue(QStringLiteral("export/kind"), int(request.kind));
-    settings.setValue(QStringLiteral("export/folder"), QFileInfo(request.path).absolutePath());
+    rememberFolder(FileFolder::Export, request.path);
     settings.setValue(QStringLiteral("export/suffix"), QFileInfo(request.path).suffix());
     runExportWithProgress(request);
 }

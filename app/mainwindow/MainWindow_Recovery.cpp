@@ -29,8 +29,6 @@ namespace ts {
 
 namespace {
 
-const QString kIntervalKey = QStringLiteral("autosave/intervalSeconds");
-constexpr int kDefaultIntervalSeconds = 120;
 
 } // namespace
 
@@ -41,7 +39,7 @@ void MainWindow::createRecovery()
     connect(m_autosaveWatcher, &QFutureWatcher<QString>::finished, this, &MainWindow::onAutosaveFinished);
     m_autosaveTimer = new QTimer(this);
     connect(m_autosaveTimer, &QTimer::timeout, this, [this] { autosaveNow(); });
-    setAutosaveInterval(autosaveInterval());
+    setAutosaveInterval(Preferences::load().autosaveSeconds);   // the timer (the environment may override)
 }
 
 int MainWindow::autosaveInterval() const
@@ -50,18 +48,23 @@ int MainWindow::autosaveInterval() const
     const int env = qEnvironmentVariableIntValue("TEXSKETCH_AUTOSAVE_SECONDS", &ok);
     if (ok)
         return std::max(0, env);
-    return std::max(0, QSettings().value(kIntervalKey, kDefaultIntervalSeconds).toInt());
+    return Preferences::load().autosaveSeconds;
 }
 
 void MainWindow::setAutosaveInterval(int seconds)
 {
-    seconds = std::max(0, seconds);
-    if (seconds != autosaveInterval())
-        QSettings().setValue(kIntervalKey, seconds);
-    if (seconds == 0)
+    seconds = std::clamp(seconds, 0, Preferences::kMaxAutosaveSeconds);
+    Preferences stored = Preferences::load();
+    if (stored.autosaveSeconds != seconds) {
+        stored.autosaveSeconds = seconds;
+        stored.save();
+    }
+    m_preferences.autosaveSeconds = seconds;
+    const int effective = autosaveInterval();   // TEXSKETCH_AUTOSAVE_SECONDS wins
+    if (effective == 0)
         m_autosaveTimer->stop();
     else
-        m_autosaveTimer->start(seconds * 1000);
+        m_autosaveTimer->start(effective * 1000);
 }
 
 void MainWindow::setRecoveryDirectory(const QString &dir)

@@ -21,6 +21,8 @@ namespace ts {
 void MainWindow::createTextures()
 {
     m_texturePanel = new TexturePanel(this);
+    m_texturePanel->setImportFolder([] { return rememberedFolder(FileFolder::Import); },
+                                    [](const QString &file) { rememberFolder(FileFolder::Import, file); });
     auto *dock = new QDockWidget(tr("Textures"), this);
     dock->setObjectName(QStringLiteral("texturesDock"));
     dock->setWidget(m_texturePanel);

@@ -1,5 +1,7 @@
 #include "geometry/PlacementTransform.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -93,6 +95,22 @@ Vec2 placementToPalette(const Placement &placement, Vec2 imagePoint)
 Vec2 paletteToImage(const Placement &placement, Vec2 palettePoint)
 {
     return PlacementTransform(placement).toImage(palettePoint);
+}
+
+Placement placementFitting(PaletteKind kind, const Polyline &outline)
+{
+    Placement pl;
+    pl.palette = kind;
+    if (outline.empty())
+        return pl;
+    double x0 = outline[0].x, x1 = x0, y0 = outline[0].y, y1 = y0;
+    for (const Vec2 &p : outline) {
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+        y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
+    pl.anchor = {(x0 + x1) / 2, (y0 + y1) / 2};
+    pl.scale = 1.9 / std::max(1.0, std::max(x1 - x0, y1 - y0));
+    return pl;
 }
 
 } // namespace ts

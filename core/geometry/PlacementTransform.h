@@ -55,4 +55,10 @@ Vec2 paletteToImage(const Placement &placement, Vec2 palettePoint);
 /// cos and sin of an angle in degrees, exact at multiples of 90.
 void cosSinDegrees(double degrees, double &c, double &s);
 
+/// A placement of `outline` on a `kind` palette that fills most of the
+/// disc: centre (0, 0), rotation 0, the anchor at the outline's bounding-box
+/// centre, scale 1.9 / its longest side (palette units per pixel). The first
+/// guess of a shape before the user moves it.
+Placement placementFitting(PaletteKind kind, const Polyline &outline);
+
 } // namespace ts

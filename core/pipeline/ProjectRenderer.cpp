@@ -99,6 +99,7 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
         PipelineControl pc;
         pc.cancel = control.cancel;
         pc.keepSolver = control.keepSolvers;
+        pc.normalTolerance = control.normalTolerance;
         if (control.progress)
             pc.progress = [&](PipelineStage stage, double f) {
                 const double within = (static_cast<double>(stage) + f) / static_cast<double>(PipelineStage::UpToDate);

@@ -29,6 +29,8 @@ struct ProjectRenderControl {
     bool composite = true;
     /// See PipelineControl::keepSolver: false for a one-off render.
     bool keepSolvers = true;
+    /// See PipelineControl::normalTolerance.
+    double normalTolerance = 1e-6;
     /// How the changed pixels are composited; the editor takes a quicker
     /// filter while the user drags, then refine()s with the default.
     CompositeOptions compositing;

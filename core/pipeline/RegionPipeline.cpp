@@ -102,6 +102,7 @@ struct RegionPipeline::Impl {
     SharedMipTexture texture;
     RegionLayer layer;
     PipelineStats stats;
+    double normalsTolerance = 0.0;   ///< the tolerance `normals` was solved to
 };
 
 RegionPipeline::RegionPipeline()
@@ -135,6 +136,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         stale = firstStaleStage(*d->region, region);
     if (inputs && inputs->base != d->base && stale > PipelineStage::Composite)
         stale = PipelineStage::Composite; // new base pixels: new lighting
+    if (stale > PipelineStage::Normals && d->normals && control.normalTolerance < d->normalsTolerance)
+        stale = PipelineStage::Normals; // asked for more accuracy than the field has
     if (stale < d->valid)
         d->valid = stale;
     d->region = region;
@@ -175,9 +178,11 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
             }
-            if (d->solver.options().energy.reach != region.strokeReach) {
+            if (d->solver.options().energy.reach != region.strokeReach
+                || d->solver.options().tolerance != control.normalTolerance) {
                 NormalSolverOptions o = d->solver.options();
                 o.energy.reach = region.strokeReach;
+                o.tolerance = control.normalTolerance;
                 d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
@@ -198,6 +203,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 return false;
             }
             ++d->stats.normalSolves;
+            d->normalsTolerance = control.normalTolerance;
             d->stats.lastIterations = result.iterations;
             d->stats.lastResidual = result.relativeResidual;
             d->normals = std::make_shared<const NormalField>(std::move(result.field));

@@ -46,6 +46,11 @@ struct PipelineControl {
     /// free it once the normals are computed (a one-off render or export,
     /// whose peak memory it would otherwise raise).
     bool keepSolver = true;
+    /// The relative residual the normal solve stops at (NormalSolverOptions::
+    /// tolerance). The editor's preview quality may loosen it; one-off
+    /// renders and exports keep the default. A field solved more loosely
+    /// than asked is solved again.
+    double normalTolerance = 1e-6;
 };
 
 /// Counts of the work done, for tests and benchmarks.

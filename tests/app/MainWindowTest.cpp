@@ -30,6 +30,7 @@
 
 #include <QXmlStreamReader>
 
+#include "support/FreshSettings.h"
 #include "support/ZipEntry.h"
 
 #include <gtest/gtest.h>
@@ -42,12 +43,7 @@ namespace {
 const QString kDemo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
 
 struct Window : ::testing::Test {
-    static void SetUpTestSuite()
-    {
-        QStandardPaths::setTestModeEnabled(true); // settings go to a test location
-        QSettings().clear();
-    }
-
+    ts::test::FreshSettings settings;   // before the window
     MainWindow window;
     QStringList errors;
     QStringList questions;

@@ -10,6 +10,7 @@
 #include "geometry/RegionGrid.h"
 #include "palette/PalettePanel.h"
 #include "palette/ShapePalettes.h"
+#include "support/FreshSettings.h"
 #include "tools/ToolEnvironment.h"
 
 #include <QAction>
@@ -30,12 +31,7 @@
 namespace ts::test {
 
 struct Sketching : ::testing::Test {
-    static void SetUpTestSuite()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        QSettings().clear();
-    }
-
+    FreshSettings settings;   // before the window
     QTemporaryDir dir;
     MainWindow window;
     QStringList errors;

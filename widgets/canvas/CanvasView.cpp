@@ -411,9 +411,26 @@ void CanvasView::setRegionOverlay(const QString &regionId, const QImage &image, 
     }
     item->setPixmap(QPixmap::fromImage(image));
     item->setPos(topLeft);
+    item->setOpacity(m_overlayOpacity);
     item->setVisible(!m_resultOnly);
     // Above the base image, below every region's outline.
     item->setZValue(1 + 0.001 * m_document->regionIndex(regionId));
+}
+
+void CanvasView::setOverlayOpacity(double opacity)
+{
+    m_overlayOpacity = std::clamp(opacity, 0.0, 1.0);
+    for (QGraphicsPixmapItem *overlay : std::as_const(m_overlays))
+        overlay->setOpacity(m_overlayOpacity);
+}
+
+void CanvasView::setBackgroundColor(const QColor &color)
+{
+    if (!color.isValid() || color == m_background)
+        return;
+    m_background = color;
+    resetCachedContent();
+    viewport()->update();
 }
 
 void CanvasView::setResultOnly(bool on)
@@ -630,8 +647,7 @@ void CanvasView::resizeEvent(QResizeEvent *event)
 
 void CanvasView::drawBackground(QPainter *painter, const QRectF &rect)
 {
-    // A neutral grey that judges colours fairly, as photo editors use.
-    painter->fillRect(rect, QColor(0x3c, 0x3c, 0x3c));
+    painter->fillRect(rect, m_background);
 }
 
 QString CanvasView::firstStepText() const

@@ -50,6 +50,13 @@ public:
     /// A null image removes the overlay.
     void setRegionOverlay(const QString &regionId, const QImage &image, const QPoint &topLeft);
     bool hasRegionOverlay(const QString &regionId) const { return m_overlays.contains(regionId); }
+    /// How opaque the overlays are, 0 to 1 (Preferences: to see the photo
+    /// through the normals or the distortion map).
+    void setOverlayOpacity(double opacity);
+    double overlayOpacity() const { return m_overlayOpacity; }
+    /// The colour around the picture (Preferences).
+    void setBackgroundColor(const QColor &color);
+    QColor backgroundColor() const { return m_background; }
 
     /// Replaces pixels of the shown image (the composite) with `patch`, whose
     /// top-left corner goes at image pixel `topLeft`.
@@ -119,6 +126,9 @@ private:
     void updateScreenSizedItems();
     bool m_resultOnly = false;
     QHash<QString, QGraphicsPixmapItem *> m_overlays;
+    double m_overlayOpacity = 1.0;
+    // A neutral grey that judges colours fairly, as photo editors use.
+    QColor m_background{0x3c, 0x3c, 0x3c};
     QString m_selectedRegion;
     bool m_spaceHeld = false;
     bool m_panning = false;

@@ -279,10 +279,9 @@ Placement ShapePalettes::newPlacement(PaletteKind kind, Vec2 uv) const
             }
     }
     if (n == 0 && r) {
-        const QRectF box = toQPolygon(r->silhouette).boundingRect();
-        pl.anchor = toVec2(box.center());
-        pl.scale = 1.9 / std::max(1.0, std::max(box.width(), box.height()));
-        return pl;
+        Placement fitted = placementFitting(kind, r->silhouette);
+        fitted.center = uv;
+        return fitted;
     }
     const Vec2 centroid{grid->x0 + sx / static_cast<double>(n), grid->y0 + sy / static_cast<double>(n)};
     pl.anchor = {std::round(centroid.x * 2.0) / 2.0, std::round(centroid.y * 2.0) / 2.0};

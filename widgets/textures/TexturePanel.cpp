@@ -398,8 +398,10 @@ bool TexturePanel::paste(const QString &textureId, const QString &regionId, cons
 void TexturePanel::importDialog()
 {
     const QStringList paths = QFileDialog::getOpenFileNames(
-        this, tr("Import Textures"), QString(),
+        this, tr("Import Textures"), m_importFolder ? m_importFolder() : QString(),
         tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.exr *.bmp *.webp *.tga *.hdr);;All files (*)"));
+    if (!paths.isEmpty() && m_rememberImport)
+        m_rememberImport(paths.front());
     for (const QString &path : paths) {
         QString error;
         if (importFile(path, &error).isEmpty())

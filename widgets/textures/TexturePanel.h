@@ -15,6 +15,8 @@
 #include <QPointer>
 #include <QWidget>
 
+#include <functional>
+
 class QListWidget;
 class QListWidgetItem;
 class QLabel;
@@ -58,12 +60,22 @@ public:
     /// Forgets the chosen texture point (after it was pinned, or on Esc).
     void clearChosenPoint();
 
+    /// Where Import… opens, and what it remembers after an import (the
+    /// window keeps it with the other folders, Preferences.h).
+    void setImportFolder(std::function<QString()> folder, std::function<void(const QString &file)> remember)
+    {
+        m_importFolder = std::move(folder);
+        m_rememberImport = std::move(remember);
+    }
+
 signals:
     void message(const QString &text);
     /// The user chose texture point `texturePoint` of `textureId` to pin.
     void pinpointChosen(const QString &textureId, const QPointF &texturePoint);
 
 private:
+    std::function<QString()> m_importFolder;
+    std::function<void(const QString &)> m_rememberImport;
     void rebuild();
     void importDialog();
     void useSelected();

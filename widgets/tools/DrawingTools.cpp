@@ -5,6 +5,7 @@
 #include "commands/RegionCommands.h"
 #include "geometry/ArcLength.h"
 #include "geometry/FreehandCleanup.h"
+#include "geometry/PlacementTransform.h"
 #include "geometry/RegionStats.h"
 #include "geometry/SilhouetteMask.h"
 #include "geometry/StrokePixels.h"
@@ -406,6 +407,9 @@ void SilhouetteTool::finish()
     // looks printed on the object rather than stuck over it (the file's
     // default, 0, is a flat paste; Regions panel, "Photo's light").
     region.blend.shading = kNewRegionShading;
+    // A first guess of the shape at once, when Preferences ask for one.
+    if (const std::optional<PaletteKind> palette = env()->firstGuessPalette())
+        region.placements.push_back(placementFitting(*palette, region.silhouette));
     const QString id = QString::fromStdString(region.id);
     auto *command = new QUndoCommand(cmd("Draw silhouette"));
     new AddRegion(doc, std::move(region), -1, command);

@@ -74,6 +74,10 @@ public:
     /// How far, in image pixels, Snap to Edges may move a line.
     double snapDistance() const { return m_snapDistance; }
     void setSnapDistance(double pixels) { m_snapDistance = pixels; }
+    /// The palette a new outline is placed on at once (its first guess of
+    /// the shape, Preferences), or none: the user places it.
+    std::optional<PaletteKind> firstGuessPalette() const { return m_firstGuess; }
+    void setFirstGuessPalette(std::optional<PaletteKind> kind) { m_firstGuess = kind; }
 
     /// A message for the status bar (timeout in ms, 0: until replaced).
     void showMessage(const QString &message, int timeoutMs = 4000);
@@ -103,6 +107,7 @@ private:
     QHash<QString, CachedGrid> m_grids;
     bool m_placeForAll = false;
     bool m_magnetic = true;
+    std::optional<PaletteKind> m_firstGuess;
     double m_snapDistance = 10.0;
     std::weak_ptr<const ImageBuffer> m_edgesOf;   // the photo the edges (or the job) are for
     std::shared_ptr<const EdgeImage> m_edges;

@@ -73,6 +73,7 @@ public:
         DocumentSnapshot snapshot;
         quint64 generation = 0;   ///< which document (setDocument count)
         quint64 serial = 0;       ///< which post
+        double normalTolerance = 1e-6;   ///< the preview quality (setNormalTolerance)
     };
 
     void post(Job job)
@@ -119,7 +120,7 @@ private:
             }
             m_generation = next.generation;
             m_revision = next.snapshot.revision;
-            const bool finished = runJob(next.snapshot);
+            const bool finished = runJob(next.snapshot, next.normalTolerance);
             m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
             postToGui(m_owner, [owner = m_owner, serial = next.serial, finished] {
                 owner->onJobDone(serial, !finished);
@@ -127,10 +128,11 @@ private:
         }
     }
 
-    bool runJob(const DocumentSnapshot &job)
+    bool runJob(const DocumentSnapshot &job, double normalTolerance)
     {
         ProjectRenderControl control;
         control.cancel = &m_cancel;
+        control.normalTolerance = normalTolerance;
         control.progress = [&](double f, const std::string &id) { emitProgress(f, QString::fromStdString(id)); };
         control.normalsPreview = [&](const std::string &id, std::shared_ptr<const NormalField> field, int level) {
             RegionResult preview;
@@ -262,6 +264,14 @@ const RegionResult *DocumentPipeline::result(const QString &regionId) const
     return it == m_results.constEnd() ? nullptr : &it.value();
 }
 
+void DocumentPipeline::setNormalTolerance(double tolerance)
+{
+    if (!(tolerance > 0.0) || tolerance == m_normalTolerance)
+        return;
+    m_normalTolerance = tolerance;
+    post(); // a tighter tolerance solves the fields again; a looser one waits for the next edit
+}
+
 void DocumentPipeline::cancel()
 {
     m_worker->cancel();
@@ -286,7 +296,7 @@ void DocumentPipeline::post()
     if (!m_document)
         return;
     m_postedRevision = m_document->revision();
-    m_worker->post({m_document->snapshot(), m_generation, ++m_postedSerial});
+    m_worker->post({m_document->snapshot(), m_generation, ++m_postedSerial, m_normalTolerance});
     if (!m_busy) {
         m_busy = true;
         emit busyChanged(true);

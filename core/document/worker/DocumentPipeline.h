@@ -55,6 +55,12 @@ public:
     /// The latest accepted result of a region, or null.
     const RegionResult *result(const QString &regionId) const;
 
+    /// The relative residual the normal solves stop at (the preview quality
+    /// of Preferences): 1e-6 (the default, as exports) down to 1e-3 for the
+    /// quickest. Exports always solve at the default.
+    void setNormalTolerance(double tolerance);
+    double normalTolerance() const { return m_normalTolerance; }
+
     bool isBusy() const { return m_busy; }
     /// Stops the running job; what was computed so far stays shown.
     void cancel();
@@ -98,6 +104,7 @@ private:
     quint64 m_generation = 0;                 ///< documents followed; older results are dropped
     quint64 m_patchRevision = 0;              ///< of the last composite patch shown
     bool m_busy = false;
+    double m_normalTolerance = 1e-6;
     int m_jobsRun = 0;
 };
 

@@ -164,5 +164,23 @@ TEST(PlacementTransform, InverseRoundTrips)
     EXPECT_EQ(outline[0], flat.center);
 }
 
+// A first guess: the outline's box fills 95 % of the disc, centred, so the
+// outline's extreme points land at the palette's rim less 5 %, and the box's
+// centre at the palette's centre.
+TEST(PlacementFitting, PutsTheOutlinesBoxInsideTheDisc)
+{
+    const Polyline outline{{100, 50}, {300, 60}, {260, 150}, {120, 130}};
+    const Placement p = placementFitting(PaletteKind::Concave, outline);
+    EXPECT_EQ(p.palette, PaletteKind::Concave);
+    EXPECT_DOUBLE_EQ(p.anchor.x, 200.0);
+    EXPECT_DOUBLE_EQ(p.anchor.y, 100.0);
+    EXPECT_DOUBLE_EQ(p.scale, 1.9 / 200.0);
+    const PlacementTransform t(p);
+    EXPECT_NEAR(t.toPalette({100, 100}).x, -0.95, 1e-12);
+    EXPECT_NEAR(t.toPalette({300, 100}).x, 0.95, 1e-12);
+    EXPECT_NEAR(t.toPalette({200, 50}).y, 0.475, 1e-12);   // image y down, palette v up
+    EXPECT_EQ(placementFitting(PaletteKind::Convex, {}).scale, Placement{}.scale);
+}
+
 } // namespace
 } // namespace ts

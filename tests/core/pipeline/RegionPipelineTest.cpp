@@ -160,6 +160,44 @@ TEST(RegionPipeline, RerunsOnlyWhatAnEditMadeStale)
     EXPECT_EQ(pipeline.stats().normalSolves, 3);
 }
 
+// The preview quality: a looser tolerance stops the solve sooner (fewer
+// iterations, a larger residual, still near the sphere); asking for more
+// accuracy than the field has solves it again without any edit, and asking
+// for less does not.
+TEST(RegionPipeline, ALooserNormalToleranceStopsSoonerAndATighterOneSolvesAgain)
+{
+    Region region = disc(60, 60, 40);
+    region.strokes.push_back({{{30, 60}, {90, 60}}, PaletteKind::Convex, {{-0.9, 0}, {0.9, 0}}});
+    RegionPipeline pipeline;
+    PipelineControl quick;
+    quick.normalTolerance = 1e-3;
+    ASSERT_TRUE(pipeline.update(region, 120, 120, quick));
+    EXPECT_EQ(pipeline.stats().normalSolves, 1);
+    const int quickIterations = pipeline.stats().lastIterations;
+    EXPECT_LE(pipeline.stats().lastResidual, 1e-3);
+    EXPECT_GT(pipeline.stats().lastResidual, 1e-6);
+    const auto loose = pipeline.normals();
+
+    ASSERT_TRUE(pipeline.update(region, 120, 120));   // the default, 1e-6
+    EXPECT_EQ(pipeline.stats().normalSolves, 2);
+    EXPECT_LE(pipeline.stats().lastResidual, 1e-6);
+    EXPECT_LT(quickIterations, pipeline.stats().lastIterations);
+    const auto tight = pipeline.normals();
+    // The quick field is close to the accurate one already.
+    const NormalField &a = *loose, &b = *tight;
+    ASSERT_EQ(a.n.size(), b.n.size());
+    double worst = 0;
+    for (std::size_t k = 0; k + 2 < a.n.size(); k += 3)
+        if (b.n[k + 2] != 0.0f)
+            worst = std::max(worst, angleDeg(&a.n[k], &b.n[k]));
+    EXPECT_LT(worst, 5.0);
+    EXPECT_GT(worst, 0.0);
+
+    ASSERT_TRUE(pipeline.update(region, 120, 120, quick));   // looser than the field: kept
+    EXPECT_EQ(pipeline.stats().normalSolves, 2);
+    EXPECT_EQ(pipeline.normals(), tight);
+}
+
 // A one-off render solves in the solver's low-memory mode and frees it after
 // the solve: the same normals to the tolerance, and a later edit sets the
 // solver up again.
