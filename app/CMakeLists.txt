@@ -17,11 +17,19 @@ target_sources(texsketch_app PRIVATE
     mainwindow/Recovery.h mainwindow/Recovery.cpp
     mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp)
 # Resources as an object library (qt_add_resources), so that linking the
-# static library into the executables keeps them.
+# static library into the executables keeps them. The window icon comes from
+# the PNG renderings (resources/icons/render-icons.sh): Qt reads PNG without
+# plug-ins, SVG only with its SVG image plug-in.
+set(texsketch_icon_sizes 16 22 24 32 48 64 128 256 512)
+set(texsketch_icon_files ${PROJECT_SOURCE_DIR}/resources/icons/texsketch.svg)
+foreach(size IN LISTS texsketch_icon_sizes)
+    list(APPEND texsketch_icon_files
+        ${PROJECT_SOURCE_DIR}/resources/icons/hicolor/${size}x${size}/apps/org.texsketch.TexSketch.png)
+endforeach()
 qt_add_resources(texsketch_app "texsketch_icons"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}/resources
-    FILES ${PROJECT_SOURCE_DIR}/resources/icons/texsketch.svg)
+    FILES ${texsketch_icon_files})
 # The user guide (docs/guide.md and its pictures), shown by Help > User Guide.
 file(GLOB texsketch_guide_images CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/images/magnetic-*.jpg)
 qt_add_resources(texsketch_app "texsketch_guide"

@@ -32,6 +32,8 @@ int main(int argc, char *argv[])
     parser.process(app);
 
     ts::MainWindow window;
+    // Every other top-level window (the user guide, dialogs) shows the same icon.
+    QApplication::setWindowIcon(window.windowIcon());
     window.show();
     ts::installTerminationHandler([&window](int signal) { window.handleTerminationSignal(signal); });
     // Work left by an editor that crashed comes first; a file named on the

@@ -31,7 +31,12 @@ MainWindow::MainWindow(QWidget *parent)
     setObjectName(QStringLiteral("mainWindow"));
     setAcceptDrops(true);
     setCentralWidget(m_canvas);
-    setWindowIcon(QIcon(QStringLiteral(":/icons/texsketch.svg")));
+    // PNG renderings of resources/icons/texsketch.svg at the desktop's icon sizes:
+    // they need no image plug-in, where the SVG needs Qt's SVG one.
+    QIcon icon;
+    for (int size : {16, 22, 24, 32, 48, 64, 128, 256, 512})
+        icon.addFile(QStringLiteral(":/icons/hicolor/%1x%1/apps/org.texsketch.TexSketch.png").arg(size), QSize(size, size));
+    setWindowIcon(icon);
 
     createFileActions(menuBar()->addMenu(tr("&File")));
     createEditActions(menuBar()->addMenu(tr("&Edit")));

@@ -96,6 +96,19 @@ TEST_F(Window, HasTheMenusAndPanels)
     EXPECT_TRUE(QFile::exists(QStringLiteral(":/i18n/texsketch_en.qm")));
 }
 
+TEST_F(Window, ShowsItsIcon)
+{
+    // The icon must not depend on Qt's SVG plug-in, which a user may not have:
+    // a 32 px rendering exists and its centre is opaque.
+    const QIcon icon = window.windowIcon();
+    ASSERT_FALSE(icon.isNull());
+    const QPixmap pixmap = icon.pixmap(QSize(32, 32));
+    ASSERT_FALSE(pixmap.isNull());
+    EXPECT_EQ(pixmap.size(), QSize(32, 32));
+    const QImage image = pixmap.toImage();
+    EXPECT_EQ(qAlpha(image.pixel(image.width() / 2, image.height() / 2)), 255);
+}
+
 TEST_F(Window, OpensTheDemoProject)
 {
     ASSERT_TRUE(window.openFile(kDemo)) << errors.join('\n').toStdString();
