@@ -83,5 +83,5 @@ if(TEXSKETCH_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
-install(FILES packaging/org.texsketch.TexSketch.desktop DESTINATION share/applications)
-install(FILES packaging/org.texsketch.TexSketch.xml DESTINATION share/mime/packages)
+# Desktop entry, MIME type, icons, AppStream metadata and the Debian package (cpack -G DEB).
+add_subdirectory(packaging)

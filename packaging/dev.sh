@@ -31,6 +31,9 @@ packages=(
     clang-16 libclang-rt-16-dev
     # the editor on a virtual display: xvfb-run packaging/dev.sh demo
     xvfb xauth
+    # the Debian package (cpack -G DEB): CPack reads the programs' type with file
+    # and computes their dependencies with dpkg-shlibdeps
+    dpkg-dev file
 )
 
 install_deps() {
