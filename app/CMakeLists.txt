@@ -17,7 +17,8 @@ target_sources(texsketch_app PRIVATE
     mainwindow/Recovery.h mainwindow/Recovery.cpp
     mainwindow/ExportDialog.h mainwindow/ExportDialog.cpp
     mainwindow/Preferences.h mainwindow/Preferences.cpp
-    mainwindow/PreferencesDialog.h mainwindow/PreferencesDialog.cpp)
+    mainwindow/PreferencesDialog.h mainwindow/PreferencesDialog.cpp
+    mainwindow/WelcomePage.h mainwindow/WelcomePage.cpp)
 # Resources as an object library (qt_add_resources), so that linking the
 # static library into the executables keeps them. The window icon comes from
 # the PNG renderings (resources/icons/render-icons.sh): Qt reads PNG without
@@ -38,6 +39,11 @@ qt_add_resources(texsketch_app "texsketch_guide"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}
     FILES ${PROJECT_SOURCE_DIR}/docs/guide.md ${texsketch_guide_images})
+# The demo project, opened from the welcome page wherever the program is installed.
+qt_add_resources(texsketch_app "texsketch_demo"
+    PREFIX "/"
+    BASE ${PROJECT_SOURCE_DIR}/resources
+    FILES ${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk)
 
 add_executable(texsketch editor/main.cpp)
 target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)

@@ -3,6 +3,7 @@
 #include "Document.h"
 #include "canvas/CanvasView.h"
 #include "mainwindow/PreferencesDialog.h"
+#include "mainwindow/WelcomePage.h"
 #include "mainwindow/Recovery.h"
 #include "tools/ToolEnvironment.h"
 #include "worker/DocumentPipeline.h"
@@ -18,6 +19,7 @@
 #include <QMessageBox>
 #include <QTextBrowser>
 #include <QScreen>
+#include <QStackedWidget>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoGroup>
@@ -28,12 +30,20 @@ namespace ts {
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
-    , m_canvas(new CanvasView(this))
+    , m_central(new QStackedWidget(this))
+    , m_welcome(new WelcomePage(m_central))
+    , m_canvas(new CanvasView(m_central))
     , m_undoGroup(new QUndoGroup(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setAcceptDrops(true);
-    setCentralWidget(m_canvas);
+    m_central->addWidget(m_welcome);
+    m_central->addWidget(m_canvas);
+    setCentralWidget(m_central);
+    connect(m_welcome, &WelcomePage::openDemo, this, &MainWindow::openDemo);
+    connect(m_welcome, &WelcomePage::newFromImage, this, &MainWindow::newFromImage);
+    connect(m_welcome, &WelcomePage::openProject, this, &MainWindow::openDialog);
+    connect(m_welcome, &WelcomePage::openRecent, this, [this](const QString &path) { openFile(path); });
     // PNG renderings of resources/icons/texsketch.svg at the desktop's icon sizes:
     // they need no image plug-in, where the SVG needs Qt's SVG one.
     QIcon icon;
@@ -217,6 +227,8 @@ void MainWindow::updateTitle()
     setWindowFilePath(m_document->fileName());
     setWindowModified(m_document->isModified());
     updateFileActions();
+    // The welcome page while no picture is open, the canvas otherwise.
+    m_central->setCurrentWidget(m_document->imageWidth() > 0 ? static_cast<QWidget *>(m_canvas) : m_welcome);
 }
 
 void MainWindow::readSettings()

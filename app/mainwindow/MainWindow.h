@@ -21,6 +21,7 @@ class QLabel;
 class QTextBrowser;
 class QMenu;
 class QProgressBar;
+class QStackedWidget;
 class QToolButton;
 class QUndoGroup;
 class QUndoView;
@@ -29,6 +30,7 @@ namespace ts {
 
 struct ChangeEvent;
 class CanvasView;
+class WelcomePage;
 class Document;
 class DocumentPipeline;
 class RegionsPanel;
@@ -52,6 +54,8 @@ public:
     bool save();
     bool saveAs();
     bool saveTo(const QString &path);
+    /// Opens the bundled demo (a ball and a can) as a new, untitled project.
+    bool openDemo();
     /// File ▸ Close: asks about unsaved work, then shows the empty start.
     /// False when the user cancelled.
     bool closeDocument();
@@ -70,6 +74,8 @@ public:
 
     Document *document() const { return m_document.get(); }
     CanvasView *canvas() const { return m_canvas; }
+    /// Shown instead of the canvas while no picture is open.
+    WelcomePage *welcomePage() const { return m_welcome; }
     RegionsPanel *regionsPanel() const { return m_regionsPanel; }
     DocumentPipeline *pipeline() const { return m_pipeline; }
     TexturePanel *texturePanel() const { return m_texturePanel; }
@@ -186,6 +192,8 @@ private:
     void onDocumentReplaced();
 
     std::unique_ptr<Document> m_document;
+    QStackedWidget *m_central;
+    WelcomePage *m_welcome;
     CanvasView *m_canvas;
     RegionsPanel *m_regionsPanel = nullptr;
     QUndoGroup *m_undoGroup;

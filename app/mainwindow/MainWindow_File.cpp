@@ -4,10 +4,13 @@
 
 #include "Document.h"
 #include "mainwindow/ExportDialog.h"
+#include "mainwindow/WelcomePage.h"
 
 #include <QAction>
 #include <QDir>
 #include <QEventLoop>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QFutureWatcher>
 #include <QProgressDialog>
 #include <QTimer>
@@ -178,6 +181,31 @@ bool MainWindow::openFile(const QString &path)
     return true;
 }
 
+bool MainWindow::openDemo()
+{
+    // The demo lives in the program's resources, so it is there wherever the
+    // program is installed; it opens untitled, so a save asks where.
+    QTemporaryDir scratch;
+    const QString copy = scratch.filePath(QStringLiteral("demo.tsk"));
+    if (!scratch.isValid() || !QFile::copy(QStringLiteral(":/demo/demo.tsk"), copy)) {
+        showError(tr("Could not open the demo: there is no room for it in the temporary folder."));
+        return false;
+    }
+    QString error;
+    std::unique_ptr<Document> doc = Document::load(copy, &error);
+    if (!doc) {
+        showError(tr("Could not open the demo.\n\n%1").arg(error));
+        return false;
+    }
+    if (!maybeSave())
+        return false;
+    doc->setFileName(QString());
+    m_sourcePhoto = QDir(rememberedFolder(FileFolder::Save)).filePath(QStringLiteral("demo.png"));
+    setDocument(std::move(doc));
+    statusBar()->showMessage(tr("The demo: a ball and a can, outlined and shaped. Try each tool on them."), 6000);
+    return true;
+}
+
 bool MainWindow::save()
 {
     if (m_document->fileName().isEmpty())
@@ -337,6 +365,7 @@ void MainWindow::updateRecentMenu()
         });
     }
     m_recentMenu->setEnabled(!files.isEmpty());
+    m_welcome->setRecentFiles(files);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent *event)

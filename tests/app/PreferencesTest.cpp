@@ -1,8 +1,9 @@
 // Preferences, remembered folders and view options, File ▸ Close and
-// File ▸ Revert, on the real main window.
+// File ▸ Revert, and the welcome page, on the real main window.
 
 #include "mainwindow/MainWindow.h"
 #include "mainwindow/PreferencesDialog.h"
+#include "mainwindow/WelcomePage.h"
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
@@ -18,7 +19,9 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QGraphicsScene>
+#include <QLabel>
 #include <QListWidget>
+#include <QStackedWidget>
 #include <QGraphicsPixmapItem>
 #include <QMessageBox>
 #include <QPushButton>
@@ -279,6 +282,54 @@ TEST_F(Prefs, RevertGoesBackToTheSavedFileAndCloseShowsTheEmptyStart)
     MainWindow again;
     ASSERT_TRUE(again.openFile(path));
     EXPECT_EQ(again.document()->project(), saved);
+}
+
+} // namespace
+
+namespace {
+
+TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
+{
+    auto *stack = qobject_cast<QStackedWidget *>(window->centralWidget());
+    ASSERT_NE(stack, nullptr);
+    WelcomePage *welcome = window->welcomePage();
+    EXPECT_EQ(stack->currentWidget(), welcome);
+    for (int k = 1; k <= 3; ++k) {
+        auto *picture = welcome->findChild<QLabel *>(QStringLiteral("welcomeStepPicture%1").arg(k));
+        ASSERT_NE(picture, nullptr);
+        EXPECT_FALSE(picture->pixmap().isNull());
+        auto *text = welcome->findChild<QLabel *>(QStringLiteral("welcomeStep%1").arg(k));
+        ASSERT_NE(text, nullptr);
+        EXPECT_FALSE(text->text().isEmpty());
+    }
+    EXPECT_TRUE(welcome->shownRecentFiles().isEmpty());
+
+    // The demo: from the program's resources, untitled, unmodified.
+    QTest::mouseClick(welcome->demoButton(), Qt::LeftButton);
+    EXPECT_EQ(stack->currentWidget(), window->canvas());
+    EXPECT_EQ(window->document()->project().regions.size(), 2u);
+    EXPECT_EQ(window->document()->imageWidth(), 960);
+    EXPECT_TRUE(window->document()->fileName().isEmpty());
+    EXPECT_FALSE(window->document()->isModified());
+
+    // A project opened and closed is offered again; a click opens it.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("ball.tsk"));
+    ASSERT_TRUE(window->saveTo(path));
+    ASSERT_TRUE(window->closeDocument());
+    EXPECT_EQ(stack->currentWidget(), welcome);
+    ASSERT_EQ(welcome->shownRecentFiles(), QStringList{path});
+    auto *recent = welcome->findChild<QPushButton *>(QStringLiteral("welcomeRecent1"));
+    ASSERT_NE(recent, nullptr);
+    EXPECT_EQ(recent->text(), QStringLiteral("ball.tsk"));
+    QTest::mouseClick(recent, Qt::LeftButton);
+    EXPECT_EQ(window->document()->fileName(), path);
+    EXPECT_EQ(stack->currentWidget(), window->canvas());
+    // A file that is gone is not offered.
+    ASSERT_TRUE(window->closeDocument());
+    ASSERT_TRUE(QFile::remove(path));
+    reopenWindow();
+    EXPECT_TRUE(window->welcomePage()->shownRecentFiles().isEmpty());
 }
 
 } // namespace
