@@ -75,8 +75,9 @@ void Preferences::save() const
 double Preferences::normalTolerance(Quality quality)
 {
     // Best is what exports use. Fast stops at a residual a thousand times
-    // larger: a few degrees from the exact field on a sphere, in a third of
-    // the iterations (RegionPipeline test, docs/performance.md).
+    // larger: within 0.4 degrees of the Best field on a stroked sphere
+    // (RegionPipeline test), in 12 multigrid iterations instead of 22 at
+    // 1 MP with four strokes (docs/performance.md, "Shape quality").
     switch (quality) {
     case Quality::Fast: return 1e-3;
     case Quality::Balanced: return 1e-4;

@@ -3,7 +3,12 @@
 // scale, as a drag does. Reports the time per step and the work counts that
 // show a drag reruns no solve and no propagation.
 //
-//   texsketch_bench_pipeline [megapixels of region = 2] [steps = 30]
+//   texsketch_bench_pipeline [megapixels of region = 2] [steps = 30] [normal tolerance = 1e-6] [strokes = 0]
+//
+// The tolerance is the live normal solve's (Edit > Preferences > Shape
+// quality while working: Best 1e-6, Balanced 1e-4, Fast 1e-3). Strokes: that
+// many normal strokes across the disc (each at a different angle, taken from
+// a flatter shape than the placement), so that the solve has work to do.
 
 #include "pipeline/ProjectRenderer.h"
 #include "render/SampleTextures.h"
@@ -41,6 +46,8 @@ int main(int argc, char **argv)
 {
     const double mp = argc > 1 ? std::atof(argv[1]) : 2.0;
     const int steps = argc > 2 ? std::atoi(argv[2]) : 30;
+    const double tolerance = argc > 3 ? std::atof(argv[3]) : 1e-6;
+    const int strokes = argc > 4 ? std::atoi(argv[4]) : 0;
     // A disc of `mp` megapixels in a photo with 2 % margin around it.
     const double r = std::sqrt(mp * 1e6 / M_PI);
     const int side = static_cast<int>(2 * r * 1.04) + 2;
@@ -66,19 +73,29 @@ int main(int argc, char **argv)
     placement.anchor = {c, c};
     placement.scale = 1.0 / r;
     region.placements.push_back(placement);
+    for (int k = 0; k < strokes; ++k) {
+        const double a = M_PI * k / std::max(1, strokes);
+        const Vec2 d{std::cos(a), std::sin(a)};
+        region.strokes.push_back({{{c - 0.8 * r * d.x, c - 0.8 * r * d.y}, {c + 0.8 * r * d.x, c + 0.8 * r * d.y}},
+                                  PaletteKind::Convex,
+                                  {{-0.5 * d.x, 0.5 * d.y}, {0.5 * d.x, -0.5 * d.y}}});
+    }
     region.texture = TextureBinding{"bricks", {c, c}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
     region.blend = {1.0, 0.6};
     project.regions.push_back(region);
 
     ProjectRenderer renderer;
+    ProjectRenderControl first;
+    first.normalTolerance = tolerance;
     double t0 = now();
-    renderer.update(project, base, textures);
-    const double first = now() - t0;
+    renderer.update(project, base, textures, first);
+    const double firstTime = now() - t0;
     const PipelineStats before = renderer.pipeline("ball")->stats();
 
     // As the editor does during a drag: a quick (trilinear) composite a step;
     // the full-quality (anisotropic) one follows when the drag pauses.
     ProjectRenderControl quick;
+    quick.normalTolerance = tolerance;
     quick.compositing.sampling.filter = TextureFilter::Trilinear;
     std::vector<double> times, cpu;
     for (int s = 1; s <= steps; ++s) {
@@ -104,7 +121,9 @@ int main(int argc, char **argv)
     getrusage(RUSAGE_SELF, &usage);
     const long long pixels = renderer.pipeline("ball")->grid()->pixelCount;
     std::printf("region: %.2f MP (%lld pixels) in a %d x %d photo\n", pixels / 1e6, pixels, side, side);
-    std::printf("first update (grid, normals, depth, uv, composite): %.2f s\n", first);
+    std::printf("first update (grid, normals, depth, uv, composite): %.2f s\n", firstTime);
+    std::printf("normal solve to %.0e: %d iterations, relative residual %.2e\n", tolerance, before.lastIterations,
+                before.lastResidual);
     std::printf("drag step (rotation + scale), median of %d: %.1f ms; fastest %.1f ms; slowest %.1f ms\n", steps,
                 1e3 * times[times.size() / 2], 1e3 * times.front(), 1e3 * times.back());
     std::printf("drag step CPU time (both threads together), median: %.1f ms\n", 1e3 * cpu[cpu.size() / 2]);
