@@ -127,7 +127,7 @@ GimpView askGimp(const QString &file, const std::vector<QPoint> &points, const Q
         const QStringList f = line.mid(at).trimmed().split(QLatin1Char('|'));
         if (f[0] == QLatin1String("LAYER") && f.size() == 8)
             view.layers.push_back({f[1], f[2].toInt(), f[3].toInt(), f[4].toInt(), f[5].toInt(), f[6].toDouble(),
-                                   f[7] == QLatin1String("1")});
+                                   f[7] == QLatin1String("1"), QImage()});
         else if (f[0] == QLatin1String("PIXEL") && f.size() == 6)
             view.pixels.emplace_back(QPoint(f[1].toInt(), f[2].toInt()), qRgb(f[3].toInt(), f[4].toInt(), f[5].toInt()));
     }
@@ -210,6 +210,21 @@ struct GimpOpens : ::testing::Test {
         return qRgb(int(std::lround(c[0])), int(std::lround(c[1])), int(std::lround(c[2])));
     }
 
+    /// GIMP's layers, top first, at the places and sizes of the OpenRaster
+    /// export's (plus `extra` layers below them).
+    void expectLayersPlaced(const GimpView &view, std::size_t extra)
+    {
+        ASSERT_EQ(view.layers.size(), expected.size() + extra) << view.log.toStdString();
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+            SCOPED_TRACE(expected[k].name.toStdString());
+            EXPECT_EQ(view.layers[k].name, expected[k].name);
+            EXPECT_EQ(view.layers[k].x, expected[k].x);
+            EXPECT_EQ(view.layers[k].y, expected[k].y);
+            EXPECT_EQ(view.layers[k].width, expected[k].width);
+            EXPECT_EQ(view.layers[k].height, expected[k].height);
+        }
+    }
+
     enum class Mixing { LinearLight, Srgb };
     void expectFlattened(const GimpView &view, Mixing mixing)
     {
@@ -226,14 +241,10 @@ TEST_F(GimpOpens, ThePsdWithEachRegionANamedLayerAtItsBoundsWithItsOpacityAndVis
     const QString psd = dir.filePath(QStringLiteral("layers.psd"));
     ASSERT_EQ(runCli({QStringLiteral("export-layers"), project, QStringLiteral("-o"), psd}), 0);
     const GimpView view = askGimp(psd, points, dir);
-    ASSERT_EQ(view.layers.size(), expected.size()) << view.log.toStdString();
+    expectLayersPlaced(view, 0);
+    ASSERT_EQ(view.layers.size(), expected.size());
     for (std::size_t k = 0; k < expected.size(); ++k) {
         SCOPED_TRACE(expected[k].name.toStdString());
-        EXPECT_EQ(view.layers[k].name, expected[k].name);
-        EXPECT_EQ(view.layers[k].x, expected[k].x);
-        EXPECT_EQ(view.layers[k].y, expected[k].y);
-        EXPECT_EQ(view.layers[k].width, expected[k].width);
-        EXPECT_EQ(view.layers[k].height, expected[k].height);
         EXPECT_NEAR(view.layers[k].opacity, expected[k].opacity, 100.0 / 255);
         EXPECT_EQ(view.layers[k].visible, expected[k].visible);
     }
@@ -251,15 +262,8 @@ TEST_F(GimpOpens, TheTiffWithEachPageANamedLayerAtItsBoundsOverTheComposite)
     const GimpView view = askGimp(tif, points, dir);
     // TIFF has no layer opacity or visibility: they are in the pixels, and
     // the composite page lies at the bottom, under the base.
-    ASSERT_EQ(view.layers.size(), expected.size() + 1) << view.log.toStdString();
-    for (std::size_t k = 0; k < expected.size(); ++k) {
-        SCOPED_TRACE(expected[k].name.toStdString());
-        EXPECT_EQ(view.layers[k].name, expected[k].name);
-        EXPECT_EQ(view.layers[k].x, expected[k].x);
-        EXPECT_EQ(view.layers[k].y, expected[k].y);
-        EXPECT_EQ(view.layers[k].width, expected[k].width);
-        EXPECT_EQ(view.layers[k].height, expected[k].height);
-    }
+    expectLayersPlaced(view, 1);
+    ASSERT_EQ(view.layers.size(), expected.size() + 1);
     EXPECT_EQ(view.layers.back().name, QStringLiteral("Composite"));
     EXPECT_EQ(view.layers.back().width, merged.width());
     expectFlattened(view, Mixing::LinearLight);

@@ -42,6 +42,19 @@ struct ExportResult {
 
     bool ok() const { return error.isEmpty() && !cancelled; }
     explicit operator bool() const { return ok(); }
+
+    static ExportResult failure(QString message)
+    {
+        ExportResult r;
+        r.error = std::move(message);
+        return r;
+    }
+    static ExportResult cancelledByUser()
+    {
+        ExportResult r;
+        r.cancelled = true;
+        return r;
+    }
 };
 
 /// One region's layer, as render/Compositor.h's renderRegionLayer() makes it.
@@ -64,6 +77,20 @@ struct LayeredImage {
     QString baseName;           ///< name of the base layer; empty: "Background"
 
     QString baseLayerName() const { return baseName.isEmpty() ? QStringLiteral("Background") : baseName; }
+
+    /// What makes it unwritable (an empty base, a composite of another size,
+    /// a layer that is not RGBA), or empty.
+    QString problem() const
+    {
+        if (base.isEmpty())
+            return QStringLiteral("the base image is empty");
+        if (composite.width() != base.width() || composite.height() != base.height())
+            return QStringLiteral("the composite is not the base image's size");
+        for (const ExportLayer &l : layers)
+            if (!l.rgba.isEmpty() && l.rgba.channels() != 4)
+                return QStringLiteral("the layer '%1' is not RGBA").arg(l.name);
+        return {};
+    }
 };
 
 } // namespace ts

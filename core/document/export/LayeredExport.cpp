@@ -17,31 +17,8 @@
 namespace ts {
 namespace {
 
-ExportResult failed(const QString &e)
-{
-    ExportResult r;
-    r.error = e;
-    return r;
-}
-
-ExportResult cancelledResult()
-{
-    ExportResult r;
-    r.cancelled = true;
-    return r;
-}
-
-QString checkInput(const LayeredImage &image)
-{
-    if (image.base.isEmpty())
-        return QStringLiteral("the base image is empty");
-    if (image.composite.width() != image.base.width() || image.composite.height() != image.base.height())
-        return QStringLiteral("the composite is not the base image's size");
-    for (const ExportLayer &l : image.layers)
-        if (!l.rgba.isEmpty() && l.rgba.channels() != 4)
-            return QStringLiteral("the layer '%1' is not RGBA").arg(l.name);
-    return {};
-}
+ExportResult failed(const QString &e) { return ExportResult::failure(e); }
+ExportResult cancelledResult() { return ExportResult::cancelledByUser(); }
 
 QString layerSource(int n) { return QStringLiteral("data/layer-%1.png").arg(n); }
 
@@ -76,7 +53,7 @@ ImageBuffer flattenLayer(const ExportLayer &l, int w, int h)
 /// Composite, base, layers: as the parts of a multi-part EXR.
 ExportResult writeExrParts(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
-    if (QString e = checkInput(image); !e.isEmpty())
+    if (QString e = image.problem(); !e.isEmpty())
         return failed(e);
     const int w = image.base.width(), h = image.base.height();
     std::vector<ImageBuffer> pixels;
@@ -194,7 +171,7 @@ QByteArray openRasterStackXml(const LayeredImage &image)
 
 ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
-    if (QString e = checkInput(image); !e.isEmpty())
+    if (QString e = image.problem(); !e.isEmpty())
         return failed(e);
     ZipWriter zip;
     zip.add(QStringLiteral("mimetype"), Bytes{'i', 'm', 'a', 'g', 'e', '/', 'o', 'p', 'e', 'n', 'r', 'a', 's', 't', 'e', 'r'},

@@ -121,22 +121,14 @@ bool writePage(TIFF *tif, const Page &page, int index, int count)
     return TIFFWriteDirectory(tif) != 0;
 }
 
-ExportResult failure(const QString &message)
-{
-    ExportResult r;
-    r.error = message;
-    return r;
-}
+ExportResult failure(const QString &message) { return ExportResult::failure(message); }
 
 } // namespace
 
 ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
-    const int w = image.base.width(), h = image.base.height();
-    if (image.base.isEmpty())
-        return failure(QStringLiteral("the base image is empty"));
-    if (image.composite.width() != w || image.composite.height() != h)
-        return failure(QStringLiteral("the composite is not the base image's size"));
+    if (QString e = image.problem(); !e.isEmpty())
+        return failure(e);
     const PixelType type = image.base.type() == PixelType::UInt8 ? PixelType::UInt8 : PixelType::UInt16;
 
     std::vector<Page> pages;
@@ -144,8 +136,6 @@ ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, c
     pages.push_back({image.baseLayerName(), 0, 0, exportdetail::toRgba(image.base, type)});
     std::uint64_t bytes = 0;
     for (const ExportLayer &l : image.layers) {
-        if (!l.rgba.isEmpty() && l.rgba.channels() != 4)
-            return failure(QStringLiteral("the layer '%1' is not RGBA").arg(l.name));
         Page p;
         p.name = l.name.isEmpty() ? QStringLiteral("Layer") : l.name;
         p.x = l.x;
@@ -187,11 +177,8 @@ ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, c
     }
     if (tif)
         TIFFClose(tif);   // writes nothing more after a failed page
-    if (cancelled) {
-        ExportResult r;
-        r.cancelled = true;
-        return r;
-    }
+    if (cancelled)
+        return ExportResult::cancelledByUser();
     if (!ok || file.failed())
         return fileError(file.failed() ? file.error() : "cannot write the TIFF: " + tiffError);
     if (!file.commit())

@@ -171,40 +171,51 @@ void channelRow(const ImageBuffer &rgba, int y, int c, std::vector<std::uint8_t>
     }
 }
 
+/// Rows of the channels `channels` (indices into RGBA) of `rgba`, one
+/// channel after the other: PackBits with all their 16-bit row byte counts
+/// first (compression 1), or raw (compression 0). The compression field is
+/// the caller's.
+void writeRows(Out &out, const ImageBuffer &rgba, const std::vector<int> &channels, bool packed)
+{
+    std::vector<std::uint8_t> row, rle;
+    if (!packed) {
+        for (const int c : channels)
+            for (int y = 0; y < rgba.height(); ++y) {
+                channelRow(rgba, y, c, row);
+                out.put(row.data(), row.size());
+            }
+        return;
+    }
+    const std::uint64_t table = out.position();
+    const std::size_t rows = channels.size() * static_cast<std::size_t>(rgba.height());
+    out.zeros(2 * rows);
+    std::vector<std::uint8_t> counts;
+    counts.reserve(2 * rows);
+    for (const int c : channels)
+        for (int y = 0; y < rgba.height(); ++y) {
+            channelRow(rgba, y, c, row);
+            packBits(row.data(), static_cast<int>(row.size()), rle);
+            counts.push_back(static_cast<std::uint8_t>(rle.size() >> 8));
+            counts.push_back(static_cast<std::uint8_t>(rle.size()));
+            out.put(rle.data(), rle.size());
+        }
+    out.patch(table, counts.data(), counts.size());
+}
+
 /// Writes the channels `order` (indices into RGBA) of `rgba` one after the
 /// other, each with its own compression field (layer channel data), and
 /// returns each channel's length in bytes, compression field included.
 std::vector<std::uint64_t> writeLayerChannels(Out &out, const ImageBuffer &rgba, const int (&order)[4])
 {
     std::vector<std::uint64_t> lengths;
-    std::vector<std::uint8_t> row, packed;
     const bool rle = rgba.type() == PixelType::UInt8;
     for (const int c : order) {
         const std::uint64_t start = out.position();
         if (rgba.isEmpty()) {
             out.u16(0);
-            lengths.push_back(2);
-            continue;
-        }
-        out.u16(rle ? 1 : 0);
-        if (rle) {
-            const std::uint64_t table = out.position();
-            out.zeros(2 * static_cast<std::size_t>(rgba.height()));
-            std::vector<std::uint8_t> counts;
-            counts.reserve(2 * static_cast<std::size_t>(rgba.height()));
-            for (int y = 0; y < rgba.height(); ++y) {
-                channelRow(rgba, y, c, row);
-                packBits(row.data(), static_cast<int>(row.size()), packed);
-                counts.push_back(static_cast<std::uint8_t>(packed.size() >> 8));
-                counts.push_back(static_cast<std::uint8_t>(packed.size()));
-                out.put(packed.data(), packed.size());
-            }
-            out.patch(table, counts.data(), counts.size());
         } else {
-            for (int y = 0; y < rgba.height(); ++y) {
-                channelRow(rgba, y, c, row);
-                out.put(row.data(), row.size());
-            }
+            out.u16(rle ? 1 : 0);
+            writeRows(out, rgba, {c}, rle);
         }
         lengths.push_back(out.position() - start);
     }
@@ -243,31 +254,12 @@ ImageBuffer mattedAgainstWhite(ImageBuffer rgba)
 /// The composite's image data: planar, all channels' row counts first.
 void writeMergedImage(Out &out, const ImageBuffer &rgba, int channels)
 {
-    std::vector<std::uint8_t> row, packed;
-    if (rgba.type() != PixelType::UInt8) {
-        out.u16(0);
-        for (int c = 0; c < channels; ++c)
-            for (int y = 0; y < rgba.height(); ++y) {
-                channelRow(rgba, y, c, row);
-                out.put(row.data(), row.size());
-            }
-        return;
-    }
-    out.u16(1);
-    const std::uint64_t table = out.position();
-    const std::size_t rows = static_cast<std::size_t>(channels) * static_cast<std::size_t>(rgba.height());
-    out.zeros(2 * rows);
-    std::vector<std::uint8_t> counts;
-    counts.reserve(2 * rows);
+    const bool rle = rgba.type() == PixelType::UInt8;
+    out.u16(rle ? 1 : 0);
+    std::vector<int> all(static_cast<std::size_t>(channels));
     for (int c = 0; c < channels; ++c)
-        for (int y = 0; y < rgba.height(); ++y) {
-            channelRow(rgba, y, c, row);
-            packBits(row.data(), static_cast<int>(row.size()), packed);
-            counts.push_back(static_cast<std::uint8_t>(packed.size() >> 8));
-            counts.push_back(static_cast<std::uint8_t>(packed.size()));
-            out.put(packed.data(), packed.size());
-        }
-    out.patch(table, counts.data(), counts.size());
+        all[static_cast<std::size_t>(c)] = c;
+    writeRows(out, rgba, all, rle);
 }
 
 struct PsdLayer {
@@ -330,19 +322,8 @@ std::vector<std::uint64_t> writeLayerRecord(Out &out, const PsdLayer &l)
     return lengthAt;
 }
 
-ExportResult failure(const QString &message)
-{
-    ExportResult r;
-    r.error = message;
-    return r;
-}
-
-ExportResult cancelled()
-{
-    ExportResult r;
-    r.cancelled = true;
-    return r;
-}
+ExportResult failure(const QString &message) { return ExportResult::failure(message); }
+ExportResult cancelled() { return ExportResult::cancelledByUser(); }
 
 QString tr(const char *text) { return QCoreApplication::translate("Export", text); }
 
@@ -361,10 +342,8 @@ QString psdSizeProblem(int width, int height)
 ExportResult exportPsd(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     const int w = image.base.width(), h = image.base.height();
-    if (image.base.isEmpty())
-        return failure(QStringLiteral("the base image is empty"));
-    if (image.composite.width() != w || image.composite.height() != h)
-        return failure(QStringLiteral("the composite is not the base image's size"));
+    if (QString e = image.problem(); !e.isEmpty())
+        return failure(e);
     if (QString e = psdSizeProblem(w, h); !e.isEmpty())
         return failure(e);
     // 8-bit pictures give an 8-bit document; 16-bit and float ones 16-bit.
@@ -404,8 +383,6 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
     for (const ExportLayer &l : image.layers) {
         if (control.cancelled())
             return cancelled();
-        if (!l.rgba.isEmpty() && l.rgba.channels() != 4)
-            return failure(QStringLiteral("the layer '%1' is not RGBA").arg(l.name));
         PsdLayer p;
         p.name = l.name.isEmpty() ? QStringLiteral("Layer") : l.name;
         p.left = l.x;

@@ -222,9 +222,10 @@ std::vector<Subimage> readSubimages(const QString &path)
         Subimage sub{spec.get_string_attribute("oiio:subimagename"), spec.x, spec.y, spec.width, spec.height,
                      spec.nchannels, spec.format, {}};
         sub.pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-        if (!sub.pixels.empty())
+        if (!sub.pixels.empty()) {
             EXPECT_TRUE(in->read_image(s, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, sub.pixels.data()))
                 << in->geterror();
+        }
         out.push_back(std::move(sub));
     }
     return out;
