@@ -6,6 +6,9 @@
 #   packaging/dev.sh test    install what is missing, build, run every test (CTest)
 #   packaging/dev.sh deps    only install the Debian packages
 #   packaging/dev.sh build   install and build
+#   packaging/dev.sh guide-images
+#                            take the user guide's pictures (docs/images/guide-*) anew
+#                            in the editor, with the test that walks through docs/guide.md
 #
 # BUILD_DIR (default: build), BUILD_TYPE (default: Release, -O2 without debug
 # information, the quickest to build) and JOBS (default: the number of cores) can be set.
@@ -84,10 +87,25 @@ demo() {
     fi
 }
 
+guide_images() {
+    # The GuideScreenshots test drives the real window through the guide's
+    # walk-through on the demo photo and writes each picture where
+    # TEXSKETCH_GUIDE_IMAGES says; it fails when the guide shows a picture it
+    # does not take, or the other way round. Then the editor is built again,
+    # so that Help > User Guide has the new pictures in its resources.
+    build texsketch_widgets_tests
+    TEXSKETCH_GUIDE_IMAGES="$here/docs/images" QT_QPA_PLATFORM=offscreen \
+        "$build_dir/tests/widgets/texsketch_widgets_tests" --gtest_filter='*GuideScreenshots*'
+    build texsketch
+    echo "The guide's pictures are in $here/docs/images:"
+    ls -l "$here"/docs/images/guide-*
+}
+
 case "${1:-}" in
     deps) install_deps ;;
     build) build ;;
     test) run_tests ;;
     demo) demo ;;
-    *) sed -n '2,12p' "$0"; exit 2 ;;
+    guide-images) guide_images ;;
+    *) sed -n '2,14p' "$0"; exit 2 ;;
 esac

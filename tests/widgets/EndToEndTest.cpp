@@ -12,62 +12,15 @@
 
 #include "SketchingHarness.h"
 
-#include "panels/RegionsPanel.h"
 #include "support/ZipEntry.h"
-#include "textures/TexturePanel.h"
-#include "tools/TextureTool.h"
-#include "worker/DocumentPipeline.h"
-#include "worker/ExportJob.h"
 
 #include <QDir>
-#include <QDoubleSpinBox>
-#include <QDropEvent>
-#include <QMimeData>
 #include <QStatusBar>
-#include <QTreeWidget>
-#include <QTreeWidgetItemIterator>
 #include <QXmlStreamReader>
-
-#include <OpenImageIO/imageio.h>
 
 namespace ts::test {
 
 namespace {
-
-struct Normal {
-    double x = 0, y = 0, z = 0;
-};
-
-/// The unit normal of the convex palette at (u, v) (u right, v up): the
-/// outside of a hemisphere seen from the front.
-Normal convexNormal(double u, double v)
-{
-    return {u, v, std::sqrt(std::max(0.0, 1.0 - u * u - v * v))};
-}
-
-/// How many subimages (layers, pages) an OpenImageIO reader finds in a file,
-/// and the size of the first; -1 when it cannot open the file.
-struct Subimages {
-    int count = -1;
-    QSize first;
-    std::string error;
-};
-
-Subimages readSubimages(const QString &path)
-{
-    Subimages out;
-    auto in = OIIO::ImageInput::open(path.toStdString());
-    if (!in) {
-        out.error = OIIO::geterror();
-        return out;
-    }
-    out.first = QSize(in->spec().width, in->spec().height);
-    out.count = 0;
-    while (in->seek_subimage(out.count, 0))
-        ++out.count;
-    in->close();
-    return out;
-}
 
 struct EndToEnd : Sketching {
     /// The photo: a shaded ball (radius 80 at (160, 120)) lit from the top
@@ -123,73 +76,13 @@ struct EndToEnd : Sketching {
         ASSERT_TRUE(image.save(file)) << file.toStdString();
     }
 
-    void idle() { ASSERT_TRUE(window.pipeline()->waitUntilIdle(60000)); }
-    QImage shown() const { return canvas()->shownImage().convertToFormat(QImage::Format_ARGB32); }
-    TextureTool *textureTool() const { return qobject_cast<TextureTool *>(canvas()->tool()); }
-
     QString id;   ///< the ball's region
     const Region &ball() const { return *doc()->region(id); }
     const RegionResult *result() const { return window.pipeline()->result(id); }
 
-    /// The solved normal at the image pixel under point p.
-    Normal normalAt(QPointF p) const
-    {
-        const RegionResult *r = result();
-        if (!r || !r->normals)
-            return {};
-        const NormalField &f = *r->normals;
-        const int i = int(std::floor(p.x())) - f.x0, j = int(std::floor(p.y())) - f.y0;
-        if (i < 0 || j < 0 || i >= f.width || j >= f.height)
-            return {};
-        const float *n = f.at(i, j);
-        return {n[0], n[1], n[2]};
-    }
-    /// The depth at the image pixel under point p.
-    double depthAt(QPointF p) const
-    {
-        const DepthMap &d = *result()->depth;
-        return d.at(int(std::floor(p.x())) - d.x0, int(std::floor(p.y())) - d.y0);
-    }
-
-    /// Drops a texture thumbnail (as dragged from the Textures panel) at image point p.
-    bool dropTexture(const QString &textureId, QPointF p)
-    {
-        const QPoint at = view(p);
-        QMimeData data;
-        data.setData(QString::fromLatin1(TexturePanel::kMimeType), textureId.toUtf8());
-        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QCoreApplication::sendEvent(canvas()->viewport(), &enter);
-        QDropEvent drop(QPointF(at), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QCoreApplication::sendEvent(canvas()->viewport(), &drop);
-        return drop.isAccepted();
-    }
-
-    /// Types a value into a spin box as a user does: select all, type, Enter.
-    static void typeInto(QAbstractSpinBox *box, const QString &text)
-    {
-        QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
-        QTest::keyClicks(box, text);
-        QTest::keyClick(box, Qt::Key_Return);
-    }
-    /// The gap field of the first split, as the Parts panel shows it now
-    /// (the panel rebuilds its rows, and replaced fields are deleted later).
-    QDoubleSpinBox *gapBox() const
-    {
-        QTreeWidget *parts = window.regionsPanel()->parts();
-        for (QTreeWidgetItemIterator it(parts); *it; ++it)
-            if (auto *box = qobject_cast<QDoubleSpinBox *>(parts->itemWidget(*it, 1));
-                box && box->objectName() == QLatin1String("splitGap0"))
-                return box;
-        return nullptr;
-    }
-
-    bool exportLayered(const QString &path)
-    {
-        ExportRequest request;
-        request.kind = ExportRequest::Kind::Layered;
-        request.path = path;
-        return window.runExportWithProgress(request);
-    }
+    /// The ball's solved normal and depth at the image pixel under point p.
+    Normal normalAt(QPointF p) const { return Sketching::normalAt(id, p); }
+    double depthAt(QPointF p) const { return Sketching::depthAt(id, p); }
 
     void checkOpenRaster(const QString &path);
     void checkTiff(const QString &path);

@@ -1,7 +1,10 @@
 #pragma once
 
 // Drives the editor window as a user does: tool actions, mouse drags on the
-// canvas (at the view points of image points) and on the shape palettes.
+// canvas (at the view points of image points) and on the shape palettes,
+// textures dropped from the Textures panel, values typed into fields; and
+// reads back what the pipeline made of it (normals, depth) and what an
+// export wrote.
 
 #include "mainwindow/MainWindow.h"
 
@@ -10,25 +13,56 @@
 #include "geometry/RegionGrid.h"
 #include "palette/PalettePanel.h"
 #include "palette/ShapePalettes.h"
+#include "panels/RegionsPanel.h"
 #include "support/FreshSettings.h"
+#include "textures/TexturePanel.h"
+#include "tools/TextureTool.h"
 #include "tools/ToolEnvironment.h"
+#include "worker/DocumentPipeline.h"
+#include "worker/ExportJob.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDoubleSpinBox>
+#include <QDropEvent>
 #include <QImage>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace ts::test {
+
+struct Normal {
+    double x = 0, y = 0, z = 0;
+};
+
+/// The unit normal of the convex palette at (u, v) (u right, v up): the
+/// outside of a hemisphere seen from the front.
+inline Normal convexNormal(double u, double v)
+{
+    return {u, v, std::sqrt(std::max(0.0, 1.0 - u * u - v * v))};
+}
+
+/// How many subimages (layers, pages) an OpenImageIO reader finds in a file,
+/// and the size of the first; -1 when it cannot open the file.
+struct Subimages {
+    int count = -1;
+    QSize first;
+    std::string error;
+};
+Subimages readSubimages(const QString &path);
 
 struct Sketching : ::testing::Test {
     FreshSettings settings;   // before the window
@@ -90,6 +124,75 @@ struct Sketching : ::testing::Test {
     }
 
     QPoint view(QPointF image) const { return canvas()->mapFromScene(image); }
+
+    /// Waits until the pipeline has solved every edit so far.
+    void idle() { ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000)); }
+    /// The picture on the canvas: the photo with the textured regions.
+    QImage shown() const { return canvas()->shownImage().convertToFormat(QImage::Format_ARGB32); }
+    TextureTool *textureTool() const { return qobject_cast<TextureTool *>(canvas()->tool()); }
+
+    /// The solved normal of a region at the image pixel under point p.
+    Normal normalAt(const QString &regionId, QPointF p) const
+    {
+        const RegionResult *r = window.pipeline()->result(regionId);
+        if (!r || !r->normals)
+            return {};
+        const NormalField &f = *r->normals;
+        const int i = int(std::floor(p.x())) - f.x0, j = int(std::floor(p.y())) - f.y0;
+        if (i < 0 || j < 0 || i >= f.width || j >= f.height)
+            return {};
+        const float *n = f.at(i, j);
+        return {n[0], n[1], n[2]};
+    }
+    /// The depth of a region at the image pixel under point p.
+    double depthAt(const QString &regionId, QPointF p) const
+    {
+        const DepthMap &d = *window.pipeline()->result(regionId)->depth;
+        return d.at(int(std::floor(p.x())) - d.x0, int(std::floor(p.y())) - d.y0);
+    }
+
+    /// Drops a texture thumbnail (as dragged from the Textures panel) at image point p.
+    bool dropTexture(const QString &textureId, QPointF p)
+    {
+        const QPoint at = view(p);
+        QMimeData data;
+        data.setData(QString::fromLatin1(TexturePanel::kMimeType), textureId.toUtf8());
+        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(canvas()->viewport(), &enter);
+        QDropEvent drop(QPointF(at), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(canvas()->viewport(), &drop);
+        return drop.isAccepted();
+    }
+
+    /// Types a value into a spin box as a user does: select all, type, Enter.
+    static void typeInto(QAbstractSpinBox *box, const QString &text)
+    {
+        QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(box, text);
+        QTest::keyClick(box, Qt::Key_Return);
+    }
+    /// The gap field of a split of the current region, as the Parts panel
+    /// shows it now (the panel rebuilds its rows, and replaced fields are
+    /// deleted later).
+    QDoubleSpinBox *gapBox(int split = 0) const
+    {
+        QTreeWidget *parts = window.regionsPanel()->parts();
+        for (QTreeWidgetItemIterator it(parts); *it; ++it)
+            if (auto *box = qobject_cast<QDoubleSpinBox *>(parts->itemWidget(*it, 1));
+                box && box->objectName() == QStringLiteral("splitGap%1").arg(split))
+                return box;
+        return nullptr;
+    }
+
+    /// Exports layers (the extension picks the format) through the window's
+    /// export path, as the Export dialog does.
+    bool exportLayered(const QString &path)
+    {
+        ExportRequest request;
+        request.kind = ExportRequest::Kind::Layered;
+        request.path = path;
+        return window.runExportWithProgress(request);
+    }
 
     /// A drag on the canvas through image points.
     void dragCanvas(const std::vector<QPointF> &points, Qt::KeyboardModifiers mods = {})

@@ -47,10 +47,8 @@ struct TextureControls : Sketching {
         QObject::connect(doc(), &Document::changed, &window, [this](const ChangeEvent &e) { events.push_back(e); });
     }
 
-    void idle() { ASSERT_TRUE(window.pipeline()->waitUntilIdle(120000)); }
     TextureTool *tool() const { return qobject_cast<TextureTool *>(canvas()->tool()); }
     const TextureBinding &texture() const { return *doc()->region(kBall)->texture; }
-    QImage shown() const { return canvas()->shownImage().convertToFormat(QImage::Format_ARGB32); }
 
     /// The Texture tool on the ball, chosen by clicking it.
     void selectBall()
