@@ -33,7 +33,12 @@ qt_add_resources(texsketch_app "texsketch_icons"
     BASE ${PROJECT_SOURCE_DIR}/resources
     FILES ${texsketch_icon_files})
 # The user guide (docs/guide.md and its pictures), shown by Help > User Guide.
-file(GLOB texsketch_guide_images CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/images/magnetic-*.jpg)
+# The guide-* pictures are taken by the GuideScreenshots test
+# (packaging/dev.sh guide-images), the magnetic-* ones on scikit-image's coffee photo.
+file(GLOB texsketch_guide_images CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/docs/images/magnetic-*.jpg
+    ${PROJECT_SOURCE_DIR}/docs/images/guide-*.png
+    ${PROJECT_SOURCE_DIR}/docs/images/guide-*.jpg)
 qt_add_resources(texsketch_app "texsketch_guide"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}
