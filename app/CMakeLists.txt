@@ -44,11 +44,12 @@ qt_add_resources(texsketch_app "texsketch_guide"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}
     FILES ${PROJECT_SOURCE_DIR}/docs/guide.md ${texsketch_guide_images})
-# The demo project, opened from the welcome page wherever the program is installed.
+# The demo project and its photo, opened from the welcome page wherever the
+# program is installed.
 qt_add_resources(texsketch_app "texsketch_demo"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}/resources
-    FILES ${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk)
+    FILES ${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk ${PROJECT_SOURCE_DIR}/resources/demo/demo-photo.png)
 
 add_executable(texsketch editor/main.cpp)
 target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)

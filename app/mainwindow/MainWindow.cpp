@@ -40,7 +40,8 @@ MainWindow::MainWindow(QWidget *parent)
     m_central->addWidget(m_welcome);
     m_central->addWidget(m_canvas);
     setCentralWidget(m_central);
-    connect(m_welcome, &WelcomePage::openDemo, this, &MainWindow::openDemo);
+    connect(m_welcome, &WelcomePage::openDemo, this, [this] { openDemo(Demo::Project); });
+    connect(m_welcome, &WelcomePage::openDemoPhoto, this, [this] { openDemo(Demo::Photo); });
     connect(m_welcome, &WelcomePage::newFromImage, this, &MainWindow::newFromImage);
     connect(m_welcome, &WelcomePage::openProject, this, &MainWindow::openDialog);
     connect(m_welcome, &WelcomePage::openRecent, this, [this](const QString &path) { openFile(path); });

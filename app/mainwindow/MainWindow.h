@@ -54,8 +54,11 @@ public:
     bool save();
     bool saveAs();
     bool saveTo(const QString &path);
-    /// Opens the bundled demo (a ball and a can) as a new, untitled project.
-    bool openDemo();
+    /// Opens the bundled demo as a new, untitled project: finished (the ball
+    /// and the can outlined, shaped and textured), or only its photo, to
+    /// follow the user guide's walk-through from the start.
+    enum class Demo { Project, Photo };
+    bool openDemo(Demo which = Demo::Project);
     /// File ▸ Close: asks about unsaved work, then shows the empty start.
     /// False when the user cancelled.
     bool closeDocument();

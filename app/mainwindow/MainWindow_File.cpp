@@ -181,18 +181,20 @@ bool MainWindow::openFile(const QString &path)
     return true;
 }
 
-bool MainWindow::openDemo()
+bool MainWindow::openDemo(Demo which)
 {
     // The demo lives in the program's resources, so it is there wherever the
     // program is installed; it opens untitled, so a save asks where.
+    const QString name = which == Demo::Project ? QStringLiteral("demo.tsk") : QStringLiteral("demo-photo.png");
     QTemporaryDir scratch;
-    const QString copy = scratch.filePath(QStringLiteral("demo.tsk"));
-    if (!scratch.isValid() || !QFile::copy(QStringLiteral(":/demo/demo.tsk"), copy)) {
+    const QString copy = scratch.filePath(name);
+    if (!scratch.isValid() || !QFile::copy(QStringLiteral(":/demo/") + name, copy)) {
         showError(tr("Could not open the demo: there is no room for it in the temporary folder."));
         return false;
     }
     QString error;
-    std::unique_ptr<Document> doc = Document::load(copy, &error);
+    std::unique_ptr<Document> doc = which == Demo::Project ? Document::load(copy, &error)
+                                                           : Document::fromImageFile(copy, &error);
     if (!doc) {
         showError(tr("Could not open the demo.\n\n%1").arg(error));
         return false;
@@ -202,7 +204,10 @@ bool MainWindow::openDemo()
     doc->setFileName(QString());
     m_sourcePhoto = QDir(rememberedFolder(FileFolder::Save)).filePath(QStringLiteral("demo.png"));
     setDocument(std::move(doc));
-    statusBar()->showMessage(tr("The demo: a ball and a can, outlined and shaped. Try each tool on them."), 6000);
+    statusBar()->showMessage(which == Demo::Project
+                                 ? tr("The demo: a ball and a can, outlined and shaped. Try each tool on them.")
+                                 : tr("The demo photo: follow Help ▸ User Guide from its first step."),
+                             6000);
     return true;
 }
 

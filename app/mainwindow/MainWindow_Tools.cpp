@@ -91,7 +91,9 @@ void MainWindow::createTools()
     m_normalLabel = new QLabel(this);
     m_normalLabel->setObjectName(QStringLiteral("normalReadout"));
     m_normalLabel->setMinimumWidth(230);
-    statusBar()->insertPermanentWidget(0, m_normalLabel);
+    // The first of the permanent widgets: their indexes come after the
+    // status bar's one normal widget, the hint.
+    statusBar()->insertPermanentWidget(1, m_normalLabel);
     connect(m_toolEnvironment, &ToolEnvironment::message, this,
             [this](const QString &text, int timeout) { statusBar()->showMessage(text, timeout); });
 

@@ -111,6 +111,7 @@ WelcomePage::WelcomePage(QWidget *parent)
     , m_title(new QLabel(this))
     , m_lead(new QLabel(this))
     , m_demo(new QPushButton(this))
+    , m_demoPhoto(new QPushButton(this))
     , m_new(new QPushButton(this))
     , m_open(new QPushButton(this))
     , m_recentTitle(new QLabel(this))
@@ -120,6 +121,7 @@ WelcomePage::WelcomePage(QWidget *parent)
     setObjectName(QStringLiteral("welcomePage"));
     setAutoFillBackground(true);
     m_demo->setObjectName(QStringLiteral("welcomeDemo"));
+    m_demoPhoto->setObjectName(QStringLiteral("welcomeDemoPhoto"));
     m_new->setObjectName(QStringLiteral("welcomeNew"));
     m_open->setObjectName(QStringLiteral("welcomeOpen"));
     m_new->setDefault(true);
@@ -156,12 +158,13 @@ WelcomePage::WelcomePage(QWidget *parent)
 
     auto *buttons = new QHBoxLayout;
     buttons->addStretch();
-    for (QPushButton *b : {m_demo, m_new, m_open}) {
+    for (QPushButton *b : {m_demo, m_demoPhoto, m_new, m_open}) {
         b->setMinimumWidth(150);
         buttons->addWidget(b);
     }
     buttons->addStretch();
     connect(m_demo, &QPushButton::clicked, this, &WelcomePage::openDemo);
+    connect(m_demoPhoto, &QPushButton::clicked, this, &WelcomePage::openDemoPhoto);
     connect(m_new, &QPushButton::clicked, this, &WelcomePage::newFromImage);
     connect(m_open, &QPushButton::clicked, this, &WelcomePage::openProject);
 
@@ -209,6 +212,8 @@ void WelcomePage::retranslateUi()
     m_stepText[2]->setText(tr("Drop a texture on it, then move, turn and size it with the Texture tool (T)."));
     m_demo->setText(tr("Open the Demo"));
     m_demo->setToolTip(tr("A photo with a ball and a can, outlined and shaped, to try each tool on"));
+    m_demoPhoto->setText(tr("Start from the Demo Photo"));
+    m_demoPhoto->setToolTip(tr("The demo's photo alone, to follow the user guide step by step"));
     m_new->setText(tr("New from Image…"));
     m_open->setText(tr("Open Project…"));
     m_recentTitle->setText(tr("Recent"));

@@ -26,11 +26,13 @@ public:
     QStringList shownRecentFiles() const { return m_shownRecent; }
 
     QPushButton *demoButton() const { return m_demo; }
+    QPushButton *demoPhotoButton() const { return m_demoPhoto; }
     QPushButton *newButton() const { return m_new; }
     QPushButton *openButton() const { return m_open; }
 
 signals:
     void openDemo();
+    void openDemoPhoto();
     void newFromImage();
     void openProject();
     void openRecent(const QString &path);
@@ -46,6 +48,7 @@ private:
     QLabel *m_stepTitle[3];
     QLabel *m_stepText[3];
     QPushButton *m_demo;
+    QPushButton *m_demoPhoto;
     QPushButton *m_new;
     QPushButton *m_open;
     QLabel *m_recentTitle;

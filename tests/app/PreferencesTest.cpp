@@ -312,6 +312,14 @@ TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
     EXPECT_TRUE(window->document()->fileName().isEmpty());
     EXPECT_FALSE(window->document()->isModified());
 
+    // The demo photo alone: the start of the user guide's walk-through.
+    ASSERT_TRUE(window->closeDocument());
+    QTest::mouseClick(welcome->demoPhotoButton(), Qt::LeftButton);
+    EXPECT_EQ(window->document()->imageWidth(), 960);
+    EXPECT_TRUE(window->document()->project().regions.empty());
+    EXPECT_TRUE(window->document()->fileName().isEmpty());
+    ASSERT_TRUE(window->openDemo());
+
     // A project opened and closed is offered again; a click opens it.
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("ball.tsk"));

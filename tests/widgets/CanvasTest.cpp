@@ -16,6 +16,7 @@
 #include "geometry/RegionGrid.h"
 
 #include <QPainter>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStyleOptionGraphicsItem>
 
@@ -247,6 +248,26 @@ TEST_F(Sketching, TheTextureToolsHintFollowsATexturePastedOnTheSelectedRegion)
     ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr, &error));
     EXPECT_FALSE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
     EXPECT_TRUE(hint().contains(QStringLiteral("rotate"))) << hint().toStdString();
+}
+
+} // namespace ts::test
+
+namespace ts::test {
+
+TEST_F(Sketching, AFittedPictureShowsNoScrollBarsAndAZoomedOneDoes)
+{
+    ASSERT_TRUE(window.openFile(makePhoto(400, 300))) << errors.join('\n').toStdString();
+    QTest::qWait(50);   // the window laid out
+    canvas()->fitToWindow();
+    QCoreApplication::processEvents();
+    EXPECT_GT(canvas()->transform().m11(), 1.0);
+    EXPECT_FALSE(canvas()->horizontalScrollBar()->isVisible());
+    EXPECT_FALSE(canvas()->verticalScrollBar()->isVisible());
+    for (int k = 0; k < 5; ++k)   // View > Zoom In, five times
+        canvas()->zoomIn();
+    QTest::qWait(50);
+    EXPECT_TRUE(canvas()->horizontalScrollBar()->isVisible());
+    EXPECT_TRUE(canvas()->verticalScrollBar()->isVisible());
 }
 
 } // namespace ts::test

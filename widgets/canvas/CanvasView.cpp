@@ -176,6 +176,9 @@ CanvasView::CanvasView(QWidget *parent)
     setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
     setFrameShape(QFrame::NoFrame);
     setFocusPolicy(Qt::StrongFocus);
+    // Scroll bars only when the picture is larger than the view: the room
+    // to pan past its edges alone is no reason for them.
+    connect(this, &CanvasView::zoomChanged, this, &CanvasView::updateScrollBars);
     setObjectName(QStringLiteral("canvas"));
 }
 
@@ -643,6 +646,18 @@ void CanvasView::resizeEvent(QResizeEvent *event)
     QGraphicsView::resizeEvent(event);
     if (m_fitOnResize)
         fitToWindow();
+    updateScrollBars();
+}
+
+void CanvasView::updateScrollBars()
+{
+    const QRectF image = m_imageItem ? m_imageItem->sceneBoundingRect() : QRectF();
+    const QRectF shown = transform().mapRect(image);
+    // A little slack, so that a fitted picture never shows them.
+    const bool wide = !image.isEmpty() && shown.width() > viewport()->width() + 1;
+    const bool tall = !image.isEmpty() && shown.height() > viewport()->height() + 1;
+    setHorizontalScrollBarPolicy(wide ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(tall ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
 }
 
 void CanvasView::drawBackground(QPainter *painter, const QRectF &rect)

@@ -109,6 +109,7 @@ protected:
     void focusOutEvent(QFocusEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void drawBackground(QPainter *painter, const QRectF &rect) override;
+    void updateScrollBars();
     void drawForeground(QPainter *painter, const QRectF &rect) override;
 
 private:

@@ -236,11 +236,13 @@ void DepthPanel::updateMarkers()
         return;
     }
     const DepthExtremes &e = res->depth->extremes;
+    // A depth that rounds to zero reads "0.0 px", not "-0.0 px".
+    auto px = [](double v) { return std::abs(v) < 0.05 ? 0.0 : v; };
     m_estimate->setText(tr("Estimated depth: nearest %1 px at (%2, %3), furthest %4 px at (%5, %6).")
-                            .arg(e.nearestDepth, 0, 'f', 1)
+                            .arg(px(e.nearestDepth), 0, 'f', 1)
                             .arg(e.nearestPoint.x, 0, 'f', 0)
                             .arg(e.nearestPoint.y, 0, 'f', 0)
-                            .arg(e.furthestDepth, 0, 'f', 1)
+                            .arg(px(e.furthestDepth), 0, 'f', 1)
                             .arg(e.furthestPoint.x, 0, 'f', 0)
                             .arg(e.furthestPoint.y, 0, 'f', 0));
     if (!m_markers->isChecked()) {
