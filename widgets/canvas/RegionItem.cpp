@@ -165,7 +165,7 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
         painter->setPen(cosmeticPen(sel ? QColor(255, 220, 80) : QColor(255, 150, 40), sel ? 3.0 : 2.0, Qt::DashLine));
         painter->drawPolyline(line);
         if (s.gap > 0 && !line.isEmpty()) {
-            drawBadge(painter, line[line.size() / 2], QStringLiteral("gap %1").arg(s.gap, 0, 'g', 3),
+            drawBadge(painter, line[line.size() / 2], QCoreApplication::translate("RegionItem", "gap %1").arg(s.gap, 0, 'g', 3),
                       QColor(255, 170, 60), z);
         }
         if (s.far && s.gap > 0) {

@@ -330,7 +330,7 @@ bool ShapePalettes::removeActivePlacement()
     std::vector<Placement> placements = r->placements;
     placements.erase(placements.begin() + a);
     m_env->push(edit::setPlacements(m_env->document(), m_env->currentRegion(), std::move(placements),
-                                    cmd("Remove palette placement")));
+                                    cmd(QT_TRANSLATE_NOOP("Commands", "Remove palette placement"))));
     return true;
 }
 
@@ -384,7 +384,7 @@ void ShapePalettes::mousePressEvent(QMouseEvent *event)
             moved.palette = *kind;
             moved.center = clampToUnitDisk(toPalette(*kind, w));
             m_dragStartPlacement = moved;
-            pushPlacement(moved, cmd("Move palette placement"));
+            pushPlacement(moved, cmd(QT_TRANSLATE_NOOP("Commands", "Move palette placement")));
         }
         return;
     }
@@ -393,7 +393,7 @@ void ShapePalettes::mousePressEvent(QMouseEvent *event)
     m_dragIndex = -1;
     m_drag = Drag::Move;
     m_dragStartPlacement = newPlacement(*kind, clampToUnitDisk(toPalette(*kind, w)));
-    pushPlacement(m_dragStartPlacement, cmd("Place on palette"));
+    pushPlacement(m_dragStartPlacement, cmd(QT_TRANSLATE_NOOP("Commands", "Place on palette")));
     m_env->showMessage(tr("Placed. Drag inside the outline to move it, the square to scale it, the circle to "
                           "rotate it."),
                        6000);
@@ -446,7 +446,7 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         const Vec2 d0 = toPalette(pl.palette, m_dragStartPos), d1 = toPalette(pl.palette, w);
         pl.center = pl.center + (d1 - d0);
         pl.center = {std::clamp(pl.center.x, -1.5, 1.5), std::clamp(pl.center.y, -1.5, 1.5)};
-        pushPlacement(pl, cmd("Move palette placement"));
+        pushPlacement(pl, cmd(QT_TRANSLATE_NOOP("Commands", "Move palette placement")));
         break;
     }
     case Drag::Scale: {
@@ -455,7 +455,7 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         const double d0 = QLineF(c, m_dragStartPos).length(), d1 = QLineF(c, w).length();
         if (d0 > 1.0)
             pl.scale = std::clamp(pl.scale * d1 / d0, 1e-5, 10.0);
-        pushPlacement(pl, cmd("Scale palette placement"));
+        pushPlacement(pl, cmd(QT_TRANSLATE_NOOP("Commands", "Scale palette placement")));
         break;
     }
     case Drag::Rotate: {
@@ -473,7 +473,7 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         if (event->modifiers() & Qt::ShiftModifier)
             rot = std::round(rot / 15.0) * 15.0;
         pl.rotation = rot;
-        pushPlacement(pl, cmd("Rotate palette placement"));
+        pushPlacement(pl, cmd(QT_TRANSLATE_NOOP("Commands", "Rotate palette placement")));
         break;
     }
     case Drag::None:
@@ -520,7 +520,7 @@ void ShapePalettes::finishPath()
     const QString id = pending->region;
     const int index = static_cast<int>(strokes.size()) - 1;
     m_env->setPendingStroke(std::nullopt);
-    m_env->push(edit::setStrokes(doc, id, std::move(strokes), cmd("Add normal stroke")));
+    m_env->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Add normal stroke"))));
     m_env->setSelection({id, Selection::Kind::Stroke, index, -1});
     m_env->showMessage(tr("Normal stroke %1 added. Draw the next one on the canvas.").arg(index + 1), 6000);
 }

@@ -166,12 +166,14 @@ void DepthPanel::retranslate()
     m_perspective->setToolTip(tr("Make the texture shrink with distance, from the relative depths below"));
     m_nearLabel->setText(tr("Nearest"));
     m_farLabel->setText(tr("Furthest"));
-    const QString ratio = tr("Distance from the eye to the %1 point of the object, relative to the distance to the "
-                             "picture plane (1: on the plane; 2: twice as far)");
-    m_nearSlider->setToolTip(ratio.arg(tr("nearest")));
-    m_nearBox->setToolTip(ratio.arg(tr("nearest")));
-    m_farSlider->setToolTip(ratio.arg(tr("furthest")));
-    m_farBox->setToolTip(ratio.arg(tr("furthest")));
+    const QString nearest = tr("Distance from the eye to the nearest point of the object, relative to the distance "
+                               "to the picture plane (1: on the plane; 2: twice as far)");
+    const QString furthest = tr("Distance from the eye to the furthest point of the object, relative to the distance "
+                                "to the picture plane (1: on the plane; 2: twice as far)");
+    m_nearSlider->setToolTip(nearest);
+    m_nearBox->setToolTip(nearest);
+    m_farSlider->setToolTip(furthest);
+    m_farBox->setToolTip(furthest);
     m_nearBox->setPrefix(tr("×"));
     m_farBox->setPrefix(tr("×"));
     m_markers->setText(tr("Mark the nearest and furthest points"));

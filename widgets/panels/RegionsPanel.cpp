@@ -623,15 +623,15 @@ void RegionsPanel::deletePart()
         std::vector<Placement> placements = r->placements;
         placements.erase(placements.begin() + k);
         m_document->undoStack()->push(
-            edit::setPlacements(m_document, id, std::move(placements), cmd("Remove palette placement")));
+            edit::setPlacements(m_document, id, std::move(placements), cmd(QT_TRANSLATE_NOOP("Commands", "Remove palette placement"))));
     } else if (kind == Selection::Kind::Split) {
         std::vector<Split> splits = r->splits;
         splits.erase(splits.begin() + index);
-        m_document->undoStack()->push(edit::setSplits(m_document, id, std::move(splits), cmd("Delete split")));
+        m_document->undoStack()->push(edit::setSplits(m_document, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
     } else if (kind == Selection::Kind::Stroke) {
         std::vector<NormalStroke> strokes = r->strokes;
         strokes.erase(strokes.begin() + index);
-        m_document->undoStack()->push(edit::setStrokes(m_document, id, std::move(strokes), cmd("Delete stroke")));
+        m_document->undoStack()->push(edit::setStrokes(m_document, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
     }
 }
 
@@ -688,7 +688,7 @@ void RegionsPanel::setFarSide(int split, int side)
         s.far.reset();
         s.gap = 0.0;
         m_document->undoStack()->push(new SetRegionValue<std::vector<Split>>(
-            m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd("Clear far side")));
+            m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Clear far side"))));
         return;
     }
     const SplitSides sides = splitSides(s, *regionGrid(id, *r));
@@ -702,7 +702,7 @@ void RegionsPanel::setFarSide(int split, int side)
     if (s.gap <= 0.0)
         s.gap = 10.0;
     m_document->undoStack()->push(new SetRegionValue<std::vector<Split>>(
-        m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd("Mark far side")));
+        m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Mark far side"))));
 }
 
 void RegionsPanel::setTextureChoice(int index)
@@ -714,7 +714,7 @@ void RegionsPanel::setTextureChoice(int index)
     const std::string texture = m_texture->itemData(index).toString().toStdString();
     if (texture.empty()) {
         if (r->texture)
-            m_document->undoStack()->push(edit::setTexture(m_document, id, std::nullopt, cmd("Remove texture")));
+            m_document->undoStack()->push(edit::setTexture(m_document, id, std::nullopt, cmd(QT_TRANSLATE_NOOP("Commands", "Remove texture"))));
         return;
     }
     TextureBinding binding;
@@ -727,7 +727,7 @@ void RegionsPanel::setTextureChoice(int index)
     if (binding.id == texture && r->texture)
         return;
     binding.id = texture;
-    m_document->undoStack()->push(edit::setTexture(m_document, id, binding, cmd("Change texture")));
+    m_document->undoStack()->push(edit::setTexture(m_document, id, binding, cmd(QT_TRANSLATE_NOOP("Commands", "Change texture"))));
 }
 
 void RegionsPanel::setOpacity(int percent)

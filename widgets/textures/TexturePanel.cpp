@@ -290,7 +290,7 @@ QString TexturePanel::importFile(const QString &path, QString *error)
         return {};
     }
     if (f.size() > FileLimits{}.maxImageFileBytes) {
-        *error = tr("\"%1\": the file is larger than the limit of %2 bytes").arg(path).arg(FileLimits{}.maxImageFileBytes);
+        *error = tr("\"%1\": the file is larger than the limit of %2 MB").arg(path).arg(FileLimits{}.maxImageFileBytes >> 20);
         return {};
     }
     const QByteArray data = f.readAll();

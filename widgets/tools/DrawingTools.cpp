@@ -310,7 +310,7 @@ void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
             clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
         env()->push(new SetRegionValue<Polyline>(env()->document(), m_dragRegion, &Region::silhouette,
                                                  std::move(silhouette), RegionPart::Silhouette,
-                                                 cmd("Move silhouette point"), m_mergeKey));
+                                                 cmd(QT_TRANSLATE_NOOP("Commands", "Move silhouette point")), m_mergeKey));
         return;
     }
     if (!m_input.isActive()) {
@@ -407,15 +407,15 @@ void SilhouetteTool::finish()
     // default, 0, is a flat paste; Regions panel, "Photo's light").
     region.blend.shading = kNewRegionShading;
     const QString id = QString::fromStdString(region.id);
-    auto *command = new QUndoCommand(cmd("Draw silhouette"));
+    auto *command = new QUndoCommand(cmd(QT_TRANSLATE_NOOP("Commands", "Draw silhouette")));
     new AddRegion(doc, std::move(region), -1, command);
     env()->push(command);
     env()->setCurrentRegion(id);
     const auto grid = env()->grid(id);
-    QString text = tr("Added \"%1\" (%2 pixels). Next: split it (X), place it on a palette, or draw normal "
-                      "strokes (B).")
-                       .arg(QString::fromStdString(name))
-                       .arg(grid ? grid->pixelCount : 0);
+    QString text = tr("Added \"%1\" (%n pixel(s)). Next: split it (X), place it on a palette, or draw normal "
+                      "strokes (B).",
+                      nullptr, grid ? static_cast<int>(grid->pixelCount) : 0)
+                       .arg(QString::fromStdString(name));
     if (clamped)
         text = tr("Points outside the image were moved to its edge. ") + text;
     env()->showMessage(text, 8000);
@@ -569,14 +569,14 @@ void SplitTool::finish()
     std::vector<Split> splits = r->splits;
     splits.push_back({stroke, 0.0, std::nullopt});
     const int index = static_cast<int>(splits.size()) - 1;
-    env()->push(edit::setSplits(doc, id, std::move(splits), cmd("Add split")));
+    env()->push(edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Add split"))));
     env()->setSelection({id, Selection::Kind::Split, index, -1});
     const int after = env()->grid(id)->subregionCount;
     QString text = after > before
-        ? tr("\"%1\" now has %2 subregions. Set the split's gap in the Regions panel; Shift-click the side "
-             "that lies behind.")
+        ? tr("\"%1\" now has %n subregion(s). Set the split's gap in the Regions panel; Shift-click the side "
+             "that lies behind.",
+             nullptr, after)
               .arg(regionName(r))
-              .arg(after)
         : tr("The split does not cut \"%1\" apart: it makes a crease.").arg(regionName(r));
     if (clipped)
         text = tr("The part outside the image was cut off. ") + text;
@@ -618,7 +618,7 @@ void SplitTool::markFar(const QPointF &p)
     if (gapSet)
         s.gap = 10.0;
     env()->push(new SetRegionValue<std::vector<Split>>(doc, id, &Region::splits, std::move(splits),
-                                                       RegionPart::SplitGaps, cmd("Mark far side")));
+                                                       RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Mark far side"))));
     env()->setSelection({id, Selection::Kind::Split, index, -1});
     env()->showMessage(gapSet ? tr("Marked the far side of split %1; its gap is now 10 px (change it in the "
                                    "Regions panel).")

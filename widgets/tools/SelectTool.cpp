@@ -169,7 +169,7 @@ void SelectTool::drag(const QPointF &p)
         std::vector<NormalStroke> strokes = r->strokes;
         strokes[static_cast<size_t>(m_dragTarget.index)].canvas = std::move(moved);
         env()->push(edit::setStrokes(doc, id, std::move(strokes),
-                                     m_dragTarget.point >= 0 ? cmd("Move stroke point") : cmd("Move stroke"),
+                                     m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke point")) : cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke")),
                                      m_mergeKey));
         break;
     }
@@ -177,13 +177,13 @@ void SelectTool::drag(const QPointF &p)
         std::vector<Split> splits = r->splits;
         splits[static_cast<size_t>(m_dragTarget.index)].points = std::move(moved);
         env()->push(edit::setSplits(doc, id, std::move(splits),
-                                    m_dragTarget.point >= 0 ? cmd("Move split point") : cmd("Move split"),
+                                    m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move split point")) : cmd(QT_TRANSLATE_NOOP("Commands", "Move split")),
                                     m_mergeKey));
         break;
     }
     case Selection::Kind::SilhouettePoint:
         env()->push(new SetRegionValue<Polyline>(doc, id, &Region::silhouette, std::move(moved),
-                                                 RegionPart::Silhouette, cmd("Move silhouette point"), m_mergeKey));
+                                                 RegionPart::Silhouette, cmd(QT_TRANSLATE_NOOP("Commands", "Move silhouette point")), m_mergeKey));
         break;
     default:
         break;
@@ -221,11 +221,11 @@ bool SelectTool::deleteSelection()
         auto &canvas = strokes[static_cast<size_t>(s.index)].canvas;
         if (s.point >= 0 && canvas.size() > 2) {
             canvas.erase(canvas.begin() + s.point);
-            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd("Delete stroke point")));
+            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke point"))));
             env()->setSelection({id, Selection::Kind::Stroke, s.index, -1});
         } else {
             strokes.erase(strokes.begin() + s.index);
-            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd("Delete stroke")));
+            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
             env()->setSelection(Selection::ofRegion(id));
         }
         return true;
@@ -235,11 +235,11 @@ bool SelectTool::deleteSelection()
         auto &points = splits[static_cast<size_t>(s.index)].points;
         if (s.point >= 0 && points.size() > 2) {
             points.erase(points.begin() + s.point);
-            env()->push(edit::setSplits(doc, id, std::move(splits), cmd("Delete split point")));
+            env()->push(edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split point"))));
             env()->setSelection({id, Selection::Kind::Split, s.index, -1});
         } else {
             splits.erase(splits.begin() + s.index);
-            env()->push(edit::setSplits(doc, id, std::move(splits), cmd("Delete split")));
+            env()->push(edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
             env()->setSelection(Selection::ofRegion(id));
         }
         return true;
@@ -252,7 +252,7 @@ bool SelectTool::deleteSelection()
         Polyline silhouette = r->silhouette;
         silhouette.erase(silhouette.begin() + s.point);
         env()->push(new SetRegionValue<Polyline>(doc, id, &Region::silhouette, std::move(silhouette),
-                                                 RegionPart::Silhouette, cmd("Delete silhouette point")));
+                                                 RegionPart::Silhouette, cmd(QT_TRANSLATE_NOOP("Commands", "Delete silhouette point"))));
         env()->setSelection(Selection::ofRegion(id));
         return true;
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 
@@ -106,17 +107,18 @@ QString verifyParts(const std::string &fileName, const std::vector<EncodedPart> 
 {
     auto in = OIIO::ImageInput::open(fileName);
     if (!in)
-        return QStringLiteral("the file written cannot be read back (the disk may be full)");
+        return QCoreApplication::translate("Export", "the file written cannot be read back (the disk may be full)");
     std::vector<char> scratch;
     for (std::size_t k = 0; k < parts.size(); ++k) {
         if (!in->seek_subimage(static_cast<int>(k), 0))
-            return QStringLiteral("the file written lacks part %1 (the disk may be full)").arg(k + 1);
+            return QCoreApplication::translate("Export", "the file written lacks part %1 (the disk may be full)").arg(k + 1);
         const OIIO::ImageSpec &spec = in->spec();
         if (spec.width != parts[k].pixels->width() || spec.height != parts[k].pixels->height())
-            return QStringLiteral("part %1 of the file written has the wrong size").arg(k + 1);
+            return QCoreApplication::translate("Export", "part %1 of the file written has the wrong size").arg(k + 1);
         scratch.resize(spec.image_bytes());
         if (!in->read_image(static_cast<int>(k), 0, 0, spec.nchannels, spec.format, scratch.data()))
-            return QStringLiteral("part %1 of the file written cannot be read back (the disk may be full)").arg(k + 1);
+            return QCoreApplication::translate("Export", "part %1 of the file written cannot be read back (the disk may be full)")
+                .arg(k + 1);
     }
     in->close();
     return {};

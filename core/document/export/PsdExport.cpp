@@ -337,6 +337,12 @@ ExportResult failure(const QString &message)
     return r;
 }
 
+QString tooLargeForPsd()
+{
+    return QCoreApplication::translate("Export", "The layers are too large for a Photoshop document (over 4 GB). "
+                                                 "Export them as OpenRaster (.ora) or TIFF (.tif) instead.");
+}
+
 ExportResult cancelled()
 {
     ExportResult r;
@@ -344,16 +350,15 @@ ExportResult cancelled()
     return r;
 }
 
-QString tr(const char *text) { return QCoreApplication::translate("Export", text); }
-
 } // namespace
 
 QString psdSizeProblem(int width, int height)
 {
     if (width <= kMaxSide && height <= kMaxSide)
         return {};
-    return tr("A Photoshop document holds at most 30 000 pixels a side, and this picture is %1 × %2. "
-              "Export the layers as OpenRaster (.ora) or TIFF (.tif) instead.")
+    return QCoreApplication::translate("Export",
+                                       "A Photoshop document holds at most 30 000 pixels a side, and this picture "
+                                       "is %1 × %2. Export the layers as OpenRaster (.ora) or TIFF (.tif) instead.")
         .arg(width)
         .arg(height);
 }
@@ -433,8 +438,7 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
         const std::vector<std::uint64_t> lengths = writeLayerChannels(out, layers[k].rgba, kChannelOrder);
         for (std::size_t c = 0; c < 4; ++c) {
             if (lengths[c] > std::numeric_limits<std::uint32_t>::max())
-                return failure(tr("The layers are too large for a Photoshop document (over 4 GB). "
-                                  "Export them as OpenRaster (.ora) or TIFF (.tif) instead."));
+                return failure(tooLargeForPsd());
             out.patch32(lengthAt[k][c], static_cast<std::uint32_t>(lengths[c]));
         }
         control.report(static_cast<double>(k + 2) / steps);
@@ -443,8 +447,7 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
     const bool fits = out.closeLength(layerInfo);
     out.u32(0);   // global layer mask info: none
     if (!fits || !out.closeLength(layerAndMask))
-        return failure(tr("The layers are too large for a Photoshop document (over 4 GB). "
-                          "Export them as OpenRaster (.ora) or TIFF (.tif) instead."));
+        return failure(tooLargeForPsd());
 
     writeMergedImage(out, merged, mergedChannels);
     if (!out.flush())
