@@ -1,8 +1,14 @@
+# texsketch_i18n: the language of the editor's texts (i18n/Language.h): the
+# translators of the chosen or the system's language, switched while it runs.
+add_library(texsketch_i18n STATIC i18n/Language.h i18n/Language.cpp)
+target_include_directories(texsketch_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texsketch_i18n PUBLIC Qt6::Core PRIVATE texsketch_warnings)
+
 # texsketch_app: the main window, its actions and menus, as a library so the
 # tests drive the real window. The executables' main() files stay thin.
 add_library(texsketch_app STATIC)
 target_include_directories(texsketch_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(texsketch_app PUBLIC texsketch_widgets PRIVATE Qt6::Concurrent)
+target_link_libraries(texsketch_app PUBLIC texsketch_widgets texsketch_i18n PRIVATE Qt6::Concurrent)
 target_compile_definitions(texsketch_app PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
 set_target_properties(texsketch_app PROPERTIES AUTOMOC ON)
 target_sources(texsketch_app PRIVATE
@@ -44,9 +50,35 @@ target_link_libraries(texsketch-cli PRIVATE texsketch_cli texsketch_warnings)
 
 install(TARGETS texsketch texsketch-cli RUNTIME DESTINATION bin)
 
-# Translations: Qt Linguist files under translations/, compiled into the
-# application's resources (:/i18n/texsketch_<lang>.qm).
+# Translations (docs/translations.md): Qt Linguist files under translations/,
+# compiled by lrelease at build time into the resources (:/i18n/texsketch_<lang>.qm).
+# `cmake --build build --target update_translations` runs lupdate over the
+# editor's sources: the app, the widgets and the document layer (command names,
+# export messages). The command-line tool speaks English only and is not scanned.
+file(GLOB_RECURSE texsketch_translated_sources CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/i18n/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/i18n/*.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/mainwindow/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mainwindow/*.h
+    ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
+    ${PROJECT_SOURCE_DIR}/core/document/*.cpp ${PROJECT_SOURCE_DIR}/core/document/*.h)
+set(texsketch_translated_includes ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets
+    ${PROJECT_SOURCE_DIR}/core/document ${PROJECT_SOURCE_DIR}/core)
+# No source locations in the .ts files: a message is found by its context and
+# text, and an edit elsewhere in a source file leaves the translations as they are.
+set(texsketch_lupdate_options -no-obsolete -locations none)
 qt_add_translations(texsketch_app
-    TS_FILES ${PROJECT_SOURCE_DIR}/translations/texsketch_en.ts
+    TS_FILES ${PROJECT_SOURCE_DIR}/translations/texsketch_ja.ts
+             ${PROJECT_SOURCE_DIR}/translations/texsketch_de.ts
+    SOURCES ${texsketch_translated_sources}
+    INCLUDE_DIRECTORIES ${texsketch_translated_includes}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS -no-obsolete)
+    LUPDATE_OPTIONS ${texsketch_lupdate_options})
+# English is the source language: its file holds only the messages with plural
+# forms ("1 pixel", "2 pixels"), as lupdate -pluralonly makes it. It goes with
+# the language switch, which loads it for English.
+qt_add_translations(texsketch_i18n
+    TS_FILES ${PROJECT_SOURCE_DIR}/translations/texsketch_en.ts
+    SOURCES ${texsketch_translated_sources}
+    INCLUDE_DIRECTORIES ${texsketch_translated_includes}
+    RESOURCE_PREFIX /i18n
+    LUPDATE_OPTIONS ${texsketch_lupdate_options} -pluralonly)

@@ -1,11 +1,12 @@
+#include "i18n/Language.h"
 #include "mainwindow/MainWindow.h"
 #include "mainwindow/Recovery.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
-#include <QLocale>
-#include <QTranslator>
+#include <QSettings>
+
+#include <cstdio>
 
 int main(int argc, char *argv[])
 {
@@ -16,18 +17,33 @@ int main(int argc, char *argv[])
     QApplication::setApplicationVersion(QStringLiteral(TEXSKETCH_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("org.texsketch.TexSketch"));
 
-    // The user's language where a translation exists; English otherwise.
-    QTranslator qtTranslator, appTranslator;
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        QApplication::installTranslator(&qtTranslator);
-    if (appTranslator.load(QLocale(), QStringLiteral("texsketch"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&appTranslator);
+    // The language: --language CODE for this run, else the one chosen in the
+    // settings ("ui/language"), else the system's (English where there is no
+    // translation). Known before the options are described, so that --help
+    // speaks it too.
+    QCommandLineOption languageOption(QStringLiteral("language"), QString(), QStringLiteral("code"));
+    QCommandLineParser languageParser;
+    languageParser.addOption(languageOption);
+    languageParser.parse(QApplication::arguments()); // the other options are the parser's below
+    const QString chosen = languageParser.isSet(languageOption)
+        ? languageParser.value(languageOption)
+        : QSettings().value(QLatin1String(ts::kLanguageSettingsKey)).toString();
+    if (!ts::setLanguage(chosen)) {
+        if (languageParser.isSet(languageOption)) {
+            std::fprintf(stderr, "Unknown language \"%s\"; available: %s.\n", qPrintable(chosen),
+                         qPrintable(ts::availableLanguages().join(QStringLiteral(", "))));
+            return 2;
+        }
+        ts::setLanguage(QString()); // a setting from another version: the system's
+    }
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "Paste textures onto objects in photos by sketching their shape."));
     parser.addHelpOption();
     parser.addVersionOption();
+    languageOption.setDescription(QApplication::translate("main", "Show the editor in language <code> (%1) this time.")
+                                      .arg(ts::availableLanguages().join(QStringLiteral(", "))));
+    parser.addOption(languageOption);
     parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "An image or .tsk project to open."), QStringLiteral("[file]"));
     parser.process(app);
 

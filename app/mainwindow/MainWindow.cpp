@@ -33,9 +33,11 @@ MainWindow::MainWindow(QWidget *parent)
     setCentralWidget(m_canvas);
     setWindowIcon(QIcon(QStringLiteral(":/icons/texsketch.svg")));
 
-    createFileActions(menuBar()->addMenu(tr("&File")));
-    createEditActions(menuBar()->addMenu(tr("&Edit")));
-    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_fileMenu = menuBar()->addMenu(QString());
+    createFileActions(m_fileMenu);
+    m_editMenu = menuBar()->addMenu(QString());
+    createEditActions(m_editMenu);
+    m_viewMenu = menuBar()->addMenu(QString());
     createViewActions(m_viewMenu);
     createDocks();
     createStatusBar();
@@ -44,20 +46,67 @@ MainWindow::MainWindow(QWidget *parent)
     createTools();
     createRecovery();
 
-    QMenu *help = menuBar()->addMenu(tr("&Help"));
-    QAction *guide = help->addAction(tr("&User Guide"), this, &MainWindow::showUserGuide);
-    guide->setObjectName(QStringLiteral("userGuide"));
-    guide->setShortcut(QKeySequence::HelpContents);
-    help->addSeparator();
-    help->addAction(tr("&About TexSketch"), this, [this] {
+    m_helpMenu = menuBar()->addMenu(QString());
+    m_guideAction = m_helpMenu->addAction(QString(), this, &MainWindow::showUserGuide);
+    m_guideAction->setObjectName(QStringLiteral("userGuide"));
+    m_guideAction->setShortcut(QKeySequence::HelpContents);
+    m_helpMenu->addSeparator();
+    m_aboutAction = m_helpMenu->addAction(QString(), this, [this] {
         QMessageBox::about(this, tr("About TexSketch"),
                            tr("<h3>TexSketch %1</h3><p>Paste textures onto objects in photos and drawings, "
                               "following the shape you sketch.</p>")
                                .arg(QApplication::applicationVersion()));
     });
+    m_aboutAction->setObjectName(QStringLiteral("actionAbout"));
+    retranslateUi();
 
     setDocument(std::make_unique<Document>());
     readSettings();
+}
+
+void MainWindow::retranslateUi()
+{
+    m_fileMenu->setTitle(tr("&File"));
+    m_editMenu->setTitle(tr("&Edit"));
+    m_viewMenu->setTitle(tr("&View"));
+    m_helpMenu->setTitle(tr("&Help"));
+    m_zoomInAction->setText(tr("Zoom &In"));
+    m_zoomOutAction->setText(tr("Zoom &Out"));
+    m_fitAction->setText(tr("&Fit to Window"));
+    m_actualPixelsAction->setText(tr("&Actual Pixels"));
+    m_resultOnlyAction->setText(tr("Show &Result Only"));
+    m_resultOnlyAction->setStatusTip(
+        tr("Hides outlines, strokes, markers and overlays to show the picture as it will be exported."));
+    m_guideAction->setText(tr("&User Guide"));
+    m_aboutAction->setText(tr("&About TexSketch"));
+    if (m_guide)
+        m_guide->setWindowTitle(tr("TexSketch User Guide"));
+    // A dock's title is also its View menu entry and, tabbed, its tab.
+    m_regionsDock->setWindowTitle(tr("Regions"));
+    m_historyDock->setWindowTitle(tr("Undo History"));
+    m_undoView->setEmptyLabel(tr("<original>"));
+    retranslateFileActions();
+    retranslateEditActions();
+    retranslateCompute();
+    retranslateTextures();
+    retranslateTools();
+
+    // The readouts are filled again by the next move of the cursor; a passing
+    // message in the language before goes.
+    m_positionLabel->clear();
+    m_zoomLabel->setText(tr("%1%").arg(qRound(m_canvas->zoom() * 100.0)));
+    statusBar()->clearMessage();
+    if (!m_document || m_document->imageWidth() <= 0)
+        statusBar()->showMessage(tr("Open a photo with File ▸ New from Image, or drop one here."));
+    if (m_document)
+        updateTitle();
+}
+
+void MainWindow::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QMainWindow::changeEvent(event);
 }
 
 void MainWindow::showUserGuide()
@@ -86,22 +135,21 @@ MainWindow::~MainWindow()
 void MainWindow::createDocks()
 {
     m_regionsPanel = new RegionsPanel(this);
-    auto *regionsDock = new QDockWidget(tr("Regions"), this);
-    regionsDock->setObjectName(QStringLiteral("regionsDock"));
-    regionsDock->setWidget(m_regionsPanel);
-    addDockWidget(Qt::RightDockWidgetArea, regionsDock);
+    m_regionsDock = new QDockWidget(this);
+    m_regionsDock->setObjectName(QStringLiteral("regionsDock"));
+    m_regionsDock->setWidget(m_regionsPanel);
+    addDockWidget(Qt::RightDockWidgetArea, m_regionsDock);
 
     m_undoView = new QUndoView(m_undoGroup, this);
     m_undoView->setObjectName(QStringLiteral("undoView"));
-    m_undoView->setEmptyLabel(tr("<original>"));
-    auto *historyDock = new QDockWidget(tr("Undo History"), this);
-    historyDock->setObjectName(QStringLiteral("historyDock"));
-    historyDock->setWidget(m_undoView);
-    addDockWidget(Qt::RightDockWidgetArea, historyDock);
+    m_historyDock = new QDockWidget(this);
+    m_historyDock->setObjectName(QStringLiteral("historyDock"));
+    m_historyDock->setWidget(m_undoView);
+    addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
 
     m_viewMenu->addSeparator();
-    m_viewMenu->addAction(regionsDock->toggleViewAction());
-    m_viewMenu->addAction(historyDock->toggleViewAction());
+    m_viewMenu->addAction(m_regionsDock->toggleViewAction());
+    m_viewMenu->addAction(m_historyDock->toggleViewAction());
 
     connect(m_regionsPanel, &RegionsPanel::currentRegionChanged, m_canvas, &CanvasView::setSelectedRegion);
 }
@@ -120,27 +168,25 @@ void MainWindow::createStatusBar()
     connect(m_canvas, &CanvasView::zoomChanged, this, [this](double z) {
         m_zoomLabel->setText(tr("%1%").arg(qRound(z * 100.0)));
     });
-    statusBar()->showMessage(tr("Open a photo with File ▸ New from Image, or drop one here."));
 }
 
 void MainWindow::createViewActions(QMenu *menu)
 {
-    QAction *zoomIn = menu->addAction(tr("Zoom &In"), m_canvas, &CanvasView::zoomIn);
-    zoomIn->setShortcut(QKeySequence::ZoomIn);
-    QAction *zoomOut = menu->addAction(tr("Zoom &Out"), m_canvas, &CanvasView::zoomOut);
-    zoomOut->setShortcut(QKeySequence::ZoomOut);
-    QAction *fit = menu->addAction(tr("&Fit to Window"), m_canvas, &CanvasView::fitToWindow);
-    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-    QAction *actual = menu->addAction(tr("&Actual Pixels"), m_canvas, &CanvasView::resetZoom);
-    actual->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+    m_zoomInAction = menu->addAction(QString(), m_canvas, &CanvasView::zoomIn);
+    m_zoomInAction->setShortcut(QKeySequence::ZoomIn);
+    m_zoomOutAction = menu->addAction(QString(), m_canvas, &CanvasView::zoomOut);
+    m_zoomOutAction->setShortcut(QKeySequence::ZoomOut);
+    m_fitAction = menu->addAction(QString(), m_canvas, &CanvasView::fitToWindow);
+    m_fitAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    m_actualPixelsAction = menu->addAction(QString(), m_canvas, &CanvasView::resetZoom);
+    m_actualPixelsAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
     menu->addSeparator();
     // The result alone, as it will be exported: a photo editor's "hide extras".
-    QAction *result = menu->addAction(tr("Show &Result Only"));
-    result->setObjectName(QStringLiteral("showResultOnly"));
-    result->setCheckable(true);
-    result->setShortcut(QKeySequence(Qt::Key_H));
-    result->setStatusTip(tr("Hides outlines, strokes, markers and overlays to show the picture as it will be exported."));
-    connect(result, &QAction::toggled, this, [this](bool on) {
+    m_resultOnlyAction = menu->addAction(QString());
+    m_resultOnlyAction->setObjectName(QStringLiteral("showResultOnly"));
+    m_resultOnlyAction->setCheckable(true);
+    m_resultOnlyAction->setShortcut(QKeySequence(Qt::Key_H));
+    connect(m_resultOnlyAction, &QAction::toggled, this, [this](bool on) {
         m_canvas->setResultOnly(on);
         statusBar()->showMessage(on ? tr("Showing the result only. Press H to show outlines and strokes again.")
                                     : tr("Outlines and strokes are shown."),

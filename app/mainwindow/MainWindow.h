@@ -4,7 +4,8 @@
 // the menus and the status bar. One document at a time. The class is split
 // across files by aspect: MainWindow.cpp (layout, view, settings),
 // MainWindow_File.cpp (new, open, save, export, recent files, drops),
-// MainWindow_Edit.cpp (undo, redo, history).
+// MainWindow_Edit.cpp (undo, redo, history). Each part sets its texts in its
+// own retranslate function, at the start and again when the language changes.
 
 #include <QMainWindow>
 
@@ -14,6 +15,8 @@
 
 template <typename T> class QFutureWatcher;
 class QAction;
+class QDockWidget;
+class QSpinBox;
 class QTimer;
 class QLabel;
 class QTextBrowser;
@@ -104,12 +107,16 @@ public:
     void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
 
 protected:
+    void changeEvent(QEvent *event) override;
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
 private:
     // MainWindow.cpp
+    /// Every text of the window in the current language: at the start and
+    /// on QEvent::LanguageChange. Calls each part's own.
+    void retranslateUi();
     void createDocks();
     void createStatusBar();
     void createViewActions(QMenu *menu);
@@ -121,6 +128,7 @@ private:
 
     // MainWindow_File.cpp
     void createFileActions(QMenu *menu);
+    void retranslateFileActions();
     void newFromImage();
     void openDialog();
     void exportDialog();
@@ -130,6 +138,7 @@ private:
 
     // MainWindow_Edit.cpp
     void createEditActions(QMenu *menu);
+    void retranslateEditActions();
 
     // MainWindow_Recovery.cpp
     void createRecovery();
@@ -151,6 +160,7 @@ private:
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();
     void createEdgeActions(class QMenu *toolsMenu);
+    void retranslateTools();
     void showUserGuide();
     // MainWindow_File.cpp: where file dialogs open
     QString lastFolder() const;
@@ -165,10 +175,12 @@ private:
 
     // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
     void createTextures();
+    void retranslateTextures();
     bool eventFilter(QObject *watched, QEvent *event) override;
 
     // MainWindow_Compute.cpp: the worker pipeline, its overlays and progress
     void createCompute();
+    void retranslateCompute();
     void onDocumentReplaced();
 
     std::unique_ptr<Document> m_document;
@@ -181,8 +193,23 @@ private:
     QAction *m_saveAction = nullptr;
     QAction *m_saveAsAction = nullptr;
     QAction *m_exportAction = nullptr;
-    QMenu *m_recentMenu = nullptr;
+    QMenu *m_fileMenu = nullptr;
+    QMenu *m_editMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
+    QMenu *m_helpMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_newAction = nullptr;
+    QAction *m_openAction = nullptr;
+    QAction *m_quitAction = nullptr;
+    QAction *m_zoomInAction = nullptr;
+    QAction *m_zoomOutAction = nullptr;
+    QAction *m_fitAction = nullptr;
+    QAction *m_actualPixelsAction = nullptr;
+    QAction *m_resultOnlyAction = nullptr;
+    QAction *m_guideAction = nullptr;
+    QAction *m_aboutAction = nullptr;
+    QDockWidget *m_regionsDock = nullptr;
+    QDockWidget *m_historyDock = nullptr;
     QLabel *m_positionLabel = nullptr;
     QLabel *m_zoomLabel = nullptr;
     SavePrompt m_savePrompt;
@@ -194,9 +221,13 @@ private:
     QToolButton *m_cancelButton = nullptr;
     QAction *m_showNormalsAction = nullptr;
     QAction *m_showDistortionAction = nullptr;
+    QAction *m_colorsAction = nullptr;
     QAction *m_clayAction = nullptr;
+    QDockWidget *m_lightDock = nullptr;
+    QLabel *m_lightNote = nullptr;
 
     TexturePanel *m_texturePanel = nullptr;
+    QDockWidget *m_texturesDock = nullptr;
 
     // Tools (MainWindow_Tools.cpp)
     void activateTool(class AbstractTool *tool);
@@ -205,6 +236,14 @@ private:
     class ToolEnvironment *m_toolEnvironment = nullptr;
     class PalettePanel *m_palettePanel = nullptr;
     class QToolBar *m_toolBar = nullptr;
+    QMenu *m_toolsMenu = nullptr;
+    QAction *m_magneticAction = nullptr;
+    QAction *m_snapOutlineAction = nullptr;
+    QAction *m_snapSplitAction = nullptr;
+    QSpinBox *m_snapDistanceBox = nullptr;
+    QDockWidget *m_paletteDock = nullptr;
+    QDockWidget *m_transformDock = nullptr;
+    QDockWidget *m_depthDock = nullptr;
     class QActionGroup *m_toolGroup = nullptr;
     QList<class AbstractTool *> m_tools;
     QLabel *m_hintLabel = nullptr;

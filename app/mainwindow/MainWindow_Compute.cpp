@@ -37,8 +37,6 @@ void MainWindow::createCompute()
     m_progressBar->setTextVisible(false);
     m_progressBar->setVisible(false);
     m_cancelButton = new QToolButton(this);
-    m_cancelButton->setText(tr("Stop"));
-    m_cancelButton->setToolTip(tr("Stop computing; what is shown stays"));
     m_cancelButton->setAutoRaise(true);
     m_cancelButton->setVisible(false);
     statusBar()->addPermanentWidget(m_progressBar);
@@ -57,17 +55,15 @@ void MainWindow::createCompute()
 
     // View ▸ normals overlay.
     m_viewMenu->addSeparator();
-    m_showNormalsAction = m_viewMenu->addAction(tr("Show &Normals"));
+    m_showNormalsAction = m_viewMenu->addAction(QString());
     m_showNormalsAction->setCheckable(true);
     m_showNormalsAction->setChecked(false);
     m_showNormalsAction->setShortcut(QKeySequence(Qt::Key_N));
     m_showNormalsAction->setObjectName(QStringLiteral("actionShowNormals"));
-    m_showDistortionAction = m_viewMenu->addAction(tr("Show Texture &Distortion"));
+    m_showDistortionAction = m_viewMenu->addAction(QString());
     m_showDistortionAction->setCheckable(true);
     m_showDistortionAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_D));
     m_showDistortionAction->setObjectName(QStringLiteral("actionShowDistortion"));
-    m_showDistortionAction->setToolTip(tr("Heat map of how far the texture is from lying flat on the surface: "
-                                          "blue none, red a quarter off"));
     // One overlay at a time.
     connect(m_showNormalsAction, &QAction::toggled, this, [this](bool on) {
         if (on)
@@ -78,9 +74,9 @@ void MainWindow::createCompute()
             m_showNormalsAction->setChecked(false);
     });
     auto *modes = new QActionGroup(this);
-    QAction *colors = m_viewMenu->addAction(tr("Normals as &Colours"));
-    m_clayAction = m_viewMenu->addAction(tr("Normals as C&lay"));
-    for (QAction *a : {colors, m_clayAction}) {
+    m_colorsAction = m_viewMenu->addAction(QString());
+    m_clayAction = m_viewMenu->addAction(QString());
+    for (QAction *a : {m_colorsAction, m_clayAction}) {
         a->setCheckable(true);
         modes->addAction(a);
     }
@@ -95,14 +91,13 @@ void MainWindow::createCompute()
     auto *lightPanel = new QWidget(this);
     auto *lightLayout = new QVBoxLayout(lightPanel);
     lightLayout->setContentsMargins(4, 4, 4, 4);
-    auto *lightNote = new QLabel(tr("Lights the clay preview of the shape (View ▸ Show Normals). It does not "
-                                    "change the picture: for that, set Photo's light in Regions."),
-                                 lightPanel);
-    lightNote->setObjectName(QStringLiteral("lightNote"));
-    lightNote->setWordWrap(true);
+    m_lightNote = new QLabel(lightPanel);
+    m_lightNote->setObjectName(QStringLiteral("lightNote"));
+    m_lightNote->setWordWrap(true);
     lightLayout->addWidget(light, 1);
-    lightLayout->addWidget(lightNote);
-    auto *lightDock = new QDockWidget(tr("Clay Preview Light"), this);
+    lightLayout->addWidget(m_lightNote);
+    m_lightDock = new QDockWidget(this);
+    QDockWidget *lightDock = m_lightDock;
     lightDock->setObjectName(QStringLiteral("lightDock"));
     lightDock->setWidget(lightPanel);
     addDockWidget(Qt::RightDockWidgetArea, lightDock);
@@ -185,6 +180,21 @@ void MainWindow::createCompute()
                                      .arg(pin.point.y, 0, 'f', 1),
                                  8000);
     });
+}
+
+void MainWindow::retranslateCompute()
+{
+    m_cancelButton->setText(tr("Stop"));
+    m_cancelButton->setToolTip(tr("Stop computing; what is shown stays"));
+    m_showNormalsAction->setText(tr("Show &Normals"));
+    m_showDistortionAction->setText(tr("Show Texture &Distortion"));
+    m_showDistortionAction->setToolTip(tr("Heat map of how far the texture is from lying flat on the surface: "
+                                          "blue none, red a quarter off"));
+    m_colorsAction->setText(tr("Normals as &Colours"));
+    m_clayAction->setText(tr("Normals as C&lay"));
+    m_lightNote->setText(tr("Lights the clay preview of the shape (View ▸ Show Normals). It does not "
+                            "change the picture: for that, set Photo's light in Regions."));
+    m_lightDock->setWindowTitle(tr("Clay Preview Light"));
 }
 
 void MainWindow::onDocumentReplaced()

@@ -50,28 +50,40 @@ bool isProjectPath(const QString &path)
 
 void MainWindow::createFileActions(QMenu *menu)
 {
-    QAction *newAction = menu->addAction(tr("&New from Image…"), this, &MainWindow::newFromImage);
-    newAction->setShortcut(QKeySequence::New);
-    newAction->setObjectName(QStringLiteral("actionNew"));
-    QAction *open = menu->addAction(tr("&Open…"), this, &MainWindow::openDialog);
-    open->setShortcut(QKeySequence::Open);
-    open->setObjectName(QStringLiteral("actionOpen"));
-    m_recentMenu = menu->addMenu(tr("Open &Recent"));
+    m_newAction = menu->addAction(QString(), this, &MainWindow::newFromImage);
+    m_newAction->setShortcut(QKeySequence::New);
+    m_newAction->setObjectName(QStringLiteral("actionNew"));
+    m_openAction = menu->addAction(QString(), this, &MainWindow::openDialog);
+    m_openAction->setShortcut(QKeySequence::Open);
+    m_openAction->setObjectName(QStringLiteral("actionOpen"));
+    m_recentMenu = menu->addMenu(QString());
     menu->addSeparator();
-    m_saveAction = menu->addAction(tr("&Save"), this, [this] { save(); });
+    m_saveAction = menu->addAction(QString(), this, [this] { save(); });
     m_saveAction->setShortcut(QKeySequence::Save);
     m_saveAction->setObjectName(QStringLiteral("actionSave"));
-    m_saveAsAction = menu->addAction(tr("Save &As…"), this, [this] { saveAs(); });
+    m_saveAsAction = menu->addAction(QString(), this, [this] { saveAs(); });
     m_saveAsAction->setShortcut(QKeySequence::SaveAs);
     m_saveAsAction->setObjectName(QStringLiteral("actionSaveAs"));
     menu->addSeparator();
-    m_exportAction = menu->addAction(tr("&Export…"), this, &MainWindow::exportDialog);
+    m_exportAction = menu->addAction(QString(), this, &MainWindow::exportDialog);
     m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     m_exportAction->setObjectName(QStringLiteral("actionExport"));
     menu->addSeparator();
-    QAction *quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-    quit->setMenuRole(QAction::QuitRole);
+    m_quitAction = menu->addAction(QString(), this, &QWidget::close);
+    m_quitAction->setShortcut(QKeySequence::Quit);
+    m_quitAction->setMenuRole(QAction::QuitRole);
+}
+
+void MainWindow::retranslateFileActions()
+{
+    m_newAction->setText(tr("&New from Image…"));
+    m_openAction->setText(tr("&Open…"));
+    m_recentMenu->setTitle(tr("Open &Recent"));
+    m_saveAction->setText(tr("&Save"));
+    m_saveAsAction->setText(tr("Save &As…"));
+    m_exportAction->setText(tr("&Export…"));
+    m_quitAction->setText(tr("&Quit"));
+    updateRecentMenu();
 }
 
 QString MainWindow::lastFolder() const

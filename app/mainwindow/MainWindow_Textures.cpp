@@ -21,7 +21,8 @@ namespace ts {
 void MainWindow::createTextures()
 {
     m_texturePanel = new TexturePanel(this);
-    auto *dock = new QDockWidget(tr("Textures"), this);
+    m_texturesDock = new QDockWidget(this);
+    QDockWidget *dock = m_texturesDock;
     dock->setObjectName(QStringLiteral("texturesDock"));
     dock->setWidget(m_texturePanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
@@ -32,6 +33,11 @@ void MainWindow::createTextures()
     });
     m_canvas->viewport()->setAcceptDrops(true);
     m_canvas->viewport()->installEventFilter(this);
+}
+
+void MainWindow::retranslateTextures()
+{
+    m_texturesDock->setWindowTitle(tr("Textures"));
 }
 
 bool MainWindow::eventFilter(QObject *watched, QEvent *event)

@@ -57,21 +57,20 @@ void MainWindow::createTools()
     auto *textureTool = new TextureTool(m_toolEnvironment, this);
     m_tools.append(textureTool);
 
-    m_toolBar = new QToolBar(tr("Tools"), this);
+    m_toolBar = new QToolBar(this);
     m_toolBar->setObjectName(QStringLiteral("toolsToolBar"));
     m_toolBar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     addToolBar(Qt::TopToolBarArea, m_toolBar);
     m_toolGroup = new QActionGroup(this);
     m_toolGroup->setExclusive(true);
-    QMenu *toolsMenu = new QMenu(tr("&Tools"), this);
+    m_toolsMenu = new QMenu(this);
+    QMenu *toolsMenu = m_toolsMenu;
     menuBar()->insertMenu(m_viewMenu->menuAction(), toolsMenu);
     for (AbstractTool *tool : m_tools) {
-        QAction *action = new QAction(tool->icon(), tool->name(), this);
+        QAction *action = new QAction(tool->icon(), QString(), this);
         action->setObjectName(QStringLiteral("tool_%1").arg(tool->id()));
         action->setCheckable(true);
         action->setShortcut(tool->shortcut());
-        action->setToolTip(tr("%1 (%2)").arg(tool->name(), tool->shortcut().toString(QKeySequence::NativeText)));
-        action->setStatusTip(tool->statusHint());
         action->setData(QVariant::fromValue(static_cast<QObject *>(tool)));
         m_toolGroup->addAction(action);
         m_toolBar->addAction(action);
@@ -97,11 +96,11 @@ void MainWindow::createTools()
 
     // The shape palettes, in a dock beside the canvas.
     m_palettePanel = new PalettePanel(m_toolEnvironment, this);
-    auto *paletteDock = new QDockWidget(tr("Shape Palettes"), this);
-    paletteDock->setObjectName(QStringLiteral("paletteDock"));
-    paletteDock->setWidget(m_palettePanel);
-    addDockWidget(Qt::LeftDockWidgetArea, paletteDock);
-    m_viewMenu->addAction(paletteDock->toggleViewAction());
+    m_paletteDock = new QDockWidget(this);
+    m_paletteDock->setObjectName(QStringLiteral("paletteDock"));
+    m_paletteDock->setWidget(m_palettePanel);
+    addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
+    m_viewMenu->addAction(m_paletteDock->toggleViewAction());
     connect(m_palettePanel->palettes(), &ShapePalettes::normalHovered, m_normalLabel, &QLabel::setText);
 
     connect(m_canvas, &CanvasView::cursorMoved, this, &MainWindow::showCanvasNormal);
@@ -113,20 +112,20 @@ void MainWindow::createTools()
     });
     // The texture transform and the perspective of the current region, in docks under the palettes.
     auto *transformPanel = new TextureTransformPanel(m_toolEnvironment, this);
-    auto *transformDock = new QDockWidget(tr("Texture Transform"), this);
-    transformDock->setObjectName(QStringLiteral("textureTransformDock"));
-    transformDock->setWidget(transformPanel);
-    addDockWidget(Qt::LeftDockWidgetArea, transformDock);
-    m_viewMenu->addAction(transformDock->toggleViewAction());
+    m_transformDock = new QDockWidget(this);
+    m_transformDock->setObjectName(QStringLiteral("textureTransformDock"));
+    m_transformDock->setWidget(transformPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, m_transformDock);
+    m_viewMenu->addAction(m_transformDock->toggleViewAction());
     auto *depthPanel = new DepthPanel(m_toolEnvironment, m_pipeline, this);
-    auto *depthDock = new QDockWidget(tr("Depth"), this);
-    depthDock->setObjectName(QStringLiteral("depthDock"));
-    depthDock->setWidget(depthPanel);
-    addDockWidget(Qt::LeftDockWidgetArea, depthDock);
+    m_depthDock = new QDockWidget(this);
+    m_depthDock->setObjectName(QStringLiteral("depthDock"));
+    m_depthDock->setWidget(depthPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, m_depthDock);
     // One above the other they would squeeze the palettes: tabs, the transform first.
-    tabifyDockWidget(transformDock, depthDock);
-    transformDock->raise();
-    m_viewMenu->addAction(depthDock->toggleViewAction());
+    tabifyDockWidget(m_transformDock, m_depthDock);
+    m_transformDock->raise();
+    m_viewMenu->addAction(m_depthDock->toggleViewAction());
 
     // Pinpoint: a point chosen on the texture preview, then a click on the canvas.
     connect(m_texturePanel, &TexturePanel::pinpointChosen, this,
@@ -155,6 +154,36 @@ void MainWindow::createTools()
     activateTool(m_tools.front());
 }
 
+void MainWindow::retranslateTools()
+{
+    m_toolsMenu->setTitle(tr("&Tools"));
+    m_toolBar->setWindowTitle(tr("Tools"));
+    for (QAction *action : m_toolGroup->actions()) {
+        auto *tool = qobject_cast<AbstractTool *>(action->data().value<QObject *>());
+        tool->retranslate();
+        action->setText(tool->name());
+        action->setToolTip(tr("%1 (%2)").arg(tool->name(), tool->shortcut().toString(QKeySequence::NativeText)));
+        action->setStatusTip(tool->statusHint());
+    }
+    if (AbstractTool *tool = m_canvas->tool())
+        m_hintLabel->setText(tool->statusHint());
+    m_normalLabel->clear();
+    m_magneticAction->setText(tr("&Magnetic Outlines"));
+    m_magneticAction->setToolTip(tr("Magnetic outlines (M): silhouettes and splits follow the photo's edges. "
+                                    "Hold Ctrl for a straight segment."));
+    m_snapOutlineAction->setText(tr("Snap &Outline to Edges"));
+    m_snapOutlineAction->setStatusTip(tr("Moves the selected region's outline onto the photo's nearest strong edges."));
+    m_snapSplitAction->setText(tr("Snap S&plit to Edges"));
+    m_snapSplitAction->setStatusTip(tr("Moves the selected split onto the photo's nearest strong edge (a crease)."));
+    m_snapDistanceBox->setSuffix(tr(" px"));
+    m_snapDistanceBox->setPrefix(tr("Snap within "));
+    m_snapDistanceBox->setToolTip(
+        tr("How far Snap Outline to Edges and Snap Split to Edges may move a line, in image pixels."));
+    m_paletteDock->setWindowTitle(tr("Shape Palettes"));
+    m_transformDock->setWindowTitle(tr("Texture Transform"));
+    m_depthDock->setWindowTitle(tr("Depth"));
+}
+
 void MainWindow::createEdgeActions(QMenu *toolsMenu)
 {
     // Magnetic outlines (on by default, remembered) and the snap commands.
@@ -164,14 +193,13 @@ void MainWindow::createEdgeActions(QMenu *toolsMenu)
         std::clamp(settings.value(QStringLiteral("tools/snapDistance"), 10).toInt(), 1, 50));
 
     toolsMenu->addSeparator();
-    QAction *magnetic = toolsMenu->addAction(tr("&Magnetic Outlines"));
+    m_magneticAction = toolsMenu->addAction(QString());
+    QAction *magnetic = m_magneticAction;
     magnetic->setObjectName(QStringLiteral("magneticOutlines"));
     magnetic->setCheckable(true);
     magnetic->setChecked(m_toolEnvironment->isMagnetic());
     magnetic->setShortcut(QKeySequence(Qt::Key_M));
     magnetic->setIcon(toolIcon(QStringLiteral("magnet")));
-    magnetic->setToolTip(tr("Magnetic outlines (M): silhouettes and splits follow the photo's edges. "
-                            "Hold Ctrl for a straight segment."));
     connect(magnetic, &QAction::toggled, this, [this](bool on) {
         m_toolEnvironment->setMagnetic(on);
         QSettings().setValue(QStringLiteral("tools/magnetic"), on);
@@ -179,24 +207,20 @@ void MainWindow::createEdgeActions(QMenu *toolsMenu)
                                     : tr("Silhouettes and splits are drawn freely."),
                                  4000);
     });
-    QAction *snapOutline = toolsMenu->addAction(tr("Snap &Outline to Edges"));
-    snapOutline->setObjectName(QStringLiteral("snapOutline"));
-    snapOutline->setStatusTip(tr("Moves the selected region's outline onto the photo's nearest strong edges."));
-    connect(snapOutline, &QAction::triggered, this, [this] { snapToEdges(false); });
-    QAction *snapSplit = toolsMenu->addAction(tr("Snap S&plit to Edges"));
-    snapSplit->setObjectName(QStringLiteral("snapSplit"));
-    snapSplit->setStatusTip(tr("Moves the selected split onto the photo's nearest strong edge (a crease)."));
-    connect(snapSplit, &QAction::triggered, this, [this] { snapToEdges(true); });
+    m_snapOutlineAction = toolsMenu->addAction(QString());
+    m_snapOutlineAction->setObjectName(QStringLiteral("snapOutline"));
+    connect(m_snapOutlineAction, &QAction::triggered, this, [this] { snapToEdges(false); });
+    m_snapSplitAction = toolsMenu->addAction(QString());
+    m_snapSplitAction->setObjectName(QStringLiteral("snapSplit"));
+    connect(m_snapSplitAction, &QAction::triggered, this, [this] { snapToEdges(true); });
 
     m_toolBar->addSeparator();
     m_toolBar->addAction(magnetic);
-    auto *distance = new QSpinBox(this);
+    m_snapDistanceBox = new QSpinBox(this);
+    QSpinBox *distance = m_snapDistanceBox;
     distance->setObjectName(QStringLiteral("snapDistance"));
     distance->setRange(1, 50);
     distance->setValue(static_cast<int>(m_toolEnvironment->snapDistance()));
-    distance->setSuffix(tr(" px"));
-    distance->setPrefix(tr("Snap within "));
-    distance->setToolTip(tr("How far Snap Outline to Edges and Snap Split to Edges may move a line, in image pixels."));
     connect(distance, &QSpinBox::valueChanged, this, [this](int px) {
         m_toolEnvironment->setSnapDistance(px);
         QSettings().setValue(QStringLiteral("tools/snapDistance"), px);

@@ -1,5 +1,6 @@
 #include "display/LightControl.h"
 
+#include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QRadialGradient>
@@ -12,9 +13,21 @@ LightControl::LightControl(QWidget *parent)
     : QWidget(parent)
 {
     setMinimumSize(80, 80);
-    setToolTip(tr("Drag to move the light of the clay view"));
     setCursor(Qt::CrossCursor);
     m_light.normalize();
+    retranslate();
+}
+
+void LightControl::retranslate()
+{
+    setToolTip(tr("Drag to move the light of the clay view"));
+}
+
+void LightControl::changeEvent(QEvent *event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
 }
 
 void LightControl::setLight(const QVector3D &light)

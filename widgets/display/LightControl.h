@@ -23,11 +23,13 @@ signals:
     void lightChanged(const QVector3D &light);
 
 protected:
+    void changeEvent(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
 
 private:
+    void retranslate();
     void setFromPoint(const QPointF &p);
     QRectF ballRect() const;
 

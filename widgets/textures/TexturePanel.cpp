@@ -10,6 +10,7 @@
 #include "image/ImageIO.h"
 #include "render/SampleTextures.h"
 
+#include <QEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -102,9 +103,9 @@ protected:
 TexturePanel::TexturePanel(QWidget *parent)
     : QWidget(parent)
     , m_list(new TextureList(this))
-    , m_import(new QPushButton(tr("Import…"), this))
-    , m_use(new QPushButton(tr("Use"), this))
-    , m_remove(new QPushButton(tr("Remove"), this))
+    , m_import(new QPushButton(this))
+    , m_use(new QPushButton(this))
+    , m_remove(new QPushButton(this))
     , m_pointView(new TexturePointView(this))
     , m_pointHint(new QLabel(this))
 {
@@ -120,9 +121,6 @@ TexturePanel::TexturePanel(QWidget *parent)
     m_list->setDragEnabled(true);
     m_list->setDragDropMode(QAbstractItemView::DragOnly);
     m_list->setWordWrap(true);
-    m_use->setToolTip(tr("Paste the selected texture on the selected region"));
-    m_import->setToolTip(tr("Add an image file as a texture"));
-    m_remove->setToolTip(tr("Remove the texture from the project (only when no region uses it)"));
 
     auto *buttons = new QHBoxLayout;
     buttons->setContentsMargins(0, 0, 0, 0);
@@ -136,8 +134,6 @@ TexturePanel::TexturePanel(QWidget *parent)
     layout->addLayout(buttons);
     m_pointHint->setObjectName(QStringLiteral("pinpointHint"));
     m_pointHint->setWordWrap(true);
-    m_pointHint->setText(tr("Pinpoint: click a point of the texture, then the point of the region that should show it."));
-    m_pointView->setToolTip(m_pointHint->text());
     layout->addWidget(m_pointHint);
     layout->addWidget(m_pointView, 1);
     layout->setStretch(0, 2);
@@ -161,7 +157,29 @@ TexturePanel::TexturePanel(QWidget *parent)
         m_use->setEnabled(item && !m_currentRegion.isEmpty());
         updatePointView();
     });
+    retranslate();
     rebuild();
+}
+
+void TexturePanel::retranslate()
+{
+    m_import->setText(tr("Import…"));
+    m_use->setText(tr("Use"));
+    m_remove->setText(tr("Remove"));
+    m_use->setToolTip(tr("Paste the selected texture on the selected region"));
+    m_import->setToolTip(tr("Add an image file as a texture"));
+    m_remove->setToolTip(tr("Remove the texture from the project (only when no region uses it)"));
+    m_pointHint->setText(tr("Pinpoint: click a point of the texture, then the point of the region that should show it."));
+    m_pointView->setToolTip(m_pointHint->text());
+}
+
+void TexturePanel::changeEvent(QEvent *event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        rebuild(); // "(built-in)"
+    }
 }
 
 void TexturePanel::setDocument(Document *document)

@@ -63,7 +63,11 @@ signals:
     /// The user chose texture point `texturePoint` of `textureId` to pin.
     void pinpointChosen(const QString &textureId, const QPointF &texturePoint);
 
+protected:
+    void changeEvent(QEvent *event) override;
+
 private:
+    void retranslate();
     void rebuild();
     void importDialog();
     void useSelected();
