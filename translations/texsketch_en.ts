@@ -5,16 +5,16 @@
     <name>ts::SilhouetteTool</name>
     <message numerus="yes">
         <source>The outline holds only %n pixel(s), too few for a region: draw around the object.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>The outline holds only %n pixel, too few for a region: draw around the object.</numerusform>
+            <numerusform>The outline holds only %n pixels, too few for a region: draw around the object.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Added &quot;%1&quot; (%n pixel(s)). Next: split it (X), place it on a palette, or draw normal strokes (B).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Added &quot;%1&quot; (%n pixel). Next: split it (X), place it on a palette, or draw normal strokes (B).</numerusform>
+            <numerusform>Added &quot;%1&quot; (%n pixels). Next: split it (X), place it on a palette, or draw normal strokes (B).</numerusform>
         </translation>
     </message>
 </context>
@@ -22,9 +22,9 @@
     <name>ts::SplitTool</name>
     <message numerus="yes">
         <source>&quot;%1&quot; now has %n subregion(s). Set the split&apos;s gap in the Regions panel; Shift-click the side that lies behind.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>&quot;%1&quot; now has %n subregion. Set the split&apos;s gap in the Regions panel; Shift-click the side that lies behind.</numerusform>
+            <numerusform>&quot;%1&quot; now has %n subregions. Set the split&apos;s gap in the Regions panel; Shift-click the side that lies behind.</numerusform>
         </translation>
     </message>
 </context>
