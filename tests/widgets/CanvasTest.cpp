@@ -250,3 +250,55 @@ TEST_F(Sketching, TheTextureToolsHintFollowsATexturePastedOnTheSelectedRegion)
 }
 
 } // namespace ts::test
+
+namespace ts::test {
+
+TEST(Canvas, FittingThePhotoToTheWindowSettlesAtEverySize)
+{
+    // The fitted zoom must not depend on whether the scroll bars show: where
+    // the room they take decides whether they are needed, showing them
+    // changed the zoom that hid them again, without end (the window froze).
+    QString error;
+    std::unique_ptr<Document> doc = Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT), &error);
+    ASSERT_TRUE(doc) << error.toStdString();
+    CanvasView view;
+    view.setDocument(doc.get());
+    view.show();
+    struct Toggles : QObject {
+        QWidget *view = nullptr;
+        int count = 0;
+        bool eventFilter(QObject *o, QEvent *e) override
+        {
+            if ((e->type() == QEvent::ShowToParent || e->type() == QEvent::HideToParent) && o->parent() == view
+                && ++count > 200) {
+                // Endless: stop it here, so that the test can say so.
+                auto *area = static_cast<QAbstractScrollArea *>(view);
+                area->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);
+                area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOn);
+            }
+            return false;
+        }
+    } toggles;
+    toggles.view = &view;
+    qApp->installEventFilter(&toggles);
+    QStringList endless;
+    // The demo photo is 960 x 640 and fits by its width at these sizes; the
+    // heights cross where the vertical scroll bar is needed or not.
+    for (int width : {486, 640}) {
+        for (int height = 2 * width - 80; height <= 2 * width; height += 2) {
+            toggles.count = 0;
+            view.setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+            view.setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+            view.resize(width, height);
+            view.fitToWindow();
+            QCoreApplication::processEvents();
+            QCoreApplication::processEvents();
+            if (toggles.count > 200)
+                endless << QStringLiteral("%1 x %2").arg(width).arg(height);
+        }
+    }
+    qApp->removeEventFilter(&toggles);
+    EXPECT_TRUE(endless.isEmpty()) << "the scroll bars came and went without end at " << endless.join(", ").toStdString();
+}
+
+} // namespace ts::test

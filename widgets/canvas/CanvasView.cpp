@@ -478,10 +478,13 @@ void CanvasView::fitToWindow()
     if (!m_imageItem)
         return;
     const QRectF r = m_imageItem->boundingRect();
-    if (r.isEmpty() || viewport()->width() < 2 || viewport()->height() < 2)
+    // The viewport's size without scroll bars: a zoom that followed them
+    // would hide the bar that its own showing made needed, and show it again.
+    const QSize room = maximumViewportSize();
+    if (r.isEmpty() || room.width() < 2 || room.height() < 2)
         return;
-    const double sx = (viewport()->width() - 16) / r.width();
-    const double sy = (viewport()->height() - 16) / r.height();
+    const double sx = (room.width() - 16) / r.width();
+    const double sy = (room.height() - 16) / r.height();
     const double factor = std::clamp(std::min(sx, sy), kMinZoom, kMaxZoom);
     setTransform(QTransform::fromScale(factor, factor));
     centerOn(r.center());
