@@ -76,7 +76,8 @@ void MainWindow::createTools()
         m_toolBar->addAction(action);
         toolsMenu->addAction(action);
         connect(action, &QAction::triggered, this, [this, tool] { activateTool(tool); });
-        connect(tool, &AbstractTool::statusHintChanged, this, [this, tool](const QString &hint) {
+        connect(tool, &AbstractTool::statusHintChanged, this, [this, tool, action](const QString &hint) {
+            action->setStatusTip(hint);
             if (m_canvas->tool() == tool)
                 m_hintLabel->setText(hint);
         });
