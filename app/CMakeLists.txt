@@ -64,15 +64,20 @@ file(GLOB_RECURSE texsketch_translated_sources CONFIGURE_DEPENDS
 set(texsketch_translated_includes ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets
     ${PROJECT_SOURCE_DIR}/core/document ${PROJECT_SOURCE_DIR}/core)
 # No source locations in the .ts files: a message is found by its context and
-# text, and an edit elsewhere in a source file leaves the translations as they are.
-set(texsketch_lupdate_options -no-obsolete -locations none)
+# text, and an edit elsewhere in a source file leaves the translations as they
+# are. tests/translations runs lupdate with the same options, to check that
+# the files are up to date.
+set(TEXSKETCH_LUPDATE_OPTIONS -no-obsolete -locations none)
+set(TEXSKETCH_LUPDATE_PLURALS_OPTIONS -pluralonly)
+set(TEXSKETCH_LUPDATE_OPTIONS ${TEXSKETCH_LUPDATE_OPTIONS} PARENT_SCOPE)
+set(TEXSKETCH_LUPDATE_PLURALS_OPTIONS ${TEXSKETCH_LUPDATE_PLURALS_OPTIONS} PARENT_SCOPE)
 qt_add_translations(texsketch_app
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/texsketch_ja.ts
              ${PROJECT_SOURCE_DIR}/translations/texsketch_de.ts
     SOURCES ${texsketch_translated_sources}
     INCLUDE_DIRECTORIES ${texsketch_translated_includes}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS ${texsketch_lupdate_options})
+    LUPDATE_OPTIONS ${TEXSKETCH_LUPDATE_OPTIONS})
 # English is the source language: its file holds only the messages with plural
 # forms ("1 pixel", "2 pixels"), as lupdate -pluralonly makes it. It goes with
 # the language switch, which loads it for English.
@@ -81,4 +86,4 @@ qt_add_translations(texsketch_i18n
     SOURCES ${texsketch_translated_sources}
     INCLUDE_DIRECTORIES ${texsketch_translated_includes}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS ${texsketch_lupdate_options} -pluralonly)
+    LUPDATE_OPTIONS ${TEXSKETCH_LUPDATE_OPTIONS} ${TEXSKETCH_LUPDATE_PLURALS_OPTIONS})

@@ -1,7 +1,11 @@
 # The main window under the offscreen platform, driven through its real actions.
-texsketch_add_test(texsketch_mainwindow_tests SOURCES MainWindowTest.cpp LIBS texsketch_app Qt6::Test libzip::zip GUI)
+# LanguageTest.cpp switches the window to Japanese and German and keeps a
+# screenshot of each under test-artifacts/i18n (or $TEXSKETCH_TEST_ARTIFACTS/i18n).
+texsketch_add_test(texsketch_mainwindow_tests SOURCES MainWindowTest.cpp LanguageTest.cpp
+    LIBS texsketch_app Qt6::Test libzip::zip GUI)
 target_compile_definitions(texsketch_mainwindow_tests PRIVATE
-    TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk")
+    TEXSKETCH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/resources/demo/demo.tsk"
+    TEXSKETCH_TEST_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/test-artifacts")
 # Saving and exporting from the editor when the disk is full or the folder
 # read-only.
 texsketch_add_test(texsketch_mainwindow_save_tests SOURCES MainWindowSaveTest.cpp LIBS texsketch_app GUI)
