@@ -499,13 +499,17 @@ TEST_F(Language, EveryTextOfTheWindowAndItsDialogsFollowsTheLanguageAndEnglishCo
     EXPECT_TRUE(accelerators().isEmpty()) << accelerators().join('\n').toStdString();
     screenshot(QStringLiteral("main-window-en"), window.grab().toImage());
 
-    // Qt's own buttons (Save, Discard, Cancel) need Qt's translations.
-    for (const QString &language : {QStringLiteral("ja"), QStringLiteral("de")})
+    // Every language but English, the source; Qt's own buttons (Save,
+    // Discard, Cancel) need Qt's translations.
+    QStringList translated = availableLanguages();
+    translated.removeAll(QStringLiteral("en"));
+    ASSERT_EQ(translated, (QStringList{"ja", "de"}));
+    for (const QString &language : translated)
         ASSERT_TRUE(QFileInfo::exists(QDir(QLibraryInfo::path(QLibraryInfo::TranslationsPath))
                                           .filePath(QStringLiteral("qtbase_%1.qm").arg(language))))
             << "Qt's translations are not installed (Debian: qt6-translations-l10n, packaging/dev.sh deps)";
 
-    for (const QString &language : {QStringLiteral("ja"), QStringLiteral("de")}) {
+    for (const QString &language : translated) {
         ASSERT_TRUE(setLanguage(language));
         const Texts now = gather();
         const QStringList untranslated = stillEnglish(english, now, language);

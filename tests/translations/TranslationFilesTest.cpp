@@ -97,6 +97,14 @@ QString describe(const Message &m)
     return QStringLiteral("[%1] \"%2\"").arg(m.context, m.source);
 }
 
+/// How many plural forms lupdate gives a language: one in Japanese ("%n 個"),
+/// two in English and German ("1 Pixel", "2 Pixel"). A new language with
+/// other rules (Polish: three) says so here.
+qsizetype pluralForms(const QString &language)
+{
+    return language == QLatin1String("ja") ? 1 : 2;
+}
+
 /// What keeps a file from being complete: each message translated (not
 /// unfinished, vanished or obsolete, no empty form, as many plural forms as
 /// the language has), with its source's placeholders and accelerator.
@@ -106,8 +114,7 @@ QStringList problems(const TsFile &ts, const QString &language)
     for (const Message &m : ts.messages) {
         if (!m.type.isEmpty())
             found << QStringLiteral("%1 is %2").arg(describe(m), m.type);
-        // Japanese has one plural form, English and German two.
-        const qsizetype expectedForms = !m.numerus ? 1 : language == QLatin1String("ja") ? 1 : 2;
+        const qsizetype expectedForms = !m.numerus ? 1 : pluralForms(language);
         if (m.forms.size() != expectedForms)
             found << QStringLiteral("%1 has %2 forms, not %3").arg(describe(m)).arg(m.forms.size()).arg(expectedForms);
         for (const QString &form : m.forms) {
@@ -134,7 +141,7 @@ QString tsPath(const QString &language)
 TEST(TranslationFiles, ThereIsOneForEachLanguageOffered)
 {
     const QStringList offered = ts::availableLanguages();
-    ASSERT_EQ(offered, (QStringList{"en", "ja", "de"}));
+    ASSERT_EQ(offered.value(0), QStringLiteral("en")); // the source language first
     QStringList files = QDir(kDir).entryList({QStringLiteral("texsketch_*.ts")}, QDir::Files, QDir::Name);
     QStringList languages;
     for (const QString &f : files)
@@ -177,7 +184,9 @@ TEST(TranslationFiles, EnglishHoldsThePluralFormsOfEveryCountedText)
         EXPECT_NE(m.forms[0], m.forms[1]) << describe(m).toStdString();
     }
     EXPECT_FALSE(englishPlurals.isEmpty());
-    for (const QString &language : {QStringLiteral("ja"), QStringLiteral("de")}) {
+    for (const QString &language : ts::availableLanguages()) {
+        if (language == QLatin1String("en"))
+            continue;
         QStringList plurals;
         for (const Message &m : readTs(tsPath(language)).messages)
             if (m.numerus)
