@@ -27,6 +27,10 @@ packages=(
     libopencv-dev libeigen3-dev libopenimageio-dev openimageio-tools libtiff-dev libzip-dev
     # tests and benchmarks
     libgtest-dev libbenchmark-dev
+    # the editor in Japanese and German (docs/translations.md): Qt's own translations
+    # (its standard buttons and dialogs), and a font with Japanese glyphs, which the
+    # offscreen platform of the tests finds through fontconfig
+    qt6-translations-l10n fonts-noto-cjk
     # .ci/run's fuzz stage: clang 16 (clang 14 cannot capture structured bindings) and libFuzzer
     clang-16 libclang-rt-16-dev
     # the editor on a virtual display: xvfb-run packaging/dev.sh demo
