@@ -227,7 +227,7 @@
     </message>
     <message>
         <source>Each layer is a full-size part in linear light; most image viewers show only the first, the finished picture.</source>
-        <translation>各レイヤーはリニアな光の値を持つ原寸のパートです。多くの画像ビューアーは最初のパート (完成画像)だけを表示します。</translation>
+        <translation>各レイヤーはリニアな光の値を持つ原寸のパートです。多くの画像ビューアーは最初のパート (完成画像) だけを表示します。</translation>
     </message>
     <message>
         <source>The layers are too large for a Photoshop document (over 4 GB). Export them as OpenRaster (.ora) or TIFF (.tif) instead.</source>
@@ -308,7 +308,7 @@
     </message>
     <message>
         <source>Show the editor in language &lt;code&gt; (%1) this time.</source>
-        <translation>今回はエディターを言語 &lt;code&gt; (%1)で表示します。</translation>
+        <translation>今回はエディターを言語 &lt;code&gt; (%1) で表示します。</translation>
     </message>
     <message>
         <source>An image or .tsk project to open.</source>
@@ -653,7 +653,7 @@
     </message>
     <message>
         <source>Lights the clay preview of the shape (View ▸ Show Normals). It does not change the picture: for that, set Photo&apos;s light in Regions.</source>
-        <translation>形状のクレイプレビュー (表示 ▸ 法線を表示)を照らします。画像は変わりません。画像の陰影は「領域」パネルの「写真の陰影」で設定します。</translation>
+        <translation>形状のクレイプレビュー (表示 ▸ 法線を表示) を照らします。画像は変わりません。画像の陰影は「領域」パネルの「写真の陰影」で設定します。</translation>
     </message>
     <message>
         <source>Clay Preview Light</source>
@@ -799,7 +799,7 @@
         <source>TexSketch did not close properly. Unsaved work on “%1” from %2 was kept.
 
 Restore it? If you discard it, it is deleted.</source>
-        <translation>TexSketch は正常に終了しませんでした。「%1」の未保存の作業 (%2)が保持されています。
+        <translation>TexSketch は正常に終了しませんでした。「%1」の未保存の作業 (%2) が保持されています。
 
 復元しますか? 破棄すると削除されます。</translation>
     </message>
@@ -869,7 +869,7 @@ Restore it? If you discard it, it is deleted.</source>
     </message>
     <message>
         <source>Moves the selected split onto the photo&apos;s nearest strong edge (a crease).</source>
-        <translation>選択した分割線を、写真の最も近い強いエッジ (折り目)に移動します。</translation>
+        <translation>選択した分割線を、写真の最も近い強いエッジ (折り目) に移動します。</translation>
     </message>
     <message>
         <source> px</source>
@@ -1133,7 +1133,7 @@ Restore it? If you discard it, it is deleted.</source>
     </message>
     <message>
         <source>Which side of the split lies behind (further from the viewer); used when the gap is above 0. Shift-click a side with the Split tool to mark it on the canvas.</source>
-        <translation>分割線のどちら側が奥 (見る人から遠い側)にあるか。段差が 0 より大きいときに使われます。分割ツールで片側を Shift+クリックすると、キャンバス上で指定できます。</translation>
+        <translation>分割線のどちら側が奥 (見る人から遠い側) にあるか。段差が 0 より大きいときに使われます。分割ツールで片側を Shift+クリックすると、キャンバス上で指定できます。</translation>
     </message>
     <message>
         <source>Normal strokes (%1)</source>
