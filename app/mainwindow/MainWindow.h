@@ -4,7 +4,8 @@
 // the menus and the status bar. One document at a time. The class is split
 // across files by aspect: MainWindow.cpp (layout, view, settings),
 // MainWindow_File.cpp (new, open, save, export, recent files, drops),
-// MainWindow_Edit.cpp (undo, redo, history).
+// MainWindow_Edit.cpp (undo, redo, history). Each part sets its texts in its
+// own retranslate function, at the start and again when the language changes.
 
 #include "mainwindow/Preferences.h"
 
@@ -16,6 +17,8 @@
 
 template <typename T> class QFutureWatcher;
 class QAction;
+class QDockWidget;
+class QSpinBox;
 class QTimer;
 class QLabel;
 class QTextBrowser;
@@ -127,12 +130,16 @@ public:
     void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
 
 protected:
+    void changeEvent(QEvent *event) override;
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
 private:
     // MainWindow.cpp
+    /// Every text of the window in the current language: at the start and
+    /// on QEvent::LanguageChange. Calls each part's own.
+    void retranslateUi();
     void createDocks();
     void createStatusBar();
     void createViewActions(QMenu *menu);
@@ -144,6 +151,7 @@ private:
 
     // MainWindow_File.cpp
     void createFileActions(QMenu *menu);
+    void retranslateFileActions();
     void newFromImage();
     void openDialog();
     void exportDialog();
@@ -155,6 +163,7 @@ private:
 
     // MainWindow_Edit.cpp
     void createEditActions(QMenu *menu);
+    void retranslateEditActions();
 
     // MainWindow_Recovery.cpp
     void createRecovery();
@@ -176,6 +185,7 @@ private:
     // MainWindow_Tools.cpp: the tool bar, the tools and the shape palettes
     void createTools();
     void createEdgeActions(class QMenu *toolsMenu);
+    void retranslateTools();
     void showUserGuide();
     // MainWindow_File.cpp
     /// A file name with `suffix` beside the project or the photo it came from.
@@ -188,10 +198,12 @@ private:
 
     // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
     void createTextures();
+    void retranslateTextures();
     bool eventFilter(QObject *watched, QEvent *event) override;
 
     // MainWindow_Compute.cpp: the worker pipeline, its overlays and progress
     void createCompute();
+    void retranslateCompute();
     void onDocumentReplaced();
 
     std::unique_ptr<Document> m_document;
@@ -208,9 +220,25 @@ private:
     QAction *m_exportAction = nullptr;
     QAction *m_closeAction = nullptr;
     QAction *m_revertAction = nullptr;
+    QAction *m_preferencesAction = nullptr;
     Preferences m_preferences;
-    QMenu *m_recentMenu = nullptr;
+    QMenu *m_fileMenu = nullptr;
+    QMenu *m_editMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
+    QMenu *m_helpMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_newAction = nullptr;
+    QAction *m_openAction = nullptr;
+    QAction *m_quitAction = nullptr;
+    QAction *m_zoomInAction = nullptr;
+    QAction *m_zoomOutAction = nullptr;
+    QAction *m_fitAction = nullptr;
+    QAction *m_actualPixelsAction = nullptr;
+    QAction *m_resultOnlyAction = nullptr;
+    QAction *m_guideAction = nullptr;
+    QAction *m_aboutAction = nullptr;
+    QDockWidget *m_regionsDock = nullptr;
+    QDockWidget *m_historyDock = nullptr;
     QLabel *m_positionLabel = nullptr;
     QLabel *m_zoomLabel = nullptr;
     SavePrompt m_savePrompt;
@@ -222,9 +250,13 @@ private:
     QToolButton *m_cancelButton = nullptr;
     QAction *m_showNormalsAction = nullptr;
     QAction *m_showDistortionAction = nullptr;
+    QAction *m_colorsAction = nullptr;
     QAction *m_clayAction = nullptr;
+    QDockWidget *m_lightDock = nullptr;
+    QLabel *m_lightNote = nullptr;
 
     TexturePanel *m_texturePanel = nullptr;
+    QDockWidget *m_texturesDock = nullptr;
 
     // Tools (MainWindow_Tools.cpp)
     void activateTool(class AbstractTool *tool);
@@ -233,6 +265,14 @@ private:
     class ToolEnvironment *m_toolEnvironment = nullptr;
     class PalettePanel *m_palettePanel = nullptr;
     class QToolBar *m_toolBar = nullptr;
+    QMenu *m_toolsMenu = nullptr;
+    QAction *m_magneticAction = nullptr;
+    QAction *m_snapOutlineAction = nullptr;
+    QAction *m_snapSplitAction = nullptr;
+    QSpinBox *m_snapDistanceBox = nullptr;
+    QDockWidget *m_paletteDock = nullptr;
+    QDockWidget *m_transformDock = nullptr;
+    QDockWidget *m_depthDock = nullptr;
     class QActionGroup *m_toolGroup = nullptr;
     QList<class AbstractTool *> m_tools;
     QLabel *m_hintLabel = nullptr;

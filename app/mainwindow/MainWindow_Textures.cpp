@@ -23,7 +23,8 @@ void MainWindow::createTextures()
     m_texturePanel = new TexturePanel(this);
     m_texturePanel->setImportFolder([] { return rememberedFolder(FileFolder::Import); },
                                     [](const QString &file) { rememberFolder(FileFolder::Import, file); });
-    auto *dock = new QDockWidget(tr("Textures"), this);
+    m_texturesDock = new QDockWidget(this);
+    QDockWidget *dock = m_texturesDock;
     dock->setObjectName(QStringLiteral("texturesDock"));
     dock->setWidget(m_texturePanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
@@ -34,6 +35,11 @@ void MainWindow::createTextures()
     });
     m_canvas->viewport()->setAcceptDrops(true);
     m_canvas->viewport()->installEventFilter(this);
+}
+
+void MainWindow::retranslateTextures()
+{
+    m_texturesDock->setWindowTitle(tr("Textures"));
 }
 
 bool MainWindow::eventFilter(QObject *watched, QEvent *event)

@@ -1,5 +1,7 @@
 #include "mainwindow/Preferences.h"
 
+#include "i18n/Language.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QSettings>
@@ -10,7 +12,7 @@
 namespace ts {
 namespace {
 
-const QString kLanguage = QStringLiteral("ui/language");
+const QString kLanguage = QLatin1String(kLanguageSettingsKey);
 const QString kFirstGuess = QStringLiteral("tools/firstGuessPalette");
 const QString kQuality = QStringLiteral("compute/previewQuality");
 const QString kAutosave = QStringLiteral("autosave/intervalSeconds");

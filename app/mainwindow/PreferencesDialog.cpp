@@ -1,5 +1,7 @@
 #include "mainwindow/PreferencesDialog.h"
 
+#include "i18n/Language.h"
+
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -29,7 +31,9 @@ PreferencesDialog::PreferencesDialog(const Preferences &current, QWidget *parent
     m_background->setObjectName(QStringLiteral("preferencesBackground"));
     m_overlayOpacity->setObjectName(QStringLiteral("preferencesOverlayOpacity"));
 
-    m_language->addItem(tr("As the system"), QString());
+    m_language->addItem(tr("As the system (%1)").arg(languageName(systemLanguage())), QString());
+    for (const QString &code : availableLanguages())
+        m_language->addItem(languageName(code), code);
     m_language->setToolTip(tr("The language of the menus, panels and messages."));
 
     m_firstGuess->addItem(tr("No palette: I place it"), QString());

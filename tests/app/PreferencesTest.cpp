@@ -4,6 +4,7 @@
 #include "mainwindow/MainWindow.h"
 #include "mainwindow/PreferencesDialog.h"
 #include "mainwindow/WelcomePage.h"
+#include "i18n/Language.h"
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
@@ -21,6 +22,7 @@
 #include <QGraphicsScene>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenuBar>
 #include <QStackedWidget>
 #include <QGraphicsPixmapItem>
 #include <QMessageBox>
@@ -293,7 +295,7 @@ TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
     auto *stack = qobject_cast<QStackedWidget *>(window->centralWidget());
     ASSERT_NE(stack, nullptr);
     WelcomePage *welcome = window->welcomePage();
-    EXPECT_EQ(stack->currentWidget(), welcome);
+    EXPECT_TRUE(welcome->isVisibleTo(window.get()));
     for (int k = 1; k <= 3; ++k) {
         auto *picture = welcome->findChild<QLabel *>(QStringLiteral("welcomeStepPicture%1").arg(k));
         ASSERT_NE(picture, nullptr);
@@ -307,6 +309,7 @@ TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
     // The demo: from the program's resources, untitled, unmodified.
     QTest::mouseClick(welcome->demoButton(), Qt::LeftButton);
     EXPECT_EQ(stack->currentWidget(), window->canvas());
+    EXPECT_FALSE(welcome->isVisibleTo(window.get()));
     EXPECT_EQ(window->document()->project().regions.size(), 2u);
     EXPECT_EQ(window->document()->imageWidth(), 960);
     EXPECT_TRUE(window->document()->fileName().isEmpty());
@@ -325,7 +328,7 @@ TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
     const QString path = dir.filePath(QStringLiteral("ball.tsk"));
     ASSERT_TRUE(window->saveTo(path));
     ASSERT_TRUE(window->closeDocument());
-    EXPECT_EQ(stack->currentWidget(), welcome);
+    EXPECT_TRUE(welcome->isVisibleTo(window.get()));
     ASSERT_EQ(welcome->shownRecentFiles(), QStringList{path});
     auto *recent = welcome->findChild<QPushButton *>(QStringLiteral("welcomeRecent1"));
     ASSERT_NE(recent, nullptr);
@@ -338,6 +341,36 @@ TEST_F(Prefs, TheWelcomePageOffersTheDemoAndTheRecentFilesUntilAPictureIsOpen)
     ASSERT_TRUE(QFile::remove(path));
     reopenWindow();
     EXPECT_TRUE(window->welcomePage()->shownRecentFiles().isEmpty());
+}
+
+} // namespace
+
+namespace {
+
+TEST_F(Prefs, ChoosingALanguageSwitchesTheRunningWindowAndIsKept)
+{
+    ASSERT_TRUE(window->openFile(kDemo));
+    inPreferences([](PreferencesDialog &d) {
+        QComboBox *box = d.languageBox();
+        EXPECT_EQ(box->itemData(0).toString(), QString());   // as the system
+        const int german = box->findData(QStringLiteral("de"));
+        ASSERT_GE(german, 0);
+        EXPECT_EQ(box->itemText(german), QStringLiteral("Deutsch"));
+        box->setCurrentIndex(german);
+        d.accept();
+    });
+    QCoreApplication::processEvents();   // the window's LanguageChange
+    EXPECT_EQ(currentLanguage(), QStringLiteral("de"));
+    EXPECT_EQ(window->menuBar()->actions().front()->text(), QStringLiteral("&Datei"));
+    EXPECT_EQ(QSettings().value(QLatin1String(kLanguageSettingsKey)).toString(), QStringLiteral("de"));
+    EXPECT_EQ(Preferences::load().language, QStringLiteral("de"));
+    inPreferences([](PreferencesDialog &d) {
+        EXPECT_EQ(d.windowTitle(), QStringLiteral("Einstellungen"));
+        d.languageBox()->setCurrentIndex(d.languageBox()->findData(QStringLiteral("en")));
+        d.accept();
+    });
+    QCoreApplication::processEvents();
+    EXPECT_EQ(window->menuBar()->actions().front()->text(), QStringLiteral("&File"));
 }
 
 } // namespace

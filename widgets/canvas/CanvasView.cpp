@@ -498,10 +498,13 @@ void CanvasView::fitToWindow()
     if (!m_imageItem)
         return;
     const QRectF r = m_imageItem->boundingRect();
-    if (r.isEmpty() || viewport()->width() < 2 || viewport()->height() < 2)
+    // The viewport's size without scroll bars: a zoom that followed them
+    // would hide the bar that its own showing made needed, and show it again.
+    const QSize room = maximumViewportSize();
+    if (r.isEmpty() || room.width() < 2 || room.height() < 2)
         return;
-    const double sx = (viewport()->width() - 16) / r.width();
-    const double sy = (viewport()->height() - 16) / r.height();
+    const double sx = (room.width() - 16) / r.width();
+    const double sy = (room.height() - 16) / r.height();
     const double factor = std::clamp(std::min(sx, sy), kMinZoom, kMaxZoom);
     setTransform(QTransform::fromScale(factor, factor));
     centerOn(r.center());
@@ -653,9 +656,12 @@ void CanvasView::updateScrollBars()
 {
     const QRectF image = m_imageItem ? m_imageItem->sceneBoundingRect() : QRectF();
     const QRectF shown = transform().mapRect(image);
-    // A little slack, so that a fitted picture never shows them.
-    const bool wide = !image.isEmpty() && shown.width() > viewport()->width() + 1;
-    const bool tall = !image.isEmpty() && shown.height() > viewport()->height() + 1;
+    // Against the room without scroll bars (as fitToWindow), so that showing
+    // them cannot make them needed; a little slack, so that a fitted picture
+    // never shows them.
+    const QSize room = maximumViewportSize();
+    const bool wide = !image.isEmpty() && shown.width() > room.width() + 1;
+    const bool tall = !image.isEmpty() && shown.height() > room.height() + 1;
     setHorizontalScrollBarPolicy(wide ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(tall ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
 }

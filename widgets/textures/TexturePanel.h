@@ -73,9 +73,13 @@ signals:
     /// The user chose texture point `texturePoint` of `textureId` to pin.
     void pinpointChosen(const QString &textureId, const QPointF &texturePoint);
 
+protected:
+    void changeEvent(QEvent *event) override;
+
 private:
     std::function<QString()> m_importFolder;
     std::function<void(const QString &)> m_rememberImport;
+    void retranslate();
     void rebuild();
     void importDialog();
     void useSelected();
