@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDropEvent>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
 #include <QMenuBar>
@@ -117,6 +118,64 @@ TEST_F(Window, OpensTheDemoProject)
     EXPECT_NE(window.canvas()->regionItem(QStringLiteral("ball")), nullptr);
     EXPECT_TRUE(window.saveAction()->isEnabled());
     EXPECT_EQ(window.recentFiles().value(0), QFileInfo(kDemo).absoluteFilePath());
+}
+
+/// Qt's warnings while it lives (to catch a widget misused).
+struct QtWarnings {
+    static inline QStringList *caught = nullptr;
+    QStringList list;
+    QtMessageHandler previous;
+    QtWarnings()
+    {
+        caught = &list;
+        previous = qInstallMessageHandler([](QtMsgType type, const QMessageLogContext &, const QString &m) {
+            if (type == QtWarningMsg && caught)
+                caught->append(m);
+        });
+    }
+    ~QtWarnings()
+    {
+        qInstallMessageHandler(previous);
+        caught = nullptr;
+    }
+};
+
+TEST_F(Window, RenamingARegionInPlaceTypesTheNameAndQtComplainsOfNothing)
+{
+    ASSERT_TRUE(window.openFile(kDemo));
+    QListWidget *list = regionList();
+    list->setCurrentRow(0);
+    QtWarnings warnings;
+    // The in-place editor, as F2 or a double-click opens it.
+    auto openEditor = [list] {
+        list->editItem(list->item(0));
+        QLineEdit *e = nullptr;
+        for (QLineEdit *candidate : list->viewport()->findChildren<QLineEdit *>())
+            if (candidate->isVisible())
+                e = candidate;
+        return e;
+    };
+    QLineEdit *editor = openEditor();
+    ASSERT_NE(editor, nullptr);
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("Tin can"));
+    QTest::keyClick(editor, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    EXPECT_EQ(list->item(0)->text(), QStringLiteral("Tin can"));
+    EXPECT_EQ(window.document()->project().regions.back().name, "Tin can");
+    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty()) << warnings.list.join('\n').toStdString();
+    // An empty name is refused: the old one comes back.
+    editor = openEditor();
+    ASSERT_NE(editor, nullptr);
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClick(editor, Qt::Key_Delete);
+    QTest::keyClick(editor, Qt::Key_Return);
+    QTest::qWait(20);
+    EXPECT_EQ(list->item(0)->text(), QStringLiteral("Tin can"));
+    EXPECT_EQ(window.document()->project().regions.back().name, "Tin can");
+    window.undoAction()->trigger();
+    EXPECT_EQ(list->item(0)->text(), QStringLiteral("Can"));
+    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty()) << warnings.list.join('\n').toStdString();
 }
 
 TEST_F(Window, UndoAndRedoThroughTheActions)

@@ -7,6 +7,7 @@
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
 
+#include <QScopedValueRollback>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -514,12 +515,18 @@ void RegionsPanel::onItemChanged(QListWidgetItem *item)
         return;
     const bool visible = item->checkState() == Qt::Checked;
     const std::string name = item->text().trimmed().toStdString();
+    // The row already shows what the document is about to hold: no rebuild
+    // of the list under the name editor that is still closing.
+    const QScopedValueRollback<bool> pushing(m_pushing, true);
     if (visible != r->visible) {
         m_document->undoStack()->push(edit::setVisible(m_document, id, visible));
     } else if (!name.empty() && name != (r->name.empty() ? r->id : r->name)) {
         m_document->undoStack()->push(edit::renameRegion(m_document, id, name));
     } else {
-        rebuild(); // an empty name: show the old one again
+        // An empty name: the old one again, in the row (not a rebuild of
+        // the list, whose name editor is still closing).
+        const QScopedValueRollback<bool> restoring(m_rebuilding, true);
+        item->setText(QString::fromStdString(r->name.empty() ? r->id : r->name));
     }
 }
 
