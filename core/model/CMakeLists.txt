@@ -1,3 +1,4 @@
 target_sources(texsketch_core PRIVATE
     Vec2.h
+    Expected.h
     Project.h Project.cpp)
