@@ -4,6 +4,7 @@
 #include "depth/Perspective.h"
 #include "depth/SplitGaps.h"
 #include "geometry/SilhouetteCoverage.h"
+#include "model/RegionDiff.h"
 #include "normals/NormalSolver.h"
 #include "normals/RegionConstraints.h"
 #include "render/Lighting.h"
@@ -22,21 +23,6 @@
 namespace ts {
 
 namespace {
-
-bool sameSplitCuts(const std::vector<Split> &a, const std::vector<Split> &b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (size_t i = 0; i < a.size(); ++i)
-        if (a[i].points != b[i].points)
-            return false;
-    return true;
-}
-
-bool sameTextureTransform(const TextureBinding &a, const TextureBinding &b)
-{
-    return a.pinTexture == b.pinTexture && a.scale == b.scale && a.rotation == b.rotation;
-}
 
 UvAffine affineOf(const TextureBinding &binding)
 {
@@ -57,23 +43,29 @@ UvAffine affineOf(const TextureBinding &binding)
 
 } // namespace
 
+PipelineStage firstStaleStage(RegionParts parts)
+{
+    // In pipeline order: the first row that names one of `parts` wins.
+    static constexpr struct {
+        PipelineStage stage;
+        RegionParts parts;
+    } kTable[] = {
+        {PipelineStage::Grid, RegionPart::Silhouette | RegionPart::Splits},
+        {PipelineStage::Normals, RegionPart::Strokes | RegionPart::Placements | RegionPart::Contour},
+        {PipelineStage::Depth, RegionPart::SplitGaps},
+        {PipelineStage::Uv, RegionPart::Depth | RegionPart::PinImage | RegionPart::UvMode},
+        {PipelineStage::UvTransform, RegionPart::TextureTransform},
+        {PipelineStage::Composite, RegionPart::Blend | RegionPart::Visibility | RegionPart::TextureChoice},
+    };
+    for (const auto &row : kTable)
+        if (parts & row.parts)
+            return row.stage;
+    return PipelineStage::UpToDate;
+}
+
 PipelineStage firstStaleStage(const Region &from, const Region &to)
 {
-    if (from.silhouette != to.silhouette || !sameSplitCuts(from.splits, to.splits))
-        return PipelineStage::Grid;
-    if (from.strokes != to.strokes || from.placements != to.placements || from.contour != to.contour
-        || from.strokeReach != to.strokeReach)
-        return PipelineStage::Normals;
-    if (from.splits != to.splits) // only gaps or far points differ now
-        return PipelineStage::Depth;
-    if (from.depth != to.depth || from.uv != to.uv || from.texture.has_value() != to.texture.has_value()
-        || (from.texture && from.texture->pinImage != to.texture->pinImage))
-        return PipelineStage::Uv;
-    if (from.texture && !sameTextureTransform(*from.texture, *to.texture))
-        return PipelineStage::UvTransform;
-    if (from.texture != to.texture || from.blend != to.blend || from.visible != to.visible)
-        return PipelineStage::Composite;
-    return PipelineStage::UpToDate;
+    return firstStaleStage(diffRegion(from, to));
 }
 
 struct RegionPipeline::Impl {

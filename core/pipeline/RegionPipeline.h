@@ -16,6 +16,7 @@
 #include "depth/DepthMap.h"
 #include "geometry/RegionGrid.h"
 #include "model/Project.h"
+#include "model/RegionParts.h"
 #include "normals/NormalField.h"
 #include "render/Compositor.h"
 
@@ -31,8 +32,22 @@ struct DistortionMap;
 /// The stages, in order. Redoing one redoes every later one.
 enum class PipelineStage { Grid = 0, Normals, Depth, Uv, UvTransform, Composite, UpToDate };
 
+/// The first stage to redo after a change of `parts` (model/RegionParts.h),
+/// the one table of what an edit invalidates:
+///
+///   Silhouette, Splits                -> Grid (mask, subregions)
+///   Strokes, Placements, Contour      -> Normals
+///   SplitGaps                         -> Depth (offsets; the normals stay)
+///   Depth, PinImage, UvMode           -> Uv (perspective ratio, propagation)
+///   TextureTransform                  -> UvTransform (affine only)
+///   Blend, Visibility, TextureChoice  -> Composite
+///   Name, None                        -> UpToDate
+///
+/// Adding or removing a texture changes the choice, the pin and the
+/// transform (diffTexture()): the uv stage.
+PipelineStage firstStaleStage(RegionParts parts);
 /// The first stage whose result depends on something that differs between
-/// `from` and `to` (UpToDate when nothing the pipeline uses differs).
+/// `from` and `to`: firstStaleStage(diffRegion(from, to)).
 PipelineStage firstStaleStage(const Region &from, const Region &to);
 
 struct PipelineControl {
