@@ -3,6 +3,7 @@
 #include "QImageConversion.h"
 #include "detail/TsanSync.h"
 #include "pipeline/ProjectRenderer.h"
+#include "pipeline/RegionPipeline.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -319,7 +320,9 @@ void DocumentPipeline::onDocumentChanged(const ChangeEvent &event)
         break;
     case ChangeEvent::Type::RegionAdded:
     case ChangeEvent::Type::RegionChanged:
-        if (event.parts != RegionParts(RegionPart::Name))
+        // Results from before a change that invalidates any stage are stale;
+        // a rename leaves them valid.
+        if (firstStaleStage(event.parts) != PipelineStage::UpToDate)
             m_changedAt.insert(event.regionId, now);
         break;
     case ChangeEvent::Type::RegionMoved:
