@@ -138,38 +138,22 @@ void MoveRegion::addCost(HistoryCost &cost) const
     cost.add(sizeof(*this));
 }
 
-RegionParts textureParts(const std::optional<TextureBinding> &from, const std::optional<TextureBinding> &to)
-{
-    if (from.has_value() != to.has_value())
-        return RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform;
-    if (!from)
-        return RegionPart::None;
-    RegionParts parts;
-    if (from->id != to->id || from->wrap != to->wrap)
-        parts |= RegionPart::TextureChoice;
-    if (from->pinImage != to->pinImage)
-        parts |= RegionPart::PinImage;
-    if (from->pinTexture != to->pinTexture || from->scale != to->scale || from->rotation != to->rotation)
-        parts |= RegionPart::TextureTransform;
-    return parts;
-}
-
 namespace edit {
 
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name)
 {
-    return new SetRegionValue<std::string>(d, id, &Region::name, name, RegionPart::Name, QCoreApplication::translate("Commands", "Rename region"));
+    return new SetRegionValue<std::string>(d, id, &Region::name, name, QCoreApplication::translate("Commands", "Rename region"));
 }
 
 QUndoCommand *setVisible(Document *d, const QString &id, bool visible)
 {
-    return new SetRegionValue<bool>(d, id, &Region::visible, visible, RegionPart::Visibility,
+    return new SetRegionValue<bool>(d, id, &Region::visible, visible,
                                     visible ? QCoreApplication::translate("Commands", "Show region") : QCoreApplication::translate("Commands", "Hide region"));
 }
 
 QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey, const QString &text)
 {
-    return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette), RegionPart::Silhouette,
+    return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette),
                                         text.isEmpty() ? QCoreApplication::translate("Commands", "Edit silhouette")
                                                        : text,
                                         mergeKey);
@@ -178,66 +162,140 @@ QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette,
 QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,
                         int mergeKey)
 {
-    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits),
-                                                  RegionPart::Splits | RegionPart::SplitGaps, text, mergeKey);
+    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits), text, mergeKey);
 }
 
 QUndoCommand *setSplitGaps(Document *d, const QString &id, std::vector<Split> splits, int mergeKey)
 {
-    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits), RegionPart::SplitGaps,
+    return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits),
                                                   QCoreApplication::translate("Commands", "Change split gap"), mergeKey);
 }
 
 QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements,
                             const QString &text, int mergeKey)
 {
-    return new SetRegionValue<std::vector<Placement>>(d, id, &Region::placements, std::move(placements),
-                                                      RegionPart::Placements, text, mergeKey);
+    return new SetRegionValue<std::vector<Placement>>(d, id, &Region::placements, std::move(placements), text, mergeKey);
 }
 
 QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes, const QString &text,
                          int mergeKey)
 {
-    return new SetRegionValue<std::vector<NormalStroke>>(d, id, &Region::strokes, std::move(strokes),
-                                                         RegionPart::Strokes, text, mergeKey);
+    return new SetRegionValue<std::vector<NormalStroke>>(d, id, &Region::strokes, std::move(strokes), text, mergeKey);
 }
 
 QUndoCommand *setContour(Document *d, const QString &id, bool contour)
 {
-    return new SetRegionValue<bool>(d, id, &Region::contour, contour, RegionPart::Contour,
+    return new SetRegionValue<bool>(d, id, &Region::contour, contour,
                                     contour ? QCoreApplication::translate("Commands", "Use silhouette as contour") : QCoreApplication::translate("Commands", "Stop using silhouette as contour"));
 }
 
 QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int mergeKey)
 {
-    return new SetRegionValue<double>(d, id, &Region::strokeReach, reach, RegionPart::Placements,
+    return new SetRegionValue<double>(d, id, &Region::strokeReach, reach,
                                       QCoreApplication::translate("Commands", "Change stroke reach"), mergeKey);
 }
 
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey)
 {
-    return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth, RegionPart::Depth,
+    return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth,
                                                          QCoreApplication::translate("Commands", "Change depth"), mergeKey);
 }
 
 QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,
                          const QString &text, int mergeKey)
 {
-    RegionParts parts = RegionPart::TextureChoice;
-    if (const Region *r = d->region(id))
-        parts = textureParts(r->texture, texture);
-    return new SetRegionValue<std::optional<TextureBinding>>(d, id, &Region::texture, std::move(texture), parts,
-                                                             text, mergeKey);
+    return new SetRegionValue<std::optional<TextureBinding>>(d, id, &Region::texture, std::move(texture), text,
+                                                             mergeKey);
 }
 
 QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode)
 {
-    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, RegionPart::UvMode, QCoreApplication::translate("Commands", "Change texture mapping"));
+    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, QCoreApplication::translate("Commands", "Change texture mapping"));
 }
 
 QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey)
 {
-    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, RegionPart::Blend, QCoreApplication::translate("Commands", "Change blending"), mergeKey);
+    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, QCoreApplication::translate("Commands", "Change blending"), mergeKey);
+}
+
+namespace {
+
+Error noRegion()
+{
+    return Error::failed(QCoreApplication::translate("Commands", "There is no such region.").toStdString());
+}
+
+Error noSplit()
+{
+    return Error::failed(QCoreApplication::translate("Commands", "The region has no such split.").toStdString());
+}
+
+Error noSilhouettePoint()
+{
+    return Error::failed(QCoreApplication::translate("Commands", "The silhouette has no such point.").toStdString());
+}
+
+} // namespace
+
+Expected<QUndoCommand *> moveSilhouettePoint(Document *d, const QString &id, int point, Vec2 to, int mergeKey)
+{
+    const Region *r = d->region(id);
+    if (!r)
+        return noRegion();
+    if (point < 0 || point >= static_cast<int>(r->silhouette.size()))
+        return noSilhouettePoint();
+    Polyline silhouette = r->silhouette;
+    silhouette[static_cast<std::size_t>(point)] = to;
+    return setSilhouette(d, id, std::move(silhouette), mergeKey,
+                         QCoreApplication::translate("Commands", "Move silhouette point"));
+}
+
+Expected<QUndoCommand *> deleteSilhouettePoint(Document *d, const QString &id, int point)
+{
+    const Region *r = d->region(id);
+    if (!r)
+        return noRegion();
+    if (point < 0 || point >= static_cast<int>(r->silhouette.size()))
+        return noSilhouettePoint();
+    if (r->silhouette.size() <= 3)
+        return Error::failed(
+            QCoreApplication::translate("Commands", "A silhouette keeps at least three points; delete the region instead.")
+                .toStdString());
+    Polyline silhouette = r->silhouette;
+    silhouette.erase(silhouette.begin() + point);
+    return setSilhouette(d, id, std::move(silhouette), -1,
+                         QCoreApplication::translate("Commands", "Delete silhouette point"));
+}
+
+Expected<QUndoCommand *> setSplitFar(Document *d, const QString &id, int split, Vec2 far)
+{
+    const Region *r = d->region(id);
+    if (!r)
+        return noRegion();
+    if (split < 0 || split >= static_cast<int>(r->splits.size()))
+        return noSplit();
+    std::vector<Split> splits = r->splits;
+    Split &s = splits[static_cast<std::size_t>(split)];
+    s.far = far;
+    if (s.gap <= 0.0)
+        s.gap = kDefaultSplitGap;
+    return setSplits(d, id, std::move(splits), QCoreApplication::translate("Commands", "Mark far side"));
+}
+
+Expected<QUndoCommand *> clearSplitFar(Document *d, const QString &id, int split)
+{
+    const Region *r = d->region(id);
+    if (!r)
+        return noRegion();
+    if (split < 0 || split >= static_cast<int>(r->splits.size()))
+        return noSplit();
+    std::vector<Split> splits = r->splits;
+    Split &s = splits[static_cast<std::size_t>(split)];
+    if (!s.far)
+        return Error::failed(QCoreApplication::translate("Commands", "The split has no far side.").toStdString());
+    s.far.reset();
+    s.gap = 0.0;
+    return setSplits(d, id, std::move(splits), QCoreApplication::translate("Commands", "Clear far side"));
 }
 
 } // namespace edit

@@ -7,6 +7,7 @@
 #include "Document.h"
 #include "SetRegionValue.h"
 #include "UndoBudget.h"
+#include "model/Expected.h"
 
 #include <QUndoCommand>
 
@@ -87,9 +88,26 @@ QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBi
 QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode);
 QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey = -1);
 
-} // namespace edit
+/// Moves point `point` of the silhouette to the image point `to` ("Move
+/// silhouette point"). Fails when the region or the point does not exist.
+Expected<QUndoCommand *> moveSilhouettePoint(Document *d, const QString &id, int point, Vec2 to, int mergeKey = -1);
+/// Deletes point `point` of the silhouette ("Delete silhouette point").
+/// Fails when the region or the point does not exist, and when the
+/// silhouette has only three points (a region keeps at least three).
+Expected<QUndoCommand *> deleteSilhouettePoint(Document *d, const QString &id, int point);
 
-/// What differs between two texture bindings, as pipeline parts.
-RegionParts textureParts(const std::optional<TextureBinding> &from, const std::optional<TextureBinding> &to);
+/// The gap, in pixels, a split gets when its far side is marked and it has
+/// no gap yet: enough to see the occlusion, to be tuned in the Regions panel.
+inline constexpr double kDefaultSplitGap = 10.0;
+/// Marks the image point `far` as the side of split `split` that lies
+/// behind ("Mark far side"); a split without a gap gets kDefaultSplitGap.
+/// Fails when the region or the split does not exist.
+Expected<QUndoCommand *> setSplitFar(Document *d, const QString &id, int split, Vec2 far);
+/// Clears the far side of split `split` ("Clear far side"), and its gap with
+/// it: a gap without a far side cannot be saved. Fails when the region or
+/// the split does not exist, or the split has no far side.
+Expected<QUndoCommand *> clearSplitFar(Document *d, const QString &id, int split);
+
+} // namespace edit
 
 } // namespace ts

@@ -3,10 +3,13 @@
 // The one command that sets a property of a region (Tiled's ChangeValue):
 // it swaps old and new values, merges the steps of one drag into one undo
 // entry, and becomes obsolete when a drag returns the value to where it began.
+// What the change means for the pipeline is not chosen by the caller: the
+// parts are what diffRegion() finds between the old and the new value.
 
 #include "CommandIds.h"
 #include "Document.h"
 #include "UndoBudget.h"
+#include "model/RegionDiff.h"
 
 #include <QCoreApplication>
 #include <QUndoCommand>
@@ -34,21 +37,30 @@ template <typename T>
 class SetRegionValue : public QUndoCommand, public HistoryEntry
 {
 public:
-    /// `parts` is what the change means for the pipeline (ChangeEvent.h).
     /// `mergeKey` >= 0 lets consecutive commands with the same key merge.
     SetRegionValue(Document *document, const QString &regionId, T Region::*field, T value,
-                   RegionParts parts, const QString &text, int mergeKey = -1,
-                   QUndoCommand *parent = nullptr)
+                   const QString &text, int mergeKey = -1, QUndoCommand *parent = nullptr)
         : QUndoCommand(text, parent)
         , m_document(document)
         , m_regionId(regionId)
         , m_field(field)
         , m_newValue(std::move(value))
-        , m_parts(parts)
         , m_mergeKey(mergeKey)
     {
         if (const Region *r = document->region(regionId))
             m_oldValue = r->*field;
+        m_parts = partsOf(m_field, m_oldValue, m_newValue);
+    }
+
+    /// The parts a change of `field` from `from` to `to` changes: the
+    /// diff of two regions that differ in that field only.
+    static RegionParts partsOf(T Region::*field, const T &from, const T &to)
+    {
+        Region a;
+        Region b;
+        a.*field = from;
+        b.*field = to;
+        return diffRegion(a, b);
     }
 
     void redo() override { m_document->setRegionField(m_regionId, m_field, m_newValue, m_parts); }
@@ -64,8 +76,9 @@ public:
 
     QUndoCommand *cloneEntry(QUndoCommand *parent) const override
     {
-        auto *c = new SetRegionValue(m_document, m_regionId, m_field, m_newValue, m_parts, text(), m_mergeKey, parent);
+        auto *c = new SetRegionValue(m_document, m_regionId, m_field, m_newValue, text(), m_mergeKey, parent);
         c->m_oldValue = m_oldValue;
+        c->m_parts = m_parts;
         return c;
     }
 
@@ -82,15 +95,17 @@ public:
             || o->m_mergeKey != m_mergeKey)
             return false;
         m_newValue = o->m_newValue;
-        // The merged entry changes what either step changed: its undo and
-        // redo must name every part, not only the first step's.
-        m_parts |= o->m_parts;
+        // The merged entry's undo and redo go between the first step's old
+        // value and the last step's new one: they change what differs there.
+        m_parts = partsOf(m_field, m_oldValue, m_newValue);
         setObsolete(m_newValue == m_oldValue);
         return true;
     }
 
     const T &oldValue() const { return m_oldValue; }
     const T &newValue() const { return m_newValue; }
+    /// What redo and undo change (diffRegion() of the old and new value).
+    RegionParts parts() const { return m_parts; }
 
 private:
     Document *m_document;

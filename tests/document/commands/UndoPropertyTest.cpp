@@ -66,7 +66,17 @@ RegionParts requiredParts(const Region &a, const Region &b)
         p |= RegionPart::UvMode;
     if (a.blend != b.blend)
         p |= RegionPart::Blend;
-    p |= textureParts(a.texture, b.texture);
+    if (a.texture.has_value() != b.texture.has_value()) {
+        p |= RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform;
+    } else if (a.texture) {
+        if (a.texture->id != b.texture->id || a.texture->wrap != b.texture->wrap)
+            p |= RegionPart::TextureChoice;
+        if (a.texture->pinImage != b.texture->pinImage)
+            p |= RegionPart::PinImage;
+        if (a.texture->pinTexture != b.texture->pinTexture || a.texture->scale != b.texture->scale
+            || a.texture->rotation != b.texture->rotation)
+            p |= RegionPart::TextureTransform;
+    }
     return p;
 }
 
@@ -229,9 +239,7 @@ private:
                 if (!back)
                     p[static_cast<size_t>(uniform(0, static_cast<int>(p.size()) - 1))] = point();
                 // As the silhouette tool's point drag does.
-                return new SetRegionValue<Polyline>(m_doc, id, &Region::silhouette, std::move(p),
-                                                    RegionPart::Silhouette, QStringLiteral("Move silhouette point"),
-                                                    key);
+                return edit::setSilhouette(m_doc, id, std::move(p), key, QStringLiteral("Move silhouette point"));
             });
             break;
         case 3: {
