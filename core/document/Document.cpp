@@ -4,6 +4,7 @@
 #include "commands/UndoBudget.h"
 
 #include "image/ImageIO.h"
+#include "io/ImageFileReader.h"
 #include "io/TskFile.h"
 
 #include <QFile>
@@ -53,39 +54,16 @@ Document::~Document() = default;
 
 std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QString *error)
 {
-    QFile f(imagePath);
-    if (!f.open(QIODevice::ReadOnly)) {
+    Expected<ImageFile> read = readImageFileBytes(imagePath);
+    if (!read) {
         if (error)
-            *error = QStringLiteral("\"%1\": %2").arg(imagePath, f.errorString());
-        return nullptr;
-    }
-    const qint64 maxBytes = FileLimits{}.maxImageFileBytes;
-    if (f.size() > maxBytes) {
-        if (error)
-            *error = QStringLiteral("\"%1\": the file is %2 bytes, larger than the limit of %3 bytes")
-                         .arg(imagePath)
-                         .arg(f.size())
-                         .arg(maxBytes);
-        return nullptr;
-    }
-    const QByteArray data = f.readAll();
-    auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
-    QString suffix = QFileInfo(imagePath).suffix().toLower();
-    if (suffix.isEmpty())
-        suffix = QStringLiteral("png");
-    const std::string entry = "image." + suffix.toStdString();
-    ImageResult decoded = decodeImage(*bytes, entry);
-    if (!decoded) {
-        if (error)
-            *error = QStringLiteral("\"%1\": %2").arg(imagePath, QString::fromStdString(decoded.error));
+            *error = QString::fromStdString(read.message());
         return nullptr;
     }
     ProjectFile file;
+    const std::string entry = "image." + read->suffix;
     file.project.image = entry;
-    EncodedImage image;
-    image.bytes = std::move(bytes);
-    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
-    file.images.emplace(entry, std::move(image));
+    file.images.emplace(entry, std::move(read->image));
     return fromProjectFile(std::move(file));
 }
 

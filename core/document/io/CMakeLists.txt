@@ -3,6 +3,7 @@
 # span both).
 target_sources(texsketch_document PRIVATE
     ProjectFile.h
+    ImageFileReader.h ImageFileReader.cpp
     TskFile.h TskFile.cpp
     TskJson.h TskJson.cpp
     ZipArchive.h ZipArchive.cpp)

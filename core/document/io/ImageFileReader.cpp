@@ -1,0 +1,44 @@
+#include "io/ImageFileReader.h"
+
+#include "image/FileLimits.h"
+#include "image/ImageIO.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+
+#include <memory>
+#include <vector>
+
+namespace ts {
+
+Expected<ImageFile> readImageFileBytes(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return Error::failed(
+            QCoreApplication::translate("ImageFile", "\"%1\": %2").arg(path, f.errorString()).toStdString());
+    const qint64 maxBytes = FileLimits{}.maxImageFileBytes;
+    if (f.size() > maxBytes)
+        return Error::failed(QCoreApplication::translate("ImageFile", "\"%1\": the file is larger than the limit of %2 MB")
+                                 .arg(path)
+                                 .arg(maxBytes >> 20)
+                                 .toStdString());
+    const QByteArray data = f.readAll();
+    auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
+    QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix.isEmpty())
+        suffix = QStringLiteral("png");
+    ImageResult decoded = decodeImage(*bytes, "image." + suffix.toStdString());
+    if (!decoded)
+        return Error::failed(QCoreApplication::translate("ImageFile", "\"%1\": %2")
+                                 .arg(path, QString::fromStdString(decoded.error))
+                                 .toStdString());
+    ImageFile file;
+    file.image.bytes = std::move(bytes);
+    file.image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    file.suffix = suffix.toStdString();
+    return file;
+}
+
+} // namespace ts
