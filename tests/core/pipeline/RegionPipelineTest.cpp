@@ -91,6 +91,59 @@ TEST(FirstStaleStage, FollowsTheTableOfTheArchitecture)
     EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Composite);
 }
 
+TEST(FirstStaleStage, MapsEachPartToItsStage)
+{
+    const struct {
+        RegionPart part;
+        PipelineStage stage;
+    } table[] = {
+        {RegionPart::Name, PipelineStage::UpToDate},
+        {RegionPart::Visibility, PipelineStage::Composite},
+        {RegionPart::Silhouette, PipelineStage::Grid},
+        {RegionPart::Splits, PipelineStage::Grid},
+        {RegionPart::SplitGaps, PipelineStage::Depth},
+        {RegionPart::Placements, PipelineStage::Normals},
+        {RegionPart::Strokes, PipelineStage::Normals},
+        {RegionPart::Contour, PipelineStage::Normals},
+        {RegionPart::Depth, PipelineStage::Uv},
+        {RegionPart::TextureChoice, PipelineStage::Composite},
+        {RegionPart::PinImage, PipelineStage::Uv},
+        {RegionPart::TextureTransform, PipelineStage::UvTransform},
+        {RegionPart::UvMode, PipelineStage::Uv},
+        {RegionPart::Blend, PipelineStage::Composite},
+    };
+    unsigned covered = 0;
+    for (const auto &row : table) {
+        EXPECT_EQ(firstStaleStage(row.part), row.stage) << RegionParts(row.part);
+        covered |= static_cast<unsigned>(row.part);
+    }
+    EXPECT_EQ(covered, static_cast<unsigned>(RegionPart::All)); // every part has its row
+    EXPECT_EQ(firstStaleStage(RegionPart::None), PipelineStage::UpToDate);
+    EXPECT_EQ(firstStaleStage(RegionPart::All), PipelineStage::Grid);
+}
+
+TEST(FirstStaleStage, SeveralPartsGiveTheEarliestStage)
+{
+    EXPECT_EQ(firstStaleStage(RegionPart::Blend | RegionPart::TextureTransform), PipelineStage::UvTransform);
+    EXPECT_EQ(firstStaleStage(RegionPart::Name | RegionPart::Visibility), PipelineStage::Composite);
+    EXPECT_EQ(firstStaleStage(RegionPart::SplitGaps | RegionPart::Depth), PipelineStage::Depth);
+    EXPECT_EQ(firstStaleStage(RegionPart::Strokes | RegionPart::SplitGaps | RegionPart::PinImage),
+              PipelineStage::Normals);
+    EXPECT_EQ(firstStaleStage(RegionPart::Blend | RegionPart::Splits), PipelineStage::Grid);
+    // Pasting a texture where there was none: the choice, the pin and the
+    // transform together need the uv stage.
+    EXPECT_EQ(firstStaleStage(RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform),
+              PipelineStage::Uv);
+}
+
+TEST(FirstStaleStage, TheStrokeReachRedoesTheNormals)
+{
+    const Region a = disc(50, 50, 30);
+    Region b = a;
+    b.strokeReach = 2.5;
+    EXPECT_EQ(firstStaleStage(a, b), PipelineStage::Normals);
+}
+
 TEST(RegionPipeline, ComputesThePlacedSphere)
 {
     RegionPipeline pipeline;

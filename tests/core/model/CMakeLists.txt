@@ -1,0 +1,1 @@
+texsketch_add_test(texsketch_model_tests SOURCES RegionDiffTest.cpp LIBS texsketch_core)
