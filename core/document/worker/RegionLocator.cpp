@@ -37,7 +37,7 @@ RegionLocator::RegionLocator(QObject *parent)
 
 RegionLocator::~RegionLocator() = default;
 
-void RegionLocator::setDocument(Document *document)
+void RegionLocator::setDocument(const Document *document)
 {
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);

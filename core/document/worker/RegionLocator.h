@@ -39,8 +39,8 @@ public:
     ~RegionLocator() override;
 
     /// Follows `document` (null: none); the cache starts empty.
-    void setDocument(Document *document);
-    Document *document() const { return m_document; }
+    void setDocument(const Document *document);
+    const Document *document() const { return m_document; }
     /// Takes the worker's grids when they are current (null: build them all here).
     void setPipeline(const DocumentPipeline *pipeline);
 
@@ -74,7 +74,7 @@ private:
 
     void onDocumentChanged(const ChangeEvent &event);
 
-    QPointer<Document> m_document;
+    QPointer<const Document> m_document;
     QPointer<const DocumentPipeline> m_pipeline;
     mutable QHash<QString, Cached> m_cache;
     /// Revision of each region's last silhouette or split-cut change seen.
