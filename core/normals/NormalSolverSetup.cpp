@@ -1,0 +1,465 @@
+// NormalSolver: the set-up for a grid (setGrid): the fine topology, the
+// aggregates and prolongations of every level, and the W-free operators.
+
+#include "normals/detail/NormalSolverImpl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ts {
+
+void NormalSolver::Impl::buildTopology()
+{
+    const auto t0 = Clock::now();
+    const RegionGrid &grid = this->grid();
+    levels.clear();
+    levels.reserve(32);
+    release(fineAgg);
+    hasSystem = false;
+    const int W = grid.width, H = grid.height;
+    {
+    // (A block: Eigen's sparse matrices copy on a move, so the local must go.)
+    std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
+    Level fine;
+    {
+        size_t count = 0;
+        for (size_t p = 0; p < node.size(); ++p)
+            count += grid.inside[p] != 0;
+        fine.bx.reserve(count);
+        fine.by.reserve(count);
+    }
+    for (int j = 0; j < H; ++j)
+        for (int i = 0; i < W; ++i)
+            if (grid.inside[static_cast<size_t>(grid.index(i, j))]) {
+                node[static_cast<size_t>(grid.index(i, j))] = fine.n++;
+                fine.bx.push_back(i);
+                fine.by.push_back(j);
+            }
+    // Link Laplacian, row by row in node order: up, left, self, right, down.
+    fine.L.resize(fine.n, fine.n);
+    fine.L.resizeNonZeros(static_cast<Eigen::Index>(fine.n) * 5);
+    {
+        int out = 0;
+        for (int a = 0; a < fine.n; ++a) {
+            const int p = fine.by[static_cast<size_t>(a)] * W + fine.bx[static_cast<size_t>(a)];
+            const auto q = static_cast<size_t>(p);
+            const bool up = p >= W && grid.linkDown[q - static_cast<size_t>(W)];
+            const bool left = p % W > 0 && grid.linkRight[q - 1];
+            const bool right = grid.linkRight[q] && p % W + 1 < W;
+            const bool down = grid.linkDown[q] && p / W + 1 < H;
+            fine.L.outerIndexPtr()[a] = out;
+            auto put = [&](int col, double v) {
+                fine.L.innerIndexPtr()[out] = col;
+                fine.L.valuePtr()[out] = v;
+                ++out;
+            };
+            if (up) put(node[q - static_cast<size_t>(W)], -1.0);
+            if (left) put(node[q - 1], -1.0);
+            const int deg = int(up) + int(left) + int(right) + int(down);
+            if (deg > 0) put(a, deg);
+            if (right) put(node[q + 1], -1.0);
+            if (down) put(node[q + static_cast<size_t>(W)], -1.0);
+        }
+        fine.L.outerIndexPtr()[fine.n] = out;
+        fine.L.resizeNonZeros(out);
+    }
+    release(node);
+    levels.push_back(std::move(fine));
+    }
+
+    // Positions (fine pixels) of the nodes of the level being coarsened:
+    // pixels, then the centroids of the aggregates (makeRowAffine).
+    std::vector<double> posX(levels.back().bx.begin(), levels.back().bx.end());
+    std::vector<double> posY(levels.back().by.begin(), levels.back().by.end());
+    // Coarsening: aggregate the linked nodes of each 2 x 2 block.
+    const int maxCoarse = std::max(1, options.coarsestSize);
+    while (levels.back().n > maxCoarse && levels.size() < 30) {
+        if (levels.size() >= 2)
+            SpMat().swap(levels[levels.size() - 2].L); // only the last level's L is needed to go on
+        Level &f = levels.back();
+        const int n = f.n;
+        // Union-find over links inside the same parent block.
+        std::vector<int> parent(static_cast<size_t>(n));
+        std::iota(parent.begin(), parent.end(), 0);
+        auto find = [&](int a) {
+            while (parent[static_cast<size_t>(a)] != a) {
+                parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+                a = parent[static_cast<size_t>(a)];
+            }
+            return a;
+        };
+        for (int a = 0; a < n; ++a) {
+            const int pa = f.bx[static_cast<size_t>(a)] >> 1, qa = f.by[static_cast<size_t>(a)] >> 1;
+            for (SpMat::InnerIterator it(f.L, a); it; ++it) {
+                const int b = static_cast<int>(it.col());
+                if (b <= a || it.value() == 0.0)
+                    continue;
+                if ((f.bx[static_cast<size_t>(b)] >> 1) != pa || (f.by[static_cast<size_t>(b)] >> 1) != qa)
+                    continue;
+                const int ra = find(a), rb = find(b);
+                if (ra != rb)
+                    parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+            }
+        }
+        std::vector<int> agg(static_cast<size_t>(n), -1);
+        Level c;
+        for (int a = 0; a < n; ++a) {
+            const int r = find(a);
+            if (agg[static_cast<size_t>(r)] < 0) {
+                agg[static_cast<size_t>(r)] = c.n++;
+                c.bx.push_back(f.bx[static_cast<size_t>(a)] >> 1);
+                c.by.push_back(f.by[static_cast<size_t>(a)] >> 1);
+            }
+            agg[static_cast<size_t>(a)] = agg[static_cast<size_t>(r)];
+        }
+        release(parent);
+        if (c.n > n * 9 / 10)
+            break; // no useful coarsening left (e.g. a thin, split-up region)
+        if (levels.size() == 1)
+            fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
+        AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {
+            x = posX[static_cast<size_t>(a)];
+            y = posY[static_cast<size_t>(a)];
+        });
+        // Smoothed prolongation P = (I - omega D^-1 L) P0, omega = kOmega
+        // (affine fields reproduced on regular parts), P0 the piecewise-constant
+        // one (node -> its aggregate), built row by row: row a has
+        // 1 - omega (1 if a has no link) in agg(a) and omega |L_aj| / L_aa in
+        // agg(j) for every linked j. L couples linked nodes only. (Not stored
+        // for the fine level: FineProlongation computes its rows when needed.)
+        if (levels.size() > 1) {
+            const double omega = kOmega;
+            const double spacing = static_cast<double>(1 << std::min<size_t>(levels.size() - 1, 20));
+            const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
+            const double *lv = f.L.valuePtr();
+            CsrF &P = f.P;
+            P.rows = n;
+            P.cols = c.n;
+            P.ptr.assign(static_cast<size_t>(n) + 1, 0);
+            {
+                // Exact size: count first (each row: its own aggregate and its neighbours').
+                size_t bound = 0;
+                for (int a = 0; a < n; ++a)
+                    bound += static_cast<size_t>(lp[a + 1] - lp[a]) + 1;
+                P.col.reserve(bound);
+                P.val.reserve(bound);
+            }
+            std::vector<std::pair<int, double>> ent;
+            ent.reserve(8);
+            for (int a = 0; a < n; ++a) {
+                double dd = 0.0;
+                for (int e = lp[a]; e < lp[a + 1]; ++e)
+                    if (li[e] == a)
+                        dd = lv[e];
+                const double sc = dd > 0.0 ? omega / dd : 0.0;
+                ent.clear();
+                auto add = [&](int J, double v) {
+                    for (auto &x : ent)
+                        if (x.first == J) {
+                            x.second += v;
+                            return;
+                        }
+                    ent.emplace_back(J, v);
+                };
+                bool diagDone = false;
+                for (int e = lp[a]; e <= lp[a + 1]; ++e) {
+                    const int cl = e < lp[a + 1] ? li[e] : n;
+                    if (!diagDone && cl >= a) {
+                        add(agg[static_cast<size_t>(a)], 1.0 - sc * dd);
+                        diagDone = true;
+                    }
+                    if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
+                        add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
+                }
+                makeRowAffine(
+                    ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
+                    [&](std::vector<std::pair<int, double>> &row) {
+                        // The aggregates of the nodes within two links of a.
+                        auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
+                        for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                            if (li[e] == a || lv[e] == 0.0)
+                                continue;
+                            const int b = li[e];
+                            visit(b);
+                            for (int g = lp[b]; g < lp[b + 1]; ++g)
+                                if (lv[g] != 0.0)
+                                    visit(li[g]);
+                        }
+                    });
+                std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+                for (const auto &x : ent)
+                    if (x.second != 0.0) {
+                        P.col.push_back(x.first);
+                        P.val.push_back(static_cast<float>(x.second));
+                    }
+                P.ptr[static_cast<size_t>(a) + 1] = static_cast<int>(P.col.size());
+            }
+            P.col.shrink_to_fit();
+            P.val.shrink_to_fit();
+        }
+        // Coarse link Laplacian P0^T L P0: the aggregate graph's.
+        {
+            std::vector<int> start(static_cast<size_t>(c.n) + 1, 0), members(static_cast<size_t>(n));
+            for (int a = 0; a < n; ++a)
+                ++start[static_cast<size_t>(agg[static_cast<size_t>(a)]) + 1];
+            for (int I = 0; I < c.n; ++I)
+                start[static_cast<size_t>(I) + 1] += start[static_cast<size_t>(I)];
+            {
+                std::vector<int> next(start.begin(), start.end() - 1);
+                for (int a = 0; a < n; ++a)
+                    members[static_cast<size_t>(next[static_cast<size_t>(agg[static_cast<size_t>(a)])]++)] = a;
+            }
+            const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
+            const double *lv = f.L.valuePtr();
+            c.L = SpMat(c.n, c.n);
+            c.L.resizeNonZeros(f.L.nonZeros());  // upper bound
+            int *cp = c.L.outerIndexPtr(), *ci = c.L.innerIndexPtr();
+            double *cv = c.L.valuePtr();
+            std::vector<int> mark(static_cast<size_t>(c.n), -1), cols;
+            std::vector<double> acc(static_cast<size_t>(c.n), 0.0);
+            int out = 0;
+            for (int I = 0; I < c.n; ++I) {
+                cols.clear();
+                for (int m = start[static_cast<size_t>(I)]; m < start[static_cast<size_t>(I) + 1]; ++m) {
+                    const int a = members[static_cast<size_t>(m)];
+                    for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                        const int J = agg[static_cast<size_t>(li[e])];
+                        if (mark[static_cast<size_t>(J)] != I) {
+                            mark[static_cast<size_t>(J)] = I;
+                            acc[static_cast<size_t>(J)] = 0.0;
+                            cols.push_back(J);
+                        }
+                        acc[static_cast<size_t>(J)] += lv[e];
+                    }
+                }
+                std::sort(cols.begin(), cols.end());
+                cp[I] = out;
+                for (int J : cols)
+                    if (acc[static_cast<size_t>(J)] != 0.0) {
+                        ci[out] = J;
+                        cv[out] = acc[static_cast<size_t>(J)];
+                        ++out;
+                    }
+            }
+            cp[c.n] = out;
+            c.L.resizeNonZeros(out);
+            c.L.data().squeeze();
+        }
+        levels.push_back(std::move(c));
+        posX.swap(centres.x);
+        posY.swap(centres.y);
+    }
+    for (auto &lv : levels) {
+        SpMat().swap(lv.L);   // (assigning an empty matrix keeps the old buffer)
+        release(lv.bx);
+        release(lv.by);
+    }
+    hasBase = false;
+    pendingSetupSeconds += secondsSince(t0);
+    buildBase();
+}
+
+// The rows of P_0 that do not reproduce affine fields, made to
+// (makeRowAffine) and stored; FineProlongation reads them from there.
+void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel)
+{
+    fineRows = ProlongationRows{};
+    if (levels.size() < 2)
+        return;
+    const int n = fine.n, W = grid().width;
+    const AggregateCentres centres = aggregateCentres(n, fineAgg.data(), levels[1].n, [&](int a, double &x, double &y) {
+        x = pixel[static_cast<size_t>(a)] % W;
+        y = pixel[static_cast<size_t>(a)] / W;
+    });
+    const FineProlongation smoothed{fine, fineAgg.data(), nullptr};
+    std::vector<std::pair<int, double>> ent;
+    ent.reserve(kMaxProlongationRow);
+    auto linked = [&](int a, auto &&f) {
+        const auto q = static_cast<size_t>(a);
+        const std::uint8_t fl = fine.flags[q];
+        if (fl & kUp) f(fine.up[q]);
+        if (fl & kLeft) f(a - 1);
+        if (fl & kRight) f(a + 1);
+        if (fl & kDown) f(fine.down[q]);
+    };
+    for (int a = 0; a < n; ++a) {
+        ent.clear();
+        smoothed.forEach(a, [&](int J, float v) { ent.emplace_back(J, static_cast<double>(v)); });
+        const bool changed = makeRowAffine(
+            ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0, centres,
+            [&](std::vector<std::pair<int, double>> &row) {
+                auto visit = [&](int b) { addAggregate(row, fineAgg[static_cast<size_t>(b)]); };
+                linked(a, [&](int b) {
+                    visit(b);
+                    linked(b, visit);
+                });
+            });
+        if (!changed)
+            continue;
+        std::sort(ent.begin(), ent.end());
+        fine.flags[static_cast<size_t>(a)] |= kProlongationRow;
+        fineRows.node.push_back(a);
+        for (const auto &[J, w] : ent) {
+            fineRows.col.push_back(J);
+            fineRows.val.push_back(static_cast<float>(w));
+        }
+        fineRows.ptr.push_back(static_cast<int>(fineRows.col.size()));
+    }
+    fineRows.node.shrink_to_fit();
+    fineRows.ptr.shrink_to_fit();
+    fineRows.col.shrink_to_fit();
+    fineRows.val.shrink_to_fit();
+}
+
+namespace {
+std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
+{
+    std::vector<int> d(static_cast<size_t>(n), -1);
+    for (int i = 0; i < n; ++i) {
+        const int *b = col + ptr[i], *e = col + ptr[i + 1];
+        const int *it = std::lower_bound(b, e, i);
+        if (it != e && *it == i)
+            d[static_cast<size_t>(i)] = static_cast<int>(it - col);
+    }
+    return d;
+}
+} // namespace
+
+double NormalSolver::Impl::fineBaseDiagonal(int a) const
+{
+    return fine.baseDiagonal(a, baseSmoothness, baseCurvature);  // (set by buildBase)
+}
+
+// The W-independent part of every level, once per grid (and per smoothness /
+// curvature): the fine level's links and special rows, the Galerkin
+// projections (with their patterns, which are also those of the full coarse
+// operators), and the symbolic analysis of the coarsest factorisation.
+void NormalSolver::Impl::buildBase()
+{
+    const auto t0 = Clock::now();
+    const RegionGrid &grid = this->grid();
+    const NormalPixelWeights e = pixelWeights();
+    hasSystem = false;
+    const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
+    std::vector<int> node(npix, -1), pixel;
+    pixel.reserve(static_cast<size_t>(levels.front().n));
+    for (size_t p = 0; p < npix; ++p)
+        if (grid.inside[p]) {
+            node[p] = static_cast<int>(pixel.size());
+            pixel.push_back(static_cast<int>(p));
+        }
+    SpMat().swap(A0);
+    release(invDiag0);
+    release(rhs0);
+    hasA0 = false;
+    const int n = levels.front().n;
+    {
+        // Links of every fine node.
+        const int W = grid.width;
+        fine = FineTopology{};
+        fine.n = n;
+        fine.up.assign(static_cast<size_t>(n), -1);
+        fine.down.assign(static_cast<size_t>(n), -1);
+        fine.flags.assign(static_cast<size_t>(n), 0);
+        for (int a = 0; a < n; ++a) {
+            const int p = pixel[static_cast<size_t>(a)];
+            const auto q = static_cast<size_t>(p);
+            std::uint8_t f = 0;
+            if (grid.linkRight[q]) f |= kRight;
+            if (p % W > 0 && grid.linkRight[q - 1]) f |= kLeft;
+            if (grid.linkDown[q]) {
+                f |= kDown;
+                fine.down[static_cast<size_t>(a)] = node[q + static_cast<size_t>(W)];
+            }
+            if (p >= W && grid.linkDown[q - static_cast<size_t>(W)]) {
+                f |= kUp;
+                fine.up[static_cast<size_t>(a)] = node[q - static_cast<size_t>(W)];
+            }
+            fine.flags[static_cast<size_t>(a)] = f;
+        }
+        // Interior rows: the node and its 4 neighbours have all 4 links.
+        for (int a = 0; a < n; ++a) {
+            if (!fine.full(a))
+                continue;
+            if (fine.full(a - 1) && fine.full(a + 1) && fine.full(fine.up[static_cast<size_t>(a)])
+                && fine.full(fine.down[static_cast<size_t>(a)]))
+                fine.flags[static_cast<size_t>(a)] |= kInterior;
+        }
+        const double s = e.smoothness, c = e.curvature;
+        fine.cn = static_cast<float>(-s - 8.0 * c);
+        fine.cd = static_cast<float>(2.0 * c);
+        fine.c2 = static_cast<float>(c);
+        // The other rows, from the stencil (off-diagonal entries only).
+        const FineStencil st(grid, s, c);
+        double r[13];
+        fine.specialPtr.push_back(0);
+        for (int a = 0; a < n; ++a) {
+            if (fine.flags[static_cast<size_t>(a)] & kInterior)
+                continue;
+            const int p = pixel[static_cast<size_t>(a)];
+            st.row(p, 0.0, r);
+            fine.specialNode.push_back(a);
+            for (int k = 0; k < 13; ++k)
+                if (k != 6 && r[k] != 0.0) {
+                    fine.specialCol.push_back(node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])]);
+                    fine.specialVal.push_back(static_cast<float>(r[k]));
+                }
+            fine.specialPtr.push_back(static_cast<int>(fine.specialCol.size()));
+        }
+        fine.specialNode.shrink_to_fit();
+        fine.specialPtr.shrink_to_fit();
+        fine.specialCol.shrink_to_fit();
+        fine.specialVal.shrink_to_fit();
+        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);   // buildOperators sets them
+        if (!options.lowMemory)
+            fine.diag.assign(static_cast<size_t>(n), 0.0f);
+        ringMask = fineRingMask(fine);
+        buildFineProlongationRows(pixel);
+    }
+    size_t maxCoarse = 0;
+    if (levels.size() == 1) {
+        // One level: the coarsest factorisation is of the fine operator itself.
+        const SpMat A = assembleFineOperator(grid, node, pixel, nullptr, e.smoothness, e.curvature);
+        coarseA = Eigen::SparseMatrix<double>(A.rows(), A.cols());
+        coarseA.resizeNonZeros(A.nonZeros());
+        std::copy(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1, coarseA.outerIndexPtr());
+        std::copy(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), coarseA.innerIndexPtr());
+        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + A.nonZeros(), 0.0);
+        coarse.analyzePattern(coarseA);
+    } else {
+        for (size_t l = 1; l < levels.size(); ++l) {
+            Level &f = levels[l - 1], &c = levels[l];
+            if (l == 1)
+                f.P = P0().materialise(c.n);  // the same values the V-cycle computes on the fly
+            const CsrF R = transposeCsr(f.P);  // only while projecting
+            if (l == 1) {
+                galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar);
+                if (options.lowMemory)
+                    f.P = CsrF{};   // recomputed where used
+            } else
+                galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
+            c.af.assign(c.abar.size(), 0.0f);
+            c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
+            c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
+            maxCoarse = std::max(maxCoarse, static_cast<size_t>(c.n));
+        }
+        // Coarsest level: its pattern is symmetric, so its CSR arrays are also
+        // those of the column-major matrix Eigen factorises.
+        const Level &c = levels.back();
+        coarseA = Eigen::SparseMatrix<double>(c.n, c.n);
+        const int nnz = c.ptr[static_cast<size_t>(c.n)];
+        coarseA.resizeNonZeros(nnz);
+        std::copy(c.ptr.begin(), c.ptr.begin() + c.n + 1, coarseA.outerIndexPtr());
+        std::copy(c.col.begin(), c.col.begin() + nnz, coarseA.innerIndexPtr());
+        std::fill(coarseA.valuePtr(), coarseA.valuePtr() + nnz, 0.0);
+        coarse.analyzePattern(coarseA);
+    }
+    scatter.assign(maxCoarse, -1);
+    hasBase = true;
+    baseSmoothness = e.smoothness;
+    baseCurvature = e.curvature;
+    pendingSetupSeconds += secondsSince(t0);
+}
+
+} // namespace ts

@@ -1,0 +1,214 @@
+#pragma once
+
+// Galerkin products of the normal solver's hierarchy and the assembled fine
+// operator (the Gauss-Seidel reference and tests).
+// Internal to the normal solver (normals/NormalSolver.h); included only by
+// its .cpp files.
+
+#include "geometry/RegionGrid.h"
+#include "normals/detail/CsrKernels.h"
+
+#include <utility>
+
+namespace ts::normalsolver {
+
+// Galerkin product C = R A P (R = P^T, given as its own rows), structural:
+// every product term gets an entry even when the values cancel, so the
+// pattern of R X P for any X with A's pattern is inside C's. Row by row with
+// a dense accumulator, no intermediate A P; straight into C's arrays.
+// It projects the W-free operators only, which annihilate constants (every
+// term of the membrane and the thin plate is a difference) while P's rows
+// sum to 1, so every row of C sums to 0 exactly. Each row's diagonal is set
+// to minus its off-diagonal sum (in double, from the float values kept):
+// without it the float round-off of each level, passed on and multiplied by
+// about 4 per level, while the thin plate's entries shrink by 4 per level,
+// left a spurious mass term of either sign; at 800 px with the region-scale
+// thin plate the coarsest operator had negative pivots and CG diverged.
+// The rows of a CSR matrix as galerkinStructural visits them.
+template <class VA>
+struct CsrRows {
+    Csr<VA> A;
+    template <class F>
+    void forEach(int i, F &&f) const
+    {
+        for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e)
+            f(A.col[e], static_cast<double>(A.val[e]));
+    }
+};
+
+template <class Rows>
+void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr,
+                        std::vector<int> &outCol, std::vector<float> &outVal)
+{
+    const int nc = R.rows;
+    const Csr<float> r = R.view(), p = P.view();
+    std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
+    std::vector<double> acc(static_cast<size_t>(nc), 0.0);
+    outPtr.assign(static_cast<size_t>(nc) + 1, 0);
+    outCol.clear();
+    outVal.clear();
+    outCol.reserve(static_cast<size_t>(nc) * 48);  // untouched capacity costs no pages
+    outVal.reserve(static_cast<size_t>(nc) * 48);
+    for (int I = 0; I < nc; ++I) {
+        cols.clear();
+        for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
+            const int i = r.col[e];
+            const double ri = static_cast<double>(r.val[e]);
+            A.forEach(i, [&](int j, double a) {
+                const double ra = ri * a;
+                for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g) {
+                    const int J = p.col[g];
+                    if (mark[static_cast<size_t>(J)] != I) {
+                        mark[static_cast<size_t>(J)] = I;
+                        acc[static_cast<size_t>(J)] = 0.0;
+                        cols.push_back(J);
+                    }
+                    acc[static_cast<size_t>(J)] += ra * static_cast<double>(p.val[g]);
+                }
+            });
+        }
+        std::sort(cols.begin(), cols.end());
+        double offDiagonal = 0.0;
+        size_t diagonal = outVal.size();
+        for (int J : cols) {
+            const float v = static_cast<float>(acc[static_cast<size_t>(J)]);
+            if (J == I)
+                diagonal = outVal.size();
+            else
+                offDiagonal += static_cast<double>(v);
+            outCol.push_back(J);
+            outVal.push_back(v);
+        }
+        if (diagonal < outVal.size())   // (always: a row's own aggregate is in its pattern)
+            outVal[diagonal] = static_cast<float>(-offDiagonal);
+        outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
+    }
+}
+
+// The fine operator W + smoothness L + curvature H of NormalEnergy.h (H the
+// thin plate in Hessian form; called with W = 0 for its W-independent part),
+// assembled straight from the grid's links into its 13-point stencil (rows
+// and columns in node order = row-major pixel order).
+// Row a of the stencil: its 13 values (slot order OX/OY below) into row.
+struct FineStencil {
+    static constexpr int OX[13] = {0, -1, 0, 1, -2, -1, 0, 1, 2, -1, 0, 1, 0};
+    static constexpr int OY[13] = {-2, -1, -1, -1, 0, 0, 0, 0, 0, 1, 1, 1, 2};
+    const RegionGrid &g;
+    double smoothness, curvature;
+    int slotOf[25];
+
+    FineStencil(const RegionGrid &grid, double s, double c) : g(grid), smoothness(s), curvature(c)
+    {
+        std::fill(std::begin(slotOf), std::end(slotOf), -1);
+        for (int k = 0; k < 13; ++k)
+            slotOf[(OY[k] + 2) * 5 + OX[k] + 2] = k;
+    }
+    // Neighbours of pixel p as pixel offsets (dx, dy), linked only.
+    int neighbours(int p, int *dx, int *dy) const
+    {
+        const int W = g.width;
+        int k = 0;
+        const auto q = static_cast<size_t>(p);
+        if (g.linkRight[q]) { dx[k] = 1; dy[k++] = 0; }
+        if (p % W > 0 && g.linkRight[q - 1]) { dx[k] = -1; dy[k++] = 0; }
+        if (g.linkDown[q]) { dx[k] = 0; dy[k++] = 1; }
+        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) { dx[k] = 0; dy[k++] = -1; }
+        return k;
+    }
+    void row(int p, double weight, double *r) const
+    {
+        const int W = g.width;
+        std::fill(r, r + 13, 0.0);
+        int dx[4], dy[4];
+        const int deg = neighbours(p, dx, dy);
+        r[6] += weight + smoothness * deg;
+        for (int k = 0; k < deg; ++k)
+            r[slotOf[(dy[k] + 2) * 5 + dx[k] + 2]] -= smoothness;
+        if (curvature == 0.0)
+            return;
+        // The curvature terms that contain p (NormalEnergy.h): x and y second
+        // differences centred at p or a row / column neighbour, and the mixed
+        // difference of each 2 x 2 square p is a corner of (weight 2). Each
+        // adds c * weight * coef_p * coef_q at q.
+        const int H = g.height;
+        const int i = p % W, j = p / W;
+        auto in = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; };
+        auto linkR = [&](int x, int y) { return in(x, y) && g.linkRight[static_cast<size_t>(y * W + x)] != 0; };
+        auto linkD = [&](int x, int y) { return in(x, y) && g.linkDown[static_cast<size_t>(y * W + x)] != 0; };
+        auto add = [&](const int (*t)[3], int m, double weight) {
+            double cp = 0.0;
+            for (int k = 0; k < m; ++k)
+                if (t[k][0] == 0 && t[k][1] == 0)
+                    cp = t[k][2];
+            for (int k = 0; k < m; ++k)
+                r[slotOf[(t[k][1] + 2) * 5 + t[k][0] + 2]] += curvature * weight * cp * t[k][2];
+        };
+        for (int a = -1; a <= 1; ++a) {
+            // x second difference centred at (i + a, j): links (i+a-1 .. i+a+1).
+            if (linkR(i + a - 1, j) && linkR(i + a, j)) {
+                const int t[3][3] = {{a - 1, 0, 1}, {a, 0, -2}, {a + 1, 0, 1}};
+                add(t, 3, 1.0);
+            }
+            if (linkD(i, j + a - 1) && linkD(i, j + a)) {
+                const int t[3][3] = {{0, a - 1, 1}, {0, a, -2}, {0, a + 1, 1}};
+                add(t, 3, 1.0);
+            }
+        }
+        for (int b = -1; b <= 0; ++b)
+            for (int a = -1; a <= 0; ++a) {
+                const int x = i + a, y = j + b;   // the square's top left
+                if (linkR(x, y) && linkD(x, y) && linkD(x + 1, y) && linkR(x, y + 1)) {
+                    const int t[4][3] = {{a, b, 1}, {a + 1, b, -1}, {a, b + 1, -1}, {a + 1, b + 1, 1}};
+                    add(t, 4, 2.0);
+                }
+            }
+    }
+};
+
+// Assembles the stencil rows into CSR arrays (sized exactly: a counting pass
+// first, so no page is touched twice). alloc(nnz) returns the col and val
+// arrays to fill.
+template <class V, class Alloc>
+void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
+                  const float *weight, double smoothness, double curvature, int *ptr, Alloc alloc)
+{
+    const FineStencil st(g, smoothness, curvature);
+    const int W = g.width;
+    const int n = static_cast<int>(pixel.size());
+    double r[13];
+    ptr[0] = 0;
+    for (int a = 0; a < n; ++a) {
+        st.row(pixel[static_cast<size_t>(a)], weight ? weight[a] : 0.0, r);
+        int c = 0;
+        for (int k = 0; k < 13; ++k)
+            c += r[k] != 0.0 || k == 6;  // the diagonal is always stored
+        ptr[a + 1] = ptr[a] + c;
+    }
+    auto [col, val] = alloc(ptr[n]);
+    int out = 0;
+    for (int a = 0; a < n; ++a) {
+        const int p = pixel[static_cast<size_t>(a)];
+        st.row(p, weight ? weight[a] : 0.0, r);
+        for (int k = 0; k < 13; ++k) {
+            if (r[k] == 0.0 && k != 6)
+                continue;
+            col[out] = node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])];
+            val[out] = static_cast<V>(r[k]);
+            ++out;
+        }
+    }
+}
+
+inline SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
+                           const float *weight, double smoothness, double curvature)
+{
+    const int n = static_cast<int>(pixel.size());
+    SpMat A(n, n);
+    assembleFine<double>(g, node, pixel, weight, smoothness, curvature, A.outerIndexPtr(), [&](int nnz) {
+        A.resizeNonZeros(nnz);
+        return std::pair<int *, double *>(A.innerIndexPtr(), A.valuePtr());
+    });
+    return A;
+}
+
+} // namespace ts::normalsolver
