@@ -1,6 +1,7 @@
 #include "depth/LinkPoissonSolver.h"
 
 #include "depth/detail/LargeBuffer.h"
+#include "detail/Multigrid.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -132,6 +133,7 @@ struct LinkPoissonSolver::Impl {
     detail::LargeVector<double> r, p, q;   // CG workspace
 
     void build(const LinkLaplacian &s);
+    struct CycleOps;   // the V-cycle's level operations
     void vcycle(size_t l);
 };
 
@@ -270,57 +272,82 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
     setupSeconds = secondsSince(t0);
 }
 
-// Approximately solves level l's system for levels[l].b into levels[l].x() (from 0).
-void LinkPoissonSolver::Impl::vcycle(size_t l)
-{
-    Level &L = levels[l];
-    const size_t n = L.size();
-    float *x = L.x();
-    if (l + 1 == levels.size()) {
-        if (!coarseOk) {
+// The level operations of the shared V-cycle (detail/Multigrid.h) on the
+// padded grids: lexicographic Gauss-Seidel, restriction by 2 x 2 block sums,
+// the piecewise-constant prolongation over-scaled by coarseScale.
+struct LinkPoissonSolver::Impl::CycleOps {
+    Impl &s;
+
+    std::size_t levelCount() const { return s.levels.size(); }
+    void solveCoarsest(std::size_t l)
+    {
+        Level &L = s.levels[l];
+        const size_t n = L.size();
+        float *x = L.x();
+        if (!s.coarseOk) {
             std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
-            for (int s = 0; s < 4; ++s) {
+            for (int i = 0; i < 4; ++i) {
                 gaussSeidelForward(L);
                 gaussSeidelBackward(L);
             }
             return;
         }
         for (size_t k = 0; k < n; ++k)
-            if (coarseIndex[k] >= 0)
-                coarseRhs[coarseIndex[k]] = L.b[k];
-        coarseSol = ldlt.solve(coarseRhs);
+            if (s.coarseIndex[k] >= 0)
+                s.coarseRhs[s.coarseIndex[k]] = L.b[k];
+        s.coarseSol = s.ldlt.solve(s.coarseRhs);
         for (size_t k = 0; k < n; ++k)
-            x[k] = coarseIndex[k] >= 0 ? static_cast<float>(coarseSol[coarseIndex[k]]) : 0.0f;
-        return;
+            x[k] = s.coarseIndex[k] >= 0 ? static_cast<float>(s.coarseSol[s.coarseIndex[k]]) : 0.0f;
     }
-    std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
-    for (int s = 0; s < options.smoothingSweeps; ++s)
-        gaussSeidelForward(L);
-    residual(L);
-    // Restriction P^T: sum over the 2 x 2 blocks.
-    Level &C = levels[l + 1];
-    std::fill(C.b.begin(), C.b.end(), 0.0f);
-    const size_t W = static_cast<size_t>(L.w), CW = static_cast<size_t>(C.w);
-    for (int j = 0; j < L.h; ++j) {
-        const float *rr = L.r.data() + static_cast<size_t>(j) * W;
-        float *cb = C.b.data() + static_cast<size_t>(j / 2) * CW;
-        for (int i = 0; i < L.w; ++i)
-            cb[i / 2] += rr[i];
+    void preSmooth(std::size_t l)
+    {
+        Level &L = s.levels[l];
+        std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
+        for (int i = 0; i < s.options.smoothingSweeps; ++i)
+            gaussSeidelForward(L);
     }
-    vcycle(l + 1);
-    // Prolongation P (piecewise constant), scaled.
-    const float alpha = static_cast<float>(options.coarseScale);
-    const float *cx = C.x();
-    for (int j = 0; j < L.h; ++j) {
-        float *xr = x + static_cast<size_t>(j) * W;
-        const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
-        const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
-        for (int i = 0; i < L.w; ++i)
-            if (id[i] != 0.0f)
-                xr[i] += alpha * cxr[i / 2];
+    void restrictResidual(std::size_t l)
+    {
+        Level &L = s.levels[l], &C = s.levels[l + 1];
+        residual(L);
+        // P^T: sums over the 2 x 2 blocks.
+        std::fill(C.b.begin(), C.b.end(), 0.0f);
+        const size_t W = static_cast<size_t>(L.w), CW = static_cast<size_t>(C.w);
+        for (int j = 0; j < L.h; ++j) {
+            const float *rr = L.r.data() + static_cast<size_t>(j) * W;
+            float *cb = C.b.data() + static_cast<size_t>(j / 2) * CW;
+            for (int i = 0; i < L.w; ++i)
+                cb[i / 2] += rr[i];
+        }
     }
-    for (int s = 0; s < options.smoothingSweeps; ++s)
-        gaussSeidelBackward(L);
+    void prolongAdd(std::size_t l)
+    {
+        Level &L = s.levels[l], &C = s.levels[l + 1];
+        const size_t W = static_cast<size_t>(L.w), CW = static_cast<size_t>(C.w);
+        const float alpha = static_cast<float>(s.options.coarseScale);
+        const float *cx = C.x();
+        float *x = L.x();
+        for (int j = 0; j < L.h; ++j) {
+            float *xr = x + static_cast<size_t>(j) * W;
+            const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
+            const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
+            for (int i = 0; i < L.w; ++i)
+                if (id[i] != 0.0f)
+                    xr[i] += alpha * cxr[i / 2];
+        }
+    }
+    void postSmooth(std::size_t l)
+    {
+        for (int i = 0; i < s.options.smoothingSweeps; ++i)
+            gaussSeidelBackward(s.levels[l]);
+    }
+};
+
+// Approximately solves level l's system for levels[l].b into levels[l].x() (from 0).
+void LinkPoissonSolver::Impl::vcycle(size_t l)
+{
+    CycleOps ops{*this};
+    mg::vcycle(ops, l);
 }
 
 LinkPoissonSolver::LinkPoissonSolver() : d(std::make_unique<Impl>()) {}
@@ -352,7 +379,7 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     if (x.size() != n)
         x.assign(n, 0.0);
     // CG vectors; the preconditioned residual z is read straight from the
-    // multigrid's float iterate (z = zScale * L0.x()), saving one array.
+    // multigrid's float iterate (L0.x(), scaled), saving one array.
     auto &r = d->r, &pp = d->p, &q = d->q;
     r.assign(n, 0.0);
     pp.assign(n + 2 * P, 0.0);   // padded, as applyLevel reads neighbours
@@ -377,59 +404,34 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     }
     std::copy(x.begin(), x.end(), p);
     applyLevel(L0, p, q.data());
-    double rnorm2 = 0.0;
-    for (size_t k = 0; k < n; ++k) {
+    for (size_t k = 0; k < n; ++k)
         r[k] = dg[k] == 0.0f ? 0.0 : rhs[k] - q[k];
-        rnorm2 += r[k] * r[k];
-    }
-    double zScale = 1.0;
-    const float *z = L0.x();
-    auto precondition = [&]() {
-        // Scale to keep the float workspace well inside its range.
-        const double scale = std::sqrt(rnorm2 / static_cast<double>(std::max<long long>(1, L0.active)));
-        const double inv = scale > 0.0 ? 1.0 / scale : 1.0;
-        for (size_t k = 0; k < n; ++k)
-            L0.b[k] = static_cast<float>(r[k] * inv);
-        d->vcycle(0);
-        zScale = scale;
-    };
-    double rel = std::sqrt(rnorm2) / bnorm;
-    int it = 0;
-    if (rel > d->options.tolerance) {
-        precondition();
-        double rz = 0.0;
-        for (size_t k = 0; k < n; ++k) {
-            p[k] = zScale * z[k];
-            rz += r[k] * p[k];
-        }
-        while (it < d->options.maxIterations) {
-            applyLevel(L0, p, q.data());
-            double pq = 0.0;
+    // Conjugate gradients preconditioned by one V-cycle (detail/Multigrid.h),
+    // r handed to the float V-cycle scaled to its root mean square.
+    mg::PcgVectors vec;
+    vec.n = n;
+    vec.x = x.data();
+    vec.r = r.data();
+    vec.p = p;
+    vec.q = q.data();
+    vec.zIn = L0.b.data();
+    vec.zOut = L0.x();
+    mg::PcgOptions pcgOptions;
+    pcgOptions.tolerance = d->options.tolerance;
+    pcgOptions.maxIterations = d->options.maxIterations;
+    pcgOptions.scaleForFloat = true;
+    const mg::PcgResult cg = mg::pcg(
+        vec, bnorm, pcgOptions,
+        [&](const double *pv, double *qv, double *pq) {
+            applyLevel(L0, pv, qv);
+            double sum = 0.0;
             for (size_t k = 0; k < n; ++k)
-                pq += p[k] * q[k];
-            if (!(pq > 0.0))
-                break;
-            const double alpha = rz / pq;
-            rnorm2 = 0.0;
-            for (size_t k = 0; k < n; ++k) {
-                x[k] += alpha * p[k];
-                r[k] -= alpha * q[k];
-                rnorm2 += r[k] * r[k];
-            }
-            ++it;
-            rel = std::sqrt(rnorm2) / bnorm;
-            if (rel <= d->options.tolerance)
-                break;
-            precondition();
-            double rzNew = 0.0;
-            for (size_t k = 0; k < n; ++k)
-                rzNew += r[k] * (zScale * z[k]);
-            const double beta = rzNew / rz;
-            rz = rzNew;
-            for (size_t k = 0; k < n; ++k)
-                p[k] = zScale * z[k] + beta * p[k];
-        }
-    }
+                sum += pv[k] * qv[k];
+            pq[0] = sum;
+        },
+        [&] { d->vcycle(0); }, [] { return false; }, [](int, double) {});
+    const int it = cg.iterations;
+    const double rel = cg.relativeResidual;
     st.iterations = it;
     st.relativeResidual = rel;
     st.converged = rel <= d->options.tolerance;

@@ -31,6 +31,8 @@
 // correction over-scaled by LinkPoissonOptions::coarseScale; coarsest level:
 // sparse LDL^T (Eigen, inside the .cpp). Work per iteration is linear in the
 // pixel count; measured iteration counts are in docs/algorithms/depth-uv.md.
+// The V-cycle's recursion and the CG loop are shared with the normal solver
+// (detail/Multigrid.h, which says why the levels themselves are not).
 //
 // Setup (the hierarchy and the coarsest factorisation) is done once per
 // system; solve() can then be called for several right-hand sides (the two

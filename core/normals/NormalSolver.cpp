@@ -4,6 +4,8 @@
 
 #include "normals/detail/NormalSolverImpl.h"
 
+#include "detail/Multigrid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -82,37 +84,62 @@ void NormalSolver::Impl::coarseSolve(Level &lv)
             lv.x[static_cast<size_t>(K * a + c)] = static_cast<float>(coarseX(a, c));
 }
 
+// The level operations of the shared V-cycle (detail/Multigrid.h): level 0
+// is the matrix-free fine level (FineLevel.h) with P_0 stored or recomputed,
+// the others CSR matrices in float.
+struct NormalSolver::Impl::CycleOps {
+    Impl &s;
+    int K;
+    int nu;
+
+    std::size_t levelCount() const { return s.levels.size(); }
+    void solveCoarsest(std::size_t l) { s.coarseSolve(s.levels[l]); }
+    void preSmooth(std::size_t l)
+    {
+        Level &lv = s.levels[l];
+        if (l == 0) {
+            fineGaussSeidelFromZero(K, s.fine, lv.b.data(), lv.x.data());
+            for (int i = 1; i < nu; ++i)
+                fineGaussSeidel(K, s.fine, lv.b.data(), lv.x.data(), true);
+            return;
+        }
+        gaussSeidelFromZero(K, lv.op(), lv.invDf.data(), lv.b.data(), lv.x.data());
+        for (int i = 1; i < nu; ++i)
+            gaussSeidel(K, lv.op(), lv.invDf.data(), lv.b.data(), lv.x.data(), true);
+    }
+    void restrictResidual(std::size_t l)
+    {
+        Level &lv = s.levels[l], &c = s.levels[l + 1];
+        if (l == 0)
+            s.withP0([&](const auto &P) { fineResidualRestrict(K, s.fine, P, lv.b.data(), lv.x.data(), c.b.data(), c.n); });
+        else
+            residualRestrict(K, lv.op(), lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
+    }
+    void prolongAdd(std::size_t l)
+    {
+        Level &lv = s.levels[l], &c = s.levels[l + 1];
+        if (l == 0)
+            s.withP0([&](const auto &P) { fineProlong(K, P, c.x.data(), lv.x.data(), true); });
+        else
+            multiplyAdd(K, lv.P.view(), c.x.data(), lv.x.data());
+    }
+    void postSmooth(std::size_t l)
+    {
+        Level &lv = s.levels[l];
+        for (int i = 0; i < nu; ++i) {
+            if (l == 0)
+                fineGaussSeidel(K, s.fine, lv.b.data(), lv.x.data(), false);
+            else
+                gaussSeidel(K, lv.op(), lv.invDf.data(), lv.b.data(), lv.x.data(), false);
+        }
+    }
+};
+
 // One symmetric V-cycle for levels[l].b, result in levels[l].x (starting from 0).
 void NormalSolver::Impl::vcycle(size_t l)
 {
-    const int K = VK();
-    Level &lv = levels[l];
-    if (l + 1 == levels.size()) {
-        coarseSolve(lv);
-        return;
-    }
-    const int nu = std::max(1, options.smoothingSweeps);
-    Level &c = levels[l + 1];
-    if (l == 0) {
-        fineGaussSeidelFromZero(K, fine, lv.b.data(), lv.x.data());
-        for (int s = 1; s < nu; ++s)
-            fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), true);
-        withP0([&](const auto &P) { fineResidualRestrict(K, fine, P, lv.b.data(), lv.x.data(), c.b.data(), c.n); });
-        vcycle(l + 1);
-        withP0([&](const auto &P) { fineProlong(K, P, c.x.data(), lv.x.data(), true); });
-        for (int s = 0; s < nu; ++s)
-            fineGaussSeidel(K, fine, lv.b.data(), lv.x.data(), false);
-        return;
-    }
-    const Csr<float> A = lv.op();
-    gaussSeidelFromZero(K, A, lv.invDf.data(), lv.b.data(), lv.x.data());
-    for (int s = 1; s < nu; ++s)
-        gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), true);
-    residualRestrict(K, A, lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
-    vcycle(l + 1);
-    multiplyAdd(K, lv.P.view(), c.x.data(), lv.x.data());
-    for (int s = 0; s < nu; ++s)
-        gaussSeidel(K, A, lv.invDf.data(), lv.b.data(), lv.x.data(), false);
+    CycleOps ops{*this, VK(), std::max(1, options.smoothingSweeps)};
+    mg::vcycle(ops, l);
 }
 
 double NormalSolver::Impl::relResidual(std::span<const double> u, std::vector<double> &r)
@@ -207,79 +234,36 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
             u[k] += f.x[k];
     }
 
-    // Preconditioned conjugate gradients, one column per component. The
-    // preconditioner (z = the fine level's x) runs in float, so it is
-    // symmetric only to float round-off: beta is the flexible
-    // (Polak-Ribiere) one, which keeps CG converging to tight tolerances.
+    // Preconditioned conjugate gradients, one column per component
+    // (detail/Multigrid.h). The preconditioner is one V-cycle on the fine
+    // level's b (r in float) into its x (z).
     std::vector<double> &r = cgR, &p = cgP, &q = cgQ;
-    const std::vector<float> &z = f.x;
-    auto precondition = [&] {
-        for (size_t k = 0; k < N; ++k)
-            f.b[k] = static_cast<float>(r[k]);
-        vcycle(0);
-    };
-    double rel = relResidual(u, r);
+    (void)relResidual(u, r);
     const double nbRaw = rhsNorm();
     const double nb = nbRaw > 0.0 ? nbRaw : 1.0;
-    auto colDot = [&](const std::vector<double> &a, const auto &b, double *out) {
-        for (int c = 0; c < K; ++c)
-            out[c] = 0.0;
-        for (size_t k = 0; k < N; k += static_cast<size_t>(K))
-            for (int c = 0; c < K; ++c)
-                out[c] += a[k + static_cast<size_t>(c)] * static_cast<double>(b[k + static_cast<size_t>(c)]);
-    };
-    int it = 0;
-    if (rel > options.tolerance) {
-        precondition();
-        for (size_t k = 0; k < N; ++k)
-            p[k] = z[k];
-        double rz[3], pq[3], rzNew[3], rzOld[3];
-        colDot(r, z, rz);
-        for (it = 1; it <= options.maxIterations; ++it) {
-            if (cancelled()) {
-                res.cancelled = true;
-                --it;
-                break;
-            }
-            applyFine(p.data(), q.data(), false, pq);   // q = A p and p . q in one pass
-            double alpha[3];
-            for (int c = 0; c < K; ++c)
-                alpha[c] = (pq[c] > 0.0 && std::isfinite(rz[c] / pq[c])) ? rz[c] / pq[c] : 0.0;
-            double rr = 0.0;
-            for (int c = 0; c < K; ++c)
-                rzOld[c] = 0.0;
-            // u, r updated, and r handed to the preconditioner (float) in the same pass.
-            float *rf = f.b.data();
-            for (size_t k = 0; k < N; k += static_cast<size_t>(K))
-                for (int c = 0; c < K; ++c) {
-                    const size_t m = k + static_cast<size_t>(c);
-                    u[m] += alpha[c] * p[m];
-                    const double rv = r[m] - alpha[c] * q[m];
-                    r[m] = rv;
-                    rf[m] = static_cast<float>(rv);
-                    rr += rv * rv;
-                    rzOld[c] += rv * static_cast<double>(z[m]);
-                }
-            rel = std::sqrt(rr) / nb;
+    mg::PcgVectors vec;
+    vec.n = N;
+    vec.K = K;
+    vec.x = u.data();
+    vec.r = r.data();
+    vec.p = p.data();
+    vec.q = q.data();
+    vec.zIn = f.b.data();
+    vec.zOut = f.x.data();
+    mg::PcgOptions pcgOptions;
+    pcgOptions.tolerance = options.tolerance;
+    pcgOptions.maxIterations = options.maxIterations;
+    const mg::PcgResult cg = mg::pcg(
+        vec, nb, pcgOptions,
+        [&](const double *x, double *y, double *xy) { applyFine(x, y, false, xy); },   // q = A p and p . q in one pass
+        [&] { vcycle(0); }, cancelled,
+        [&](int it, double rel) {
             if (control.progress)
                 control.progress(progressFraction(rel, options.tolerance), it, rel);
-            if (rel <= options.tolerance)
-                break;
-            vcycle(0);   // z = M^-1 r (f.b holds r)
-            colDot(r, z, rzNew);
-            double beta[3];
-            for (int c = 0; c < K; ++c) {
-                beta[c] = rz[c] > 0.0 ? std::max(0.0, (rzNew[c] - rzOld[c]) / rz[c]) : 0.0;
-                rz[c] = rzNew[c];
-            }
-            for (size_t k = 0; k < N; k += static_cast<size_t>(K))
-                for (int c = 0; c < K; ++c) {
-                    const size_t m = k + static_cast<size_t>(c);
-                    p[m] = static_cast<double>(z[m]) + beta[c] * p[m];
-                }
-        }
-        it = std::min(it, options.maxIterations);
-    }
+        });
+    const int it = cg.iterations;
+    const double rel = cg.relativeResidual;
+    res.cancelled = cg.cancelled;
     res.iterations = it;
     // The CG recurrence's residual (it drifts from b - A u only at round-off
     // level, far below 1e-6; the tests check the true one).

@@ -14,7 +14,11 @@
 //     (P^T A P). Smoother: Gauss-Seidel, forward before and backward after the
 //     coarse correction; coarsest level: sparse Cholesky. Cost per iteration
 //     is linear in the pixel count and the iteration count does not grow with
-//     it (docs/performance.md).
+//     it (docs/performance.md). The V-cycle's recursion and the CG loop are
+//     the ones the Poisson solver uses too (detail/Multigrid.h); the levels
+//     and kernels are in normals/detail, the implementation in
+//     NormalSolverSetup.cpp (setGrid), NormalSolverGalerkin.cpp
+//     (setConstraints) and NormalSolver.cpp (solve).
 //   - Method::GaussSeidel: the paper's solver, plain Gauss-Seidel sweeps on
 //     the same system; the reference for the benchmark and the tests.
 //

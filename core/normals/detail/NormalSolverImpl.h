@@ -152,6 +152,7 @@ struct NormalSolver::Impl {
     void ensureWorkVectors();
     /// Frees the work vectors (all but `keep`, when it is one of them).
     void releaseWorkVectors(const std::vector<double> &keep = {});
+    struct CycleOps;   // the V-cycle's level operations (NormalSolver.cpp)
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
     double fineBaseDiagonal(int a) const;
