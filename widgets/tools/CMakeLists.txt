@@ -6,6 +6,10 @@ target_sources(texsketch_widgets PRIVATE
     PolylineInput.h PolylineInput.cpp
     MagneticInput.h MagneticInput.cpp
     LineInput.h LineInput.cpp
-    DrawingTools.h DrawingTools.cpp
+    LineToolSupport.h LineToolSupport.cpp
+    SilhouetteTool.h SilhouetteTool.cpp
+    PolylineTool.h PolylineTool.cpp
+    SplitTool.h SplitTool.cpp
+    NormalStrokeTool.h NormalStrokeTool.cpp
     SelectTool.h SelectTool.cpp
     TextureTool.h TextureTool.cpp)
