@@ -140,6 +140,24 @@ void MoveRegion::addCost(HistoryCost &cost) const
 
 namespace edit {
 
+QUndoCommand *addRegion(Document *d, Region region, const QString &text)
+{
+    auto *c = new AddRegion(d, std::move(region));
+    if (!text.isEmpty())
+        c->setText(text);
+    return c;
+}
+
+QUndoCommand *removeRegion(Document *d, const QString &id)
+{
+    return new RemoveRegion(d, id);
+}
+
+QUndoCommand *moveRegion(Document *d, int from, int to)
+{
+    return new MoveRegion(d, from, to);
+}
+
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name)
 {
     return new SetRegionValue<std::string>(d, id, &Region::name, name, QCoreApplication::translate("Commands", "Rename region"));

@@ -64,6 +64,13 @@ private:
 // makes the steps of one drag a single undo entry.
 namespace edit {
 
+/// Adds `region` on top ("Add region", or `text`).
+QUndoCommand *addRegion(Document *d, Region region, const QString &text = {});
+/// Deletes region `id` ("Delete region").
+QUndoCommand *removeRegion(Document *d, const QString &id);
+/// Moves the region at index `from` to index `to` ("Move region up/down").
+QUndoCommand *moveRegion(Document *d, int from, int to);
+
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name);
 QUndoCommand *setVisible(Document *d, const QString &id, bool visible);
 /// `text`: the undo entry's name (default "Edit silhouette").

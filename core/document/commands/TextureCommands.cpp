@@ -150,6 +150,11 @@ Error failed(const char *text)
 
 } // namespace
 
+QUndoCommand *removeTexture(Document *d, const std::string &id)
+{
+    return new RemoveTexture(d, id);
+}
+
 Expected<ImportedTexture> importTexture(Document *d, const QString &path)
 {
     if (d->imageWidth() == 0)

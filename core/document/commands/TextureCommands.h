@@ -67,6 +67,10 @@ inline constexpr int kSampleTextureSize = 512;
 /// Repeats of a newly pasted texture across its region's larger side.
 inline constexpr double kPasteRepeatsAcross = 4.0;
 
+/// Removes texture `id` from the library ("Remove texture"); does nothing
+/// when a region uses it.
+QUndoCommand *removeTexture(Document *d, const std::string &id);
+
 struct ImportedTexture {
     std::string id;                  ///< the id the texture gets
     QUndoCommand *command = nullptr; ///< "Import texture": adds it to the library
