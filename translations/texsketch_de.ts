@@ -191,6 +191,50 @@
         <source>Delete silhouette point</source>
         <translation>Silhouettenpunkt löschen</translation>
     </message>
+    <message>
+        <source>There is no such region.</source>
+        <translation>Diesen Bereich gibt es nicht.</translation>
+    </message>
+    <message>
+        <source>The region has no such split.</source>
+        <translation>Der Bereich hat keine solche Trennlinie.</translation>
+    </message>
+    <message>
+        <source>The silhouette has no such point.</source>
+        <translation>Die Silhouette hat keinen solchen Punkt.</translation>
+    </message>
+    <message>
+        <source>A silhouette keeps at least three points; delete the region instead.</source>
+        <translation>Eine Silhouette behält mindestens drei Punkte; löschen Sie stattdessen den Bereich.</translation>
+    </message>
+    <message>
+        <source>The split has no far side.</source>
+        <translation>Die Trennlinie hat keine hintere Seite.</translation>
+    </message>
+    <message>
+        <source>Open a photo first.</source>
+        <translation>Öffnen Sie zuerst ein Foto.</translation>
+    </message>
+    <message>
+        <source>Select a region first: draw a silhouette around an object.</source>
+        <translation>Wählen Sie zuerst einen Bereich aus: Zeichnen Sie eine Silhouette um einen Gegenstand.</translation>
+    </message>
+    <message>
+        <source>The region has no pixels inside the image.</source>
+        <translation>Der Bereich hat keine Pixel innerhalb des Bildes.</translation>
+    </message>
+    <message>
+        <source>Click inside the region to pin the texture there.</source>
+        <translation>Klicken Sie in den Bereich, um die Textur dort zu fixieren.</translation>
+    </message>
+    <message>
+        <source>Drop the texture inside the region.</source>
+        <translation>Ziehen Sie die Textur in den Bereich.</translation>
+    </message>
+    <message>
+        <source>There is no texture &quot;%1&quot;.</source>
+        <translation>Es gibt keine Textur „%1“.</translation>
+    </message>
 </context>
 <context>
     <name>DocumentPipeline</name>
@@ -268,6 +312,17 @@
     <message>
         <source>cannot replace the maps: %1</source>
         <translation>die Maps lassen sich nicht ersetzen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ImageFile</name>
+    <message>
+        <source>&quot;%1&quot;: %2</source>
+        <translation>„%1“: %2</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot;: the file is larger than the limit of %2 MB</source>
+        <translation>„%1“: Die Datei ist größer als die Grenze von %2 MB</translation>
     </message>
 </context>
 <context>
@@ -1357,10 +1412,6 @@ Wiederherstellen? Wenn Sie sie verwerfen, wird sie gelöscht.</translation>
         <source>Select: click a stroke, split, point or subregion; drag to move it; Delete removes it.</source>
         <translation>Auswählen: Klicken Sie auf einen Strich, eine Trennlinie, einen Punkt oder Teilbereich; ziehen verschiebt ihn; Entf löscht ihn.</translation>
     </message>
-    <message>
-        <source>A silhouette keeps at least three points; delete the region instead.</source>
-        <translation>Eine Silhouette behält mindestens drei Punkte; löschen Sie stattdessen den Bereich.</translation>
-    </message>
 </context>
 <context>
     <name>ts::ShapePalettes</name>
@@ -1544,12 +1595,12 @@ Wiederherstellen? Wenn Sie sie verwerfen, wird sie gelöscht.</translation>
         <translation>Umschalt-Klick innerhalb des Bereichs, auf die Seite der Trennlinie, die hinten liegt.</translation>
     </message>
     <message>
-        <source>Marked the far side of split %1; its gap is now 10 px (change it in the Regions panel).</source>
-        <translation>Hintere Seite von Trennlinie %1 markiert; ihr Abstand ist jetzt 10 px (im Bereich-Bedienfeld änderbar).</translation>
-    </message>
-    <message>
         <source>Marked the far side of split %1.</source>
         <translation>Hintere Seite von Trennlinie %1 markiert.</translation>
+    </message>
+    <message>
+        <source>Marked the far side of split %1; its gap is now %2 px (change it in the Regions panel).</source>
+        <translation>Hintere Seite von Trennlinie %1 markiert; ihr Abstand ist jetzt %2 px (im Bereich-Bedienfeld änderbar).</translation>
     </message>
 </context>
 <context>
@@ -1597,38 +1648,6 @@ Wiederherstellen? Wenn Sie sie verwerfen, wird sie gelöscht.</translation>
     <message>
         <source>Built-in sample: %1</source>
         <translation>Eingebautes Muster: %1</translation>
-    </message>
-    <message>
-        <source>Open a photo first.</source>
-        <translation>Öffnen Sie zuerst ein Foto.</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot;: %2</source>
-        <translation>„%1“: %2</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot;: the file is larger than the limit of %2 MB</source>
-        <translation>„%1“: Die Datei ist größer als die Grenze von %2 MB</translation>
-    </message>
-    <message>
-        <source>Select a region first: draw a silhouette around an object.</source>
-        <translation>Wählen Sie zuerst einen Bereich aus: Zeichnen Sie eine Silhouette um einen Gegenstand.</translation>
-    </message>
-    <message>
-        <source>The region has no pixels inside the image.</source>
-        <translation>Der Bereich hat keine Pixel innerhalb des Bildes.</translation>
-    </message>
-    <message>
-        <source>Click inside the region to pin the texture there.</source>
-        <translation>Klicken Sie in den Bereich, um die Textur dort zu fixieren.</translation>
-    </message>
-    <message>
-        <source>Drop the texture inside the region.</source>
-        <translation>Ziehen Sie die Textur in den Bereich.</translation>
-    </message>
-    <message>
-        <source>There is no texture &quot;%1&quot;.</source>
-        <translation>Es gibt keine Textur „%1“.</translation>
     </message>
     <message>
         <source>Import Textures</source>

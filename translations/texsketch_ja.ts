@@ -191,6 +191,50 @@
         <source>Delete silhouette point</source>
         <translation>シルエットの点を削除</translation>
     </message>
+    <message>
+        <source>There is no such region.</source>
+        <translation>その領域はありません。</translation>
+    </message>
+    <message>
+        <source>The region has no such split.</source>
+        <translation>領域にその分割線はありません。</translation>
+    </message>
+    <message>
+        <source>The silhouette has no such point.</source>
+        <translation>シルエットにその点はありません。</translation>
+    </message>
+    <message>
+        <source>A silhouette keeps at least three points; delete the region instead.</source>
+        <translation>シルエットには少なくとも 3 つの点が必要です。代わりに領域を削除してください。</translation>
+    </message>
+    <message>
+        <source>The split has no far side.</source>
+        <translation>分割線に奥側が指定されていません。</translation>
+    </message>
+    <message>
+        <source>Open a photo first.</source>
+        <translation>先に写真を開いてください。</translation>
+    </message>
+    <message>
+        <source>Select a region first: draw a silhouette around an object.</source>
+        <translation>先に領域を選択してください。物体の周りにシルエットを描きます。</translation>
+    </message>
+    <message>
+        <source>The region has no pixels inside the image.</source>
+        <translation>領域の中に画像内のピクセルがありません。</translation>
+    </message>
+    <message>
+        <source>Click inside the region to pin the texture there.</source>
+        <translation>領域の内側をクリックして、そこにテクスチャをピン留めします。</translation>
+    </message>
+    <message>
+        <source>Drop the texture inside the region.</source>
+        <translation>テクスチャを領域の内側にドロップしてください。</translation>
+    </message>
+    <message>
+        <source>There is no texture &quot;%1&quot;.</source>
+        <translation>テクスチャ「%1」はありません。</translation>
+    </message>
 </context>
 <context>
     <name>DocumentPipeline</name>
@@ -268,6 +312,17 @@
     <message>
         <source>cannot replace the maps: %1</source>
         <translation>マップを置き換えられません: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ImageFile</name>
+    <message>
+        <source>&quot;%1&quot;: %2</source>
+        <translation>「%1」: %2</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot;: the file is larger than the limit of %2 MB</source>
+        <translation>「%1」: ファイルが上限の %2 MB を超えています</translation>
     </message>
 </context>
 <context>
@@ -1357,10 +1412,6 @@ Restore it? If you discard it, it is deleted.</source>
         <source>Select: click a stroke, split, point or subregion; drag to move it; Delete removes it.</source>
         <translation>選択: ストローク、分割線、点、部分領域をクリックして選択し、ドラッグで移動します。Delete キーで削除します。</translation>
     </message>
-    <message>
-        <source>A silhouette keeps at least three points; delete the region instead.</source>
-        <translation>シルエットには少なくとも 3 つの点が必要です。代わりに領域を削除してください。</translation>
-    </message>
 </context>
 <context>
     <name>ts::ShapePalettes</name>
@@ -1541,12 +1592,12 @@ Restore it? If you discard it, it is deleted.</source>
         <translation>領域の内側の、分割線の奥にある側を Shift+クリックしてください。</translation>
     </message>
     <message>
-        <source>Marked the far side of split %1; its gap is now 10 px (change it in the Regions panel).</source>
-        <translation>分割線 %1 の奥側を指定しました。段差は 10 px です (「領域」パネルで変更できます)。</translation>
-    </message>
-    <message>
         <source>Marked the far side of split %1.</source>
         <translation>分割線 %1 の奥側を指定しました。</translation>
+    </message>
+    <message>
+        <source>Marked the far side of split %1; its gap is now %2 px (change it in the Regions panel).</source>
+        <translation>分割線 %1 の奥側を指定しました。段差は %2 px です (「領域」パネルで変更できます)。</translation>
     </message>
 </context>
 <context>
@@ -1594,38 +1645,6 @@ Restore it? If you discard it, it is deleted.</source>
     <message>
         <source>Built-in sample: %1</source>
         <translation>標準サンプル: %1</translation>
-    </message>
-    <message>
-        <source>Open a photo first.</source>
-        <translation>先に写真を開いてください。</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot;: %2</source>
-        <translation>「%1」: %2</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot;: the file is larger than the limit of %2 MB</source>
-        <translation>「%1」: ファイルが上限の %2 MB を超えています</translation>
-    </message>
-    <message>
-        <source>Select a region first: draw a silhouette around an object.</source>
-        <translation>先に領域を選択してください。物体の周りにシルエットを描きます。</translation>
-    </message>
-    <message>
-        <source>The region has no pixels inside the image.</source>
-        <translation>領域の中に画像内のピクセルがありません。</translation>
-    </message>
-    <message>
-        <source>Click inside the region to pin the texture there.</source>
-        <translation>領域の内側をクリックして、そこにテクスチャをピン留めします。</translation>
-    </message>
-    <message>
-        <source>Drop the texture inside the region.</source>
-        <translation>テクスチャを領域の内側にドロップしてください。</translation>
-    </message>
-    <message>
-        <source>There is no texture &quot;%1&quot;.</source>
-        <translation>テクスチャ「%1」はありません。</translation>
     </message>
     <message>
         <source>Import Textures</source>

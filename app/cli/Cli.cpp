@@ -9,6 +9,7 @@
 #include "uv/SurfaceCoords.h"
 #include "worker/ExportJob.h"
 #include "worker/ProjectOutputs.h"
+#include "worker/RegionLocator.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -166,11 +167,13 @@ int cmdNew(const QStringList &args)
 /// not changed. One warning line per such region; the exit code stays 0.
 void warnMovedPins(const Document &doc)
 {
+    RegionLocator locator;
+    locator.setDocument(&doc);
     for (const Region &r : doc.project().regions) {
         if (!r.texture)
             continue;
-        const RegionGrid grid = buildRegionGrid(r, doc.imageWidth(), doc.imageHeight());
-        const PinPlacement pin = placePin(grid.x0, grid.y0, grid.width, grid.height, grid.inside, r.texture->pinImage);
+        const auto grid = locator.grid(QString::fromStdString(r.id));
+        const PinPlacement pin = placePin(grid->x0, grid->y0, grid->width, grid->height, grid->inside, r.texture->pinImage);
         if (!pin.moved)
             continue;
         std::fprintf(g_errorStream,

@@ -4,10 +4,10 @@
 
 #include "Document.h"
 #include "canvas/CanvasView.h"
-#include "geometry/RegionGrid.h"
 #include "panels/RegionsPanel.h"
 #include "textures/TexturePanel.h"
 #include "tools/ToolEnvironment.h"
+#include "worker/RegionLocator.h"
 
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -58,14 +58,8 @@ bool MainWindow::eventFilter(QObject *watched, QEvent *event)
         if (drop->mimeData()->hasFormat(mime)) {
             const QString textureId = QString::fromUtf8(drop->mimeData()->data(mime));
             const QPointF at = m_canvas->mapToScene(drop->position().toPoint());
-            // The topmost region under the drop point takes the texture.
-            QString target;
-            const auto &regions = m_document->project().regions;
-            for (auto it = regions.rbegin(); it != regions.rend() && target.isEmpty(); ++it) {
-                const RegionGrid g = buildRegionGrid(*it, m_document->imageWidth(), m_document->imageHeight());
-                if (g.isInside(static_cast<int>(std::floor(at.x())) - g.x0, static_cast<int>(std::floor(at.y())) - g.y0))
-                    target = QString::fromStdString(it->id);
-            }
+            // The topmost visible region under the drop point takes the texture.
+            const QString target = m_toolEnvironment->locator()->at({at.x(), at.y()}).regionId;
             QString error;
             if (target.isEmpty())
                 statusBar()->showMessage(tr("Drop the texture on a region."), 5000);

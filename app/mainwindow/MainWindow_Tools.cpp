@@ -23,6 +23,7 @@
 #include "tools/SplitTool.h"
 #include "tools/TextureTool.h"
 #include "tools/ToolEnvironment.h"
+#include "worker/RegionLocator.h"
 #include "tools/ToolIcons.h"
 #include "worker/DocumentPipeline.h"
 
@@ -50,6 +51,10 @@ void MainWindow::createTools()
     m_toolEnvironment->setObjectName(QStringLiteral("toolEnvironment"));
     m_toolEnvironment->setCanvas(m_canvas);
     m_toolEnvironment->setDocument(m_document.get());
+    // One locator answers "which region is here" for the tools, the panels
+    // and the drops, with the worker's grids when they are current.
+    m_toolEnvironment->locator()->setPipeline(m_pipeline);
+    m_texturePanel->setLocator(m_toolEnvironment->locator());
     // The canvas follows every document the window shows; so do the tools.
     connect(m_canvas, &CanvasView::documentReplaced, m_toolEnvironment, &ToolEnvironment::setDocument);
     m_regionsPanel->setEnvironment(m_toolEnvironment);

@@ -66,7 +66,7 @@ struct TextureControls : Sketching {
         for (const ChangeEvent &e : events) {
             EXPECT_EQ(e.type, ChangeEvent::Type::RegionChanged);
             EXPECT_EQ(e.regionId, kBall);
-            EXPECT_EQ(e.parts, parts) << unsigned(e.parts);
+            EXPECT_EQ(e.parts, parts) << e.parts;
         }
     }
 

@@ -6,6 +6,7 @@
 #include "geometry/RegionStats.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
+#include "worker/RegionLocator.h"
 
 #include <QScopedValueRollback>
 #include <QComboBox>
@@ -123,6 +124,7 @@ int defaultFarSide(const SplitSides &sides, const RegionGrid &grid)
 
 RegionsPanel::RegionsPanel(QWidget *parent)
     : QWidget(parent)
+    , m_ownLocator(new RegionLocator(this))
     , m_list(new QListWidget(this))
     , m_add(new QToolButton(this))
     , m_up(new QToolButton(this))
@@ -280,6 +282,7 @@ void RegionsPanel::setDocument(Document *document)
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);
     m_document = document;
+    m_ownLocator->setDocument(document);
     if (m_document)
         connect(m_document, &Document::changed, this, &RegionsPanel::onChanged);
     rebuild();
@@ -390,8 +393,7 @@ void RegionsPanel::rebuildParts()
         item->setData(0, kIndexRole, index);
         return item;
     };
-    const auto grid = m_env ? m_env->grid(id) : std::make_shared<const RegionGrid>(buildRegionGrid(
-                                  *r, m_document->imageWidth(), m_document->imageHeight()));
+    const auto grid = regionGrid(id);
     const RegionPixelCounts counts = regionPixelCounts(*grid);
 
     auto *subs = add(nullptr, tr("Subregions (%1)").arg(grid->subregionCount), Selection::Kind::Region, -1);
@@ -603,7 +605,7 @@ void RegionsPanel::deleteCurrent()
 {
     const QString id = currentRegion();
     if (m_document && !id.isEmpty())
-        m_document->undoStack()->push(new RemoveRegion(m_document, id));
+        m_document->undoStack()->push(edit::removeRegion(m_document, id));
 }
 
 void RegionsPanel::moveCurrent(int delta)
@@ -612,7 +614,7 @@ void RegionsPanel::moveCurrent(int delta)
     if (!m_document || id.isEmpty())
         return;
     const int from = m_document->regionIndex(id);
-    m_document->undoStack()->push(new MoveRegion(m_document, from, from + delta));
+    m_document->undoStack()->push(edit::moveRegion(m_document, from, from + delta));
     setCurrentRegion(id);
 }
 
@@ -655,7 +657,7 @@ void RegionsPanel::setGap(int split, double gap, int mergeKey)
     // document never holds a split that cannot be saved.
     QString note;
     if (gap > 0.0 && !s.far) {
-        const auto grid = regionGrid(id, *r);
+        const auto grid = regionGrid(id);
         const SplitSides sides = splitSides(s, *grid);
         const int side = defaultFarSide(sides, *grid);
         if (side < 0) {
@@ -673,10 +675,9 @@ void RegionsPanel::setGap(int split, double gap, int mergeKey)
         m_env->showMessage(note);
 }
 
-std::shared_ptr<const RegionGrid> RegionsPanel::regionGrid(const QString &id, const Region &r) const
+std::shared_ptr<const RegionGrid> RegionsPanel::regionGrid(const QString &id) const
 {
-    return m_env ? m_env->grid(id)
-                 : std::make_shared<const RegionGrid>(buildRegionGrid(r, m_document->imageWidth(), m_document->imageHeight()));
+    return (m_env ? m_env->locator() : m_ownLocator)->grid(id);
 }
 
 void RegionsPanel::setFarSide(int split, int side)
@@ -685,31 +686,21 @@ void RegionsPanel::setFarSide(int split, int side)
     const Region *r = m_document ? m_document->region(id) : nullptr;
     if (!r || split >= static_cast<int>(r->splits.size()))
         return;
-    std::vector<Split> splits = r->splits;
-    Split &s = splits[static_cast<size_t>(split)];
     if (side == 0) {
-        if (!s.far)
-            return;
-        // No far side, no occlusion: the gap goes too (a gap without a far
-        // side cannot be saved).
-        s.far.reset();
-        s.gap = 0.0;
-        m_document->undoStack()->push(new SetRegionValue<std::vector<Split>>(
-            m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Clear far side"))));
+        // No far side, no occlusion: the gap goes too. Nothing to clear: nothing to do.
+        if (auto command = edit::clearSplitFar(m_document, id, split))
+            m_document->undoStack()->push(*command);
         return;
     }
-    const SplitSides sides = splitSides(s, *regionGrid(id, *r));
+    const SplitSides sides = splitSides(r->splits[static_cast<size_t>(split)], *regionGrid(id));
     if (!sides.point[side - 1]) {
         if (m_env)
             m_env->showMessage(tr("That side of the split is outside the region."));
         rebuildParts();
         return;
     }
-    s.far = sides.point[side - 1];
-    if (s.gap <= 0.0)
-        s.gap = 10.0;
-    m_document->undoStack()->push(new SetRegionValue<std::vector<Split>>(
-        m_document, id, &Region::splits, std::move(splits), RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Mark far side"))));
+    if (auto command = edit::setSplitFar(m_document, id, split, *sides.point[side - 1]))
+        m_document->undoStack()->push(*command);
 }
 
 void RegionsPanel::setTextureChoice(int index)

@@ -29,6 +29,7 @@ class QUndoCommand;
 
 namespace ts {
 
+class RegionLocator;
 class ToolEnvironment;
 
 struct RegionGrid;
@@ -78,8 +79,9 @@ private:
     void push(QUndoCommand *command);
     void setGap(int split, double gap, int mergeKey);
     void setFarSide(int split, int side);
-    /// The region's grid (the tools' cache when there is one).
-    std::shared_ptr<const RegionGrid> regionGrid(const QString &id, const Region &r) const;
+    /// The region's grid, from the environment's locator (the panel's own
+    /// without an environment).
+    std::shared_ptr<const RegionGrid> regionGrid(const QString &id) const;
     void setTextureChoice(int index);
     void setOpacity(int percent);
     void setShading(int percent);
@@ -89,6 +91,7 @@ private:
 
     QPointer<Document> m_document;
     QPointer<ToolEnvironment> m_env;
+    RegionLocator *m_ownLocator;   ///< follows m_document; for a panel without an environment
     QListWidget *m_list;
     QToolButton *m_add;
     QToolButton *m_up;

@@ -9,6 +9,7 @@
 #include "geometry/RegionGrid.h"
 #include "image/ImageIO.h"
 #include "render/SampleTextures.h"
+#include "worker/RegionLocator.h"
 
 #include <QEvent>
 #include <QFile>
@@ -32,9 +33,6 @@ namespace {
 constexpr int kIdRole = Qt::UserRole + 1;
 constexpr int kSampleRole = Qt::UserRole + 2;
 constexpr int kThumb = 72;
-constexpr int kSampleSize = 512;
-// Repeats of a newly pasted texture across its region's larger side.
-constexpr double kRepeatsAcross = 4.0;
 
 QIcon thumbnailIcon(const ImageBuffer &img)
 {
@@ -48,37 +46,6 @@ QIcon thumbnailIcon(const ImageBuffer &img)
     p.setPen(QColor(0, 0, 0, 90));
     p.drawRect(pm.rect().adjusted(0, 0, -1, -1));
     return QIcon(pm);
-}
-
-/// A texture id from a file name, unique in the project.
-std::string uniqueTextureId(const Project &project, const QString &stem)
-{
-    std::string base;
-    for (QChar ch : stem.toLower()) {
-        if ((ch >= QLatin1Char('a') && ch <= QLatin1Char('z')) || (ch >= QLatin1Char('0') && ch <= QLatin1Char('9')))
-            base += static_cast<char>(ch.unicode());
-        else if (!base.empty() && base.back() != '-')
-            base += '-';
-    }
-    while (!base.empty() && base.back() == '-')
-        base.pop_back();
-    if (base.empty())
-        base = "texture";
-    if (base.size() > 48)
-        base.resize(48);
-    std::string id = base;
-    for (int n = 2; project.textures.count(id); ++n)
-        id = base + "-" + std::to_string(n);
-    return id;
-}
-
-/// An entry path not used by any image of the project.
-std::string uniqueEntryPath(const ProjectFile &file, const std::string &id, const std::string &suffix)
-{
-    std::string path = "textures/" + id + "." + suffix;
-    for (int n = 2; file.images.count(path); ++n)
-        path = "textures/" + id + "-" + std::to_string(n) + "." + suffix;
-    return path;
 }
 
 class TextureList : public QListWidget
@@ -102,6 +69,7 @@ protected:
 
 TexturePanel::TexturePanel(QWidget *parent)
     : QWidget(parent)
+    , m_ownLocator(new RegionLocator(this))
     , m_list(new TextureList(this))
     , m_import(new QPushButton(this))
     , m_use(new QPushButton(this))
@@ -187,6 +155,7 @@ void TexturePanel::setDocument(Document *document)
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);
     m_document = document;
+    m_ownLocator->setDocument(document);
     if (m_document)
         connect(m_document, &Document::changed, this, [this](const ChangeEvent &e) {
             if (e.type == ChangeEvent::Type::TexturesChanged || e.type == ChangeEvent::Type::Reset)
@@ -230,7 +199,7 @@ void TexturePanel::updatePointView()
                 image = toQImage(*it->second.pixels);
         } else if (const auto kind = sampleTextureFromId(sid)) {
             // The same pixels a paste would add to the project.
-            image = toQImage(generateSampleTexture(*kind, kSampleSize, kSampleSize));
+            image = toQImage(generateSampleTexture(*kind, edit::kSampleTextureSize, edit::kSampleTextureSize));
         }
         m_pointView->setImage(image);
     }
@@ -290,6 +259,11 @@ void TexturePanel::rebuild()
     m_use->setEnabled(m_list->currentItem() && !m_currentRegion.isEmpty());
 }
 
+void TexturePanel::setLocator(const RegionLocator *locator)
+{
+    m_locator = locator;
+}
+
 QString TexturePanel::selectedId() const
 {
     const QListWidgetItem *item = m_list->currentItem();
@@ -298,48 +272,28 @@ QString TexturePanel::selectedId() const
 
 QString TexturePanel::importFile(const QString &path, QString *error)
 {
-    if (!m_document || m_document->imageWidth() == 0) {
-        *error = tr("Open a photo first.");
+    if (!m_document) {
+        *error = QCoreApplication::translate("Commands", "Open a photo first.");
         return {};
     }
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = tr("\"%1\": %2").arg(path, f.errorString());
+    auto imported = edit::importTexture(m_document, path);
+    if (!imported) {
+        *error = QString::fromStdString(imported.message());
         return {};
     }
-    if (f.size() > FileLimits{}.maxImageFileBytes) {
-        *error = tr("\"%1\": the file is larger than the limit of %2 MB").arg(path).arg(FileLimits{}.maxImageFileBytes >> 20);
-        return {};
-    }
-    const QByteArray data = f.readAll();
-    auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
-    QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix.isEmpty())
-        suffix = QStringLiteral("png");
-    ImageResult decoded = decodeImage(*bytes, "texture." + suffix.toStdString());
-    if (!decoded) {
-        *error = tr("\"%1\": %2").arg(path, QString::fromStdString(decoded.error));
-        return {};
-    }
-    const std::string id = uniqueTextureId(m_document->project(), QFileInfo(path).completeBaseName());
-    EncodedImage image;
-    image.bytes = std::move(bytes);
-    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
-    m_document->undoStack()->push(new AddTexture(m_document, id, uniqueEntryPath(m_document->projectFile(), id, suffix.toStdString()),
-                                                 std::move(image)));
-    return QString::fromStdString(id);
+    m_document->undoStack()->push(imported->command);
+    return QString::fromStdString(imported->id);
 }
 
 bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error)
 {
-    return paste(textureId, regionId, pinImage, nullptr, QCoreApplication::translate("Commands", "Paste texture"), error);
+    return paste(textureId, regionId, pinImage, nullptr, error);
 }
 
 bool TexturePanel::pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
                               const QPointF &pinImage, QString *error)
 {
-    const bool ok = paste(textureId, regionId, &pinImage, &pinTexture,
-                          QCoreApplication::translate("Commands", "Pin texture"), error);
+    const bool ok = paste(textureId, regionId, &pinImage, &pinTexture, error);
     if (ok) {
         clearChosenPoint();
         updatePointView();
@@ -348,68 +302,25 @@ bool TexturePanel::pinTexture(const QString &textureId, const QPointF &pinTextur
 }
 
 bool TexturePanel::paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
-                         const QPointF *pinTexture, const QString &text, QString *error)
+                         const QPointF *pinTexture, QString *error)
 {
-    const Region *region = m_document ? m_document->region(regionId) : nullptr;
-    if (!region) {
-        *error = tr("Select a region first: draw a silhouette around an object.");
+    const auto grid = m_document ? (m_locator ? m_locator.data() : m_ownLocator)->grid(regionId) : nullptr;
+    if (!grid) {
+        *error = QCoreApplication::translate("Commands", "Select a region first: draw a silhouette around an object.");
         return false;
     }
-    const RegionGrid grid = buildRegionGrid(*region, m_document->imageWidth(), m_document->imageHeight());
-    if (grid.pixelCount == 0) {
-        *error = tr("The region has no pixels inside the image.");
-        return false;
-    }
-    Vec2 pin;
-    if (pinImage) {
-        pin = {pinImage->x(), pinImage->y()};
-        const int i = static_cast<int>(std::floor(pin.x)) - grid.x0;
-        const int j = static_cast<int>(std::floor(pin.y)) - grid.y0;
-        if (!grid.isInside(i, j)) {
-            *error = pinTexture ? tr("Click inside the region to pin the texture there.")
-                                : tr("Drop the texture inside the region.");
-            return false;
-        }
-    } else {
-        const int k = subregionMiddlePixels(grid).front();
-        pin = {grid.x0 + k % grid.width + 0.5, grid.y0 + k / grid.width + 0.5};
-    }
-
-    const std::string id = textureId.toStdString();
-    const bool inProject = m_document->project().textures.count(id) > 0;
-    const auto kind = sampleTextureFromId(id);
-    if (!inProject && !kind) {
-        *error = tr("There is no texture \"%1\".").arg(textureId);
-        return false;
-    }
-    QUndoStack *stack = m_document->undoStack();
-    stack->beginMacro(text);
-    if (!inProject) {
-        ImageBuffer img = generateSampleTexture(*kind, kSampleSize, kSampleSize);
-        auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-        encodeImage(img, "texture.png", *bytes);
-        EncodedImage image;
-        image.bytes = std::move(bytes);
-        image.pixels = std::make_shared<const ImageBuffer>(std::move(img));
-        stack->push(new AddTexture(m_document, id, uniqueEntryPath(m_document->projectFile(), id, "png"), std::move(image)));
-    }
-    TextureBinding binding = region->texture.value_or(TextureBinding{});
-    binding.id = id;
-    binding.pinImage = pin;
-    if (!region->texture) {
-        binding.pinTexture = {0, 0};
-        // A few repeats across the region: one tile a quarter of its larger side.
-        const SharedImage pixels = m_document->textureImage(id);
-        const double texels = pixels ? pixels->width() : kSampleSize;
-        const double extent = std::max(grid.width, grid.height);
-        binding.scale = extent > 0 ? std::clamp(texels / (extent / kRepeatsAcross), 0.01, 100.0) : 1.0;
-        binding.rotation = 0.0;
-        binding.wrap = TextureWrap::Repeat;
-    }
+    std::optional<Vec2> pin;
+    if (pinImage)
+        pin = Vec2{pinImage->x(), pinImage->y()};
+    std::optional<Vec2> texturePoint;
     if (pinTexture)
-        binding.pinTexture = {pinTexture->x(), pinTexture->y()};
-    stack->push(edit::setTexture(m_document, regionId, binding, text));
-    stack->endMacro();
+        texturePoint = Vec2{pinTexture->x(), pinTexture->y()};
+    auto command = edit::pasteTexture(m_document, regionId, textureId.toStdString(), *grid, pin, texturePoint);
+    if (!command) {
+        *error = QString::fromStdString(command.message());
+        return false;
+    }
+    m_document->undoStack()->push(*command);
     return true;
 }
 
@@ -449,7 +360,7 @@ void TexturePanel::removeSelected()
         emit message(tr("The texture \"%1\" is in use; paste another texture on its regions first.").arg(id));
         return;
     }
-    m_document->undoStack()->push(new RemoveTexture(m_document, id.toStdString()));
+    m_document->undoStack()->push(edit::removeTexture(m_document, id.toStdString()));
 }
 
 } // namespace ts

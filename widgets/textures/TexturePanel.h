@@ -24,6 +24,7 @@ class QPushButton;
 
 namespace ts {
 
+class RegionLocator;
 class TexturePointView;
 
 class TexturePanel : public QWidget
@@ -37,6 +38,9 @@ public:
     explicit TexturePanel(QWidget *parent = nullptr);
 
     void setDocument(Document *document);
+    /// Where the panel finds a region's grid (the window's locator, which
+    /// must follow the same document); without one, its own.
+    void setLocator(const RegionLocator *locator);
     /// The region "Use" pastes on.
     void setCurrentRegion(const QString &regionId);
     QListWidget *list() const { return m_list; }
@@ -86,10 +90,12 @@ private:
     void removeSelected();
     QString selectedId() const;
     bool paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
-               const QPointF *pinTexture, const QString &text, QString *error);
+               const QPointF *pinTexture, QString *error);
     void updatePointView();
 
     QPointer<Document> m_document;
+    RegionLocator *m_ownLocator;              ///< follows m_document
+    QPointer<const RegionLocator> m_locator;  ///< the window's, or null: m_ownLocator
     QString m_currentRegion;
     QListWidget *m_list;
     QPushButton *m_import;

@@ -182,8 +182,11 @@ void SelectTool::drag(const QPointF &p)
         break;
     }
     case Selection::Kind::SilhouettePoint:
-        env()->push(new SetRegionValue<Polyline>(doc, id, &Region::silhouette, std::move(moved),
-                                                 RegionPart::Silhouette, cmd(QT_TRANSLATE_NOOP("Commands", "Move silhouette point")), m_mergeKey));
+        if (m_dragTarget.point >= 0) {
+            if (auto command = edit::moveSilhouettePoint(doc, id, m_dragTarget.point,
+                                                         moved[static_cast<size_t>(m_dragTarget.point)], m_mergeKey))
+                env()->push(*command);
+        }
         break;
     default:
         break;
@@ -245,20 +248,18 @@ bool SelectTool::deleteSelection()
         return true;
     }
     case Selection::Kind::SilhouettePoint: {
-        if (r->silhouette.size() <= 3) {
-            env()->showMessage(tr("A silhouette keeps at least three points; delete the region instead."));
+        auto command = edit::deleteSilhouettePoint(doc, id, s.point);
+        if (!command) {
+            env()->showMessage(QString::fromStdString(command.message()));
             return true;
         }
-        Polyline silhouette = r->silhouette;
-        silhouette.erase(silhouette.begin() + s.point);
-        env()->push(new SetRegionValue<Polyline>(doc, id, &Region::silhouette, std::move(silhouette),
-                                                 RegionPart::Silhouette, cmd(QT_TRANSLATE_NOOP("Commands", "Delete silhouette point"))));
+        env()->push(*command);
         env()->setSelection(Selection::ofRegion(id));
         return true;
     }
     case Selection::Kind::Region:
     case Selection::Kind::Subregion:
-        env()->push(new RemoveRegion(doc, id));
+        env()->push(edit::removeRegion(doc, id));
         return true;
     case Selection::Kind::None:
         break;

@@ -126,12 +126,9 @@ void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
         const Region *r = env()->document()->region(m_dragRegion);
         if (!r || m_dragPoint >= static_cast<int>(r->silhouette.size()))
             return;
-        Polyline silhouette = r->silhouette;
-        silhouette[static_cast<size_t>(m_dragPoint)] =
-            clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
-        env()->push(new SetRegionValue<Polyline>(env()->document(), m_dragRegion, &Region::silhouette,
-                                                 std::move(silhouette), RegionPart::Silhouette,
-                                                 cmd(QT_TRANSLATE_NOOP("Commands", "Move silhouette point")), m_mergeKey));
+        const Vec2 to = clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
+        if (auto command = edit::moveSilhouettePoint(env()->document(), m_dragRegion, m_dragPoint, to, m_mergeKey))
+            env()->push(*command);
         return;
     }
     if (!m_input.isActive()) {
@@ -231,9 +228,7 @@ void SilhouetteTool::finish()
     if (const std::optional<PaletteKind> palette = env()->firstGuessPalette())
         region.placements.push_back(placementFitting(*palette, region.silhouette));
     const QString id = QString::fromStdString(region.id);
-    auto *command = new QUndoCommand(cmd(QT_TRANSLATE_NOOP("Commands", "Draw silhouette")));
-    new AddRegion(doc, std::move(region), -1, command);
-    env()->push(command);
+    env()->push(edit::addRegion(doc, std::move(region), cmd(QT_TRANSLATE_NOOP("Commands", "Draw silhouette"))));
     env()->setCurrentRegion(id);
     const auto grid = env()->grid(id);
     QString text = tr("Added \"%1\" (%n pixel(s)). Next: split it (X), place it on a palette, or draw normal "

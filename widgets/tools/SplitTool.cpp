@@ -139,18 +139,18 @@ void SplitTool::markFar(const QPointF &p)
             }
         }
     }
-    std::vector<Split> splits = r->splits;
-    Split &s = splits[static_cast<size_t>(index)];
-    s.far = Vec2{std::floor(p.x()) + 0.5, std::floor(p.y()) + 0.5};
-    const bool gapSet = s.gap <= 0.0;
-    if (gapSet)
-        s.gap = 10.0;
-    env()->push(new SetRegionValue<std::vector<Split>>(doc, id, &Region::splits, std::move(splits),
-                                                       RegionPart::SplitGaps, cmd(QT_TRANSLATE_NOOP("Commands", "Mark far side"))));
+    const bool gapSet = r->splits[static_cast<size_t>(index)].gap <= 0.0;
+    auto command = edit::setSplitFar(doc, id, index, Vec2{std::floor(p.x()) + 0.5, std::floor(p.y()) + 0.5});
+    if (!command) {
+        env()->showMessage(QString::fromStdString(command.message()));
+        return;
+    }
+    env()->push(*command);
     env()->setSelection({id, Selection::Kind::Split, index, -1});
-    env()->showMessage(gapSet ? tr("Marked the far side of split %1; its gap is now 10 px (change it in the "
+    env()->showMessage(gapSet ? tr("Marked the far side of split %1; its gap is now %2 px (change it in the "
                                    "Regions panel).")
                                     .arg(index + 1)
+                                    .arg(edit::kDefaultSplitGap)
                               : tr("Marked the far side of split %1.").arg(index + 1));
 }
 

@@ -2,6 +2,7 @@
 
 #include "edges/EdgeImage.h"
 #include "geometry/RegionStats.h"
+#include "worker/RegionLocator.h"
 
 #include <QCoreApplication>
 #include <QPointer>
@@ -12,6 +13,7 @@ namespace ts {
 
 ToolEnvironment::ToolEnvironment(QObject *parent)
     : QObject(parent)
+    , m_locator(new RegionLocator(this))
 {
 }
 
@@ -20,7 +22,7 @@ void ToolEnvironment::setDocument(Document *document)
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);
     m_document = document;
-    m_grids.clear();
+    m_locator->setDocument(document);
     m_pending.reset();
     if (m_document)
         connect(m_document, &Document::changed, this, &ToolEnvironment::onDocumentChanged);
@@ -104,40 +106,14 @@ void ToolEnvironment::setCurrentRegion(const QString &regionId)
     setSelection(Selection::ofRegion(regionId));
 }
 
-std::shared_ptr<const RegionGrid> ToolEnvironment::grid(const QString &regionId)
+std::shared_ptr<const RegionGrid> ToolEnvironment::grid(const QString &regionId) const
 {
-    const Region *r = m_document ? m_document->region(regionId) : nullptr;
-    if (!r)
-        return nullptr;
-    auto it = m_grids.find(regionId);
-    if (it != m_grids.end() && it->silhouette == r->silhouette && it->splits.size() == r->splits.size()) {
-        bool same = true;
-        for (size_t k = 0; k < r->splits.size() && same; ++k)
-            same = it->splits[k].points == r->splits[k].points;
-        if (same)
-            return it->grid;
-    }
-    CachedGrid cached{r->silhouette, r->splits,
-                      std::make_shared<const RegionGrid>(
-                          buildRegionGrid(*r, m_document->imageWidth(), m_document->imageHeight()))};
-    m_grids.insert(regionId, cached);
-    return cached.grid;
+    return m_locator->grid(regionId);
 }
 
-QString ToolEnvironment::regionAt(const QPointF &p)
+QString ToolEnvironment::regionAt(const QPointF &p) const
 {
-    if (!m_document)
-        return {};
-    const auto &regions = m_document->project().regions;
-    for (auto it = regions.rbegin(); it != regions.rend(); ++it) {
-        if (!it->visible)
-            continue;
-        const QString id = QString::fromStdString(it->id);
-        const auto g = grid(id);
-        if (g && subregionAt(*g, {p.x(), p.y()}) >= 0)
-            return id;
-    }
-    return {};
+    return m_locator->at({p.x(), p.y()}).regionId;
 }
 
 void ToolEnvironment::setPendingStroke(std::optional<PendingStroke> stroke)
@@ -155,7 +131,6 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
 {
     switch (event.type) {
     case ChangeEvent::Type::Reset:
-        m_grids.clear();
         m_pending.reset();
         emit pendingStrokeChanged();
         setSelection({});
@@ -163,7 +138,6 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
             edges();
         break;
     case ChangeEvent::Type::RegionRemoved:
-        m_grids.remove(event.regionId);
         if (m_pending && m_pending->region == event.regionId) {
             m_pending.reset();
             emit pendingStrokeChanged();

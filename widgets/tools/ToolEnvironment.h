@@ -22,6 +22,7 @@ namespace ts {
 
 class CanvasView;
 class EdgeImage;
+class RegionLocator;
 
 /// A canvas stroke drawn with the normal stroke tool, waiting for its partner path.
 struct PendingStroke {
@@ -50,12 +51,15 @@ public:
     void setSelection(const Selection &selection);
     void setCurrentRegion(const QString &regionId);
 
+    /// Which region is under an image point, and the regions' grids: the
+    /// one locator of the window, following the environment's document.
+    RegionLocator *locator() const { return m_locator; }
     /// The grid of a region (mask, links, subregions) for its current
-    /// silhouette and splits, computed when first asked and cached. Null for
-    /// an unknown region.
-    std::shared_ptr<const RegionGrid> grid(const QString &regionId);
-    /// The topmost visible region whose mask holds image point p, or empty.
-    QString regionAt(const QPointF &p);
+    /// silhouette and splits (the locator's). Null for an unknown region.
+    std::shared_ptr<const RegionGrid> grid(const QString &regionId) const;
+    /// The topmost visible region whose mask holds image point p, or empty
+    /// (the locator's: hidden regions are not hit).
+    QString regionAt(const QPointF &p) const;
 
     const std::optional<PendingStroke> &pendingStroke() const { return m_pending; }
     void setPendingStroke(std::optional<PendingStroke> stroke);
@@ -94,17 +98,11 @@ signals:
 private:
     void onDocumentChanged(const ChangeEvent &event);
 
-    struct CachedGrid {
-        Polyline silhouette;
-        std::vector<Split> splits;
-        std::shared_ptr<const RegionGrid> grid;
-    };
-
     QPointer<Document> m_document;
     CanvasView *m_canvas = nullptr;   // outlives the environment (both belong to the window)
     Selection m_selection;
     std::optional<PendingStroke> m_pending;
-    QHash<QString, CachedGrid> m_grids;
+    RegionLocator *m_locator;
     bool m_placeForAll = false;
     bool m_magnetic = true;
     std::optional<PaletteKind> m_firstGuess;
