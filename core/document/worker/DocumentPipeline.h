@@ -51,6 +51,7 @@ public:
 
     /// Follows `document` (null: none). Posts a first snapshot at once.
     void setDocument(Document *document);
+    const Document *document() const { return m_document; }
 
     /// The latest accepted result of a region, or null.
     const RegionResult *result(const QString &regionId) const;

@@ -96,10 +96,11 @@ std::shared_ptr<const RegionGrid> RegionLocator::grid(const QString &id) const
         return it->grid;
 
     Cached cached{r->silhouette, cutsOf(*r), nullptr};
-    // The worker's grid, when it is for the region as it is now: every
-    // change so far has been seen here (none is being delivered), and the
-    // result is not older than the last change of the silhouette or splits.
-    if (m_pipeline && m_seenRevision == m_document->revision()) {
+    // The worker's grid, when it is for the region as it is now: the worker
+    // follows this document, every change so far has been seen here (none
+    // is being delivered), and the result is not older than the last change
+    // of the silhouette or splits.
+    if (m_pipeline && m_pipeline->document() == m_document && m_seenRevision == m_document->revision()) {
         const RegionResult *result = m_pipeline->result(id);
         const auto changed = m_gridChangedAt.constFind(id);
         if (result && result->grid && changed != m_gridChangedAt.constEnd() && result->revision >= changed.value())

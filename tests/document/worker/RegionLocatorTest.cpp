@@ -183,6 +183,14 @@ TEST_F(Locator, TakesTheWorkersGridWhenItIsCurrent)
     // The cached grid is for the current silhouette: kept.
     EXPECT_EQ(locator.grid(A), mine);
 
+    // A worker that follows another document is not asked.
+    auto other = makeDocument();
+    RegionLocator second;
+    second.setDocument(other.get());
+    second.setPipeline(&pipeline);
+    EXPECT_NE(second.grid(B), pipeline.result(B)->grid);
+    EXPECT_EQ(second.gridBuilds(), 1);
+
     // A stroke edit does not change the grid; b's grid comes from the worker.
     stack->push(edit::setStrokes(doc.get(), A, {NormalStroke{{{15, 15}, {45, 15}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}}},
                                  QStringLiteral("Stroke")));
