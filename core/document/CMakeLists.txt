@@ -8,6 +8,7 @@ set_target_properties(texsketch_document PROPERTIES AUTOMOC ON)
 
 target_sources(texsketch_document PRIVATE
     ChangeEvent.h
+    ErrorText.h
     Document.h Document.cpp
     QImageConversion.h QImageConversion.cpp)
 

@@ -44,7 +44,9 @@ public:
 
     bool ok() const { return m_state.index() == 0; }
     explicit operator bool() const { return ok(); }
+    bool cancelled() const { return !ok() && error().isCancelled(); }
 
+    /// The value; only when ok() (else std::bad_variant_access).
     T &value() & { return std::get<0>(m_state); }
     const T &value() const & { return std::get<0>(m_state); }
     T &&value() && { return std::get<0>(std::move(m_state)); }
@@ -54,6 +56,7 @@ public:
     T *operator->() { return &value(); }
     const T *operator->() const { return &value(); }
 
+    /// The error; only when !ok() (else std::bad_variant_access).
     const Error &error() const { return std::get<1>(m_state); }
     /// The error's message, or an empty string on success.
     const std::string &message() const
@@ -77,7 +80,9 @@ public:
     explicit operator bool() const { return m_ok; }
     bool cancelled() const { return !m_ok && m_error.isCancelled(); }
 
+    /// The error; an empty Failed one when ok().
     const Error &error() const { return m_error; }
+    /// The error's message, or an empty string on success.
     const std::string &message() const { return m_error.message; }
 
 private:

@@ -1,0 +1,1 @@
+texsketch_add_test(texsketch_model_tests SOURCES ExpectedTest.cpp LIBS texsketch_core)
