@@ -1,6 +1,7 @@
 #include "cli/Cli.h"
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "export/FlattenedExport.h"
 #include "export/LayeredExport.h"
 #include "export/MapExport.h"
@@ -152,12 +153,11 @@ int cmdNew(const QStringList &args)
     const QString out = requireOption(p, QStringLiteral("-o"));
     if (samePath(image, out))
         return fail(CliBadInput, QStringLiteral("the output \"%1\" is the input image").arg(out));
-    QString error;
-    auto doc = Document::fromImageFile(image, &error);
+    const Expected<std::unique_ptr<Document>> doc = Document::fromImageFile(image);
     if (!doc)
-        return fail(CliBadInput, error);
-    if (!doc->save(out, &error))
-        return fail(CliBadInput, error);
+        return fail(CliBadInput, errorText(doc));
+    if (const Expected<void> saved = (*doc)->save(out); !saved)
+        return fail(CliBadInput, errorText(saved));
     return CliOk;
 }
 
@@ -181,13 +181,13 @@ void warnMovedPins(const Document &doc)
     std::fflush(g_errorStream);
 }
 
-std::unique_ptr<Document> loadProject(const QString &path, QString *error)
+Expected<std::unique_ptr<Document>> loadProject(const QString &path)
 {
     // The command line never saves the project: its images' file bytes would
     // only double the memory of a large photo.
-    auto doc = Document::load(path, error, Document::ImageBytes::Drop);
+    Expected<std::unique_ptr<Document>> doc = Document::load(path, Document::ImageBytes::Drop);
     if (doc)
-        warnMovedPins(*doc);
+        warnMovedPins(**doc);
     return doc;
 }
 
@@ -195,10 +195,10 @@ int cmdInfo(const QStringList &args)
 {
     const Parsed p = parse(args, {});
     requirePositional(p, 1, "P.tsk");
-    QString error;
-    auto doc = loadProject(p.positional[0], &error);
-    if (!doc)
-        return fail(CliBadInput, error);
+    const Expected<std::unique_ptr<Document>> loaded = loadProject(p.positional[0]);
+    if (!loaded)
+        return fail(CliBadInput, errorText(loaded));
+    const std::unique_ptr<Document> &doc = *loaded;
 
     // Depth needs the normals: every stage up to depth runs, no compositing.
     const DocumentSnapshot snapshot = doc->snapshot();
@@ -241,16 +241,14 @@ int cmdInfo(const QStringList &args)
 /// Loads the project and runs one export, as the editor does.
 int runRequest(const QString &projectPath, const ExportRequest &request)
 {
-    QString error;
-    auto doc = loadProject(projectPath, &error);
+    const Expected<std::unique_ptr<Document>> doc = loadProject(projectPath);
     if (!doc)
-        return fail(CliBadInput, error);
-    const DocumentSnapshot snapshot = doc->snapshot();
-    if (const QString problem = validateExport(snapshot, request); !problem.isEmpty())
-        return fail(CliBadInput, QStringLiteral("\"%1\": %2").arg(projectPath, problem));
-    const ExportResult r = runExport(snapshot, request);
-    if (!r)
-        return fail(CliBadInput, r.error);
+        return fail(CliBadInput, errorText(doc));
+    const DocumentSnapshot snapshot = (*doc)->snapshot();
+    if (const Expected<void> valid = validateExport(snapshot, request); !valid)
+        return fail(CliBadInput, QStringLiteral("\"%1\": %2").arg(projectPath, errorText(valid)));
+    if (const Expected<void> r = runExport(snapshot, request); !r)
+        return fail(CliBadInput, errorText(r));
     return CliOk;
 }
 

@@ -1,5 +1,6 @@
 #include "mainwindow/ExportDialog.h"
 
+#include "ErrorText.h"
 #include "export/LayeredExport.h"
 
 #include <QCheckBox>
@@ -211,7 +212,7 @@ void ExportDialog::accept()
     else if (r.kind == ExportRequest::Kind::Layered && !layeredFormatForPath(r.path))
         problem = tr("Use a file name ending in .psd, .tif, .ora or .exr.");
     else if (r.kind == ExportRequest::Kind::Maps)
-        problem = validateExport(probe, r);
+        problem = errorText(validateExport(probe, r));
     if (!problem.isEmpty()) {
         QMessageBox::warning(this, tr("Export"), problem);
         return;

@@ -8,6 +8,7 @@
 // own retranslate function, at the start and again when the language changes.
 
 #include "mainwindow/Preferences.h"
+#include "model/Expected.h"
 
 #include <QMainWindow>
 
@@ -172,7 +173,7 @@ private:
     void endRecoverySession();
     std::unique_ptr<RecoveryStore> m_recovery;
     QTimer *m_autosaveTimer = nullptr;
-    QFutureWatcher<QString> *m_autosaveWatcher = nullptr;
+    QFutureWatcher<Expected<void>> *m_autosaveWatcher = nullptr;
     quint64 m_documentGeneration = 0;        ///< documents shown so far
     quint64 m_writingGeneration = 0;         ///< of the copy being written
     quint64 m_writingRevision = 0;

@@ -3,6 +3,7 @@
 #include "mainwindow/MainWindow.h"
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "mainwindow/ExportDialog.h"
 #include "mainwindow/WelcomePage.h"
 
@@ -130,13 +131,12 @@ bool MainWindow::revert()
                                                             QMessageBox::Cancel);
     if (answer != QMessageBox::Discard)
         return false;
-    QString error;
-    std::unique_ptr<Document> doc = Document::load(path, &error);
+    Expected<std::unique_ptr<Document>> doc = Document::load(path);
     if (!doc) {
-        showError(tr("Could not read the saved project, so your work stays as it is.\n\n%1").arg(error));
+        showError(tr("Could not read the saved project, so your work stays as it is.\n\n%1").arg(errorText(doc)));
         return false;
     }
-    setDocument(std::move(doc));
+    setDocument(std::move(*doc));
     statusBar()->showMessage(tr("Reverted to %1 as saved").arg(QFileInfo(path).fileName()), 5000);
     return true;
 }
@@ -174,18 +174,17 @@ bool MainWindow::openFile(const QString &path)
 {
     // The file first: one that cannot be opened must not cost the user a
     // question about the work they have open.
-    QString error;
     const bool project = isProjectPath(path);
-    std::unique_ptr<Document> doc = project ? Document::load(path, &error) : Document::fromImageFile(path, &error);
+    Expected<std::unique_ptr<Document>> doc = project ? Document::load(path) : Document::fromImageFile(path);
     if (!doc) {
-        showError(tr("Could not open the file.\n\n%1").arg(error));
+        showError(tr("Could not open the file.\n\n%1").arg(errorText(doc)));
         return false;
     }
     if (!maybeSave())
         return false;
     m_sourcePhoto = project ? QString() : QFileInfo(path).absoluteFilePath();
     rememberFolder(FileFolder::Open, path);
-    setDocument(std::move(doc));
+    setDocument(std::move(*doc));
     addRecentFile(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1 (%2 × %3 pixels)")
                                  .arg(QFileInfo(path).fileName())
@@ -206,18 +205,17 @@ bool MainWindow::openDemo(Demo which)
         showError(tr("Could not open the demo: there is no room for it in the temporary folder."));
         return false;
     }
-    QString error;
-    std::unique_ptr<Document> doc = which == Demo::Project ? Document::load(copy, &error)
-                                                           : Document::fromImageFile(copy, &error);
+    Expected<std::unique_ptr<Document>> doc = which == Demo::Project ? Document::load(copy)
+                                                                     : Document::fromImageFile(copy);
     if (!doc) {
-        showError(tr("Could not open the demo.\n\n%1").arg(error));
+        showError(tr("Could not open the demo.\n\n%1").arg(errorText(doc)));
         return false;
     }
     if (!maybeSave())
         return false;
-    doc->setFileName(QString());
+    (*doc)->setFileName(QString());
     m_sourcePhoto = QDir(rememberedFolder(FileFolder::Save)).filePath(QStringLiteral("demo.png"));
-    setDocument(std::move(doc));
+    setDocument(std::move(*doc));
     statusBar()->showMessage(which == Demo::Project
                                  ? tr("The demo: a ball and a can, outlined and shaped. Try each tool on them.")
                                  : tr("The demo photo: follow Help ▸ User Guide from its first step."),
@@ -247,10 +245,9 @@ bool MainWindow::saveAs()
 
 bool MainWindow::saveTo(const QString &path)
 {
-    QString error;
-    if (!m_document->save(path, &error)) {
+    if (const Expected<void> saved = m_document->save(path); !saved) {
         showError(tr("Could not save the project. Your work is still open and nothing was changed "
-                     "on the disk. If the folder is full or read-only, save to another place.\n\n%1").arg(error));
+                     "on the disk. If the folder is full or read-only, save to another place.\n\n%1").arg(errorText(saved)));
         return false;
     }
     addRecentFile(m_document->fileName());
@@ -298,15 +295,15 @@ bool MainWindow::runExportWithProgress(const ExportRequest &request)
     QProgressDialog dialog(tr("Exporting…"), tr("Cancel"), 0, 1000, this);
     dialog.setWindowModality(Qt::WindowModal);
     dialog.setMinimumDuration(300);
-    QFuture<ExportResult> future = QtConcurrent::run([snapshot, request, cancel, progress] {
+    QFuture<Expected<void>> future = QtConcurrent::run([snapshot, request, cancel, progress] {
         ExportControl control;
         control.cancel = cancel.get();
         control.progress = [progress](double f) { progress->store(static_cast<int>(f * 1000.0)); };
         return runExport(snapshot, request, control);
     });
-    QFutureWatcher<ExportResult> watcher;
+    QFutureWatcher<Expected<void>> watcher;
     QEventLoop loop;
-    connect(&watcher, &QFutureWatcher<ExportResult>::finished, &loop, &QEventLoop::quit);
+    connect(&watcher, &QFutureWatcher<Expected<void>>::finished, &loop, &QEventLoop::quit);
     connect(&dialog, &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
     QTimer timer;
     connect(&timer, &QTimer::timeout, this, [&] { dialog.setValue(progress->load()); });
@@ -316,13 +313,13 @@ bool MainWindow::runExportWithProgress(const ExportRequest &request)
         loop.exec();
     timer.stop();
     dialog.reset();
-    const ExportResult result = future.result();
-    if (result.cancelled) {
+    const Expected<void> result = future.result();
+    if (result.cancelled()) {
         statusBar()->showMessage(tr("Export cancelled; nothing was written."), 5000);
         return false;
     }
     if (!result) {
-        showError(tr("Could not export.\n\n%1").arg(result.error));
+        showError(tr("Could not export.\n\n%1").arg(errorText(result)));
         return false;
     }
     statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(request.kind == ExportRequest::Kind::Maps && !request.maps.empty()

@@ -12,6 +12,7 @@
 #include "mainwindow/MainWindow.h"
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "mainwindow/Recovery.h"
 
 #include <QCoreApplication>
@@ -35,8 +36,8 @@ namespace {
 void MainWindow::createRecovery()
 {
     m_recovery = std::make_unique<RecoveryStore>(defaultRecoveryDirectory());
-    m_autosaveWatcher = new QFutureWatcher<QString>(this);
-    connect(m_autosaveWatcher, &QFutureWatcher<QString>::finished, this, &MainWindow::onAutosaveFinished);
+    m_autosaveWatcher = new QFutureWatcher<Expected<void>>(this);
+    connect(m_autosaveWatcher, &QFutureWatcher<Expected<void>>::finished, this, &MainWindow::onAutosaveFinished);
     m_autosaveTimer = new QTimer(this);
     connect(m_autosaveTimer, &QTimer::timeout, this, [this] { autosaveNow(); });
     setAutosaveInterval(Preferences::load().autosaveSeconds);   // the timer (the environment may override)
@@ -112,12 +113,12 @@ void MainWindow::onAutosaveFinished()
     if (!m_writeInFlight)
         return; // already handled (waitForAutosave() and then the signal)
     m_writeInFlight = false;
-    const QString error = m_autosaveWatcher->future().result();
-    if (!error.isEmpty()) {
+    const Expected<void> written = m_autosaveWatcher->future().result();
+    if (!written) {
         m_copied.reset();
         if (!m_autosaveErrorShown) {
             m_autosaveErrorShown = true; // once, not every few minutes
-            statusBar()->showMessage(tr("Could not write a recovery copy: %1").arg(error), 10000);
+            statusBar()->showMessage(tr("Could not write a recovery copy: %1").arg(errorText(written)), 10000);
         }
         return;
     }
@@ -196,16 +197,15 @@ bool MainWindow::offerRecovery()
 
 bool MainWindow::restoreRecovery(const RecoveryCopy &copy)
 {
-    QString error;
-    std::unique_ptr<Document> doc = Document::load(copy.tskPath, &error);
+    Expected<std::unique_ptr<Document>> doc = Document::load(copy.tskPath);
     if (!doc) {
         m_recovery->discard(copy);
-        showError(tr("The recovery copy cannot be read, so it was deleted.\n\n%1").arg(error));
+        showError(tr("The recovery copy cannot be read, so it was deleted.\n\n%1").arg(errorText(doc)));
         return false;
     }
-    doc->setFileName(copy.originalFile);
-    doc->setModified();
-    setDocument(std::move(doc));
+    (*doc)->setFileName(copy.originalFile);
+    (*doc)->setModified();
+    setDocument(std::move(*doc));
     // The copy is this session's now, and it is the document as shown.
     if (m_recovery->adopt(copy))
         m_copied = std::pair(m_documentGeneration, m_document->revision());
@@ -222,8 +222,9 @@ void MainWindow::handleTerminationSignal(int signal)
         && m_document->imageWidth() > 0
         && !(m_copied && *m_copied == std::pair(m_documentGeneration, m_document->revision()))) {
         const RecoveryInfo info{m_document->fileName(), m_document->displayName(), QDateTime::currentDateTimeUtc()};
-        writeRecoveryCopy(m_recovery->directory(), m_recovery->session(), m_document->projectFile(),
-                          m_document->baseQImage(), info);
+        // At exit there is nobody to tell of a failure.
+        (void)writeRecoveryCopy(m_recovery->directory(), m_recovery->session(), m_document->projectFile(),
+                                m_document->baseQImage(), info);
     }
     // Not through close(): there is nobody to answer "save the changes?".
     QCoreApplication::exit(128 + signal);

@@ -1,5 +1,6 @@
 #include "mainwindow/Recovery.h"
 
+#include "ErrorText.h"
 #include "io/TskFile.h"
 
 #include <QCoreApplication>
@@ -45,7 +46,7 @@ std::optional<RecoveryInfo> readInfo(const QString &path)
     return info;
 }
 
-QString writeInfo(const QString &path, const RecoveryInfo &info)
+Expected<void> writeInfo(const QString &path, const RecoveryInfo &info)
 {
     QJsonObject o;
     o.insert(QStringLiteral("format"), QLatin1String(kFormat));
@@ -55,10 +56,10 @@ QString writeInfo(const QString &path, const RecoveryInfo &info)
     o.insert(QStringLiteral("saved"), info.savedAt.toUTC().toString(Qt::ISODateWithMs));
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        return f.errorString();
+        return failure(f.errorString());
     f.write(QJsonDocument(o).toJson());
     if (!f.commit())
-        return f.errorString();
+        return failure(f.errorString());
     return {};
 }
 
@@ -76,16 +77,14 @@ QString defaultRecoveryDirectory()
         .filePath(QStringLiteral("recovery"));
 }
 
-QString writeRecoveryCopy(const QString &dir, const QString &session, const ProjectFile &file,
-                          const QImage &thumbnail, const RecoveryInfo &info)
+Expected<void> writeRecoveryCopy(const QString &dir, const QString &session, const ProjectFile &file,
+                                 const QImage &thumbnail, const RecoveryInfo &info)
 {
     const QDir d(dir);
-    const QString error = writeTsk(d.filePath(session + QStringLiteral(".tsk")), file, thumbnail);
-    if (!error.isEmpty())
-        return error;
-    const QString infoError = writeInfo(d.filePath(session + QStringLiteral(".json")), info);
-    if (!infoError.isEmpty())
-        return QStringLiteral("cannot write %1: %2").arg(d.filePath(session + QStringLiteral(".json")), infoError);
+    if (Expected<void> written = writeTsk(d.filePath(session + QStringLiteral(".tsk")), file, thumbnail); !written)
+        return written;
+    if (const Expected<void> written = writeInfo(d.filePath(session + QStringLiteral(".json")), info); !written)
+        return failure(QStringLiteral("cannot write %1: %2").arg(d.filePath(session + QStringLiteral(".json")), errorText(written)));
     return {};
 }
 
@@ -195,7 +194,7 @@ bool RecoveryStore::adopt(const RecoveryCopy &copy)
     if (ok) {
         std::optional<RecoveryInfo> info = readInfo(pathFor(copy.session, ".json"));
         if (info)
-            writeInfo(pathFor(m_session, ".json"), *info);
+            (void)writeInfo(pathFor(m_session, ".json"), *info);   // without it the copy is still offered, undated
     }
     QFile::remove(pathFor(copy.session, ".json"));
     QFile::remove(pathFor(copy.session, ".tsk"));

@@ -11,6 +11,7 @@
 // or was killed: that is what the next start offers back. No widgets here.
 
 #include "io/ProjectFile.h"
+#include "model/Expected.h"
 
 #include <QDateTime>
 #include <QImage>
@@ -48,10 +49,10 @@ QString defaultRecoveryDirectory();
 
 /// Writes a recovery copy of `file` for session `session` into `dir`: the
 /// .tsk first, atomically, then the .json, atomically. Safe on any thread
-/// (it touches only its arguments and the files). Returns an error message,
-/// empty on success.
-QString writeRecoveryCopy(const QString &dir, const QString &session, const ProjectFile &file,
-                          const QImage &thumbnail, const RecoveryInfo &info);
+/// (it touches only its arguments and the files). An error's message names
+/// the file and the problem.
+Expected<void> writeRecoveryCopy(const QString &dir, const QString &session, const ProjectFile &file,
+                                 const QImage &thumbnail, const RecoveryInfo &info);
 
 /// The copy to offer at start: the newest of `orphans`, or none.
 std::optional<RecoveryCopy> recoveryToOffer(const QList<RecoveryCopy> &orphans);

@@ -1,5 +1,6 @@
 #include "Document.h"
 
+#include "ErrorText.h"
 #include "QImageConversion.h"
 #include "commands/UndoBudget.h"
 
@@ -51,56 +52,44 @@ int Document::applyUndoBudget()
 
 Document::~Document() = default;
 
-std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QString *error)
+Expected<std::unique_ptr<Document>> Document::fromImageFile(const QString &imagePath)
 {
     QFile f(imagePath);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = QStringLiteral("\"%1\": %2").arg(imagePath, f.errorString());
-        return nullptr;
-    }
+    if (!f.open(QIODevice::ReadOnly))
+        return failure(QStringLiteral("\"%1\": %2").arg(imagePath, f.errorString()));
     const qint64 maxBytes = FileLimits{}.maxImageFileBytes;
-    if (f.size() > maxBytes) {
-        if (error)
-            *error = QStringLiteral("\"%1\": the file is %2 bytes, larger than the limit of %3 bytes")
-                         .arg(imagePath)
-                         .arg(f.size())
-                         .arg(maxBytes);
-        return nullptr;
-    }
+    if (f.size() > maxBytes)
+        return failure(QStringLiteral("\"%1\": the file is %2 bytes, larger than the limit of %3 bytes")
+                           .arg(imagePath)
+                           .arg(f.size())
+                           .arg(maxBytes));
     const QByteArray data = f.readAll();
     auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
     QString suffix = QFileInfo(imagePath).suffix().toLower();
     if (suffix.isEmpty())
         suffix = QStringLiteral("png");
     const std::string entry = "image." + suffix.toStdString();
-    ImageResult decoded = decodeImage(*bytes, entry);
-    if (!decoded) {
-        if (error)
-            *error = QStringLiteral("\"%1\": %2").arg(imagePath, QString::fromStdString(decoded.error));
-        return nullptr;
-    }
+    Expected<ImageBuffer> decoded = decodeImage(*bytes, entry);
+    if (!decoded)
+        return failure(QStringLiteral("\"%1\": %2").arg(imagePath, errorText(decoded)));
     ProjectFile file;
     file.project.image = entry;
     EncodedImage image;
     image.bytes = std::move(bytes);
-    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded));
     file.images.emplace(entry, std::move(image));
     return fromProjectFile(std::move(file));
 }
 
-std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error, ImageBytes bytes)
+Expected<std::unique_ptr<Document>> Document::load(const QString &tskPath, ImageBytes bytes)
 {
-    TskReadResult result = readTsk(tskPath);
-    if (!result) {
-        if (error)
-            *error = result.error;
-        return nullptr;
-    }
+    Expected<ProjectFile> file = readTsk(tskPath);
+    if (!file)
+        return file.error();
     if (bytes == ImageBytes::Drop)
-        for (auto &[path, image] : result.file->images)
+        for (auto &[path, image] : file->images)
             image.bytes.reset();
-    return fromProjectFile(std::move(*result.file), QFileInfo(tskPath).absoluteFilePath());
+    return fromProjectFile(std::move(*file), QFileInfo(tskPath).absoluteFilePath());
 }
 
 std::unique_ptr<Document> Document::fromProjectFile(ProjectFile file, const QString &fileName)
@@ -111,22 +100,18 @@ std::unique_ptr<Document> Document::fromProjectFile(ProjectFile file, const QStr
     return doc;
 }
 
-bool Document::save(const QString &path, QString *error)
+Expected<void> Document::save(const QString &path)
 {
     const QImage thumb = baseQImage();
-    const QString message = writeTsk(path, m_file, thumb);
-    if (!message.isEmpty()) {
-        if (error)
-            *error = message;
-        return false;
-    }
+    if (Expected<void> written = writeTsk(path, m_file, thumb); !written)
+        return written;
     const QString absolute = QFileInfo(path).absoluteFilePath();
     if (absolute != m_fileName) {
         m_fileName = absolute;
         emit fileNameChanged(m_fileName);
     }
     m_undoStack->setClean();
-    return true;
+    return {};
 }
 
 void Document::setFileName(const QString &path)

@@ -7,6 +7,7 @@
 
 #include "ChangeEvent.h"
 #include "io/ProjectFile.h"
+#include "model/Expected.h"
 #include "model/Project.h"
 
 #include <QImage>
@@ -37,21 +38,21 @@ public:
     explicit Document(QObject *parent = nullptr);
     ~Document() override;
 
-    /// A new project around an image file. On failure returns null and sets *error.
-    static std::unique_ptr<Document> fromImageFile(const QString &imagePath, QString *error);
+    /// A new project around an image file; an error names the file and the problem.
+    static Expected<std::unique_ptr<Document>> fromImageFile(const QString &imagePath);
     /// What a loaded document keeps of its images' file bytes.
     enum class ImageBytes {
         Keep,   ///< saved again byte for byte (the editor)
         Drop,   ///< pixels only, which halves the memory of a photo; a save re-encodes them (one-off renders)
     };
-    /// Opens a .tsk project. On failure returns null and sets *error.
-    static std::unique_ptr<Document> load(const QString &tskPath, QString *error, ImageBytes bytes = ImageBytes::Keep);
+    /// Opens a .tsk project; an error names the file and the problem (readTsk()).
+    static Expected<std::unique_ptr<Document>> load(const QString &tskPath, ImageBytes bytes = ImageBytes::Keep);
     /// Builds a document from an already read file (the undo stack starts clean).
     static std::unique_ptr<Document> fromProjectFile(ProjectFile file, const QString &fileName = {});
 
     /// Saves to `path` atomically; on success the stack becomes clean and the
     /// file name is `path`. On failure the document and the old file stay as they were.
-    bool save(const QString &path, QString *error);
+    Expected<void> save(const QString &path);
 
     QString fileName() const { return m_fileName; }
     /// The file a save writes to (a document restored from a recovery copy

@@ -200,11 +200,11 @@ void AtomicFile::abandon()
     }
 }
 
-std::string writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes)
+Expected<void> writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes)
 {
     AtomicFile file(path);
     if (!file.open() || !file.write(bytes.data(), bytes.size()) || !file.commit())
-        return file.error();
+        return Error::failed(file.error());
     return {};
 }
 

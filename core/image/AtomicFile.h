@@ -19,6 +19,8 @@
 // either the old file, whole, or the new one, whole. A kill (SIGKILL, power
 // loss) can leave the hidden temporary behind, never a broken target.
 
+#include "model/Expected.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -105,8 +107,8 @@ private:
     std::string m_error;
 };
 
-/// All of `bytes` to `path` through an AtomicFile. Returns an empty string on
-/// success, else AtomicFile::error().
-std::string writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes);
+/// All of `bytes` to `path` through an AtomicFile. On failure the error's
+/// message is AtomicFile::error().
+Expected<void> writeFileAtomically(const std::string &path, std::span<const std::uint8_t> bytes);
 
 } // namespace ts

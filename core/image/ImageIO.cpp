@@ -60,24 +60,17 @@ std::string lastError(const OIIO::ImageInput *in)
     return e;
 }
 
-ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
+Expected<ImageBuffer> readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
 {
-    ImageResult result;
-    if (!in) {
-        result.error = notAnImage();
-        return result;
-    }
+    if (!in)
+        return Error::failed(notAnImage());
     // The size from the header, before any pixel is allocated: OpenImageIO
     // itself enforces no general limit.
     const OIIO::ImageSpec &spec = in->spec();
-    if (spec.nchannels <= 0 || spec.depth > 1) {
-        result.error = spec.depth > 1 ? "the image is a volume (3D), not a picture" : "the image has no pixels";
-        return result;
-    }
-    if (std::string e = imageSizeError(spec.width, spec.height, limits); !e.empty()) {
-        result.error = e;
-        return result;
-    }
+    if (spec.nchannels <= 0 || spec.depth > 1)
+        return Error::failed(spec.depth > 1 ? "the image is a volume (3D), not a picture" : "the image has no pixels");
+    if (std::string e = imageSizeError(spec.width, spec.height, limits); !e.empty())
+        return Error::failed(std::move(e));
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = pixelTypeFor(spec.format);
     ImageBuffer image(spec.width, spec.height, channels, type);
@@ -93,22 +86,19 @@ ImageResult readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
     } else {
         ok = in->read_image(0, 0, 0, channels, typeDescFor(type), image.data());
     }
-    if (!ok) {
-        result.error = "cannot decode the image: " + lastError(in.get());
-        return result;
-    }
+    if (!ok)
+        return Error::failed("cannot decode the image: " + lastError(in.get()));
     in->close();
-    result.image = std::move(image);
-    return result;
+    return image;
 }
 
 } // namespace
 
-ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint,
-                        const ImageLimits &limits)
+Expected<ImageBuffer> decodeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint,
+                                  const ImageLimits &limits)
 {
     if (bytes.empty())
-        return {std::nullopt, "the image data is empty"};
+        return Error::failed("the image data is empty");
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
     OIIO::ImageSpec config = straightAlphaConfig();
     // With a configuration, the proxy must travel inside it.
@@ -118,36 +108,32 @@ ImageResult decodeImage(std::span<const std::uint8_t> bytes, const std::string &
     return readFrom(std::move(in), limits);
 }
 
-ImageResult readImageFile(const std::string &path, const ImageLimits &limits)
+Expected<ImageBuffer> readImageFile(const std::string &path, const ImageLimits &limits)
 {
     std::error_code ec;
     const std::filesystem::path p(path);
     if (!std::filesystem::exists(p, ec))
-        return {std::nullopt, "no such file"};
+        return Error::failed("no such file");
     if (!std::filesystem::is_regular_file(p, ec))
-        return {std::nullopt, "not a file"};
+        return Error::failed("not a file");
     const auto bytes = std::filesystem::file_size(p, ec);
     if (!ec && static_cast<std::int64_t>(bytes) > limits.maxImageFileBytes)
-        return {std::nullopt, "the file is " + std::to_string(bytes) + " bytes, larger than the limit of "
-                                  + std::to_string(limits.maxImageFileBytes) + " bytes"};
+        return Error::failed("the file is " + std::to_string(bytes) + " bytes, larger than the limit of "
+                             + std::to_string(limits.maxImageFileBytes) + " bytes");
     const OIIO::ImageSpec config = straightAlphaConfig();
     auto in = OIIO::ImageInput::open(path, &config);
     return readFrom(std::move(in), limits);
 }
 
-ImageInfo probeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint)
+Expected<ImageInfo> probeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint)
 {
-    ImageInfo info;
-    if (bytes.empty()) {
-        info.error = "the image data is empty";
-        return info;
-    }
+    if (bytes.empty())
+        return Error::failed("the image data is empty");
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
     auto in = OIIO::ImageInput::open(nameHint, nullptr, &reader);
-    if (!in) {
-        info.error = notAnImage();
-        return info;
-    }
+    if (!in)
+        return Error::failed(notAnImage());
+    ImageInfo info;
     info.width = in->spec().width;
     info.height = in->spec().height;
     info.channels = in->spec().nchannels;
@@ -156,8 +142,8 @@ ImageInfo probeImage(std::span<const std::uint8_t> bytes, const std::string &nam
 
 namespace {
 
-std::string writeTo(OIIO::ImageOutput *out, const std::string &name, const ImageBuffer &image,
-                    const WriteOptions &options)
+Expected<void> writeTo(OIIO::ImageOutput *out, const std::string &name, const ImageBuffer &image,
+                       const WriteOptions &options)
 {
     OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), typeDescFor(image.type()));
     if (image.channels() == 4 || image.channels() == 2)
@@ -174,63 +160,68 @@ std::string writeTo(OIIO::ImageOutput *out, const std::string &name, const Image
         spec.attribute("compression", "zip");
     if (!out->open(name, spec)) {
         std::string e = out->geterror();
-        return e.empty() ? "cannot open the output" : e;
+        return Error::failed(e.empty() ? "cannot open the output" : e);
     }
     if (!out->write_image(typeDescFor(image.type()), image.data())) {
         std::string e = out->geterror();
-        return e.empty() ? "cannot write the image" : e;
+        return Error::failed(e.empty() ? "cannot write the image" : e);
     }
     if (!out->close()) {
         std::string e = out->geterror();
-        return e.empty() ? "cannot finish writing the image" : e;
+        return Error::failed(e.empty() ? "cannot finish writing the image" : e);
     }
     return {};
 }
 
 } // namespace
 
-std::string writeImageFile(const std::string &path, const ImageBuffer &image, const WriteOptions &options)
+Expected<void> writeImageFile(const std::string &path, const ImageBuffer &image, const WriteOptions &options)
 {
     if (image.isEmpty())
-        return "the image is empty";
+        return Error::failed("the image is empty");
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
-        return "unsupported image format for '" + path + "'";
+        return Error::failed("unsupported image format for '" + path + "'");
     if (!out->supports("ioproxy"))
-        return "the format of '" + path + "' cannot be written safely";
+        return Error::failed("the format of '" + path + "' cannot be written safely");
     // Encoded straight into the temporary of an AtomicFile, every write
     // checked: OpenImageIO's own file output loses write errors (a full disk
     // gives a truncated PNG or JPEG and "success").
     AtomicFile file(path);
     if (!file.open())
-        return file.error();
+        return Error::failed(file.error());
     AtomicFileProxy proxy(file);
     if (!out->set_ioproxy(&proxy))
-        return "the format of '" + path + "' cannot be written safely";
-    std::string error = writeTo(out.get(), path, image, options);
+        return Error::failed("the format of '" + path + "' cannot be written safely");
+    Expected<void> written = writeTo(out.get(), path, image, options);
     out.reset();
     if (file.failed())
-        return file.error();   // the real reason, rather than the encoder's guess
-    if (!error.empty())
-        return error;
+        return Error::failed(file.error());   // the real reason, rather than the encoder's guess
+    if (!written)
+        return written;
     if (!file.commit())
-        return file.error();
+        return Error::failed(file.error());
     return {};
 }
 
-std::string encodeImage(const ImageBuffer &image, const std::string &nameHint,
-                        std::vector<std::uint8_t> &outBytes, const WriteOptions &options)
+Expected<std::vector<std::uint8_t>> encodeImage(const ImageBuffer &image, const std::string &nameHint,
+                                                const WriteOptions &options)
 {
     if (image.isEmpty())
-        return "the image is empty";
-    outBytes.clear();
-    OIIO::Filesystem::IOVecOutput writer(outBytes);
-    auto out = OIIO::ImageOutput::create(nameHint, &writer);
-    if (!out)
-        return "unsupported image format for '" + nameHint + "'";
-    if (!out->supports("ioproxy"))
-        return "the format of '" + nameHint + "' cannot be written to memory";
-    return writeTo(out.get(), nameHint, image, options);
+        return Error::failed("the image is empty");
+    std::vector<std::uint8_t> bytes;
+    {
+        // The encoder and its proxy are done with `bytes` at the block's end.
+        OIIO::Filesystem::IOVecOutput writer(bytes);
+        auto out = OIIO::ImageOutput::create(nameHint, &writer);
+        if (!out)
+            return Error::failed("unsupported image format for '" + nameHint + "'");
+        if (!out->supports("ioproxy"))
+            return Error::failed("the format of '" + nameHint + "' cannot be written to memory");
+        if (Expected<void> written = writeTo(out.get(), nameHint, image, options); !written)
+            return written.error();
+    }
+    return bytes;
 }
 
 } // namespace ts

@@ -16,6 +16,7 @@
 // TEXSKETCH_AUTOSAVE_SECONDS.
 
 #include "mainwindow/MainWindow.h"
+#include "ErrorText.h"
 #include "mainwindow/Recovery.h"
 
 #include "Document.h"
@@ -48,7 +49,7 @@ EncodedImage texture()
             p[2] = static_cast<std::uint8_t>(y * 16);
         }
     auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "texture.png", *bytes);
+    *bytes = encodeImage(img, "texture.png").value();
     EncodedImage e;
     e.bytes = std::move(bytes);
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));
@@ -117,7 +118,7 @@ int main(int argc, char *argv[])
     editDocument(window.document());
 
     auto writeExpected = [&] {
-        const QString error = writeTsk(expected, window.document()->projectFile(), window.document()->baseQImage());
+        const QString error = errorText(writeTsk(expected, window.document()->projectFile(), window.document()->baseQImage()));
         if (!error.isEmpty()) {
             std::fprintf(stderr, "error: %s\n", qPrintable(error));
             std::exit(4);

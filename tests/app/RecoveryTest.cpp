@@ -4,6 +4,7 @@
 // killed, and whose work the next start gives back byte for byte.
 
 #include "mainwindow/MainWindow.h"
+#include "ErrorText.h"
 #include "mainwindow/Recovery.h"
 
 #include "Document.h"
@@ -43,7 +44,7 @@ QByteArray readAll(const QString &path)
 
 QByteArray serialise(const Document &doc, const QString &path)
 {
-    const QString error = writeTsk(path, doc.projectFile(), doc.baseQImage());
+    const QString error = errorText(writeTsk(path, doc.projectFile(), doc.baseQImage()));
     EXPECT_TRUE(error.isEmpty()) << error.toStdString();
     return readAll(path);
 }
@@ -127,11 +128,11 @@ bool waitUntil(const std::function<bool()> &done, int ms = 20000)
 
 TEST_F(Recovery, AStoreOffersOnlyCopiesNoLiveEditorHolds)
 {
-    ProjectFile file = readTsk(kDemo).file.value();
+    ProjectFile file = readTsk(kDemo).value();
     const QDateTime t0 = QDateTime::currentDateTimeUtc();
     auto live = std::make_unique<RecoveryStore>(dir);
     ASSERT_TRUE(live->isUsable());
-    ASSERT_TRUE(writeRecoveryCopy(dir, live->session(), file, {}, {kDemo, "demo.tsk", t0}).isEmpty());
+    ASSERT_TRUE(errorText(writeRecoveryCopy(dir, live->session(), file, {}, {kDemo, "demo.tsk", t0})).isEmpty());
     EXPECT_TRUE(live->hasCopy());
 
     RecoveryStore other(dir);
@@ -146,7 +147,7 @@ TEST_F(Recovery, AStoreOffersOnlyCopiesNoLiveEditorHolds)
     EXPECT_EQ(orphans[0].originalFile, kDemo);
     EXPECT_EQ(orphans[0].displayName, QStringLiteral("demo.tsk"));
     EXPECT_EQ(orphans[0].savedAt, t0.toUTC());
-    EXPECT_EQ(readTsk(orphans[0].tskPath).file->project, file.project);
+    EXPECT_EQ(readTsk(orphans[0].tskPath)->project, file.project);
 
     // While one editor considers it, a third one starting does not offer it.
     RecoveryStore third(dir);
@@ -185,7 +186,7 @@ TEST_F(Recovery, ACopyIsWrittenOnlyWhenTheDocumentChangedSinceTheLast)
     EXPECT_TRUE(w->autosaveNow());
     w->waitForAutosave();
     EXPECT_EQ(w->autosaveCount(), 2);
-    EXPECT_EQ(readTsk(w->recoveryStore()->copyPath()).file->project, doc->project());
+    EXPECT_EQ(readTsk(w->recoveryStore()->copyPath())->project, doc->project());
 
     // Undo back to the saved state: the file has it all, the copy goes.
     doc->undoStack()->setIndex(0);
@@ -309,7 +310,7 @@ TEST_F(Recovery, ASaveBeforeTheKillLeavesNothingToRecover)
     auto child = runChild(QStringLiteral("save"), project, tmp.filePath(QStringLiteral("unused.tsk")), 1, "SAVED");
     kill(*child);
     EXPECT_FALSE(startWindow()->recoveryOffer().has_value());
-    EXPECT_EQ(readTsk(project).file->project.regions.front().name, "Recovered name");
+    EXPECT_EQ(readTsk(project)->project.regions.front().name, "Recovered name");
 }
 
 TEST_F(Recovery, SigtermWritesTheCopyAtOnce)
@@ -334,9 +335,9 @@ TEST_F(Recovery, TheQuestionIsARealDialogWithRestoreAndDiscard)
     // A copy left by an editor that is gone.
     {
         RecoveryStore gone(dir);
-        ProjectFile file = readTsk(kDemo).file.value();
+        ProjectFile file = readTsk(kDemo).value();
         file.project.regions.front().name = "From the dialog";
-        ASSERT_TRUE(writeRecoveryCopy(dir, gone.session(), file, {}, {{}, "Untitled", QDateTime::currentDateTimeUtc()})
+        ASSERT_TRUE(errorText(writeRecoveryCopy(dir, gone.session(), file, {}, {{}, "Untitled", QDateTime::currentDateTimeUtc()}))
                         .isEmpty());
     }
     auto w = startWindow();

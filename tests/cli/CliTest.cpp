@@ -284,33 +284,33 @@ TEST_F(Cli, ExportMapsWritesFloatExrAsTheSpecSays)
     CliRun r = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball"),
                     QStringLiteral("--normals"), n, QStringLiteral("--depth"), d, QStringLiteral("--uv"), uv});
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
-    const ts::ImageResult normals = ts::readImageFile(n.toStdString());
-    ASSERT_TRUE(normals) << normals.error;
-    ASSERT_EQ(normals.image->width(), 960);
-    ASSERT_EQ(normals.image->channels(), 4);
-    EXPECT_EQ(normals.image->type(), ts::PixelType::Float32);
+    const ts::Expected<ts::ImageBuffer> normals = ts::readImageFile(n.toStdString());
+    ASSERT_TRUE(normals) << normals.message();
+    ASSERT_EQ(normals->width(), 960);
+    ASSERT_EQ(normals->channels(), 4);
+    EXPECT_EQ(normals->type(), ts::PixelType::Float32);
     // Outside: all 0. At the centre of the placed sphere the normal faces the
     // viewer; to the right of it, it leans right (+x); above it, up (+y).
     for (int c = 0; c < 4; ++c)
-        EXPECT_EQ(normals.image->valueAt(5, 5, c), 0.0f);
-    EXPECT_EQ(normals.image->valueAt(300, 330, 3), 1.0f);
-    EXPECT_NEAR(normals.image->valueAt(300, 330, 2), 1.0f, 0.01f);
+        EXPECT_EQ(normals->valueAt(5, 5, c), 0.0f);
+    EXPECT_EQ(normals->valueAt(300, 330, 3), 1.0f);
+    EXPECT_NEAR(normals->valueAt(300, 330, 2), 1.0f, 0.01f);
     const double u = (400 + 0.5 - 300) / 150.5;
-    EXPECT_NEAR(normals.image->valueAt(400, 330, 0), u, 0.03);
-    EXPECT_GT(normals.image->valueAt(300, 250, 1), 0.4f);
+    EXPECT_NEAR(normals->valueAt(400, 330, 0), u, 0.03);
+    EXPECT_GT(normals->valueAt(300, 250, 1), 0.4f);
 
-    const ts::ImageResult depth = ts::readImageFile(d.toStdString());
-    ASSERT_TRUE(depth) << depth.error;
+    const ts::Expected<ts::ImageBuffer> depth = ts::readImageFile(d.toStdString());
+    ASSERT_TRUE(depth) << depth.message();
     // Depth grows from the centre (nearest) towards the rim.
-    EXPECT_LT(depth.image->valueAt(300, 330, 0), depth.image->valueAt(420, 330, 0));
-    EXPECT_EQ(depth.image->valueAt(300, 330, depth.image->channels() - 1), 1.0f);
+    EXPECT_LT(depth->valueAt(300, 330, 0), depth->valueAt(420, 330, 0));
+    EXPECT_EQ(depth->valueAt(300, 330, depth->channels() - 1), 1.0f);
 
-    const ts::ImageResult uvMap = ts::readImageFile(uv.toStdString());
-    ASSERT_TRUE(uvMap) << uvMap.error;
+    const ts::Expected<ts::ImageBuffer> uvMap = ts::readImageFile(uv.toStdString());
+    ASSERT_TRUE(uvMap) << uvMap.message();
     // The pin (300, 330) shows texture point (0, 0).
-    EXPECT_NEAR(uvMap.image->valueAt(300, 330, 0), 0.5, 1.0);
-    EXPECT_NEAR(uvMap.image->valueAt(300, 330, 1), 0.5, 1.0);
-    EXPECT_GT(uvMap.image->valueAt(400, 330, 0), 90.0f); // about 100 px of surface to the right
+    EXPECT_NEAR(uvMap->valueAt(300, 330, 0), 0.5, 1.0);
+    EXPECT_NEAR(uvMap->valueAt(300, 330, 1), 0.5, 1.0);
+    EXPECT_GT(uvMap->valueAt(400, 330, 0), 90.0f); // about 100 px of surface to the right
 
     CliRun noRegion = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("nope"),
                            QStringLiteral("--normals"), path(QStringLiteral("x.exr"))});
@@ -584,16 +584,17 @@ TEST_F(Cli, AHundredMegapixelImageIsRefusedWithAMessage)
 // and the region is still textured.
 TEST_F(Cli, APinOutsideItsRegionWarnsAndStillRenders)
 {
-    QString error;
-    auto doc = ts::Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT), &error);
-    ASSERT_TRUE(doc) << error.toStdString();
+    ts::Expected<std::unique_ptr<ts::Document>> loaded = ts::Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT));
+    ASSERT_TRUE(loaded) << loaded.message();
+    const std::unique_ptr<ts::Document> &doc = *loaded;
     const ts::Region &ball = doc->project().regions[0];
     ASSERT_TRUE(ball.texture);
     ts::TextureBinding b = *ball.texture;
     b.pinImage = {470.25, 331.5};   // right of the ball (radius 150.5 about (300, 330))
     doc->undoStack()->push(ts::edit::setTexture(doc.get(), QStringLiteral("ball"), b, QStringLiteral("Move texture")));
     const QString tsk = path(QStringLiteral("pin.tsk"));
-    ASSERT_TRUE(doc->save(tsk, &error)) << error.toStdString();
+    const ts::Expected<void> saved = doc->save(tsk);
+    ASSERT_TRUE(saved) << saved.message();
     const QByteArray before = sha(tsk);
 
     const QString out = path(QStringLiteral("out.png"));

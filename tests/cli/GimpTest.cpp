@@ -7,6 +7,7 @@
 // (tests/cli/CMakeLists.txt).
 
 #include "io/TskFile.h"
+#include "ErrorText.h"
 #include "support/ZipEntry.h"
 
 #include <gtest/gtest.h>
@@ -159,9 +160,9 @@ struct GimpOpens : ::testing::Test {
     {
         // The demo with every kind of layer: the can textured and named
         // outside Latin-1, the ball at 60 % opacity, a hidden third region.
-        TskReadResult demo = readTsk(QStringLiteral(TEXSKETCH_DEMO_PROJECT));
-        ASSERT_TRUE(demo) << demo.error.toStdString();
-        ProjectFile file = *demo.file;
+        Expected<ProjectFile> demo = readTsk(QStringLiteral(TEXSKETCH_DEMO_PROJECT));
+        ASSERT_TRUE(demo) << demo.message();
+        ProjectFile file = *demo;
         Project &p = file.project;
         Region *ball = p.findRegion("ball");
         Region *can = p.findRegion("can");
@@ -175,7 +176,7 @@ struct GimpOpens : ::testing::Test {
         hidden.visible = false;
         p.regions.push_back(hidden);
         project = dir.filePath(QStringLiteral("layers.tsk"));
-        ASSERT_EQ(writeTsk(project, file), QString());
+        ASSERT_EQ(errorText(writeTsk(project, file)), QString());
 
         const QString ora = dir.filePath(QStringLiteral("layers.ora"));
         ASSERT_EQ(runCli({QStringLiteral("export-layers"), project, QStringLiteral("-o"), ora}), 0);

@@ -1,4 +1,5 @@
 #include "FuzzEntryPoints.h"
+#include "ErrorText.h"
 
 #include "Document.h"
 #include "image/ImageIO.h"
@@ -63,11 +64,11 @@ Outcome loadProjectBytes(std::span<const std::uint8_t> bytes)
     // Document::load's own steps, with limits small enough that an accepted
     // input never needs more memory than the fuzzer allows; the checks are
     // the same code at any limit.
-    TskReadResult read = readTsk(path, fuzzTskLimits());
+    Expected<ProjectFile> read = readTsk(path, fuzzTskLimits());
     QFile::remove(path);
     if (!read)
-        return {false, read.error.isEmpty() ? std::string("refused without a message") : read.error.toStdString()};
-    std::unique_ptr<Document> doc = Document::fromProjectFile(std::move(*read.file), path);
+        return {false, errorText(read).isEmpty() ? std::string("refused without a message") : read.message()};
+    std::unique_ptr<Document> doc = Document::fromProjectFile(std::move(*read), path);
     // What was read is what a save writes back: the serialiser must take it.
     const QByteArray json = projectToJson(doc->project());
     if (json.isEmpty())
@@ -96,10 +97,10 @@ std::string imageNameHint(std::span<const std::uint8_t> bytes)
 
 Outcome decodeImageBytes(std::span<const std::uint8_t> bytes)
 {
-    ImageResult r = decodeImage(bytes, imageNameHint(bytes), fuzzImageLimits());
+    Expected<ImageBuffer> r = decodeImage(bytes, imageNameHint(bytes), fuzzImageLimits());
     if (!r)
-        return {false, r.error.empty() ? std::string("refused without a message") : r.error};
-    const ImageBuffer &img = *r.image;
+        return {false, r.message().empty() ? std::string("refused without a message") : r.message()};
+    const ImageBuffer &img = *r;
     if (img.width() <= 0 || img.height() <= 0 || img.channels() <= 0 || img.channels() > 4)
         return {false, "a decoded image of impossible shape"};
     // Touch the first and the last value: a buffer smaller than its shape

@@ -275,9 +275,9 @@ TEST(Canvas, FittingThePhotoToTheWindowSettlesAtEverySize)
     // The fitted zoom must not depend on whether the scroll bars show: where
     // the room they take decides whether they are needed, showing them
     // changed the zoom that hid them again, without end (the window froze).
-    QString error;
-    std::unique_ptr<Document> doc = Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT), &error);
-    ASSERT_TRUE(doc) << error.toStdString();
+    Expected<std::unique_ptr<Document>> loaded = Document::load(QStringLiteral(TEXSKETCH_DEMO_PROJECT));
+    ASSERT_TRUE(loaded) << loaded.message();
+    std::unique_ptr<Document> doc = std::move(*loaded);
     CanvasView view;
     view.setDocument(doc.get());
     view.show();

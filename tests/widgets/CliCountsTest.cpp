@@ -5,6 +5,7 @@
 // are tested by the geometry tests), so a plain crossing test is exact here.
 
 #include "io/ProjectFile.h"
+#include "ErrorText.h"
 #include "io/TskFile.h"
 #include "image/ImageIO.h"
 
@@ -91,7 +92,7 @@ EncodedImage grey(int w, int h)
     for (int y = 0; y < h; ++y)
         std::fill(img.line(y), img.line(y) + 3 * w, std::uint8_t(128));
     auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "image.png", *bytes);
+    *bytes = encodeImage(img, "image.png").value();
     EncodedImage e;
     e.bytes = bytes;
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));
@@ -145,7 +146,7 @@ TEST(CliCounts, RegionsCutBySplitsAndSelfIntersectingOutlinesMatchIndependentCou
 
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("shapes.tsk"));
-    ASSERT_EQ(writeTsk(path, file), QString());
+    ASSERT_EQ(errorText(writeTsk(path, file)), QString());
     const QJsonObject out = info(path);
     EXPECT_EQ(out[QStringLiteral("image")].toObject()[QStringLiteral("width")].toInt(), w);
     const QJsonArray rs = out[QStringLiteral("regions")].toArray();

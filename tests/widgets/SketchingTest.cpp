@@ -201,10 +201,9 @@ TEST_F(Sketching, FromPhotoToDesignAndBack)
     other.setErrorSink([this](const QString &m) { errors << m; });
     ASSERT_TRUE(other.openFile(saved)) << errors.join('\n').toStdString();
     EXPECT_EQ(other.document()->project(), designed);
-    QString error;
-    const auto reloaded = Document::load(saved, &error);
-    ASSERT_TRUE(reloaded) << error.toStdString();
-    EXPECT_EQ(reloaded->project(), designed);
+    const Expected<std::unique_ptr<Document>> reloaded = Document::load(saved);
+    ASSERT_TRUE(reloaded) << reloaded.message();
+    EXPECT_EQ((*reloaded)->project(), designed);
 }
 
 } // namespace ts::test
@@ -243,10 +242,9 @@ TEST_F(Sketching, AGapAlwaysComesWithAFarSideSoTheProjectSaves)
         << window.statusBar()->currentMessage().toStdString();
     const QString saved = dir.filePath(QStringLiteral("gap.tsk"));
     ASSERT_TRUE(window.saveTo(saved)) << errors.join('\n').toStdString();
-    QString error;
-    const auto reloaded = Document::load(saved, &error);
-    ASSERT_TRUE(reloaded) << error.toStdString();
-    EXPECT_EQ(reloaded->project(), project());
+    const Expected<std::unique_ptr<Document>> reloaded = Document::load(saved);
+    ASSERT_TRUE(reloaded) << reloaded.message();
+    EXPECT_EQ((*reloaded)->project(), project());
 
     // Undo takes both back; "Not set" clears the far side and the gap.
     stack()->undo();

@@ -316,15 +316,15 @@ QString TexturePanel::importFile(const QString &path, QString *error)
     QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix.isEmpty())
         suffix = QStringLiteral("png");
-    ImageResult decoded = decodeImage(*bytes, "texture." + suffix.toStdString());
+    Expected<ImageBuffer> decoded = decodeImage(*bytes, "texture." + suffix.toStdString());
     if (!decoded) {
-        *error = tr("\"%1\": %2").arg(path, QString::fromStdString(decoded.error));
+        *error = tr("\"%1\": %2").arg(path, QString::fromStdString(decoded.message()));
         return {};
     }
     const std::string id = uniqueTextureId(m_document->project(), QFileInfo(path).completeBaseName());
     EncodedImage image;
     image.bytes = std::move(bytes);
-    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded));
     m_document->undoStack()->push(new AddTexture(m_document, id, uniqueEntryPath(m_document->projectFile(), id, suffix.toStdString()),
                                                  std::move(image)));
     return QString::fromStdString(id);
@@ -387,7 +387,8 @@ bool TexturePanel::paste(const QString &textureId, const QString &regionId, cons
     if (!inProject) {
         ImageBuffer img = generateSampleTexture(*kind, kSampleSize, kSampleSize);
         auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-        encodeImage(img, "texture.png", *bytes);
+        if (Expected<std::vector<std::uint8_t>> png = encodeImage(img, "texture.png"))
+            *bytes = std::move(*png);
         EncodedImage image;
         image.bytes = std::move(bytes);
         image.pixels = std::make_shared<const ImageBuffer>(std::move(img));

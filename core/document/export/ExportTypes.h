@@ -1,7 +1,8 @@
 #pragma once
 
 // What every export takes and gives: the layers of a layered file, progress
-// and cancel, and the result (an error message or success).
+// and cancel. Every export returns an Expected<void> (model/Expected.h):
+// success, a Failed error whose message is for the user, or Cancelled.
 //
 // Every export writes a temporary file in the target's folder and renames it
 // over the target when complete (image/AtomicFile.h): images are encoded
@@ -11,6 +12,7 @@
 // previous file at the path untouched.
 
 #include "image/ImageBuffer.h"
+#include "model/Expected.h"
 
 #include <QString>
 
@@ -33,27 +35,6 @@ struct ExportControl {
     {
         if (progress)
             progress(fraction);
-    }
-};
-
-struct ExportResult {
-    QString error;              ///< empty on success or cancel; a message for the user otherwise
-    bool cancelled = false;
-
-    bool ok() const { return error.isEmpty() && !cancelled; }
-    explicit operator bool() const { return ok(); }
-
-    static ExportResult failure(QString message)
-    {
-        ExportResult r;
-        r.error = std::move(message);
-        return r;
-    }
-    static ExportResult cancelledByUser()
-    {
-        ExportResult r;
-        r.cancelled = true;
-        return r;
     }
 };
 

@@ -4,6 +4,8 @@
 #include "export/ImageEncoder.h"
 #include "io/ZipArchive.h"
 
+#include "ErrorText.h"
+
 #include <QFileInfo>
 
 namespace ts {
@@ -22,20 +24,15 @@ std::optional<FlatFormat> flatFormatForPath(const QString &path)
     return std::nullopt;
 }
 
-ExportResult exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options,
-                             const ExportControl &control)
+Expected<void> exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options,
+                                const ExportControl &control)
 {
-    ExportResult result;
     const std::optional<FlatFormat> format = flatFormatForPath(path);
-    if (!format) {
-        result.error = QStringLiteral("unsupported file type for '%1': use .png, .jpg, .tif or .exr")
-                           .arg(QFileInfo(path).fileName());
-        return result;
-    }
-    if (composite.isEmpty()) {
-        result.error = QStringLiteral("the image is empty");
-        return result;
-    }
+    if (!format)
+        return failure(QStringLiteral("unsupported file type for '%1': use .png, .jpg, .tif or .exr")
+                           .arg(QFileInfo(path).fileName()));
+    if (composite.isEmpty())
+        return failure(QStringLiteral("the image is empty"));
     control.report(0.0);
     // The composite itself when the format takes it as it is (no copy of a
     // photo-sized buffer), else a converted one.
@@ -54,27 +51,17 @@ ExportResult exportFlattened(const QString &path, const ImageBuffer &composite, 
     case FlatFormat::Tiff: break;
     case FlatFormat::Exr: pixels = &(converted = exportdetail::toLinearFloat(composite, true)); break;
     }
-    if (control.cancelled()) {
-        result.cancelled = true;
-        return result;
-    }
+    if (control.cancelled())
+        return Error::cancelled();
     control.report(0.2);
     exportdetail::EncodedPart part;
     part.pixels = pixels;
     part.alphaChannel = -2;
     part.unassociatedAlpha = *format == FlatFormat::Tiff || *format == FlatFormat::Png;
-    bool cancelled = false;
-    if (QString e = exportdetail::writeParts({part}, path, control.cancel, &cancelled, options.jpegQuality);
-        !e.isEmpty()) {
-        result.error = e;
-        return result;
-    }
-    if (cancelled) {
-        result.cancelled = true;
-        return result;
-    }
+    if (Expected<void> written = exportdetail::writeParts({part}, path, control.cancel, options.jpegQuality); !written)
+        return written;   // failed, or cancelled
     control.report(1.0);
-    return result;
+    return {};
 }
 
 } // namespace ts

@@ -31,7 +31,7 @@ struct FlattenedOptions {
 
 /// Writes `composite` (as compositeImage() makes it: the base's type and
 /// channels) to `path`.
-ExportResult exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options = {},
-                             const ExportControl &control = {});
+Expected<void> exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options = {},
+                                const ExportControl &control = {});
 
 } // namespace ts

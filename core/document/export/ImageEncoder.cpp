@@ -1,5 +1,7 @@
 #include "export/ImageEncoder.h"
 
+#include "ErrorText.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -126,35 +128,40 @@ QString verifyParts(const std::string &fileName, const std::vector<EncodedPart> 
 
 } // namespace
 
-QString encodePart(const EncodedPart &part, const std::string &nameHint, std::vector<std::uint8_t> &out, int jpegQuality)
+Expected<std::vector<std::uint8_t>> encodePart(const EncodedPart &part, const std::string &nameHint, int jpegQuality)
 {
     if (QString e = checkParts({part}); !e.isEmpty())
-        return e;
-    out.clear();
-    OIIO::Filesystem::IOVecOutput writer(out);
-    auto output = OIIO::ImageOutput::create(nameHint, &writer);
-    if (!output)
-        return QStringLiteral("unsupported image format for '%1'").arg(QString::fromStdString(nameHint));
-    const std::vector<OIIO::ImageSpec> specs{specFor(part, output->format_name(), jpegQuality)};
-    return writeAll(output.get(), nameHint, {part}, specs, nullptr, nullptr);
+        return failure(e);
+    std::vector<std::uint8_t> out;
+    {
+        // The encoder and its proxy are done with `out` at the block's end.
+        OIIO::Filesystem::IOVecOutput writer(out);
+        auto output = OIIO::ImageOutput::create(nameHint, &writer);
+        if (!output)
+            return failure(QStringLiteral("unsupported image format for '%1'").arg(QString::fromStdString(nameHint)));
+        const std::vector<OIIO::ImageSpec> specs{specFor(part, output->format_name(), jpegQuality)};
+        if (QString e = writeAll(output.get(), nameHint, {part}, specs, nullptr, nullptr); !e.isEmpty())
+            return failure(e);
+    }
+    return out;
 }
 
-QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
-                   bool *cancelled, int jpegQuality, AtomicFileSet *batch)
+Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
+                          int jpegQuality, AtomicFileSet *batch)
 {
-    if (cancelled)
-        *cancelled = false;
+    bool cancelledFlag = false;
+    bool *cancelled = &cancelledFlag;
     if (QString e = checkParts(parts); !e.isEmpty())
-        return e;
+        return failure(e);
     const QFileInfo info(path);
     const std::string hint = "out." + info.suffix().toLower().toStdString();
     auto probe = OIIO::ImageOutput::create(hint);
     if (!probe)
-        return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+        return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
     if (parts.size() > 1 && !probe->supports("multiimage"))
-        return QStringLiteral("the %1 format cannot hold several images").arg(QString::fromStdString(probe->format_name()));
+        return failure(QStringLiteral("the %1 format cannot hold several images").arg(QString::fromStdString(probe->format_name())));
     if (!probe->supports("ioproxy"))
-        return QStringLiteral("the %1 format cannot be written safely").arg(QString::fromStdString(probe->format_name()));
+        return failure(QStringLiteral("the %1 format cannot be written safely").arg(QString::fromStdString(probe->format_name())));
     const std::string fmt = probe->format_name();
     probe.reset();
 
@@ -164,7 +171,7 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
     // file output would lose a full disk's error for PNG and JPEG.
     const QString target = info.absoluteFilePath();
     auto failed = [&target](const std::string &why) {
-        return QStringLiteral("\"%1\": %2").arg(target, QString::fromStdString(why));
+        return failure(QStringLiteral("\"%1\": %2").arg(target, QString::fromStdString(why)));
     };
     std::optional<AtomicFile> own;
     AtomicFile &file = batch ? batch->add(QFile::encodeName(target).toStdString())
@@ -179,7 +186,7 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         AtomicFileProxy proxy(file);
         auto output = OIIO::ImageOutput::create(fmt);
         if (!output || !output->set_ioproxy(&proxy))
-            return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+            return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
         error = writeAll(output.get(), hint, parts, specs, cancel, cancelled);
         output.reset();   // the encoder is done with the file
     } else {
@@ -190,10 +197,10 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
         // target: a short or damaged file never does.
         auto output = OIIO::ImageOutput::create(fmt);
         if (!output)
-            return QStringLiteral("unsupported image format for '%1'").arg(info.fileName());
+            return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
         error = writeAll(output.get(), file.temporaryPath(), parts, specs, cancel, cancelled);
         output.reset();
-        if (error.isEmpty() && !(cancelled && *cancelled))
+        if (error.isEmpty() && !*cancelled)
             error = verifyParts(file.temporaryPath(), parts);
         if (!error.isEmpty())
             file.checkRoom();   // libtiff says "write error" only: find the system's reason
@@ -201,11 +208,11 @@ QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, c
     if (file.failed())
         return failed(file.error());   // the system's reason, not the encoder's guess
     if (!error.isEmpty())
-        return QStringLiteral("\"%1\": %2").arg(target, error);
-    if (cancel && cancel->load() && cancelled)
+        return failure(QStringLiteral("\"%1\": %2").arg(target, error));
+    if (cancel && cancel->load())
         *cancelled = true;   // during the last part: the file is complete but unwanted
-    if (cancelled && *cancelled)
-        return {};           // the AtomicFile removes the temporary
+    if (*cancelled)
+        return Error::cancelled();   // the AtomicFile removes the temporary
     if (batch)
         return {};           // committed with the rest of the batch
     if (!file.commit())

@@ -5,6 +5,7 @@
 // exports then write the bytes atomically.
 
 #include "image/ImageBuffer.h"
+#include "model/Expected.h"
 
 #include <QString>
 
@@ -29,20 +30,19 @@ struct EncodedPart {
 };
 
 /// Encodes one part in memory, in the format `nameHint`'s extension names.
-/// Returns an empty string on success, else a message.
-QString encodePart(const EncodedPart &part, const std::string &nameHint, std::vector<std::uint8_t> &out,
-                   int jpegQuality = 92);
+Expected<std::vector<std::uint8_t>> encodePart(const EncodedPart &part, const std::string &nameHint,
+                                               int jpegQuality = 92);
 
 /// Writes `parts` to `path` (format from its extension; more than one part
 /// needs exr or tif), all parts declared at open as multi-part OpenEXR needs,
 /// atomically (image/AtomicFile.h): encoded straight into a temporary file in
 /// the target's folder through a proxy that checks every write (no copy of
 /// the encoded image in memory), renamed over `path` when complete, removed
-/// on failure or cancel. `cancel` is polled between parts. A failure's
-/// message names the file and the system's reason ("No space left on device").
-/// With `batch`, the complete file stays a member of it, uncommitted (the
-/// caller commits the batch).
-QString writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
-                   bool *cancelled, int jpegQuality = 92, AtomicFileSet *batch = nullptr);
+/// on failure or cancel. `cancel` is polled between parts; when it is set
+/// the result is Cancelled. A failure's message names the file and the
+/// system's reason ("No space left on device"). With `batch`, the complete
+/// file stays a member of it, uncommitted (the caller commits the batch).
+Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
+                          int jpegQuality = 92, AtomicFileSet *batch = nullptr);
 
 } // namespace ts::exportdetail

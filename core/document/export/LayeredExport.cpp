@@ -7,6 +7,8 @@
 #include "image/ImageIO.h"
 #include "io/ZipArchive.h"
 
+#include "ErrorText.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QSet>
@@ -16,9 +18,6 @@
 
 namespace ts {
 namespace {
-
-ExportResult failed(const QString &e) { return ExportResult::failure(e); }
-ExportResult cancelledResult() { return ExportResult::cancelledByUser(); }
 
 QString layerSource(int n) { return QStringLiteral("data/layer-%1.png").arg(n); }
 
@@ -51,10 +50,10 @@ ImageBuffer flattenLayer(const ExportLayer &l, int w, int h)
 }
 
 /// Composite, base, layers: as the parts of a multi-part EXR.
-ExportResult writeExrParts(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> writeExrParts(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     if (QString e = image.problem(); !e.isEmpty())
-        return failed(e);
+        return failure(e);
     const int w = image.base.width(), h = image.base.height();
     std::vector<ImageBuffer> pixels;
     std::vector<QString> names{QStringLiteral("Composite"), image.baseLayerName()};
@@ -65,7 +64,7 @@ ExportResult writeExrParts(const QString &path, const LayeredImage &image, const
     control.report(2 / steps);
     for (std::size_t k = 0; k < image.layers.size(); ++k) {
         if (control.cancelled())
-            return cancelledResult();
+            return Error::cancelled();
         pixels.push_back(prepare(flattenLayer(image.layers[k], w, h)));
         names.push_back(image.layers[k].name);
         control.report(static_cast<double>(k + 3) / steps);
@@ -80,24 +79,21 @@ ExportResult writeExrParts(const QString &path, const LayeredImage &image, const
         parts.push_back(p);
     }
     if (control.cancelled())
-        return cancelledResult();
-    bool cancelled = false;
-    if (QString e = exportdetail::writeParts(parts, path, control.cancel, &cancelled); !e.isEmpty())
-        return failed(e);
-    if (cancelled)
-        return cancelledResult();
+        return Error::cancelled();
+    if (Expected<void> written = exportdetail::writeParts(parts, path, control.cancel); !written)
+        return written;   // failed, or cancelled
     control.report(1.0);
     return {};
 }
 
-QString encodePng(const ImageBuffer &img, Bytes &out)
+Expected<Bytes> encodePng(const ImageBuffer &img)
 {
     const ImageBuffer pixels = exportdetail::toPngPixels(img);
     exportdetail::EncodedPart part;
     part.pixels = &pixels;
     part.alphaChannel = -2;
     part.unassociatedAlpha = true;   // PNG holds straight alpha, as our layers do
-    return exportdetail::encodePart(part, "layer.png", out);
+    return exportdetail::encodePart(part, "layer.png");
 }
 
 } // namespace
@@ -169,10 +165,10 @@ QByteArray openRasterStackXml(const LayeredImage &image)
     return xml;
 }
 
-ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     if (QString e = image.problem(); !e.isEmpty())
-        return failed(e);
+        return failure(e);
     ZipWriter zip;
     zip.add(QStringLiteral("mimetype"), Bytes{'i', 'm', 'a', 'g', 'e', '/', 'o', 'p', 'e', 'n', 'r', 'a', 's', 't', 'e', 'r'},
             ZipWriter::Compression::Store);
@@ -182,53 +178,53 @@ ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, co
     int step = 0;
     auto next = [&] { control.report(++step / steps); };
 
-    Bytes png;
-    if (QString e = encodePng(image.base, png); !e.isEmpty())
-        return failed(QStringLiteral("cannot encode the base image: %1").arg(e));
-    zip.add(layerSource(0), std::move(png), ZipWriter::Compression::Store);
+    Expected<Bytes> png = encodePng(image.base);
+    if (!png)
+        return failure(QStringLiteral("cannot encode the base image: %1").arg(errorText(png)));
+    zip.add(layerSource(0), std::move(*png), ZipWriter::Compression::Store);
     next();
     for (std::size_t k = 0; k < image.layers.size(); ++k) {
         if (control.cancelled())
-            return cancelledResult();
+            return Error::cancelled();
         const ExportLayer &l = image.layers[k];
         // An empty layer (a region that draws nothing) is a 1 x 1 transparent pixel.
         const ImageBuffer one(1, 1, 4, PixelType::UInt8);
-        Bytes layerPng;
-        if (QString e = encodePng(l.rgba.isEmpty() ? one : l.rgba, layerPng); !e.isEmpty())
-            return failed(QStringLiteral("cannot encode the layer '%1': %2").arg(l.name, e));
-        zip.add(layerSource(static_cast<int>(k) + 1), std::move(layerPng), ZipWriter::Compression::Store);
+        Expected<Bytes> layerPng = encodePng(l.rgba.isEmpty() ? one : l.rgba);
+        if (!layerPng)
+            return failure(QStringLiteral("cannot encode the layer '%1': %2").arg(l.name, errorText(layerPng)));
+        zip.add(layerSource(static_cast<int>(k) + 1), std::move(*layerPng), ZipWriter::Compression::Store);
         next();
     }
     if (control.cancelled())
-        return cancelledResult();
-    Bytes merged;
-    if (QString e = encodePng(image.composite, merged); !e.isEmpty())
-        return failed(QStringLiteral("cannot encode the composite: %1").arg(e));
-    zip.add(QStringLiteral("mergedimage.png"), std::move(merged), ZipWriter::Compression::Store);
+        return Error::cancelled();
+    Expected<Bytes> merged = encodePng(image.composite);
+    if (!merged)
+        return failure(QStringLiteral("cannot encode the composite: %1").arg(errorText(merged)));
+    zip.add(QStringLiteral("mergedimage.png"), std::move(*merged), ZipWriter::Compression::Store);
     next();
-    Bytes thumb;
-    if (QString e = encodePng(exportdetail::thumbnail(image.composite, 256), thumb); !e.isEmpty())
-        return failed(QStringLiteral("cannot encode the thumbnail: %1").arg(e));
-    zip.add(QStringLiteral("Thumbnails/thumbnail.png"), std::move(thumb), ZipWriter::Compression::Store);
+    Expected<Bytes> thumb = encodePng(exportdetail::thumbnail(image.composite, 256));
+    if (!thumb)
+        return failure(QStringLiteral("cannot encode the thumbnail: %1").arg(errorText(thumb)));
+    zip.add(QStringLiteral("Thumbnails/thumbnail.png"), std::move(*thumb), ZipWriter::Compression::Store);
     next();
     if (control.cancelled())
-        return cancelledResult();
-    if (QString e = zip.write(path); !e.isEmpty())
-        return failed(QStringLiteral("\"%1\": %2").arg(QFileInfo(path).absoluteFilePath(), e));
+        return Error::cancelled();
+    if (Expected<void> written = zip.write(path); !written)
+        return failure(QStringLiteral("\"%1\": %2").arg(QFileInfo(path).absoluteFilePath(), errorText(written)));
     control.report(1.0);
     return {};
 }
 
-ExportResult exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     return writeExrParts(path, image, control);
 }
 
-ExportResult exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     const std::optional<LayeredFormat> f = layeredFormatForPath(path);
     if (!f)
-        return failed(QStringLiteral("unsupported layered file type for '%1': use .psd, .ora, .tif or .exr")
+        return failure(QStringLiteral("unsupported layered file type for '%1': use .psd, .ora, .tif or .exr")
                           .arg(QFileInfo(path).fileName()));
     switch (*f) {
     case LayeredFormat::OpenRaster: return exportOpenRaster(path, image, control);
@@ -236,7 +232,7 @@ ExportResult exportLayered(const QString &path, const LayeredImage &image, const
     case LayeredFormat::LayeredTiff: return exportLayeredTiff(path, image, control);
     case LayeredFormat::Psd: return exportPsd(path, image, control);
     }
-    return failed(QStringLiteral("unsupported layered format"));
+    return failure(QStringLiteral("unsupported layered format"));
 }
 
 } // namespace ts

@@ -47,10 +47,10 @@ std::optional<LayeredFormat> layeredFormatForPath(const QString &path);
 QString layeredFormatNote(LayeredFormat format);
 
 /// Writes `image` in the format `path`'s extension names.
-ExportResult exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control = {});
+Expected<void> exportLayered(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
-ExportResult exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control = {});
-ExportResult exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control = {});
+Expected<void> exportOpenRaster(const QString &path, const LayeredImage &image, const ExportControl &control = {});
+Expected<void> exportMultiPartExr(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
 /// The stack.xml of an OpenRaster file for `image` (layer sources
 /// data/layer-N.png as above). Exposed for tests.

@@ -21,6 +21,7 @@
 
 #include "export/LayeredTiffExport.h"
 
+#include "ErrorText.h"
 #include "export/ImageConvert.h"
 #include "image/AtomicFile.h"
 
@@ -121,11 +122,9 @@ bool writePage(TIFF *tif, const Page &page, int index, int count)
     return TIFFWriteDirectory(tif) != 0;
 }
 
-ExportResult failure(const QString &message) { return ExportResult::failure(message); }
-
 } // namespace
 
-ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> exportLayeredTiff(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     if (QString e = image.problem(); !e.isEmpty())
         return failure(e);
@@ -178,7 +177,7 @@ ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, c
     if (tif)
         TIFFClose(tif);   // writes nothing more after a failed page
     if (cancelled)
-        return ExportResult::cancelledByUser();
+        return Error::cancelled();
     if (!ok || file.failed())
         return fileError(file.failed() ? file.error() : "cannot write the TIFF: " + tiffError);
     if (!file.commit())

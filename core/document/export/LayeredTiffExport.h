@@ -10,6 +10,6 @@
 namespace ts {
 
 /// Writes `image` as a layered TIFF at `path`, atomically (image/AtomicFile.h).
-ExportResult exportLayeredTiff(const QString &path, const LayeredImage &image, const ExportControl &control = {});
+Expected<void> exportLayeredTiff(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
 } // namespace ts

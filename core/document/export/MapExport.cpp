@@ -3,6 +3,8 @@
 #include "export/ImageEncoder.h"
 #include "io/ZipArchive.h"
 
+#include "ErrorText.h"
+
 #include <QFileInfo>
 
 #include <algorithm>
@@ -11,13 +13,6 @@
 
 namespace ts {
 namespace {
-
-ExportResult failed(const QString &e)
-{
-    ExportResult r;
-    r.error = e;
-    return r;
-}
 
 struct Range {
     double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
@@ -35,21 +30,21 @@ std::uint16_t q16(double v) { return static_cast<std::uint16_t>(std::clamp(v, 0.
 
 } // namespace
 
-ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
-                       const MapExportOptions &options, const ExportControl &control,
-                       AtomicFileSet *batch)
+Expected<void> exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
+                         const MapExportOptions &options, const ExportControl &control,
+                         AtomicFileSet *batch)
 {
     const QString ext = QFileInfo(path).suffix().toLower();
     const bool exr = ext == QLatin1String("exr");
     if (!exr && ext != QLatin1String("png"))
-        return failed(QStringLiteral("unsupported map file type for '%1': use .exr or .png").arg(QFileInfo(path).fileName()));
+        return failure(QStringLiteral("unsupported map file type for '%1': use .exr or .png").arg(QFileInfo(path).fileName()));
     if (imageWidth <= 0 || imageHeight <= 0)
-        return failed(QStringLiteral("the image is empty"));
+        return failure(QStringLiteral("the image is empty"));
     const std::size_t n = static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(std::max(0, maps.height));
     const int per = kind == MapKind::Normals ? 3 : kind == MapKind::Depth ? 1 : 2;
     const std::vector<float> &src = kind == MapKind::Normals ? maps.normals : kind == MapKind::Depth ? maps.depth : maps.uv;
     if (maps.mask.size() < n || src.size() < n * static_cast<std::size_t>(per))
-        return failed(QStringLiteral("the region has no %1 map yet")
+        return failure(QStringLiteral("the region has no %1 map yet")
                           .arg(kind == MapKind::Normals ? QStringLiteral("normal") : kind == MapKind::Depth ? QStringLiteral("depth") : QStringLiteral("uv")));
     control.report(0.0);
 
@@ -76,11 +71,8 @@ ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps
         const int y = maps.y0 + j;
         if (y < 0 || y >= imageHeight)
             continue;
-        if ((j & 63) == 0 && control.cancelled()) {
-            ExportResult c;
-            c.cancelled = true;
-            return c;
-        }
+        if ((j & 63) == 0 && control.cancelled())
+            return Error::cancelled();
         for (int i = 0; i < maps.width; ++i) {
             const int x = maps.x0 + i;
             const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(maps.width) + static_cast<std::size_t>(i);
@@ -132,14 +124,8 @@ ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps
         part.alphaChannel = channels - 1;
         part.unassociatedAlpha = true;
     }
-    bool cancelled = false;
-    if (QString e = exportdetail::writeParts({part}, path, control.cancel, &cancelled, 92, batch); !e.isEmpty())
-        return failed(e);
-    if (cancelled) {
-        ExportResult c;
-        c.cancelled = true;
-        return c;
-    }
+    if (Expected<void> written = exportdetail::writeParts({part}, path, control.cancel, 92, batch); !written)
+        return written;   // failed, or cancelled
     control.report(1.0);
     return {};
 }

@@ -52,8 +52,8 @@ enum class MapKind { Normals, Depth, Uv };
 /// Writes one map of `maps` over an image of imageWidth x imageHeight to `path`
 /// (.exr or .png). With `batch`, the file is left complete but uncommitted in
 /// it (several maps replace their files together: AtomicFileSet).
-ExportResult exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
-                       const MapExportOptions &options = {}, const ExportControl &control = {},
-                       AtomicFileSet *batch = nullptr);
+Expected<void> exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
+                          const MapExportOptions &options = {}, const ExportControl &control = {},
+                          AtomicFileSet *batch = nullptr);
 
 } // namespace ts

@@ -36,6 +36,7 @@
 
 #include "export/PsdExport.h"
 
+#include "ErrorText.h"
 #include "export/ImageConvert.h"
 #include "image/AtomicFile.h"
 
@@ -322,9 +323,6 @@ std::vector<std::uint64_t> writeLayerRecord(Out &out, const PsdLayer &l)
     return lengthAt;
 }
 
-ExportResult failure(const QString &message) { return ExportResult::failure(message); }
-ExportResult cancelled() { return ExportResult::cancelledByUser(); }
-
 QString tooLargeForPsd()
 {
     return QCoreApplication::translate("Export", "The layers are too large for a Photoshop document (over 4 GB). "
@@ -344,7 +342,7 @@ QString psdSizeProblem(int width, int height)
         .arg(height);
 }
 
-ExportResult exportPsd(const QString &path, const LayeredImage &image, const ExportControl &control)
+Expected<void> exportPsd(const QString &path, const LayeredImage &image, const ExportControl &control)
 {
     const int w = image.base.width(), h = image.base.height();
     if (QString e = image.problem(); !e.isEmpty())
@@ -387,7 +385,7 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
     control.report(1 / steps);
     for (const ExportLayer &l : image.layers) {
         if (control.cancelled())
-            return cancelled();
+            return Error::cancelled();
         PsdLayer p;
         p.name = l.name.isEmpty() ? QStringLiteral("Layer") : l.name;
         p.left = l.x;
@@ -411,7 +409,7 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
         lengthAt.push_back(writeLayerRecord(out, l));
     for (std::size_t k = 0; k < layers.size(); ++k) {
         if (control.cancelled())
-            return cancelled();
+            return Error::cancelled();
         const std::vector<std::uint64_t> lengths = writeLayerChannels(out, layers[k].rgba, kChannelOrder);
         for (std::size_t c = 0; c < 4; ++c) {
             if (lengths[c] > std::numeric_limits<std::uint32_t>::max())
@@ -430,7 +428,7 @@ ExportResult exportPsd(const QString &path, const LayeredImage &image, const Exp
     if (!out.flush())
         return fileError();
     if (control.cancelled())
-        return cancelled();
+        return Error::cancelled();
     if (!file.commit())
         return fileError();
     control.report(1.0);

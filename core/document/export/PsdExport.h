@@ -13,7 +13,7 @@
 namespace ts {
 
 /// Writes `image` as a PSD at `path`, atomically (image/AtomicFile.h).
-ExportResult exportPsd(const QString &path, const LayeredImage &image, const ExportControl &control = {});
+Expected<void> exportPsd(const QString &path, const LayeredImage &image, const ExportControl &control = {});
 
 /// Why a width x height picture cannot be a PSD (over 30 000 px a side), in
 /// the user's words; empty when it can.

@@ -1,5 +1,6 @@
 #include "io/TskFile.h"
 
+#include "ErrorText.h"
 #include "image/ImageIO.h"
 #include "io/TskJson.h"
 #include "io/ZipArchive.h"
@@ -113,9 +114,9 @@ QString entryPathError(const std::string &path)
     return {};
 }
 
-TskReadResult readTsk(const QString &path, const TskLimits &limits)
+Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits)
 {
-    auto fail = [&path](const QString &what) { return TskReadResult{std::nullopt, quoted(path) + QStringLiteral(": ") + what}; };
+    auto fail = [&path](const QString &what) { return failure(quoted(path) + QStringLiteral(": ") + what); };
 
     ZipReader zip;
     if (!zip.open(path, limits)) {
@@ -132,10 +133,10 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
         return fail(QStringLiteral("not a TexSketch project: the \"mimetype\" entry is missing"));
     }
     {
-        const ZipReadResult mime = zip.read(entries.front(), 1024);
+        const Expected<Bytes> mime = zip.read(entries.front(), 1024);
         if (!mime)
-            return fail(QStringLiteral("not a TexSketch project: entry \"mimetype\": %1").arg(mime.error));
-        const QByteArray content(reinterpret_cast<const char *>(mime.data->data()), static_cast<qsizetype>(mime.data->size()));
+            return fail(QStringLiteral("not a TexSketch project: entry \"mimetype\": %1").arg(errorText(mime)));
+        const QByteArray content(reinterpret_cast<const char *>(mime->data()), static_cast<qsizetype>(mime->size()));
         if (content != kTskMimeType)
             return fail(QStringLiteral("not a TexSketch project: wrong mimetype \"%1\" (expected \"%2\")")
                             .arg(printable(content), QLatin1String(kTskMimeType)));
@@ -145,11 +146,11 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
     const ZipEntryInfo *jsonEntry = zip.find(QLatin1String(kTskProjectEntry));
     if (!jsonEntry)
         return fail(QStringLiteral("the \"project.json\" entry is missing"));
-    const ZipReadResult json = zip.read(*jsonEntry, limits.maxProjectJsonBytes);
+    const Expected<Bytes> json = zip.read(*jsonEntry, limits.maxProjectJsonBytes);
     if (!json)
-        return fail(QStringLiteral("project.json: %1").arg(json.error));
+        return fail(QStringLiteral("project.json: %1").arg(errorText(json)));
     TskJsonResult parsed = projectFromJson(
-        QByteArray::fromRawData(reinterpret_cast<const char *>(json.data->data()), static_cast<qsizetype>(json.data->size())));
+        QByteArray::fromRawData(reinterpret_cast<const char *>(json->data()), static_cast<qsizetype>(json->size())));
     if (!parsed)
         return fail((parsed.line > 0 ? QStringLiteral("project.json ") : QStringLiteral("project.json: ")) + parsed.error);
     const QString badPath = pathRulesError(*parsed.project);
@@ -168,35 +169,35 @@ TskReadResult readTsk(const QString &path, const TskLimits &limits)
         if (!entry)
             return fail(QStringLiteral("project.json names the image %1 (%2), but the archive has no such entry")
                             .arg(quoted(entryPath), jsonPath));
-        ZipReadResult bytes = zip.read(*entry);
+        Expected<Bytes> bytes = zip.read(*entry);
         if (!bytes)
-            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), bytes.error));
-        const std::span<const std::uint8_t> data(*bytes.data);
+            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(bytes)));
+        const std::span<const std::uint8_t> data(*bytes);
 
         // The size first, from the header only: no pixels are allocated for
         // an image over the limits.
-        const ImageInfo info = probeImage(data, entryPath);
-        if (!info.error.empty())
-            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(info.error)));
-        if (const std::string e = imageSizeError(info.width, info.height, limits); !e.empty())
+        const Expected<ImageInfo> info = probeImage(data, entryPath);
+        if (!info)
+            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(info)));
+        if (const std::string e = imageSizeError(info->width, info->height, limits); !e.empty())
             return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(e)));
-        const qint64 pixels = static_cast<qint64>(info.width) * info.height;
+        const qint64 pixels = static_cast<qint64>(info->width) * info->height;
         totalPixels += pixels;
         if (totalPixels > limits.maxTotalPixels)
             return fail(QStringLiteral("the images add up to more than the limit of %1 pixels (at image %2)")
                             .arg(limits.maxTotalPixels)
                             .arg(quoted(entryPath)));
 
-        ImageResult decoded = decodeImage(data, entryPath, limits);
+        Expected<ImageBuffer> decoded = decodeImage(data, entryPath, limits);
         if (!decoded)
-            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), QString::fromStdString(decoded.error)));
+            return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(decoded)));
         EncodedImage image;
-        image.bytes = std::make_shared<const Bytes>(std::move(*bytes.data));
-        image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+        image.bytes = std::make_shared<const Bytes>(std::move(*bytes));
+        image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded));
         file.images.emplace(entryPath, std::move(image));
     }
     // thumbnail.png and anything else: ignored.
-    return {std::move(file), {}};
+    return file;
 }
 
 QByteArray encodeTskThumbnail(const QImage &image)
@@ -224,9 +225,9 @@ QByteArray encodeTskThumbnail(const QImage &image)
     return png;
 }
 
-QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail)
+Expected<void> writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail)
 {
-    auto fail = [&path](const QString &what) { return QStringLiteral("cannot save %1: %2").arg(quoted(path), what); };
+    auto fail = [&path](const QString &what) { return failure(QStringLiteral("cannot save %1: %2").arg(quoted(path), what)); };
 
     // Never write a file this code would refuse to read.
     const QString invalid = validateProject(file.project);
@@ -254,11 +255,10 @@ QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thu
             // format the entry's extension names.
             if (!it->second.pixels)
                 return fail(QStringLiteral("there is no image data for %1 (%2)").arg(quoted(entryPath), jsonPath));
-            Bytes encoded;
-            const std::string error = encodeImage(*it->second.pixels, entryPath, encoded);
-            if (!error.empty())
-                return fail(QStringLiteral("cannot encode the image %1: %2").arg(quoted(entryPath), QString::fromStdString(error)));
-            bytes = std::make_shared<const Bytes>(std::move(encoded));
+            Expected<Bytes> encoded = encodeImage(*it->second.pixels, entryPath);
+            if (!encoded)
+                return fail(QStringLiteral("cannot encode the image %1: %2").arg(quoted(entryPath), errorText(encoded)));
+            bytes = std::make_shared<const Bytes>(std::move(*encoded));
         }
         writer.add(QString::fromStdString(entryPath), bytes,
                    isCompressedImage(*bytes) ? ZipWriter::Compression::Store : ZipWriter::Compression::Deflate);
@@ -271,8 +271,9 @@ QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thu
         writer.add(QLatin1String(kTskThumbnailEntry), Bytes(png.begin(), png.end()), ZipWriter::Compression::Store);
     }
 
-    const QString error = writer.write(path);
-    return error.isEmpty() ? QString() : fail(error);
+    if (const Expected<void> written = writer.write(path); !written)
+        return fail(errorText(written));
+    return {};
 }
 
 } // namespace ts

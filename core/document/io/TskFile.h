@@ -8,11 +8,10 @@
 
 #include "image/FileLimits.h"
 #include "io/ProjectFile.h"
+#include "model/Expected.h"
 
 #include <QImage>
 #include <QString>
-
-#include <optional>
 
 namespace ts {
 
@@ -20,23 +19,18 @@ namespace ts {
 /// place they are defined; docs/file-format.md lists them).
 using TskLimits = FileLimits;
 
-struct TskReadResult {
-    std::optional<ProjectFile> file;
-    QString error;        ///< empty on success; names the file and what is wrong
-    explicit operator bool() const { return file.has_value(); }
-};
-
 /// Reads a .tsk file. Never throws, never crashes on bad input: every error
-/// the spec lists comes back as a message.
-TskReadResult readTsk(const QString &path, const TskLimits &limits = {});
+/// the spec lists comes back as a message that names the file and what is
+/// wrong.
+Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits = {});
 
 /// Writes a .tsk file atomically (image/AtomicFile.h: the old file stays
 /// until the new one is complete, whatever happens during the save) and
 /// deterministically (the same ProjectFile gives the same bytes). Refuses a
 /// project that readTsk() would refuse with the default limits.
 /// `thumbnail`, when given, is scaled to at most 256 px on the long side.
-/// Returns an empty string on success, else a message for the user.
-QString writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail = {});
+/// On failure the message, for the user, names the file and the problem.
+Expected<void> writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail = {});
 
 /// The content of the `mimetype` entry, without a newline.
 inline constexpr char kTskMimeType[] = "application/x-texsketch";

@@ -1,5 +1,7 @@
 #include "io/ZipArchive.h"
 
+#include "ErrorText.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QSet>
@@ -176,17 +178,17 @@ const ZipEntryInfo *ZipReader::find(const QString &name) const
     return nullptr;
 }
 
-ZipReadResult ZipReader::read(const QString &name, qint64 maxBytes)
+Expected<Bytes> ZipReader::read(const QString &name, qint64 maxBytes)
 {
     const ZipEntryInfo *e = find(name);
     if (!e)
-        return {std::nullopt, QStringLiteral("no such entry")};
+        return failure(QStringLiteral("no such entry"));
     return read(*e, maxBytes);
 }
 
-ZipReadResult ZipReader::read(const ZipEntryInfo &entry, qint64 maxBytes)
+Expected<Bytes> ZipReader::read(const ZipEntryInfo &entry, qint64 maxBytes)
 {
-    auto fail = [](const QString &message) { return ZipReadResult{std::nullopt, message}; };
+    auto fail = [](const QString &message) { return failure(message); };
     if (!m_zip)
         return fail(QStringLiteral("the archive is not open"));
     if (entry.encrypted)
@@ -244,7 +246,7 @@ ZipReadResult ZipReader::read(const ZipEntryInfo &entry, qint64 maxBytes)
     if (!error.isEmpty())
         return fail(error);
     m_totalRead += static_cast<qint64>(data.size());
-    return {std::move(data), {}};
+    return data;
 }
 
 // ---------------------------------------------------------------------------
@@ -260,13 +262,9 @@ void ZipWriter::add(const QString &name, Bytes data, Compression compression)
     add(name, std::make_shared<const Bytes>(std::move(data)), compression);
 }
 
-std::optional<Bytes> ZipWriter::build(QString *errorOut) const
+Expected<Bytes> ZipWriter::build() const
 {
-    auto fail = [errorOut](const QString &message) {
-        if (errorOut)
-            *errorOut = message;
-        return std::optional<Bytes>();
-    };
+    auto fail = [](const QString &message) { return failure(message); };
 
     QSet<QString> names;
     for (const Entry &e : m_entries) {
@@ -345,19 +343,21 @@ std::optional<Bytes> ZipWriter::build(QString *errorOut) const
     return out;
 }
 
-QString ZipWriter::write(const QString &path) const
+Expected<void> ZipWriter::write(const QString &path) const
 {
-    QString error;
-    const std::optional<Bytes> bytes = build(&error);
+    const Expected<Bytes> bytes = build();
     if (!bytes)
-        return error;
+        return bytes.error();
     return writeFileAtomically(path, *bytes);
 }
 
-QString writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes)
+Expected<void> writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes)
 {
     // Not QSaveFile: it reports a full disk as "Unknown error".
-    return QString::fromLocal8Bit(ts::writeFileAtomically(QFile::encodeName(path).toStdString(), bytes));
+    const Expected<void> written = ts::writeFileAtomically(QFile::encodeName(path).toStdString(), bytes);
+    if (!written)
+        return failure(QString::fromLocal8Bit(written.message()));   // the system's words, in its encoding
+    return {};
 }
 
 } // namespace ts

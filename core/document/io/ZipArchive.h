@@ -12,6 +12,7 @@
 // over the target only when complete).
 
 #include "image/FileLimits.h"
+#include "model/Expected.h"
 
 #include <QString>
 
@@ -39,12 +40,6 @@ struct ZipEntryInfo {
     int compressionMethod = 0;            ///< ZIP_CM_STORE (0), ZIP_CM_DEFLATE (8), ...
     bool encrypted = false;
     bool isDirectory() const { return name.endsWith(QLatin1Char('/')); }
-};
-
-struct ZipReadResult {
-    std::optional<Bytes> data;
-    QString error;                        ///< empty on success; says what is wrong with the entry
-    explicit operator bool() const { return data.has_value(); }
 };
 
 class ZipReader
@@ -78,9 +73,10 @@ public:
     /// `maxBytes`) bytes (`maxBytes` < 0: no extra limit), within the total
     /// budget and the compression ratio. Checks the declared sizes first, then
     /// counts the bytes while decompressing, and fails when the data is longer
-    /// or shorter than declared or its CRC is wrong.
-    ZipReadResult read(const ZipEntryInfo &entry, qint64 maxBytes = -1);
-    ZipReadResult read(const QString &name, qint64 maxBytes = -1);
+    /// or shorter than declared or its CRC is wrong. An error's message says
+    /// what is wrong with the entry.
+    Expected<Bytes> read(const ZipEntryInfo &entry, qint64 maxBytes = -1);
+    Expected<Bytes> read(const QString &name, qint64 maxBytes = -1);
 
     /// Uncompressed bytes read so far, counted against maxTotalBytes.
     qint64 totalBytesRead() const { return m_totalRead; }
@@ -108,13 +104,12 @@ public:
     void add(const QString &name, std::shared_ptr<const Bytes> data, Compression compression);
     void add(const QString &name, Bytes data, Compression compression);
 
-    /// The archive in memory. Empty optional on failure, with `error` set.
-    std::optional<Bytes> build(QString *error = nullptr) const;
+    /// The archive in memory.
+    Expected<Bytes> build() const;
 
     /// build(), then writes it to `path` atomically: the previous file at
-    /// `path` stays untouched unless the new one is complete. Returns an
-    /// empty string on success, else a message.
-    QString write(const QString &path) const;
+    /// `path` stays untouched unless the new one is complete.
+    Expected<void> write(const QString &path) const;
 
     /// The fixed modification time of every entry: 1980-01-01 00:00:00, the
     /// first time MS-DOS dates can express (so it does not depend on the
@@ -132,9 +127,8 @@ private:
 };
 
 /// Writes `bytes` to `path` atomically (image/AtomicFile.h: a checked write
-/// into a temporary, fsync, rename). Returns an empty string on success, else
-/// a message with the system's reason ("cannot write the file: No space left
-/// on device").
-QString writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes);
+/// into a temporary, fsync, rename). On failure the message gives the
+/// system's reason ("cannot write the file: No space left on device").
+Expected<void> writeFileAtomically(const QString &path, std::span<const std::uint8_t> bytes);
 
 } // namespace ts

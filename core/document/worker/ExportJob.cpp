@@ -4,49 +4,49 @@
 #include "export/PsdExport.h"
 #include "worker/ProjectOutputs.h"
 
+#include "ErrorText.h"
+
 #include "image/AtomicFile.h"
 
 #include <QCoreApplication>
 
 namespace ts {
 
-QString validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request)
+Expected<void> validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request)
 {
     if (!snapshot.baseImage)
-        return QCoreApplication::translate("Export", "There is no image to export.");
+        return failure(QCoreApplication::translate("Export", "There is no image to export."));
     switch (request.kind) {
     case ExportRequest::Kind::Flattened:
         if (!flatFormatForPath(request.path))
-            return QCoreApplication::translate("Export", "\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path);
+            return failure(QCoreApplication::translate("Export", "\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path));
         break;
     case ExportRequest::Kind::Layered:
         if (!layeredFormatForPath(request.path))
-            return QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .psd, .tif, .ora or .exr)").arg(request.path);
+            return failure(QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .psd, .tif, .ora or .exr)").arg(request.path));
         if (layeredFormatForPath(request.path) == LayeredFormat::Psd)
             if (QString e = psdSizeProblem(snapshot.baseImage->width(), snapshot.baseImage->height()); !e.isEmpty())
-                return e;
+                return failure(e);
         break;
     case ExportRequest::Kind::Maps: {
         const Region *region = snapshot.project.findRegion(request.regionId);
         if (!region)
-            return QCoreApplication::translate("Export", "There is no region \"%1\".").arg(QString::fromStdString(request.regionId));
+            return failure(QCoreApplication::translate("Export", "There is no region \"%1\".").arg(QString::fromStdString(request.regionId)));
         if (request.maps.empty())
-            return QCoreApplication::translate("Export", "Choose at least one map to export.");
+            return failure(QCoreApplication::translate("Export", "Choose at least one map to export."));
         for (const auto &[path, kind] : request.maps)
             if (kind == MapKind::Uv && !region->texture)
-                return QCoreApplication::translate("Export", "Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId));
+                return failure(QCoreApplication::translate("Export", "Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId)));
         break;
     }
     }
     return {};
 }
 
-ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &request, const ExportControl &control)
+Expected<void> runExport(const DocumentSnapshot &snapshot, const ExportRequest &request, const ExportControl &control)
 {
-    ExportResult result;
-    result.error = validateExport(snapshot, request);
-    if (!result.error.isEmpty())
-        return result;
+    if (Expected<void> valid = validateExport(snapshot, request); !valid)
+        return valid;
 
     ProjectRenderer renderer;
     ProjectRenderControl rc;
@@ -54,10 +54,8 @@ ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &re
     rc.composite = request.kind != ExportRequest::Kind::Maps;
     rc.keepSolvers = false;   // a one-off render: free each solver once its normals are done
     rc.progress = [&](double f, const std::string &) { control.report(0.7 * f); };
-    if (!renderSnapshot(snapshot, renderer, rc)) {
-        result.cancelled = true;
-        return result;
-    }
+    if (!renderSnapshot(snapshot, renderer, rc))
+        return Error::cancelled();
     ExportControl write;
     write.cancel = control.cancel;
     write.progress = [&](double f) { control.report(0.7 + 0.3 * f); };
@@ -69,26 +67,24 @@ ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &re
         return exportLayered(request.path, layeredImage(snapshot, renderer), write);
     case ExportRequest::Kind::Maps: {
         const std::optional<RegionMaps> maps = regionMaps(renderer, request.regionId);
-        if (!maps) {
-            result.error = QCoreApplication::translate("Export", "Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId));
-            return result;
-        }
+        if (!maps)
+            return failure(QCoreApplication::translate("Export", "Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId)));
         // All or nothing: every map is written complete before any file is
         // replaced, so a failure (a full disk at the third map) or a cancel
         // leaves every earlier file, old or absent, as it was.
         AtomicFileSet batch;
         for (const auto &[path, kind] : request.maps) {
-            ExportResult r = exportMap(path, kind, *maps, snapshot.baseImage->width(), snapshot.baseImage->height(),
-                                       request.mapOptions, write, &batch);
+            Expected<void> r = exportMap(path, kind, *maps, snapshot.baseImage->width(), snapshot.baseImage->height(),
+                                         request.mapOptions, write, &batch);
             if (!r)
                 return r;   // (an error or a cancel)
         }
         if (!batch.commitAll())
-            result.error = QCoreApplication::translate("Export", "cannot replace the maps: %1").arg(QString::fromStdString(batch.error()));
-        return result;
+            return failure(QCoreApplication::translate("Export", "cannot replace the maps: %1").arg(QString::fromStdString(batch.error())));
+        return {};
     }
     }
-    return result;
+    return {};
 }
 
 } // namespace ts

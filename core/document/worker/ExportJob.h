@@ -28,11 +28,13 @@ struct ExportRequest {
 };
 
 /// Checks what can be checked before any work: formats by extension, the
-/// region and its texture for maps. Empty when fine, else a message.
-QString validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request);
+/// region and its texture for maps. An error's message says what is wrong.
+Expected<void> validateExport(const DocumentSnapshot &snapshot, const ExportRequest &request);
 
-/// Renders and writes. Progress: rendering is the first 70 %, writing the rest.
-ExportResult runExport(const DocumentSnapshot &snapshot, const ExportRequest &request,
-                       const ExportControl &control = {});
+/// Renders and writes. Progress: rendering is the first 70 %, writing the
+/// rest. The result is success, a Failed error with the user's message, or
+/// Cancelled.
+Expected<void> runExport(const DocumentSnapshot &snapshot, const ExportRequest &request,
+                         const ExportControl &control = {});
 
 } // namespace ts

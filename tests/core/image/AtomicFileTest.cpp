@@ -77,7 +77,7 @@ TEST_F(AtomicFileTest, ReplacesTheFileWholeAndKeepsItsPermissions)
     put(target, "old");
     ::chmod(target.c_str(), 0640);
     const std::string data(100000, 'n');
-    EXPECT_EQ(writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}), "");
+    EXPECT_TRUE(writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}));
     EXPECT_EQ(contents(target), data);
     struct stat st {};
     ASSERT_EQ(::stat(target.c_str(), &st), 0);
@@ -86,11 +86,11 @@ TEST_F(AtomicFileTest, ReplacesTheFileWholeAndKeepsItsPermissions)
 
     // A new file gets rw-r--r--; a symbolic link is written through.
     const std::string fresh = file("b.bin");
-    EXPECT_EQ(writeFileAtomically(fresh, {reinterpret_cast<const std::uint8_t *>(data.data()), 10}), "");
+    EXPECT_TRUE(writeFileAtomically(fresh, {reinterpret_cast<const std::uint8_t *>(data.data()), 10}));
     ASSERT_EQ(::stat(fresh.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 07777, 0644u);
     fs::create_symlink("b.bin", dir / "link.bin");
-    EXPECT_EQ(writeFileAtomically(file("link.bin"), {reinterpret_cast<const std::uint8_t *>(data.data()), 5}), "");
+    EXPECT_TRUE(writeFileAtomically(file("link.bin"), {reinterpret_cast<const std::uint8_t *>(data.data()), 5}));
     EXPECT_TRUE(fs::is_symlink(dir / "link.bin"));
     EXPECT_EQ(contents(fresh), data.substr(0, 5));
 }
@@ -103,7 +103,7 @@ TEST_F(AtomicFileTest, AFullDiskKeepsTheOldFileAndSaysWhy)
     std::string error;
     {
         FileSizeLimit limit(16 * 1024);
-        error = writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()});
+        error = writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}).message();
     }
     EXPECT_EQ(error, "cannot write the file: File too large");
     EXPECT_EQ(contents(target), "the old content");
@@ -112,9 +112,9 @@ TEST_F(AtomicFileTest, AFullDiskKeepsTheOldFileAndSaysWhy)
 
 TEST_F(AtomicFileTest, AFolderThatIsNotThereOrAFolderAsTargetFail)
 {
-    EXPECT_EQ(writeFileAtomically(file("no/such/a.bin"), {}), "cannot create the file: No such file or directory");
+    EXPECT_EQ(writeFileAtomically(file("no/such/a.bin"), {}).message(), "cannot create the file: No such file or directory");
     fs::create_directory(dir / "sub");
-    EXPECT_EQ(writeFileAtomically(file("sub"), {}), "cannot create the file: Is a directory");
+    EXPECT_EQ(writeFileAtomically(file("sub"), {}).message(), "cannot create the file: Is a directory");
     EXPECT_EQ(entries(), std::vector<std::string>{"sub"});
 }
 
@@ -145,17 +145,18 @@ TEST_F(AtomicFileTest, ImageWritersReportAFullDiskForEveryFormat)
         std::string error;
         {
             FileSizeLimit limit(8 * 1024);
-            error = writeImageFile(target, img);
+            error = writeImageFile(target, img).message();
         }
         EXPECT_NE(error.find("File too large"), std::string::npos) << error;
         EXPECT_EQ(contents(target), "the old image");
         EXPECT_EQ(entries(), std::vector<std::string>{name});
         fs::remove(target);
         // Without the limit the same write works and reads back.
-        EXPECT_EQ(writeImageFile(target, img), "");
-        const ImageResult back = readImageFile(target);
-        ASSERT_TRUE(back) << back.error;
-        EXPECT_EQ(back.image->width(), 200);
+        const Expected<void> written = writeImageFile(target, img);
+        EXPECT_TRUE(written) << written.message();
+        const Expected<ImageBuffer> back = readImageFile(target);
+        ASSERT_TRUE(back) << back.message();
+        EXPECT_EQ(back->width(), 200);
         fs::remove(target);
     }
 }

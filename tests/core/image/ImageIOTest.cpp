@@ -32,11 +32,11 @@ TEST(ImageIO, PngKeepsStraightAlpha)
             put<std::uint8_t>(img, x, y, 2, 50);
             put<std::uint8_t>(img, x, y, 3, static_cast<std::uint8_t>(40 * x + 10));
         }
-    std::vector<std::uint8_t> png;
-    ASSERT_EQ(encodeImage(img, "a.png", png), "");
-    const ImageResult back = decodeImage(png, "a.png");
-    ASSERT_TRUE(back) << back.error;
-    EXPECT_EQ(*back.image, img); // colour not divided or multiplied by alpha
+    const Expected<std::vector<std::uint8_t>> png = encodeImage(img, "a.png");
+    ASSERT_TRUE(png) << png.message();
+    const Expected<ImageBuffer> back = decodeImage(*png, "a.png");
+    ASSERT_TRUE(back) << back.message();
+    EXPECT_EQ(*back, img); // colour not divided or multiplied by alpha
 }
 
 TEST(ImageIO, SixteenBitAndFloatKeepTheirPrecision)
@@ -45,24 +45,24 @@ TEST(ImageIO, SixteenBitAndFloatKeepTheirPrecision)
     put<std::uint16_t>(img16, 0, 0, 0, 1);
     put<std::uint16_t>(img16, 1, 0, 1, 65534);
     put<std::uint16_t>(img16, 2, 0, 2, 32769);
-    std::vector<std::uint8_t> png;
-    ASSERT_EQ(encodeImage(img16, "a.png", png), "");
-    const ImageResult back16 = decodeImage(png, "a.png");
+    const Expected<std::vector<std::uint8_t>> png = encodeImage(img16, "a.png");
+    ASSERT_TRUE(png) << png.message();
+    const Expected<ImageBuffer> back16 = decodeImage(*png, "a.png");
     ASSERT_TRUE(back16);
-    EXPECT_EQ(back16.image->type(), PixelType::UInt16);
-    EXPECT_EQ(*back16.image, img16);
+    EXPECT_EQ(back16->type(), PixelType::UInt16);
+    EXPECT_EQ(*back16, img16);
 
     ImageBuffer imgF(2, 2, 4, PixelType::Float32);
     put<float>(imgF, 0, 0, 0, 3.25f);   // above 1: HDR
     put<float>(imgF, 1, 1, 2, -0.5f);
     put<float>(imgF, 1, 0, 3, 1.0f);
-    std::vector<std::uint8_t> exr;
-    ASSERT_EQ(encodeImage(imgF, "a.exr", exr), "");
-    const ImageResult backF = decodeImage(exr, "a.exr");
-    ASSERT_TRUE(backF) << backF.error;
-    EXPECT_EQ(backF.image->type(), PixelType::Float32);
-    EXPECT_EQ(backF.image->valueAt(0, 0, 0), 3.25f);
-    EXPECT_EQ(backF.image->valueAt(1, 1, 2), -0.5f);
+    const Expected<std::vector<std::uint8_t>> exr = encodeImage(imgF, "a.exr");
+    ASSERT_TRUE(exr) << exr.message();
+    const Expected<ImageBuffer> backF = decodeImage(*exr, "a.exr");
+    ASSERT_TRUE(backF) << backF.message();
+    EXPECT_EQ(backF->type(), PixelType::Float32);
+    EXPECT_EQ(backF->valueAt(0, 0, 0), 3.25f);
+    EXPECT_EQ(backF->valueAt(1, 1, 2), -0.5f);
 }
 
 // Scanline files are read in bands of rows: every row lands where it
@@ -81,38 +81,38 @@ TEST(ImageIO, TallImagesReadBackRowForRow)
                     else
                         put<std::uint8_t>(img, x, y, c, static_cast<std::uint8_t>(v));
                 }
-        std::vector<std::uint8_t> bytes;
-        ASSERT_EQ(encodeImage(img, name, bytes), "") << name;
-        const ImageResult back = decodeImage(bytes, name);
-        ASSERT_TRUE(back) << name << ": " << back.error;
-        ASSERT_EQ(back.image->height(), img.height()) << name;
+        const Expected<std::vector<std::uint8_t>> bytes = encodeImage(img, name);
+        ASSERT_TRUE(bytes) << bytes.message() << name;
+        const Expected<ImageBuffer> back = decodeImage(*bytes, name);
+        ASSERT_TRUE(back) << name << ": " << back.message();
+        ASSERT_EQ(back->height(), img.height()) << name;
         if (!jpg) {
-            EXPECT_EQ(*back.image, img) << name;
+            EXPECT_EQ(*back, img) << name;
             continue;
         }
         // JPEG is lossy: each row still has its own grey level.
         for (int y = 0; y < img.height(); ++y)
-            EXPECT_NEAR(back.image->valueAt(2, y, 0) * 255.0, (y * 5) % 200 + 20, 6.0) << "row " << y;
+            EXPECT_NEAR(back->valueAt(2, y, 0) * 255.0, (y * 5) % 200 + 20, 6.0) << "row " << y;
     }
 }
 
 TEST(ImageIO, BadDataAndLimitsGiveMessages)
 {
     const std::vector<std::uint8_t> junk{'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};
-    const ImageResult bad = decodeImage(junk, "a.png");
+    const Expected<ImageBuffer> bad = decodeImage(junk, "a.png");
     EXPECT_FALSE(bad);
-    EXPECT_FALSE(bad.error.empty());
+    EXPECT_FALSE(bad.message().empty());
     EXPECT_FALSE(decodeImage({}, "a.png"));
 
     ImageBuffer img(40, 30, 3, PixelType::UInt8);
-    std::vector<std::uint8_t> png;
-    ASSERT_EQ(encodeImage(img, "a.png", png), "");
+    const Expected<std::vector<std::uint8_t>> png = encodeImage(img, "a.png");
+    ASSERT_TRUE(png) << png.message();
     ImageLimits small;
     small.maxImageSide = 32;
-    const ImageResult big = decodeImage(png, "a.png", small);
+    const Expected<ImageBuffer> big = decodeImage(*png, "a.png", small);
     EXPECT_FALSE(big);
-    EXPECT_NE(big.error.find("40 x 30"), std::string::npos) << big.error;
-    EXPECT_TRUE(decodeImage(png, "a.png"));
+    EXPECT_NE(big.message().find("40 x 30"), std::string::npos) << big.message();
+    EXPECT_TRUE(decodeImage(*png, "a.png"));
 }
 
 namespace {
@@ -193,10 +193,10 @@ TEST(ImageIO, AHundredMegapixelImageIsRefusedFromItsHeaderBeforeDecoding)
     // over FileLimits::maxImagePixels (80 000 000). The files hold headers only, so a message about the
     // size (not about broken data) shows the size was checked first.
     const std::string expected = "the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels";
-    EXPECT_EQ(decodeImage(pngHeaderClaiming(11648, 8736), "a.png").error, expected);
-    EXPECT_EQ(decodeImage(tiffHeaderClaiming(11648, 8736), "a.tif").error, expected);
+    EXPECT_EQ(decodeImage(pngHeaderClaiming(11648, 8736), "a.png").message(), expected);
+    EXPECT_EQ(decodeImage(tiffHeaderClaiming(11648, 8736), "a.tif").message(), expected);
     EXPECT_EQ(imageSizeError(11648, 8736, FileLimits{}), expected);
-    EXPECT_EQ(decodeImage(pngHeaderClaiming(40000, 10), "a.png").error,
+    EXPECT_EQ(decodeImage(pngHeaderClaiming(40000, 10), "a.png").message(),
               "the image is 40000 x 10 pixels, larger than the limit of 32768 pixels a side");
     // Exactly at the limits: the size passes.
     EXPECT_EQ(imageSizeError(10000, 8000, FileLimits{}), "");
@@ -215,9 +215,9 @@ TEST(ImageIO, AHundredMegapixelImageIsRefusedFromItsHeaderBeforeDecoding)
         std::fwrite(bytes.data(), 1, bytes.size(), f);
         std::fclose(f);
     }
-    EXPECT_EQ(readImageFile(huge).error, expected);
+    EXPECT_EQ(readImageFile(huge).message(), expected);
     FileLimits tiny;
     tiny.maxImageFileBytes = 10;
-    EXPECT_NE(readImageFile(huge, tiny).error.find("larger than the limit of 10 bytes"), std::string::npos);
+    EXPECT_NE(readImageFile(huge, tiny).message().find("larger than the limit of 10 bytes"), std::string::npos);
     std::remove(huge.c_str());
 }

@@ -47,14 +47,15 @@ void expectGolden(const ImageBuffer &image, const std::string &name)
 {
     const std::string path = kGoldenDir + name;
     if (std::getenv("TEXSKETCH_UPDATE_GOLDEN")) {
-        ASSERT_EQ(writeImageFile(path, image), "");
+        const Expected<void> written = writeImageFile(path, image);
+        ASSERT_TRUE(written) << written.message();
         return;
     }
-    const ImageResult golden = readImageFile(path);
-    ASSERT_TRUE(golden) << path << ": " << golden.error;
-    ASSERT_EQ(golden.image->width(), image.width());
-    ASSERT_EQ(golden.image->height(), image.height());
-    ASSERT_EQ(golden.image->channels(), image.channels());
+    const Expected<ImageBuffer> golden = readImageFile(path);
+    ASSERT_TRUE(golden) << path << ": " << golden.message();
+    ASSERT_EQ(golden->width(), image.width());
+    ASSERT_EQ(golden->height(), image.height());
+    ASSERT_EQ(golden->channels(), image.channels());
     double sum = 0;
     long long far = 0;
     const long long n = static_cast<long long>(image.width()) * image.height();
@@ -62,7 +63,7 @@ void expectGolden(const ImageBuffer &image, const std::string &name)
         for (int x = 0; x < image.width(); ++x)
             for (int c = 0; c < image.channels(); ++c) {
                 const int d = std::abs(int(image.line(y)[image.channels() * x + c])
-                                       - int(golden.image->line(y)[image.channels() * x + c]));
+                                       - int(golden->line(y)[image.channels() * x + c]));
                 sum += d;
                 far += d > 24;
             }

@@ -15,7 +15,7 @@ EncodedImage makeImage(int width, int height)
             p[2] = 128;
         }
     auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "image.png", *bytes);
+    *bytes = encodeImage(img, "image.png").value();
     EncodedImage e;
     e.bytes = bytes;
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));

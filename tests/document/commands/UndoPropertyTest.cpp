@@ -6,6 +6,7 @@
 // Every change signal on the way must also describe the change it reports.
 
 #include "TestDocuments.h"
+#include "ErrorText.h"
 
 #include "commands/RegionCommands.h"
 #include "commands/TextureCommands.h"
@@ -28,7 +29,7 @@ namespace {
 /// The whole .tsk file the document would be saved as.
 QByteArray serialise(const Document &doc, const QString &path)
 {
-    const QString error = writeTsk(path, doc.projectFile(), doc.baseQImage());
+    const QString error = errorText(writeTsk(path, doc.projectFile(), doc.baseQImage()));
     EXPECT_TRUE(error.isEmpty()) << error.toStdString();
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))

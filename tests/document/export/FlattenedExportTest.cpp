@@ -2,6 +2,7 @@
 // atomicity, progress and cancel.
 
 #include "export/FlattenedExport.h"
+#include "ErrorText.h"
 
 #include "ExportTestSupport.h"
 #include "image/ImageIO.h"
@@ -39,13 +40,13 @@ TEST(FlattenedExport, PngAndTiffKeepTheBitDepth)
     const ImageBuffer f = test::patternImage(8, 8, 3, PixelType::Float32, 6u);
     ASSERT_TRUE(exportFlattened(dir.filePath(QStringLiteral("f.png")), f).ok());
     ASSERT_TRUE(exportFlattened(dir.filePath(QStringLiteral("f.tif")), f).ok());
-    const ImageResult png = readImageFile(dir.filePath(QStringLiteral("f.png")).toStdString());
+    const Expected<ImageBuffer> png = readImageFile(dir.filePath(QStringLiteral("f.png")).toStdString());
     ASSERT_TRUE(png);
-    EXPECT_EQ(png.image->type(), PixelType::UInt16);
-    EXPECT_NEAR(png.image->valueAt(3, 4, 1), linearToSrgb(f.valueAt(3, 4, 1)), 1.0 / 65535);
-    const ImageResult tif = readImageFile(dir.filePath(QStringLiteral("f.tif")).toStdString());
+    EXPECT_EQ(png->type(), PixelType::UInt16);
+    EXPECT_NEAR(png->valueAt(3, 4, 1), linearToSrgb(f.valueAt(3, 4, 1)), 1.0 / 65535);
+    const Expected<ImageBuffer> tif = readImageFile(dir.filePath(QStringLiteral("f.tif")).toStdString());
     ASSERT_TRUE(tif);
-    EXPECT_EQ(*tif.image, f);
+    EXPECT_EQ(*tif, f);
 }
 
 TEST(FlattenedExport, ExrIsLinearFloat)
@@ -54,12 +55,12 @@ TEST(FlattenedExport, ExrIsLinearFloat)
     const ImageBuffer img = test::patternImage(16, 9, 3, PixelType::UInt8, 7u);
     const QString path = dir.filePath(QStringLiteral("out.exr"));
     ASSERT_TRUE(exportFlattened(path, img).ok());
-    const ImageResult back = readImageFile(path.toStdString());
-    ASSERT_TRUE(back) << back.error;
-    EXPECT_EQ(back.image->type(), PixelType::Float32);
-    EXPECT_EQ(back.image->width(), 16);
+    const Expected<ImageBuffer> back = readImageFile(path.toStdString());
+    ASSERT_TRUE(back) << back.message();
+    EXPECT_EQ(back->type(), PixelType::Float32);
+    EXPECT_EQ(back->width(), 16);
     for (int c = 0; c < 3; ++c)
-        EXPECT_FLOAT_EQ(back.image->valueAt(5, 7, c), srgbToLinear(img.valueAt(5, 7, c)));
+        EXPECT_FLOAT_EQ(back->valueAt(5, 7, c), srgbToLinear(img.valueAt(5, 7, c)));
 }
 
 TEST(FlattenedExport, JpegQualityChangesTheSize)
@@ -73,9 +74,9 @@ TEST(FlattenedExport, JpegQualityChangesTheSize)
     ASSERT_TRUE(exportFlattened(dir.filePath(QStringLiteral("hi.jpg")), img, hi).ok());
     EXPECT_LT(QFileInfo(dir.filePath(QStringLiteral("lo.jpg"))).size(),
               QFileInfo(dir.filePath(QStringLiteral("hi.jpg"))).size() / 2);
-    const ImageResult back = readImageFile(dir.filePath(QStringLiteral("hi.jpg")).toStdString());
+    const Expected<ImageBuffer> back = readImageFile(dir.filePath(QStringLiteral("hi.jpg")).toStdString());
     ASSERT_TRUE(back);
-    EXPECT_EQ(back.image->channels(), 3);   // JPEG has no alpha
+    EXPECT_EQ(back->channels(), 3);   // JPEG has no alpha
 }
 
 // Written through a temporary file, an export still gets a document's
@@ -109,10 +110,10 @@ TEST(FlattenedExport, FailedExportLeavesNothing)
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
         f.write("x");
     }
-    const ExportResult r = exportFlattened(blocker + QStringLiteral("/out.png"), img);
+    const Expected<void> r = exportFlattened(blocker + QStringLiteral("/out.png"), img);
     EXPECT_FALSE(r.ok());
-    EXPECT_FALSE(r.error.isEmpty());
-    const ExportResult r2 = exportFlattened(dir.filePath(QStringLiteral("no/such/dir/out.png")), img);
+    EXPECT_FALSE(errorText(r).isEmpty());
+    const Expected<void> r2 = exportFlattened(dir.filePath(QStringLiteral("no/such/dir/out.png")), img);
     EXPECT_FALSE(r2.ok());
     EXPECT_EQ(test::filesIn(dir.path()), QStringList{QStringLiteral("blocker")});
     // Unsupported type: an error, no file.
@@ -138,9 +139,9 @@ TEST(FlattenedExport, CancelWritesNothingAndKeepsTheOldFile)
         if (f >= 0.2)
             cancel = true;
     };
-    const ExportResult r = exportFlattened(path, test::patternImage(32, 32, 3, PixelType::UInt8, 1u), {}, control);
-    EXPECT_TRUE(r.cancelled);
-    EXPECT_TRUE(r.error.isEmpty());
+    const Expected<void> r = exportFlattened(path, test::patternImage(32, 32, 3, PixelType::UInt8, 1u), {}, control);
+    EXPECT_TRUE(r.cancelled());
+    EXPECT_TRUE(errorText(r).isEmpty());
     EXPECT_EQ(test::readAll(path), QByteArray("old"));
     EXPECT_EQ(test::filesIn(dir.path()), QStringList{QStringLiteral("out.png")});
 

@@ -4,6 +4,7 @@
 // by field as Adobe's specification lays them out.
 
 #include "export/LayeredExport.h"
+#include "ErrorText.h"
 
 #include "export/ImageConvert.h"
 #include "export/PsdExport.h"
@@ -427,10 +428,10 @@ TEST(Psd, PicturesOverThirtyThousandPixelsASideAreRefusedWithTheReason)
     LayeredImage img;
     img.base = ImageBuffer(30001, 2, 3, PixelType::UInt8);
     img.composite = img.base;
-    const ExportResult r = exportLayered(dir.filePath(QStringLiteral("wide.psd")), img);
+    const Expected<void> r = exportLayered(dir.filePath(QStringLiteral("wide.psd")), img);
     EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(r.error.contains(QStringLiteral("30 000"))) << r.error.toStdString();
-    EXPECT_TRUE(r.error.contains(QStringLiteral("30001 × 2"))) << r.error.toStdString();
+    EXPECT_TRUE(errorText(r).contains(QStringLiteral("30 000"))) << r.message();
+    EXPECT_TRUE(errorText(r).contains(QStringLiteral("30001 × 2"))) << r.message();
     EXPECT_TRUE(test::filesIn(dir.path()).isEmpty());
     EXPECT_TRUE(psdSizeProblem(30000, 30000).isEmpty());
 }
@@ -508,8 +509,8 @@ TEST(LayeredExport, FailureAndCancelLeaveNothing)
         std::atomic<bool> cancel{true};
         ExportControl c;
         c.cancel = &cancel;
-        const ExportResult r = exportLayered(dir.filePath(QLatin1String(name)), img, c);
-        EXPECT_TRUE(r.cancelled) << name;
+        const Expected<void> r = exportLayered(dir.filePath(QLatin1String(name)), img, c);
+        EXPECT_TRUE(r.cancelled()) << name;
     }
     EXPECT_FALSE(exportLayered(dir.filePath(QStringLiteral("x.kra")), img).ok());
     EXPECT_TRUE(test::filesIn(dir.path()).isEmpty());

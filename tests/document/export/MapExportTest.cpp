@@ -2,6 +2,7 @@
 // normal conventions, failures.
 
 #include "export/MapExport.h"
+#include "ErrorText.h"
 
 #include "ExportTestSupport.h"
 #include "image/ImageIO.h"
@@ -107,30 +108,30 @@ TEST(MapExport, SixteenBitPng)
     const RegionMaps m = sampleMaps();
     const QString n = dir.filePath(QStringLiteral("n.png"));
     ASSERT_TRUE(exportMap(n, MapKind::Normals, m, 40, 30).ok());
-    const ImageResult r = readImageFile(n.toStdString());
-    ASSERT_TRUE(r) << r.error;
-    EXPECT_EQ(r.image->type(), PixelType::UInt16);
-    EXPECT_EQ(r.image->channels(), 4);
-    EXPECT_NEAR(r.image->valueAt(12, 21, 1), (0.2 + 1) / 2, 1.0 / 65535);
-    EXPECT_EQ(r.image->valueAt(12, 21, 3), 1.0f);
-    EXPECT_EQ(r.image->valueAt(0, 0, 3), 0.0f);
+    const Expected<ImageBuffer> r = readImageFile(n.toStdString());
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(r->type(), PixelType::UInt16);
+    EXPECT_EQ(r->channels(), 4);
+    EXPECT_NEAR(r->valueAt(12, 21, 1), (0.2 + 1) / 2, 1.0 / 65535);
+    EXPECT_EQ(r->valueAt(12, 21, 3), 1.0f);
+    EXPECT_EQ(r->valueAt(0, 0, 3), 0.0f);
 
     MapExportOptions o;
     o.uvWidth = 4;
     o.uvHeight = 8;
     const QString u = dir.filePath(QStringLiteral("uv.png"));
     ASSERT_TRUE(exportMap(u, MapKind::Uv, m, 40, 30, o).ok());
-    const ImageResult ru = readImageFile(u.toStdString());
+    const Expected<ImageBuffer> ru = readImageFile(u.toStdString());
     ASSERT_TRUE(ru);
-    EXPECT_NEAR(ru.image->valueAt(12, 21, 0), 2.5 / 4, 1.0 / 65535);          // fract(2.5 / 4)
-    EXPECT_NEAR(ru.image->valueAt(12, 21, 1), 1006.25 / 8 - 125, 1.0 / 65535);  // fract(125.78125)
+    EXPECT_NEAR(ru->valueAt(12, 21, 0), 2.5 / 4, 1.0 / 65535);          // fract(2.5 / 4)
+    EXPECT_NEAR(ru->valueAt(12, 21, 1), 1006.25 / 8 - 125, 1.0 / 65535);  // fract(125.78125)
 
     const QString d = dir.filePath(QStringLiteral("d.png"));
     ASSERT_TRUE(exportMap(d, MapKind::Depth, m, 40, 30).ok());
-    const ImageResult rd = readImageFile(d.toStdString());
+    const Expected<ImageBuffer> rd = readImageFile(d.toStdString());
     ASSERT_TRUE(rd);
-    EXPECT_EQ(rd.image->channels(), 2);
-    EXPECT_NEAR(rd.image->valueAt(12, 21, 0), 6.0 / 10, 1.0 / 65535);   // depths 100..110 inside
+    EXPECT_EQ(rd->channels(), 2);
+    EXPECT_NEAR(rd->valueAt(12, 21, 0), 6.0 / 10, 1.0 / 65535);   // depths 100..110 inside
 }
 
 TEST(MapExport, FailuresLeaveNothing)
@@ -140,9 +141,9 @@ TEST(MapExport, FailuresLeaveNothing)
     EXPECT_FALSE(exportMap(dir.filePath(QStringLiteral("no/dir/n.exr")), MapKind::Normals, m, 40, 30).ok());
     EXPECT_FALSE(exportMap(dir.filePath(QStringLiteral("n.jpg")), MapKind::Normals, m, 40, 30).ok());
     m.depth.clear();
-    const ExportResult r = exportMap(dir.filePath(QStringLiteral("d.exr")), MapKind::Depth, m, 40, 30);
+    const Expected<void> r = exportMap(dir.filePath(QStringLiteral("d.exr")), MapKind::Depth, m, 40, 30);
     EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(r.error.contains(QStringLiteral("depth")));
+    EXPECT_TRUE(errorText(r).contains(QStringLiteral("depth")));
     EXPECT_TRUE(test::filesIn(dir.path()).isEmpty());
 }
 

@@ -4,6 +4,7 @@
 // old file or the new one, whole, never a mix or a broken file.
 
 #include "IoTestSupport.h"
+#include "ErrorText.h"
 
 #include "export/FlattenedExport.h"
 #include "image/ImageIO.h"
@@ -33,9 +34,9 @@ ProjectFile projectAround(const Bytes &png)
     file.project.image = "image.png";
     EncodedImage image;
     image.bytes = std::make_shared<const Bytes>(png);
-    ImageResult decoded = decodeImage(png, "image.png");
-    EXPECT_TRUE(decoded) << decoded.error;
-    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    Expected<ImageBuffer> decoded = decodeImage(png, "image.png");
+    EXPECT_TRUE(decoded) << decoded.message();
+    image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded));
     file.images.emplace("image.png", std::move(image));
     return file;
 }
@@ -108,19 +109,19 @@ TEST(SaveKill, AKilledProjectSaveLeavesTheOldFileOrTheNewOne)
 {
     QTemporaryDir dir;
     const QString a = dir.filePath(QStringLiteral("a.tsk")), b = dir.filePath(QStringLiteral("b.tsk"));
-    ASSERT_EQ(writeTsk(a, projectAround(noisePng(900, 700))), QString());
-    ASSERT_EQ(writeTsk(b, projectAround(noisePng(900, 701))), QString());
+    ASSERT_EQ(errorText(writeTsk(a, projectAround(noisePng(900, 700)))), QString());
+    ASSERT_EQ(errorText(writeTsk(b, projectAround(noisePng(900, 701)))), QString());
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("target")));
     const QString target = dir.filePath(QStringLiteral("target/project-a-b.tsk"));
     ASSERT_TRUE(QFile::copy(a, target));
     QElapsedTimer timer;
     timer.start();
-    ASSERT_EQ(writeTsk(dir.filePath(QStringLiteral("timed.tsk")), projectAround(noisePng(900, 700))), QString());
+    ASSERT_EQ(errorText(writeTsk(dir.filePath(QStringLiteral("timed.tsk")), projectAround(noisePng(900, 700)))), QString());
     const int span = delaySpan(timer.elapsed(), 250);
 
     const KillCounts counts = killRepeatedly(QStringLiteral("tsk"), a, b, target, 60, span, [](const QString &t) {
-        const TskReadResult r = readTsk(t);
-        EXPECT_TRUE(r) << r.error.toStdString();
+        const Expected<ProjectFile> r = readTsk(t);
+        EXPECT_TRUE(r) << r.message();
     });
     RecordProperty("interrupted", counts.interrupted);
     std::printf("%d kills, %d in the middle of a save; target was A %d times, B %d times\n", counts.kills,
@@ -142,9 +143,9 @@ TEST(SaveKill, AKilledImageExportLeavesTheOldFileOrTheNewOne)
     QElapsedTimer timer;
     timer.start();
     for (const QString &p : {a, b}) {
-        ImageResult img = readImageFile(p.toStdString());
-        ASSERT_TRUE(img) << img.error;
-        ASSERT_TRUE(exportFlattened(p, *img.image));
+        Expected<ImageBuffer> img = readImageFile(p.toStdString());
+        ASSERT_TRUE(img) << img.message();
+        ASSERT_TRUE(exportFlattened(p, *img));
     }
     const int span = delaySpan(timer.elapsed() / 2, 250);
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("target")));
@@ -152,8 +153,8 @@ TEST(SaveKill, AKilledImageExportLeavesTheOldFileOrTheNewOne)
     ASSERT_TRUE(QFile::copy(a, target));
 
     const KillCounts counts = killRepeatedly(QStringLiteral("png"), a, b, target, 50, span, [](const QString &t) {
-        const ImageResult r = readImageFile(t.toStdString());
-        EXPECT_TRUE(r) << r.error;
+        const Expected<ImageBuffer> r = readImageFile(t.toStdString());
+        EXPECT_TRUE(r) << r.message();
     });
     std::printf("%d kills, %d in the middle of an export; target was A %d times, B %d times\n", counts.kills,
                 counts.interrupted, counts.sawA, counts.sawB);

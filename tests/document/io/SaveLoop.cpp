@@ -7,6 +7,7 @@
 // It prints "ready" once both versions are in memory, then only saves.
 
 #include "export/FlattenedExport.h"
+#include "ErrorText.h"
 #include "image/ImageIO.h"
 #include "io/TskFile.h"
 
@@ -25,34 +26,34 @@ int main(int argc, char *argv[])
     const QString mode = QString::fromLocal8Bit(argv[1]);
     const QString target = QString::fromLocal8Bit(argv[4]);
     if (mode == QLatin1String("tsk")) {
-        ts::TskReadResult a = ts::readTsk(QString::fromLocal8Bit(argv[2]));
-        ts::TskReadResult b = ts::readTsk(QString::fromLocal8Bit(argv[3]));
+        ts::Expected<ts::ProjectFile> a = ts::readTsk(QString::fromLocal8Bit(argv[2]));
+        ts::Expected<ts::ProjectFile> b = ts::readTsk(QString::fromLocal8Bit(argv[3]));
         if (!a || !b) {
-            std::fprintf(stderr, "%s\n", qPrintable(a.error + b.error));
+            std::fprintf(stderr, "%s\n", qPrintable(ts::errorText(a) + ts::errorText(b)));
             return 1;
         }
         std::puts("ready");
         std::fflush(stdout);
         for (;;)
-            for (const ts::ProjectFile *f : {&*b.file, &*a.file})
-                if (const QString e = ts::writeTsk(target, *f); !e.isEmpty()) {
+            for (const ts::ProjectFile *f : {&*b, &*a})
+                if (const QString e = ts::errorText(ts::writeTsk(target, *f)); !e.isEmpty()) {
                     std::fprintf(stderr, "%s\n", qPrintable(e));
                     return 1;
                 }
     }
     if (mode == QLatin1String("png")) {
-        ts::ImageResult a = ts::readImageFile(argv[2]);
-        ts::ImageResult b = ts::readImageFile(argv[3]);
+        ts::Expected<ts::ImageBuffer> a = ts::readImageFile(argv[2]);
+        ts::Expected<ts::ImageBuffer> b = ts::readImageFile(argv[3]);
         if (!a || !b) {
-            std::fprintf(stderr, "%s%s\n", a.error.c_str(), b.error.c_str());
+            std::fprintf(stderr, "%s%s\n", a.message().c_str(), b.message().c_str());
             return 1;
         }
         std::puts("ready");
         std::fflush(stdout);
         for (;;)
-            for (const ts::ImageBuffer *img : {&*b.image, &*a.image})
-                if (const ts::ExportResult r = ts::exportFlattened(target, *img); !r) {
-                    std::fprintf(stderr, "%s\n", qPrintable(r.error));
+            for (const ts::ImageBuffer *img : {&*b, &*a})
+                if (const ts::Expected<void> r = ts::exportFlattened(target, *img); !r) {
+                    std::fprintf(stderr, "%s\n", qPrintable(ts::errorText(r)));
                     return 1;
                 }
     }

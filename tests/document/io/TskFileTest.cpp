@@ -2,6 +2,7 @@
 // trips, files from other programs, what the writer puts on disk.
 
 #include "IoTestSupport.h"
+#include "ErrorText.h"
 
 #include "Document.h"
 #include "io/TskFile.h"
@@ -43,11 +44,11 @@ protected:
     /// contains `needle`.
     void expectReadError(const QString &file, const QString &needle, const TskLimits &limits = {})
     {
-        const TskReadResult r = readTsk(file, limits);
+        const Expected<ProjectFile> r = readTsk(file, limits);
         ASSERT_FALSE(r) << "accepted " << file.toStdString();
         const QString prefix = QLatin1Char('"') + file + QStringLiteral("\": ");
-        EXPECT_TRUE(r.error.startsWith(prefix)) << "message: " << r.error.toStdString();
-        EXPECT_TRUE(r.error.contains(needle)) << "message: " << r.error.toStdString()
+        EXPECT_TRUE(errorText(r).startsWith(prefix)) << "message: " << r.message();
+        EXPECT_TRUE(errorText(r).contains(needle)) << "message: " << r.message()
                                               << "\nexpected to contain: " << needle.toStdString();
     }
 
@@ -58,9 +59,9 @@ protected:
 
     ProjectFile loadValid()
     {
-        const TskReadResult r = readTsk(validFile());
-        EXPECT_TRUE(r) << r.error.toStdString();
-        return r ? *r.file : ProjectFile{};
+        const Expected<ProjectFile> r = readTsk(validFile());
+        EXPECT_TRUE(r) << r.message();
+        return r ? *r : ProjectFile{};
     }
 };
 
@@ -90,10 +91,10 @@ std::vector<RawEntry> with(std::vector<RawEntry> entries, const std::string &nam
 TEST_F(TskFileTest, ReadsTheSpecExample)
 {
     const QString file = validFile();
-    const TskReadResult r = readTsk(file);
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_TRUE(r.error.isEmpty());
-    const ProjectFile &f = *r.file;
+    const Expected<ProjectFile> r = readTsk(file);
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_TRUE(errorText(r).isEmpty());
+    const ProjectFile &f = *r;
     EXPECT_EQ(f.project.image, "image.png");
     ASSERT_EQ(f.project.regions.size(), 1u);
     EXPECT_EQ(f.project.regions[0].id, "ball-left");
@@ -122,35 +123,35 @@ TEST_F(TskFileTest, OpensAFileWrittenByAnotherProgram)
                                            {"history/undo.bin", Bytes(300, 1), true},
                                            {"project.json", toBytes(specExampleJson()), true},
                                            {"zzz.txt", toBytes(std::string("ignored")), false}};
-    const TskReadResult r = readTsk(raw("other.tsk", entries));
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_EQ(r.file->images.size(), 2u);
-    EXPECT_EQ(*r.file->images.at("image.png").bytes, pngBytes(32, 24, 1));
+    const Expected<ProjectFile> r = readTsk(raw("other.tsk", entries));
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(r->images.size(), 2u);
+    EXPECT_EQ(*r->images.at("image.png").bytes, pngBytes(32, 24, 1));
 }
 
 TEST_F(TskFileTest, OpensTheGoldenFileFromPythonsZipfile)
 {
     const QString golden = QStringLiteral(TEXSKETCH_TEST_DATA_DIR "/tsk/spec-example-python.tsk");
-    const TskReadResult r = readTsk(golden);
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_EQ(r.file->baseImage()->pixels->width(), 40);
-    EXPECT_EQ(r.file->baseImage()->pixels->height(), 30);
-    EXPECT_EQ(r.file->images.at("textures/checker.png").pixels->width(), 8);
+    const Expected<ProjectFile> r = readTsk(golden);
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(r->baseImage()->pixels->width(), 40);
+    EXPECT_EQ(r->baseImage()->pixels->height(), 30);
+    EXPECT_EQ(r->images.at("textures/checker.png").pixels->width(), 8);
 
     QFile json(QStringLiteral(TEXSKETCH_TEST_DATA_DIR "/tsk/spec-example.json"));
     ASSERT_TRUE(json.open(QIODevice::ReadOnly));
-    const TskReadResult fromJson = readTsk(raw("golden-json.tsk", validEntries(json.readAll().toStdString())));
-    ASSERT_TRUE(fromJson) << fromJson.error.toStdString();
-    EXPECT_EQ(fromJson.file->project, r.file->project);
+    const Expected<ProjectFile> fromJson = readTsk(raw("golden-json.tsk", validEntries(json.readAll().toStdString())));
+    ASSERT_TRUE(fromJson) << fromJson.message();
+    EXPECT_EQ(fromJson->project, r->project);
 }
 
 TEST_F(TskFileTest, UnknownFieldsAreIgnored)
 {
     std::string json = replaced(specExampleJson(), "\"version\": 1,", "\"version\": 1, \"x-texsketch\": {\"view\": [1, 2]},");
     json = replaced(json, "\"contour\": false", "\"contour\": false, \"x-texsketch\": 5, \"hint\": \"x\"");
-    const TskReadResult r = readTsk(raw("unknown.tsk", validEntries(json)));
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_EQ(r.file->project, loadValid().project);
+    const Expected<ProjectFile> r = readTsk(raw("unknown.tsk", validEntries(json)));
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(r->project, loadValid().project);
 }
 
 // ---------------------------------------------------------------------------
@@ -159,20 +160,20 @@ TEST_F(TskFileTest, UnknownFieldsAreIgnored)
 TEST_F(TskFileTest, TheSpecExampleRoundTrips)
 {
     const ProjectFile first = loadValid();
-    ASSERT_EQ(writeTsk(path("a.tsk"), first), QString());
-    const TskReadResult second = readTsk(path("a.tsk"));
-    ASSERT_TRUE(second) << second.error.toStdString();
-    EXPECT_EQ(*second.file, first);
-    EXPECT_EQ(second.file->project, first.project);
+    ASSERT_EQ(errorText(writeTsk(path("a.tsk"), first)), QString());
+    const Expected<ProjectFile> second = readTsk(path("a.tsk"));
+    ASSERT_TRUE(second) << second.message();
+    EXPECT_EQ(*second, first);
+    EXPECT_EQ(second->project, first.project);
     for (const auto &[name, image] : first.images) {
-        EXPECT_EQ(*second.file->images.at(name).bytes, *image.bytes) << name;  // stored bytes unchanged
-        EXPECT_EQ(*second.file->images.at(name).pixels, *image.pixels) << name;
+        EXPECT_EQ(*second->images.at(name).bytes, *image.bytes) << name;  // stored bytes unchanged
+        EXPECT_EQ(*second->images.at(name).pixels, *image.pixels) << name;
     }
 
     // Saving twice gives the same bytes, and the same project.json.
-    ASSERT_EQ(writeTsk(path("b.tsk"), *second.file), QString());
+    ASSERT_EQ(errorText(writeTsk(path("b.tsk"), *second)), QString());
     EXPECT_EQ(readAll(path("a.tsk")), readAll(path("b.tsk")));
-    ASSERT_EQ(writeTsk(path("c.tsk"), first), QString());
+    ASSERT_EQ(errorText(writeTsk(path("c.tsk"), first)), QString());
     EXPECT_EQ(readAll(path("a.tsk")), readAll(path("c.tsk")));
 }
 
@@ -195,18 +196,18 @@ TEST_F(TskFileTest, RoundTripsEveryFieldAndManyRegions)
     r.contour = true;
     f.project.regions.push_back(r);
     f.project.textures["same-file"] = "textures/checker.png";
-    ASSERT_EQ(writeTsk(path("all.tsk"), f), QString());
-    const TskReadResult back = readTsk(path("all.tsk"));
-    ASSERT_TRUE(back) << back.error.toStdString();
-    EXPECT_EQ(back.file->project, f.project);
-    EXPECT_EQ(*back.file, f);
+    ASSERT_EQ(errorText(writeTsk(path("all.tsk"), f)), QString());
+    const Expected<ProjectFile> back = readTsk(path("all.tsk"));
+    ASSERT_TRUE(back) << back.message();
+    EXPECT_EQ(back->project, f.project);
+    EXPECT_EQ(*back, f);
 }
 
 TEST_F(TskFileTest, AWrittenFileIsAPlainZipWithMimetypeFirstAtByte38)
 {
     QImage thumb(1000, 500, QImage::Format_RGB32);
     thumb.fill(Qt::red);
-    ASSERT_EQ(writeTsk(path("plain.tsk"), loadValid(), thumb), QString());
+    ASSERT_EQ(errorText(writeTsk(path("plain.tsk"), loadValid(), thumb)), QString());
 
     const Bytes bytes = readAll(path("plain.tsk"));
     ASSERT_GT(bytes.size(), 61u);
@@ -273,8 +274,8 @@ TEST_F(TskFileTest, SavingTwiceGivesTheSameBytesWithAThumbnail)
     thumb.fill(qRgba(10, 20, 30, 128));
     thumb.setText("Comment", "not stored");
     const ProjectFile f = loadValid();
-    ASSERT_EQ(writeTsk(path("t1.tsk"), f, thumb), QString());
-    ASSERT_EQ(writeTsk(path("t2.tsk"), f, thumb), QString());
+    ASSERT_EQ(errorText(writeTsk(path("t1.tsk"), f, thumb)), QString());
+    ASSERT_EQ(errorText(writeTsk(path("t2.tsk"), f, thumb)), QString());
     EXPECT_EQ(readAll(path("t1.tsk")), readAll(path("t2.tsk")));
     EXPECT_FALSE(toQByteArray(readAll(path("t1.tsk"))).contains("not stored"));
 }
@@ -283,7 +284,7 @@ TEST_F(TskFileTest, WritesOnlyTheNamedImages)
 {
     ProjectFile f = loadValid();
     f.images["unused.png"] = f.images.at("image.png");
-    ASSERT_EQ(writeTsk(path("named.tsk"), f), QString());
+    ASSERT_EQ(errorText(writeTsk(path("named.tsk"), f)), QString());
     ZipReader r;
     ASSERT_TRUE(r.open(path("named.tsk")));
     EXPECT_EQ(r.entries().size(), 4u);
@@ -294,10 +295,10 @@ TEST_F(TskFileTest, EncodesAnImageThatHasPixelsButNoBytes)
 {
     ProjectFile f = loadValid();
     f.images.at("image.png").bytes.reset();
-    ASSERT_EQ(writeTsk(path("encoded.tsk"), f), QString());
-    const TskReadResult r = readTsk(path("encoded.tsk"));
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_EQ(*r.file->baseImage()->pixels, *f.images.at("image.png").pixels);
+    ASSERT_EQ(errorText(writeTsk(path("encoded.tsk"), f)), QString());
+    const Expected<ProjectFile> r = readTsk(path("encoded.tsk"));
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(*r->baseImage()->pixels, *f.images.at("image.png").pixels);
 }
 
 // The command line loads projects without their images' file bytes (it
@@ -305,25 +306,26 @@ TEST_F(TskFileTest, EncodesAnImageThatHasPixelsButNoBytes)
 TEST_F(TskFileTest, ADocumentLoadedWithoutImageBytesKeepsAndSavesItsPixels)
 {
     const ProjectFile reference = loadValid();
-    QString error;
-    const auto doc = Document::load(validFile(), &error, Document::ImageBytes::Drop);
-    ASSERT_TRUE(doc) << error.toStdString();
+    const Expected<std::unique_ptr<Document>> loaded = Document::load(validFile(), Document::ImageBytes::Drop);
+    ASSERT_TRUE(loaded) << loaded.message();
+    const std::unique_ptr<Document> &doc = *loaded;
     for (const auto &[name, image] : doc->projectFile().images) {
         EXPECT_FALSE(image.bytes) << name;
         ASSERT_TRUE(image.pixels) << name;
         EXPECT_EQ(*image.pixels, *reference.images.at(name).pixels) << name;
     }
-    ASSERT_TRUE(doc->save(path("resaved.tsk"), &error)) << error.toStdString();
-    const TskReadResult r = readTsk(path("resaved.tsk"));
-    ASSERT_TRUE(r) << r.error.toStdString();
-    EXPECT_EQ(r.file->project, reference.project);
+    const Expected<void> saved = doc->save(path("resaved.tsk"));
+    ASSERT_TRUE(saved) << saved.message();
+    const Expected<ProjectFile> r = readTsk(path("resaved.tsk"));
+    ASSERT_TRUE(r) << r.message();
+    EXPECT_EQ(r->project, reference.project);
     for (const auto &[name, image] : reference.images)
-        EXPECT_EQ(*r.file->images.at(name).pixels, *image.pixels) << name;
+        EXPECT_EQ(*r->images.at(name).pixels, *image.pixels) << name;
 
     // The editor's default keeps the bytes, saved again unchanged.
-    const auto kept = Document::load(validFile(), &error);
+    const Expected<std::unique_ptr<Document>> kept = Document::load(validFile());
     ASSERT_TRUE(kept);
-    for (const auto &[name, image] : kept->projectFile().images) {
+    for (const auto &[name, image] : (*kept)->projectFile().images) {
         ASSERT_TRUE(image.bytes) << name;
         EXPECT_EQ(*image.bytes, *reference.images.at(name).bytes) << name;
     }
@@ -334,23 +336,23 @@ TEST_F(TskFileTest, TheWriterRefusesWhatTheReaderWouldReject)
     const ProjectFile valid = loadValid();
     ProjectFile f = valid;
     f.project.regions[0].silhouette[0].x = std::numeric_limits<double>::quiet_NaN();
-    QString error = writeTsk(path("w.tsk"), f);
+    QString error = errorText(writeTsk(path("w.tsk"), f));
     EXPECT_TRUE(error.contains("regions[0].silhouette[0]: NaN")) << error.toStdString();
     EXPECT_TRUE(error.startsWith("cannot save \"" + path("w.tsk") + "\": ")) << error.toStdString();
 
     f = valid;
     f.project.textures["checker"] = "../outside.png";
-    error = writeTsk(path("w.tsk"), f);
+    error = errorText(writeTsk(path("w.tsk"), f));
     EXPECT_TRUE(error.contains("textures.checker: \"../outside.png\" is not a valid entry path")) << error.toStdString();
 
     f = valid;
     f.images.erase("textures/checker.png");
-    error = writeTsk(path("w.tsk"), f);
+    error = errorText(writeTsk(path("w.tsk"), f));
     EXPECT_TRUE(error.contains("there is no image for \"textures/checker.png\"")) << error.toStdString();
 
     f = valid;
     f.project.regions.push_back(f.project.regions[0]);
-    error = writeTsk(path("w.tsk"), f);
+    error = errorText(writeTsk(path("w.tsk"), f));
     EXPECT_TRUE(error.contains("duplicate region id")) << error.toStdString();
     EXPECT_FALSE(QFileInfo::exists(path("w.tsk")));
 }
@@ -361,23 +363,23 @@ TEST_F(TskFileTest, AFailedWriteKeepsTheOldFileAndLeavesNoPartialFile)
 
     // A folder that does not exist.
     const QString missing = path("no-such-folder/x.tsk");
-    QString error = writeTsk(missing, f);
+    QString error = errorText(writeTsk(missing, f));
     EXPECT_TRUE(error.startsWith("cannot save \"" + missing + "\": ")) << error.toStdString();
     EXPECT_FALSE(QFileInfo::exists(missing));
 
     // A folder in the way.
     QDir(dir.path()).mkdir("folder.tsk");
-    EXPECT_FALSE(writeTsk(path("folder.tsk"), f).isEmpty());
+    EXPECT_FALSE(errorText(writeTsk(path("folder.tsk"), f)).isEmpty());
     EXPECT_TRUE(QFileInfo(path("folder.tsk")).isDir());
 
     // An old file, then a save that is refused: the old file stays.
     QDir(dir.path()).mkdir("keep");
     const QString target = dir.filePath("keep/p.tsk");
-    ASSERT_EQ(writeTsk(target, f), QString());
+    ASSERT_EQ(errorText(writeTsk(target, f)), QString());
     const Bytes old = readAll(target);
     ProjectFile bad = f;
     bad.project.regions[0].blend.opacity = 2;
-    EXPECT_FALSE(writeTsk(target, bad).isEmpty());
+    EXPECT_FALSE(errorText(writeTsk(target, bad)).isEmpty());
     EXPECT_EQ(readAll(target), old);
 
     // An old file, then a save that fails while writing (the file size limit
@@ -394,7 +396,7 @@ TEST_F(TskFileTest, AFailedWriteKeepsTheOldFileAndLeavesNoPartialFile)
     rlimit tiny = saved;
     tiny.rlim_cur = static_cast<rlim_t>(old.size() + 100);
     ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &tiny), 0);
-    error = writeTsk(target, big);
+    error = errorText(writeTsk(target, big));
     setrlimit(RLIMIT_FSIZE, &saved);
     sigaction(SIGXFSZ, &previous, nullptr);
     EXPECT_TRUE(error.startsWith("cannot save \"" + target + "\": ")) << error.toStdString();
@@ -404,7 +406,7 @@ TEST_F(TskFileTest, AFailedWriteKeepsTheOldFileAndLeavesNoPartialFile)
     // A read-only folder (meaningless for root, who may write anyway).
     if (geteuid() != 0) {
         QFile::setPermissions(dir.filePath("keep"), QFile::ReadOwner | QFile::ExeOwner);
-        EXPECT_FALSE(writeTsk(target, big).isEmpty());
+        EXPECT_FALSE(errorText(writeTsk(target, big)).isEmpty());
         QFile::setPermissions(dir.filePath("keep"), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         EXPECT_EQ(readAll(target), old);
     }
@@ -703,7 +705,7 @@ TEST_F(TskFileTest, TheWriterRefusesAProjectPastTheLimits)
         file.project.regions.push_back(r);
     }
     const QString target = dir.filePath(QStringLiteral("many.tsk"));
-    const QString error = writeTsk(target, file);
+    const QString error = errorText(writeTsk(target, file));
     EXPECT_TRUE(error.contains(QStringLiteral("regions: 1001 regions, more than the limit of 1000"))) << error.toStdString();
     EXPECT_FALSE(QFile::exists(target));
 }

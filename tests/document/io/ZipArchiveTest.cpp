@@ -2,6 +2,7 @@
 // deterministic and atomic writing, the raw layout of what it writes.
 
 #include "IoTestSupport.h"
+#include "ErrorText.h"
 
 #include "io/ZipArchive.h"
 
@@ -111,9 +112,8 @@ protected:
 
 TEST_F(ZipArchiveTest, WritesAStoredBareFirstEntryAtByte38)
 {
-    QString error;
-    const std::optional<Bytes> bytes = sampleWriter().build(&error);
-    ASSERT_TRUE(bytes) << error.toStdString();
+    const Expected<Bytes> bytes = sampleWriter().build();
+    ASSERT_TRUE(bytes) << bytes.message();
     const Bytes &b = *bytes;
     ASSERT_GT(b.size(), 38u + 23u);
     EXPECT_EQ(le32(b, 0), 0x04034b50u);
@@ -129,7 +129,7 @@ TEST_F(ZipArchiveTest, WritesAStoredBareFirstEntryAtByte38)
 
 TEST_F(ZipArchiveTest, WritesNoExtraFieldsNoDataDescriptorsAndFixedTimes)
 {
-    const std::optional<Bytes> bytes = sampleWriter().build();
+    const Expected<Bytes> bytes = sampleWriter().build();
     ASSERT_TRUE(bytes);
     const std::vector<LocalHeader> locals = localHeaders(*bytes);
     ASSERT_EQ(locals.size(), 4u);
@@ -155,12 +155,12 @@ TEST_F(ZipArchiveTest, WritesNoExtraFieldsNoDataDescriptorsAndFixedTimes)
 
 TEST_F(ZipArchiveTest, BuildIsDeterministicAcrossRunsAndTimeZones)
 {
-    const std::optional<Bytes> a = sampleWriter().build();
+    const Expected<Bytes> a = sampleWriter().build();
     const char *oldTz = std::getenv("TZ");
     const std::string saved = oldTz ? oldTz : "";
     setenv("TZ", "Pacific/Kiritimati", 1);
     tzset();
-    const std::optional<Bytes> b = sampleWriter().build();
+    const Expected<Bytes> b = sampleWriter().build();
     if (oldTz)
         setenv("TZ", saved.c_str(), 1);
     else
@@ -172,18 +172,18 @@ TEST_F(ZipArchiveTest, BuildIsDeterministicAcrossRunsAndTimeZones)
 
 TEST_F(ZipArchiveTest, ReadsBackWhatItWrote)
 {
-    ASSERT_EQ(sampleWriter().write(path("a.zip")), QString());
+    ASSERT_EQ(errorText(sampleWriter().write(path("a.zip"))), QString());
     ZipReader r;
     ASSERT_TRUE(r.open(path("a.zip"))) << r.errorString().toStdString();
     ASSERT_EQ(r.entries().size(), 4u);
     EXPECT_EQ(r.entries()[0].name, "mimetype");
     EXPECT_EQ(r.entries()[3].name, QString::fromUtf8("textures/a b é.bin"));
-    const ZipReadResult json = r.read("project.json");
-    ASSERT_TRUE(json) << json.error.toStdString();
-    EXPECT_EQ(*json.data, toBytes(specExampleJson()));
-    const ZipReadResult bin = r.read(QString::fromUtf8("textures/a b é.bin"));
+    const Expected<Bytes> json = r.read("project.json");
+    ASSERT_TRUE(json) << json.message();
+    EXPECT_EQ(*json, toBytes(specExampleJson()));
+    const Expected<Bytes> bin = r.read(QString::fromUtf8("textures/a b é.bin"));
     ASSERT_TRUE(bin);
-    EXPECT_EQ(*bin.data, Bytes(5000, 7));
+    EXPECT_EQ(*bin, Bytes(5000, 7));
     EXPECT_EQ(r.totalBytesRead(), static_cast<qint64>(specExampleJson().size() + 5000));
     EXPECT_FALSE(r.read("nothing"));
 }
@@ -193,9 +193,9 @@ TEST_F(ZipArchiveTest, RejectsDuplicateNames)
     ZipWriter w;
     w.add("a", Bytes{1}, ZipWriter::Compression::Store);
     w.add("a", Bytes{2}, ZipWriter::Compression::Store);
-    QString error;
-    EXPECT_FALSE(w.build(&error));
-    EXPECT_TRUE(error.contains("two entries are named \"a\"")) << error.toStdString();
+    const Expected<Bytes> built = w.build();
+    EXPECT_FALSE(built);
+    EXPECT_TRUE(errorText(built).contains("two entries are named \"a\"")) << built.message();
 }
 
 TEST_F(ZipArchiveTest, OpenErrors)
@@ -253,12 +253,12 @@ TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
     limits.maxEntryBytes = 3999;
     ZipReader r;
     ASSERT_TRUE(r.open(path("sizes.zip"), limits));
-    ZipReadResult got = r.read("noise");
+    Expected<Bytes> got = r.read("noise");
     EXPECT_FALSE(got);
-    EXPECT_TRUE(got.error.contains("the entry is 4000 bytes uncompressed, larger than the limit of 3999 bytes"))
-        << got.error.toStdString();
+    EXPECT_TRUE(errorText(got).contains("the entry is 4000 bytes uncompressed, larger than the limit of 3999 bytes"))
+        << got.message();
     EXPECT_FALSE(r.read("noise", 100));  // a per-read limit too
-    EXPECT_TRUE(r.read("noise", 4000).error.contains("limit of 3999"));
+    EXPECT_TRUE(errorText(r.read("noise", 4000)).contains("limit of 3999"));
 
     limits.maxEntryBytes = 1 << 21;
     limits.maxTotalBytes = 7000;
@@ -266,7 +266,7 @@ TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
     EXPECT_TRUE(r.read("noise"));
     got = r.read("noise2");
     EXPECT_FALSE(got);
-    EXPECT_TRUE(got.error.contains("more than the limit of 7000 bytes")) << got.error.toStdString();
+    EXPECT_TRUE(errorText(got).contains("more than the limit of 7000 bytes")) << got.message();
 
     // 1 MiB of zeros deflates about 1000 to 1.
     limits.maxTotalBytes = 1 << 22;
@@ -274,13 +274,13 @@ TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
     ASSERT_TRUE(r.open(path("sizes.zip"), limits));
     got = r.read("zeros");
     EXPECT_FALSE(got);
-    EXPECT_TRUE(got.error.contains("compression ratio")) << got.error.toStdString();
-    EXPECT_TRUE(got.error.contains("above the limit of 100 to 1")) << got.error.toStdString();
+    EXPECT_TRUE(errorText(got).contains("compression ratio")) << got.message();
+    EXPECT_TRUE(errorText(got).contains("above the limit of 100 to 1")) << got.message();
     limits.maxCompressionRatio = 1e9;
     ASSERT_TRUE(r.open(path("sizes.zip"), limits));
     got = r.read("zeros");
-    ASSERT_TRUE(got) << got.error.toStdString();
-    EXPECT_EQ(got.data->size(), 1u << 20);
+    ASSERT_TRUE(got) << got.message();
+    EXPECT_EQ(got->size(), 1u << 20);
 }
 
 TEST_F(ZipArchiveTest, AHeaderThatLiesAboutItsSizeCannotInflatePastIt)
@@ -302,9 +302,9 @@ TEST_F(ZipArchiveTest, AHeaderThatLiesAboutItsSizeCannotInflatePastIt)
     ZipReader r;
     ASSERT_TRUE(r.open(path("bomb.zip"), limits)) << r.errorString().toStdString();
     ASSERT_EQ(r.entries()[0].size, 100);
-    const ZipReadResult got = r.read("bomb");
+    const Expected<Bytes> got = r.read("bomb");
     EXPECT_FALSE(got);
-    EXPECT_TRUE(got.error.contains("longer than its header says")) << got.error.toStdString();
+    EXPECT_TRUE(errorText(got).contains("longer than its header says")) << got.message();
     EXPECT_EQ(r.totalBytesRead(), 0);
 }
 
@@ -321,22 +321,22 @@ TEST_F(ZipArchiveTest, RejectsEncryptedEntries)
     ASSERT_EQ(zip_close(zip), 0);
     ZipReader r;
     ASSERT_TRUE(r.open(path("enc.zip")));
-    const ZipReadResult got = r.read("s");
+    const Expected<Bytes> got = r.read("s");
     EXPECT_FALSE(got);
-    EXPECT_TRUE(got.error.contains("encrypted")) << got.error.toStdString();
+    EXPECT_TRUE(errorText(got).contains("encrypted")) << got.message();
 }
 
 TEST_F(ZipArchiveTest, AtomicWriteLeavesNothingBehindOnFailure)
 {
     const QString target = path("no/such/dir/a.zip");
-    const QString error = sampleWriter().write(target);
+    const QString error = errorText(sampleWriter().write(target));
     EXPECT_FALSE(error.isEmpty());
     EXPECT_FALSE(QFileInfo::exists(target));
     EXPECT_FALSE(QFileInfo::exists(path("no")));
 
     // Over an existing file: replaced whole.
     writeAll(path("old.zip"), toBytes(std::string("old content")));
-    ASSERT_EQ(sampleWriter().write(path("old.zip")), QString());
+    ASSERT_EQ(errorText(sampleWriter().write(path("old.zip"))), QString());
     EXPECT_EQ(readAll(path("old.zip")), *sampleWriter().build());
     EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"old.zip"});
 }

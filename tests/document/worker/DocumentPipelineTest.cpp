@@ -37,8 +37,7 @@ std::unique_ptr<Document> makeDocument(int w, int h, std::vector<Region> regions
     file.project.image = "image.png";
     ImageBuffer img(w, h, 3, PixelType::UInt8);
     EncodedImage e;
-    e.bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "image.png", const_cast<std::vector<std::uint8_t> &>(*e.bytes));
+    e.bytes = std::make_shared<std::vector<std::uint8_t>>(encodeImage(img, "image.png").value());
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));
     file.images["image.png"] = e;
     file.project.regions = std::move(regions);

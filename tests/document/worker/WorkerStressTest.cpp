@@ -52,7 +52,7 @@ EncodedImage image(int w, int h)
         }
     EncodedImage e;
     auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "image.png", *bytes);
+    *bytes = encodeImage(img, "image.png").value();
     e.bytes = std::move(bytes);
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));
     return e;
