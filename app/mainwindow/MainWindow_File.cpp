@@ -261,8 +261,8 @@ void MainWindow::exportDialog()
     const QString base = suggestedPath(QStringLiteral(".png"));
     ExportDialog dialog(m_document->project(), base, this);
     // The kind and the folder of the last export come back.
-    QSettings settings;
-    const int kind = settings.value(QStringLiteral("export/kind"), -1).toInt();
+    const LastExport last = LastExport::load();
+    const int kind = last.kind;
     if (kind >= 0 && kind <= int(ExportRequest::Kind::Maps))
         dialog.setKind(ExportRequest::Kind(kind));
     // The kind's default file type (.png, .psd, .exr) gives way to the last
@@ -271,7 +271,7 @@ void MainWindow::exportDialog()
     // Beside the picture the first time, then where the last export went.
     const QString folder = hasRememberedFolder(FileFolder::Export) ? rememberedFolder(FileFolder::Export)
                                                                    : suggested.absolutePath();
-    const QString suffix = settings.value(QStringLiteral("export/suffix")).toString();
+    const QString &suffix = last.suffix;
     const bool sameKind = kind == int(dialog.request().kind);
     dialog.setPath(QDir(folder).filePath(sameKind && !suffix.isEmpty()
                                              ? suggested.completeBaseName() + QLatin1Char('.') + suffix
@@ -279,9 +279,8 @@ void MainWindow::exportDialog()
     if (dialog.exec() != QDialog::Accepted)
         return;
     const ExportRequest request = dialog.request();
-    settings.setValue(QStringLiteral("export/kind"), int(request.kind));
+    LastExport{int(request.kind), QFileInfo(request.path).suffix()}.save();
     rememberFolder(FileFolder::Export, request.path);
-    settings.setValue(QStringLiteral("export/suffix"), QFileInfo(request.path).suffix());
     runExportWithProgress(request);
 }
 

@@ -18,6 +18,8 @@ const QString kQuality = QStringLiteral("compute/previewQuality");
 const QString kAutosave = QStringLiteral("autosave/intervalSeconds");
 const QString kBackground = QStringLiteral("view/canvasBackground");
 const QString kOverlayOpacity = QStringLiteral("view/overlayOpacity");
+const QString kExportKind = QStringLiteral("export/kind");
+const QString kExportSuffix = QStringLiteral("export/suffix");
 
 QString folderKey(FileFolder kind)
 {
@@ -105,6 +107,22 @@ bool hasRememberedFolder(FileFolder kind)
 void rememberFolder(FileFolder kind, const QString &filePath)
 {
     QSettings().setValue(folderKey(kind), QFileInfo(filePath).absolutePath());
+}
+
+LastExport LastExport::load()
+{
+    const QSettings s;
+    LastExport e;
+    e.kind = s.value(kExportKind, e.kind).toInt();
+    e.suffix = s.value(kExportSuffix).toString();
+    return e;
+}
+
+void LastExport::save() const
+{
+    QSettings s;
+    s.setValue(kExportKind, kind);
+    s.setValue(kExportSuffix, suffix);
 }
 
 ViewOptions ViewOptions::load()

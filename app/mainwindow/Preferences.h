@@ -13,6 +13,8 @@
 //                             the View menu's overlay choices and the clay light
 //   folders/open, folders/save, folders/import, folders/export
 //                             where each kind of file dialog opens
+//   export/kind, export/suffix
+//                             the last export's kind and file type, which the Export dialog offers again
 
 #include "model/Project.h"
 
@@ -55,6 +57,16 @@ QString rememberedFolder(FileFolder kind);
 bool hasRememberedFolder(FileFolder kind);
 /// Remembers the folder of `filePath` for `kind`.
 void rememberFolder(FileFolder kind, const QString &filePath);
+
+/// The kind and file type of the last export: the Export dialog starts with
+/// them.
+struct LastExport {
+    int kind = -1;     ///< ExportRequest::Kind as a number; -1: no export yet
+    QString suffix;    ///< the file type without the dot ("png", "psd", "tif"); empty: none yet
+
+    static LastExport load();
+    void save() const;
+};
 
 /// The View menu's choices, kept from one session to the next.
 struct ViewOptions {
