@@ -228,6 +228,28 @@ TEST_F(Prefs, ANewOutlineStartsOnThePreferredPaletteInOneUndoStep)
     EXPECT_TRUE(project.regions.empty());
 }
 
+TEST(PreferencesStore, TheLastExportIsKeptUnderItsKeys)
+{
+    test::FreshSettings fresh;
+    const LastExport none = LastExport::load();
+    EXPECT_EQ(none.kind, -1);
+    EXPECT_TRUE(none.suffix.isEmpty());
+
+    LastExport{2, QStringLiteral("exr")}.save();
+    const LastExport back = LastExport::load();
+    EXPECT_EQ(back.kind, 2);
+    EXPECT_EQ(back.suffix, QStringLiteral("exr"));
+
+    // The keys of earlier versions: what they stored still comes back.
+    QSettings s;
+    EXPECT_EQ(s.value(QStringLiteral("export/kind")).toInt(), 2);
+    EXPECT_EQ(s.value(QStringLiteral("export/suffix")).toString(), QStringLiteral("exr"));
+    s.setValue(QStringLiteral("export/kind"), 1);
+    s.setValue(QStringLiteral("export/suffix"), QStringLiteral("tif"));
+    EXPECT_EQ(LastExport::load().kind, 1);
+    EXPECT_EQ(LastExport::load().suffix, QStringLiteral("tif"));
+}
+
 TEST_F(Prefs, ViewOptionsAndFoldersComeBackInTheNextSession)
 {
     QTemporaryDir dir;

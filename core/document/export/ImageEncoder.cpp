@@ -149,8 +149,7 @@ Expected<std::vector<std::uint8_t>> encodePart(const EncodedPart &part, const st
 Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
                           int jpegQuality, AtomicFileSet *batch)
 {
-    bool cancelledFlag = false;
-    bool *cancelled = &cancelledFlag;
+    bool cancelled = false;
     if (QString e = checkParts(parts); !e.isEmpty())
         return failure(e);
     const QFileInfo info(path);
@@ -187,7 +186,7 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
         auto output = OIIO::ImageOutput::create(fmt);
         if (!output || !output->set_ioproxy(&proxy))
             return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
-        error = writeAll(output.get(), hint, parts, specs, cancel, cancelled);
+        error = writeAll(output.get(), hint, parts, specs, cancel, &cancelled);
         output.reset();   // the encoder is done with the file
     } else {
         // OpenImageIO 2.4 writes only the first part of a multi-part EXR or
@@ -198,9 +197,9 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
         auto output = OIIO::ImageOutput::create(fmt);
         if (!output)
             return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
-        error = writeAll(output.get(), file.temporaryPath(), parts, specs, cancel, cancelled);
+        error = writeAll(output.get(), file.temporaryPath(), parts, specs, cancel, &cancelled);
         output.reset();
-        if (error.isEmpty() && !*cancelled)
+        if (error.isEmpty() && !cancelled)
             error = verifyParts(file.temporaryPath(), parts);
         if (!error.isEmpty())
             file.checkRoom();   // libtiff says "write error" only: find the system's reason
@@ -210,8 +209,8 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
     if (!error.isEmpty())
         return failure(QStringLiteral("\"%1\": %2").arg(target, error));
     if (cancel && cancel->load())
-        *cancelled = true;   // during the last part: the file is complete but unwanted
-    if (*cancelled)
+        cancelled = true;   // during the last part: the file is complete but unwanted
+    if (cancelled)
         return Error::cancelled();   // the AtomicFile removes the temporary
     if (batch)
         return {};           // committed with the rest of the batch
