@@ -14,6 +14,7 @@
 #include "uv/TextureTransform.h"
 #include "uv/UvLinks.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -130,6 +131,9 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                          const PipelineControl &control)
 {
     auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    PipelineStats::StageSeconds &seconds = d->stats.seconds;
 
     PipelineStage stale = PipelineStage::Grid;
     if (d->region && d->imageWidth == imageWidth && d->imageHeight == imageHeight)
@@ -149,6 +153,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             return false;
         if (control.progress)
             control.progress(PipelineStage::Grid, 0.0);
+        const auto t0 = Clock::now();
         auto grid = std::make_shared<RegionGrid>(buildRegionGrid(region, imageWidth, imageHeight));
         d->coverage = RegionCoverage{};
         d->hasCoverage = false;
@@ -158,6 +163,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         d->solverHasGrid = false;
         d->normals.reset(); // a warm start needs the same grid
         ++d->stats.gridBuilds;
+        seconds.grid = since(t0);
         d->valid = PipelineStage::Normals;
     }
     const RegionGrid &grid = *d->grid;
@@ -169,6 +175,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             d->normals = std::make_shared<const NormalField>(
                 NormalField{grid.x0, grid.y0, 0, 0, {}});
         } else {
+            auto t0 = Clock::now();
             if (!d->solverHasGrid) {
                 // A one-off render: the least memory (no preview, no next solve to set up for).
                 NormalSolverOptions o = d->solver.options();
@@ -177,6 +184,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solver.setGrid(d->grid);
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
+                seconds.solverSetup = since(t0);
+                t0 = Clock::now();
             }
             if (d->solver.options().energy.reach != region.strokeReach
                 || d->solver.options().tolerance != control.normalTolerance) {
@@ -186,6 +195,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
+            seconds.constraints = since(t0);
+            t0 = Clock::now();
             NormalSolveControl solveControl;
             solveControl.cancel = control.cancel;
             if (control.progress)
@@ -203,6 +214,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 return false;
             }
             ++d->stats.normalSolves;
+            seconds.solve = since(t0);
             d->normalsTolerance = control.normalTolerance;
             d->stats.lastIterations = result.iterations;
             d->stats.lastResidual = result.relativeResidual;
@@ -224,6 +236,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             return false;
         if (control.progress)
             control.progress(PipelineStage::Depth, 0.0);
+        const auto t0 = Clock::now();
         if (grid.pixelCount == 0) {
             d->depth = std::make_shared<const DepthMap>(DepthMap{grid.x0, grid.y0, 0, 0, {}, {}});
         } else {
@@ -234,12 +247,14 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             d->depth = std::make_shared<const DepthMap>(
                 applySplitGaps(grid, *d->normals, *d->baseDepth, d->splitLinks, region.splits));
         }
+        seconds.depth = since(t0);
         d->valid = PipelineStage::Uv;
     }
 
     if (d->valid <= PipelineStage::Uv) {
         if (cancelled())
             return false;
+        const auto t0 = Clock::now();
         d->coords.reset();
         d->distortion.reset();
         if (region.texture && grid.pixelCount > 0) {
@@ -277,6 +292,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         } else {
             d->uv.reset();
         }
+        seconds.uv = since(t0);
         d->valid = PipelineStage::UvTransform;
     }
 
@@ -292,6 +308,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
     }
 
     if (d->valid <= PipelineStage::Composite) {
+        const auto t0 = Clock::now();
         d->texture = region.texture && inputs->texture ? inputs->texture(region.texture->id) : nullptr;
         if (!d->hasCoverage) {
             CoverageMap cov = silhouetteCoverageForGrid(region.silhouette, grid, imageWidth, imageHeight);
@@ -310,6 +327,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         l.opacity = static_cast<float>(region.blend.opacity);
         l.shading = static_cast<float>(region.blend.shading);
         l.visible = region.visible;
+        seconds.composite = since(t0);
         d->valid = PipelineStage::UpToDate;
     }
     return true;

@@ -63,6 +63,15 @@ struct PipelineStats {
     int transforms = 0;         ///< uv transform updates
     int lastIterations = 0;
     double lastResidual = 0.0;
+    /// Wall seconds of each stage the last time it ran (docs/performance.md's
+    /// stage table): the grid with the split links; the normal solver's grid
+    /// set-up; the constraints with their Galerkin update; the solve; depth
+    /// with the split gaps; the uv links, solve, distortion and Jacobian; the
+    /// coverage and lighting the composite needs.
+    struct StageSeconds {
+        double grid = 0.0, solverSetup = 0.0, constraints = 0.0, solve = 0.0, depth = 0.0, uv = 0.0,
+               composite = 0.0;
+    } seconds;
 };
 
 /// What the pipeline needs besides the region.

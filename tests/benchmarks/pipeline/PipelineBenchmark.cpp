@@ -122,6 +122,11 @@ int main(int argc, char **argv)
     const long long pixels = renderer.pipeline("ball")->grid()->pixelCount;
     std::printf("region: %.2f MP (%lld pixels) in a %d x %d photo\n", pixels / 1e6, pixels, side, side);
     std::printf("first update (grid, normals, depth, uv, composite): %.2f s\n", firstTime);
+    const PipelineStats::StageSeconds &st = before.seconds;
+    std::printf("  stages (wall s): grid %.3f | solver set-up %.3f | constraints %.3f | solve %.3f | depth %.3f | "
+                "uv %.3f | coverage and lighting %.3f | the rest (composite) %.3f\n",
+                st.grid, st.solverSetup, st.constraints, st.solve, st.depth, st.uv, st.composite,
+                firstTime - (st.grid + st.solverSetup + st.constraints + st.solve + st.depth + st.uv + st.composite));
     std::printf("normal solve to %.0e: %d iterations, relative residual %.2e\n", tolerance, before.lastIterations,
                 before.lastResidual);
     std::printf("drag step (rotation + scale), median of %d: %.1f ms; fastest %.1f ms; slowest %.1f ms\n", steps,
