@@ -1,5 +1,6 @@
 #include "Document.h"
 
+#include "ErrorText.h"
 #include "QImageConversion.h"
 #include "commands/UndoBudget.h"
 
@@ -52,14 +53,11 @@ int Document::applyUndoBudget()
 
 Document::~Document() = default;
 
-std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QString *error)
+Expected<std::unique_ptr<Document>> Document::fromImageFile(const QString &imagePath)
 {
     Expected<ImageFile> read = readImageFileBytes(imagePath);
-    if (!read) {
-        if (error)
-            *error = QString::fromStdString(read.message());
-        return nullptr;
-    }
+    if (!read)
+        return read.error();
     ProjectFile file;
     const std::string entry = "image." + read->suffix;
     file.project.image = entry;
@@ -67,18 +65,15 @@ std::unique_ptr<Document> Document::fromImageFile(const QString &imagePath, QStr
     return fromProjectFile(std::move(file));
 }
 
-std::unique_ptr<Document> Document::load(const QString &tskPath, QString *error, ImageBytes bytes)
+Expected<std::unique_ptr<Document>> Document::load(const QString &tskPath, ImageBytes bytes)
 {
-    TskReadResult result = readTsk(tskPath);
-    if (!result) {
-        if (error)
-            *error = result.error;
-        return nullptr;
-    }
+    Expected<ProjectFile> file = readTsk(tskPath);
+    if (!file)
+        return file.error();
     if (bytes == ImageBytes::Drop)
-        for (auto &[path, image] : result.file->images)
+        for (auto &[path, image] : file->images)
             image.bytes.reset();
-    return fromProjectFile(std::move(*result.file), QFileInfo(tskPath).absoluteFilePath());
+    return fromProjectFile(std::move(*file), QFileInfo(tskPath).absoluteFilePath());
 }
 
 std::unique_ptr<Document> Document::fromProjectFile(ProjectFile file, const QString &fileName)
@@ -89,22 +84,18 @@ std::unique_ptr<Document> Document::fromProjectFile(ProjectFile file, const QStr
     return doc;
 }
 
-bool Document::save(const QString &path, QString *error)
+Expected<void> Document::save(const QString &path)
 {
     const QImage thumb = baseQImage();
-    const QString message = writeTsk(path, m_file, thumb);
-    if (!message.isEmpty()) {
-        if (error)
-            *error = message;
-        return false;
-    }
+    if (Expected<void> written = writeTsk(path, m_file, thumb); !written)
+        return written;
     const QString absolute = QFileInfo(path).absoluteFilePath();
     if (absolute != m_fileName) {
         m_fileName = absolute;
         emit fileNameChanged(m_fileName);
     }
     m_undoStack->setClean();
-    return true;
+    return {};
 }
 
 void Document::setFileName(const QString &path)

@@ -204,7 +204,8 @@ Expected<QUndoCommand *> pasteTexture(Document *d, const QString &regionId, cons
     if (!inProject) {
         ImageBuffer img = generateSampleTexture(*kind, kSampleTextureSize, kSampleTextureSize);
         auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-        encodeImage(img, "texture.png", *bytes);
+        if (Expected<std::vector<std::uint8_t>> png = encodeImage(img, "texture.png"))
+            *bytes = std::move(*png);
         EncodedImage image;
         image.bytes = std::move(bytes);
         image.pixels = std::make_shared<const ImageBuffer>(std::move(img));

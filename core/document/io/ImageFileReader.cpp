@@ -1,5 +1,7 @@
 #include "io/ImageFileReader.h"
 
+#include "ErrorText.h"
+
 #include "image/FileLimits.h"
 #include "image/ImageIO.h"
 
@@ -16,27 +18,23 @@ Expected<ImageFile> readImageFileBytes(const QString &path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return Error::failed(
-            QCoreApplication::translate("ImageFile", "\"%1\": %2").arg(path, f.errorString()).toStdString());
+        return failure(QCoreApplication::translate("ImageFile", "\"%1\": %2").arg(path, f.errorString()));
     const qint64 maxBytes = FileLimits{}.maxImageFileBytes;
     if (f.size() > maxBytes)
-        return Error::failed(QCoreApplication::translate("ImageFile", "\"%1\": the file is larger than the limit of %2 MB")
-                                 .arg(path)
-                                 .arg(maxBytes >> 20)
-                                 .toStdString());
+        return failure(QCoreApplication::translate("ImageFile", "\"%1\": the file is larger than the limit of %2 MB")
+                           .arg(path)
+                           .arg(maxBytes >> 20));
     const QByteArray data = f.readAll();
     auto bytes = std::make_shared<std::vector<std::uint8_t>>(data.begin(), data.end());
     QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix.isEmpty())
         suffix = QStringLiteral("png");
-    ImageResult decoded = decodeImage(*bytes, "image." + suffix.toStdString());
+    Expected<ImageBuffer> decoded = decodeImage(*bytes, "image." + suffix.toStdString());
     if (!decoded)
-        return Error::failed(QCoreApplication::translate("ImageFile", "\"%1\": %2")
-                                 .arg(path, QString::fromStdString(decoded.error))
-                                 .toStdString());
+        return failure(QCoreApplication::translate("ImageFile", "\"%1\": %2").arg(path, errorText(decoded)));
     ImageFile file;
     file.image.bytes = std::move(bytes);
-    file.image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded.image));
+    file.image.pixels = std::make_shared<const ImageBuffer>(std::move(*decoded));
     file.suffix = suffix.toStdString();
     return file;
 }

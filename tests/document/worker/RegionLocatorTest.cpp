@@ -37,7 +37,7 @@ std::unique_ptr<Document> makeDocument()
     ImageBuffer img(100, 60, 3, PixelType::UInt8);
     EncodedImage e;
     auto bytes = std::make_shared<std::vector<std::uint8_t>>();
-    encodeImage(img, "image.png", *bytes);
+    *bytes = encodeImage(img, "image.png").value();
     e.bytes = bytes;
     e.pixels = std::make_shared<const ImageBuffer>(std::move(img));
     file.images["image.png"] = e;
