@@ -2,33 +2,11 @@
 
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
+#include "model/RegionDiff.h"
 #include "pipeline/RegionPipeline.h"
 #include "worker/DocumentPipeline.h"
 
 namespace ts {
-
-namespace {
-
-bool sameCuts(const std::vector<Polyline> &cuts, const std::vector<Split> &splits)
-{
-    if (cuts.size() != splits.size())
-        return false;
-    for (std::size_t k = 0; k < cuts.size(); ++k)
-        if (cuts[k] != splits[k].points)
-            return false;
-    return true;
-}
-
-std::vector<Polyline> cutsOf(const Region &r)
-{
-    std::vector<Polyline> cuts;
-    cuts.reserve(r.splits.size());
-    for (const Split &s : r.splits)
-        cuts.push_back(s.points);
-    return cuts;
-}
-
-} // namespace
 
 RegionLocator::RegionLocator(QObject *parent)
     : QObject(parent)
@@ -92,10 +70,11 @@ std::shared_ptr<const RegionGrid> RegionLocator::grid(const QString &id) const
     if (!r)
         return nullptr;
     auto it = m_cache.find(id);
-    if (it != m_cache.end() && it->silhouette == r->silhouette && sameCuts(it->cuts, r->splits))
+    // The same silhouette and the same cuts (a gap or far side may differ).
+    if (it != m_cache.end() && it->silhouette == r->silhouette && !(diffSplits(it->splits, r->splits) & RegionPart::Splits))
         return it->grid;
 
-    Cached cached{r->silhouette, cutsOf(*r), nullptr};
+    Cached cached{r->silhouette, r->splits, nullptr};
     // The worker's grid, when it is for the region as it is now: the worker
     // follows this document, every change so far has been seen here (none
     // is being delivered), and the result is not older than the last change

@@ -68,7 +68,7 @@ public:
 private:
     struct Cached {
         Polyline silhouette;
-        std::vector<Polyline> cuts;     ///< the splits' points
+        std::vector<Split> splits;      ///< their points are what the grid depends on
         std::shared_ptr<const RegionGrid> grid;
     };
 
