@@ -2,10 +2,12 @@
 
 // The compositor's per-row kernels: shared types. Private to core/render.
 //
-// The kernels themselves are in CompositeKernelImpl.h, compiled twice:
-// Compositor.cpp builds them for plain x86-64 (SSE2), CompositorAvx2.cpp
-// with AVX2 + FMA (3-operand forms, fused multiply-adds); the compositor
-// picks the AVX2 build at run time when the CPU has it.
+// The kernels themselves are in CompositeKernelImpl.h (a driver over the
+// gather, sample and blend passes: GatherPass.h, SamplePass.h with the AVX2
+// taps of TapsAvx2.h, BlendPass.h; the row encoder: RowEncoderSrgb8.h),
+// compiled twice: Compositor.cpp builds them for plain x86-64 (SSE2),
+// CompositorAvx2.cpp with AVX2 + FMA (3-operand forms, fused multiply-adds);
+// the compositor picks the AVX2 build at run time when the CPU has it.
 
 #include "image/ImageBuffer.h"
 #include "render/Compositor.h"
