@@ -154,20 +154,23 @@ TEST(CompositeKernel, ResultDoesNotDependOnHowTheImageIsCut)
     for (int j = 0; j < narrow.height; ++j)
         for (int i = 0; i < narrow.width; ++i)
             narrow.gain.push_back(light.at(i + 5, j));
-    for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic})
-        for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp})
-            for (const UvAffine &A : {textureTransform(5, 7, 1.5, 33), textureTransform(-40, 300, 0.6, -10),
-                                      UvAffine{1.2, 0.3, -0.1, 0.8, 3, 4}})
-                for (const ImageBuffer *base : {&base8, &baseF}) {
-                    CompositeOptions o;
-                    o.sampling.filter = f;
-                    RegionLayer layer{&tex, &uv, &cov, &narrow, A, wrap, 0.85f, 0.6f, true};
-                    const ImageBuffer whole = compositeImage(*base, std::span(&layer, 1), o);
-                    EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 7, 5, o), whole), "")
-                        << static_cast<int>(f) << " " << static_cast<int>(wrap);
-                    EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 61, 70, o), whole), "")
-                        << static_cast<int>(f) << " " << static_cast<int>(wrap);
-                }
+    // Both builds: the AVX2 one (where the CPU has it) and the plain one.
+    for (bool avx2 : {true, false})
+        for (TextureFilter f : {TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic})
+            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp})
+                for (const UvAffine &A : {textureTransform(5, 7, 1.5, 33), textureTransform(-40, 300, 0.6, -10),
+                                          UvAffine{1.2, 0.3, -0.1, 0.8, 3, 4}})
+                    for (const ImageBuffer *base : {&base8, &baseF}) {
+                        CompositeOptions o;
+                        o.sampling.filter = f;
+                        o.useAvx2 = avx2;
+                        RegionLayer layer{&tex, &uv, &cov, &narrow, A, wrap, 0.85f, 0.6f, true};
+                        const ImageBuffer whole = compositeImage(*base, std::span(&layer, 1), o);
+                        EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 7, 5, o), whole), "")
+                            << avx2 << " " << static_cast<int>(f) << " " << static_cast<int>(wrap);
+                        EXPECT_EQ(firstDifference(compositeInPieces(*base, std::span(&layer, 1), 61, 70, o), whole), "")
+                            << avx2 << " " << static_cast<int>(f) << " " << static_cast<int>(wrap);
+                    }
 }
 
 TEST(CompositeKernel, AnisotropicTapsAgreeAcrossBuilds)
