@@ -267,15 +267,19 @@ template <TextureWrap W>
 TS_ALWAYS_INLINE __m256 wrap8(__m256 s, __m256 period)
 {
     if constexpr (W == TextureWrap::Clamp) {
-        (void)period;
-        return s;
+        // held within kClampReach of the texture, as wrapCoordinate (NaN: the low end)
+        const __m256 reach = _mm256_set1_ps(kClampReach);
+        return _mm256_min_ps(_mm256_max_ps(s, _mm256_sub_ps(_mm256_setzero_ps(), reach)), _mm256_add_ps(period, reach));
     } else {
         const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_GE_OQ),
                                             _mm256_cmp_ps(s, period, _CMP_LT_OQ));
         if (_mm256_movemask_ps(inside) == 0xff)
             return s;
         const __m256 w = _mm256_fnmadd_ps(period, _mm256_floor_ps(_mm256_div_ps(s, period)), s);
-        const __m256 w0 = _mm256_and_ps(w, _mm256_cmp_ps(w, period, _CMP_LT_OQ));   // w < period ? w : 0
+        // -period < w < period ? w : 0, as wrapCoordinate (render/detail/Sampling.h)
+        const __m256 valid = _mm256_and_ps(_mm256_cmp_ps(w, period, _CMP_LT_OQ),
+                                           _mm256_cmp_ps(w, _mm256_sub_ps(_mm256_setzero_ps(), period), _CMP_GT_OQ));
+        const __m256 w0 = _mm256_and_ps(w, valid);
         return _mm256_blendv_ps(w0, s, inside);
     }
 }

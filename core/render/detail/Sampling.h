@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstring>
 
@@ -323,17 +324,30 @@ TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float l
     return lerp(a, b, f);
 }
 
+/// How far outside the texture a clamped texture point is held (texels of
+/// level 0): far beyond any footprint's reach, well inside int and exact in float.
+inline constexpr float kClampReach = 4194304.0f;   // 2^22
+
 /// Wraps s into one period of the texture (repeat: [0, w), mirror: [0, 2w)),
 /// so later arithmetic keeps its precision. Clamp leaves it.
 TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
 {
-    if (wrap == TextureWrap::Clamp)
-        return s;
+    if (wrap == TextureWrap::Clamp) {
+        // Any point more than a few texels outside samples the edge; far
+        // outside (or not finite) it is held at kClampReach texels, where the
+        // lookups' integer arithmetic is still exact.
+        const float hi = static_cast<float>(n) + kClampReach;
+        return s > -kClampReach ? (s < hi ? s : hi) : -kClampReach;
+    }
     const float period = static_cast<float>(wrap == TextureWrap::Repeat ? n : 2 * n);
     if (s >= 0.0f && s < period)
         return s;
     const float w = nmadd(period, std::floor(s / period), s);   // the compositor's wrap8 does the same
-    return w < period ? w : 0.0f;
+    // In [0, period) but for rounding, which can leave it just below 0 (the
+    // lookups wrap that) or at period. Beyond float's precision (|s| past
+    // about 2^24 periods, or not finite) it is anything: the start of the
+    // period then, so that no lookup leaves the texture.
+    return w > -period && w < period ? w : 0.0f;
 }
 
 template <bool F16>
@@ -358,6 +372,8 @@ inline Vec4 sampleAnisotropic(const MipTexture &tex, float s, float t, const flo
     const float h = 0.5f * (a + c);
     const float d = std::sqrt(std::max(0.0f, 0.25f * (a - c) * (a - c) + b * b));
     const float lmax = h + d, lmin = std::max(0.0f, h - d);
+    if (!(lmax < std::numeric_limits<float>::max())) // a footprint beyond float (or not a number): the whole texture
+        return trilinear<F16>(tex, s, t, static_cast<float>(tex.levelCount()), wrap);
     if (lmax <= 1.0f) // magnified along both axes: no pyramid needed
         return trilinear<F16>(tex, s, t, opt.lodBias + (lmax > 0.0f ? 0.5f * fastLog2(lmax) : 0.0f), wrap);
     const float smax = std::sqrt(lmax), smin = std::sqrt(lmin);

@@ -234,5 +234,43 @@ TEST(CompositeKernel, TexturesWithManyLevelsAgreeAcrossBuilds)
     }
 }
 
+
+TEST(CompositeKernel, AbsurdTransformsDrawWithoutReadingOutsideTheTexture)
+{
+    // Texture points far beyond float's precision (a scale of 1e30 from a
+    // hand-edited file, a pin a billion periods away): the wrap must still
+    // land inside one period, so every lookup stays inside the texture, in
+    // both builds, every filter and wrap. The pixels are the texture's, so
+    // finite and within its range.
+    const ImageBuffer base = test::randomImage(40, 20, 3, PixelType::Float32, 91u);
+    const MipTexture tex(test::randomImage(32, 16, 3, PixelType::UInt8, 92u));
+    RegionUvMap uv = test::uvFromFunction(0, 0, 40, 20, [](double x, double y, float &s, float &t) {
+        s = static_cast<float>(x);
+        t = static_cast<float>(y + 0.1 * x);
+    });
+    computeUvJacobian(uv);
+    const RegionCoverage cov = test::constantCoverage(0, 0, 40, 20, 1.0f);
+    for (bool avx2 : {true, false})
+        for (TextureFilter f : {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear,
+                                TextureFilter::Anisotropic})
+            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp})
+                for (const UvAffine &A : {textureTransform(0, 0, 1e30, 0), textureTransform(0, 0, 1e30, 33),
+                                          textureTransform(3e9, -7e12, 1.0, 10), textureTransform(0, 0, 1e-30, 0),
+                                          UvAffine{1e38, 0, 0, 1e38, 1e38, -1e38}}) {
+                    CompositeOptions o;
+                    o.sampling.filter = f;
+                    o.useAvx2 = avx2;
+                    RegionLayer layer{&tex, &uv, &cov, nullptr, A, wrap, 1.0f, 0.0f, true};
+                    const ImageBuffer out = compositeImage(base, std::span(&layer, 1), o);
+                    const auto *px = reinterpret_cast<const float *>(out.data());
+                    for (std::size_t k = 0; k < out.byteCount() / sizeof(float); ++k) {
+                        ASSERT_TRUE(std::isfinite(px[k])) << avx2 << " " << static_cast<int>(f) << " "
+                                                          << static_cast<int>(wrap) << " " << A.a << " " << A.e << " " << k;
+                        ASSERT_GE(px[k], -1e-6f);
+                        ASSERT_LE(px[k], 1.0f + 1e-6f);
+                    }
+                }
+}
+
 } // namespace
 } // namespace ts
