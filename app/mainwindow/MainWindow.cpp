@@ -208,8 +208,6 @@ void MainWindow::createDocks()
     m_viewMenu->addSeparator();
     m_viewMenu->addAction(m_regionsDock->toggleViewAction());
     m_viewMenu->addAction(m_historyDock->toggleViewAction());
-
-    connect(m_regionsPanel, &RegionsPanel::currentRegionChanged, m_canvas, &CanvasView::setSelectedRegion);
 }
 
 void MainWindow::createStatusBar()

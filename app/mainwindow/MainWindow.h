@@ -261,7 +261,6 @@ private:
     // Tools (MainWindow_Tools.cpp)
     void activateTool(class AbstractTool *tool);
     void showCanvasNormal(const QPointF &imagePoint, bool insideImage);
-    void syncCanvasSelection();
     class ToolEnvironment *m_toolEnvironment = nullptr;
     class PalettePanel *m_palettePanel = nullptr;
     class QToolBar *m_toolBar = nullptr;

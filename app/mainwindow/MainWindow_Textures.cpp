@@ -29,7 +29,6 @@ void MainWindow::createTextures()
     dock->setWidget(m_texturePanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     m_viewMenu->addAction(dock->toggleViewAction());
-    connect(m_regionsPanel, &RegionsPanel::currentRegionChanged, m_texturePanel, &TexturePanel::setCurrentRegion);
     connect(m_texturePanel, &TexturePanel::message, this, [this](const QString &text) {
         statusBar()->showMessage(text, 6000);
     });

@@ -53,6 +53,9 @@ void MainWindow::createTools()
     // The canvas follows every document the window shows; so do the tools.
     connect(m_canvas, &CanvasView::documentReplaced, m_toolEnvironment, &ToolEnvironment::setDocument);
     m_regionsPanel->setEnvironment(m_toolEnvironment);
+    // The textures panel applies a texture to the selected region.
+    connect(m_toolEnvironment->selectionModel(), &SelectionModel::currentRegionChanged, m_texturePanel,
+            &TexturePanel::setCurrentRegion);
 
     m_tools = {new SilhouetteTool(m_toolEnvironment, this), new SplitTool(m_toolEnvironment, this),
                new NormalStrokeTool(m_toolEnvironment, this), new SelectTool(m_toolEnvironment, this)};
@@ -109,12 +112,6 @@ void MainWindow::createTools()
     connect(m_palettePanel->palettes(), &ShapePalettes::normalHovered, m_normalLabel, &QLabel::setText);
 
     connect(m_canvas, &CanvasView::cursorMoved, this, &MainWindow::showCanvasNormal);
-    connect(m_toolEnvironment, &ToolEnvironment::selectionChanged, this, &MainWindow::syncCanvasSelection);
-    connect(m_toolEnvironment, &ToolEnvironment::documentChanged, this, [this](const ChangeEvent &e) {
-        if (e.type == ChangeEvent::Type::RegionChanged && e.regionId == m_toolEnvironment->currentRegion()
-            && (e.parts & (RegionPart::Silhouette | RegionPart::Splits)))
-            syncCanvasSelection();
-    });
     // The texture transform and the perspective of the current region, in docks under the palettes.
     auto *transformPanel = new TextureTransformPanel(m_toolEnvironment, this);
     m_transformDock = new QDockWidget(this);
@@ -306,28 +303,6 @@ void MainWindow::activateTool(AbstractTool *tool)
             a->setChecked(true);
     m_canvas->setTool(tool);
     m_hintLabel->setText(tool ? tool->statusHint() : QString());
-}
-
-void MainWindow::syncCanvasSelection()
-{
-    const Selection s = m_toolEnvironment->selection();
-    QImage mask;
-    QPoint topLeft;
-    if (s.kind == Selection::Kind::Subregion) {
-        if (const auto grid = m_toolEnvironment->grid(s.region); grid && grid->width > 0) {
-            mask = QImage(grid->width, grid->height, QImage::Format_ARGB32_Premultiplied);
-            mask.fill(Qt::transparent);
-            const QRgb tint = qPremultiply(qRgba(255, 215, 60, 90));
-            for (int j = 0; j < grid->height; ++j) {
-                auto *line = reinterpret_cast<QRgb *>(mask.scanLine(j));
-                for (int i = 0; i < grid->width; ++i)
-                    if (grid->label[static_cast<size_t>(grid->index(i, j))] == s.index)
-                        line[i] = tint;
-            }
-            topLeft = QPoint(grid->x0, grid->y0);
-        }
-    }
-    m_canvas->setSelection(s, mask, topLeft);
 }
 
 void MainWindow::showCanvasNormal(const QPointF &p, bool insideImage)

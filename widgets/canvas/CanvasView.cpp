@@ -1,6 +1,9 @@
 #include "canvas/CanvasView.h"
 
 #include "canvas/RegionItem.h"
+#include "canvas/SelectionModel.h"
+#include "canvas/SubregionMask.h"
+#include "geometry/RegionGrid.h"
 #include "Document.h"
 #include "tools/AbstractTool.h"
 
@@ -254,12 +257,40 @@ void CanvasView::syncRegion(const QString &regionId)
 
 void CanvasView::applySelection(RegionItem *item, const QString &regionId)
 {
-    const bool selected = regionId == m_selectedRegion;
+    const Selection selection = m_selectionModel ? m_selectionModel->selection() : Selection{};
+    const bool selected = !regionId.isEmpty() && regionId == selection.region;
     item->setSelected(selected);
-    if (selected && m_selection.region == regionId)
-        item->setHighlight(m_selection, m_subregionMask, m_maskTopLeft, m_silhouetteHandles);
+    if (selected)
+        item->setHighlight(selection, m_subregionMask, m_maskTopLeft, m_silhouetteHandles);
     else
         item->setHighlight({}, {}, {}, false);
+}
+
+void CanvasView::showSelection()
+{
+    const Selection selection = m_selectionModel ? m_selectionModel->selection() : Selection{};
+    m_subregionMask = QImage();
+    m_maskTopLeft = QPoint();
+    if (selection.kind == Selection::Kind::Subregion) {
+        if (const auto grid = m_selectionModel->grid(selection.region); grid && grid->width > 0) {
+            m_subregionMask = subregionMask(*grid, selection.index);
+            m_maskTopLeft = QPoint(grid->x0, grid->y0);
+        }
+    }
+    for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
+        applySelection(it.value(), it.key());
+}
+
+void CanvasView::setSelectionModel(SelectionModel *model)
+{
+    if (m_selectionModel == model)
+        return;
+    if (m_selectionModel)
+        disconnect(m_selectionModel, nullptr, this, nullptr);
+    m_selectionModel = model;
+    if (m_selectionModel)
+        connect(m_selectionModel, &SelectionModel::selectionChanged, this, &CanvasView::showSelection);
+    showSelection();
 }
 
 void CanvasView::onDocumentChanged(const ChangeEvent &event)
@@ -277,8 +308,15 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
         syncRegion(event.regionId);
         break;
     case ChangeEvent::Type::RegionAdded:
-    case ChangeEvent::Type::RegionChanged:
         syncRegion(event.regionId);
+        break;
+    case ChangeEvent::Type::RegionChanged:
+        // A new outline or split renumbers the subregions: the mask is drawn again.
+        syncRegion(event.regionId);
+        if (m_selectionModel && m_selectionModel->selection().kind == Selection::Kind::Subregion
+            && event.regionId == m_selectionModel->currentRegion()
+            && (event.parts & (RegionPart::Silhouette | RegionPart::Splits)))
+            showSelection();
         break;
     case ChangeEvent::Type::RegionMoved:
         for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
@@ -289,31 +327,13 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
     }
 }
 
-void CanvasView::setSelectedRegion(const QString &regionId)
-{
-    if (regionId != m_selection.region) {
-        m_selection = Selection::ofRegion(regionId);
-        m_subregionMask = QImage();
-    }
-    m_selectedRegion = regionId;
-    for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
-        applySelection(it.value(), it.key());
-}
-
-void CanvasView::setSelection(const Selection &selection, const QImage &subregionMask, const QPoint &maskTopLeft)
-{
-    m_selection = selection;
-    m_subregionMask = subregionMask;
-    m_maskTopLeft = maskTopLeft;
-    setSelectedRegion(selection.region);
-}
-
 void CanvasView::setSilhouetteHandlesVisible(bool visible)
 {
     if (m_silhouetteHandles == visible)
         return;
     m_silhouetteHandles = visible;
-    setSelectedRegion(m_selectedRegion);
+    for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
+        applySelection(it.value(), it.key());
 }
 
 QRectF CanvasView::imageRect() const

@@ -3,10 +3,12 @@
 // The canvas: a QGraphicsView over the document's base image, with the
 // regions drawn on top. Wheel zooms about the cursor, middle button or
 // Space + drag pans, and fitToWindow() shows the whole image. It observes the
-// Document through its changed() signal and never edits it directly.
+// Document through its changed() signal and never edits it directly, and
+// shows the selection of a SelectionModel (which it observes, never copies).
 
 #include "Document.h"
 #include "canvas/Selection.h"
+#include "canvas/SelectionModel.h"
 #include "canvas/ToolPreview.h"
 #include "tools/AbstractTool.h"
 
@@ -39,9 +41,11 @@ public:
     void zoomOut();
     void resetZoom();
 
-    /// The region drawn as selected (by id), or empty.
-    void setSelectedRegion(const QString &regionId);
-    QString selectedRegion() const { return m_selectedRegion; }
+    /// The selection the canvas shows: the selected region drawn as such,
+    /// the selected part highlighted (a subregion as a tinted mask). Null:
+    /// nothing is shown selected.
+    void setSelectionModel(SelectionModel *model);
+    SelectionModel *selectionModel() const { return m_selectionModel; }
     /// The item that draws a region, for tools and tests.
     RegionItem *regionItem(const QString &regionId) const;
 
@@ -75,9 +79,6 @@ public:
     /// nearest and furthest points, ...), in the same style as a tool preview.
     void setMarkers(const ToolPreview &markers);
     const ToolPreview &markers() const { return m_markers; }
-    /// The selected part (stroke, split, point, subregion) drawn highlighted.
-    void setSelection(const Selection &selection, const QImage &subregionMask = {},
-                      const QPoint &maskTopLeft = {});
     /// Show the selected region's silhouette points as handles.
     void setSilhouetteHandlesVisible(bool visible);
     /// The image rectangle in image pixels (empty without an image).
@@ -117,6 +118,8 @@ private:
     void rebuild();
     void syncRegion(const QString &regionId);
     void applySelection(RegionItem *item, const QString &regionId);
+    /// The selection model's selection shown again (its subregion mask redrawn).
+    void showSelection();
     void updateCursor();
     bool forwardMouse(QMouseEvent *event, int kind);
 
@@ -130,7 +133,6 @@ private:
     double m_overlayOpacity = 1.0;
     // A neutral grey that judges colours fairly, as photo editors use.
     QColor m_background{0x3c, 0x3c, 0x3c};
-    QString m_selectedRegion;
     bool m_spaceHeld = false;
     bool m_panning = false;
     bool m_fitOnResize = true;
@@ -140,8 +142,8 @@ private:
     ToolPreviewItem *m_previewItem = nullptr;
     ToolPreview m_markers;
     ToolPreviewItem *m_markerItem = nullptr;
-    Selection m_selection;
-    QImage m_subregionMask;
+    QPointer<SelectionModel> m_selectionModel;
+    QImage m_subregionMask;   // the selected subregion, drawn from the model's selection
     QPoint m_maskTopLeft;
     bool m_silhouetteHandles = false;
 };

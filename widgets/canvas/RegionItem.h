@@ -27,6 +27,9 @@ public:
     void setHighlight(const Selection &selection, const QImage &subregionMask, const QPoint &maskTopLeft,
                       bool silhouetteHandles);
     const Selection &highlight() const { return m_highlight; }
+    /// The selected subregion's tinted mask and where its top-left corner goes (null: none).
+    const QImage &highlightMask() const { return m_subregionMask; }
+    QPoint highlightMaskTopLeft() const { return m_maskTopLeft; }
 
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;

@@ -217,11 +217,15 @@ RegionsPanel::RegionsPanel(QWidget *parent)
         updateButtons();
         if (m_rebuilding)
             return;
-        if (m_env && m_env->currentRegion() != currentRegion())
-            m_env->setCurrentRegion(currentRegion());
+        if (m_env) {
+            // A request to the selection's owner; the row then shows what it holds.
+            if (m_env->currentRegion() != rowRegion())
+                m_env->setCurrentRegion(rowRegion());
+            if (m_env->currentRegion() != rowRegion())
+                showRow(m_env->currentRegion());
+        }
         rebuildParts();
         updateProperties();
-        emit currentRegionChanged(currentRegion());
     });
     connect(m_parts, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem *item) {
         if (!m_rebuilding)
@@ -292,17 +296,27 @@ void RegionsPanel::setEnvironment(ToolEnvironment *environment)
     m_env = environment;
     if (m_env)
         connect(m_env, &ToolEnvironment::selectionChanged, this, &RegionsPanel::onSelectionChanged);
+    if (m_env)
+        showRow(m_env->currentRegion());
     rebuildParts();
+    updateProperties();
+    updateButtons();
 }
 
-QString RegionsPanel::currentRegion() const
+QString RegionsPanel::rowRegion() const
 {
     const QListWidgetItem *item = m_list->currentItem();
     return item ? item->data(kIdRole).toString() : QString();
 }
 
-void RegionsPanel::setCurrentRegion(const QString &regionId)
+QString RegionsPanel::currentRegion() const
 {
+    return m_env ? m_env->currentRegion() : rowRegion();
+}
+
+void RegionsPanel::showRow(const QString &regionId)
+{
+    const QScopedValueRollback<bool> rebuilding(m_rebuilding, true);
     for (int row = 0; row < m_list->count(); ++row) {
         if (m_list->item(row)->data(kIdRole).toString() == regionId) {
             m_list->setCurrentRow(row);
@@ -312,9 +326,21 @@ void RegionsPanel::setCurrentRegion(const QString &regionId)
     m_list->setCurrentRow(-1);
 }
 
+void RegionsPanel::setCurrentRegion(const QString &regionId)
+{
+    if (m_env) {
+        m_env->setCurrentRegion(regionId);
+        return;
+    }
+    showRow(regionId);
+    rebuildParts();
+    updateProperties();
+    updateButtons();
+}
+
 void RegionsPanel::rebuild()
 {
-    const QString current = currentRegion();
+    const QString current = rowRegion();
     m_rebuilding = true;
     m_list->clear();
     if (m_document) {
@@ -333,15 +359,10 @@ void RegionsPanel::rebuild()
         }
     }
     m_rebuilding = false;
-    const QString wanted = m_env && !m_env->currentRegion().isEmpty() ? m_env->currentRegion() : current;
-    m_rebuilding = true;
-    setCurrentRegion(wanted);
-    m_rebuilding = false;
+    showRow(m_env ? m_env->currentRegion() : current);
     rebuildParts();
     updateProperties();
     updateButtons();
-    if (currentRegion() != current)
-        emit currentRegionChanged(currentRegion());
 }
 
 void RegionsPanel::updateProperties()
@@ -534,8 +555,11 @@ void RegionsPanel::onSelectionChanged(const Selection &selection)
 {
     if (m_rebuilding)
         return;
-    if (selection.region != currentRegion()) {
-        setCurrentRegion(selection.region); // rebuilds the parts through currentItemChanged
+    if (selection.region != rowRegion()) {
+        showRow(selection.region);
+        rebuildParts();   // selects the part row (it comes back here)
+        updateProperties();
+        updateButtons();
         return;
     }
     // Select the matching part row.

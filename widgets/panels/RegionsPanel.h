@@ -41,9 +41,13 @@ public:
     explicit RegionsPanel(QWidget *parent = nullptr);
 
     void setDocument(Document *document);
-    /// The shared selection; without one the panel only lists regions.
+    /// The shared selection (the environment's SelectionModel, which the
+    /// list's current row and the parts' current row show); without one the
+    /// panel only lists regions, and its current row is its own.
     void setEnvironment(ToolEnvironment *environment);
+    /// The selected region (the environment's), or the current row's without an environment.
     QString currentRegion() const;
+    /// Selects a region as a click on its row does (through the environment).
     void setCurrentRegion(const QString &regionId);
     QListWidget *list() const { return m_list; }
     /// The current region's parts: subregions, splits, strokes, placements.
@@ -55,7 +59,6 @@ public:
     QDoubleSpinBox *strokeReachBox() const { return m_reach; }
 
 signals:
-    void currentRegionChanged(const QString &regionId);
     /// The user asked for a new region (the silhouette tool draws it).
     void addRegionRequested();
 
@@ -64,6 +67,10 @@ protected:
 
 private:
     void retranslate();
+    /// The region of the list's current row, or empty.
+    QString rowRegion() const;
+    /// Makes the row of `regionId` current (none when empty or unknown), as a view only.
+    void showRow(const QString &regionId);
     void rebuild();
     void rebuildParts();
     void updateProperties();

@@ -1,5 +1,6 @@
 #include "tools/ToolEnvironment.h"
 
+#include "canvas/CanvasView.h"
 #include "edges/EdgeImage.h"
 #include "geometry/RegionStats.h"
 
@@ -12,7 +13,19 @@ namespace ts {
 
 ToolEnvironment::ToolEnvironment(QObject *parent)
     : QObject(parent)
+    , m_selection(new SelectionModel(this))
 {
+    m_selection->setGridSource([this](const QString &id) { return grid(id); });
+    connect(m_selection, &SelectionModel::selectionChanged, this, &ToolEnvironment::selectionChanged);
+}
+
+void ToolEnvironment::setCanvas(CanvasView *canvas)
+{
+    if (m_canvas && m_canvas != canvas)
+        m_canvas->setSelectionModel(nullptr);
+    m_canvas = canvas;
+    if (m_canvas)
+        m_canvas->setSelectionModel(m_selection);
 }
 
 void ToolEnvironment::setDocument(Document *document)
@@ -24,7 +37,7 @@ void ToolEnvironment::setDocument(Document *document)
     m_pending.reset();
     if (m_document)
         connect(m_document, &Document::changed, this, &ToolEnvironment::onDocumentChanged);
-    setSelection({});
+    m_selection->setDocument(m_document);
     emit pendingStrokeChanged();
     emit documentChanged(ChangeEvent{});
     if (m_magnetic)
@@ -81,29 +94,6 @@ void ToolEnvironment::push(QUndoCommand *command)
         delete command;
 }
 
-const Region *ToolEnvironment::currentRegionData() const
-{
-    return m_document && !m_selection.region.isEmpty() ? m_document->region(m_selection.region) : nullptr;
-}
-
-void ToolEnvironment::setSelection(const Selection &selection)
-{
-    Selection s = selection;
-    if (s.region.isEmpty() || !m_document || !m_document->region(s.region))
-        s = {};
-    if (s == m_selection)
-        return;
-    m_selection = s;
-    emit selectionChanged(m_selection);
-}
-
-void ToolEnvironment::setCurrentRegion(const QString &regionId)
-{
-    if (regionId == m_selection.region && !regionId.isEmpty())
-        return;
-    setSelection(Selection::ofRegion(regionId));
-}
-
 std::shared_ptr<const RegionGrid> ToolEnvironment::grid(const QString &regionId)
 {
     const Region *r = m_document ? m_document->region(regionId) : nullptr;
@@ -158,7 +148,6 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
         m_grids.clear();
         m_pending.reset();
         emit pendingStrokeChanged();
-        setSelection({});
         if (m_magnetic)
             edges();
         break;
@@ -168,39 +157,11 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
             m_pending.reset();
             emit pendingStrokeChanged();
         }
-        if (m_selection.region == event.regionId)
-            setSelection({});
         break;
-    case ChangeEvent::Type::RegionChanged: {
-        // A part that no longer exists (an undone stroke, a deleted point) is deselected.
-        const Region *r = m_document->region(event.regionId);
-        if (r && m_selection.region == event.regionId) {
-            Selection s = m_selection;
-            const int n = s.index;
-            if (s.kind == Selection::Kind::Stroke && n >= static_cast<int>(r->strokes.size()))
-                s = Selection::ofRegion(s.region);
-            else if (s.kind == Selection::Kind::Split && n >= static_cast<int>(r->splits.size()))
-                s = Selection::ofRegion(s.region);
-            else if (s.kind == Selection::Kind::SilhouettePoint && s.point >= static_cast<int>(r->silhouette.size()))
-                s = Selection::ofRegion(s.region);
-            else if (s.kind == Selection::Kind::Subregion && (event.parts & (RegionPart::Silhouette | RegionPart::Splits))) {
-                const auto g = grid(s.region);
-                if (!g || s.index >= g->subregionCount)
-                    s = Selection::ofRegion(s.region);
-            }
-            if (s.kind == Selection::Kind::Stroke && s.point >= 0
-                && s.point >= static_cast<int>(r->strokes[static_cast<size_t>(s.index)].canvas.size()))
-                s.point = -1;
-            if (s.kind == Selection::Kind::Split && s.point >= 0
-                && s.point >= static_cast<int>(r->splits[static_cast<size_t>(s.index)].points.size()))
-                s.point = -1;
-            setSelection(s);
-        }
-        break;
-    }
     default:
         break;
     }
+    m_selection->documentChanged(event);
     emit documentChanged(event);
 }
 

@@ -2,11 +2,14 @@
 
 // The narrow environment the tools, the shape palettes and the regions panel
 // share (KolourPaint's "environment" facade): the document, the canvas, the
-// selection, the normal stroke waiting for its palette partner, region grids
-// computed on demand, and a way to show a message. It never knows the main window.
+// selection (held by its SelectionModel, the one owner; the calls below are
+// shortcuts to it), the normal stroke waiting for its palette partner, region
+// grids computed on demand, and a way to show a message. It never knows the
+// main window.
 
 #include "Document.h"
 #include "canvas/Selection.h"
+#include "canvas/SelectionModel.h"
 #include "geometry/RegionGrid.h"
 
 #include <QHash>
@@ -38,17 +41,20 @@ public:
 
     void setDocument(Document *document);
     Document *document() const { return m_document; }
-    void setCanvas(CanvasView *canvas) { m_canvas = canvas; }
+    /// The canvas the tools draw on; it shows this environment's selection.
+    void setCanvas(CanvasView *canvas);
     CanvasView *canvas() const { return m_canvas; }
 
     /// Pushes a command on the document's undo stack (takes ownership).
     void push(QUndoCommand *command);
 
-    Selection selection() const { return m_selection; }
-    QString currentRegion() const { return m_selection.region; }
-    const Region *currentRegionData() const;
-    void setSelection(const Selection &selection);
-    void setCurrentRegion(const QString &regionId);
+    /// The one owner of the selection; the canvas and the panels observe it.
+    SelectionModel *selectionModel() const { return m_selection; }
+    Selection selection() const { return m_selection->selection(); }
+    QString currentRegion() const { return m_selection->currentRegion(); }
+    const Region *currentRegionData() const { return m_selection->currentRegionData(); }
+    void setSelection(const Selection &selection) { m_selection->setSelection(selection); }
+    void setCurrentRegion(const QString &regionId) { m_selection->setCurrentRegion(regionId); }
 
     /// The grid of a region (mask, links, subregions) for its current
     /// silhouette and splits, computed when first asked and cached. Null for
@@ -83,6 +89,7 @@ public:
     void showMessage(const QString &message, int timeoutMs = 4000);
 
 signals:
+    /// The selection model's selectionChanged(), relayed.
     void selectionChanged(const ts::Selection &selection);
     void pendingStrokeChanged();
     /// Forwarded from the document (after the environment updated itself).
@@ -102,7 +109,7 @@ private:
 
     QPointer<Document> m_document;
     CanvasView *m_canvas = nullptr;   // outlives the environment (both belong to the window)
-    Selection m_selection;
+    SelectionModel *m_selection;   // a child
     std::optional<PendingStroke> m_pending;
     QHash<QString, CachedGrid> m_grids;
     bool m_placeForAll = false;
