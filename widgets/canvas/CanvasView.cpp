@@ -552,6 +552,11 @@ void CanvasView::resetZoom()
 
 void CanvasView::wheelEvent(QWheelEvent *event)
 {
+    if (m_tool && m_tool->isActive()
+        && m_tool->wheelTurned({mapToScene(event->position().toPoint()), event->angleDelta(), event->modifiers()})) {
+        event->accept();
+        return;
+    }
     const double steps = event->angleDelta().y() / 120.0;
     if (steps == 0.0) {
         QGraphicsView::wheelEvent(event);

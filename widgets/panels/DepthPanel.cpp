@@ -1,12 +1,12 @@
 #include "panels/DepthPanel.h"
 
 #include "Document.h"
-#include "canvas/CanvasView.h"
 #include "commands/CommandIds.h"
 #include "commands/RegionCommands.h"
 #include "tools/ToolEnvironment.h"
 #include "worker/DocumentPipeline.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -148,8 +148,8 @@ DepthPanel::DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline,
             if (m_env && id == m_env->currentRegion())
                 updateMarkers();
         });
-    if (m_env && m_env->canvas())
-        connect(m_env->canvas(), &CanvasView::zoomChanged, this, &DepthPanel::updateMarkers);
+    if (m_env)
+        connect(m_env, &ToolEnvironment::zoomChanged, this, &DepthPanel::updateMarkers);
     retranslate();
 }
 
@@ -226,15 +226,14 @@ void DepthPanel::setRange(double nearest, double furthest, int mergeKey)
 
 void DepthPanel::updateMarkers()
 {
-    CanvasView *canvas = m_env ? m_env->canvas() : nullptr;
-    if (!canvas)
+    if (!m_env)
         return;
     const QString id = m_env->currentRegion();
     const RegionResult *res = m_pipeline && !id.isEmpty() ? m_pipeline->result(id) : nullptr;
     const Region *r = m_env->currentRegionData();
     if (!res || !res->depth || !res->depth->extremes.valid || !r) {
         m_estimate->setText(r ? tr("Depth not estimated yet.") : QString());
-        canvas->setMarkers({});
+        m_env->setMarkers({});
         return;
     }
     const DepthExtremes &e = res->depth->extremes;
@@ -248,10 +247,10 @@ void DepthPanel::updateMarkers()
                             .arg(e.furthestPoint.x, 0, 'f', 0)
                             .arg(e.furthestPoint.y, 0, 'f', 0));
     if (!m_markers->isChecked()) {
-        canvas->setMarkers({});
+        m_env->setMarkers({});
         return;
     }
-    const double z = canvas->zoom() > 0 ? canvas->zoom() : 1.0;
+    const double z = m_env->zoom() > 0 ? m_env->zoom() : 1.0;
     ToolPreview markers;
     const auto add = [&](const Vec2 &p, const QColor &color, const QString &label) {
         const QPointF c(p.x, p.y);
@@ -269,7 +268,8 @@ void DepthPanel::updateMarkers()
         constexpr double kClear = 70.0; // screen pixels: the tool's ring and a margin
         const double fromPin = r->texture ? std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z : 1e9;
         if (fromPin < kClear) {
-            QFont font = canvas->font();
+            // The canvas draws the labels in the font of its class.
+            QFont font = QApplication::font("QGraphicsView");
             font.setBold(true);
             const QRectF box = QFontMetricsF(font).boundingRect(label).adjusted(-4, -2, 4, 2);
             // The label's box starts 10 px right of its anchor and ends 10 px above it.
@@ -287,7 +287,7 @@ void DepthPanel::updateMarkers()
         on ? tr("Furthest ×%1").arg(r->depth->furthest, 0, 'g', 3) : tr("Furthest"));
     add(e.nearestPoint, QColor(255, 120, 60),
         on ? tr("Nearest ×%1").arg(r->depth->nearest, 0, 'g', 3) : tr("Nearest"));
-    canvas->setMarkers(markers);
+    m_env->setMarkers(markers);
 }
 
 } // namespace ts

@@ -1,6 +1,5 @@
 #include "tools/AbstractTool.h"
 
-#include "canvas/CanvasView.h"
 #include "tools/ToolEnvironment.h"
 
 namespace ts {
@@ -20,11 +19,15 @@ void AbstractTool::activate()
 void AbstractTool::deactivate()
 {
     m_active = false;
-    if (m_env->canvas())
-        m_env->canvas()->setToolPreview({});
+    m_env->setToolPreview({});
 }
 
 void AbstractTool::mouseDoubleClicked(const ToolMouseEvent &) {}
+
+bool AbstractTool::wheelTurned(const ToolWheelEvent &)
+{
+    return false;
+}
 
 bool AbstractTool::keyPressed(QKeyEvent *)
 {
@@ -47,7 +50,7 @@ void AbstractTool::setCursor(const QCursor &cursor)
 
 double AbstractTool::imageDistance(double viewPixels) const
 {
-    const double z = m_env->canvas() ? m_env->canvas()->zoom() : 1.0;
+    const double z = m_env->zoom();
     return viewPixels / (z > 0 ? z : 1.0);
 }
 

@@ -9,6 +9,7 @@
 #include <QIcon>
 #include <QKeySequence>
 #include <QObject>
+#include <QPoint>
 #include <QPointF>
 #include <QString>
 
@@ -24,6 +25,13 @@ struct ToolMouseEvent {
     QPointF view;                  ///< viewport point, for distances on screen
     Qt::MouseButton button = Qt::NoButton;
     Qt::MouseButtons buttons;
+    Qt::KeyboardModifiers modifiers;
+};
+
+/// A turn of the mouse wheel over the canvas.
+struct ToolWheelEvent {
+    QPointF image;                 ///< image point under the cursor
+    QPoint angleDelta;             ///< as QWheelEvent::angleDelta (120 a notch)
     Qt::KeyboardModifiers modifiers;
 };
 
@@ -52,6 +60,9 @@ public:
     virtual bool keyPressed(QKeyEvent *event);
     /// The cursor left the canvas.
     virtual void mouseLeft() {}
+    /// A wheel turn over the canvas. Returns true when the tool used it;
+    /// otherwise the canvas zooms.
+    virtual bool wheelTurned(const ToolWheelEvent &event);
     /// Sets name and hint in the current language; called on language change.
     virtual void retranslate() = 0;
     bool isActive() const { return m_active; }

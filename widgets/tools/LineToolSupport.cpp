@@ -1,6 +1,5 @@
 #include "tools/LineToolSupport.h"
 
-#include "canvas/CanvasView.h"
 #include "edges/EdgeImage.h"
 #include "geometry/StrokePixels.h"
 #include "tools/ToolGeometry.h"
@@ -113,7 +112,7 @@ ToolPreview inputPreview(const LineInput &input, const QColor &color, const QStr
 
 double zoomOf(ToolEnvironment *env)
 {
-    return env->canvas() ? env->canvas()->zoom() : 1.0;
+    return env->zoom();
 }
 
 QString regionUnderStroke(ToolEnvironment *env, const Polyline &stroke)

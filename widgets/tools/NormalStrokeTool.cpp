@@ -1,6 +1,5 @@
 #include "tools/NormalStrokeTool.h"
 
-#include "canvas/CanvasView.h"
 #include "canvas/RegionItem.h"
 #include "tools/LineToolSupport.h"
 #include "tools/ToolEnvironment.h"
@@ -84,7 +83,7 @@ void NormalStrokeTool::finish()
 
 void NormalStrokeTool::updatePreview()
 {
-    if (!isActive() || !env()->canvas())
+    if (!isActive())
         return;
     const Region *r = env()->currentRegionData();
     const int next = r ? static_cast<int>(r->strokes.size()) : 0;
@@ -101,7 +100,7 @@ void NormalStrokeTool::updatePreview()
         shape.label = tr("%1 → palette").arg(n + 1);
         preview << shape;
     }
-    env()->canvas()->setToolPreview(preview);
+    env()->setToolPreview(preview);
 }
 
 } // namespace ts

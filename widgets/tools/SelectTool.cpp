@@ -1,6 +1,5 @@
 #include "tools/SelectTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/RegionCommands.h"
 #include "geometry/RegionStats.h"
 #include "tools/ToolEnvironment.h"

@@ -1,6 +1,5 @@
 #include "tools/SilhouetteTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/RegionCommands.h"
 #include "geometry/PlacementTransform.h"
 #include "geometry/SilhouetteMask.h"
@@ -63,8 +62,7 @@ void SilhouetteTool::activate()
 {
     if (env()->isMagnetic())
         env()->edges(); // prepared in the background while the user aims
-    if (env()->canvas())
-        env()->canvas()->setSilhouetteHandlesVisible(true);
+    env()->setSilhouetteHandlesVisible(true);
     AbstractTool::activate();
 }
 
@@ -72,8 +70,7 @@ void SilhouetteTool::deactivate()
 {
     m_input.reset();
     m_dragPoint = -1;
-    if (env()->canvas())
-        env()->canvas()->setSilhouetteHandlesVisible(false);
+    env()->setSilhouetteHandlesVisible(false);
     AbstractTool::deactivate();
 }
 
@@ -113,8 +110,8 @@ void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         retranslate();
     }
-    if (m_input.isActive() && env()->canvas() && startedLine
-        && !env()->canvas()->imageRect().contains(event.image))
+    if (m_input.isActive() && !env()->imageRect().isEmpty() && startedLine
+        && !env()->imageRect().contains(event.image))
         env()->showMessage(tr("The outline is kept inside the image: points outside it move to its edge."));
 }
 
@@ -128,7 +125,7 @@ void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
             return;
         Polyline silhouette = r->silhouette;
         silhouette[static_cast<size_t>(m_dragPoint)] =
-            clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
+            clampPolylineToRect({toVec2(event.image)}, env()->imageRect()).front();
         env()->push(new SetRegionValue<Polyline>(env()->document(), m_dragRegion, &Region::silhouette,
                                                  std::move(silhouette), RegionPart::Silhouette,
                                                  cmd(QT_TRANSLATE_NOOP("Commands", "Move silhouette point")), m_mergeKey));
@@ -247,12 +244,12 @@ void SilhouetteTool::finish()
 
 void SilhouetteTool::updatePreview()
 {
-    if (!isActive() || !env()->canvas())
+    if (!isActive())
         return;
     ToolPreview preview = inputPreview(m_input, QColor(120, 220, 255));
     if (!preview.isEmpty() && m_input.nearFirstPoint(m_input.hoverView()))
         preview.first().highlightPoint = 0;
-    env()->canvas()->setToolPreview(preview);
+    env()->setToolPreview(preview);
 }
 
 } // namespace ts

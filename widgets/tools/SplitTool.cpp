@@ -1,6 +1,5 @@
 #include "tools/SplitTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/RegionCommands.h"
 #include "geometry/RegionStats.h"
 #include "tools/LineToolSupport.h"
@@ -156,8 +155,8 @@ void SplitTool::markFar(const QPointF &p)
 
 void SplitTool::updatePreview()
 {
-    if (isActive() && env()->canvas())
-        env()->canvas()->setToolPreview(inputPreview(m_input, QColor(255, 170, 60)));
+    if (isActive())
+        env()->setToolPreview(inputPreview(m_input, QColor(255, 170, 60)));
 }
 
 } // namespace ts

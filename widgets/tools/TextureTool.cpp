@@ -1,6 +1,5 @@
 #include "tools/TextureTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/CommandIds.h"
 #include "commands/RegionCommands.h"
 #include "geometry/RegionGrid.h"
@@ -12,7 +11,6 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPixmap>
-#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -156,11 +154,7 @@ void TextureTool::updateHint()
 void TextureTool::activate()
 {
     AbstractTool::activate();
-    if (CanvasView *c = env()->canvas()) {
-        c->viewport()->installEventFilter(this);
-        m_filtered = c->viewport();
-        connect(c, &CanvasView::zoomChanged, this, &TextureTool::updatePreview, Qt::UniqueConnection);
-    }
+    connect(env(), &ToolEnvironment::zoomChanged, this, &TextureTool::updatePreview, Qt::UniqueConnection);
     updateHint();
 }
 
@@ -169,11 +163,7 @@ void TextureTool::deactivate()
     clearPendingPin(); // another tool: the pinpoint is abandoned
     m_drag = Drag::None;
     m_hover = Handle::None;
-    if (m_filtered)
-        m_filtered->removeEventFilter(this);
-    m_filtered = nullptr;
-    if (CanvasView *c = env()->canvas())
-        disconnect(c, &CanvasView::zoomChanged, this, &TextureTool::updatePreview);
+    disconnect(env(), &ToolEnvironment::zoomChanged, this, &TextureTool::updatePreview);
     AbstractTool::deactivate();
 }
 
@@ -460,13 +450,12 @@ void TextureTool::wheelRotate(double deg)
     updatePreview();
 }
 
-bool TextureTool::eventFilter(QObject *watched, QEvent *event)
+bool TextureTool::wheelTurned(const ToolWheelEvent &wheel)
 {
-    if (watched == m_filtered && event->type() == QEvent::Wheel && binding() && m_drag == Drag::None) {
-        auto *wheel = static_cast<QWheelEvent *>(event);
-        const Qt::KeyboardModifiers mods = wheel->modifiers();
+    if (binding() && m_drag == Drag::None) {
+        const Qt::KeyboardModifiers mods = wheel.modifiers;
         // Alt and Shift may turn a vertical wheel into a horizontal one.
-        const int delta = wheel->angleDelta().y() != 0 ? wheel->angleDelta().y() : wheel->angleDelta().x();
+        const int delta = wheel.angleDelta.y() != 0 ? wheel.angleDelta.y() : wheel.angleDelta.x();
         const double steps = delta / 120.0;
         if (steps != 0.0 && (mods & Qt::ControlModifier)) {
             wheelScale(std::pow(1.1, steps));
@@ -477,17 +466,16 @@ bool TextureTool::eventFilter(QObject *watched, QEvent *event)
             return true;
         }
     }
-    return AbstractTool::eventFilter(watched, event);
+    return false;
 }
 
 void TextureTool::updatePreview()
 {
-    CanvasView *canvas = env()->canvas();
-    if (!canvas || !isActive())
+    if (!isActive())
         return;
     QPointF pin, knob, scale;
     if (hasPendingPin() || !handlePositions(&pin, &knob, &scale)) {
-        canvas->setToolPreview({});
+        env()->setToolPreview({});
         return;
     }
     const TextureBinding *b = binding();
@@ -579,7 +567,7 @@ void TextureTool::updatePreview()
         }
         preview << label;
     }
-    canvas->setToolPreview(preview);
+    env()->setToolPreview(preview);
 }
 
 } // namespace ts

@@ -16,7 +16,6 @@
 #include "tools/AbstractTool.h"
 
 #include <QElapsedTimer>
-#include <QPointer>
 
 namespace ts {
 
@@ -38,6 +37,7 @@ public:
     void mouseReleased(const ToolMouseEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void mouseLeft() override;
+    bool wheelTurned(const ToolWheelEvent &event) override;
     void retranslate() override;
 
     /// Screen distances of the handles from the pin, in viewport pixels.
@@ -70,7 +70,6 @@ signals:
 
 protected:
     void updatePreview() override;
-    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     const TextureBinding *binding() const;
@@ -96,7 +95,6 @@ private:
     Drag m_wheelKind = Drag::None;
     int m_wheelKey = -1;
     QElapsedTimer m_wheelTimer;
-    QPointer<QObject> m_filtered;
 };
 
 } // namespace ts

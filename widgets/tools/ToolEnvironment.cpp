@@ -21,11 +21,43 @@ ToolEnvironment::ToolEnvironment(QObject *parent)
 
 void ToolEnvironment::setCanvas(CanvasView *canvas)
 {
-    if (m_canvas && m_canvas != canvas)
+    if (m_canvas && m_canvas != canvas) {
         m_canvas->setSelectionModel(nullptr);
+        disconnect(m_canvas, nullptr, this, nullptr);
+    }
     m_canvas = canvas;
-    if (m_canvas)
+    if (m_canvas) {
         m_canvas->setSelectionModel(m_selection);
+        connect(m_canvas, &CanvasView::zoomChanged, this, &ToolEnvironment::zoomChanged, Qt::UniqueConnection);
+    }
+}
+
+double ToolEnvironment::zoom() const
+{
+    return m_canvas ? m_canvas->zoom() : 1.0;
+}
+
+QRectF ToolEnvironment::imageRect() const
+{
+    return m_canvas ? m_canvas->imageRect() : QRectF();
+}
+
+void ToolEnvironment::setToolPreview(const ToolPreview &preview)
+{
+    if (m_canvas)
+        m_canvas->setToolPreview(preview);
+}
+
+void ToolEnvironment::setMarkers(const ToolPreview &markers)
+{
+    if (m_canvas)
+        m_canvas->setMarkers(markers);
+}
+
+void ToolEnvironment::setSilhouetteHandlesVisible(bool visible)
+{
+    if (m_canvas)
+        m_canvas->setSilhouetteHandlesVisible(visible);
 }
 
 void ToolEnvironment::setDocument(Document *document)

@@ -1,7 +1,8 @@
 #pragma once
 
 // The narrow environment the tools, the shape palettes and the regions panel
-// share (KolourPaint's "environment" facade): the document, the canvas, the
+// share (KolourPaint's "environment" facade): the document, what the tools
+// need of the canvas (its zoom and image rectangle, a preview to draw), the
 // selection (held by its SelectionModel, the one owner; the calls below are
 // shortcuts to it), the normal stroke waiting for its palette partner, region
 // grids computed on demand, and a way to show a message. It never knows the
@@ -10,11 +11,13 @@
 #include "Document.h"
 #include "canvas/Selection.h"
 #include "canvas/SelectionModel.h"
+#include "canvas/ToolPreview.h"
 #include "geometry/RegionGrid.h"
 
 #include <QHash>
 #include <QObject>
 #include <QPointer>
+#include <QRectF>
 
 #include <memory>
 #include <optional>
@@ -42,8 +45,20 @@ public:
     void setDocument(Document *document);
     Document *document() const { return m_document; }
     /// The canvas the tools draw on; it shows this environment's selection.
+    /// Tools never see it: they reach it through the calls below.
     void setCanvas(CanvasView *canvas);
-    CanvasView *canvas() const { return m_canvas; }
+
+    /// The canvas's zoom (screen pixels per image pixel); 1 without a canvas.
+    double zoom() const;
+    /// The image rectangle in image pixels (empty without a canvas or an image).
+    QRectF imageRect() const;
+    /// What the active tool draws over the regions (nothing without a canvas).
+    void setToolPreview(const ToolPreview &preview);
+    /// Markers drawn over the regions whatever the tool (the estimated
+    /// nearest and furthest points, ...).
+    void setMarkers(const ToolPreview &markers);
+    /// Whether the selected region's silhouette points are drawn as handles.
+    void setSilhouetteHandlesVisible(bool visible);
 
     /// Pushes a command on the document's undo stack (takes ownership).
     void push(QUndoCommand *command);
@@ -97,6 +112,8 @@ signals:
     void message(const QString &message, int timeoutMs);
     void edgesReady();
     void magneticChanged(bool on);
+    /// The canvas's zoom changed (what tools draw in screen pixels follows).
+    void zoomChanged(double factor);
 
 private:
     void onDocumentChanged(const ChangeEvent &event);
