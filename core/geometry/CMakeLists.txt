@@ -11,6 +11,7 @@ target_sources(texsketch_core PRIVATE
     PolylineSmooth.h PolylineSmooth.cpp
     RegionGrid.h RegionGrid.cpp
     RegionStats.h RegionStats.cpp
+    RotationDrag.h RotationDrag.cpp
     SilhouetteCoverage.h SilhouetteCoverage.cpp
     SilhouetteMask.h SilhouetteMask.cpp
     SplitCuts.h SplitCuts.cpp

@@ -7,6 +7,7 @@
 #include "geometry/PaletteNormal.h"
 #include "geometry/PlacementTransform.h"
 #include "geometry/RegionStats.h"
+#include "geometry/RotationDrag.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
 
@@ -461,17 +462,9 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         Placement pl = m_dragStartPlacement;
         const QPointF c = toWidget(pl.palette, pl.center);
         // Angles in palette space (v up), so positive is counter-clockwise.
-        const double a0 = std::atan2(-(m_dragStartPos.y() - c.y()), m_dragStartPos.x() - c.x());
-        const double a1 = std::atan2(-(w.y() - c.y()), w.x() - c.x());
-        double rot = pl.rotation + (a1 - a0) * 180.0 / kPi;
-        rot = std::fmod(rot, 360.0);
-        if (rot > 180.0)
-            rot -= 360.0;
-        if (rot <= -180.0)
-            rot += 360.0;
-        if (event->modifiers() & Qt::ShiftModifier)
-            rot = std::round(rot / 15.0) * 15.0;
-        pl.rotation = rot;
+        pl.rotation = draggedRotation(pl.rotation, screenAngleDegrees(toVec2(c), toVec2(m_dragStartPos)),
+                                      screenAngleDegrees(toVec2(c), toVec2(w)),
+                                      (event->modifiers() & Qt::ShiftModifier) ? 15.0 : 0.0);
         pushPlacement(pl, cmd(QT_TRANSLATE_NOOP("Commands", "Rotate palette placement")));
         break;
     }

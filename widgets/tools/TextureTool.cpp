@@ -3,6 +3,7 @@
 #include "commands/CommandIds.h"
 #include "commands/RegionCommands.h"
 #include "geometry/RegionGrid.h"
+#include "geometry/RotationDrag.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
 
@@ -27,28 +28,6 @@ constexpr int kWheelMergeMs = 800;   ///< wheel steps closer than this are one u
 QString cmd(const char *text)
 {
     return QCoreApplication::translate("Commands", text);
-}
-
-double degrees(double radians)
-{
-    return radians * 180.0 / M_PI;
-}
-
-/// Angle of `p` about `c`, counter-clockwise on screen, in degrees.
-double angleAbout(const QPointF &c, const QPointF &p)
-{
-    return degrees(std::atan2(-(p.y() - c.y()), p.x() - c.x()));
-}
-
-/// In (-180, 180].
-double normalizedDegrees(double a)
-{
-    a = std::fmod(a, 360.0);
-    if (a <= -180.0)
-        a += 360.0;
-    else if (a > 180.0)
-        a -= 360.0;
-    return a;
 }
 
 /// The direction of texture axis s (t when `tAxis`) on screen for a rotation in degrees.
@@ -301,7 +280,7 @@ void TextureTool::mousePressed(const ToolMouseEvent &event)
     else
         m_drag = Drag::Move;
     m_snap = false;
-    m_startAngle = angleAbout(pin, event.image);
+    m_startAngle = screenAngleDegrees(toVec2(pin), toVec2(event.image));
     m_startDistance = std::hypot(event.image.x() - pin.x(), event.image.y() - pin.y());
     m_dragDistance = m_startDistance;
     if ((m_drag == Drag::Scale || m_drag == Drag::Rotate) && m_startDistance < imageDistance(4.0)) {
@@ -333,11 +312,9 @@ void TextureTool::mouseMoved(const ToolMouseEvent &event)
         break;
     }
     case Drag::Rotate: {
-        double r = m_start.rotation + (angleAbout(pin, event.image) - m_startAngle);
         m_snap = (event.modifiers & Qt::ShiftModifier) && !(event.modifiers & Qt::ControlModifier);
-        if (m_snap)
-            r = std::round(r / 15.0) * 15.0;
-        b.rotation = normalizedDegrees(r);
+        b.rotation = draggedRotation(m_start.rotation, m_startAngle,
+                                     screenAngleDegrees(toVec2(pin), toVec2(event.image)), m_snap ? 15.0 : 0.0);
         apply(b, QT_TRANSLATE_NOOP("Commands", "Rotate texture"), m_mergeKey);
         break;
     }

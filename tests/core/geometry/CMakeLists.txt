@@ -6,6 +6,7 @@ texsketch_add_test(texsketch_geometry_tests
         OrientationTest.cpp
         PaletteTest.cpp
         RegionGridTest.cpp
+        RotationDragTest.cpp
         StrokePixelsTest.cpp
         BruteForce.h
     LIBS texsketch_core)
