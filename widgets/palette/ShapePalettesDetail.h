@@ -1,0 +1,27 @@
+#pragma once
+
+// What the files of ShapePalettes share (ShapePalettes.cpp: layout,
+// coordinates and placements; ShapePalettes_Gestures.cpp: the mouse and keys;
+// ShapePalettes_Paint.cpp: drawing). Not for use elsewhere.
+
+#include "model/Project.h"
+
+#include <QCoreApplication>
+#include <QString>
+
+namespace ts::shapepalettes {
+
+inline QString cmd(const char *text)
+{
+    return QCoreApplication::translate("Commands", text);
+}
+
+/// The index of a palette in the widget's arrays (convex first).
+inline int slot(PaletteKind kind)
+{
+    return kind == PaletteKind::Convex ? 0 : 1;
+}
+
+constexpr double kHandleRadius = 6.0;   // widget pixels
+
+} // namespace ts::shapepalettes
