@@ -1,6 +1,5 @@
 #include "tools/SilhouetteTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/RegionCommands.h"
 #include "geometry/PlacementTransform.h"
 #include "geometry/SilhouetteMask.h"
@@ -63,8 +62,7 @@ void SilhouetteTool::activate()
 {
     if (env()->isMagnetic())
         env()->edges(); // prepared in the background while the user aims
-    if (env()->canvas())
-        env()->canvas()->setSilhouetteHandlesVisible(true);
+    env()->setSilhouetteHandlesVisible(true);
     AbstractTool::activate();
 }
 
@@ -72,8 +70,7 @@ void SilhouetteTool::deactivate()
 {
     m_input.reset();
     m_dragPoint = -1;
-    if (env()->canvas())
-        env()->canvas()->setSilhouetteHandlesVisible(false);
+    env()->setSilhouetteHandlesVisible(false);
     AbstractTool::deactivate();
 }
 
@@ -113,8 +110,8 @@ void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         retranslate();
     }
-    if (m_input.isActive() && env()->canvas() && startedLine
-        && !env()->canvas()->imageRect().contains(event.image))
+    if (m_input.isActive() && !env()->imageRect().isEmpty() && startedLine
+        && !env()->imageRect().contains(event.image))
         env()->showMessage(tr("The outline is kept inside the image: points outside it move to its edge."));
 }
 
@@ -126,7 +123,7 @@ void SilhouetteTool::mouseMoved(const ToolMouseEvent &event)
         const Region *r = env()->document()->region(m_dragRegion);
         if (!r || m_dragPoint >= static_cast<int>(r->silhouette.size()))
             return;
-        const Vec2 to = clampPolylineToRect({toVec2(event.image)}, env()->canvas()->imageRect()).front();
+        const Vec2 to = clampPolylineToRect({toVec2(event.image)}, env()->imageRect()).front();
         if (auto command = edit::moveSilhouettePoint(env()->document(), m_dragRegion, m_dragPoint, to, m_mergeKey))
             env()->push(*command);
         return;
@@ -242,12 +239,12 @@ void SilhouetteTool::finish()
 
 void SilhouetteTool::updatePreview()
 {
-    if (!isActive() || !env()->canvas())
+    if (!isActive())
         return;
     ToolPreview preview = inputPreview(m_input, QColor(120, 220, 255));
     if (!preview.isEmpty() && m_input.nearFirstPoint(m_input.hoverView()))
         preview.first().highlightPoint = 0;
-    env()->canvas()->setToolPreview(preview);
+    env()->setToolPreview(preview);
 }
 
 } // namespace ts

@@ -1,9 +1,9 @@
 #include "tools/TextureTool.h"
 
-#include "canvas/CanvasView.h"
 #include "commands/CommandIds.h"
 #include "commands/RegionCommands.h"
 #include "geometry/RegionGrid.h"
+#include "geometry/RotationDrag.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
 
@@ -12,7 +12,6 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPixmap>
-#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -29,28 +28,6 @@ constexpr int kWheelMergeMs = 800;   ///< wheel steps closer than this are one u
 QString cmd(const char *text)
 {
     return QCoreApplication::translate("Commands", text);
-}
-
-double degrees(double radians)
-{
-    return radians * 180.0 / M_PI;
-}
-
-/// Angle of `p` about `c`, counter-clockwise on screen, in degrees.
-double angleAbout(const QPointF &c, const QPointF &p)
-{
-    return degrees(std::atan2(-(p.y() - c.y()), p.x() - c.x()));
-}
-
-/// In (-180, 180].
-double normalizedDegrees(double a)
-{
-    a = std::fmod(a, 360.0);
-    if (a <= -180.0)
-        a += 360.0;
-    else if (a > 180.0)
-        a -= 360.0;
-    return a;
 }
 
 /// The direction of texture axis s (t when `tAxis`) on screen for a rotation in degrees.
@@ -156,11 +133,7 @@ void TextureTool::updateHint()
 void TextureTool::activate()
 {
     AbstractTool::activate();
-    if (CanvasView *c = env()->canvas()) {
-        c->viewport()->installEventFilter(this);
-        m_filtered = c->viewport();
-        connect(c, &CanvasView::zoomChanged, this, &TextureTool::updatePreview, Qt::UniqueConnection);
-    }
+    connect(env(), &ToolEnvironment::zoomChanged, this, &TextureTool::updatePreview, Qt::UniqueConnection);
     updateHint();
 }
 
@@ -169,11 +142,7 @@ void TextureTool::deactivate()
     clearPendingPin(); // another tool: the pinpoint is abandoned
     m_drag = Drag::None;
     m_hover = Handle::None;
-    if (m_filtered)
-        m_filtered->removeEventFilter(this);
-    m_filtered = nullptr;
-    if (CanvasView *c = env()->canvas())
-        disconnect(c, &CanvasView::zoomChanged, this, &TextureTool::updatePreview);
+    disconnect(env(), &ToolEnvironment::zoomChanged, this, &TextureTool::updatePreview);
     AbstractTool::deactivate();
 }
 
@@ -311,7 +280,7 @@ void TextureTool::mousePressed(const ToolMouseEvent &event)
     else
         m_drag = Drag::Move;
     m_snap = false;
-    m_startAngle = angleAbout(pin, event.image);
+    m_startAngle = screenAngleDegrees(toVec2(pin), toVec2(event.image));
     m_startDistance = std::hypot(event.image.x() - pin.x(), event.image.y() - pin.y());
     m_dragDistance = m_startDistance;
     if ((m_drag == Drag::Scale || m_drag == Drag::Rotate) && m_startDistance < imageDistance(4.0)) {
@@ -343,11 +312,9 @@ void TextureTool::mouseMoved(const ToolMouseEvent &event)
         break;
     }
     case Drag::Rotate: {
-        double r = m_start.rotation + (angleAbout(pin, event.image) - m_startAngle);
         m_snap = (event.modifiers & Qt::ShiftModifier) && !(event.modifiers & Qt::ControlModifier);
-        if (m_snap)
-            r = std::round(r / 15.0) * 15.0;
-        b.rotation = normalizedDegrees(r);
+        b.rotation = draggedRotation(m_start.rotation, m_startAngle,
+                                     screenAngleDegrees(toVec2(pin), toVec2(event.image)), m_snap ? 15.0 : 0.0);
         apply(b, QT_TRANSLATE_NOOP("Commands", "Rotate texture"), m_mergeKey);
         break;
     }
@@ -460,13 +427,12 @@ void TextureTool::wheelRotate(double deg)
     updatePreview();
 }
 
-bool TextureTool::eventFilter(QObject *watched, QEvent *event)
+bool TextureTool::wheelTurned(const ToolWheelEvent &wheel)
 {
-    if (watched == m_filtered && event->type() == QEvent::Wheel && binding() && m_drag == Drag::None) {
-        auto *wheel = static_cast<QWheelEvent *>(event);
-        const Qt::KeyboardModifiers mods = wheel->modifiers();
+    if (binding() && m_drag == Drag::None) {
+        const Qt::KeyboardModifiers mods = wheel.modifiers;
         // Alt and Shift may turn a vertical wheel into a horizontal one.
-        const int delta = wheel->angleDelta().y() != 0 ? wheel->angleDelta().y() : wheel->angleDelta().x();
+        const int delta = wheel.angleDelta.y() != 0 ? wheel.angleDelta.y() : wheel.angleDelta.x();
         const double steps = delta / 120.0;
         if (steps != 0.0 && (mods & Qt::ControlModifier)) {
             wheelScale(std::pow(1.1, steps));
@@ -477,17 +443,16 @@ bool TextureTool::eventFilter(QObject *watched, QEvent *event)
             return true;
         }
     }
-    return AbstractTool::eventFilter(watched, event);
+    return false;
 }
 
 void TextureTool::updatePreview()
 {
-    CanvasView *canvas = env()->canvas();
-    if (!canvas || !isActive())
+    if (!isActive())
         return;
     QPointF pin, knob, scale;
     if (hasPendingPin() || !handlePositions(&pin, &knob, &scale)) {
-        canvas->setToolPreview({});
+        env()->setToolPreview({});
         return;
     }
     const TextureBinding *b = binding();
@@ -579,7 +544,7 @@ void TextureTool::updatePreview()
         }
         preview << label;
     }
-    canvas->setToolPreview(preview);
+    env()->setToolPreview(preview);
 }
 
 } // namespace ts

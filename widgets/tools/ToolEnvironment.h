@@ -1,17 +1,23 @@
 #pragma once
 
 // The narrow environment the tools, the shape palettes and the regions panel
-// share (KolourPaint's "environment" facade): the document, the canvas, the
-// selection, the normal stroke waiting for its palette partner, region grids
-// computed on demand, and a way to show a message. It never knows the main window.
+// share (KolourPaint's "environment" facade): the document, what the tools
+// need of the canvas (its zoom and image rectangle, a preview to draw), the
+// selection (held by its SelectionModel, the one owner; the calls below are
+// shortcuts to it), the normal stroke waiting for its palette partner, region
+// grids computed on demand, and a way to show a message. It never knows the
+// main window.
 
 #include "Document.h"
 #include "canvas/Selection.h"
+#include "canvas/SelectionModel.h"
+#include "canvas/ToolPreview.h"
 #include "geometry/RegionGrid.h"
 
 #include <QHash>
 #include <QObject>
 #include <QPointer>
+#include <QRectF>
 
 #include <memory>
 #include <optional>
@@ -39,17 +45,32 @@ public:
 
     void setDocument(Document *document);
     Document *document() const { return m_document; }
-    void setCanvas(CanvasView *canvas) { m_canvas = canvas; }
-    CanvasView *canvas() const { return m_canvas; }
+    /// The canvas the tools draw on; it shows this environment's selection.
+    /// Tools never see it: they reach it through the calls below.
+    void setCanvas(CanvasView *canvas);
+
+    /// The canvas's zoom (screen pixels per image pixel); 1 without a canvas.
+    double zoom() const;
+    /// The image rectangle in image pixels (empty without a canvas or an image).
+    QRectF imageRect() const;
+    /// What the active tool draws over the regions (nothing without a canvas).
+    void setToolPreview(const ToolPreview &preview);
+    /// Markers drawn over the regions whatever the tool (the estimated
+    /// nearest and furthest points, ...).
+    void setMarkers(const ToolPreview &markers);
+    /// Whether the selected region's silhouette points are drawn as handles.
+    void setSilhouetteHandlesVisible(bool visible);
 
     /// Pushes a command on the document's undo stack (takes ownership).
     void push(QUndoCommand *command);
 
-    Selection selection() const { return m_selection; }
-    QString currentRegion() const { return m_selection.region; }
-    const Region *currentRegionData() const;
-    void setSelection(const Selection &selection);
-    void setCurrentRegion(const QString &regionId);
+    /// The one owner of the selection; the canvas and the panels observe it.
+    SelectionModel *selectionModel() const { return m_selection; }
+    Selection selection() const { return m_selection->selection(); }
+    QString currentRegion() const { return m_selection->currentRegion(); }
+    const Region *currentRegionData() const { return m_selection->currentRegionData(); }
+    void setSelection(const Selection &selection) { m_selection->setSelection(selection); }
+    void setCurrentRegion(const QString &regionId) { m_selection->setCurrentRegion(regionId); }
 
     /// Which region is under an image point, and the regions' grids: the
     /// one locator of the window, following the environment's document.
@@ -87,6 +108,7 @@ public:
     void showMessage(const QString &message, int timeoutMs = 4000);
 
 signals:
+    /// The selection model's selectionChanged(), relayed.
     void selectionChanged(const ts::Selection &selection);
     void pendingStrokeChanged();
     /// Forwarded from the document (after the environment updated itself).
@@ -94,13 +116,15 @@ signals:
     void message(const QString &message, int timeoutMs);
     void edgesReady();
     void magneticChanged(bool on);
+    /// The canvas's zoom changed (what tools draw in screen pixels follows).
+    void zoomChanged(double factor);
 
 private:
     void onDocumentChanged(const ChangeEvent &event);
 
     QPointer<Document> m_document;
     CanvasView *m_canvas = nullptr;   // outlives the environment (both belong to the window)
-    Selection m_selection;
+    SelectionModel *m_selection;   // a child
     std::optional<PendingStroke> m_pending;
     RegionLocator *m_locator;
     bool m_placeForAll = false;
