@@ -31,27 +31,26 @@
 namespace ts {
 namespace {
 
-const char *kUsage =
-    "Usage: texsketch-cli COMMAND [ARGUMENTS]\n"
-    "\n"
-    "Commands:\n"
-    "  new IMAGE -o P.tsk         a new project around an image\n"
-    "  info P.tsk                 print the project's image size and regions as JSON\n"
-    "  render P.tsk -o OUT [--quality Q]\n"
-    "                             the composited image (png, jpg, tif, exr; JPEG quality 1-100)\n"
-    "  export-layers P.tsk -o OUT.psd|OUT.tif|OUT.ora|OUT.exr\n"
-    "                             the base image and one layer per region: Photoshop,\n"
-    "                             layered TIFF, OpenRaster or multi-part OpenEXR\n"
-    "  export-maps P.tsk --region ID [--normals N.exr] [--depth D.exr] [--uv UV.exr]\n"
-    "                             float OpenEXR maps of one region at the image's size\n"
-    "                             (--normal-convention opengl|directx: y up or y down)\n"
-    "\n"
-    "Options:\n"
-    "  -h, --help                 show this help\n"
-    "  -v, --version              show the version\n"
-    "\n"
-    "Exit status: 0 on success, 1 when an input is bad or an output cannot be written,\n"
-    "2 on a usage error.\n";
+const char *kUsage = "Usage: texsketch-cli COMMAND [ARGUMENTS]\n"
+                     "\n"
+                     "Commands:\n"
+                     "  new IMAGE -o P.tsk         a new project around an image\n"
+                     "  info P.tsk                 print the project's image size and regions as JSON\n"
+                     "  render P.tsk -o OUT [--quality Q]\n"
+                     "                             the composited image (png, jpg, tif, exr; JPEG quality 1-100)\n"
+                     "  export-layers P.tsk -o OUT.psd|OUT.tif|OUT.ora|OUT.exr\n"
+                     "                             the base image and one layer per region: Photoshop,\n"
+                     "                             layered TIFF, OpenRaster or multi-part OpenEXR\n"
+                     "  export-maps P.tsk --region ID [--normals N.exr] [--depth D.exr] [--uv UV.exr]\n"
+                     "                             float OpenEXR maps of one region at the image's size\n"
+                     "                             (--normal-convention opengl|directx: y up or y down)\n"
+                     "\n"
+                     "Options:\n"
+                     "  -h, --help                 show this help\n"
+                     "  -v, --version              show the version\n"
+                     "\n"
+                     "Exit status: 0 on success, 1 when an input is bad or an output cannot be written,\n"
+                     "2 on a usage error.\n";
 
 struct UsageError {
     QString message;
@@ -173,7 +172,8 @@ void warnMovedPins(const Document &doc)
         if (!r.texture)
             continue;
         const auto grid = locator.grid(QString::fromStdString(r.id));
-        const PinPlacement pin = placePin(grid->x0, grid->y0, grid->width, grid->height, grid->inside, r.texture->pinImage);
+        const PinPlacement pin =
+            placePin(grid->x0, grid->y0, grid->width, grid->height, grid->inside, r.texture->pinImage);
         if (!pin.moved)
             continue;
         std::fprintf(g_errorStream,
@@ -299,8 +299,9 @@ int cmdExportLayers(const QStringList &args)
 
 int cmdExportMaps(const QStringList &args)
 {
-    const Parsed p = parse(args, {QStringLiteral("--region"), QStringLiteral("--normals"), QStringLiteral("--depth"),
-                                  QStringLiteral("--uv"), QStringLiteral("--normal-convention")});
+    const Parsed p = parse(args,
+                           {QStringLiteral("--region"), QStringLiteral("--normals"), QStringLiteral("--depth"),
+                            QStringLiteral("--uv"), QStringLiteral("--normal-convention")});
     requirePositional(p, 1, "P.tsk");
     const QString regionId = requireOption(p, QStringLiteral("--region"));
     const std::pair<const char *, MapKind> kinds[] = {

@@ -9,7 +9,11 @@
 
 namespace ts {
 
-enum CliExit { CliOk = 0, CliBadInput = 1, CliUsage = 2 };
+enum CliExit {
+    CliOk = 0,
+    CliBadInput = 1,
+    CliUsage = 2
+};
 
 int runCli(int argc, char *argv[]);
 /// The same, on already split arguments (without the program name).

@@ -38,13 +38,16 @@ int main(int argc, char *argv[])
     }
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QApplication::translate("main", "Paste textures onto objects in photos by sketching their shape."));
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Paste textures onto objects in photos by sketching their shape."));
     parser.addHelpOption();
     parser.addVersionOption();
     languageOption.setDescription(QApplication::translate("main", "Show the editor in language <code> (%1) this time.")
                                       .arg(ts::availableLanguages().join(QStringLiteral(", "))));
     parser.addOption(languageOption);
-    parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "An image or .tsk project to open."), QStringLiteral("[file]"));
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QApplication::translate("main", "An image or .tsk project to open."),
+                                 QStringLiteral("[file]"));
     parser.process(app);
 
     ts::MainWindow window;

@@ -32,7 +32,8 @@ QString withSuffix(const QString &path, const QString &suffix)
 QString mapPath(const QString &base, const QString &region, const char *what, const QString &suffix)
 {
     const QFileInfo fi(base);
-    return fi.dir().filePath(QStringLiteral("%1-%2-%3.%4").arg(fi.completeBaseName(), region, QLatin1String(what), suffix));
+    return fi.dir().filePath(
+        QStringLiteral("%1-%2-%3.%4").arg(fi.completeBaseName(), region, QLatin1String(what), suffix));
 }
 
 } // namespace
@@ -55,7 +56,8 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
     setWindowTitle(tr("Export"));
     setObjectName(QStringLiteral("exportDialog"));
     m_kind->addItem(tr("Flattened image (PNG, JPEG, TIFF, EXR)"), int(ExportRequest::Kind::Flattened));
-    m_kind->addItem(tr("Layers for GIMP, Krita and Photoshop (PSD, TIFF, OpenRaster, EXR)"), int(ExportRequest::Kind::Layered));
+    m_kind->addItem(tr("Layers for GIMP, Krita and Photoshop (PSD, TIFF, OpenRaster, EXR)"),
+                    int(ExportRequest::Kind::Layered));
     m_kind->addItem(tr("Maps of a region (normals, depth, uv)"), int(ExportRequest::Kind::Maps));
     m_path->setText(withSuffix(suggestedBase, QStringLiteral("png")));
     auto *browse = new QPushButton(tr("Browse…"), this);
@@ -71,7 +73,8 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
     flatForm->addRow(tr("JPEG quality:"), m_quality);
     auto *layerPage = new QWidget(this);
     auto *layerForm = new QVBoxLayout(layerPage);
-    layerForm->addWidget(new QLabel(tr("The photo is the bottom layer; each region is a layer named after it."), layerPage));
+    layerForm->addWidget(
+        new QLabel(tr("The photo is the bottom layer; each region is a layer named after it."), layerPage));
     layerForm->addStretch();
     auto *mapPage = new QWidget(this);
     auto *mapForm = new QFormLayout(mapPage);
@@ -117,7 +120,7 @@ ExportDialog::ExportDialog(const Project &project, const QString &suggestedBase,
         const auto kind = ExportRequest::Kind(m_kind->currentData().toInt());
         const QString suffix = kind == ExportRequest::Kind::Layered ? QStringLiteral("psd")
             : kind == ExportRequest::Kind::Maps                     ? m_mapFormat->currentData().toString()
-                                                                     : QStringLiteral("png");
+                                                                    : QStringLiteral("png");
         m_path->setText(withSuffix(m_path->text(), suffix));
         updateState();
     });
@@ -147,8 +150,9 @@ void ExportDialog::browse()
     const auto kind = ExportRequest::Kind(m_kind->currentData().toInt());
     const QString filter = kind == ExportRequest::Kind::Layered
         ? tr("Photoshop (*.psd);;Layered TIFF (*.tif *.tiff);;OpenRaster (*.ora);;Multi-part OpenEXR (*.exr)")
-        : kind == ExportRequest::Kind::Maps ? tr("Maps (*.exr *.png)")
-                                            : tr("PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff);;OpenEXR (*.exr)");
+        : kind == ExportRequest::Kind::Maps
+        ? tr("Maps (*.exr *.png)")
+        : tr("PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff);;OpenEXR (*.exr)");
     const QString path = QFileDialog::getSaveFileName(this, tr("Export To"), m_path->text(), filter);
     if (!path.isEmpty())
         m_path->setText(path);
@@ -157,7 +161,9 @@ void ExportDialog::browse()
 void ExportDialog::updateState()
 {
     const auto kind = ExportRequest::Kind(m_kind->currentData().toInt());
-    m_options->setCurrentIndex(kind == ExportRequest::Kind::Flattened ? 0 : kind == ExportRequest::Kind::Layered ? 1 : 2);
+    m_options->setCurrentIndex(kind == ExportRequest::Kind::Flattened     ? 0
+                                   : kind == ExportRequest::Kind::Layered ? 1
+                                                                          : 2);
     const QString suffix = QFileInfo(m_path->text()).suffix().toLower();
     m_quality->setEnabled(suffix == QLatin1String("jpg") || suffix == QLatin1String("jpeg"));
     const Region *region = m_project.findRegion(m_region->currentData().toString().toStdString());
@@ -171,7 +177,8 @@ void ExportDialog::updateState()
     } else if (kind == ExportRequest::Kind::Maps) {
         const QString id = m_region->currentData().toString();
         note = tr("Each map goes to its own file next to this one, e.g. %1.")
-                   .arg(QFileInfo(mapPath(m_path->text(), id, "normals", m_mapFormat->currentData().toString())).fileName());
+                   .arg(QFileInfo(mapPath(m_path->text(), id, "normals", m_mapFormat->currentData().toString()))
+                            .fileName());
     }
     m_note->setText(note);
     m_note->setVisible(!note.isEmpty());

@@ -58,7 +58,8 @@ MainWindow::MainWindow(QWidget *parent)
     // they need no image plug-in, where the SVG needs Qt's SVG one.
     QIcon icon;
     for (int size : {16, 22, 24, 32, 48, 64, 128, 256, 512})
-        icon.addFile(QStringLiteral(":/icons/hicolor/%1x%1/apps/org.texsketch.TexSketch.png").arg(size), QSize(size, size));
+        icon.addFile(QStringLiteral(":/icons/hicolor/%1x%1/apps/org.texsketch.TexSketch.png").arg(size),
+                     QSize(size, size));
     setWindowIcon(icon);
 
     m_fileMenu = menuBar()->addMenu(QString());
@@ -221,9 +222,8 @@ void MainWindow::createStatusBar()
     connect(m_canvas, &CanvasView::cursorMoved, this, [this](const QPointF &p, bool inside) {
         m_positionLabel->setText(inside ? tr("x %1, y %2").arg(int(p.x())).arg(int(p.y())) : QString());
     });
-    connect(m_canvas, &CanvasView::zoomChanged, this, [this](double z) {
-        m_zoomLabel->setText(tr("%1%").arg(qRound(z * 100.0)));
-    });
+    connect(m_canvas, &CanvasView::zoomChanged, this,
+            [this](double z) { m_zoomLabel->setText(tr("%1%").arg(qRound(z * 100.0))); });
 }
 
 void MainWindow::createViewActions(QMenu *menu)

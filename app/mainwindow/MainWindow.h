@@ -16,7 +16,8 @@
 #include <memory>
 #include <optional>
 
-template <typename T> class QFutureWatcher;
+template <typename T>
+class QFutureWatcher;
 class QAction;
 class QDockWidget;
 class QSpinBox;
@@ -61,7 +62,10 @@ public:
     /// Opens the bundled demo as a new, untitled project: finished (the ball
     /// and the can outlined, shaped and textured), or only its photo, to
     /// follow the user guide's walk-through from the start.
-    enum class Demo { Project, Photo };
+    enum class Demo {
+        Project,
+        Photo
+    };
     bool openDemo(Demo which = Demo::Project);
     /// File ▸ Close: asks about unsaved work, then shows the empty start.
     /// False when the user cancelled.
@@ -174,8 +178,8 @@ private:
     std::unique_ptr<RecoveryStore> m_recovery;
     QTimer *m_autosaveTimer = nullptr;
     QFutureWatcher<Expected<void>> *m_autosaveWatcher = nullptr;
-    quint64 m_documentGeneration = 0;        ///< documents shown so far
-    quint64 m_writingGeneration = 0;         ///< of the copy being written
+    quint64 m_documentGeneration = 0; ///< documents shown so far
+    quint64 m_writingGeneration = 0; ///< of the copy being written
     quint64 m_writingRevision = 0;
     std::optional<std::pair<quint64, quint64>> m_copied; ///< (generation, revision) of the copy on disk
     int m_autosaveCount = 0;
@@ -191,11 +195,11 @@ private:
     // MainWindow_File.cpp
     /// A file name with `suffix` beside the project or the photo it came from.
     QString suggestedPath(const QString &suffix) const;
-    QString m_sourcePhoto;   ///< the photo the open document was made from (empty: a project)
-    std::function<void(const ChangeEvent &)> m_onVisibilityChanged;  ///< MainWindow_Compute.cpp: overlays follow
-    QTextBrowser *m_guide = nullptr;   // Help > User Guide, made when first shown
+    QString m_sourcePhoto; ///< the photo the open document was made from (empty: a project)
+    std::function<void(const ChangeEvent &)> m_onVisibilityChanged; ///< MainWindow_Compute.cpp: overlays follow
+    QTextBrowser *m_guide = nullptr; // Help > User Guide, made when first shown
     void snapToEdges(bool split);
-    QMetaObject::Connection m_pendingSnap;  // a snap waiting for the photo's edges
+    QMetaObject::Connection m_pendingSnap; // a snap waiting for the photo's edges
 
     // MainWindow_Textures.cpp: the texture library dock, drops of textures on regions
     void createTextures();

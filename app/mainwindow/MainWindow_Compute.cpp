@@ -155,8 +155,9 @@ void MainWindow::createCompute()
     m_showNormalsAction->setChecked(view.showNormals);
     m_showDistortionAction->setChecked(view.showDistortion);
     (view.normalsAsClay ? m_clayAction : m_colorsAction)->setChecked(true);
-    light->setLight(QVector3D(float(view.lightX), float(view.lightY),
-                              float(std::sqrt(std::max(0.0, 1.0 - view.lightX * view.lightX - view.lightY * view.lightY)))));
+    light->setLight(
+        QVector3D(float(view.lightX), float(view.lightY),
+                  float(std::sqrt(std::max(0.0, 1.0 - view.lightX * view.lightX - view.lightY * view.lightY)))));
     auto saveView = [this, light] {
         ViewOptions v;
         v.showNormals = m_showNormalsAction->isChecked();

@@ -125,10 +125,10 @@ bool MainWindow::revert()
     const QString question = tr("Go back to “%1” as it was last saved? The changes since then cannot be "
                                 "undone afterwards.")
                                  .arg(m_document->displayName());
-    const int answer = m_savePrompt ? m_savePrompt(question)
-                                    : QMessageBox::question(this, tr("Revert"), question,
-                                                            QMessageBox::Discard | QMessageBox::Cancel,
-                                                            QMessageBox::Cancel);
+    const int answer = m_savePrompt
+        ? m_savePrompt(question)
+        : QMessageBox::question(this, tr("Revert"), question, QMessageBox::Discard | QMessageBox::Cancel,
+                                QMessageBox::Cancel);
     if (answer != QMessageBox::Discard)
         return false;
     Expected<std::unique_ptr<Document>> doc = Document::load(path);
@@ -205,8 +205,8 @@ bool MainWindow::openDemo(Demo which)
         showError(tr("Could not open the demo: there is no room for it in the temporary folder."));
         return false;
     }
-    Expected<std::unique_ptr<Document>> doc = which == Demo::Project ? Document::load(copy)
-                                                                     : Document::fromImageFile(copy);
+    Expected<std::unique_ptr<Document>> doc =
+        which == Demo::Project ? Document::load(copy) : Document::fromImageFile(copy);
     if (!doc) {
         showError(tr("Could not open the demo.\n\n%1").arg(errorText(doc)));
         return false;
@@ -247,7 +247,8 @@ bool MainWindow::saveTo(const QString &path)
 {
     if (const Expected<void> saved = m_document->save(path); !saved) {
         showError(tr("Could not save the project. Your work is still open and nothing was changed "
-                     "on the disk. If the folder is full or read-only, save to another place.\n\n%1").arg(errorText(saved)));
+                     "on the disk. If the folder is full or read-only, save to another place.\n\n%1")
+                      .arg(errorText(saved)));
         return false;
     }
     addRecentFile(m_document->fileName());
@@ -269,8 +270,8 @@ void MainWindow::exportDialog()
     // one used for that kind (a .tif for layers, say).
     QFileInfo suggested(dialog.request().path);
     // Beside the picture the first time, then where the last export went.
-    const QString folder = hasRememberedFolder(FileFolder::Export) ? rememberedFolder(FileFolder::Export)
-                                                                   : suggested.absolutePath();
+    const QString folder =
+        hasRememberedFolder(FileFolder::Export) ? rememberedFolder(FileFolder::Export) : suggested.absolutePath();
     const QString &suffix = last.suffix;
     const bool sameKind = kind == int(dialog.request().kind);
     dialog.setPath(QDir(folder).filePath(sameKind && !suffix.isEmpty()
@@ -321,10 +322,11 @@ bool MainWindow::runExportWithProgress(const ExportRequest &request)
         showError(tr("Could not export.\n\n%1").arg(errorText(result)));
         return false;
     }
-    statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(request.kind == ExportRequest::Kind::Maps && !request.maps.empty()
-                                                                   ? request.maps.front().first
-                                                                   : request.path)
-                                                         .fileName()),
+    statusBar()->showMessage(tr("Exported %1")
+                                 .arg(QFileInfo(request.kind == ExportRequest::Kind::Maps && !request.maps.empty()
+                                                    ? request.maps.front().first
+                                                    : request.path)
+                                          .fileName()),
                              5000);
     return true;
 }
@@ -338,9 +340,9 @@ bool MainWindow::maybeSave()
     if (m_savePrompt) {
         answer = m_savePrompt(question);
     } else {
-        answer = QMessageBox::warning(this, tr("Unsaved Changes"), question,
-                                      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-                                      QMessageBox::Save);
+        answer =
+            QMessageBox::warning(this, tr("Unsaved Changes"), question,
+                                 QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     }
     if (answer == QMessageBox::Save)
         return save();

@@ -28,10 +28,7 @@
 
 namespace ts {
 
-namespace {
-
-
-} // namespace
+namespace { } // namespace
 
 void MainWindow::createRecovery()
 {
@@ -40,7 +37,7 @@ void MainWindow::createRecovery()
     connect(m_autosaveWatcher, &QFutureWatcher<Expected<void>>::finished, this, &MainWindow::onAutosaveFinished);
     m_autosaveTimer = new QTimer(this);
     connect(m_autosaveTimer, &QTimer::timeout, this, [this] { autosaveNow(); });
-    setAutosaveInterval(Preferences::load().autosaveSeconds);   // the timer (the environment may override)
+    setAutosaveInterval(Preferences::load().autosaveSeconds); // the timer (the environment may override)
 }
 
 int MainWindow::autosaveInterval() const
@@ -61,7 +58,7 @@ void MainWindow::setAutosaveInterval(int seconds)
         stored.save();
     }
     m_preferences.autosaveSeconds = seconds;
-    const int effective = autosaveInterval();   // TEXSKETCH_AUTOSAVE_SECONDS wins
+    const int effective = autosaveInterval(); // TEXSKETCH_AUTOSAVE_SECONDS wins
     if (effective == 0)
         m_autosaveTimer->stop();
     else
@@ -218,8 +215,7 @@ bool MainWindow::restoreRecovery(const RecoveryCopy &copy)
 void MainWindow::handleTerminationSignal(int signal)
 {
     waitForAutosave();
-    if (m_recovery && m_recovery->isUsable() && m_document && m_document->isModified()
-        && m_document->imageWidth() > 0
+    if (m_recovery && m_recovery->isUsable() && m_document && m_document->isModified() && m_document->imageWidth() > 0
         && !(m_copied && *m_copied == std::pair(m_documentGeneration, m_document->revision()))) {
         const RecoveryInfo info{m_document->fileName(), m_document->displayName(), QDateTime::currentDateTimeUtc()};
         // At exit there is nobody to tell of a failure.

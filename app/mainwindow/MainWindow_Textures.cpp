@@ -29,9 +29,8 @@ void MainWindow::createTextures()
     dock->setWidget(m_texturePanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     m_viewMenu->addAction(dock->toggleViewAction());
-    connect(m_texturePanel, &TexturePanel::message, this, [this](const QString &text) {
-        statusBar()->showMessage(text, 6000);
-    });
+    connect(m_texturePanel, &TexturePanel::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 6000); });
     m_canvas->viewport()->setAcceptDrops(true);
     m_canvas->viewport()->installEventFilter(this);
 }
@@ -65,7 +64,7 @@ bool MainWindow::eventFilter(QObject *watched, QEvent *event)
             else if (!m_texturePanel->useTexture(textureId, target, &at, &error))
                 statusBar()->showMessage(error, 5000);
             else
-                m_toolEnvironment->setCurrentRegion(target);   // the panels now edit the region that got it
+                m_toolEnvironment->setCurrentRegion(target); // the panels now edit the region that got it
             drop->acceptProposedAction();
             return true;
         }

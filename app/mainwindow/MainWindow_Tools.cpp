@@ -142,7 +142,8 @@ void MainWindow::createTools()
                 m_hintLabel->setText(textureTool->statusHint());
             });
     connect(textureTool, &TextureTool::pinRequested, this,
-            [this](const QString &regionId, const QString &textureId, const QPointF &texturePoint, const QPointF &imagePoint) {
+            [this](const QString &regionId, const QString &textureId, const QPointF &texturePoint,
+                   const QPointF &imagePoint) {
                 QString error;
                 if (!m_texturePanel->pinTexture(textureId, texturePoint, regionId, imagePoint, &error))
                     statusBar()->showMessage(error, 5000);
@@ -253,8 +254,9 @@ void MainWindow::snapToEdges(bool split)
         else if (r->splits.size() == 1)
             index = 0;
         if (index < 0) {
-            statusBar()->showMessage(r->splits.empty() ? tr("\"%1\" has no split to snap.").arg(QString::fromStdString(r->name))
-                                                       : tr("Select the split to snap (Select tool, click the split)."),
+            statusBar()->showMessage(r->splits.empty()
+                                         ? tr("\"%1\" has no split to snap.").arg(QString::fromStdString(r->name))
+                                         : tr("Select the split to snap (Select tool, click the split)."),
                                      5000);
             return;
         }
@@ -289,16 +291,16 @@ void MainWindow::snapToEdges(bool split)
     if (split) {
         std::vector<Split> splits = r->splits;
         splits[static_cast<std::size_t>(index)].points = snapped;
-        m_document->undoStack()->push(
-            edit::setSplits(m_document.get(), id, std::move(splits), QCoreApplication::translate("Commands", "Snap split to edges")));
+        m_document->undoStack()->push(edit::setSplits(m_document.get(), id, std::move(splits),
+                                                      QCoreApplication::translate("Commands", "Snap split to edges")));
         m_toolEnvironment->setSelection({id, Selection::Kind::Split, index, -1});
     } else {
-        m_document->undoStack()->push(edit::setSilhouette(m_document.get(), id, snapped, -1,
-                                                          QCoreApplication::translate("Commands", "Snap outline to edges")));
+        m_document->undoStack()->push(edit::setSilhouette(
+            m_document.get(), id, snapped, -1, QCoreApplication::translate("Commands", "Snap outline to edges")));
     }
-    statusBar()->showMessage(tr("Snapped to the photo's edges (moved up to %1 px). Undo restores the line as drawn.")
-                                 .arg(moved, 0, 'f', 1),
-                             6000);
+    statusBar()->showMessage(
+        tr("Snapped to the photo's edges (moved up to %1 px). Undo restores the line as drawn.").arg(moved, 0, 'f', 1),
+        6000);
 }
 
 void MainWindow::activateTool(AbstractTool *tool)
@@ -331,7 +333,8 @@ void MainWindow::showCanvasNormal(const QPointF &p, bool insideImage)
             continue;
         const NormalField &n = *res->normals;
         const int i = px - n.x0, j = py - n.y0;
-        if (i < 0 || j < 0 || i >= n.width || j >= n.height || !res->grid->isInside(px - res->grid->x0, py - res->grid->y0))
+        if (i < 0 || j < 0 || i >= n.width || j >= n.height
+            || !res->grid->isInside(px - res->grid->x0, py - res->grid->y0))
             continue;
         const float *v = n.at(i, j);
         const Region *r = m_document->region(id);

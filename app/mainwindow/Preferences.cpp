@@ -45,9 +45,9 @@ Preferences Preferences::load()
     else if (guess == QLatin1String("concave"))
         p.firstGuessPalette = PaletteKind::Concave;
     const QString quality = s.value(kQuality).toString();
-    p.quality = quality == QLatin1String("fast")       ? Quality::Fast
-                : quality == QLatin1String("balanced") ? Quality::Balanced
-                                                       : Quality::Best;
+    p.quality = quality == QLatin1String("fast") ? Quality::Fast
+        : quality == QLatin1String("balanced")   ? Quality::Balanced
+                                                 : Quality::Best;
     bool ok = false;
     const int seconds = s.value(kAutosave).toInt(&ok);
     if (ok)
@@ -65,12 +65,14 @@ void Preferences::save() const
 {
     QSettings s;
     s.setValue(kLanguage, language);
-    s.setValue(kFirstGuess, !firstGuessPalette                        ? QStringLiteral("none")
-                            : *firstGuessPalette == PaletteKind::Convex ? QStringLiteral("convex")
-                                                                        : QStringLiteral("concave"));
-    s.setValue(kQuality, quality == Quality::Fast       ? QStringLiteral("fast")
-                         : quality == Quality::Balanced ? QStringLiteral("balanced")
-                                                        : QStringLiteral("best"));
+    s.setValue(kFirstGuess,
+               !firstGuessPalette                              ? QStringLiteral("none")
+                   : *firstGuessPalette == PaletteKind::Convex ? QStringLiteral("convex")
+                                                               : QStringLiteral("concave"));
+    s.setValue(kQuality,
+               quality == Quality::Fast           ? QStringLiteral("fast")
+                   : quality == Quality::Balanced ? QStringLiteral("balanced")
+                                                  : QStringLiteral("best"));
     s.setValue(kAutosave, autosaveSeconds);
     s.setValue(kBackground, canvasBackground.name(QColor::HexRgb));
     s.setValue(kOverlayOpacity, overlayOpacity);
@@ -95,7 +97,7 @@ QString rememberedFolder(FileFolder kind)
     const QSettings s;
     QString dir = s.value(folderKey(kind)).toString();
     if (dir.isEmpty() || !QFileInfo(dir).isDir())
-        dir = s.value(QStringLiteral("files/lastFolder")).toString();   // before folders were kept per kind
+        dir = s.value(QStringLiteral("files/lastFolder")).toString(); // before folders were kept per kind
     return !dir.isEmpty() && QFileInfo(dir).isDir() ? dir : QDir::homePath();
 }
 

@@ -26,14 +26,18 @@
 namespace ts {
 
 struct Preferences {
-    enum class Quality { Fast, Balanced, Best };
+    enum class Quality {
+        Fast,
+        Balanced,
+        Best
+    };
 
-    QString language;                              ///< "": the system's
-    std::optional<PaletteKind> firstGuessPalette;  ///< none: the user places each outline
+    QString language; ///< "": the system's
+    std::optional<PaletteKind> firstGuessPalette; ///< none: the user places each outline
     Quality quality = Quality::Best;
-    int autosaveSeconds = 120;                     ///< 0: no recovery copies
+    int autosaveSeconds = 120; ///< 0: no recovery copies
     QColor canvasBackground = QColor(0x3c, 0x3c, 0x3c);
-    int overlayOpacity = 100;                      ///< percent, 10 to 100
+    int overlayOpacity = 100; ///< percent, 10 to 100
 
     static constexpr int kMinOverlayOpacity = 10;
     static constexpr int kMaxAutosaveSeconds = 3600;
@@ -49,7 +53,12 @@ struct Preferences {
 };
 
 /// Which file dialog: each opens where the last one of its kind was used.
-enum class FileFolder { Open, Save, Import, Export };
+enum class FileFolder {
+    Open,
+    Save,
+    Import,
+    Export
+};
 /// The folder, or the home folder when none is stored or it is gone.
 QString rememberedFolder(FileFolder kind);
 /// Whether a folder was remembered for `kind` (dialogs that start beside
@@ -61,8 +70,8 @@ void rememberFolder(FileFolder kind, const QString &filePath);
 /// The kind and file type of the last export: the Export dialog starts with
 /// them.
 struct LastExport {
-    int kind = -1;     ///< ExportRequest::Kind as a number; -1: no export yet
-    QString suffix;    ///< the file type without the dot ("png", "psd", "tif"); empty: none yet
+    int kind = -1; ///< ExportRequest::Kind as a number; -1: no export yet
+    QString suffix; ///< the file type without the dot ("png", "psd", "tif"); empty: none yet
 
     static LastExport load();
     void save() const;
@@ -73,7 +82,7 @@ struct ViewOptions {
     bool showNormals = false;
     bool showDistortion = false;
     bool normalsAsClay = true;
-    double lightX = -0.4, lightY = 0.5;   ///< the clay light's direction (x right, y up)
+    double lightX = -0.4, lightY = 0.5; ///< the clay light's direction (x right, y up)
 
     static ViewOptions load();
     void save() const;

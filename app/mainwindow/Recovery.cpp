@@ -84,7 +84,8 @@ Expected<void> writeRecoveryCopy(const QString &dir, const QString &session, con
     if (Expected<void> written = writeTsk(d.filePath(session + QStringLiteral(".tsk")), file, thumbnail); !written)
         return written;
     if (const Expected<void> written = writeInfo(d.filePath(session + QStringLiteral(".json")), info); !written)
-        return failure(QStringLiteral("cannot write %1: %2").arg(d.filePath(session + QStringLiteral(".json")), errorText(written)));
+        return failure(QStringLiteral("cannot write %1: %2")
+                           .arg(d.filePath(session + QStringLiteral(".json")), errorText(written)));
     return {};
 }
 
@@ -92,9 +93,8 @@ std::optional<RecoveryCopy> recoveryToOffer(const QList<RecoveryCopy> &orphans)
 {
     if (orphans.isEmpty())
         return std::nullopt;
-    return *std::max_element(orphans.begin(), orphans.end(), [](const RecoveryCopy &a, const RecoveryCopy &b) {
-        return a.savedAt < b.savedAt;
-    });
+    return *std::max_element(orphans.begin(), orphans.end(),
+                             [](const RecoveryCopy &a, const RecoveryCopy &b) { return a.savedAt < b.savedAt; });
 }
 
 RecoveryStore::RecoveryStore(const QString &dir)
@@ -161,7 +161,8 @@ QList<RecoveryCopy> RecoveryStore::orphans()
         }
         out.push_back({session, pathFor(session, ".tsk"), info->originalFile, info->displayName, info->savedAt});
     }
-    std::sort(out.begin(), out.end(), [](const RecoveryCopy &a, const RecoveryCopy &b) { return a.savedAt > b.savedAt; });
+    std::sort(out.begin(), out.end(),
+              [](const RecoveryCopy &a, const RecoveryCopy &b) { return a.savedAt > b.savedAt; });
     return out;
 }
 
@@ -194,7 +195,7 @@ bool RecoveryStore::adopt(const RecoveryCopy &copy)
     if (ok) {
         std::optional<RecoveryInfo> info = readInfo(pathFor(copy.session, ".json"));
         if (info)
-            (void)writeInfo(pathFor(m_session, ".json"), *info);   // without it the copy is still offered, undated
+            (void)writeInfo(pathFor(m_session, ".json"), *info); // without it the copy is still offered, undated
     }
     QFile::remove(pathFor(copy.session, ".json"));
     QFile::remove(pathFor(copy.session, ".tsk"));

@@ -29,11 +29,11 @@ namespace ts {
 
 /// A recovery copy found on disk.
 struct RecoveryCopy {
-    QString session;        ///< the id of the session that wrote it
-    QString tskPath;        ///< the copy itself
-    QString originalFile;   ///< the document's own file; empty for an untitled one
-    QString displayName;    ///< as the title bar showed it
-    QDateTime savedAt;      ///< when the copy was written (UTC)
+    QString session; ///< the id of the session that wrote it
+    QString tskPath; ///< the copy itself
+    QString originalFile; ///< the document's own file; empty for an untitled one
+    QString displayName; ///< as the title bar showed it
+    QDateTime savedAt; ///< when the copy was written (UTC)
 };
 
 /// What the copy is of: written next to the .tsk as <id>.json.

@@ -57,7 +57,8 @@ QPixmap stepPicture(int step, qreal dpr)
         p.setPen(QPen(QColor(0x20, 0x20, 0x20), 1));
         for (double a : {90.0, 170.0, 250.0, 330.0, 20.0}) {
             const double t = a * M_PI / 180;
-            const QPointF c = ball.center() + QPointF(std::cos(t) * (ball.width() / 2 + 1), -std::sin(t) * (ball.height() / 2 + 1));
+            const QPointF c =
+                ball.center() + QPointF(std::cos(t) * (ball.width() / 2 + 1), -std::sin(t) * (ball.height() / 2 + 1));
             p.drawRect(QRectF(c - QPointF(2.5, 2.5), QSizeF(5, 5)));
         }
     } else if (step == 1) {
@@ -70,7 +71,8 @@ QPixmap stepPicture(int step, qreal dpr)
         p.setPen(QPen(QColor(0xf0, 0x8c, 0x28), 2.5, Qt::SolidLine, Qt::RoundCap));
         QPainterPath stroke;
         stroke.moveTo(ball.left() + ball.width() * 0.12, ball.center().y() + 4);
-        stroke.quadTo(ball.center() + QPointF(0, -6), QPointF(ball.right() - ball.width() * 0.12, ball.center().y() + 4));
+        stroke.quadTo(ball.center() + QPointF(0, -6),
+                      QPointF(ball.right() - ball.width() * 0.12, ball.center().y() + 4));
         p.drawPath(stroke);
     } else {
         // A checker that follows the ball: squares shrink towards its rim.

@@ -9,7 +9,10 @@ namespace ts {
 
 namespace {
 
-size_t idx(int i, int j, int w) { return static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i); }
+size_t idx(int i, int j, int w)
+{
+    return static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
+}
 
 struct Slopes {
     std::vector<float> gx, gy;
@@ -42,15 +45,17 @@ void linkTargets(const RegionGrid &grid, const Slopes &s, std::vector<float> &oR
     for (int j = 0; j < h; ++j) {
         for (int i = 0; i < w; ++i) {
             const size_t k = idx(i, j, w);
-            if (i + 1 < w) oR[k] = 0.5f * (s.gx[k] + s.gx[k + 1]);
-            if (j + 1 < h) oD[k] = 0.5f * (s.gy[k] + s.gy[k + static_cast<size_t>(w)]);
+            if (i + 1 < w)
+                oR[k] = 0.5f * (s.gx[k] + s.gx[k + 1]);
+            if (j + 1 < h)
+                oD[k] = 0.5f * (s.gy[k] + s.gy[k + static_cast<size_t>(w)]);
         }
     }
 }
 
 // Breadth-first path integration from every subregion's middle pixel.
-std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> &middles,
-                                 const std::vector<float> &oR, const std::vector<float> &oD)
+std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> &middles, const std::vector<float> &oR,
+                                 const std::vector<float> &oD)
 {
     const int w = grid.width, h = grid.height;
     const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
@@ -76,10 +81,14 @@ std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> 
                 queue.push_back(static_cast<int>(nb));
             }
         };
-        if (i + 1 < w && grid.linkRight[k]) visit(k + 1);
-        if (i > 0 && grid.linkRight[k - 1]) visit(k - 1);
-        if (j + 1 < h && grid.linkDown[k]) visit(k + static_cast<size_t>(w));
-        if (j > 0 && grid.linkDown[k - static_cast<size_t>(w)]) visit(k - static_cast<size_t>(w));
+        if (i + 1 < w && grid.linkRight[k])
+            visit(k + 1);
+        if (i > 0 && grid.linkRight[k - 1])
+            visit(k - 1);
+        if (j + 1 < h && grid.linkDown[k])
+            visit(k + static_cast<size_t>(w));
+        if (j > 0 && grid.linkDown[k - static_cast<size_t>(w)])
+            visit(k - static_cast<size_t>(w));
     }
     for (size_t q = 0; q < queue.size(); ++q) {
         const size_t k = static_cast<size_t>(queue[q]);
@@ -90,10 +99,22 @@ std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> 
         double sum = 0.0;
         int count = 0;
         const size_t W = static_cast<size_t>(w);
-        if (i + 1 < w && grid.linkRight[k] && dist[k + 1] == before) { sum += d[k + 1] - oR[k]; ++count; }
-        if (i > 0 && grid.linkRight[k - 1] && dist[k - 1] == before) { sum += d[k - 1] + oR[k - 1]; ++count; }
-        if (j + 1 < h && grid.linkDown[k] && dist[k + W] == before) { sum += d[k + W] - oD[k]; ++count; }
-        if (j > 0 && grid.linkDown[k - W] && dist[k - W] == before) { sum += d[k - W] + oD[k - W]; ++count; }
+        if (i + 1 < w && grid.linkRight[k] && dist[k + 1] == before) {
+            sum += d[k + 1] - oR[k];
+            ++count;
+        }
+        if (i > 0 && grid.linkRight[k - 1] && dist[k - 1] == before) {
+            sum += d[k - 1] + oR[k - 1];
+            ++count;
+        }
+        if (j + 1 < h && grid.linkDown[k] && dist[k + W] == before) {
+            sum += d[k + W] - oD[k];
+            ++count;
+        }
+        if (j > 0 && grid.linkDown[k - W] && dist[k - W] == before) {
+            sum += d[k - W] + oD[k - W];
+            ++count;
+        }
         d[k] = count > 0 ? static_cast<float>(sum / count) : 0.0f;
     }
     return d;
@@ -173,8 +194,10 @@ DepthExtremes findDepthExtremes(const DepthMap &depth, const std::vector<unsigne
             kn = kf = k;
             continue;
         }
-        if (depth.depth[k] < depth.depth[kn]) kn = k;
-        if (depth.depth[k] > depth.depth[kf]) kf = k;
+        if (depth.depth[k] < depth.depth[kn])
+            kn = k;
+        if (depth.depth[k] > depth.depth[kf])
+            kf = k;
     }
     if (!e.valid)
         return e;
@@ -200,7 +223,7 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
     const size_t n = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
     if (n == 0 || grid.inside.size() != n || grid.label.size() != n || grid.linkRight.size() != n
         || grid.linkDown.size() != n) {
-        out.depth.assign(n, 0.0f);   // empty or inconsistent grid: nothing to integrate
+        out.depth.assign(n, 0.0f); // empty or inconsistent grid: nothing to integrate
         return out;
     }
     const Slopes s = computeSlopes(grid, normals, options.maxSlope);

@@ -44,13 +44,16 @@
 namespace ts {
 
 struct DepthOptions {
-    enum class Method { Poisson, Path };
+    enum class Method {
+        Poisson,
+        Path
+    };
 
     Method method = Method::Poisson;
-    double maxSlope = 10.0;           ///< clamp of |grad depth| (depth pixels per image pixel)
+    double maxSlope = 10.0; ///< clamp of |grad depth| (depth pixels per image pixel)
     /// Poisson solver; depth needs far less than the normals' precision.
     LinkPoissonOptions solver{1e-5, 200, 3000, 1, 1.8};
-    bool warmStartFromPath = true;    ///< Poisson: start CG from the path integration
+    bool warmStartFromPath = true; ///< Poisson: start CG from the path integration
 };
 
 /// Clamped depth slope (dd/dx, dd/dy) in image axes of one normal (see above).

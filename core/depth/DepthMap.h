@@ -17,7 +17,7 @@ namespace ts {
 /// "furthest_depth"). Points are pixel centres in image coordinates. Ties go
 /// to the first pixel in row-major order of the grid.
 struct DepthExtremes {
-    bool valid = false;        ///< false for an empty region
+    bool valid = false; ///< false for an empty region
     Vec2 nearestPoint;
     Vec2 furthestPoint;
     double nearestDepth = 0.0;
@@ -33,11 +33,14 @@ struct DepthMap {
     DepthExtremes extremes;
 
     // Diagnostics of the integration that produced it.
-    int iterations = 0;            ///< CG iterations (Poisson), 0 for path integration
+    int iterations = 0; ///< CG iterations (Poisson), 0 for path integration
     double relativeResidual = 0.0; ///< Poisson only
-    double seconds = 0.0;          ///< wall time of the stage
+    double seconds = 0.0; ///< wall time of the stage
 
-    float at(int i, int j) const { return depth[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)]; }
+    float at(int i, int j) const
+    {
+        return depth[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)];
+    }
 };
 
 /// Scans the inside pixels of `depth` (mask `inside`, same layout) for the

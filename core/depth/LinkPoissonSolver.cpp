@@ -44,10 +44,10 @@ struct PaddedArray {
 /// the padding are 0), as is the iterate.
 struct Level {
     int w = 0, h = 0;
-    PaddedArray wR, wD;                // link weights
-    detail::LargeVector<float> diag;   // anchor + sum of incident link weights; 0 = inactive
+    PaddedArray wR, wD; // link weights
+    detail::LargeVector<float> diag; // anchor + sum of incident link weights; 0 = inactive
     detail::LargeVector<float> invDiag; // 1 / diag, 0 where inactive
-    PaddedArray xv;                    // iterate (float: it is only a preconditioner)
+    PaddedArray xv; // iterate (float: it is only a preconditioner)
     detail::LargeVector<float> b, r;
     long long active = 0;
 
@@ -82,8 +82,8 @@ void applyLevel(const Level &L, const double *x, double *y)
             continue;
         }
         y[k] = static_cast<double>(dg[k]) * x[k]
-               - (static_cast<double>(wr[k]) * x[k + 1] + static_cast<double>(wr[k - 1]) * x[k - 1]
-                  + static_cast<double>(wd[k]) * x[k + W] + static_cast<double>(wd[k - W]) * x[k - W]);
+            - (static_cast<double>(wr[k]) * x[k + 1] + static_cast<double>(wr[k - 1]) * x[k - 1]
+               + static_cast<double>(wd[k]) * x[k + W] + static_cast<double>(wd[k - W]) * x[k - W]);
     }
 }
 
@@ -116,7 +116,8 @@ void residual(Level &L)
     float *r = L.r.data();
     for (std::ptrdiff_t k = 0; k < n; ++k)
         r[k] = dg[k] == 0.0f ? 0.0f
-                             : b[k] - (dg[k] * x[k] - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
+                             : b[k]
+                - (dg[k] * x[k] - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
 }
 
 } // namespace
@@ -130,10 +131,10 @@ struct LinkPoissonSolver::Impl {
     Eigen::VectorXd coarseRhs, coarseSol;
     bool coarseOk = false;
     double setupSeconds = 0.0;
-    detail::LargeVector<double> r, p, q;   // CG workspace
+    detail::LargeVector<double> r, p, q; // CG workspace
 
     void build(const LinkLaplacian &s);
-    struct CycleOps;   // the V-cycle's level operations
+    struct CycleOps; // the V-cycle's level operations
     void vcycle(size_t l);
 };
 
@@ -167,8 +168,10 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
                 continue;
             float dg = s.anchor.size() == n ? std::max(0.0f, s.anchor[k]) : 0.0f;
             dg += L0.wR[k] + L0.wD[k];
-            if (i > 0) dg += L0.wR[k - 1];
-            if (j > 0) dg += L0.wD[k - static_cast<size_t>(L0.w)];
+            if (i > 0)
+                dg += L0.wR[k - 1];
+            if (j > 0)
+                dg += L0.wD[k - static_cast<size_t>(L0.w)];
             // An active pixel with neither links nor anchor is its own
             // unanchored component: leave it out (x = 0) rather than singular.
             L0.diag[k] = dg;
@@ -206,12 +209,16 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
                 act[c] = 1;
                 sumDiag[c] += F.diag[k];
                 if (F.wR[k] > 0.0f) {
-                    if ((i & 1) == 0) internal[c] += F.wR[k];
-                    else C.wR[c] += F.wR[k];
+                    if ((i & 1) == 0)
+                        internal[c] += F.wR[k];
+                    else
+                        C.wR[c] += F.wR[k];
                 }
                 if (F.wD[k] > 0.0f) {
-                    if ((j & 1) == 0) internal[c] += F.wD[k];
-                    else C.wD[c] += F.wD[k];
+                    if ((j & 1) == 0)
+                        internal[c] += F.wD[k];
+                    else
+                        C.wD[c] += F.wD[k];
                 }
             }
         }
@@ -222,7 +229,7 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
             // Galerkin diagonal: sum over the block of A minus twice the internal links.
             float dg = sumDiag[c] - 2.0f * internal[c];
             if (dg <= 0.0f)
-                dg = 1e-12f;   // rounding only: a block always keeps its external links or anchor
+                dg = 1e-12f; // rounding only: a block always keeps its external links or anchor
             C.diag[c] = dg;
             ++C.active;
         }
@@ -350,7 +357,9 @@ void LinkPoissonSolver::Impl::vcycle(size_t l)
     mg::vcycle(ops, l);
 }
 
-LinkPoissonSolver::LinkPoissonSolver() : d(std::make_unique<Impl>()) {}
+LinkPoissonSolver::LinkPoissonSolver()
+    : d(std::make_unique<Impl>())
+{ }
 
 LinkPoissonSolver::LinkPoissonSolver(const LinkLaplacian &system, const LinkPoissonOptions &options)
     : d(std::make_unique<Impl>())
@@ -363,9 +372,18 @@ LinkPoissonSolver::~LinkPoissonSolver() = default;
 LinkPoissonSolver::LinkPoissonSolver(LinkPoissonSolver &&) noexcept = default;
 LinkPoissonSolver &LinkPoissonSolver::operator=(LinkPoissonSolver &&) noexcept = default;
 
-int LinkPoissonSolver::levelCount() const { return static_cast<int>(d->levels.size()); }
-long long LinkPoissonSolver::unknownCount() const { return d->levels.empty() ? 0 : d->levels[0].active; }
-double LinkPoissonSolver::setupSeconds() const { return d->setupSeconds; }
+int LinkPoissonSolver::levelCount() const
+{
+    return static_cast<int>(d->levels.size());
+}
+long long LinkPoissonSolver::unknownCount() const
+{
+    return d->levels.empty() ? 0 : d->levels[0].active;
+}
+double LinkPoissonSolver::setupSeconds() const
+{
+    return d->setupSeconds;
+}
 
 LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::vector<double> &x)
 {
@@ -382,7 +400,7 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     // multigrid's float iterate (L0.x(), scaled), saving one array.
     auto &r = d->r, &pp = d->p, &q = d->q;
     r.assign(n, 0.0);
-    pp.assign(n + 2 * P, 0.0);   // padded, as applyLevel reads neighbours
+    pp.assign(n + 2 * P, 0.0); // padded, as applyLevel reads neighbours
     q.assign(n, 0.0);
     double *p = pp.data() + P;
     const float *dg = L0.diag.data();

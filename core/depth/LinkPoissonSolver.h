@@ -47,18 +47,18 @@ namespace ts {
 /// The matrix of the system above on a width x height grid (row-major arrays).
 struct LinkLaplacian {
     int width = 0, height = 0;
-    std::vector<float> wRight;          ///< weight of the link to the right neighbour; last column ignored
-    std::vector<float> wDown;           ///< weight of the link to the lower neighbour; last row ignored
-    std::vector<float> anchor;          ///< >= 0, width * height; empty means all 0
-    std::vector<int> anchorPixels;      ///< more anchors, of weight 1, by grid index (cheaper than a dense `anchor`)
-    std::vector<std::uint8_t> active;   ///< 1 = unknown; links touching an inactive pixel are ignored
+    std::vector<float> wRight; ///< weight of the link to the right neighbour; last column ignored
+    std::vector<float> wDown; ///< weight of the link to the lower neighbour; last row ignored
+    std::vector<float> anchor; ///< >= 0, width * height; empty means all 0
+    std::vector<int> anchorPixels; ///< more anchors, of weight 1, by grid index (cheaper than a dense `anchor`)
+    std::vector<std::uint8_t> active; ///< 1 = unknown; links touching an inactive pixel are ignored
 };
 
 struct LinkPoissonOptions {
-    double tolerance = 1e-6;    ///< stop at this relative residual |rhs - A x| / |rhs|
-    int maxIterations = 200;    ///< CG iterations
-    int coarsestSize = 3000;    ///< stop coarsening at this many active nodes
-    int smoothingSweeps = 1;    ///< Gauss-Seidel sweeps before and after the coarse correction
+    double tolerance = 1e-6; ///< stop at this relative residual |rhs - A x| / |rhs|
+    int maxIterations = 200; ///< CG iterations
+    int coarsestSize = 3000; ///< stop coarsening at this many active nodes
+    int smoothingSweeps = 1; ///< Gauss-Seidel sweeps before and after the coarse correction
     /// Over-correction of the piecewise-constant coarse correction (the usual
     /// remedy for plain aggregation, whose coarse grids underestimate smooth
     /// errors); keeps the V-cycle symmetric, as CG needs. 1.8 cut the CG
@@ -73,7 +73,8 @@ struct LinkPoissonStats {
     double solveSeconds = 0.0;
 };
 
-class LinkPoissonSolver {
+class LinkPoissonSolver
+{
 public:
     LinkPoissonSolver();
     /// Builds the hierarchy and factors the coarsest level.
@@ -106,7 +107,7 @@ std::vector<double> linkRhs(const LinkLaplacian &system, const std::vector<float
 
 /// The energy sum_l w_l (x_b - x_a - o_l)^2 over active links (anchors not
 /// included), for tests and measurements.
-double linkEnergy(const LinkLaplacian &system, const std::vector<float> &oRight,
-                  const std::vector<float> &oDown, const std::vector<double> &x);
+double linkEnergy(const LinkLaplacian &system, const std::vector<float> &oRight, const std::vector<float> &oDown,
+                  const std::vector<double> &x);
 
 } // namespace ts

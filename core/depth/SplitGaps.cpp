@@ -45,7 +45,8 @@ SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &spli
     scratch.linkRight.assign(n, 0);
     scratch.linkDown.assign(n, 0);
     auto slot = [&](const SplitLink &l) -> std::uint8_t & {
-        return l.b == l.a + 1 ? scratch.linkRight[static_cast<size_t>(l.a)] : scratch.linkDown[static_cast<size_t>(l.a)];
+        return l.b == l.a + 1 ? scratch.linkRight[static_cast<size_t>(l.a)]
+                              : scratch.linkDown[static_cast<size_t>(l.a)];
     };
     for (size_t s = 0; s < splits.size(); ++s) {
         for (const SplitLink &l : out.links)
@@ -62,8 +63,8 @@ SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &spli
     return out;
 }
 
-DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, DepthMap depth,
-                        const SplitLinks &links, const std::vector<Split> &splits, const DepthOptions &options)
+DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, DepthMap depth, const SplitLinks &links,
+                        const std::vector<Split> &splits, const DepthOptions &options)
 {
     const auto t0 = std::chrono::steady_clock::now();
     const int S = grid.subregionCount;
@@ -84,7 +85,7 @@ DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, Dept
         const int la = grid.label[static_cast<size_t>(l.a)], lb = grid.label[static_cast<size_t>(l.b)];
         if (la < 0 || lb < 0 || la == lb)
             continue;
-        double target;   // wanted d_b - d_a
+        double target; // wanted d_b - d_a
         const int fl = l.split >= 0 ? farLabel[static_cast<size_t>(l.split)] : -1;
         if (fl >= 0 && fl == lb) {
             target = splits[static_cast<size_t>(l.split)].gap;
@@ -100,8 +101,9 @@ DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, Dept
         } else {
             target = 0.0;
         }
-        const double diff = static_cast<double>(depth.depth[static_cast<size_t>(l.b)]) - depth.depth[static_cast<size_t>(l.a)];
-        double e = target - diff;   // wanted c_b - c_a
+        const double diff =
+            static_cast<double>(depth.depth[static_cast<size_t>(l.b)]) - depth.depth[static_cast<size_t>(l.a)];
+        double e = target - diff; // wanted c_b - c_a
         int lo = la, hi = lb;
         if (lo > hi) {
             std::swap(lo, hi);

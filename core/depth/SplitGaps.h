@@ -39,9 +39,9 @@ namespace ts {
 
 /// One 4-neighbour link cut by a split, between two inside pixels.
 struct SplitLink {
-    int a = 0;       ///< grid index of the left / upper pixel
-    int b = 0;       ///< its right (a + 1) or lower (a + width) neighbour
-    int split = -1;  ///< index of the split that cut it (largest gap when several did)
+    int a = 0; ///< grid index of the left / upper pixel
+    int b = 0; ///< its right (a + 1) or lower (a + width) neighbour
+    int split = -1; ///< index of the split that cut it (largest gap when several did)
 };
 
 /// Every cut link of a grid, in row-major order of `a`, the right link before
@@ -61,8 +61,7 @@ SplitLinks findSplitLinks(const RegionGrid &grid, const std::vector<Split> &spli
 /// extremes. `normals` gives the slope steps of the gap-0 links
 /// (options.maxSlope as in integration). Cheap: linear in the cut links and
 /// the pixels; this is the whole stage to redo when a gap or `far` changes.
-DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, DepthMap depth,
-                        const SplitLinks &links, const std::vector<Split> &splits,
-                        const DepthOptions &options = {});
+DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, DepthMap depth, const SplitLinks &links,
+                        const std::vector<Split> &splits, const DepthOptions &options = {});
 
 } // namespace ts

@@ -55,17 +55,17 @@ void vcycle(Ops &ops, std::size_t l)
 /// The vectors of pcg(): n doubles each, K-interleaved (entry K * node + c).
 struct PcgVectors {
     std::size_t n = 0;
-    int K = 1;            ///< 1..3 systems sharing the matrix
-    double *x = nullptr;  ///< the iterate (in: the start, out: the result)
-    double *r = nullptr;  ///< in: b - A x for the start; updated
-    double *p = nullptr;  ///< search direction (may point into a padded buffer)
-    double *q = nullptr;  ///< A p
-    float *zIn = nullptr;         ///< the preconditioner's input: r / scale
-    const float *zOut = nullptr;  ///< its output: z / scale
+    int K = 1; ///< 1..3 systems sharing the matrix
+    double *x = nullptr; ///< the iterate (in: the start, out: the result)
+    double *r = nullptr; ///< in: b - A x for the start; updated
+    double *p = nullptr; ///< search direction (may point into a padded buffer)
+    double *q = nullptr; ///< A p
+    float *zIn = nullptr; ///< the preconditioner's input: r / scale
+    const float *zOut = nullptr; ///< its output: z / scale
 };
 
 struct PcgOptions {
-    double tolerance = 1e-6;   ///< stop at |r| / bnorm <= tolerance
+    double tolerance = 1e-6; ///< stop at |r| / bnorm <= tolerance
     int maxIterations = 200;
     /// Hand r to the (float) preconditioner divided by its root mean square
     /// (of the previous iteration), so that tiny or huge right-hand sides
@@ -75,7 +75,7 @@ struct PcgOptions {
 
 struct PcgResult {
     int iterations = 0;
-    double relativeResidual = 0.0;   ///< of the CG recurrence's r
+    double relativeResidual = 0.0; ///< of the CG recurrence's r
     bool converged = false;
     bool cancelled = false;
 };
@@ -87,8 +87,8 @@ struct PcgResult {
 ///   progress(int iteration, double relativeResidual): after each one.
 /// `bnorm` is |b| (1 when b = 0, so that the residual is absolute).
 template <class Apply, class Precondition, class Cancelled, class Progress>
-PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Apply &&apply,
-              Precondition &&precondition, Cancelled &&cancelled, Progress &&progress)
+PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Apply &&apply, Precondition &&precondition,
+              Cancelled &&cancelled, Progress &&progress)
 {
     PcgResult res;
     const std::size_t n = v.n;
@@ -137,7 +137,7 @@ PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Appl
                 progressing = progressing || alpha[c] != 0.0;
                 rzOld[c] = 0.0;
             }
-            if (!progressing) {   // A p = 0, or a breakdown: nothing more to gain
+            if (!progressing) { // A p = 0, or a breakdown: nothing more to gain
                 --it;
                 break;
             }

@@ -14,12 +14,12 @@ namespace ts {
 
 struct ChangeEvent {
     enum class Type {
-        Reset,            ///< the whole document was replaced (new, open)
-        RegionAdded,      ///< index is the new region's index
-        RegionRemoved,    ///< index is where it was
-        RegionMoved,      ///< from fromIndex to index
-        RegionChanged,    ///< parts says what changed
-        TexturesChanged,  ///< the texture library
+        Reset, ///< the whole document was replaced (new, open)
+        RegionAdded, ///< index is the new region's index
+        RegionRemoved, ///< index is where it was
+        RegionMoved, ///< from fromIndex to index
+        RegionChanged, ///< parts says what changed
+        TexturesChanged, ///< the texture library
     };
 
     Type type = Type::Reset;

@@ -21,17 +21,18 @@ Document::Document(QObject *parent)
     : QObject(parent)
     , m_undoStack(new QUndoStack(this))
 {
-    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) {
-        emit modifiedChanged(!clean);
-    });
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
     connect(m_undoStack, &QUndoStack::indexChanged, this, [this] {
         if (m_undoBudget == 0 || m_budgetCheckQueued || m_replayingHistory)
             return;
         m_budgetCheckQueued = true;
-        QMetaObject::invokeMethod(this, [this] {
-            m_budgetCheckQueued = false;
-            applyUndoBudget();
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this] {
+                m_budgetCheckQueued = false;
+                applyUndoBudget();
+            },
+            Qt::QueuedConnection);
     });
 }
 
@@ -220,8 +221,8 @@ void Document::moveRegion(int from, int to)
     Region r = std::move(regions[static_cast<size_t>(from)]);
     regions.erase(regions.begin() + from);
     regions.insert(regions.begin() + to, std::move(r));
-    emitChange({ChangeEvent::Type::RegionMoved, QString::fromStdString(regions[static_cast<size_t>(to)].id),
-                to, from, RegionPart::None});
+    emitChange({ChangeEvent::Type::RegionMoved, QString::fromStdString(regions[static_cast<size_t>(to)].id), to, from,
+                RegionPart::None});
 }
 
 void Document::addTexture(const std::string &id, const std::string &entryPath, EncodedImage image)

@@ -26,7 +26,7 @@ struct DocumentSnapshot {
     quint64 revision = 0;
     Project project;
     SharedImage baseImage;
-    std::map<std::string, SharedImage> textures;   ///< texture id -> pixels
+    std::map<std::string, SharedImage> textures; ///< texture id -> pixels
 };
 
 class Document : public QObject
@@ -42,8 +42,8 @@ public:
     static Expected<std::unique_ptr<Document>> fromImageFile(const QString &imagePath);
     /// What a loaded document keeps of its images' file bytes.
     enum class ImageBytes {
-        Keep,   ///< saved again byte for byte (the editor)
-        Drop,   ///< pixels only, which halves the memory of a photo; a save re-encodes them (one-off renders)
+        Keep, ///< saved again byte for byte (the editor)
+        Drop, ///< pixels only, which halves the memory of a photo; a save re-encodes them (one-off renders)
     };
     /// Opens a .tsk project; an error names the file and the problem (readTsk()).
     static Expected<std::unique_ptr<Document>> load(const QString &tskPath, ImageBytes bytes = ImageBytes::Keep);

@@ -13,10 +13,16 @@
 namespace ts {
 
 /// A Failed error with `message` (converted to UTF-8).
-inline Error failure(const QString &message) { return Error::failed(message.toStdString()); }
+inline Error failure(const QString &message)
+{
+    return Error::failed(message.toStdString());
+}
 
 /// The message of `error` (empty for a cancel).
-inline QString errorText(const Error &error) { return QString::fromStdString(error.message); }
+inline QString errorText(const Error &error)
+{
+    return QString::fromStdString(error.message);
+}
 
 /// The message of `result`'s error, or an empty string on success.
 template <class T>

@@ -17,8 +17,7 @@ inline std::uint8_t encodeLinear(float v)
 inline std::uint8_t channel8(const ImageBuffer &img, const std::uint8_t *p, int c, bool alpha)
 {
     switch (img.type()) {
-    case PixelType::UInt8:
-        return p[c];
+    case PixelType::UInt8: return p[c];
     case PixelType::UInt16: {
         std::uint16_t v;
         std::memcpy(&v, p + 2 * c, 2);

@@ -18,8 +18,14 @@ cv::Mat toRgb8(const ImageBuffer &image)
     double scale = 1.0;
     switch (image.type()) {
     case PixelType::UInt8: depth = CV_8U; break;
-    case PixelType::UInt16: depth = CV_16U; scale = 255.0 / 65535.0; break;
-    case PixelType::Float32: depth = CV_32F; scale = 255.0; break;
+    case PixelType::UInt16:
+        depth = CV_16U;
+        scale = 255.0 / 65535.0;
+        break;
+    case PixelType::Float32:
+        depth = CV_32F;
+        scale = 255.0;
+        break;
     }
     const cv::Mat wrapped(image.height(), image.width(), CV_MAKETYPE(depth, channels),
                           const_cast<std::uint8_t *>(image.data()), image.bytesPerLine());
@@ -37,7 +43,7 @@ cv::Mat toRgb8(const ImageBuffer &image)
         cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
         break;
     }
-    case 3: rgb = bytes; break;  // the photo itself when 8-bit RGB: read, never written
+    case 3: rgb = bytes; break; // the photo itself when 8-bit RGB: read, never written
     default: cv::cvtColor(bytes, rgb, cv::COLOR_RGBA2RGB); break;
     }
     return rgb;

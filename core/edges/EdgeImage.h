@@ -66,7 +66,7 @@ public:
 private:
     int m_width = 0;
     int m_height = 0;
-    std::unique_ptr<std::uint8_t[]> m_rgb;  // smoothed photo, 3 bytes a pixel
+    std::unique_ptr<std::uint8_t[]> m_rgb; // smoothed photo, 3 bytes a pixel
     int m_workWidth = 0;
     int m_workHeight = 0;
     double m_scaleX = 1.0;

@@ -24,16 +24,15 @@ Polyline resampleByLength(const Polyline &line, double spacing, bool closed)
         return line;
     if (total <= 0)
         return {line.front()};
-    const std::size_t count = std::max<std::size_t>(closed ? 3 : 2,
-                                                    static_cast<std::size_t>(std::ceil(total / spacing)) + (closed ? 0 : 1));
+    const std::size_t count =
+        std::max<std::size_t>(closed ? 3 : 2, static_cast<std::size_t>(std::ceil(total / spacing)) + (closed ? 0 : 1));
     const double step = closed ? total / static_cast<double>(count) : total / static_cast<double>(count - 1);
     out.reserve(count);
     std::size_t segment = 0;
     double segmentStart = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
         const double s = std::min(total, step * static_cast<double>(i));
-        while (segment + 1 < segments
-               && segmentStart + length(line[(segment + 1) % n] - line[segment]) < s) {
+        while (segment + 1 < segments && segmentStart + length(line[(segment + 1) % n] - line[segment]) < s) {
             segmentStart += length(line[(segment + 1) % n] - line[segment]);
             ++segment;
         }
@@ -180,9 +179,9 @@ Polyline removeSpurs(const Polyline &line, bool closed, double width)
 
 namespace {
 
-constexpr double kStep = 0.25;      // offset step, image pixels
-constexpr int kMaxJump = 4;         // offset steps between neighbours: 1 px per px of line
-constexpr double kCap = 1.5;        // an edge counts at most 1.5 times the line's typical edge
+constexpr double kStep = 0.25; // offset step, image pixels
+constexpr int kMaxJump = 4; // offset steps between neighbours: 1 px per px of line
+constexpr double kCap = 1.5; // an edge counts at most 1.5 times the line's typical edge
 constexpr double kMaxSamples = 250000;
 
 /// Unit normals of the samples, from tangents over +-w samples (so that the
@@ -216,8 +215,8 @@ std::vector<Vec2> normalsOf(const Polyline &p, bool closed, int w)
 /// the last's to `fixedLast` when >= 0; `closeTo` >= 0 adds the loop's
 /// closing transition from the last sample to that state. Returns the state
 /// of each sample (indexed by sample, not by visit order).
-std::vector<int> viterbi(const std::vector<float> &unary, int n, int states, int first, int fixedFirst,
-                         int fixedLast, int closeTo, double smoothness)
+std::vector<int> viterbi(const std::vector<float> &unary, int n, int states, int first, int fixedFirst, int fixedLast,
+                         int closeTo, double smoothness)
 {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     std::vector<float> cost(static_cast<std::size_t>(states)), next(static_cast<std::size_t>(states));
@@ -272,7 +271,8 @@ std::vector<int> viterbi(const std::vector<float> &unary, int n, int states, int
     for (int v = n - 1; v >= 0; --v) {
         result[static_cast<std::size_t>((first + v) % n)] = state;
         if (v > 0)
-            state = from[static_cast<std::size_t>(v) * static_cast<std::size_t>(states) + static_cast<std::size_t>(state)];
+            state =
+                from[static_cast<std::size_t>(v) * static_cast<std::size_t>(states) + static_cast<std::size_t>(state)];
     }
     return result;
 }
@@ -324,7 +324,8 @@ Polyline snapOnce(const EdgeImage &edges, const Polyline &line, const EdgeSnapOp
     std::vector<float> unary(strength.size());
     for (int i = 0; i < n; ++i)
         for (int s = 0; s < states; ++s) {
-            const std::size_t k = static_cast<std::size_t>(i) * static_cast<std::size_t>(states) + static_cast<std::size_t>(s);
+            const std::size_t k =
+                static_cast<std::size_t>(i) * static_cast<std::size_t>(states) + static_cast<std::size_t>(s);
             const double offset = std::abs(s - half) * kStep;
             unary[k] = static_cast<float>(-std::min<double>(strength[k] / reference, kCap)
                                           + options.prior * offset / options.distance);
@@ -333,8 +334,8 @@ Polyline snapOnce(const EdgeImage &edges, const Polyline &line, const EdgeSnapOp
     std::vector<int> chosen;
     if (options.closed) {
         // Start where the edge is clearest, then close the loop on that state.
-        const int start = static_cast<int>(std::max_element(bestOfSample.begin(), bestOfSample.end())
-                                           - bestOfSample.begin());
+        const int start =
+            static_cast<int>(std::max_element(bestOfSample.begin(), bestOfSample.end()) - bestOfSample.begin());
         const std::vector<int> open = viterbi(unary, n, states, start, -1, -1, -1, options.smoothness);
         const int fixed = open[static_cast<std::size_t>(start)];
         chosen = viterbi(unary, n, states, start, fixed, -1, fixed, options.smoothness);
@@ -355,7 +356,8 @@ Polyline snapOnce(const EdgeImage &edges, const Polyline &line, const EdgeSnapOp
             if (c >= l && c >= r && denom < 0)
                 t += kStep * std::clamp(0.5 * (l - r) / denom, -0.5, 0.5);
         }
-        out[static_cast<std::size_t>(i)] = samples[static_cast<std::size_t>(i)] + t * normals[static_cast<std::size_t>(i)];
+        out[static_cast<std::size_t>(i)] =
+            samples[static_cast<std::size_t>(i)] + t * normals[static_cast<std::size_t>(i)];
     }
     return out;
 }

@@ -26,11 +26,11 @@ namespace ts {
 class EdgeImage;
 
 struct EdgeSnapOptions {
-    double distance = 10.0;     ///< image pixels a point may move, > 0 (at most 200 are used)
-    bool closed = true;         ///< a silhouette; else an open line (a split)
-    bool keepEnds = false;      ///< open line: its first and last points stay
-    double smoothness = 0.5;    ///< per squared pixel of offset change per pixel of line
-    double prior = 0.3;         ///< pull back to the drawn line, at `distance`
+    double distance = 10.0; ///< image pixels a point may move, > 0 (at most 200 are used)
+    bool closed = true; ///< a silhouette; else an open line (a split)
+    bool keepEnds = false; ///< open line: its first and last points stay
+    double smoothness = 0.5; ///< per squared pixel of offset change per pixel of line
+    double prior = 0.3; ///< pull back to the drawn line, at `distance`
     /// Tolerance of the simplification of the result (0: every sample kept).
     double simplifyTolerance = 0.3;
 };

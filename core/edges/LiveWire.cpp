@@ -25,7 +25,8 @@ constexpr float kAlong = 0.3f;
 
 } // namespace
 
-LiveWire::LiveWire(std::shared_ptr<const EdgeImage> edges) : m_edges(std::move(edges))
+LiveWire::LiveWire(std::shared_ptr<const EdgeImage> edges)
+    : m_edges(std::move(edges))
 {
     if (!isValid())
         return;
@@ -97,14 +98,16 @@ void LiveWire::expandUntil(int target)
             const int qy = py + kDy[d];
             if (qx < 0 || qy < 0 || qx >= m_w || qy >= m_h)
                 continue;
-            const std::size_t q = static_cast<std::size_t>(qy) * static_cast<std::size_t>(m_w) + static_cast<std::size_t>(qx);
+            const std::size_t q =
+                static_cast<std::size_t>(qy) * static_cast<std::size_t>(m_w) + static_cast<std::size_t>(qx);
             if (m_state[q] == 2)
                 continue;
             const float len = (d & 1) ? kDiagonal : 1.0f;
             const float lx = kDx[d] / len, ly = kDy[d] / len;
             const float gq = strength[q] / 255.0f;
-            const float along = 0.5f * (std::abs(tpx * lx + tpy * ly)
-                                        + std::abs(tangent[2 * q] / 127.0f * lx + tangent[2 * q + 1] / 127.0f * ly));
+            const float along = 0.5f
+                * (std::abs(tpx * lx + tpy * ly)
+                   + std::abs(tangent[2 * q] / 127.0f * lx + tangent[2 * q + 1] / 127.0f * ly));
             const float step = len * (kBase + (1 - gq) * (1 - gq) + kAlong * 0.5f * (gp + gq) * (1 - along));
             const float candidate = node.distance + step;
             if (candidate < m_distance[q]) {

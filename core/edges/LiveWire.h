@@ -63,8 +63,8 @@ private:
     Vec2 m_anchor;
     int m_source = -1;
     std::vector<float> m_distance;
-    std::vector<std::int8_t> m_from;     // direction index of the parent, -1: none
-    std::vector<std::uint8_t> m_state;   // 0 untouched, 1 queued, 2 settled
+    std::vector<std::int8_t> m_from; // direction index of the parent, -1: none
+    std::vector<std::uint8_t> m_state; // 0 untouched, 1 queued, 2 settled
     std::vector<std::int32_t> m_touched;
     std::vector<Node> m_heap;
     std::size_t m_settled = 0;

@@ -11,9 +11,10 @@
 namespace ts {
 
 MagneticPath::MagneticPath(std::shared_ptr<const EdgeImage> edges, bool closed)
-    : m_edges(std::move(edges)), m_wire(std::make_unique<LiveWire>(m_edges)), m_closed(closed)
-{
-}
+    : m_edges(std::move(edges))
+    , m_wire(std::make_unique<LiveWire>(m_edges))
+    , m_closed(closed)
+{ }
 
 MagneticPath::~MagneticPath() = default;
 
@@ -113,8 +114,8 @@ Polyline MagneticPath::finish(double simplifyTolerance)
     Polyline line = committed();
     if (m_closed) {
         // Back to the first anchor along the edges (or straight).
-        Polyline back = m_wire->isValid() ? m_wire->pathTo(m_anchors.front(), 0.0)
-                                          : Polyline{m_anchors.back(), m_anchors.front()};
+        Polyline back =
+            m_wire->isValid() ? m_wire->pathTo(m_anchors.front(), 0.0) : Polyline{m_anchors.back(), m_anchors.front()};
         if (back.size() > 2)
             line.insert(line.end(), back.begin() + 1, back.end() - 1);
         if (line.size() < 3)

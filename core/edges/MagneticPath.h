@@ -60,7 +60,7 @@ private:
     std::unique_ptr<LiveWire> m_wire;
     bool m_closed;
     std::vector<Vec2> m_anchors;
-    std::vector<Polyline> m_segments;   // segment k leads from anchor k to anchor k + 1
+    std::vector<Polyline> m_segments; // segment k leads from anchor k to anchor k + 1
 };
 
 } // namespace ts

@@ -9,7 +9,7 @@ namespace {
 
 double clampT(double t)
 {
-    if (!(t > 0.0))  // also NaN
+    if (!(t > 0.0)) // also NaN
         return 0.0;
     return t < 1.0 ? t : 1.0;
 }
@@ -38,7 +38,7 @@ Vec2 ArcLengthPolyline::pointAt(double t) const
         return m_points.front();
     if (it == m_cumulative.end())
         return m_points.back();
-    const size_t k = static_cast<size_t>(it - m_cumulative.begin());  // segment k-1 -> k
+    const size_t k = static_cast<size_t>(it - m_cumulative.begin()); // segment k-1 -> k
     const double segLen = m_cumulative[k] - m_cumulative[k - 1];
     if (!(segLen > 0.0))
         return m_points[k];

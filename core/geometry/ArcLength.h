@@ -20,7 +20,8 @@
 namespace ts {
 
 /// A polyline with its cumulative arc lengths, for many lookups.
-class ArcLengthPolyline {
+class ArcLengthPolyline
+{
 public:
     ArcLengthPolyline() = default;
     explicit ArcLengthPolyline(Polyline points);

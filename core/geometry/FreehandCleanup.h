@@ -18,9 +18,9 @@
 namespace ts {
 
 struct FreehandCleanupOptions {
-    int smoothingIterations = 2;  ///< see SmoothOptions::iterations
-    double tolerance = 0.5;       ///< RDP tolerance, see SimplifyOptions::tolerance
-    bool closed = false;          ///< true for silhouettes (implicitly closed)
+    int smoothingIterations = 2; ///< see SmoothOptions::iterations
+    double tolerance = 0.5; ///< RDP tolerance, see SimplifyOptions::tolerance
+    bool closed = false; ///< true for silhouettes (implicitly closed)
 };
 
 Polyline cleanFreehand(const Polyline &raw, const FreehandCleanupOptions &options = {});

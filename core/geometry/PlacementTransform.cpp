@@ -14,7 +14,7 @@ void cosSinDegrees(double degrees, double &c, double &s)
         s = 0.0;
         return;
     }
-    double r = std::fmod(degrees, 360.0);  // exact
+    double r = std::fmod(degrees, 360.0); // exact
     if (r < 0.0)
         r += 360.0;
     if (r == 0.0 || r == 360.0) {
@@ -37,19 +37,21 @@ void cosSinDegrees(double degrees, double &c, double &s)
 }
 
 PlacementTransform::PlacementTransform(const Placement &p)
-    : m_anchor(p.anchor), m_center(p.center), m_scale(p.scale), m_kind(p.palette)
+    : m_anchor(p.anchor)
+    , m_center(p.center)
+    , m_scale(p.scale)
+    , m_kind(p.palette)
 {
     cosSinDegrees(p.rotation, m_cos, m_sin);
-    m_invertible = m_scale != 0.0 && std::isfinite(m_scale) && std::isfinite(m_anchor.x)
-        && std::isfinite(m_anchor.y) && std::isfinite(m_center.x) && std::isfinite(m_center.y);
+    m_invertible = m_scale != 0.0 && std::isfinite(m_scale) && std::isfinite(m_anchor.x) && std::isfinite(m_anchor.y)
+        && std::isfinite(m_center.x) && std::isfinite(m_center.y);
 }
 
 Vec2 PlacementTransform::toPalette(Vec2 x) const
 {
     const double dx = x.x - m_anchor.x;
     const double dy = -(x.y - m_anchor.y);
-    return {m_center.x + m_scale * (m_cos * dx - m_sin * dy),
-            m_center.y + m_scale * (m_sin * dx + m_cos * dy)};
+    return {m_center.x + m_scale * (m_cos * dx - m_sin * dy), m_center.y + m_scale * (m_sin * dx + m_cos * dy)};
 }
 
 Vec2 PlacementTransform::toImage(Vec2 p) const

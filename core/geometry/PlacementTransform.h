@@ -23,7 +23,8 @@
 
 namespace ts {
 
-class PlacementTransform {
+class PlacementTransform
+{
 public:
     explicit PlacementTransform(const Placement &placement);
 

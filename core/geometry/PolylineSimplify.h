@@ -28,8 +28,8 @@
 namespace ts {
 
 struct SimplifyOptions {
-    double tolerance = 0.5;  ///< image pixels
-    bool closed = false;     ///< true: the last point joins the first implicitly (a silhouette)
+    double tolerance = 0.5; ///< image pixels
+    bool closed = false; ///< true: the last point joins the first implicitly (a silhouette)
 };
 
 Polyline simplifyPolyline(const Polyline &points, const SimplifyOptions &options = {});

@@ -19,8 +19,8 @@
 namespace ts {
 
 struct SmoothOptions {
-    int iterations = 2;      ///< >= 0; 0 returns the input
-    bool closed = false;     ///< true: the last point joins the first implicitly (a silhouette)
+    int iterations = 2; ///< >= 0; 0 returns the input
+    bool closed = false; ///< true: the last point joins the first implicitly (a silhouette)
 };
 
 Polyline smoothPolyline(const Polyline &points, const SmoothOptions &options = {});

@@ -28,8 +28,8 @@
 namespace ts {
 
 struct RegionGrid {
-    int x0 = 0, y0 = 0;           ///< image pixel of grid pixel (0, 0)
-    int width = 0, height = 0;    ///< grid size; 0 x 0 when the region is empty
+    int x0 = 0, y0 = 0; ///< image pixel of grid pixel (0, 0)
+    int width = 0, height = 0; ///< grid size; 0 x 0 when the region is empty
 
     /// Row-major, width * height. 1 where the pixel centre is inside the
     /// silhouette (even-odd rule).
@@ -46,7 +46,7 @@ struct RegionGrid {
     /// (scanline) order, so the numbering is stable for the same input.
     std::vector<std::int32_t> label;
     int subregionCount = 0;
-    long long pixelCount = 0;     ///< number of inside pixels
+    long long pixelCount = 0; ///< number of inside pixels
 
     int index(int i, int j) const { return j * width + i; }
     bool isInside(int i, int j) const

@@ -40,12 +40,12 @@ int subregionAt(const RegionGrid &grid, Vec2 p)
 int nearestSubregion(const RegionGrid &grid, Vec2 p, double maxDistance)
 {
     const int direct = subregionAt(grid, p);
-    if (direct >= 0 || !std::isfinite(p.x) || !std::isfinite(p.y) || !(maxDistance >= 0.0)
-        || grid.width <= 0 || grid.height <= 0)
+    if (direct >= 0 || !std::isfinite(p.x) || !std::isfinite(p.y) || !(maxDistance >= 0.0) || grid.width <= 0
+        || grid.height <= 0)
         return direct;
     maxDistance = std::min(maxDistance, 1e6);
     // Grid pixels whose centre can be within maxDistance of p.
-    const double lx = p.x - grid.x0 - 0.5, ly = p.y - grid.y0 - 0.5;  // p in centre-index units
+    const double lx = p.x - grid.x0 - 0.5, ly = p.y - grid.y0 - 0.5; // p in centre-index units
     const int i0 = detail::clampToInt(std::ceil(lx - maxDistance), 0, grid.width - 1);
     const int i1 = detail::clampToInt(std::floor(lx + maxDistance), 0, grid.width - 1);
     const int j0 = detail::clampToInt(std::ceil(ly - maxDistance), 0, grid.height - 1);

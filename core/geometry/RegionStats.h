@@ -13,7 +13,7 @@
 namespace ts {
 
 struct RegionPixelCounts {
-    long long total = 0;                 ///< inside pixels of the region
+    long long total = 0; ///< inside pixels of the region
     std::vector<long long> perSubregion; ///< indexed by subregion number; sums to total
 };
 

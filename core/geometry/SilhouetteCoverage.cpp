@@ -10,9 +10,9 @@ namespace ts {
 namespace {
 
 struct Edge {
-    Vec2 lo, hi;      // lo.y < hi.y
-    double slope;     // dx / dy
-    int rowEnd;       // first local pixel row past the edge
+    Vec2 lo, hi; // lo.y < hi.y
+    double slope; // dx / dy
+    int rowEnd; // first local pixel row past the edge
 };
 
 } // namespace
@@ -54,8 +54,7 @@ CoverageMap silhouetteCoverageInRect(const Polyline &silhouette, int x0, int y0,
     std::vector<double> full(static_cast<size_t>(width) + 1);
     const double left = x0, right = static_cast<double>(x0) + width;
     for (int j = 0; j < height; ++j) {
-        active.erase(std::remove_if(active.begin(), active.end(),
-                                    [j](const Edge &e) { return e.rowEnd <= j; }),
+        active.erase(std::remove_if(active.begin(), active.end(), [j](const Edge &e) { return e.rowEnd <= j; }),
                      active.end());
         auto &bucket = buckets[static_cast<size_t>(j)];
         active.insert(active.end(), bucket.begin(), bucket.end());
@@ -73,7 +72,7 @@ CoverageMap silhouetteCoverageInRect(const Polyline &silhouette, int x0, int y0,
                 if ((e.lo.y > y) == (e.hi.y > y))
                     continue;
                 double x = e.lo.x + (y - e.lo.y) * e.slope;
-                if (!std::isfinite(x))  // only for absurd slopes: fall back to the nearer end
+                if (!std::isfinite(x)) // only for absurd slopes: fall back to the nearer end
                     x = (y - e.lo.y < e.hi.y - y) ? e.lo.x : e.hi.x;
                 xs.push_back(x);
             }
@@ -84,14 +83,14 @@ CoverageMap silhouetteCoverageInRect(const Polyline &silhouette, int x0, int y0,
                 if (!(xb > xa))
                     continue;
                 const int ia = std::min(static_cast<int>(xa), width - 1);
-                const int ib = static_cast<int>(xb);  // may be width
+                const int ib = static_cast<int>(xb); // may be width
                 if (ia == ib) {
                     partial[static_cast<size_t>(ia)] += xb - xa;
                 } else {
                     partial[static_cast<size_t>(ia)] += (ia + 1) - xa;
                     full[static_cast<size_t>(ia) + 1] += 1.0;
                     full[static_cast<size_t>(ib)] -= 1.0;
-                    partial[static_cast<size_t>(ib)] += xb - ib;  // index width is a dummy slot
+                    partial[static_cast<size_t>(ib)] += xb - ib; // index width is a dummy slot
                 }
             }
         }

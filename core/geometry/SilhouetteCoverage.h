@@ -40,11 +40,14 @@ struct CoverageOptions {
 
 /// Coverage over a rectangle of image pixels.
 struct CoverageMap {
-    int x0 = 0, y0 = 0;          ///< image pixel of map pixel (0, 0)
+    int x0 = 0, y0 = 0; ///< image pixel of map pixel (0, 0)
     int width = 0, height = 0;
-    std::vector<float> alpha;    ///< row-major, width * height, in [0, 1]
+    std::vector<float> alpha; ///< row-major, width * height, in [0, 1]
 
-    float at(int i, int j) const { return alpha[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)]; }
+    float at(int i, int j) const
+    {
+        return alpha[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)];
+    }
 };
 
 /// Coverage over the rectangle of image pixels [x0, x0 + width) x [y0, y0 + height).

@@ -11,9 +11,9 @@ namespace ts {
 namespace {
 
 struct Edge {
-    Vec2 lo, hi;       // lo.y < hi.y
-    int rowEnd;        // first image row not crossed
-    double slope;      // dx/dy, for the floating-point guess only
+    Vec2 lo, hi; // lo.y < hi.y
+    int rowEnd; // first image row not crossed
+    double slope; // dx/dy, for the floating-point guess only
 };
 
 bool usableSilhouette(const Polyline &s)
@@ -43,7 +43,7 @@ std::vector<PixelSpan> silhouetteSpans(const Polyline &silhouette, int imageWidt
     for (size_t e = 0; e < n; ++e) {
         Vec2 a = silhouette[e], b = silhouette[(e + 1) % n];
         if (a.y == b.y)
-            continue;  // horizontal: never crosses a row under the half-open rule
+            continue; // horizontal: never crosses a row under the half-open rule
         if (a.y > b.y)
             std::swap(a, b);
         // Rows j with a.y <= j + 0.5 < b.y.
@@ -62,8 +62,7 @@ std::vector<PixelSpan> silhouetteSpans(const Polyline &silhouette, int imageWidt
     std::vector<int> firstColumns;
     for (int j = rowMin; j < rowMax; ++j) {
         const double cy = j + 0.5;
-        active.erase(std::remove_if(active.begin(), active.end(),
-                                    [j](const Edge &e) { return e.rowEnd <= j; }),
+        active.erase(std::remove_if(active.begin(), active.end(), [j](const Edge &e) { return e.rowEnd <= j; }),
                      active.end());
         auto &bucket = buckets[static_cast<size_t>(j)];
         active.insert(active.end(), bucket.begin(), bucket.end());
@@ -78,7 +77,7 @@ std::vector<PixelSpan> silhouetteSpans(const Polyline &silhouette, int imageWidt
             const int k = detail::firstTrue(0, imageWidth - 1, guess, [&e, cy](int col) {
                 return orient2d(e.lo, e.hi, Vec2{col + 0.5, cy}) <= 0;
             });
-            firstColumns.push_back(k);  // in [0, imageWidth]
+            firstColumns.push_back(k); // in [0, imageWidth]
         }
         std::sort(firstColumns.begin(), firstColumns.end());
         // Pixel k is inside when an odd number of entries are <= k.
@@ -87,7 +86,7 @@ std::vector<PixelSpan> silhouetteSpans(const Polyline &silhouette, int imageWidt
             if (xb >= xe)
                 continue;
             if (!spans.empty() && spans.back().y == j && spans.back().xEnd == xb)
-                spans.back().xEnd = xe;  // cannot happen after sorting, kept for safety
+                spans.back().xEnd = xe; // cannot happen after sorting, kept for safety
             else
                 spans.push_back(PixelSpan{j, xb, xe});
         }

@@ -34,11 +34,11 @@ namespace ts {
 
 /// A binary mask over a rectangle of image pixels.
 struct PixelMask {
-    int x0 = 0, y0 = 0;          ///< image pixel of mask pixel (0, 0)
-    int width = 0, height = 0;   ///< 0 x 0 when empty
+    int x0 = 0, y0 = 0; ///< image pixel of mask pixel (0, 0)
+    int width = 0, height = 0; ///< 0 x 0 when empty
     /// Row-major, width * height; 1 inside.
     std::vector<std::uint8_t> inside;
-    long long pixelCount = 0;    ///< number of 1s
+    long long pixelCount = 0; ///< number of 1s
 };
 
 /// One horizontal run of inside pixels: image row y, columns [xBegin, xEnd).

@@ -16,9 +16,9 @@ bool splitSegmentCutsLink(Vec2 p, Vec2 q, Vec2 c1, Vec2 c2)
     // The perturbed segment p' q' = p q + (delta, delta^2) must straddle the
     // link's line, and the link's ends must lie on opposite sides of p' q'.
     bool straddles;
-    if (c1.y == c2.y)  // horizontal link: line y = c1.y; p'.y > c1.y iff p.y >= c1.y
+    if (c1.y == c2.y) // horizontal link: line y = c1.y; p'.y > c1.y iff p.y >= c1.y
         straddles = (p.y >= c1.y) != (q.y >= c1.y);
-    else               // vertical link: line x = c1.x
+    else // vertical link: line x = c1.x
         straddles = (p.x >= c1.x) != (q.x >= c1.x);
     if (!straddles)
         return false;
@@ -37,11 +37,9 @@ long long cutSegment(RegionGrid &g, Vec2 p, Vec2 q)
     // satisfies min(p.y, q.y) < yc <= max(p.y, q.y).
     if (dy != 0.0 && g.width >= 2) {
         const double ylo = std::min(p.y, q.y), yhi = std::max(p.y, q.y);
-        const int j0 = detail::firstTrue(0, g.height - 1, ylo - gy - 0.5,
-                                         [=](int j) { return gy + j + 0.5 > ylo; });
-        const int j1 = detail::firstTrue(0, g.height - 1, yhi - gy - 0.5,
-                                         [=](int j) { return gy + j + 0.5 > yhi; });
-        const int farSide = dy > 0 ? -1 : 1;  // side of centres far to the right
+        const int j0 = detail::firstTrue(0, g.height - 1, ylo - gy - 0.5, [=](int j) { return gy + j + 0.5 > ylo; });
+        const int j1 = detail::firstTrue(0, g.height - 1, yhi - gy - 0.5, [=](int j) { return gy + j + 0.5 > yhi; });
+        const int farSide = dy > 0 ? -1 : 1; // side of centres far to the right
         for (int j = j0; j < j1; ++j) {
             const double yc = gy + j + 0.5;
             const double xCross = p.x + (yc - p.y) * (dx / dy);
@@ -59,11 +57,9 @@ long long cutSegment(RegionGrid &g, Vec2 p, Vec2 q)
     // Vertical links: columns i with min(p.x, q.x) < xc <= max(p.x, q.x).
     if (dx != 0.0 && g.height >= 2) {
         const double xlo = std::min(p.x, q.x), xhi = std::max(p.x, q.x);
-        const int i0 = detail::firstTrue(0, g.width - 1, xlo - gx - 0.5,
-                                         [=](int i) { return gx + i + 0.5 > xlo; });
-        const int i1 = detail::firstTrue(0, g.width - 1, xhi - gx - 0.5,
-                                         [=](int i) { return gx + i + 0.5 > xhi; });
-        const int farSide = dx > 0 ? 1 : -1;  // side of centres far below (large y)
+        const int i0 = detail::firstTrue(0, g.width - 1, xlo - gx - 0.5, [=](int i) { return gx + i + 0.5 > xlo; });
+        const int i1 = detail::firstTrue(0, g.width - 1, xhi - gx - 0.5, [=](int i) { return gx + i + 0.5 > xhi; });
+        const int farSide = dx > 0 ? 1 : -1; // side of centres far below (large y)
         for (int i = i0; i < i1; ++i) {
             const double xc = gx + i + 0.5;
             const double yCross = p.y + (xc - p.x) * (dy / dx);

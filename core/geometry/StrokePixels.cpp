@@ -53,16 +53,22 @@ int startCell(double v, double d)
     return (v == f && d < 0.0) ? static_cast<int>(f) - 1 : static_cast<int>(f);
 }
 
-class LineBuilder {
+class LineBuilder
+{
 public:
-    LineBuilder(int x0, int y0, int w, int h) : m_x0(x0), m_y0(y0), m_w(w), m_h(h) {}
+    LineBuilder(int x0, int y0, int w, int h)
+        : m_x0(x0)
+        , m_y0(y0)
+        , m_w(w)
+        , m_h(h)
+    { }
 
     // Appends a cell visited by segment `seg`. `continuous` is false for the
     // first cell of a segment that does not start where the previous one ended.
     void visit(int x, int y, size_t seg, bool continuous)
     {
         if (continuous && m_hasLast && std::abs(x - m_last.x) == 1 && std::abs(y - m_last.y) == 1)
-            record(x, m_last.y, seg);  // diagonal step: bridge along x first
+            record(x, m_last.y, seg); // diagonal step: bridge along x first
         record(x, y, seg);
         m_last = {x, y};
         m_hasLast = true;
@@ -71,7 +77,7 @@ public:
     void breakLine() { m_hasLast = false; }
 
     std::vector<Cell> cells;
-    std::unordered_map<std::int64_t, std::vector<size_t>> segmentsAt;  // cell -> segments visiting it
+    std::unordered_map<std::int64_t, std::vector<size_t>> segmentsAt; // cell -> segments visiting it
 
 private:
     void record(int x, int y, size_t seg)
@@ -122,7 +128,7 @@ void traverse(LineBuilder &line, Vec2 P, Vec2 Q, size_t seg, bool continuous)
     while (ix != ex || iy != ey) {
         const bool moreX = ix != ex, moreY = iy != ey;
         if (moreX && moreY && tMaxX == tMaxY) {
-            ix += stepX;  // exactly through a corner: the visit() bridge adds (ix + stepX, iy)
+            ix += stepX; // exactly through a corner: the visit() bridge adds (ix + stepX, iy)
             iy += stepY;
             tMaxX += tDeltaX;
             tMaxY += tDeltaY;
@@ -214,8 +220,7 @@ std::vector<StrokePixel> rasterize(const Polyline &canvas, int x0, int y0, int w
 
 } // namespace
 
-std::vector<StrokePixel> strokePixels(const Polyline &canvas, int clipX0, int clipY0, int clipWidth,
-                                      int clipHeight)
+std::vector<StrokePixel> strokePixels(const Polyline &canvas, int clipX0, int clipY0, int clipWidth, int clipHeight)
 {
     return rasterize(canvas, clipX0, clipY0, clipWidth, clipHeight);
 }

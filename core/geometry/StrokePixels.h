@@ -41,14 +41,13 @@
 namespace ts {
 
 struct StrokePixel {
-    int x = 0, y = 0;    ///< image pixel (strokePixels) or grid pixel (strokePixelsInRegion)
-    double t = 0.0;      ///< normalised arc length in [0, 1]
+    int x = 0, y = 0; ///< image pixel (strokePixels) or grid pixel (strokePixelsInRegion)
+    double t = 0.0; ///< normalised arc length in [0, 1]
 };
 
 /// The line of `canvas` (image points) within image pixels
 /// [clipX0, clipX0 + clipWidth) x [clipY0, clipY0 + clipHeight).
-std::vector<StrokePixel> strokePixels(const Polyline &canvas, int clipX0, int clipY0, int clipWidth,
-                                      int clipHeight);
+std::vector<StrokePixel> strokePixels(const Polyline &canvas, int clipX0, int clipY0, int clipWidth, int clipHeight);
 
 /// The line of `canvas` (image points) restricted to the inside pixels of
 /// `grid`; coordinates are grid pixels (i, j). Pixels outside the region are

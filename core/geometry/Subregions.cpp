@@ -16,12 +16,12 @@ int labelSubregions(RegionGrid &g)
         return 0;
     const size_t w = static_cast<size_t>(g.width);
 
-    std::vector<std::int32_t> parent;  // union-find over runs; parent <= self
+    std::vector<std::int32_t> parent; // union-find over runs; parent <= self
     parent.reserve(static_cast<size_t>(g.height) * 4);
     const auto find = [&parent](std::int32_t x) {
         while (parent[static_cast<size_t>(x)] != x) {
             const std::int32_t up = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-            parent[static_cast<size_t>(x)] = up;  // path halving
+            parent[static_cast<size_t>(x)] = up; // path halving
             x = up;
         }
         return x;

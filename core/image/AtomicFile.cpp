@@ -31,21 +31,20 @@ void splitPath(const std::string &path, std::string &folder, std::string &name)
 /// content, and the link stays.
 std::string resolveLink(const std::string &path)
 {
-    struct stat st {};
+    struct stat st { };
     if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
         return path;
     char resolved[PATH_MAX];
     if (::realpath(path.c_str(), resolved))
         return resolved;
-    return path;   // a dangling link: replaced by the file
+    return path; // a dangling link: replaced by the file
 }
 
 } // namespace
 
 AtomicFile::AtomicFile(std::string path)
     : m_path(resolveLink(path))
-{
-}
+{ }
 
 AtomicFile::~AtomicFile()
 {
@@ -68,7 +67,7 @@ bool AtomicFile::open()
     splitPath(m_path, folder, name);
     if (name.empty())
         return fail("cannot create the file", EISDIR);
-    struct stat st {};
+    struct stat st { };
     if (::stat(m_path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
         return fail("cannot create the file", EISDIR);
     std::string pattern = (folder == "/" ? std::string() : folder) + "/." + name + "-XXXXXX";
@@ -136,7 +135,7 @@ bool AtomicFile::checkRoom()
 {
     if (failed() || m_fd < 0)
         return !failed();
-    struct stat st {};
+    struct stat st { };
     if (::fstat(m_fd, &st) != 0)
         return true;
     const std::vector<char> zeros(64 * 1024, 0);
@@ -154,14 +153,14 @@ bool AtomicFile::commit()
         return fail("cannot write the file", EBADF);
     // The permissions of the file it replaces; a new file gets rw-r--r--
     // (the temporary is private until now).
-    struct stat st {};
+    struct stat st { };
     const mode_t mode = ::stat(m_path.c_str(), &st) == 0 ? (st.st_mode & 07777) : 0644;
     if (::fsync(m_fd) != 0 && errno != EINVAL && errno != EROFS) {
         const int e = errno;
         abandon();
         return fail("cannot write the file", e);
     }
-    ::fchmod(m_fd, mode);   // best effort: some file systems have no permissions
+    ::fchmod(m_fd, mode); // best effort: some file systems have no permissions
     const int fd = m_fd;
     m_fd = -1;
     if (::close(fd) != 0 && errno != EINTR) {
@@ -219,7 +218,7 @@ bool AtomicFileSet::commitAll()
     for (auto &file : m_files)
         if (!file->commit()) {
             m_error = file->error();
-            m_files.clear();   // abandons the rest
+            m_files.clear(); // abandons the rest
             return false;
         }
     m_files.clear();

@@ -34,7 +34,7 @@ class AtomicFile
 {
 public:
     explicit AtomicFile(std::string path);
-    ~AtomicFile();   ///< abandon() unless committed
+    ~AtomicFile(); ///< abandon() unless committed
     AtomicFile(const AtomicFile &) = delete;
     AtomicFile &operator=(const AtomicFile &) = delete;
 

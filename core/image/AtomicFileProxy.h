@@ -21,10 +21,9 @@ public:
     explicit AtomicFileProxy(AtomicFile &file)
         : IOProxy(file.temporaryPath(), Write)
         , m_file(file)
-    {
-    }
+    { }
     const char *proxytype() const override { return "texsketch-atomic"; }
-    void close() override {}   // the owner commits or abandons
+    void close() override { } // the owner commits or abandons
     bool opened() const override { return m_file.isOpen(); }
     int64_t tell() override { return static_cast<int64_t>(m_file.position()); }
     bool seek(int64_t offset) override
@@ -50,7 +49,7 @@ public:
         return offset >= 0 ? m_file.readAt(buf, size, static_cast<std::uint64_t>(offset)) : 0;
     }
     size_t size() const override { return static_cast<size_t>(m_file.size()); }
-    void flush() const override {}
+    void flush() const override { }
 
 private:
     AtomicFile &m_file;

@@ -6,7 +6,10 @@
 namespace ts {
 
 ImageBuffer::ImageBuffer(int width, int height, int channels, PixelType type)
-    : m_width(width), m_height(height), m_channels(channels), m_type(type)
+    : m_width(width)
+    , m_height(height)
+    , m_channels(channels)
+    , m_type(type)
 {
     if (width < 0 || height < 0 || channels < 1 || channels > 4)
         throw std::invalid_argument("ImageBuffer: bad dimensions");
@@ -15,8 +18,8 @@ ImageBuffer::ImageBuffer(int width, int height, int channels, PixelType type)
 
 float ImageBuffer::valueAt(int x, int y, int c) const
 {
-    const std::uint8_t *p = line(y) + bytesPerPixel() * static_cast<std::size_t>(x)
-        + bytesPerChannel(m_type) * static_cast<std::size_t>(c);
+    const std::uint8_t *p =
+        line(y) + bytesPerPixel() * static_cast<std::size_t>(x) + bytesPerChannel(m_type) * static_cast<std::size_t>(c);
     switch (m_type) {
     case PixelType::UInt8: return *p / 255.0f;
     case PixelType::UInt16: {

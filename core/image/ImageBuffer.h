@@ -11,7 +11,11 @@
 
 namespace ts {
 
-enum class PixelType { UInt8, UInt16, Float32 };
+enum class PixelType {
+    UInt8,
+    UInt16,
+    Float32
+};
 
 /// 1, 2 or 4 (inline: line() and the per-pixel loops call it).
 inline std::size_t bytesPerChannel(PixelType type)

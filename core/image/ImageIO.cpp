@@ -196,7 +196,7 @@ Expected<void> writeImageFile(const std::string &path, const ImageBuffer &image,
     Expected<void> written = writeTo(out.get(), path, image, options);
     out.reset();
     if (file.failed())
-        return Error::failed(file.error());   // the real reason, rather than the encoder's guess
+        return Error::failed(file.error()); // the real reason, rather than the encoder's guess
     if (!written)
         return written;
     if (!file.commit())

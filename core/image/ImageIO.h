@@ -37,14 +37,13 @@ struct ImageInfo {
 Expected<ImageInfo> probeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint);
 
 struct WriteOptions {
-    int jpegQuality = 92;                      ///< 1..100, for JPEG
+    int jpegQuality = 92; ///< 1..100, for JPEG
 };
 
 /// Writes `image` to `path` in the format its extension names (png, jpg, tif,
 /// exr, ...), atomically (image/AtomicFile.h): on any failure, a full disk
 /// included, `path` keeps its old content.
-Expected<void> writeImageFile(const std::string &path, const ImageBuffer &image,
-                              const WriteOptions &options = {});
+Expected<void> writeImageFile(const std::string &path, const ImageBuffer &image, const WriteOptions &options = {});
 
 /// Encodes `image` into memory in the format of `nameHint`'s extension.
 Expected<std::vector<std::uint8_t>> encodeImage(const ImageBuffer &image, const std::string &nameHint,

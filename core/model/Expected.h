@@ -21,8 +21,8 @@ namespace ts {
 
 struct Error {
     enum class Kind {
-        Failed,      ///< the operation failed; `message` says why
-        Cancelled,   ///< the user cancelled it; nothing to report
+        Failed, ///< the operation failed; `message` says why
+        Cancelled, ///< the user cancelled it; nothing to report
     };
 
     /// UTF-8, one or two sentences for the user, naming the file (when there
@@ -39,8 +39,12 @@ template <class T>
 class [[nodiscard]] Expected
 {
 public:
-    Expected(T value) : m_state(std::in_place_index<0>, std::move(value)) {}
-    Expected(Error error) : m_state(std::in_place_index<1>, std::move(error)) {}
+    Expected(T value)
+        : m_state(std::in_place_index<0>, std::move(value))
+    { }
+    Expected(Error error)
+        : m_state(std::in_place_index<1>, std::move(error))
+    { }
 
     bool ok() const { return m_state.index() == 0; }
     explicit operator bool() const { return ok(); }
@@ -74,7 +78,10 @@ class [[nodiscard]] Expected<void>
 {
 public:
     Expected() = default;
-    Expected(Error error) : m_error(std::move(error)), m_ok(false) {}
+    Expected(Error error)
+        : m_error(std::move(error))
+        , m_ok(false)
+    { }
 
     bool ok() const { return m_ok; }
     explicit operator bool() const { return m_ok; }

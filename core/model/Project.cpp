@@ -29,8 +29,7 @@ bool isValidRegionId(const std::string &id)
     if (id.empty() || id.size() > 64)
         return false;
     return std::all_of(id.begin(), id.end(), [](char c) {
-        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')
-            || c == '_' || c == '-';
+        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     });
 }
 
@@ -65,23 +64,30 @@ const char *toString(UvMode mode)
 
 std::optional<PaletteKind> paletteKindFromString(const std::string &s)
 {
-    if (s == "convex") return PaletteKind::Convex;
-    if (s == "concave") return PaletteKind::Concave;
+    if (s == "convex")
+        return PaletteKind::Convex;
+    if (s == "concave")
+        return PaletteKind::Concave;
     return std::nullopt;
 }
 
 std::optional<TextureWrap> textureWrapFromString(const std::string &s)
 {
-    if (s == "repeat") return TextureWrap::Repeat;
-    if (s == "mirror") return TextureWrap::Mirror;
-    if (s == "clamp") return TextureWrap::Clamp;
+    if (s == "repeat")
+        return TextureWrap::Repeat;
+    if (s == "mirror")
+        return TextureWrap::Mirror;
+    if (s == "clamp")
+        return TextureWrap::Clamp;
     return std::nullopt;
 }
 
 std::optional<UvMode> uvModeFromString(const std::string &s)
 {
-    if (s == "propagate") return UvMode::Propagate;
-    if (s == "global") return UvMode::Global;
+    if (s == "propagate")
+        return UvMode::Propagate;
+    if (s == "global")
+        return UvMode::Global;
     return std::nullopt;
 }
 

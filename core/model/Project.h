@@ -14,19 +14,29 @@
 
 namespace ts {
 
-enum class PaletteKind { Convex, Concave };
-enum class TextureWrap { Repeat, Mirror, Clamp };
-enum class UvMode { Propagate, Global };
+enum class PaletteKind {
+    Convex,
+    Concave
+};
+enum class TextureWrap {
+    Repeat,
+    Mirror,
+    Clamp
+};
+enum class UvMode {
+    Propagate,
+    Global
+};
 
 /// Initial normal field from placing the silhouette on a palette:
 /// P(x) = center + scale * Rot(rotation deg, ccw) * (x - ax, -(y - ay)).
 struct Placement {
-    std::optional<Vec2> seed;   ///< image point inside the subregion, or none: all others
+    std::optional<Vec2> seed; ///< image point inside the subregion, or none: all others
     PaletteKind palette = PaletteKind::Convex;
-    Vec2 anchor;                ///< image point
-    Vec2 center;                ///< palette point
-    double scale = 0.02;        ///< palette units per image pixel
-    double rotation = 0.0;      ///< degrees, counter-clockwise
+    Vec2 anchor; ///< image point
+    Vec2 center; ///< palette point
+    double scale = 0.02; ///< palette units per image pixel
+    double rotation = 0.0; ///< degrees, counter-clockwise
 
     friend bool operator==(const Placement &, const Placement &) = default;
 };
@@ -63,27 +73,27 @@ struct DepthRange {
 /// Which texture is pasted on a region, and how.
 struct TextureBinding {
     std::string id;
-    Vec2 pinImage;              ///< image point inside the region
-    Vec2 pinTexture;            ///< texture point shown at pinImage
-    double scale = 1.0;         ///< texels per unit of surface length
-    double rotation = 0.0;      ///< degrees, counter-clockwise about the pin
+    Vec2 pinImage; ///< image point inside the region
+    Vec2 pinTexture; ///< texture point shown at pinImage
+    double scale = 1.0; ///< texels per unit of surface length
+    double rotation = 0.0; ///< degrees, counter-clockwise about the pin
     TextureWrap wrap = TextureWrap::Repeat;
 
     friend bool operator==(const TextureBinding &, const TextureBinding &) = default;
 };
 
 struct Blend {
-    double opacity = 1.0;       ///< [0, 1]
-    double shading = 0.0;       ///< [0, 1]: how much the base image's lighting modulates
+    double opacity = 1.0; ///< [0, 1]
+    double shading = 0.0; ///< [0, 1]: how much the base image's lighting modulates
 
     friend bool operator==(const Blend &, const Blend &) = default;
 };
 
 struct Region {
-    std::string id;             ///< 1..64 of A-Z a-z 0-9 _ -
+    std::string id; ///< 1..64 of A-Z a-z 0-9 _ -
     std::string name;
     bool visible = true;
-    Polyline silhouette;        ///< closed polygon, >= 3 points
+    Polyline silhouette; ///< closed polygon, >= 3 points
     std::vector<Split> splits;
     std::vector<Placement> placements;
     std::vector<NormalStroke> strokes;
@@ -105,15 +115,15 @@ struct Region {
 };
 
 struct Project {
-    std::string image;                              ///< entry path of the base image
-    std::map<std::string, std::string> textures;    ///< texture id -> entry path
-    std::vector<Region> regions;                    ///< composited in order, later on top
+    std::string image; ///< entry path of the base image
+    std::map<std::string, std::string> textures; ///< texture id -> entry path
+    std::vector<Region> regions; ///< composited in order, later on top
 
     friend bool operator==(const Project &, const Project &) = default;
 
     const Region *findRegion(const std::string &id) const;
     Region *findRegion(const std::string &id);
-    int indexOfRegion(const std::string &id) const;  ///< -1 when absent
+    int indexOfRegion(const std::string &id) const; ///< -1 when absent
 };
 
 /// True when `id` is 1 to 64 characters of A-Z a-z 0-9 _ -.

@@ -16,8 +16,7 @@ RegionParts diffTexture(const std::optional<TextureBinding> &before, const std::
         parts |= RegionPart::TextureChoice;
     if (before->pinImage != after->pinImage)
         parts |= RegionPart::PinImage;
-    if (before->pinTexture != after->pinTexture || before->scale != after->scale
-        || before->rotation != after->rotation)
+    if (before->pinTexture != after->pinTexture || before->scale != after->scale || before->rotation != after->rotation)
         parts |= RegionPart::TextureTransform;
     return parts;
 }

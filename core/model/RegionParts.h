@@ -24,13 +24,13 @@ enum class RegionPart : unsigned {
     Name = 1u << 0,
     Visibility = 1u << 1,
     Silhouette = 1u << 2,
-    Splits = 1u << 3,          ///< split points: the cuts themselves
-    SplitGaps = 1u << 4,       ///< a split's gap or far side only
-    Placements = 1u << 5,      ///< the placements, and the stroke reach
+    Splits = 1u << 3, ///< split points: the cuts themselves
+    SplitGaps = 1u << 4, ///< a split's gap or far side only
+    Placements = 1u << 5, ///< the placements, and the stroke reach
     Strokes = 1u << 6,
     Contour = 1u << 7,
     Depth = 1u << 8,
-    TextureChoice = 1u << 9,   ///< which texture, or none, and its wrap mode
+    TextureChoice = 1u << 9, ///< which texture, or none, and its wrap mode
     PinImage = 1u << 10,
     TextureTransform = 1u << 11, ///< scale, rotation, pin_texture
     UvMode = 1u << 12,
@@ -44,7 +44,9 @@ class RegionParts
 {
 public:
     constexpr RegionParts() = default;
-    constexpr RegionParts(RegionPart part) : m_bits(static_cast<unsigned>(part)) {}
+    constexpr RegionParts(RegionPart part)
+        : m_bits(static_cast<unsigned>(part))
+    { }
 
     static constexpr RegionParts fromBits(unsigned bits)
     {
@@ -64,8 +66,16 @@ public:
     constexpr explicit operator bool() const { return m_bits != 0; }
     constexpr bool operator!() const { return m_bits == 0; }
 
-    constexpr RegionParts &operator|=(RegionParts o) { m_bits |= o.m_bits; return *this; }
-    constexpr RegionParts &operator&=(RegionParts o) { m_bits &= o.m_bits; return *this; }
+    constexpr RegionParts &operator|=(RegionParts o)
+    {
+        m_bits |= o.m_bits;
+        return *this;
+    }
+    constexpr RegionParts &operator&=(RegionParts o)
+    {
+        m_bits &= o.m_bits;
+        return *this;
+    }
 
     friend constexpr bool operator==(RegionParts, RegionParts) = default;
 
@@ -73,16 +83,37 @@ private:
     unsigned m_bits = 0;
 };
 
-constexpr RegionParts operator|(RegionParts a, RegionParts b) { return a |= b; }
-constexpr RegionParts operator&(RegionParts a, RegionParts b) { return a &= b; }
-constexpr RegionParts operator~(RegionParts a) { return RegionParts::fromBits(~a.bits()); }
-constexpr RegionParts operator|(RegionPart a, RegionPart b) { return RegionParts(a) | RegionParts(b); }
-constexpr RegionParts operator&(RegionPart a, RegionPart b) { return RegionParts(a) & RegionParts(b); }
-constexpr RegionParts operator~(RegionPart a) { return ~RegionParts(a); }
+constexpr RegionParts operator|(RegionParts a, RegionParts b)
+{
+    return a |= b;
+}
+constexpr RegionParts operator&(RegionParts a, RegionParts b)
+{
+    return a &= b;
+}
+constexpr RegionParts operator~(RegionParts a)
+{
+    return RegionParts::fromBits(~a.bits());
+}
+constexpr RegionParts operator|(RegionPart a, RegionPart b)
+{
+    return RegionParts(a) | RegionParts(b);
+}
+constexpr RegionParts operator&(RegionPart a, RegionPart b)
+{
+    return RegionParts(a) & RegionParts(b);
+}
+constexpr RegionParts operator~(RegionPart a)
+{
+    return ~RegionParts(a);
+}
 
 /// The names of the parts, "Silhouette|Splits" ("None" when empty), for
 /// test messages and logs.
 std::ostream &operator<<(std::ostream &out, RegionParts parts);
-inline std::ostream &operator<<(std::ostream &out, RegionPart part) { return out << RegionParts(part); }
+inline std::ostream &operator<<(std::ostream &out, RegionPart part)
+{
+    return out << RegionParts(part);
+}
 
 } // namespace ts

@@ -15,17 +15,36 @@ struct Vec2 {
 
     friend bool operator==(const Vec2 &, const Vec2 &) = default;
 
-    Vec2 &operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-    Vec2 &operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
+    Vec2 &operator+=(Vec2 o)
+    {
+        x += o.x;
+        y += o.y;
+        return *this;
+    }
+    Vec2 &operator-=(Vec2 o)
+    {
+        x -= o.x;
+        y -= o.y;
+        return *this;
+    }
     friend Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
     friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
     friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
     friend Vec2 operator*(Vec2 a, double s) { return {s * a.x, s * a.y}; }
 };
 
-inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double length(Vec2 a) { return std::hypot(a.x, a.y); }
+inline double dot(Vec2 a, Vec2 b)
+{
+    return a.x * b.x + a.y * b.y;
+}
+inline double cross(Vec2 a, Vec2 b)
+{
+    return a.x * b.y - a.y * b.x;
+}
+inline double length(Vec2 a)
+{
+    return std::hypot(a.x, a.y);
+}
 
 /// An open polyline (or, for silhouettes, a closed polygon whose last point
 /// joins the first implicitly).

@@ -39,8 +39,8 @@ void NormalConstraints::setPrior(int i, int j, float nx, float ny, float nz)
     prior[3 * p + 2] = nz;
 }
 
-double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constraints,
-                         const NormalField &field, const NormalEnergyOptions &options)
+double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constraints, const NormalField &field,
+                         const NormalEnergyOptions &options)
 {
     const detail::DataTerm data = detail::buildDataTerm(grid, constraints, options);
     const int K = detail::componentCount(options.formulation);
@@ -86,7 +86,8 @@ double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constr
                     const double d = u(p - W, c) - 2.0 * u(p, c) + u(p + W, c);
                     e += curvature * d * d;
                 }
-                if (right && down && grid.linkDown[static_cast<size_t>(p + 1)] && grid.linkRight[static_cast<size_t>(p + W)]) {
+                if (right && down && grid.linkDown[static_cast<size_t>(p + 1)]
+                    && grid.linkRight[static_cast<size_t>(p + W)]) {
                     const double d = u(p, c) - u(p + 1, c) - u(p + W, c) + u(p + W + 1, c);
                     e += 2.0 * curvature * d * d;
                 }

@@ -56,8 +56,8 @@
 namespace ts {
 
 enum class NormalFormulation {
-    ProjectedXY,      ///< solve nx, ny; nz = sqrt(1 - nx^2 - ny^2) (default)
-    ThreeComponents,  ///< solve nx, ny, nz; renormalise
+    ProjectedXY, ///< solve nx, ny; nz = sqrt(1 - nx^2 - ny^2) (default)
+    ThreeComponents, ///< solve nx, ny, nz; renormalise
 };
 
 /// Weights of the energy and the formulation, in units of the region: the
@@ -70,14 +70,14 @@ enum class NormalFormulation {
 /// from the accuracy tests (tests/core/normals) and are documented in
 /// docs/algorithms/normals.md.
 struct NormalEnergyOptions {
-    double strokeWeight = 1.0e4;   ///< gamma of a stroke, per unit length (strong)
+    double strokeWeight = 1.0e4; ///< gamma of a stroke, per unit length (strong)
     /// gamma of the occluding contour, per unit length. Softer than a
     /// stroke: its target (nz = 0) holds on the outline, but it is set on
     /// pixel centres up to a pixel inside it, and the thin plate carried
     /// that jitter inward (a sphere from its contour alone: 4.2, 2.4, 1.0
     /// degrees at radius 30, 60, 120 px with 1e4; 2.0, 0.8, 0.25 with 1e3).
     double contourWeight = 1.0e3;
-    double smoothness = 1.0;       ///< alpha, the first-difference (membrane) term
+    double smoothness = 1.0; ///< alpha, the first-difference (membrane) term
     /// beta, the thin-plate term at the region's scale: curvature and
     /// smoothness balance at sqrt(beta / alpha) = a tenth of the region. It
     /// makes a sphere from four strokes 2.4 degrees off instead of 6.9, and
@@ -107,7 +107,7 @@ struct NormalEnergyOptions {
 /// lap^2 / h^2; plus pixelCurvature), stroke / contour gamma / L per pixel (ds = h), prior
 /// alpha / (r L)^2 per pixel (dA = h^2).
 struct NormalPixelWeights {
-    double size = 1.0;             ///< L in pixels
+    double size = 1.0; ///< L in pixels
     double stroke = 0.0, contour = 0.0, prior = 0.0, smoothness = 0.0, curvature = 0.0;
 };
 NormalPixelWeights normalPixelWeights(const NormalEnergyOptions &options, double regionSizePixels);
@@ -118,14 +118,18 @@ double normalRegionSize(const NormalEnergyOptions &options, const RegionGrid &gr
 /// grid). Vectors are row-major, width * height entries (3 floats per pixel
 /// for normals). Normals are unit, x right, y up, z toward the viewer.
 struct NormalConstraints {
-    enum Kind : std::uint8_t { None = 0, Stroke = 1, Contour = 2 };
+    enum Kind : std::uint8_t {
+        None = 0,
+        Stroke = 1,
+        Contour = 2
+    };
 
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
-    std::vector<std::uint8_t> kind;    ///< None, Stroke or Contour (the set S)
-    std::vector<float> specified;      ///< 3 per pixel; the normal where kind != None
-    std::vector<std::uint8_t> hasPrior;///< 1 where a placement gives a prior
-    std::vector<float> prior;          ///< 3 per pixel; the prior normal where hasPrior
+    std::vector<std::uint8_t> kind; ///< None, Stroke or Contour (the set S)
+    std::vector<float> specified; ///< 3 per pixel; the normal where kind != None
+    std::vector<std::uint8_t> hasPrior; ///< 1 where a placement gives a prior
+    std::vector<float> prior; ///< 3 per pixel; the prior normal where hasPrior
 
     /// Empty constraints (nothing specified) sized like `grid`.
     static NormalConstraints emptyFor(const RegionGrid &grid);
@@ -136,7 +140,7 @@ struct NormalConstraints {
 
 /// Value of Eq. 2 (as defined above, summed over the solved components) for
 /// `field`, which must be on the same grid. For tests and diagnostics.
-double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constraints,
-                         const NormalField &field, const NormalEnergyOptions &options = {});
+double normalFieldEnergy(const RegionGrid &grid, const NormalConstraints &constraints, const NormalField &field,
+                         const NormalEnergyOptions &options = {});
 
 } // namespace ts

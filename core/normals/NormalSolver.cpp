@@ -49,11 +49,14 @@ void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs, dou
     const float *t = data.target.data() + componentOffset();
     const int stride = K();
     if (VK() == 1)
-        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
+        applyFineK<1>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(),
+                      withRhs, y, dotXY);
     else if (VK() == 2)
-        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
+        applyFineK<2>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(),
+                      withRhs, y, dotXY);
     else
-        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(), withRhs, y, dotXY);
+        applyFineK<3>(fine, data.weight.data(), t, stride, e.smoothness, e.curvature, x, lapRing.data(), ringArgument(),
+                      withRhs, y, dotXY);
 }
 
 double NormalSolver::Impl::rhsNorm() const
@@ -111,7 +114,8 @@ struct NormalSolver::Impl::CycleOps {
     {
         Level &lv = s.levels[l], &c = s.levels[l + 1];
         if (l == 0)
-            s.withP0([&](const auto &P) { fineResidualRestrict(K, s.fine, P, lv.b.data(), lv.x.data(), c.b.data(), c.n); });
+            s.withP0(
+                [&](const auto &P) { fineResidualRestrict(K, s.fine, P, lv.b.data(), lv.x.data(), c.b.data(), c.n); });
         else
             residualRestrict(K, lv.op(), lv.P.view(), lv.b.data(), lv.x.data(), c.b.data(), c.n);
     }
@@ -213,10 +217,11 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
                     up = &levels[m].s;
                 }
                 withP0([&](const auto &P) { fineProlong(K, P, up->data(), f.b.data(), false); });
-                std::vector<double> &shown = cgQ;  // free until the CG starts
+                std::vector<double> &shown = cgQ; // free until the CG starts
                 for (size_t k = 0; k < N; ++k)
                     shown[k] = static_cast<double>(f.b[k]) + u[k];
-                control.preview(detail::toNormalField(grid(), data, shown, options.energy.formulation), static_cast<int>(l));
+                control.preview(detail::toNormalField(grid(), data, shown, options.energy.formulation),
+                                static_cast<int>(l));
             }
         }
         // The fine level: u += P t_1, the residual updated to match (in
@@ -255,7 +260,7 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
     pcgOptions.maxIterations = options.maxIterations;
     const mg::PcgResult cg = mg::pcg(
         vec, nb, pcgOptions,
-        [&](const double *x, double *y, double *xy) { applyFine(x, y, false, xy); },   // q = A p and p . q in one pass
+        [&](const double *x, double *y, double *xy) { applyFine(x, y, false, xy); }, // q = A p and p . q in one pass
         [&] { vcycle(0); }, cancelled,
         [&](int it, double rel) {
             if (control.progress)
@@ -358,20 +363,25 @@ NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> 
 
 std::size_t NormalSolver::Impl::bytes() const
 {
-    std::size_t b = fine.bytes() + vectorBytes(fineAgg) + fineRows.bytes() + vectorBytes(invDiag0) + vectorBytes(rhs0) + vectorBytes(lapRing) + vectorBytes(cgR)
-        + vectorBytes(cgP) + vectorBytes(cgQ) + vectorBytes(u) + vectorBytes(scatter);
+    std::size_t b = fine.bytes() + vectorBytes(fineAgg) + fineRows.bytes() + vectorBytes(invDiag0) + vectorBytes(rhs0)
+        + vectorBytes(lapRing) + vectorBytes(cgR) + vectorBytes(cgP) + vectorBytes(cgQ) + vectorBytes(u)
+        + vectorBytes(scatter);
     for (const Level &lv : levels)
         b += lv.bytes();
     b += vectorBytes(data.node) + vectorBytes(data.pixel) + vectorBytes(data.weight) + vectorBytes(data.target)
         + vectorBytes(data.flat);
-    b += static_cast<std::size_t>(A0.nonZeros()) * (sizeof(double) + sizeof(int)) + static_cast<std::size_t>(A0.rows() + 1) * sizeof(int);
+    b += static_cast<std::size_t>(A0.nonZeros()) * (sizeof(double) + sizeof(int))
+        + static_cast<std::size_t>(A0.rows() + 1) * sizeof(int);
     b += static_cast<std::size_t>(coarseA.nonZeros()) * (sizeof(double) + sizeof(int));
     return b;
 }
 
-NormalSolver::NormalSolver() : d(std::make_unique<Impl>()) {}
+NormalSolver::NormalSolver()
+    : d(std::make_unique<Impl>())
+{ }
 
-NormalSolver::NormalSolver(const RegionGrid &grid, const NormalSolverOptions &options) : NormalSolver()
+NormalSolver::NormalSolver(const RegionGrid &grid, const NormalSolverOptions &options)
+    : NormalSolver()
 {
     d->options = options;
     setGrid(grid);
@@ -385,18 +395,20 @@ void NormalSolver::setOptions(const NormalSolverOptions &options)
 {
     const bool topo = options.coarsestSize != d->options.coarsestSize;
     const NormalEnergyOptions &a = options.energy, &b = d->options.energy;
-    const bool energy = a.strokeWeight != b.strokeWeight || a.contourWeight != b.contourWeight ||
-                        a.reach != b.reach || a.regionSize != b.regionSize || a.smoothness != b.smoothness ||
-                        a.curvature != b.curvature || a.pixelCurvature != b.pixelCurvature ||
-                        a.formulation != b.formulation;
+    const bool energy = a.strokeWeight != b.strokeWeight || a.contourWeight != b.contourWeight || a.reach != b.reach
+        || a.regionSize != b.regionSize || a.smoothness != b.smoothness || a.curvature != b.curvature
+        || a.pixelCurvature != b.pixelCurvature || a.formulation != b.formulation;
     d->options = options;
     if (topo && d->hasGrid)
         d->buildTopology();
     if (energy)
-        d->hasSystem = false;  // (a smoothness / curvature change also rebuilds the base, in setConstraints)
+        d->hasSystem = false; // (a smoothness / curvature change also rebuilds the base, in setConstraints)
 }
 
-const NormalSolverOptions &NormalSolver::options() const { return d->options; }
+const NormalSolverOptions &NormalSolver::options() const
+{
+    return d->options;
+}
 
 void NormalSolver::setGrid(const RegionGrid &grid)
 {
@@ -423,7 +435,7 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
     std::vector<float> previous = std::move(d->data.weight);
     const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
-    release(d->data.node);  // (pixel -> node: only the Gauss-Seidel reference needs it, and rebuilds it)
+    release(d->data.node); // (pixel -> node: only the Gauss-Seidel reference needs it, and rebuilds it)
     d->buildOperators(previous, previousValid);
 }
 
@@ -435,7 +447,7 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     if (!d->hasSystem)
         setConstraints(NormalConstraints::emptyFor(d->grid()));
     const auto t0 = Clock::now();
-    std::vector<double> &u = d->u;  // kept: no fresh pages on every solve
+    std::vector<double> &u = d->u; // kept: no fresh pages on every solve
     const bool warm = warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
     if (!warm)
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
@@ -495,9 +507,15 @@ double NormalSolver::timeGaussSeidelSweep(int sweeps)
     return secondsSince(t0) / sweeps;
 }
 
-int NormalSolver::levelCount() const { return static_cast<int>(d->levels.size()); }
+int NormalSolver::levelCount() const
+{
+    return static_cast<int>(d->levels.size());
+}
 
-long long NormalSolver::unknownCount() const { return d->levels.empty() ? 0 : d->levels.front().n; }
+long long NormalSolver::unknownCount() const
+{
+    return d->levels.empty() ? 0 : d->levels.front().n;
+}
 
 NormalSolveResult solveNormalField(const RegionGrid &grid, const NormalConstraints &constraints,
                                    const NormalSolverOptions &options, const NormalField *warmStart,

@@ -38,17 +38,20 @@
 namespace ts {
 
 struct NormalSolverOptions {
-    enum class Method { Multigrid, GaussSeidel };
+    enum class Method {
+        Multigrid,
+        GaussSeidel
+    };
 
     NormalEnergyOptions energy;
     Method method = Method::Multigrid;
-    double tolerance = 1e-6;          ///< stop at this relative residual
-    int maxIterations = 100;          ///< multigrid-CG iterations
-    int maxSweeps = 10000;            ///< Gauss-Seidel sweeps
-    int residualEvery = 10;           ///< Gauss-Seidel: check the residual every this many sweeps
-    int coarsestSize = 2000;          ///< multigrid: stop coarsening at this many nodes
-    int smoothingSweeps = 1;          ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
-    int previewLevel = 2;             ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
+    double tolerance = 1e-6; ///< stop at this relative residual
+    int maxIterations = 100; ///< multigrid-CG iterations
+    int maxSweeps = 10000; ///< Gauss-Seidel sweeps
+    int residualEvery = 10; ///< Gauss-Seidel: check the residual every this many sweeps
+    int coarsestSize = 2000; ///< multigrid: stop coarsening at this many nodes
+    int smoothingSweeps = 1; ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
+    int previewLevel = 2; ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
     /// For a one-off solve (a render from the command line, an export):
     /// the least memory, at some cost in time. The components (nx, ny) are
     /// solved one after the other on one-component vectors, each to a
@@ -80,12 +83,12 @@ struct NormalSolveControl {
 };
 
 struct NormalSolveResult {
-    NormalField field;             ///< unit normals inside, (0, 0, 0) outside
-    int iterations = 0;            ///< CG iterations, or Gauss-Seidel sweeps
+    NormalField field; ///< unit normals inside, (0, 0, 0) outside
+    int iterations = 0; ///< CG iterations, or Gauss-Seidel sweeps
     double relativeResidual = 0.0;
     bool converged = false;
-    bool cancelled = false;        ///< field then holds the last iterate
-    double setupSeconds = 0.0;     ///< assembly + hierarchy, when this solve had to (re)do it
+    bool cancelled = false; ///< field then holds the last iterate
+    double setupSeconds = 0.0; ///< assembly + hierarchy, when this solve had to (re)do it
     double solveSeconds = 0.0;
 };
 
@@ -95,7 +98,8 @@ struct NormalSolveResult {
 /// hierarchy, or, when only the targets changed (same pixels, same weights,
 /// e.g. a stroke's palette path was edited), just the right-hand side.
 /// Not thread-safe; one solve at a time.
-class NormalSolver {
+class NormalSolver
+{
 public:
     NormalSolver();
     explicit NormalSolver(const RegionGrid &grid, const NormalSolverOptions &options = {});
@@ -130,8 +134,8 @@ public:
     /// Bytes the solver holds now (its arrays' capacities).
     std::size_t memoryBytes() const;
 
-    int levelCount() const;          ///< multigrid levels (1 before setConstraints)
-    long long unknownCount() const;  ///< inside pixels
+    int levelCount() const; ///< multigrid levels (1 before setConstraints)
+    long long unknownCount() const; ///< inside pixels
 
 private:
     struct Impl;
@@ -140,8 +144,7 @@ private:
 
 /// One-off: sets up a NormalSolver and solves once.
 NormalSolveResult solveNormalField(const RegionGrid &grid, const NormalConstraints &constraints,
-                                   const NormalSolverOptions &options = {},
-                                   const NormalField *warmStart = nullptr,
+                                   const NormalSolverOptions &options = {}, const NormalField *warmStart = nullptr,
                                    const NormalSolveControl &control = {});
 
 } // namespace ts

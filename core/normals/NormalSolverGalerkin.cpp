@@ -35,33 +35,33 @@ void NormalSolver::Impl::galerkinWFull()
             // W_1 = P_0^T W P_0 by fine rows: w_a p_I p_J into (I, J) for
             // every pair of row a's entries (no P_0 or P_0^T stored).
             withP0([&](const auto &P) {
-            for (int a = 0; a < f.n; ++a) {
-                const double w = data.weight[static_cast<size_t>(a)];
-                if (w == 0.0)
-                    continue;
-                int cols[kMaxProlongationRow], m = 0;
-                double vals[kMaxProlongationRow];
-                P.forEach(a, [&](int J, float v) {
-                    cols[m] = J;
-                    vals[m++] = static_cast<double>(v);
-                });
-                for (int x = 0; x < m; ++x) {
-                    const int I = cols[x];
-                    const int *rb = c.col.data() + c.ptr[static_cast<size_t>(I)];
-                    const int *re = c.col.data() + c.ptr[static_cast<size_t>(I) + 1];
-                    const double wi = w * vals[x];
-                    for (int y = 0; y < m; ++y) {
-                        const int *it = std::lower_bound(rb, re, cols[y]);
-                        if (it != re && *it == cols[y])   // always: the pattern is structural
-                            af[it - c.col.data()] += static_cast<float>(wi * vals[y]);
+                for (int a = 0; a < f.n; ++a) {
+                    const double w = data.weight[static_cast<size_t>(a)];
+                    if (w == 0.0)
+                        continue;
+                    int cols[kMaxProlongationRow], m = 0;
+                    double vals[kMaxProlongationRow];
+                    P.forEach(a, [&](int J, float v) {
+                        cols[m] = J;
+                        vals[m++] = static_cast<double>(v);
+                    });
+                    for (int x = 0; x < m; ++x) {
+                        const int I = cols[x];
+                        const int *rb = c.col.data() + c.ptr[static_cast<size_t>(I)];
+                        const int *re = c.col.data() + c.ptr[static_cast<size_t>(I) + 1];
+                        const double wi = w * vals[x];
+                        for (int y = 0; y < m; ++y) {
+                            const int *it = std::lower_bound(rb, re, cols[y]);
+                            if (it != re && *it == cols[y]) // always: the pattern is structural
+                                af[it - c.col.data()] += static_cast<float>(wi * vals[y]);
+                        }
                     }
                 }
-            }
             });
             refreshInverseDiagonal(l);
             continue;
         }
-        const CsrF R = transposeCsr(f.P);  // only while projecting
+        const CsrF R = transposeCsr(f.P); // only while projecting
         const Csr<float> r = R.view(), p = f.P.view();
         for (int I = 0; I < c.n; ++I) {
             for (int e = c.ptr[static_cast<size_t>(I)]; e < c.ptr[static_cast<size_t>(I) + 1]; ++e)
@@ -70,7 +70,8 @@ void NormalSolver::Impl::galerkinWFull()
                 const int i = r.col[e];
                 const double ri = static_cast<double>(r.val[e]);
                 for (int h = f.ptr[static_cast<size_t>(i)]; h < f.ptr[static_cast<size_t>(i) + 1]; ++h) {
-                    const double w = static_cast<double>(f.af[static_cast<size_t>(h)]) - static_cast<double>(f.abar[static_cast<size_t>(h)]);
+                    const double w = static_cast<double>(f.af[static_cast<size_t>(h)])
+                        - static_cast<double>(f.abar[static_cast<size_t>(h)]);
                     const double wij = ri * w;
                     if (wij == 0.0)
                         continue;
@@ -92,7 +93,8 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<float> &previousWeight
 {
     std::vector<std::pair<int, double>> q, qn;
     for (int i : changed) {
-        const double dw = static_cast<double>(data.weight[static_cast<size_t>(i)]) - static_cast<double>(previousWeights[static_cast<size_t>(i)]);
+        const double dw = static_cast<double>(data.weight[static_cast<size_t>(i)])
+            - static_cast<double>(previousWeights[static_cast<size_t>(i)]);
         q.assign(1, {i, 1.0});
         for (size_t l = 1; l < levels.size(); ++l) {
             qn.clear();
@@ -139,7 +141,7 @@ void NormalSolver::Impl::refactorCoarsest()
 {
     double *v = coarseA.valuePtr();
     if (levels.size() == 1) {
-        ensureA0();  // same pattern (both from assembleFineOperator, the diagonal always stored)
+        ensureA0(); // same pattern (both from assembleFineOperator, the diagonal always stored)
         if (A0.nonZeros() == coarseA.nonZeros())
             std::copy(A0.valuePtr(), A0.valuePtr() + A0.nonZeros(), v);
     } else {
@@ -158,7 +160,7 @@ void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeight
         previousValid = false;
     }
     const auto n = static_cast<size_t>(data.nodeCount);
-    hasA0 = false;  // rebuilt on demand (Gauss-Seidel; one level)
+    hasA0 = false; // rebuilt on demand (Gauss-Seidel; one level)
     if (hasSystem && previousValid && previousWeights == data.weight) {
         pendingSetupSeconds += secondsSince(t0);
         return;
@@ -225,6 +227,5 @@ void NormalSolver::Impl::ensureA0()
                 * static_cast<double>(data.target[k * static_cast<size_t>(K) + static_cast<size_t>(c)]);
     hasA0 = true;
 }
-
 
 } // namespace ts

@@ -19,53 +19,58 @@ void NormalSolver::Impl::buildTopology()
     hasSystem = false;
     const int W = grid.width, H = grid.height;
     {
-    // (A block: Eigen's sparse matrices copy on a move, so the local must go.)
-    std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
-    Level fine;
-    {
-        size_t count = 0;
-        for (size_t p = 0; p < node.size(); ++p)
-            count += grid.inside[p] != 0;
-        fine.bx.reserve(count);
-        fine.by.reserve(count);
-    }
-    for (int j = 0; j < H; ++j)
-        for (int i = 0; i < W; ++i)
-            if (grid.inside[static_cast<size_t>(grid.index(i, j))]) {
-                node[static_cast<size_t>(grid.index(i, j))] = fine.n++;
-                fine.bx.push_back(i);
-                fine.by.push_back(j);
-            }
-    // Link Laplacian, row by row in node order: up, left, self, right, down.
-    fine.L.resize(fine.n, fine.n);
-    fine.L.resizeNonZeros(static_cast<Eigen::Index>(fine.n) * 5);
-    {
-        int out = 0;
-        for (int a = 0; a < fine.n; ++a) {
-            const int p = fine.by[static_cast<size_t>(a)] * W + fine.bx[static_cast<size_t>(a)];
-            const auto q = static_cast<size_t>(p);
-            const bool up = p >= W && grid.linkDown[q - static_cast<size_t>(W)];
-            const bool left = p % W > 0 && grid.linkRight[q - 1];
-            const bool right = grid.linkRight[q] && p % W + 1 < W;
-            const bool down = grid.linkDown[q] && p / W + 1 < H;
-            fine.L.outerIndexPtr()[a] = out;
-            auto put = [&](int col, double v) {
-                fine.L.innerIndexPtr()[out] = col;
-                fine.L.valuePtr()[out] = v;
-                ++out;
-            };
-            if (up) put(node[q - static_cast<size_t>(W)], -1.0);
-            if (left) put(node[q - 1], -1.0);
-            const int deg = int(up) + int(left) + int(right) + int(down);
-            if (deg > 0) put(a, deg);
-            if (right) put(node[q + 1], -1.0);
-            if (down) put(node[q + static_cast<size_t>(W)], -1.0);
+        // (A block: Eigen's sparse matrices copy on a move, so the local must go.)
+        std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
+        Level fine;
+        {
+            size_t count = 0;
+            for (size_t p = 0; p < node.size(); ++p)
+                count += grid.inside[p] != 0;
+            fine.bx.reserve(count);
+            fine.by.reserve(count);
         }
-        fine.L.outerIndexPtr()[fine.n] = out;
-        fine.L.resizeNonZeros(out);
-    }
-    release(node);
-    levels.push_back(std::move(fine));
+        for (int j = 0; j < H; ++j)
+            for (int i = 0; i < W; ++i)
+                if (grid.inside[static_cast<size_t>(grid.index(i, j))]) {
+                    node[static_cast<size_t>(grid.index(i, j))] = fine.n++;
+                    fine.bx.push_back(i);
+                    fine.by.push_back(j);
+                }
+        // Link Laplacian, row by row in node order: up, left, self, right, down.
+        fine.L.resize(fine.n, fine.n);
+        fine.L.resizeNonZeros(static_cast<Eigen::Index>(fine.n) * 5);
+        {
+            int out = 0;
+            for (int a = 0; a < fine.n; ++a) {
+                const int p = fine.by[static_cast<size_t>(a)] * W + fine.bx[static_cast<size_t>(a)];
+                const auto q = static_cast<size_t>(p);
+                const bool up = p >= W && grid.linkDown[q - static_cast<size_t>(W)];
+                const bool left = p % W > 0 && grid.linkRight[q - 1];
+                const bool right = grid.linkRight[q] && p % W + 1 < W;
+                const bool down = grid.linkDown[q] && p / W + 1 < H;
+                fine.L.outerIndexPtr()[a] = out;
+                auto put = [&](int col, double v) {
+                    fine.L.innerIndexPtr()[out] = col;
+                    fine.L.valuePtr()[out] = v;
+                    ++out;
+                };
+                if (up)
+                    put(node[q - static_cast<size_t>(W)], -1.0);
+                if (left)
+                    put(node[q - 1], -1.0);
+                const int deg = int(up) + int(left) + int(right) + int(down);
+                if (deg > 0)
+                    put(a, deg);
+                if (right)
+                    put(node[q + 1], -1.0);
+                if (down)
+                    put(node[q + static_cast<size_t>(W)], -1.0);
+            }
+            fine.L.outerIndexPtr()[fine.n] = out;
+            fine.L.resizeNonZeros(out);
+        }
+        release(node);
+        levels.push_back(std::move(fine));
     }
 
     // Positions (fine pixels) of the nodes of the level being coarsened:
@@ -117,7 +122,7 @@ void NormalSolver::Impl::buildTopology()
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
         if (levels.size() == 1)
-            fineAgg = agg;  // P_0 is recomputed from these and the links (FineProlongation)
+            fineAgg = agg; // P_0 is recomputed from these and the links (FineProlongation)
         AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {
             x = posX[static_cast<size_t>(a)];
             y = posY[static_cast<size_t>(a)];
@@ -172,21 +177,20 @@ void NormalSolver::Impl::buildTopology()
                     if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
                         add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
                 }
-                makeRowAffine(
-                    ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
-                    [&](std::vector<std::pair<int, double>> &row) {
-                        // The aggregates of the nodes within two links of a.
-                        auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
-                        for (int e = lp[a]; e < lp[a + 1]; ++e) {
-                            if (li[e] == a || lv[e] == 0.0)
-                                continue;
-                            const int b = li[e];
-                            visit(b);
-                            for (int g = lp[b]; g < lp[b + 1]; ++g)
-                                if (lv[g] != 0.0)
-                                    visit(li[g]);
-                        }
-                    });
+                makeRowAffine(ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
+                              [&](std::vector<std::pair<int, double>> &row) {
+                                  // The aggregates of the nodes within two links of a.
+                                  auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
+                                  for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                                      if (li[e] == a || lv[e] == 0.0)
+                                          continue;
+                                      const int b = li[e];
+                                      visit(b);
+                                      for (int g = lp[b]; g < lp[b + 1]; ++g)
+                                          if (lv[g] != 0.0)
+                                              visit(li[g]);
+                                  }
+                              });
                 std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
                 for (const auto &x : ent)
                     if (x.second != 0.0) {
@@ -213,7 +217,7 @@ void NormalSolver::Impl::buildTopology()
             const int *lp = f.L.outerIndexPtr(), *li = f.L.innerIndexPtr();
             const double *lv = f.L.valuePtr();
             c.L = SpMat(c.n, c.n);
-            c.L.resizeNonZeros(f.L.nonZeros());  // upper bound
+            c.L.resizeNonZeros(f.L.nonZeros()); // upper bound
             int *cp = c.L.outerIndexPtr(), *ci = c.L.innerIndexPtr();
             double *cv = c.L.valuePtr();
             std::vector<int> mark(static_cast<size_t>(c.n), -1), cols;
@@ -251,7 +255,7 @@ void NormalSolver::Impl::buildTopology()
         posY.swap(centres.y);
     }
     for (auto &lv : levels) {
-        SpMat().swap(lv.L);   // (assigning an empty matrix keeps the old buffer)
+        SpMat().swap(lv.L); // (assigning an empty matrix keeps the old buffer)
         release(lv.bx);
         release(lv.by);
     }
@@ -278,23 +282,27 @@ void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel
     auto linked = [&](int a, auto &&f) {
         const auto q = static_cast<size_t>(a);
         const std::uint8_t fl = fine.flags[q];
-        if (fl & kUp) f(fine.up[q]);
-        if (fl & kLeft) f(a - 1);
-        if (fl & kRight) f(a + 1);
-        if (fl & kDown) f(fine.down[q]);
+        if (fl & kUp)
+            f(fine.up[q]);
+        if (fl & kLeft)
+            f(a - 1);
+        if (fl & kRight)
+            f(a + 1);
+        if (fl & kDown)
+            f(fine.down[q]);
     };
     for (int a = 0; a < n; ++a) {
         ent.clear();
         smoothed.forEach(a, [&](int J, float v) { ent.emplace_back(J, static_cast<double>(v)); });
-        const bool changed = makeRowAffine(
-            ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0, centres,
-            [&](std::vector<std::pair<int, double>> &row) {
-                auto visit = [&](int b) { addAggregate(row, fineAgg[static_cast<size_t>(b)]); };
-                linked(a, [&](int b) {
-                    visit(b);
-                    linked(b, visit);
-                });
-            });
+        const bool changed =
+            makeRowAffine(ent, pixel[static_cast<size_t>(a)] % W, pixel[static_cast<size_t>(a)] / W, 1.0, centres,
+                          [&](std::vector<std::pair<int, double>> &row) {
+                              auto visit = [&](int b) { addAggregate(row, fineAgg[static_cast<size_t>(b)]); };
+                              linked(a, [&](int b) {
+                                  visit(b);
+                                  linked(b, visit);
+                              });
+                          });
         if (!changed)
             continue;
         std::sort(ent.begin(), ent.end());
@@ -328,7 +336,7 @@ std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
 
 double NormalSolver::Impl::fineBaseDiagonal(int a) const
 {
-    return fine.baseDiagonal(a, baseSmoothness, baseCurvature);  // (set by buildBase)
+    return fine.baseDiagonal(a, baseSmoothness, baseCurvature); // (set by buildBase)
 }
 
 // The W-independent part of every level, once per grid (and per smoothness /
@@ -366,8 +374,10 @@ void NormalSolver::Impl::buildBase()
             const int p = pixel[static_cast<size_t>(a)];
             const auto q = static_cast<size_t>(p);
             std::uint8_t f = 0;
-            if (grid.linkRight[q]) f |= kRight;
-            if (p % W > 0 && grid.linkRight[q - 1]) f |= kLeft;
+            if (grid.linkRight[q])
+                f |= kRight;
+            if (p % W > 0 && grid.linkRight[q - 1])
+                f |= kLeft;
             if (grid.linkDown[q]) {
                 f |= kDown;
                 fine.down[static_cast<size_t>(a)] = node[q + static_cast<size_t>(W)];
@@ -402,7 +412,8 @@ void NormalSolver::Impl::buildBase()
             fine.specialNode.push_back(a);
             for (int k = 0; k < 13; ++k)
                 if (k != 6 && r[k] != 0.0) {
-                    fine.specialCol.push_back(node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])]);
+                    fine.specialCol.push_back(
+                        node[static_cast<size_t>(p + FineStencil::OY[k] * W + FineStencil::OX[k])]);
                     fine.specialVal.push_back(static_cast<float>(r[k]));
                 }
             fine.specialPtr.push_back(static_cast<int>(fine.specialCol.size()));
@@ -411,7 +422,7 @@ void NormalSolver::Impl::buildBase()
         fine.specialPtr.shrink_to_fit();
         fine.specialCol.shrink_to_fit();
         fine.specialVal.shrink_to_fit();
-        fine.invDiag.assign(static_cast<size_t>(n), 0.0f);   // buildOperators sets them
+        fine.invDiag.assign(static_cast<size_t>(n), 0.0f); // buildOperators sets them
         if (!options.lowMemory)
             fine.diag.assign(static_cast<size_t>(n), 0.0f);
         ringMask = fineRingMask(fine);
@@ -431,14 +442,15 @@ void NormalSolver::Impl::buildBase()
         for (size_t l = 1; l < levels.size(); ++l) {
             Level &f = levels[l - 1], &c = levels[l];
             if (l == 1)
-                f.P = P0().materialise(c.n);  // the same values the V-cycle computes on the fly
-            const CsrF R = transposeCsr(f.P);  // only while projecting
+                f.P = P0().materialise(c.n); // the same values the V-cycle computes on the fly
+            const CsrF R = transposeCsr(f.P); // only while projecting
             if (l == 1) {
                 galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar);
                 if (options.lowMemory)
-                    f.P = CsrF{};   // recomputed where used
+                    f.P = CsrF{}; // recomputed where used
             } else
-                galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P, c.ptr, c.col, c.abar);
+                galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P,
+                                   c.ptr, c.col, c.abar);
             c.af.assign(c.abar.size(), 0.0f);
             c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
             c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());

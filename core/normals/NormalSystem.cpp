@@ -5,8 +5,7 @@
 
 namespace ts::detail {
 
-DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints,
-                       const NormalEnergyOptions &options)
+DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints, const NormalEnergyOptions &options)
 {
     DataTerm d;
     d.K = componentCount(options.formulation);
@@ -25,11 +24,11 @@ DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constrai
     d.target.assign(n * static_cast<size_t>(K), 0.0f);
     d.flat.assign(n, 0);
 
-    const bool sameGrid = constraints.width == grid.width && constraints.height == grid.height &&
-                          constraints.kind.size() == npix && constraints.specified.size() == 3 * npix &&
-                          constraints.hasPrior.size() == npix && constraints.prior.size() == 3 * npix;
+    const bool sameGrid = constraints.width == grid.width && constraints.height == grid.height
+        && constraints.kind.size() == npix && constraints.specified.size() == 3 * npix
+        && constraints.hasPrior.size() == npix && constraints.prior.size() == 3 * npix;
     std::vector<std::uint8_t> hasData(static_cast<size_t>(grid.subregionCount > 0 ? grid.subregionCount : 1), 0);
-    std::vector<std::uint8_t> hasSpecified(hasData.size(), 0);  // a stroke or contour pixel
+    std::vector<std::uint8_t> hasSpecified(hasData.size(), 0); // a stroke or contour pixel
 
     const double L = normalRegionSize(options, grid);
     d.weights = normalPixelWeights(options, L);
@@ -161,8 +160,8 @@ NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const st
 
 bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalField &field, std::vector<double> &u)
 {
-    if (field.width != grid.width || field.height != grid.height ||
-        field.n.size() != 3 * static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height))
+    if (field.width != grid.width || field.height != grid.height
+        || field.n.size() != 3 * static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height))
         return false;
     const int K = data.K;
     u.assign(data.pixel.size() * static_cast<size_t>(K), 0.0);

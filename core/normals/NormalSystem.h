@@ -11,24 +11,28 @@
 
 namespace ts::detail {
 
-inline int componentCount(NormalFormulation f) { return f == NormalFormulation::ProjectedXY ? 2 : 3; }
+inline int componentCount(NormalFormulation f)
+{
+    return f == NormalFormulation::ProjectedXY ? 2 : 3;
+}
 
 struct DataTerm {
-    int K = 2;                          ///< unknowns per node
+    int K = 2; ///< unknowns per node
     long long nodeCount = 0;
-    std::vector<int> node;              ///< grid pixel -> node (-1 outside)
-    std::vector<int> pixel;             ///< node -> grid pixel
-    std::vector<float> weight;          ///< per node
-    std::vector<float> target;          ///< K per node (interleaved)
-    std::vector<std::uint8_t> flat;     ///< per node: 1 in a subregion with no data (forced to (0, 0, 1))
+    std::vector<int> node; ///< grid pixel -> node (-1 outside)
+    std::vector<int> pixel; ///< node -> grid pixel
+    std::vector<float> weight; ///< per node
+    std::vector<float> target; ///< K per node (interleaved)
+    std::vector<std::uint8_t> flat; ///< per node: 1 in a subregion with no data (forced to (0, 0, 1))
     /// K per node (interleaved): the placement's components p; the unknowns
     /// are the correction d = u - p. Empty when no pixel has a placement
     /// (then p = 0 everywhere and u = d).
     std::vector<float> offset;
-    NormalPixelWeights weights;         ///< the per-pixel weights used
+    NormalPixelWeights weights; ///< the per-pixel weights used
     double offsetAt(size_t node, int c) const
     {
-        return offset.empty() ? 0.0 : static_cast<double>(offset[node * static_cast<size_t>(K) + static_cast<size_t>(c)]);
+        return offset.empty() ? 0.0
+                              : static_cast<double>(offset[node * static_cast<size_t>(K) + static_cast<size_t>(c)]);
     }
 };
 
@@ -46,7 +50,6 @@ NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const st
 
 /// Unit normals to unknowns (d = u - p, K per node); false when `field` is
 /// not on `grid`.
-bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalField &field,
-                     std::vector<double> &u);
+bool fromNormalField(const RegionGrid &grid, const DataTerm &data, const NormalField &field, std::vector<double> &u);
 
 } // namespace ts::detail

@@ -90,8 +90,8 @@ NormalConstraints buildNormalConstraints(const Region &region, const RegionGrid 
             for (int i = 0; i < grid.width; ++i) {
                 if (!grid.isInside(i, j))
                     continue;
-                if (grid.isInside(i + 1, j) && grid.isInside(i - 1, j) && grid.isInside(i, j + 1) &&
-                    grid.isInside(i, j - 1))
+                if (grid.isInside(i + 1, j) && grid.isInside(i - 1, j) && grid.isInside(i, j + 1)
+                    && grid.isInside(i, j - 1))
                     continue;
                 const Vec2 centre{grid.x0 + i + 0.5, grid.y0 + j + 0.5};
                 double d2 = 0.0;
@@ -103,10 +103,14 @@ NormalConstraints buildNormalConstraints(const Region &region, const RegionGrid 
                 if (len < 1e-9) {
                     // On the outline: away from the region's inside neighbours.
                     dir = Vec2{0.0, 0.0};
-                    if (!grid.isInside(i + 1, j)) dir.x += 1.0;
-                    if (!grid.isInside(i - 1, j)) dir.x -= 1.0;
-                    if (!grid.isInside(i, j + 1)) dir.y += 1.0;
-                    if (!grid.isInside(i, j - 1)) dir.y -= 1.0;
+                    if (!grid.isInside(i + 1, j))
+                        dir.x += 1.0;
+                    if (!grid.isInside(i - 1, j))
+                        dir.x -= 1.0;
+                    if (!grid.isInside(i, j + 1))
+                        dir.y += 1.0;
+                    if (!grid.isInside(i, j - 1))
+                        dir.y -= 1.0;
                     len = length(dir);
                     if (len < 1e-9)
                         continue;

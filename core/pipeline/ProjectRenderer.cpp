@@ -61,7 +61,8 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
     m_base = base;
     PixelRect dirty = m_pending; // what a cancelled update left to composite
     m_pending = {};
-    if (control.composite && (newBase || m_composite.width() != base->width() || m_composite.height() != base->height())) {
+    if (control.composite
+        && (newBase || m_composite.width() != base->width() || m_composite.height() != base->height())) {
         // Every pixel is composited again; the buffer itself is made only
         // then, after the solves (a photo-sized buffer less at their peak).
         m_composite = ImageBuffer();
@@ -141,7 +142,7 @@ ProjectRenderResult ProjectRenderer::update(const Project &project, const Shared
         if (m_composite.width() != base->width() || m_composite.height() != base->height()
             || m_composite.channels() != base->channels() || m_composite.type() != base->type()) {
             m_composite = ImageBuffer(base->width(), base->height(), base->channels(), base->type());
-            dirty = {0, 0, base->width(), base->height()};   // compositeRect writes the base's pixels
+            dirty = {0, 0, base->width(), base->height()}; // compositeRect writes the base's pixels
         }
         dirty = dirty.intersected({0, 0, base->width(), base->height()});
         compositeBands(project, dirty, control.compositing, nullptr);

@@ -37,8 +37,8 @@ struct ProjectRenderControl {
 };
 
 struct ProjectRenderResult {
-    bool finished = false;        ///< false: cancelled
-    PixelRect dirty;              ///< composite pixels that changed (empty: none)
+    bool finished = false; ///< false: cancelled
+    PixelRect dirty; ///< composite pixels that changed (empty: none)
 };
 
 class ProjectRenderer
@@ -74,12 +74,12 @@ private:
     SharedMipTexture mipFor(const std::string &id, const std::map<std::string, SharedImage> &textures);
 
     std::map<std::string, RegionPipeline> m_pipelines;
-    std::map<std::string, PixelRect> m_bounds;       ///< bounds last composited, per region
-    std::vector<std::string> m_order;                ///< region order last composited
+    std::map<std::string, PixelRect> m_bounds; ///< bounds last composited, per region
+    std::vector<std::string> m_order; ///< region order last composited
     std::map<std::string, std::pair<SharedImage, SharedMipTexture>> m_mips;
     SharedImage m_base;
     ImageBuffer m_composite;
-    PixelRect m_pending;   ///< changed pixels not composited yet (an update was cancelled)
+    PixelRect m_pending; ///< changed pixels not composited yet (an update was cancelled)
 };
 
 } // namespace ts

@@ -70,20 +70,20 @@ PipelineStage firstStaleStage(const Region &from, const Region &to)
 }
 
 struct RegionPipeline::Impl {
-    std::optional<Region> region;       ///< what the caches were computed from
+    std::optional<Region> region; ///< what the caches were computed from
     int imageWidth = 0, imageHeight = 0;
-    const ImageBuffer *base = nullptr;  ///< the base the lighting was estimated from
+    const ImageBuffer *base = nullptr; ///< the base the lighting was estimated from
     PipelineStage valid = PipelineStage::Grid; ///< the first stage not cached
 
     std::shared_ptr<const RegionGrid> grid;
-    RegionCoverage coverage;            ///< made by the composite stage (after the solves' peak)
+    RegionCoverage coverage; ///< made by the composite stage (after the solves' peak)
     bool hasCoverage = false;
     std::optional<LightingMap> lighting;
     SplitLinks splitLinks;
     std::shared_ptr<const NormalField> normals;
     NormalSolver solver;
     bool solverHasGrid = false;
-    std::optional<DepthMap> baseDepth;  ///< before split gaps
+    std::optional<DepthMap> baseDepth; ///< before split gaps
     std::shared_ptr<const DepthMap> depth;
     std::shared_ptr<const SurfaceCoords> coords;
     std::shared_ptr<const DistortionMap> distortion;
@@ -95,13 +95,12 @@ struct RegionPipeline::Impl {
     SharedMipTexture texture;
     RegionLayer layer;
     PipelineStats stats;
-    double normalsTolerance = 0.0;   ///< the tolerance `normals` was solved to
+    double normalsTolerance = 0.0; ///< the tolerance `normals` was solved to
 };
 
 RegionPipeline::RegionPipeline()
     : d(std::make_unique<Impl>())
-{
-}
+{ }
 
 RegionPipeline::~RegionPipeline() = default;
 RegionPipeline::RegionPipeline(RegionPipeline &&) noexcept = default;
@@ -164,8 +163,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         if (cancelled())
             return false;
         if (grid.pixelCount == 0) {
-            d->normals = std::make_shared<const NormalField>(
-                NormalField{grid.x0, grid.y0, 0, 0, {}});
+            d->normals = std::make_shared<const NormalField>(NormalField{grid.x0, grid.y0, 0, 0, {}});
         } else {
             auto t0 = Clock::now();
             if (!d->solverHasGrid) {
@@ -255,13 +253,13 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             const std::vector<float> ratio = perspectiveRatioMap(*d->depth, grid.inside, region.depth);
             UvLinkOptions linkOptions;
             linkOptions.principalPoint = Vec2{0.5 * imageWidth, 0.5 * imageHeight}; // section 4.2: the image centre
-            const UvLinks links
-                = buildUvLinks(grid, *d->normals, *d->depth, ratio, d->splitLinks, region.splits, linkOptions);
+            const UvLinks links =
+                buildUvLinks(grid, *d->normals, *d->depth, ratio, d->splitLinks, region.splits, linkOptions);
             if (cancelled())
                 return false;
-            d->coords = std::make_shared<const SurfaceCoords>(
-                region.uv == UvMode::Global ? solveUvGlobal(links, region.texture->pinImage)
-                                            : propagateUv(links, region.texture->pinImage));
+            d->coords = std::make_shared<const SurfaceCoords>(region.uv == UvMode::Global
+                                                                  ? solveUvGlobal(links, region.texture->pinImage)
+                                                                  : propagateUv(links, region.texture->pinImage));
             ++d->stats.uvSolves;
             // In surface units: the set scale of the coordinates is 1.
             d->distortion = std::make_shared<const DistortionMap>(measureUvDistortion(links, *d->coords, 1.0));
@@ -325,11 +323,26 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
     return true;
 }
 
-std::shared_ptr<const RegionGrid> RegionPipeline::grid() const { return d->grid; }
-std::shared_ptr<const NormalField> RegionPipeline::normals() const { return d->normals; }
-std::shared_ptr<const DepthMap> RegionPipeline::depth() const { return d->depth; }
-std::shared_ptr<const SurfaceCoords> RegionPipeline::surfaceCoords() const { return d->coords; }
-std::shared_ptr<const DistortionMap> RegionPipeline::distortion() const { return d->distortion; }
+std::shared_ptr<const RegionGrid> RegionPipeline::grid() const
+{
+    return d->grid;
+}
+std::shared_ptr<const NormalField> RegionPipeline::normals() const
+{
+    return d->normals;
+}
+std::shared_ptr<const DepthMap> RegionPipeline::depth() const
+{
+    return d->depth;
+}
+std::shared_ptr<const SurfaceCoords> RegionPipeline::surfaceCoords() const
+{
+    return d->coords;
+}
+std::shared_ptr<const DistortionMap> RegionPipeline::distortion() const
+{
+    return d->distortion;
+}
 
 std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
 {
@@ -350,25 +363,35 @@ std::shared_ptr<const RegionUvMap> RegionPipeline::uvMap() const
     return d->textureUv;
 }
 
-const RegionLayer &RegionPipeline::layer() const { return d->layer; }
+const RegionLayer &RegionPipeline::layer() const
+{
+    return d->layer;
+}
 
 PixelRect RegionPipeline::bounds() const
 {
     return layerBounds(d->layer, d->imageWidth, d->imageHeight);
 }
 
-const PipelineStats &RegionPipeline::stats() const { return d->stats; }
+const PipelineStats &RegionPipeline::stats() const
+{
+    return d->stats;
+}
 
 namespace {
 template <typename T>
-std::size_t bytesOf(const std::vector<T> &v) { return v.capacity() * sizeof(T); }
+std::size_t bytesOf(const std::vector<T> &v)
+{
+    return v.capacity() * sizeof(T);
+}
 } // namespace
 
 std::size_t RegionPipeline::memoryBytes() const
 {
     std::size_t n = d->solver.memoryBytes() + bytesOf(d->coverage.alpha);
     if (d->grid)
-        n += bytesOf(d->grid->inside) + bytesOf(d->grid->linkRight) + bytesOf(d->grid->linkDown) + bytesOf(d->grid->label);
+        n += bytesOf(d->grid->inside) + bytesOf(d->grid->linkRight) + bytesOf(d->grid->linkDown)
+            + bytesOf(d->grid->label);
     if (d->normals)
         n += bytesOf(d->normals->n);
     if (d->baseDepth)
@@ -378,7 +401,8 @@ std::size_t RegionPipeline::memoryBytes() const
     if (d->coords)
         n += bytesOf(d->coords->coords) + bytesOf(d->coords->valid);
     if (d->distortion)
-        n += bytesOf(d->distortion->rotationError) + bytesOf(d->distortion->scaleError) + bytesOf(d->distortion->measured);
+        n += bytesOf(d->distortion->rotationError) + bytesOf(d->distortion->scaleError)
+            + bytesOf(d->distortion->measured);
     if (d->uv)
         n += bytesOf(d->uv->st) + bytesOf(d->uv->jacobian);
     if (d->lighting)

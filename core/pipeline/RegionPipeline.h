@@ -30,7 +30,15 @@ struct SurfaceCoords;
 struct DistortionMap;
 
 /// The stages, in order. Redoing one redoes every later one.
-enum class PipelineStage { Grid = 0, Normals, Depth, Uv, UvTransform, Composite, UpToDate };
+enum class PipelineStage {
+    Grid = 0,
+    Normals,
+    Depth,
+    Uv,
+    UvTransform,
+    Composite,
+    UpToDate
+};
 
 /// The first stage to redo after a change of `parts` (model/RegionParts.h),
 /// the one table of what an edit invalidates:
@@ -71,11 +79,11 @@ struct PipelineControl {
 /// Counts of the work done, for tests and benchmarks.
 struct PipelineStats {
     int gridBuilds = 0;
-    int solverSetups = 0;       ///< grid-topology set-ups of the normal solver
+    int solverSetups = 0; ///< grid-topology set-ups of the normal solver
     int normalSolves = 0;
-    int depthIntegrations = 0;  ///< from the normals (a gap edit only re-offsets)
-    int uvSolves = 0;           ///< propagations or global solves
-    int transforms = 0;         ///< uv transform updates
+    int depthIntegrations = 0; ///< from the normals (a gap edit only re-offsets)
+    int uvSolves = 0; ///< propagations or global solves
+    int transforms = 0; ///< uv transform updates
     int lastIterations = 0;
     double lastResidual = 0.0;
     /// Wall seconds of each stage the last time it ran (docs/performance.md's
@@ -84,14 +92,13 @@ struct PipelineStats {
     /// with the split gaps; the uv links, solve, distortion and Jacobian; the
     /// coverage and lighting the composite needs.
     struct StageSeconds {
-        double grid = 0.0, solverSetup = 0.0, constraints = 0.0, solve = 0.0, depth = 0.0, uv = 0.0,
-               composite = 0.0;
+        double grid = 0.0, solverSetup = 0.0, constraints = 0.0, solve = 0.0, depth = 0.0, uv = 0.0, composite = 0.0;
     } seconds;
 };
 
 /// What the pipeline needs besides the region.
 struct PipelineInputs {
-    const ImageBuffer *base = nullptr;            ///< the base image (size, lighting)
+    const ImageBuffer *base = nullptr; ///< the base image (size, lighting)
     /// The mip pyramid of a texture id, or null when there is none.
     std::function<SharedMipTexture(const std::string &id)> texture;
 };

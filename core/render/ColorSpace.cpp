@@ -53,8 +53,8 @@ const std::uint8_t *encode8Table()
     static const std::vector<std::uint8_t> table = [] {
         std::vector<std::uint8_t> t(kSteps + 1);
         for (int i = 0; i <= kSteps; ++i)
-            t[static_cast<size_t>(i)] = static_cast<std::uint8_t>(
-                std::lround(linearToSrgb(static_cast<float>(i) / kSteps) * 255.0f));
+            t[static_cast<size_t>(i)] =
+                static_cast<std::uint8_t>(std::lround(linearToSrgb(static_cast<float>(i) / kSteps) * 255.0f));
         // Make decode -> encode the identity on every code: the step nearest to
         // each code's linear value must give the code back.
         const float *dec = srgb8ToLinearTable();

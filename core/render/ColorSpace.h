@@ -20,8 +20,8 @@ float srgbToLinear(float c);
 float linearToSrgb(float l);
 
 /// Decoding tables: index by the integer code, get linear light.
-const float *srgb8ToLinearTable();    ///< 256 entries
-const float *srgb16ToLinearTable();   ///< 65536 entries
+const float *srgb8ToLinearTable(); ///< 256 entries
+const float *srgb16ToLinearTable(); ///< 65536 entries
 
 /// Linear light in [0, 1] to an 8-bit sRGB code, rounded to nearest. Uses a
 /// 16-bit-indexed table; the result differs from the exact rounding by at
@@ -41,13 +41,13 @@ inline std::uint8_t linearToSrgb8(const std::uint8_t *table, float l)
 /// code at the start of each of 4096 bins of linear light, then at most one
 /// step up the thresholds. Decoding then encoding any code gives it back.
 struct Srgb8Encoder {
-    std::uint8_t start[4097];   ///< code of l = q / 4096
-    float threshold[257];       ///< linear light of code c - 0.5; [0] = -inf, [256] = +inf
+    std::uint8_t start[4097]; ///< code of l = q / 4096
+    float threshold[257]; ///< linear light of code c - 0.5; [0] = -inf, [256] = +inf
 };
 const Srgb8Encoder &srgb8Encoder();
 inline std::uint8_t encodeSrgb8(const Srgb8Encoder &e, float l)
 {
-    l = l > 0.0f ? (l < 1.0f ? l : 1.0f) : 0.0f;   // NaN gives 0
+    l = l > 0.0f ? (l < 1.0f ? l : 1.0f) : 0.0f; // NaN gives 0
     // A bin (1/4096) is narrower than any code's interval (the steepest, at
     // black: 1 / (255 * 12.92)), so at most one threshold lies in it: one
     // branch-free step.

@@ -42,7 +42,8 @@ bool draws(const RegionLayer &l)
     return l.visible && l.texture && !l.texture->isEmpty() && l.uv && l.coverage && l.coverage->width > 0
         && l.coverage->height > 0 && l.uv->width > 0 && l.uv->height > 0
         && l.uv->st.size() >= 2 * static_cast<std::size_t>(l.uv->width) * static_cast<std::size_t>(l.uv->height)
-        && l.coverage->alpha.size() >= static_cast<std::size_t>(l.coverage->width) * static_cast<std::size_t>(l.coverage->height);
+        && l.coverage->alpha.size()
+        >= static_cast<std::size_t>(l.coverage->width) * static_cast<std::size_t>(l.coverage->height);
 }
 
 } // namespace
@@ -82,13 +83,12 @@ void encodePixel(const float *w, ImageBuffer &img, int x, int y)
     case PixelType::UInt16: {
         std::uint16_t p[4];
         for (int c = 0; c < nc; ++c)
-            p[c] = (hasAlpha && c == nc - 1) ? static_cast<std::uint16_t>(v[c] * 65535.0f + 0.5f) : linearToSrgb16(v[c]);
+            p[c] =
+                (hasAlpha && c == nc - 1) ? static_cast<std::uint16_t>(v[c] * 65535.0f + 0.5f) : linearToSrgb16(v[c]);
         std::memcpy(img.line(y) + 2 * k, p, 2 * static_cast<std::size_t>(nc));
         break;
     }
-    case PixelType::Float32:
-        std::memcpy(img.line(y) + 4 * k, v, 4 * static_cast<std::size_t>(nc));
-        break;
+    case PixelType::Float32: std::memcpy(img.line(y) + 4 * k, v, 4 * static_cast<std::size_t>(nc)); break;
     }
 }
 
@@ -154,8 +154,7 @@ void compositeRows(std::span<const LayerPass> passes, const PixelRect &r, const 
         if (!any)
             continue;
         if (encodeRow) {
-            encodeRow(wRow, tRow, r.x, r.x + r.width,
-                      out.line(y - oy) + bpp * static_cast<std::size_t>(r.x - ox));
+            encodeRow(wRow, tRow, r.x, r.x + r.width, out.line(y - oy) + bpp * static_cast<std::size_t>(r.x - ox));
             continue;
         }
         for (int x = r.x; x < r.x + r.width; ++x)
@@ -168,8 +167,8 @@ void copyRect(const ImageBuffer &from, ImageBuffer &to, const PixelRect &r)
 {
     const std::size_t bpp = from.bytesPerPixel();
     for (int y = r.y; y < r.y + r.height; ++y)
-        std::memcpy(to.line(y) + bpp * static_cast<std::size_t>(r.x), from.line(y) + bpp * static_cast<std::size_t>(r.x),
-                    bpp * static_cast<std::size_t>(r.width));
+        std::memcpy(to.line(y) + bpp * static_cast<std::size_t>(r.x),
+                    from.line(y) + bpp * static_cast<std::size_t>(r.x), bpp * static_cast<std::size_t>(r.width));
 }
 
 } // namespace
@@ -178,7 +177,7 @@ namespace detail {
 
 void RowScratch::reserve(std::size_t n)
 {
-    n += 8;   // a last group of 8 padded
+    n += 8; // a last group of 8 padded
     if (x.size() >= n)
         return;
     x.resize(n);
@@ -218,8 +217,8 @@ void compositeRectInto(const ImageBuffer &base, std::span<const RegionLayer> lay
                        ImageBuffer &out, const CompositeOptions &options, bool outIsBase)
 {
     const PixelRect r = rect.intersected({0, 0, base.width(), base.height()});
-    if (r.isEmpty() || out.width() != base.width() || out.height() != base.height()
-        || out.channels() != base.channels() || out.type() != base.type())
+    if (r.isEmpty() || out.width() != base.width() || out.height() != base.height() || out.channels() != base.channels()
+        || out.type() != base.type())
         return;
     if (!outIsBase)
         copyRect(base, out, r);
@@ -244,9 +243,10 @@ void compositeRect(const ImageBuffer &base, std::span<const RegionLayer> layers,
     compositeRectInto(base, layers, rect, out, options, false);
 }
 
-ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer> layers, const CompositeOptions &options)
+ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer> layers,
+                           const CompositeOptions &options)
 {
-    ImageBuffer out = base;   // one copy; the tiles then write only the pixels layers touch
+    ImageBuffer out = base; // one copy; the tiles then write only the pixels layers touch
     constexpr int tile = 256;
     const int tx = (base.width() + tile - 1) / tile, ty = (base.height() + tile - 1) / tile;
     ts::detail::parallelFor(cv::Range(0, tx * ty), [&](const cv::Range &range) {

@@ -36,7 +36,7 @@ struct PixelRect {
 
     bool isEmpty() const { return width <= 0 || height <= 0; }
     PixelRect intersected(const PixelRect &o) const;
-    PixelRect united(const PixelRect &o) const;   ///< bounding rectangle; an empty side is ignored
+    PixelRect united(const PixelRect &o) const; ///< bounding rectangle; an empty side is ignored
     friend bool operator==(const PixelRect &, const PixelRect &) = default;
 };
 
@@ -48,15 +48,15 @@ struct RegionLayer {
     const RegionCoverage *coverage = nullptr;
     /// Needed when shading > 0; null means gain 1 (flat).
     const LightingMap *lighting = nullptr;
-    UvAffine transform;                  ///< applied to uv before sampling
+    UvAffine transform; ///< applied to uv before sampling
     TextureWrap wrap = TextureWrap::Repeat;
-    float opacity = 1.0f;                ///< blend.opacity, [0, 1]
-    float shading = 0.0f;                ///< blend.shading, [0, 1]
+    float opacity = 1.0f; ///< blend.opacity, [0, 1]
+    float shading = 0.0f; ///< blend.shading, [0, 1]
     bool visible = true;
 };
 
 struct CompositeOptions {
-    SampleOptions sampling;              ///< default: anisotropic, 8 taps at most
+    SampleOptions sampling; ///< default: anisotropic, 8 taps at most
     /// Use the AVX2 + FMA build of the inner loops where the CPU has them
     /// (results differ from the SSE2 build by float rounding only).
     bool useAvx2 = true;
@@ -80,7 +80,7 @@ ImageBuffer compositeImage(const ImageBuffer &base, std::span<const RegionLayer>
 
 /// One region alone, for layered exports: its pixels over its bounds.
 struct RenderedLayer {
-    int x0 = 0, y0 = 0;                  ///< image pixel of the layer's (0, 0)
+    int x0 = 0, y0 = 0; ///< image pixel of the layer's (0, 0)
     /// 4 channels, STRAIGHT (not premultiplied) alpha = coverage * texture
     /// alpha (the region's opacity is NOT applied: it is the layer's opacity
     /// in a layered file). UInt8 / UInt16: sRGB-encoded colour; Float32:

@@ -105,8 +105,8 @@ LightingMap estimateLighting(const ImageBuffer &base, const RegionCoverage &cove
     }
     if (area <= 0)
         return map;
-    const float meanSigma = std::max(options.minMeanSigma,
-                                     options.meanSigmaFraction * static_cast<float>(std::sqrt(area)));
+    const float meanSigma =
+        std::max(options.minMeanSigma, options.meanSigmaFraction * static_cast<float>(std::sqrt(area)));
     cv::Mat detail, mean;
     gaussianZeroBorder(cyc, detail, options.detailSigma);
     gaussianZeroBorder(cyc, mean, meanSigma);

@@ -32,11 +32,11 @@
 namespace ts {
 
 struct LightingOptions {
-    float detailSigma = 1.0f;          ///< image pixels; 0 = none
+    float detailSigma = 1.0f; ///< image pixels; 0 = none
     /// Sigma of the smoothed mean as a fraction of sqrt(covered area); 0.5
     /// makes it nearly the region's mean on compact objects.
     float meanSigmaFraction = 0.5f;
-    float minMeanSigma = 8.0f;         ///< image pixels
+    float minMeanSigma = 8.0f; ///< image pixels
     float maxGain = 4.0f;
 };
 

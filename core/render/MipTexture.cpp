@@ -13,7 +13,7 @@ namespace {
 /// destination cell d covers source interval [d * n / m, (d + 1) * n / m).
 struct AreaTap {
     int first = 0;
-    std::vector<float> w;   ///< weights of source cells first, first + 1, ...; sum 1
+    std::vector<float> w; ///< weights of source cells first, first + 1, ...; sum 1
 };
 
 std::vector<AreaTap> areaTaps(int n, int m)
@@ -54,11 +54,10 @@ MipTexture::Level linearPremultipliedRgba(const ImageBuffer &source)
                 isAlpha[nc - 1] = true;
             float raw[4] = {0, 0, 0, 1};
             for (int c = 0; c < nc; ++c) {
-                const std::size_t k = static_cast<std::size_t>(x) * static_cast<std::size_t>(nc) + static_cast<std::size_t>(c);
+                const std::size_t k =
+                    static_cast<std::size_t>(x) * static_cast<std::size_t>(nc) + static_cast<std::size_t>(c);
                 switch (source.type()) {
-                case PixelType::UInt8:
-                    raw[c] = isAlpha[c] ? row[k] / 255.0f : lut8[row[k]];
-                    break;
+                case PixelType::UInt8: raw[c] = isAlpha[c] ? row[k] / 255.0f : lut8[row[k]]; break;
                 case PixelType::UInt16: {
                     std::uint16_t u;
                     std::memcpy(&u, row + 2 * k, 2);
@@ -75,9 +74,21 @@ MipTexture::Level linearPremultipliedRgba(const ImageBuffer &source)
             }
             switch (nc) {
             case 1: v[0] = v[1] = v[2] = raw[0]; break;
-            case 2: v[0] = v[1] = v[2] = raw[0]; v[3] = raw[1]; break;
-            case 3: v[0] = raw[0]; v[1] = raw[1]; v[2] = raw[2]; break;
-            default: v[0] = raw[0]; v[1] = raw[1]; v[2] = raw[2]; v[3] = raw[3]; break;
+            case 2:
+                v[0] = v[1] = v[2] = raw[0];
+                v[3] = raw[1];
+                break;
+            case 3:
+                v[0] = raw[0];
+                v[1] = raw[1];
+                v[2] = raw[2];
+                break;
+            default:
+                v[0] = raw[0];
+                v[1] = raw[1];
+                v[2] = raw[2];
+                v[3] = raw[3];
+                break;
             }
             v[3] = std::clamp(v[3], 0.0f, 1.0f);
             out[0] = v[0] * v[3];
@@ -111,7 +122,8 @@ MipTexture::Level downsampleLevel(const MipTexture::Level &src, int baseWidth, i
                 for (int c = 0; c < 4; ++c)
                     acc[c] += static_cast<double>(t.w[k]) * p[c];
             }
-            float *o = tmp.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x));
+            float *o = tmp.data()
+                + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x));
             for (int c = 0; c < 4; ++c)
                 o[c] = static_cast<float>(acc[c]);
         }
@@ -122,11 +134,15 @@ MipTexture::Level downsampleLevel(const MipTexture::Level &src, int baseWidth, i
         for (int x = 0; x < dst.width; ++x) {
             double acc[4] = {0, 0, 0, 0};
             for (std::size_t k = 0; k < t.w.size(); ++k) {
-                const float *p = tmp.data() + 4 * ((static_cast<std::size_t>(t.first) + k) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x));
+                const float *p = tmp.data()
+                    + 4
+                        * ((static_cast<std::size_t>(t.first) + k) * static_cast<std::size_t>(dst.width)
+                           + static_cast<std::size_t>(x));
                 for (int c = 0; c < 4; ++c)
                     acc[c] += static_cast<double>(t.w[k]) * p[c];
             }
-            float *o = dst.rgba.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x));
+            float *o = dst.rgba.data()
+                + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x));
             for (int c = 0; c < 4; ++c)
                 o[c] = static_cast<float>(acc[c]);
         }

@@ -38,15 +38,15 @@ class MipTexture
 public:
     struct Level {
         int width = 0, height = 0;
-        std::vector<float> rgba;   ///< row-major, 4 floats a texel, premultiplied linear
+        std::vector<float> rgba; ///< row-major, 4 floats a texel, premultiplied linear
         /// Empty, or the same texels as 16-bit fixed point (65535 = 1.0).
         std::vector<std::uint16_t> rgba16;
-        float scaleS = 1.0f;       ///< level texels per texture pixel along s: w_k / w_0
-        float scaleT = 1.0f;       ///< along t: h_k / h_0
+        float scaleS = 1.0f; ///< level texels per texture pixel along s: w_k / w_0
+        float scaleT = 1.0f; ///< along t: h_k / h_0
         const float *texel(int i, int j) const
         {
-            return rgba.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width)
-                                      + static_cast<std::size_t>(i));
+            return rgba.data()
+                + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i));
         }
     };
 

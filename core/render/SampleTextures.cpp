@@ -12,8 +12,8 @@
 namespace ts {
 namespace {
 
-using Rgb = std::array<float, 3>;   // linear light
-using Pattern = std::function<Rgb(double u, double v)>;   // u, v in [0, 1): position in the tile
+using Rgb = std::array<float, 3>; // linear light
+using Pattern = std::function<Rgb(double u, double v)>; // u, v in [0, 1): position in the tile
 
 /// Renders `p` with 3 x 3 supersampling, averaged in linear light.
 ImageBuffer render(int width, int height, const Pattern &p)
@@ -180,7 +180,7 @@ ImageBuffer generateWovenFabric(int width, int height)
         const int i = static_cast<int>(std::floor(x)), j = static_cast<int>(std::floor(y));
         const double fx = x - i, fy = y - j;
         const bool warpOnTop = ((i + j) & 1) == 0;
-        const double across = warpOnTop ? fx : fy;   // position across the visible thread
+        const double across = warpOnTop ? fx : fy; // position across the visible thread
         const double along = warpOnTop ? fy : fx;
         const double profile = std::sin(std::numbers::pi * std::clamp((across - 0.08) / 0.84, 0.0, 1.0));
         if (profile <= 0.0)

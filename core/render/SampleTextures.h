@@ -15,7 +15,13 @@
 
 namespace ts {
 
-enum class SampleTexture { Checker, Bricks, WovenFabric, Spiral, Marble };
+enum class SampleTexture {
+    Checker,
+    Bricks,
+    WovenFabric,
+    Spiral,
+    Marble
+};
 
 /// Stable ids ("checker", "bricks", "fabric", "spiral", "marble"), usable as
 /// texture ids and file stems.

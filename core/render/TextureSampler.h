@@ -29,10 +29,10 @@
 namespace ts {
 
 enum class TextureFilter {
-    Nearest,      ///< level 0, nearest texel: for tests and comparisons only (aliases)
-    Bilinear,     ///< level 0, bilinear: aliases when the texture is scaled down
-    Trilinear,    ///< mipmapped, isotropic footprint
-    Anisotropic,  ///< mipmapped, several trilinear taps along the footprint's major axis
+    Nearest, ///< level 0, nearest texel: for tests and comparisons only (aliases)
+    Bilinear, ///< level 0, bilinear: aliases when the texture is scaled down
+    Trilinear, ///< mipmapped, isotropic footprint
+    Anisotropic, ///< mipmapped, several trilinear taps along the footprint's major axis
 };
 
 struct SampleOptions {

@@ -9,7 +9,9 @@
 
 namespace ts {
 
-TiledComposite::TiledComposite(int tileSize) : m_tileSize(std::max(16, tileSize)) {}
+TiledComposite::TiledComposite(int tileSize)
+    : m_tileSize(std::max(16, tileSize))
+{ }
 
 void TiledComposite::reset(SharedImage base)
 {

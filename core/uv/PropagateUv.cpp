@@ -21,7 +21,7 @@ void propagateFrom(const UvLinks &L, size_t seed, SurfaceCoords &out, std::vecto
         const double dx = static_cast<double>(k % W) - pi, dy = static_cast<double>(k / W) - pj;
         return std::sqrt(dx * dx + dy * dy);
     };
-    using Item = std::pair<double, size_t>;   // (distance to the seed, pixel)
+    using Item = std::pair<double, size_t>; // (distance to the seed, pixel)
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
     auto pushNeighbours = [&](size_t k) {
         const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
@@ -31,10 +31,14 @@ void propagateFrom(const UvLinks &L, size_t seed, SurfaceCoords &out, std::vecto
                 front.emplace(distance(nb), nb);
             }
         };
-        if (i + 1 < w && L.right[k]) push(k + 1);
-        if (i > 0 && L.right[k - 1]) push(k - 1);
-        if (j + 1 < h && L.down[k]) push(k + W);
-        if (j > 0 && L.down[k - W]) push(k - W);
+        if (i + 1 < w && L.right[k])
+            push(k + 1);
+        if (i > 0 && L.right[k - 1])
+            push(k - 1);
+        if (j + 1 < h && L.down[k])
+            push(k + W);
+        if (j > 0 && L.down[k - W])
+            push(k - W);
     };
 
     out.valid[seed] = 1;
@@ -55,12 +59,16 @@ void propagateFrom(const UvLinks &L, size_t seed, SurfaceCoords &out, std::vecto
             sb += wt * (u[2 * nb + 1] + off[1]);
             sw += wt;
         };
-        if (i + 1 < w && L.right[k]) from(k + 1, L.rightBwd.data() + 2 * k);
-        if (i > 0 && L.right[k - 1]) from(k - 1, L.rightFwd.data() + 2 * (k - 1));
-        if (j + 1 < h && L.down[k]) from(k + W, L.downBwd.data() + 2 * k);
-        if (j > 0 && L.down[k - W]) from(k - W, L.downFwd.data() + 2 * (k - W));
+        if (i + 1 < w && L.right[k])
+            from(k + 1, L.rightBwd.data() + 2 * k);
+        if (i > 0 && L.right[k - 1])
+            from(k - 1, L.rightFwd.data() + 2 * (k - 1));
+        if (j + 1 < h && L.down[k])
+            from(k + W, L.downBwd.data() + 2 * k);
+        if (j > 0 && L.down[k - W])
+            from(k - W, L.downFwd.data() + 2 * (k - W));
         if (!(sw > 0.0))
-            continue;   // cannot happen: k was queued by a settled neighbour
+            continue; // cannot happen: k was queued by a settled neighbour
         u[2 * k] = static_cast<float>(sa / sw);
         u[2 * k + 1] = static_cast<float>(sb / sw);
         out.valid[k] = 1;
@@ -88,7 +96,8 @@ SurfaceCoords propagateUv(const UvLinks &L, Vec2 pinImage)
         int count = 0;
         const std::vector<int> component = detail::linkComponents(L, count);
         for (const detail::IslandSeed &s : detail::islandSeeds(L, component, out.pinIndex)) {
-            detail::continueAcross(L, out.coords.data() + 2 * static_cast<size_t>(s.from), s.from, s.to, out.coords.data() + 2 * static_cast<size_t>(s.to));
+            detail::continueAcross(L, out.coords.data() + 2 * static_cast<size_t>(s.from), s.from, s.to,
+                                   out.coords.data() + 2 * static_cast<size_t>(s.to));
             propagateFrom(L, static_cast<size_t>(s.to), out, queued);
             ++out.islandsContinued;
         }

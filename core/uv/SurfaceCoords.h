@@ -25,19 +25,22 @@ struct SurfaceCoords {
     /// a subregion cut off by a gapped split with no bridge) continues from
     /// the reached pixel nearest to it in the image (see below).
     std::vector<std::uint8_t> valid;
-    int pinIndex = -1;             ///< grid index of the pin pixel; -1 when there is no usable pin
-    Vec2 pinPoint;                 ///< the effective pin point: coordinates (0, 0) are exactly there
-    bool pinMoved = false;         ///< pin_image was outside the region: pinPoint is the nearest inside pixel centre
-    int islandsContinued = 0;      ///< parts the pin does not reach, continued across their gap
+    int pinIndex = -1; ///< grid index of the pin pixel; -1 when there is no usable pin
+    Vec2 pinPoint; ///< the effective pin point: coordinates (0, 0) are exactly there
+    bool pinMoved = false; ///< pin_image was outside the region: pinPoint is the nearest inside pixel centre
+    int islandsContinued = 0; ///< parts the pin does not reach, continued across their gap
     UvMode mode = UvMode::Propagate;
 
     // Diagnostics.
     long long pixelsReached = 0;
-    int iterations = 0;            ///< CG iterations (global; the larger of the two components)
+    int iterations = 0; ///< CG iterations (global; the larger of the two components)
     double relativeResidual = 0.0; ///< global
     double seconds = 0.0;
 
-    const float *at(int i, int j) const { return coords.data() + 2 * (static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)); }
+    const float *at(int i, int j) const
+    {
+        return coords.data() + 2 * (static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i));
+    }
 };
 
 // The pin. Coordinates (0, 0) are at the pin's image point itself, not at
@@ -63,9 +66,9 @@ int pinPixelIndex(int x0, int y0, int width, int height, const std::vector<std::
 
 /// Where the pin of a grid with mask `inside` takes effect (the rule above).
 struct PinPlacement {
-    int index = -1;       ///< grid index of the pin pixel; -1: no inside pixel, or p not finite
-    Vec2 point;           ///< the effective pin point (image coordinates)
-    bool moved = false;   ///< p was outside: `point` is the nearest inside pixel centre
+    int index = -1; ///< grid index of the pin pixel; -1: no inside pixel, or p not finite
+    Vec2 point; ///< the effective pin point (image coordinates)
+    bool moved = false; ///< p was outside: `point` is the nearest inside pixel centre
 };
 PinPlacement placePin(int x0, int y0, int width, int height, const std::vector<std::uint8_t> &inside, Vec2 p);
 

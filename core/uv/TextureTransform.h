@@ -39,8 +39,8 @@ struct TextureTransform {
 struct UvMap {
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
-    std::vector<float> st;               ///< row-major, 2 floats per pixel; (0, 0) where not valid
-    std::vector<std::uint8_t> valid;     ///< as SurfaceCoords::valid
+    std::vector<float> st; ///< row-major, 2 floats per pixel; (0, 0) where not valid
+    std::vector<std::uint8_t> valid; ///< as SurfaceCoords::valid
 };
 
 /// st = transform(coords) for every valid pixel. Linear in the pixels, no

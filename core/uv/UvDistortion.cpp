@@ -32,21 +32,29 @@ DistortionMap measureUvDistortion(const UvLinks &L, const SurfaceCoords &coords,
             double eh[2], dh[2], ev[2], dv[2];
             bool hasH = false, hasV = false;
             if (i + 1 < w && L.right[k] == UvLink && coords.valid[k + 1]) {
-                eh[0] = L.rightFwd[2 * k]; eh[1] = L.rightFwd[2 * k + 1];
-                dh[0] = u[2 * (k + 1)] - u[2 * k]; dh[1] = u[2 * (k + 1) + 1] - u[2 * k + 1];
+                eh[0] = L.rightFwd[2 * k];
+                eh[1] = L.rightFwd[2 * k + 1];
+                dh[0] = u[2 * (k + 1)] - u[2 * k];
+                dh[1] = u[2 * (k + 1) + 1] - u[2 * k + 1];
                 hasH = true;
             } else if (i > 0 && L.right[k - 1] == UvLink && coords.valid[k - 1]) {
-                eh[0] = L.rightBwd[2 * (k - 1)]; eh[1] = L.rightBwd[2 * (k - 1) + 1];
-                dh[0] = u[2 * (k - 1)] - u[2 * k]; dh[1] = u[2 * (k - 1) + 1] - u[2 * k + 1];
+                eh[0] = L.rightBwd[2 * (k - 1)];
+                eh[1] = L.rightBwd[2 * (k - 1) + 1];
+                dh[0] = u[2 * (k - 1)] - u[2 * k];
+                dh[1] = u[2 * (k - 1) + 1] - u[2 * k + 1];
                 hasH = true;
             }
             if (j + 1 < h && L.down[k] == UvLink && coords.valid[k + W]) {
-                ev[0] = L.downFwd[2 * k]; ev[1] = L.downFwd[2 * k + 1];
-                dv[0] = u[2 * (k + W)] - u[2 * k]; dv[1] = u[2 * (k + W) + 1] - u[2 * k + 1];
+                ev[0] = L.downFwd[2 * k];
+                ev[1] = L.downFwd[2 * k + 1];
+                dv[0] = u[2 * (k + W)] - u[2 * k];
+                dv[1] = u[2 * (k + W) + 1] - u[2 * k + 1];
                 hasV = true;
             } else if (j > 0 && L.down[k - W] == UvLink && coords.valid[k - W]) {
-                ev[0] = L.downBwd[2 * (k - W)]; ev[1] = L.downBwd[2 * (k - W) + 1];
-                dv[0] = u[2 * (k - W)] - u[2 * k]; dv[1] = u[2 * (k - W) + 1] - u[2 * k + 1];
+                ev[0] = L.downBwd[2 * (k - W)];
+                ev[1] = L.downBwd[2 * (k - W) + 1];
+                dv[0] = u[2 * (k - W)] - u[2 * k];
+                dv[1] = u[2 * (k - W) + 1] - u[2 * k + 1];
                 hasV = true;
             }
             if (!hasH || !hasV)

@@ -24,7 +24,7 @@
 namespace ts {
 
 struct DistortionSummary {
-    long long pixels = 0;          ///< measured pixels
+    long long pixels = 0; ///< measured pixels
     double meanRotationError = 0.0, maxRotationError = 0.0;
     double meanScaleError = 0.0, maxScaleError = 0.0;
 };
@@ -32,7 +32,7 @@ struct DistortionSummary {
 struct DistortionMap {
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
-    std::vector<float> rotationError;     ///< row-major; 0 where not measured
+    std::vector<float> rotationError; ///< row-major; 0 where not measured
     std::vector<float> scaleError;
     std::vector<std::uint8_t> measured;
     DistortionSummary summary;

@@ -47,7 +47,7 @@ void tangentPlaneOffset(const float *n, double ox, double oy, double oz, double 
     tz *= s;
     // 2. smallest rotation taking n to z: R v = v + k x v + (k (k.v) - v |k|^2) / (1 + nz), k = n x z.
     const double kx = ny, ky = -nx;
-    const double cx = ky * tz, cy = -kx * tz;    // k x t (its z part is not needed)
+    const double cx = ky * tz, cy = -kx * tz; // k x t (its z part is not needed)
     const double kd = kx * tx + ky * ty, k2 = kx * kx + ky * ky;
     const double inv = 1.0 / (1.0 + nz);
     const double rx = tx + cx + (kx * kd - tx * k2) * inv;
@@ -142,7 +142,7 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     if (perspective)
         computeSlopes();
     if (!links.links.empty())
-        computeSlopes();   // bridges
+        computeSlopes(); // bridges
     auto slopeOf = [&](size_t k, double &gx, double &gy) {
         gx = slopes[2 * k];
         gy = slopes[2 * k + 1];
@@ -188,8 +188,8 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
         tangentPlaneOffset(nrm(b), -ox, -oy, -oz, -1.0, bwd);
     };
     auto setLink = [&](size_t a, size_t b, bool isRight, UvLinkKind kind, double length) {
-        setLinkAt(a, b, static_cast<int>(a % static_cast<size_t>(w)), static_cast<int>(a / static_cast<size_t>(w)), isRight,
-                  kind, length);
+        setLinkAt(a, b, static_cast<int>(a % static_cast<size_t>(w)), static_cast<int>(a / static_cast<size_t>(w)),
+                  isRight, kind, length);
     };
 
     for (int j = 0; j < h; ++j) {
@@ -217,16 +217,16 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
         const bool isRight = b == a + 1;
         const int la = grid.label[a], lb = grid.label[b];
         const bool gapped = l.split >= 0 && static_cast<size_t>(l.split) < splits.size()
-                            && splits[static_cast<size_t>(l.split)].gap > 0.0;
+            && splits[static_cast<size_t>(l.split)].gap > 0.0;
         if (!gapped) {
             setLink(a, b, isRight, UvLink, -1.0);
             continue;
         }
         if (la == lb)
-            continue;   // a gapped crease within one subregion: go around
+            continue; // a gapped crease within one subregion: go around
         const int fl = farLabel[static_cast<size_t>(l.split)];
         if (fl < 0 || (fl != la && fl != lb)) {
-            setLink(a, b, isRight, UvLink, -1.0);   // no usable `far`: continuous, as depth does
+            setLink(a, b, isRight, UvLink, -1.0); // no usable `far`: continuous, as depth does
             continue;
         }
         groups[{l.split, std::min(la, lb), std::max(la, lb)}].push_back(li);
@@ -235,8 +235,9 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
         double minDiff = std::numeric_limits<double>::infinity();
         for (size_t li : members) {
             const SplitLink &l = links.links[li];
-            minDiff = std::min(minDiff, std::abs(static_cast<double>(depth.depth[static_cast<size_t>(l.b)])
-                                                 - depth.depth[static_cast<size_t>(l.a)]));
+            minDiff = std::min(minDiff,
+                               std::abs(static_cast<double>(depth.depth[static_cast<size_t>(l.b)])
+                                        - depth.depth[static_cast<size_t>(l.a)]));
         }
         for (size_t li : members) {
             const SplitLink &l = links.links[li];

@@ -75,14 +75,18 @@ struct UvLinkOptions {
 };
 
 /// Link kinds in UvLinks::right / down.
-enum UvLinkKind : std::uint8_t { UvNoLink = 0, UvLink = 1, UvBridge = 2 };
+enum UvLinkKind : std::uint8_t {
+    UvNoLink = 0,
+    UvLink = 1,
+    UvBridge = 2
+};
 
 struct UvLinks {
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
-    std::vector<std::uint8_t> inside;   ///< copy of the grid's mask
-    std::vector<std::uint8_t> right;    ///< UvLinkKind of the link k -> k + 1
-    std::vector<std::uint8_t> down;     ///< UvLinkKind of the link k -> k + width
+    std::vector<std::uint8_t> inside; ///< copy of the grid's mask
+    std::vector<std::uint8_t> right; ///< UvLinkKind of the link k -> k + 1
+    std::vector<std::uint8_t> down; ///< UvLinkKind of the link k -> k + width
     /// 2 floats per grid pixel k (surface coordinate offsets, image axes):
     /// rightFwd: k -> k+1 in k's frame; rightBwd: k+1 -> k in (k+1)'s frame;
     /// downFwd / downBwd likewise for k <-> k+width.

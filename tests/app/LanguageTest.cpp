@@ -148,7 +148,8 @@ void collect(QObject *root, const QString &prefix, Texts &texts)
                 add(texts, at + QStringLiteral("item%1 toolTip").arg(i), list->item(i)->toolTip());
             }
         if (auto *tree = qobject_cast<QTreeWidget *>(w)) {
-            std::function<void(QTreeWidgetItem *, const QString &)> walk = [&](QTreeWidgetItem *item, const QString &key) {
+            std::function<void(QTreeWidgetItem *, const QString &)> walk = [&](QTreeWidgetItem *item,
+                                                                               const QString &key) {
                 for (int c = 0; c < tree->columnCount(); ++c) {
                     add(texts, key + QStringLiteral(" col%1").arg(c), item->text(c));
                     add(texts, key + QStringLiteral(" col%1 toolTip").arg(c), item->toolTip(c));
@@ -242,7 +243,7 @@ struct Language : ::testing::Test {
     }
 
     MainWindow window;
-    MainWindow empty;   ///< a second window with no photo: the first steps
+    MainWindow empty; ///< a second window with no photo: the first steps
     QStringList errors;
 
     Language()
@@ -309,7 +310,8 @@ struct Language : ::testing::Test {
         words.push_back(QStringLiteral("TexSketch"));
         std::sort(words.begin(), words.end(), [](const QString &a, const QString &b) { return a.size() > b.size(); });
         for (const QString &w : words)
-            plain.remove(QRegularExpression(QStringLiteral("(?<!\\p{L})%1(?!\\p{L})").arg(QRegularExpression::escape(w))));
+            plain.remove(
+                QRegularExpression(QStringLiteral("(?<!\\p{L})%1(?!\\p{L})").arg(QRegularExpression::escape(w))));
         static const QRegularExpression units(QStringLiteral("\\b(px|x|y)\\b"));
         plain.remove(units);
         return !plain.contains(QRegularExpression(QStringLiteral("\\p{L}")));
@@ -362,36 +364,46 @@ struct Language : ::testing::Test {
                 }
             }
             magnetic->setChecked(wasMagnetic);
-            add(t, QStringLiteral("window statusMessage magnetic=%1").arg(wasMagnetic), window.statusBar()->currentMessage());
+            add(t, QStringLiteral("window statusMessage magnetic=%1").arg(wasMagnetic),
+                window.statusBar()->currentMessage());
             toolActions().front()->trigger();
         }
 
         // File ▸ Export…, with each kind and each layered file type.
         auto *exportAction = window.findChild<QAction *>(QStringLiteral("actionExport"));
-        EXPECT_TRUE(withModalDialog([&] { exportAction->trigger(); }, [&](QWidget *modal) {
-            auto *dialog = qobject_cast<ExportDialog *>(modal);
-            ASSERT_NE(dialog, nullptr);
-            const QString base = QFileInfo(dialog->request().path).absolutePath() + QStringLiteral("/photo.");
-            struct Step { ExportRequest::Kind kind; const char *suffix; };
-            for (const Step &s : {Step{ExportRequest::Kind::Flattened, "png"}, Step{ExportRequest::Kind::Layered, "psd"},
-                                  Step{ExportRequest::Kind::Layered, "tif"}, Step{ExportRequest::Kind::Layered, "exr"},
-                                  Step{ExportRequest::Kind::Maps, "exr"}}) {
-                dialog->setKind(s.kind);
-                dialog->setPath(base + QLatin1String(s.suffix));
-                collect(dialog, QStringLiteral("export(%1,%2)").arg(int(s.kind)).arg(QLatin1String(s.suffix)), t);
-            }
-            m_exportShot = dialog->grab().toImage();
-        })) << "no Export dialog";
+        EXPECT_TRUE(withModalDialog(
+            [&] { exportAction->trigger(); },
+            [&](QWidget *modal) {
+                auto *dialog = qobject_cast<ExportDialog *>(modal);
+                ASSERT_NE(dialog, nullptr);
+                const QString base = QFileInfo(dialog->request().path).absolutePath() + QStringLiteral("/photo.");
+                struct Step {
+                    ExportRequest::Kind kind;
+                    const char *suffix;
+                };
+                for (const Step &s :
+                     {Step{ExportRequest::Kind::Flattened, "png"}, Step{ExportRequest::Kind::Layered, "psd"},
+                      Step{ExportRequest::Kind::Layered, "tif"}, Step{ExportRequest::Kind::Layered, "exr"},
+                      Step{ExportRequest::Kind::Maps, "exr"}}) {
+                    dialog->setKind(s.kind);
+                    dialog->setPath(base + QLatin1String(s.suffix));
+                    collect(dialog, QStringLiteral("export(%1,%2)").arg(int(s.kind)).arg(QLatin1String(s.suffix)), t);
+                }
+                m_exportShot = dialog->grab().toImage();
+            }))
+            << "no Export dialog";
 
         // Help ▸ About.
         auto *about = window.findChild<QAction *>(QStringLiteral("actionAbout"));
-        EXPECT_TRUE(withModalDialog([&] { about->trigger(); }, [&](QWidget *box) { collect(box, QStringLiteral("about"), t); }))
+        EXPECT_TRUE(
+            withModalDialog([&] { about->trigger(); }, [&](QWidget *box) { collect(box, QStringLiteral("about"), t); }))
             << "no About box";
 
         // The question about unsaved changes, as the window asks it.
         window.document()->undoStack()->push(edit::renameRegion(window.document(), QStringLiteral("ball"), "Ball 2"));
         window.setSavePrompt({});
-        bool asked = withModalDialog([&] { window.openFile(kDemo); }, [&](QWidget *box) { collect(box, QStringLiteral("unsaved"), t); });
+        bool asked = withModalDialog([&] { window.openFile(kDemo); },
+                                     [&](QWidget *box) { collect(box, QStringLiteral("unsaved"), t); });
         EXPECT_TRUE(asked) << "no question about the unsaved changes";
         window.document()->undoStack()->undo();
         window.document()->undoStack()->clear();
@@ -488,13 +500,13 @@ TEST(LanguageChoice, OffersEnglishJapaneseAndGermanByTheirOwnNames)
                                           nullptr, 1)
                   .left(22),
               QStringLiteral("\"%1\" now has 1 subregi"));
-    EXPECT_TRUE(QCoreApplication::translate("ts::SilhouetteTool",
-                                            "The outline holds only %n pixel(s), too few for a region: draw around the object.",
-                                            nullptr, 1)
+    EXPECT_TRUE(QCoreApplication::translate(
+                    "ts::SilhouetteTool",
+                    "The outline holds only %n pixel(s), too few for a region: draw around the object.", nullptr, 1)
                     .startsWith(QStringLiteral("The outline holds only 1 pixel,")));
-    EXPECT_TRUE(QCoreApplication::translate("ts::SilhouetteTool",
-                                            "The outline holds only %n pixel(s), too few for a region: draw around the object.",
-                                            nullptr, 5)
+    EXPECT_TRUE(QCoreApplication::translate(
+                    "ts::SilhouetteTool",
+                    "The outline holds only %n pixel(s), too few for a region: draw around the object.", nullptr, 5)
                     .startsWith(QStringLiteral("The outline holds only 5 pixels,")));
 }
 
@@ -521,9 +533,11 @@ TEST_F(Language, EveryTextOfTheWindowAndItsDialogsFollowsTheLanguageAndEnglishCo
         ASSERT_TRUE(setLanguage(language));
         const Texts now = gather();
         const QStringList untranslated = stillEnglish(english, now, language);
-        EXPECT_TRUE(untranslated.isEmpty()) << language.toStdString() << ": " << untranslated.size()
-                                            << " texts still in English:\n" << untranslated.join('\n').toStdString();
-        EXPECT_TRUE(accelerators().isEmpty()) << language.toStdString() << ":\n" << accelerators().join('\n').toStdString();
+        EXPECT_TRUE(untranslated.isEmpty())
+            << language.toStdString() << ": " << untranslated.size() << " texts still in English:\n"
+            << untranslated.join('\n').toStdString();
+        EXPECT_TRUE(accelerators().isEmpty()) << language.toStdString() << ":\n"
+                                              << accelerators().join('\n').toStdString();
         // Not only other than English: the translation.
         EXPECT_EQ(now.at(QStringLiteral("window/regionsDock title")),
                   QCoreApplication::translate("ts::MainWindow", "Regions"));
@@ -544,7 +558,8 @@ TEST_F(Language, EveryTextOfTheWindowAndItsDialogsFollowsTheLanguageAndEnglishCo
     QStringList changed;
     for (const auto &[where, text] : english)
         if (!back.count(where) || back.at(where) != text)
-            changed << QStringLiteral("%1: \"%2\", now \"%3\"").arg(where, text, back.count(where) ? back.at(where) : QString());
+            changed << QStringLiteral("%1: \"%2\", now \"%3\"")
+                           .arg(where, text, back.count(where) ? back.at(where) : QString());
     EXPECT_TRUE(changed.isEmpty()) << changed.join('\n').toStdString();
     EXPECT_EQ(back.size(), english.size());
 }

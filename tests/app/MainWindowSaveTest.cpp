@@ -37,7 +37,8 @@ const QString kDemo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
 QByteArray sha(const QString &path)
 {
     QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256) : QByteArray();
+    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256)
+                                       : QByteArray();
 }
 
 /// While it lives, permission bits apply: root (which they do not stop)
@@ -83,7 +84,7 @@ struct SaveFailures : ::testing::Test {
 
     void SetUp() override
     {
-        ::chmod(QFile::encodeName(dir.path()).constData(), 0755);   // nobody may enter it
+        ::chmod(QFile::encodeName(dir.path()).constData(), 0755); // nobody may enter it
         ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("work")));
         project = dir.filePath(QStringLiteral("work/project.tsk"));
         ASSERT_TRUE(QFile::copy(kDemo, project));
@@ -167,7 +168,8 @@ TEST_F(SaveFailures, AnExportToAFullDiskSaysSoAndLeavesNothing)
         SCOPED_TRACE(name);
         errors.clear();
         ExportRequest request;
-        request.kind = QByteArray(name).endsWith(".ora") ? ExportRequest::Kind::Layered : ExportRequest::Kind::Flattened;
+        request.kind =
+            QByteArray(name).endsWith(".ora") ? ExportRequest::Kind::Layered : ExportRequest::Kind::Flattened;
         request.path = dir.filePath(QStringLiteral("work/") + QLatin1String(name));
         bool exported = true;
         {

@@ -44,7 +44,7 @@ namespace {
 const QString kDemo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
 
 struct Window : ::testing::Test {
-    ts::test::FreshSettings settings;   // before the window
+    ts::test::FreshSettings settings; // before the window
     MainWindow window;
     QStringList errors;
     QStringList questions;
@@ -64,10 +64,7 @@ struct Window : ::testing::Test {
     QListWidget *regionList() const { return window.regionsPanel()->list(); }
 
     /// Renames the top row of the regions list the way an in-place edit does.
-    void renameTopRow(const QString &name)
-    {
-        regionList()->item(0)->setText(name);
-    }
+    void renameTopRow(const QString &name) { regionList()->item(0)->setText(name); }
 };
 
 QStringList menuTitles(const QMenuBar *bar)
@@ -113,7 +110,7 @@ TEST_F(Window, OpensTheDemoProject)
     EXPECT_EQ(window.windowTitle(), QStringLiteral("demo.tsk[*] — TexSketch"));
     EXPECT_FALSE(window.isWindowModified());
     ASSERT_EQ(regionList()->count(), 2);
-    EXPECT_EQ(regionList()->item(0)->text(), QStringLiteral("Can"));  // top of the stack first
+    EXPECT_EQ(regionList()->item(0)->text(), QStringLiteral("Can")); // top of the stack first
     EXPECT_EQ(regionList()->item(1)->text(), QStringLiteral("Ball"));
     EXPECT_NE(window.canvas()->regionItem(QStringLiteral("ball")), nullptr);
     EXPECT_TRUE(window.saveAction()->isEnabled());
@@ -163,7 +160,8 @@ TEST_F(Window, RenamingARegionInPlaceTypesTheNameAndQtComplainsOfNothing)
     QCoreApplication::processEvents();
     EXPECT_EQ(list->item(0)->text(), QStringLiteral("Tin can"));
     EXPECT_EQ(window.document()->project().regions.back().name, "Tin can");
-    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty()) << warnings.list.join('\n').toStdString();
+    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty())
+        << warnings.list.join('\n').toStdString();
     // An empty name is refused: the old one comes back.
     editor = openEditor();
     ASSERT_NE(editor, nullptr);
@@ -175,7 +173,8 @@ TEST_F(Window, RenamingARegionInPlaceTypesTheNameAndQtComplainsOfNothing)
     EXPECT_EQ(window.document()->project().regions.back().name, "Tin can");
     window.undoAction()->trigger();
     EXPECT_EQ(list->item(0)->text(), QStringLiteral("Can"));
-    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty()) << warnings.list.join('\n').toStdString();
+    EXPECT_TRUE(warnings.list.filter(QStringLiteral("closeEditor")).isEmpty())
+        << warnings.list.join('\n').toStdString();
 }
 
 TEST_F(Window, UndoAndRedoThroughTheActions)
@@ -237,7 +236,7 @@ TEST_F(Window, UnsavedChangesAreAskedAbout)
     ASSERT_TRUE(window.openFile(kDemo));
     renameTopRow(QStringLiteral("Tin can"));
 
-    answer = QMessageBox::Cancel;  // "Cancel" keeps the work open
+    answer = QMessageBox::Cancel; // "Cancel" keeps the work open
     EXPECT_FALSE(window.openFile(kDemo));
     EXPECT_EQ(questions.size(), 1);
     EXPECT_EQ(window.document()->region(QStringLiteral("can"))->name, "Tin can");
@@ -380,7 +379,7 @@ TEST_F(Window, ExportsLayersThatReadBackRight)
     // The can's layer shows the spiral where the can is, and is clear elsewhere.
     const QImage can = QImage::fromData(zipEntry(z, sources[0].toUtf8().constData()));
     ASSERT_FALSE(can.isNull());
-    EXPECT_LT(can.width(), 960);                 // just the region's bounds
+    EXPECT_LT(can.width(), 960); // just the region's bounds
     EXPECT_GT(qAlpha(can.pixel(can.width() / 2, can.height() / 2)), 250);
     const QImage merged = QImage::fromData(zipEntry(z, "mergedimage.png"));
     EXPECT_EQ(merged.size(), QSize(960, 640));

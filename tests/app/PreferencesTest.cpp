@@ -201,8 +201,8 @@ TEST_F(Prefs, ANewOutlineStartsOnThePreferredPaletteInOneUndoStep)
     };
     QTest::mousePress(vp, Qt::LeftButton, {}, at(0));
     for (int k = 1; k <= 72; ++k) {
-        QMouseEvent move(QEvent::MouseMove, QPointF(at(2 * M_PI * k / 72)), vp->mapToGlobal(QPointF(at(2 * M_PI * k / 72))),
-                         Qt::NoButton, Qt::LeftButton, {});
+        QMouseEvent move(QEvent::MouseMove, QPointF(at(2 * M_PI * k / 72)),
+                         vp->mapToGlobal(QPointF(at(2 * M_PI * k / 72))), Qt::NoButton, Qt::LeftButton, {});
         QApplication::sendEvent(vp, &move);
     }
     QTest::mouseRelease(vp, Qt::LeftButton, {}, at(0));
@@ -214,7 +214,7 @@ TEST_F(Prefs, ANewOutlineStartsOnThePreferredPaletteInOneUndoStep)
     EXPECT_NEAR(r.placements[0].anchor.x, 100, 1.5);
     EXPECT_NEAR(r.placements[0].anchor.y, 80, 1.5);
     EXPECT_NEAR(r.placements[0].scale, 1.9 / 100, 0.03 / 100);
-    EXPECT_EQ(window->document()->undoStack()->count(), 1);   // outline and guess: one step
+    EXPECT_EQ(window->document()->undoStack()->count(), 1); // outline and guess: one step
     // The guess is a bump: the normal at the centre faces the viewer, at
     // the left edge it leans left.
     ASSERT_TRUE(window->pipeline()->waitUntilIdle(60000));
@@ -266,7 +266,7 @@ TEST_F(Prefs, ViewOptionsAndFoldersComeBackInTheNextSession)
     EXPECT_FALSE(action("actionClay")->isChecked());
     EXPECT_EQ(rememberedFolder(FileFolder::Save), QFileInfo(dir.path()).absoluteFilePath());
     EXPECT_EQ(rememberedFolder(FileFolder::Open), QFileInfo(kDemo).absolutePath());
-    EXPECT_EQ(rememberedFolder(FileFolder::Import), QDir::homePath());   // never used: home
+    EXPECT_EQ(rememberedFolder(FileFolder::Import), QDir::homePath()); // never used: home
 }
 
 TEST_F(Prefs, RevertGoesBackToTheSavedFileAndCloseShowsTheEmptyStart)
@@ -276,13 +276,13 @@ TEST_F(Prefs, RevertGoesBackToTheSavedFileAndCloseShowsTheEmptyStart)
     ASSERT_TRUE(QFile::copy(kDemo, path));
     ASSERT_TRUE(window->openFile(path));
     const Project saved = window->document()->project();
-    EXPECT_FALSE(action("actionRevert")->isEnabled());   // nothing to go back from
+    EXPECT_FALSE(action("actionRevert")->isEnabled()); // nothing to go back from
     EXPECT_TRUE(action("actionClose")->isEnabled());
 
     window->regionsPanel()->list()->item(0)->setText(QStringLiteral("Renamed"));
     ASSERT_TRUE(window->document()->isModified());
     EXPECT_TRUE(action("actionRevert")->isEnabled());
-    answer = QMessageBox::Cancel;   // the user thinks better of it
+    answer = QMessageBox::Cancel; // the user thinks better of it
     EXPECT_FALSE(window->revert());
     EXPECT_NE(window->document()->project(), saved);
     answer = QMessageBox::Discard;
@@ -374,14 +374,14 @@ TEST_F(Prefs, ChoosingALanguageSwitchesTheRunningWindowAndIsKept)
     ASSERT_TRUE(window->openFile(kDemo));
     inPreferences([](PreferencesDialog &d) {
         QComboBox *box = d.languageBox();
-        EXPECT_EQ(box->itemData(0).toString(), QString());   // as the system
+        EXPECT_EQ(box->itemData(0).toString(), QString()); // as the system
         const int german = box->findData(QStringLiteral("de"));
         ASSERT_GE(german, 0);
         EXPECT_EQ(box->itemText(german), QStringLiteral("Deutsch"));
         box->setCurrentIndex(german);
         d.accept();
     });
-    QCoreApplication::processEvents();   // the window's LanguageChange
+    QCoreApplication::processEvents(); // the window's LanguageChange
     EXPECT_EQ(currentLanguage(), QStringLiteral("de"));
     EXPECT_EQ(window->menuBar()->actions().front()->text(), QStringLiteral("&Datei"));
     EXPECT_EQ(QSettings().value(QLatin1String(kLanguageSettingsKey)).toString(), QStringLiteral("de"));

@@ -118,7 +118,8 @@ int main(int argc, char *argv[])
     editDocument(window.document());
 
     auto writeExpected = [&] {
-        const QString error = errorText(writeTsk(expected, window.document()->projectFile(), window.document()->baseQImage()));
+        const QString error =
+            errorText(writeTsk(expected, window.document()->projectFile(), window.document()->baseQImage()));
         if (!error.isEmpty()) {
             std::fprintf(stderr, "error: %s\n", qPrintable(error));
             std::exit(4);

@@ -273,9 +273,9 @@ TEST_F(Recovery, AKilledEditorsWorkIsOfferedWithItsTimeAndComesBackIntact)
     // The copy is this session's now, in case it crashes too; nothing else is left.
     EXPECT_TRUE(w->recoveryStore()->hasCopy());
     EXPECT_FALSE(w->autosaveNow()); // the copy is the document as shown
-    EXPECT_EQ(filesIn(dir), (QStringList{w->recoveryStore()->session() + ".json",
-                                         w->recoveryStore()->session() + ".lock",
-                                         w->recoveryStore()->session() + ".tsk"}));
+    EXPECT_EQ(filesIn(dir),
+              (QStringList{w->recoveryStore()->session() + ".json", w->recoveryStore()->session() + ".lock",
+                           w->recoveryStore()->session() + ".tsk"}));
     EXPECT_FALSE(startWindow()->recoveryOffer().has_value()); // held by a live editor
 }
 
@@ -337,7 +337,8 @@ TEST_F(Recovery, TheQuestionIsARealDialogWithRestoreAndDiscard)
         RecoveryStore gone(dir);
         ProjectFile file = readTsk(kDemo).value();
         file.project.regions.front().name = "From the dialog";
-        ASSERT_TRUE(errorText(writeRecoveryCopy(dir, gone.session(), file, {}, {{}, "Untitled", QDateTime::currentDateTimeUtc()}))
+        ASSERT_TRUE(errorText(writeRecoveryCopy(dir, gone.session(), file, {},
+                                                {{}, "Untitled", QDateTime::currentDateTimeUtc()}))
                         .isEmpty());
     }
     auto w = startWindow();

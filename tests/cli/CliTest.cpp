@@ -52,7 +52,7 @@ CliRun cli(const QStringList &args)
 
 /// What the child process gets before it runs texsketch-cli.
 struct ChildSetup {
-    qint64 fileSizeLimit = -1;   ///< RLIMIT_FSIZE in bytes, SIGXFSZ ignored: writes past it fail with EFBIG
+    qint64 fileSizeLimit = -1; ///< RLIMIT_FSIZE in bytes, SIGXFSZ ignored: writes past it fail with EFBIG
     bool dropPrivileges = false; ///< when root: run as nobody (65534), so permission bits apply
 };
 
@@ -61,7 +61,7 @@ CliRun cli(const QStringList &args, const ChildSetup &setup)
     QProcess p;
     p.setChildProcessModifier([setup] {
         if (setup.fileSizeLimit >= 0) {
-            std::signal(SIGXFSZ, SIG_IGN);   // ignored stays ignored across exec
+            std::signal(SIGXFSZ, SIG_IGN); // ignored stays ignored across exec
             rlimit rl{};
             ::getrlimit(RLIMIT_FSIZE, &rl);
             rl.rlim_cur = static_cast<rlim_t>(setup.fileSizeLimit);
@@ -73,7 +73,7 @@ CliRun cli(const QStringList &args, const ChildSetup &setup)
             ::_exit(98);
     });
     p.start(QStringLiteral(TEXSKETCH_CLI_PATH), args);
-    EXPECT_TRUE(p.waitForFinished(600000));   // generous: a loaded 2-core machine renders slowly
+    EXPECT_TRUE(p.waitForFinished(600000)); // generous: a loaded 2-core machine renders slowly
     CliRun r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
     r.out = p.readAllStandardOutput();
@@ -125,13 +125,12 @@ TEST_F(Cli, HelpAndVersion)
 
 TEST_F(Cli, UsageErrorsExitWithTwo)
 {
-    for (const QStringList &args : {QStringList{}, QStringList{QStringLiteral("frobnicate")},
-                                    QStringList{QStringLiteral("new")},
-                                    QStringList{QStringLiteral("new"), QStringLiteral("a.png")},
-                                    QStringList{QStringLiteral("info")},
-                                    QStringList{QStringLiteral("info"), QStringLiteral("a.tsk"), QStringLiteral("b.tsk")},
-                                    QStringList{QStringLiteral("info"), QStringLiteral("--bogus"), QStringLiteral("a.tsk")},
-                                    QStringList{QStringLiteral("export-maps"), QStringLiteral("p.tsk"), QStringLiteral("--region")}}) {
+    for (const QStringList &args :
+         {QStringList{}, QStringList{QStringLiteral("frobnicate")}, QStringList{QStringLiteral("new")},
+          QStringList{QStringLiteral("new"), QStringLiteral("a.png")}, QStringList{QStringLiteral("info")},
+          QStringList{QStringLiteral("info"), QStringLiteral("a.tsk"), QStringLiteral("b.tsk")},
+          QStringList{QStringLiteral("info"), QStringLiteral("--bogus"), QStringLiteral("a.tsk")},
+          QStringList{QStringLiteral("export-maps"), QStringLiteral("p.tsk"), QStringLiteral("--region")}}) {
         CliRun r = cli(args);
         EXPECT_EQ(r.exitCode, 2) << args.join(' ').toStdString();
         expectOneErrorLine(r);
@@ -146,7 +145,7 @@ TEST_F(Cli, NewThenInfoPrintsTheImageSize)
     CliRun n = cli({QStringLiteral("new"), png, QStringLiteral("-o"), tsk});
     ASSERT_EQ(n.exitCode, 0) << n.err.constData();
     EXPECT_TRUE(n.err.isEmpty());
-    EXPECT_EQ(sha(png), before);                     // the input is untouched
+    EXPECT_EQ(sha(png), before); // the input is untouched
 
     CliRun i = cli({QStringLiteral("info"), tsk});
     ASSERT_EQ(i.exitCode, 0) << i.err.constData();
@@ -269,7 +268,8 @@ TEST_F(Cli, RenderFailuresLeaveNoOutput)
     CliRun bad = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), path(QStringLiteral("out.xyz"))});
     EXPECT_EQ(bad.exitCode, 1);
     expectOneErrorLine(bad);
-    CliRun missing = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), path(QStringLiteral("no/dir/out.png"))});
+    CliRun missing =
+        cli({QStringLiteral("render"), demo, QStringLiteral("-o"), path(QStringLiteral("no/dir/out.png"))});
     EXPECT_EQ(missing.exitCode, 1);
     expectOneErrorLine(missing);
     EXPECT_TRUE(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());
@@ -280,7 +280,8 @@ TEST_F(Cli, RenderFailuresLeaveNoOutput)
 TEST_F(Cli, ExportMapsWritesFloatExrAsTheSpecSays)
 {
     const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
-    const QString n = path(QStringLiteral("n.exr")), d = path(QStringLiteral("d.exr")), uv = path(QStringLiteral("uv.exr"));
+    const QString n = path(QStringLiteral("n.exr")), d = path(QStringLiteral("d.exr")),
+                  uv = path(QStringLiteral("uv.exr"));
     CliRun r = cli({QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball"),
                     QStringLiteral("--normals"), n, QStringLiteral("--depth"), d, QStringLiteral("--uv"), uv});
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
@@ -358,14 +359,16 @@ std::vector<Writer> allWriters()
 {
     const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
     const QString photo = QStringLiteral(TEXSKETCH_DEMO_PHOTO);
-    auto render = [demo](const QString &t) { return QStringList{QStringLiteral("render"), demo, QStringLiteral("-o"), t}; };
+    auto render = [demo](const QString &t) {
+        return QStringList{QStringLiteral("render"), demo, QStringLiteral("-o"), t};
+    };
     auto layers = [demo](const QString &t) {
         return QStringList{QStringLiteral("export-layers"), demo, QStringLiteral("-o"), t};
     };
     auto map = [demo](const char *kind) {
         return [demo, kind](const QString &t) {
             return QStringList{QStringLiteral("export-maps"), demo, QStringLiteral("--region"), QStringLiteral("ball"),
-                               QLatin1String(kind), t};
+                               QLatin1String(kind),           t};
         };
     };
     return {
@@ -379,7 +382,10 @@ std::vector<Writer> allWriters()
         {"export-layers psd", "layers.psd", layers},
         {"export-maps normals exr", "normals.exr", map("--normals")},
         {"export-maps depth png", "depth.png", map("--depth")},
-        {"new tsk", "p.tsk", [photo](const QString &t) { return QStringList{QStringLiteral("new"), photo, QStringLiteral("-o"), t}; }},
+        {"new tsk", "p.tsk",
+         [photo](const QString &t) {
+             return QStringList{QStringLiteral("new"), photo, QStringLiteral("-o"), t};
+         }},
     };
 }
 
@@ -401,7 +407,10 @@ void writeFile(const QString &path, const QByteArray &bytes)
     ASSERT_EQ(f.write(bytes), bytes.size());
 }
 
-enum class Targets { WithOldFile, WithAndWithoutOldFile };
+enum class Targets {
+    WithOldFile,
+    WithAndWithoutOldFile
+};
 
 /// Runs every writer into `folder`, with an old file at the target (kept
 /// whole) and, for WithAndWithoutOldFile, also without one (nothing
@@ -464,9 +473,11 @@ TEST_F(Cli, ExportMapsReplacesNoFileUnlessEveryMapIsWritten)
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("maps")));
     const QString n = folder + QStringLiteral("/n.png"), d = folder + QStringLiteral("/d.exr"),
                   uv = folder + QStringLiteral("/uv.exr");
-    const QStringList args{QStringLiteral("export-maps"), QStringLiteral(TEXSKETCH_DEMO_PROJECT), QStringLiteral("--region"),
-                           QStringLiteral("ball"), QStringLiteral("--normals"), n, QStringLiteral("--depth"), d,
-                           QStringLiteral("--uv"), uv};
+    const QStringList args{QStringLiteral("export-maps"), QStringLiteral(TEXSKETCH_DEMO_PROJECT),
+                           QStringLiteral("--region"),    QStringLiteral("ball"),
+                           QStringLiteral("--normals"),   n,
+                           QStringLiteral("--depth"),     d,
+                           QStringLiteral("--uv"),        uv};
     // Unlimited, for the sizes: the limit lies between the normal map's and
     // the depth map's.
     const CliRun free = cli(args);
@@ -491,7 +502,8 @@ TEST_F(Cli, ExportMapsReplacesNoFileUnlessEveryMapIsWritten)
         if (withOld) {
             for (const QString &f : {n, d, uv})
                 EXPECT_EQ(readAll(f), old) << f.toStdString();
-            EXPECT_EQ(entriesOf(folder), (QStringList{QStringLiteral("d.exr"), QStringLiteral("n.png"), QStringLiteral("uv.exr")}));
+            EXPECT_EQ(entriesOf(folder),
+                      (QStringList{QStringLiteral("d.exr"), QStringLiteral("n.png"), QStringLiteral("uv.exr")}));
         } else {
             EXPECT_EQ(entriesOf(folder), QStringList{}) << "a map or a temporary file was left behind";
         }
@@ -541,7 +553,7 @@ TEST_F(Cli, AReadOnlyFolderIsAnErrorForEveryWriter)
     // (65534) before it runs the tool. The folder is r-x for everyone.
     const QString folder = path(QStringLiteral("readonly"));
     ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("readonly")));
-    ::chmod(QFile::encodeName(dir.path()).constData(), 0755);   // nobody may enter the test folder
+    ::chmod(QFile::encodeName(dir.path()).constData(), 0755); // nobody may enter the test folder
     ChildSetup setup;
     setup.dropPrivileges = true;
     expectEveryWriterFails(folder, setup, "Permission denied");
@@ -556,8 +568,9 @@ TEST_F(Cli, AHundredMegapixelImageIsRefusedWithAMessage)
         for (int i = 0; i < bytes; ++i)
             tiff.append(static_cast<char>((v >> (8 * i)) & 0xff));
     };
-    const std::pair<quint16, quint32> tags[] = {{256, 11648}, {257, 8736}, {258, 8}, {259, 1}, {262, 1},
-                                                {273, 0},     {277, 1},    {278, 8736}, {279, 11648u * 8736u}};
+    const std::pair<quint16, quint32> tags[] = {{256, 11648}, {257, 8736}, {258, 8},
+                                                {259, 1},     {262, 1},    {273, 0},
+                                                {277, 1},     {278, 8736}, {279, 11648u * 8736u}};
     le(std::size(tags), 2);
     for (const auto &[tag, value] : tags) {
         const bool isShort = tag == 258 || tag == 259 || tag == 262 || tag == 277;
@@ -574,7 +587,8 @@ TEST_F(Cli, AHundredMegapixelImageIsRefusedWithAMessage)
     EXPECT_EQ(r.exitCode, 1);
     expectOneErrorLine(r);
     EXPECT_TRUE(r.err.contains("huge.tif")) << r.err.constData();
-    EXPECT_TRUE(r.err.contains("the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels"))
+    EXPECT_TRUE(r.err.contains(
+        "the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels"))
         << r.err.constData();
     EXPECT_FALSE(QFile::exists(out));
 }
@@ -590,7 +604,7 @@ TEST_F(Cli, APinOutsideItsRegionWarnsAndStillRenders)
     const ts::Region &ball = doc->project().regions[0];
     ASSERT_TRUE(ball.texture);
     ts::TextureBinding b = *ball.texture;
-    b.pinImage = {470.25, 331.5};   // right of the ball (radius 150.5 about (300, 330))
+    b.pinImage = {470.25, 331.5}; // right of the ball (radius 150.5 about (300, 330))
     doc->undoStack()->push(ts::edit::setTexture(doc.get(), QStringLiteral("ball"), b, QStringLiteral("Move texture")));
     const QString tsk = path(QStringLiteral("pin.tsk"));
     const ts::Expected<void> saved = doc->save(tsk);
@@ -617,7 +631,7 @@ TEST_F(Cli, APinOutsideItsRegionWarnsAndStillRenders)
             rightmost = x;
     const QByteArray expected = "nearest inside point (" + QByteArray::number(rightmost + 0.5) + ", 331.5)";
     EXPECT_TRUE(r.err.contains(expected)) << r.err.constData() << " expected " << expected.constData();
-    EXPECT_EQ(sha(tsk), before);   // the file is not changed
+    EXPECT_EQ(sha(tsk), before); // the file is not changed
     QImage rendered(out), photo(QStringLiteral(TEXSKETCH_DEMO_PHOTO));
     ASSERT_EQ(rendered.size(), photo.size());
     rendered = rendered.convertToFormat(QImage::Format_RGB32);

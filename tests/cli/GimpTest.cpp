@@ -26,9 +26,9 @@ namespace {
 struct Layer {
     QString name;
     int x = 0, y = 0, width = 0, height = 0;
-    double opacity = 100;   // percent, as GIMP gives it
+    double opacity = 100; // percent, as GIMP gives it
     bool visible = true;
-    QImage pixels;          // straight alpha (OpenRaster layers only)
+    QImage pixels; // straight alpha (OpenRaster layers only)
 };
 
 QByteArray zipEntry(const QString &path, const char *name)
@@ -92,7 +92,7 @@ const char *kScript = R"scm(
 )scm";
 
 struct GimpView {
-    std::vector<Layer> layers;   // top first
+    std::vector<Layer> layers; // top first
     std::vector<std::pair<QPoint, QRgb>> pixels;
     QString log;
 };
@@ -107,11 +107,11 @@ GimpView askGimp(const QString &file, const std::vector<QPoint> &points, const Q
     QString list;
     for (const QPoint &p : points)
         list += QStringLiteral("(%1 %2) ").arg(p.x()).arg(p.y());
-    const QString batch = QStringLiteral("(begin (load \"%1\") (ts-describe \"%2\" '(%3)))")
-                              .arg(script.fileName(), file, list);
+    const QString batch =
+        QStringLiteral("(begin (load \"%1\") (ts-describe \"%2\" '(%3)))").arg(script.fileName(), file, list);
     QProcess gimp;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("HOME"), dir.filePath(QStringLiteral("home")));   // GIMP's profile, fresh
+    env.insert(QStringLiteral("HOME"), dir.filePath(QStringLiteral("home"))); // GIMP's profile, fresh
     gimp.setProcessEnvironment(env);
     gimp.setProcessChannelMode(QProcess::MergedChannels);
     gimp.start(QStringLiteral(TEXSKETCH_GIMP),
@@ -122,7 +122,7 @@ GimpView askGimp(const QString &file, const std::vector<QPoint> &points, const Q
     view.log = QString::fromUtf8(gimp.readAll());
     for (const QString &line : view.log.split(QLatin1Char('\n'))) {
         const int at = line.indexOf(QLatin1String("LAYER|")) >= 0 ? line.indexOf(QLatin1String("LAYER|"))
-                                                                   : line.indexOf(QLatin1String("PIXEL|"));
+                                                                  : line.indexOf(QLatin1String("PIXEL|"));
         if (at < 0)
             continue;
         const QStringList f = line.mid(at).trimmed().split(QLatin1Char('|'));
@@ -130,7 +130,8 @@ GimpView askGimp(const QString &file, const std::vector<QPoint> &points, const Q
             view.layers.push_back({f[1], f[2].toInt(), f[3].toInt(), f[4].toInt(), f[5].toInt(), f[6].toDouble(),
                                    f[7] == QLatin1String("1"), QImage()});
         else if (f[0] == QLatin1String("PIXEL") && f.size() == 6)
-            view.pixels.emplace_back(QPoint(f[1].toInt(), f[2].toInt()), qRgb(f[3].toInt(), f[4].toInt(), f[5].toInt()));
+            view.pixels.emplace_back(QPoint(f[1].toInt(), f[2].toInt()),
+                                     qRgb(f[3].toInt(), f[4].toInt(), f[5].toInt()));
     }
     return view;
 }
@@ -152,7 +153,7 @@ int channelDifference(QRgb a, QRgb b)
 struct GimpOpens : ::testing::Test {
     QTemporaryDir dir;
     QString project;
-    std::vector<Layer> expected;   // top first, from the OpenRaster export
+    std::vector<Layer> expected; // top first, from the OpenRaster export
     QImage merged;
     std::vector<QPoint> points;
 
@@ -226,7 +227,10 @@ struct GimpOpens : ::testing::Test {
         }
     }
 
-    enum class Mixing { LinearLight, Srgb };
+    enum class Mixing {
+        LinearLight,
+        Srgb
+    };
     void expectFlattened(const GimpView &view, Mixing mixing)
     {
         ASSERT_EQ(view.pixels.size(), points.size()) << view.log.toStdString();
@@ -252,8 +256,8 @@ TEST_F(GimpOpens, ThePsdWithEachRegionANamedLayerAtItsBoundsWithItsOpacityAndVis
     expectFlattened(view, Mixing::Srgb);
     // Where the regions are opaque, that is exactly TexSketch's picture.
     ASSERT_EQ(view.pixels.size(), points.size());
-    EXPECT_LE(channelDifference(view.pixels[0].second, merged.pixel(points[0])), 2);   // background
-    EXPECT_LE(channelDifference(view.pixels[2].second, merged.pixel(points[2])), 2);   // the can, opacity 1
+    EXPECT_LE(channelDifference(view.pixels[0].second, merged.pixel(points[0])), 2); // background
+    EXPECT_LE(channelDifference(view.pixels[2].second, merged.pixel(points[2])), 2); // the can, opacity 1
 }
 
 TEST_F(GimpOpens, TheTiffWithEachPageANamedLayerAtItsBoundsOverTheComposite)

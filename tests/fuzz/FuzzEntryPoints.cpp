@@ -20,8 +20,8 @@ namespace {
 // One file per process, rewritten for every input: the loader reads paths.
 QString scratchPath()
 {
-    static const QString path = QDir::temp().filePath(
-        QStringLiteral("texsketch-fuzz-%1.tsk").arg(QCoreApplication::applicationPid()));
+    static const QString path =
+        QDir::temp().filePath(QStringLiteral("texsketch-fuzz-%1.tsk").arg(QCoreApplication::applicationPid()));
     return path;
 }
 

@@ -20,8 +20,8 @@
 namespace ts::fuzz {
 
 struct Outcome {
-    bool loaded = false;   ///< accepted and fully read
-    std::string error;     ///< the user's message when refused (never empty then)
+    bool loaded = false; ///< accepted and fully read
+    std::string error; ///< the user's message when refused (never empty then)
 };
 
 Outcome loadProjectBytes(std::span<const std::uint8_t> bytes);

@@ -36,7 +36,10 @@ std::vector<std::uint8_t> bytesOf(const fs::path &p)
     return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-bool startsWith(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string &s, const char *prefix)
+{
+    return s.rfind(prefix, 0) == 0;
+}
 
 using Entry = ts::fuzz::Outcome (*)(std::span<const std::uint8_t>);
 

@@ -17,7 +17,7 @@ struct FreshSettings {
     FreshSettings()
     {
         QStandardPaths::setTestModeEnabled(true);
-        static const QTemporaryDir folder;   // removed when the process ends
+        static const QTemporaryDir folder; // removed when the process ends
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, folder.path());
         QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, folder.path());
         QSettings().clear();

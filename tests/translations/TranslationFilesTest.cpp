@@ -23,15 +23,15 @@ struct Message {
     QString context;
     QString source;
     bool numerus = false;
-    QString type;                   ///< of <translation>: "", "unfinished", "vanished", "obsolete"
-    QStringList forms;              ///< the translation, or its numerus forms
+    QString type; ///< of <translation>: "", "unfinished", "vanished", "obsolete"
+    QStringList forms; ///< the translation, or its numerus forms
 };
 
 struct TsFile {
-    QString language;               ///< the <TS language> attribute
+    QString language; ///< the <TS language> attribute
     QString sourceLanguage;
     std::vector<Message> messages;
-    QString error;                  ///< the XML reader's, if it failed
+    QString error; ///< the XML reader's, if it failed
 };
 
 TsFile readTs(const QString &path)
@@ -145,7 +145,7 @@ TEST(TranslationFiles, ThereIsOneForEachLanguageOffered)
     QStringList files = QDir(kDir).entryList({QStringLiteral("texsketch_*.ts")}, QDir::Files, QDir::Name);
     QStringList languages;
     for (const QString &f : files)
-        languages << f.mid(10, f.size() - 13);   // texsketch_<lang>.ts
+        languages << f.mid(10, f.size() - 13); // texsketch_<lang>.ts
     QStringList sorted = offered;
     sorted.sort();
     EXPECT_EQ(languages, sorted);
@@ -233,8 +233,7 @@ TEST(TranslationFiles, TheCheckSeesWhatItLooksFor)
     ASSERT_EQ(ts.messages.size(), 5u);
     EXPECT_EQ(problems(ts, QStringLiteral("de")),
               (QStringList{"[C] \"Open %1\" is unfinished", "[C] \"Open %1\" has an empty translation",
-                           "[C] \"Gone\" is vanished",
-                           "[C] \"%n file(s)\" has an empty translation",
+                           "[C] \"Gone\" is vanished", "[C] \"%n file(s)\" has an empty translation",
                            "[C] \"Saved %1\": \"Gespeichert\" takes , the source %1",
                            "[C] \"&Quit\": \"Beenden\" has no accelerator"}));
 }

@@ -125,9 +125,9 @@ TEST_F(Sketching, BadgesStayInsideTheirItemsBoundsAtEveryZoom)
         SCOPED_TRACE(testing::Message() << "zoom " << zoom);
         ASSERT_FALSE(painted.isEmpty());
         EXPECT_TRUE(bounds.contains(painted))
-            << "painted " << painted.left() << "," << painted.top() << " " << painted.width() << "x"
-            << painted.height() << " outside bounds " << bounds.left() << "," << bounds.top() << " "
-            << bounds.width() << "x" << bounds.height();
+            << "painted " << painted.left() << "," << painted.top() << " " << painted.width() << "x" << painted.height()
+            << " outside bounds " << bounds.left() << "," << bounds.top() << " " << bounds.width() << "x"
+            << bounds.height();
     }
 }
 
@@ -174,7 +174,8 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     const double before = b.scale;
     const int steps = stack()->count();
     panel->tileSizeBox()->setValue(2 * tile);
-    EXPECT_EQ(stack()->count(), steps + 1) << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
+    EXPECT_EQ(stack()->count(), steps + 1)
+        << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
     EXPECT_NEAR(project().regions[0].texture->scale, before / 2, before * 1e-3);
 }
 
@@ -197,7 +198,8 @@ TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
     EXPECT_TRUE(panel->list()->item(0)->text().contains(QStringLiteral("built-in")))
         << panel->list()->item(0)->text().toStdString();
     QString error;
-    ASSERT_TRUE(panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr, &error))
+    ASSERT_TRUE(
+        panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr, &error))
         << error.toStdString();
     EXPECT_EQ(ids(), before);
     // Now in the project, "bricks" is no longer marked built-in.
@@ -257,13 +259,13 @@ namespace ts::test {
 TEST_F(Sketching, AFittedPictureShowsNoScrollBarsAndAZoomedOneDoes)
 {
     ASSERT_TRUE(window.openFile(makePhoto(400, 300))) << errors.join('\n').toStdString();
-    QTest::qWait(50);   // the window laid out
+    QTest::qWait(50); // the window laid out
     canvas()->fitToWindow();
     QCoreApplication::processEvents();
     EXPECT_GT(canvas()->transform().m11(), 1.0);
     EXPECT_FALSE(canvas()->horizontalScrollBar()->isVisible());
     EXPECT_FALSE(canvas()->verticalScrollBar()->isVisible());
-    for (int k = 0; k < 5; ++k)   // View > Zoom In, five times
+    for (int k = 0; k < 5; ++k) // View > Zoom In, five times
         canvas()->zoomIn();
     QTest::qWait(50);
     EXPECT_TRUE(canvas()->horizontalScrollBar()->isVisible());
@@ -315,7 +317,8 @@ TEST(Canvas, FittingThePhotoToTheWindowSettlesAtEverySize)
         }
     }
     qApp->removeEventFilter(&toggles);
-    EXPECT_TRUE(endless.isEmpty()) << "the scroll bars came and went without end at " << endless.join(", ").toStdString();
+    EXPECT_TRUE(endless.isEmpty()) << "the scroll bars came and went without end at "
+                                   << endless.join(", ").toStdString();
 }
 
 } // namespace ts::test

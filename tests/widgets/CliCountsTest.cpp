@@ -132,8 +132,8 @@ TEST(CliCounts, RegionsCutBySplitsAndSelfIntersectingOutlinesMatchIndependentCou
     regions.push_back(region("three", {{10.2, 10.3}, {90.1, 10.3}, {90.1, 50.6}, {10.2, 50.6}},
                              {{{35.3, 2.1}, {36.7, 60.2}}, {{62.7, 60.3}, {61.1, 30.4}, {63.9, 1.9}}}));
     // A split that ends inside: a crease, still one subregion.
-    regions.push_back(region("crease", {{5.3, 60.2}, {55.7, 60.2}, {55.7, 85.9}, {5.3, 85.9}},
-                             {{{30.3, 55.1}, {29.8, 74.4}}}));
+    regions.push_back(
+        region("crease", {{5.3, 60.2}, {55.7, 60.2}, {55.7, 85.9}, {5.3, 85.9}}, {{{30.3, 55.1}, {29.8, 74.4}}}));
     // A self-intersecting silhouette: a pentagram (its centre is outside under even-odd).
     Polyline star;
     for (int k = 0; k < 5; ++k) {
@@ -162,6 +162,6 @@ TEST(CliCounts, RegionsCutBySplitsAndSelfIntersectingOutlinesMatchIndependentCou
     // The independent counts say what the shapes are.
     EXPECT_EQ(independentCounts(regions[0], w, h).subregions, 3);
     EXPECT_EQ(independentCounts(regions[1], w, h).subregions, 1);
-    EXPECT_GE(independentCounts(regions[2], w, h).subregions, 5);  // five tips, apart
-    EXPECT_GT(independentCounts(regions[3], w, h).pixels, 0);      // two triangles meeting at their crossing
+    EXPECT_GE(independentCounts(regions[2], w, h).subregions, 5); // five tips, apart
+    EXPECT_GT(independentCounts(regions[3], w, h).pixels, 0); // two triangles meeting at their crossing
 }

@@ -76,7 +76,7 @@ struct EndToEnd : Sketching {
         ASSERT_TRUE(image.save(file)) << file.toStdString();
     }
 
-    QString id;   ///< the ball's region
+    QString id; ///< the ball's region
     const Region &ball() const { return *doc()->region(id); }
     const RegionResult *result() const { return window.pipeline()->result(id); }
 
@@ -119,22 +119,22 @@ void EndToEnd::checkOpenRaster(const QString &path)
     EXPECT_NEAR(offsets[0].y(), g->y0, 2);
     EXPECT_NEAR(layer.width(), g->width, 4);
     EXPECT_NEAR(layer.height(), g->height, 4);
-    EXPECT_LT(layer.width(), 200);   // the photo is 320 wide: only the ball's box
+    EXPECT_LT(layer.width(), 200); // the photo is 320 wide: only the ball's box
     auto alphaAt = [&](QPointF image) {
         return qAlpha(layer.pixel(int(image.x()) - offsets[0].x(), int(image.y()) - offsets[0].y()));
     };
-    EXPECT_GT(alphaAt({kCx, kCy}), 250);              // the middle, left of the split
-    EXPECT_GT(alphaAt({kCx + 55, kCy}), 250);         // right of the split
-    EXPECT_GT(alphaAt({kCx - 70, kCy}), 250);         // near the outline
-    EXPECT_EQ(qAlpha(layer.pixel(0, 0)), 0);          // the box's corner is off the ball
+    EXPECT_GT(alphaAt({kCx, kCy}), 250); // the middle, left of the split
+    EXPECT_GT(alphaAt({kCx + 55, kCy}), 250); // right of the split
+    EXPECT_GT(alphaAt({kCx - 70, kCy}), 250); // near the outline
+    EXPECT_EQ(qAlpha(layer.pixel(0, 0)), 0); // the box's corner is off the ball
     EXPECT_EQ(qAlpha(layer.pixel(layer.width() - 1, layer.height() - 1)), 0);
     // The layer shows the texture, not the photo: most pixels on the ball differ.
     const QImage photo = doc()->baseQImage().convertToFormat(QImage::Format_ARGB32);
     int textured = 0, samples = 0;
     for (int y = int(kCy) - 50; y <= int(kCy) + 50; y += 5)
         for (int x = int(kCx) - 50; x <= int(kCx) + 50; x += 5, ++samples)
-            textured += (layer.pixel(x - offsets[0].x(), y - offsets[0].y()) & 0xffffff)
-                        != (photo.pixel(x, y) & 0xffffff);
+            textured +=
+                (layer.pixel(x - offsets[0].x(), y - offsets[0].y()) & 0xffffff) != (photo.pixel(x, y) & 0xffffff);
     EXPECT_GT(textured, samples * 3 / 4) << textured << " of " << samples;
 
     const QImage merged = QImage::fromData(zipEntry(z, "mergedimage.png"));
@@ -181,7 +181,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     QCoreApplication::processEvents();
     const double zoom = canvas()->zoom();
     ASSERT_GT(zoom, 1.5);
-    const double px = 0.5 / zoom + 1e-9;   // a click lands on the nearest view pixel
+    const double px = 0.5 / zoom + 1e-9; // a click lands on the nearest view pixel
     screenshot("01-photo-opened");
 
     // 2. The ball's outline, click by click, finished with Enter.
@@ -193,7 +193,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     }
     for (const QPointF &p : outline)
         clickCanvas(p);
-    EXPECT_TRUE(project().regions.empty());   // not before it is finished
+    EXPECT_TRUE(project().regions.empty()); // not before it is finished
     QTest::keyClick(canvas(), Qt::Key_Return);
     ASSERT_EQ(project().regions.size(), 1u);
     id = QString::fromStdString(project().regions[0].id);
@@ -254,8 +254,8 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     const struct {
         QPointF a, b;
         Vec2 u, v;
-        QPointF probe;    ///< a point on the stroke
-        double fraction;  ///< of the stroke's length at the probe
+        QPointF probe; ///< a point on the stroke
+        double fraction; ///< of the stroke's length at the probe
     } strokes[] = {
         {{kCx - 59.5, kCy + 0.5}, {kCx + 60.5, kCy + 0.5}, {-0.3, 0.05}, {0.5, 0.05}, {kCx - 44.5, kCy + 0.5}, 0.125},
         {{kCx + 0.5, kCy - 59.5}, {kCx + 0.5, kCy + 60.5}, {0.1, 0.4}, {0.1, -0.4}, {kCx + 0.5, kCy - 44.5}, 0.125},
@@ -266,7 +266,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
         const Normal before = normalAt(s.probe);
         dragCanvas(line(s.a, s.b, 30));
         ASSERT_TRUE(env()->pendingStroke().has_value());
-        EXPECT_EQ(ball().strokes.size(), k);   // waits for its partner
+        EXPECT_EQ(ball().strokes.size(), k); // waits for its partner
         dragPalette(PaletteKind::Convex, paletteLine(s.u, s.v, 25));
         ASSERT_EQ(ball().strokes.size(), k + 1);
         EXPECT_FALSE(env()->pendingStroke().has_value());
@@ -284,7 +284,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
         EXPECT_NEAR(got.x, want.x, 0.05);
         EXPECT_NEAR(got.y, want.y, 0.05);
         EXPECT_NEAR(got.z, want.z, 0.05);
-        EXPECT_GT(std::hypot(got.x - before.x, got.y - before.y), 0.15);   // the placement alone was steeper
+        EXPECT_GT(std::hypot(got.x - before.x, got.y - before.y), 0.15); // the placement alone was steeper
     }
     EXPECT_EQ(ball().placements[0], placement);
     EXPECT_EQ(stack()->count(), 4);
@@ -304,7 +304,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     EXPECT_GT(dropped.scale, 0.0);
     EXPECT_EQ(env()->currentRegion(), id);
     idle();
-    ASSERT_TRUE(result()->distortion);   // a texture's distortion is measured
+    ASSERT_TRUE(result()->distortion); // a texture's distortion is measured
     {
         const auto g = env()->grid(id);
         EXPECT_GT(differingInRegion(id, photo, shown()), g->pixelCount * 3 / 4);
@@ -390,7 +390,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     ASSERT_TRUE(ball().splits[0].far.has_value());
     EXPECT_NEAR(ball().splits[0].far->x, farClick.x(), px);
     EXPECT_NEAR(ball().splits[0].far->y, farClick.y(), px);
-    EXPECT_EQ(ball().splits[0].gap, 10.0);   // the tool's first gap, as its message says
+    EXPECT_EQ(ball().splits[0].gap, 10.0); // the tool's first gap, as its message says
     EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("10 px")))
         << window.statusBar()->currentMessage().toStdString();
     ASSERT_NE(gapBox(), nullptr);
@@ -398,7 +398,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     typeInto(gapBox(), QStringLiteral("8"));
     const Split &split = ball().splits[0];
     EXPECT_EQ(split.gap, 8.0);
-    ASSERT_TRUE(split.far.has_value());   // a gap AND a far side
+    ASSERT_TRUE(split.far.has_value()); // a gap AND a far side
     EXPECT_NEAR(split.far->x, farClick.x(), px);
     EXPECT_NEAR(split.far->y, farClick.y(), px);
     EXPECT_EQ(gapBox()->value(), 8.0);
@@ -407,7 +407,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     idle();
     ASSERT_TRUE(result()->depth);
     const double jumpWithGap = depthAt(farSide) - depthAt(nearSide);
-    EXPECT_NEAR(jumpWithGap - jumpWithoutGap, 8.0, 1.5);   // the right side lies 8 px further
+    EXPECT_NEAR(jumpWithGap - jumpWithoutGap, 8.0, 1.5); // the right side lies 8 px further
     screenshot("07-split-with-gap");
 
     // 8. Save, then open the saved project: the same design comes back.
@@ -442,7 +442,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     EXPECT_GT(differingInRegion(id, doc()->baseQImage().convertToFormat(QImage::Format_ARGB32), shown()),
               env()->grid(id)->pixelCount * 3 / 4);
     ASSERT_NE(gapBox(), nullptr);
-    EXPECT_EQ(gapBox()->value(), 8.0);   // the Parts panel shows it again
+    EXPECT_EQ(gapBox()->value(), 8.0); // the Parts panel shows it again
     screenshot("08-reopened");
 
     // 9. Layered files, through the Export dialog's path; the extension picks the format.
@@ -452,7 +452,7 @@ TEST_F(EndToEnd, APhotoBecomesATexturedSplitBallSavedReopenedAndExportedInLayers
     const QString tif = dir.filePath(QStringLiteral("ball.tif"));
     EXPECT_TRUE(exportLayered(tif)) << errors.join('\n').toStdString();
     checkTiff(tif);
-    EXPECT_TRUE(errors.isEmpty()) << errors.join('\n').toStdString();   // nothing went wrong on the way
+    EXPECT_TRUE(errors.isEmpty()) << errors.join('\n').toStdString(); // nothing went wrong on the way
     screenshot("09-exported");
     const QString psd = dir.filePath(QStringLiteral("ball.psd"));
     EXPECT_TRUE(exportLayered(psd)) << errors.join('\n').toStdString();

@@ -66,8 +66,8 @@ QStringList guideImages()
 struct GuideScreenshots : Sketching {
     QTemporaryDir scratch;
     QString out;
-    QStringList written;   ///< the pictures taken, file names
-    QString ball, can;     ///< region ids
+    QStringList written; ///< the pictures taken, file names
+    QString ball, can; ///< region ids
 
     /// The widest picture: it fits Help ▸ User Guide's window (760 pixels wide).
     static constexpr int kMaxWidth = 720;
@@ -279,7 +279,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     ASSERT_TRUE(window.openFile(QStringLiteral(TEXSKETCH_DEMO_PHOTO))) << errors.join('\n').toStdString();
     ASSERT_EQ(doc()->imageWidth(), 960);
     ASSERT_EQ(doc()->imageHeight(), 640);
-    setMagnetic(true);   // as a new user finds it
+    setMagnetic(true); // as a new user finds it
     ASSERT_TRUE(waitForEdges());
     {
         // The window's parts, numbered as the guide names them, at a
@@ -289,7 +289,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
         QImage shot = grab().scaledToWidth(kMaxWidth, Qt::SmoothTransformation);
         auto title = [&](const char *name) {
             const QRect r = inWindow(dock(name));
-            return QPoint(r.right() - 60, r.top() + 10);   // left of the title bar's buttons
+            return QPoint(r.right() - 60, r.top() + 10); // left of the title bar's buttons
         };
         QWidget *lastTool = window.findChild<QWidget *>(QStringLiteral("snapDistance"));
         // The tabs of Texture Transform and Depth, under their docks.
@@ -333,11 +333,11 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     ASSERT_EQ(project().regions.size(), 1u);
     ball = QString::fromStdString(project().regions[0].id);
     EXPECT_NEAR(pixels(ball), M_PI * kBallR * kBallR, 0.02 * M_PI * kBallR * kBallR);
-    EXPECT_EQ(doc()->region(ball)->blend.shading, 0.7);   // Photo's light of a new region
+    EXPECT_EQ(doc()->region(ball)->blend.shading, 0.7); // Photo's light of a new region
 
     // ---- The can: its corners and the middles of its rims.
-    const std::vector<QPointF> canClicks = {{kCanX - kCanR, kCanTop},    {kCanX, kCanTop - kRim},
-                                            {kCanX + kCanR, kCanTop},    {kCanX + kCanR, kCanBottom},
+    const std::vector<QPointF> canClicks = {{kCanX - kCanR, kCanTop},   {kCanX, kCanTop - kRim},
+                                            {kCanX + kCanR, kCanTop},   {kCanX + kCanR, kCanBottom},
                                             {kCanX, kCanBottom + kRim}, {kCanX - kCanR, kCanBottom}};
     for (const QPointF &p : canClicks)
         clickCanvas(p);
@@ -359,10 +359,10 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     {
         const Placement &pl = doc()->region(ball)->placements[0];
         EXPECT_EQ(pl.palette, PaletteKind::Convex);
-        EXPECT_FALSE(pl.seed.has_value());   // the whole ball
+        EXPECT_FALSE(pl.seed.has_value()); // the whole ball
         EXPECT_NEAR(pl.anchor.x, kBallX, 1.0);
         EXPECT_NEAR(pl.anchor.y, kBallY, 1.0);
-        EXPECT_NEAR(pl.scale * 2 * kBallR, 1.9, 0.03);   // the outline fills most of the palette
+        EXPECT_NEAR(pl.scale * 2 * kBallR, 1.9, 0.03); // the outline fills most of the palette
     }
     idle();
     // A ball: its middle faces the viewer, its sides face out.
@@ -381,7 +381,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
         const double y = k == 0 ? 290 : 380;
         dragCanvas(line({x0, y}, {x1, y}, 30));
         ASSERT_TRUE(env()->pendingStroke().has_value());
-        EXPECT_EQ(doc()->region(can)->strokes.size(), size_t(k));   // waits for its partner
+        EXPECT_EQ(doc()->region(can)->strokes.size(), size_t(k)); // waits for its partner
         if (k == 0) {
             QTest::mouseMove(palettes(), paletteView(PaletteKind::Convex, {u0, 0.0}));
             photo("06-stroke-waiting", sideBySide(grabDock("paletteDock"), grabCanvas(canBox)));
@@ -404,8 +404,10 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     canvas()->setZoom(2.0);
     canvas()->centerOn(QPointF(kCanX, kCanTop + 20));
     useTool(QStringLiteral("split"));
-    const std::vector<QPointF> splitClicks = {{kCanX - kCanR - 8, kCanTop}, {kCanX - 50, rimY(kCanX - 50)},
-                                              {kCanX, rimY(kCanX)}, {kCanX + 50, rimY(kCanX + 50)},
+    const std::vector<QPointF> splitClicks = {{kCanX - kCanR - 8, kCanTop},
+                                              {kCanX - 50, rimY(kCanX - 50)},
+                                              {kCanX, rimY(kCanX)},
+                                              {kCanX + 50, rimY(kCanX + 50)},
                                               {kCanX + kCanR + 8, kCanTop}};
     for (const QPointF &p : splitClicks)
         clickCanvas(p);
@@ -414,7 +416,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     EXPECT_EQ(buildRegionGrid(*doc()->region(can), 960, 640).subregionCount, 2);
     for (const Vec2 &p : doc()->region(can)->splits[0].points)
         if (std::abs(p.x - kCanX) < kCanR - 5) {
-            EXPECT_NEAR(p.y, rimY(p.x), 2.5) << p.x;   // on the rim
+            EXPECT_NEAR(p.y, rimY(p.x), 2.5) << p.x; // on the rim
         }
 
     // The lid's own stroke: it faces up, the top of the palette.
@@ -424,7 +426,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     ASSERT_EQ(doc()->region(can)->strokes.size(), 3u);
     idle();
     EXPECT_GT(normalAt(can, {kCanX, kCanTop}).y, 0.9);
-    EXPECT_LT(std::abs(normalAt(can, {kCanX, 300}).y), 0.1);   // the side stays level
+    EXPECT_LT(std::abs(normalAt(can, {kCanX, 300}).y), 0.1); // the side stays level
     const double behindWithoutGap = lidBehindSide();
 
     // The lid lies behind the rim: Shift-click it, then a gap of 3 px.
@@ -434,7 +436,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     ASSERT_TRUE(doc()->region(can)->splits[0].far.has_value());
     EXPECT_NEAR(doc()->region(can)->splits[0].far->x, farClick.x(), 0.5);
     EXPECT_NEAR(doc()->region(can)->splits[0].far->y, farClick.y(), 0.5);
-    EXPECT_EQ(doc()->region(can)->splits[0].gap, 10.0);   // the first gap the tool gives
+    EXPECT_EQ(doc()->region(can)->splits[0].gap, 10.0); // the first gap the tool gives
     ASSERT_NE(gapBox(), nullptr);
     typeInto(gapBox(), QStringLiteral("3"));
     EXPECT_EQ(doc()->region(can)->splits[0].gap, 3.0);
@@ -506,17 +508,17 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
         for (int a = 0; a <= 30; a += 5)
             QTest::mouseMove(vp, onRing(a));
         idle();
-        photo("10-rotate", grabCanvas(ballBox));   // in the middle of the drag: the angle shows
+        photo("10-rotate", grabCanvas(ballBox)); // in the middle of the drag: the angle shows
         QTest::mouseRelease(vp, Qt::LeftButton, {}, onRing(30));
         EXPECT_NEAR(doc()->region(ball)->texture->rotation, 30.0, 1.5);
     }
     const TextureBinding rotated = *doc()->region(ball)->texture;
     ASSERT_TRUE(textureTool()->handlePositions(&pin, &knob, &handle));
     ASSERT_EQ(textureTool()->hitTest(handle), TextureTool::Handle::Scale);
-    dragCanvas(line(handle, pin + 1.5 * (handle - pin), 10));   // 1.5 times as far from the pin
+    dragCanvas(line(handle, pin + 1.5 * (handle - pin), 10)); // 1.5 times as far from the pin
     {
         const TextureBinding &t = *doc()->region(ball)->texture;
-        EXPECT_NEAR(t.scale / rotated.scale, 1 / 1.5, 0.03);   // the tiles look 1.5 times larger
+        EXPECT_NEAR(t.scale / rotated.scale, 1 / 1.5, 0.03); // the tiles look 1.5 times larger
         EXPECT_EQ(t.pinImage, rotated.pinImage);
         EXPECT_EQ(t.rotation, rotated.rotation);
     }
@@ -556,7 +558,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     const QImage flat = resultOnly(ballBox), flatShown = shown();
     dock("depthDock")->raise();
     QCoreApplication::processEvents();
-    canvas()->centerOn(QPointF(445, 320));   // the Depth tab is wider: the canvas narrows
+    canvas()->centerOn(QPointF(445, 320)); // the Depth tab is wider: the canvas narrows
     depth->markersBox()->setChecked(true);
     ASSERT_FALSE(depth->perspectiveBox()->isChecked());
     depth->perspectiveBox()->click();
@@ -575,7 +577,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
         // of the palette's radius.
         const double s = doc()->region(ball)->placements[0].scale * kBallR, radius = kBallR / s;
         EXPECT_NEAR(e.furthestDepth - e.nearestDepth, radius * (1 - std::sqrt(1 - s * s)), 0.1 * kBallR);
-        ASSERT_EQ(canvas()->markers().size(), 4);   // two rings and their labels
+        ASSERT_EQ(canvas()->markers().size(), 4); // two rings and their labels
     }
     const QImage deep = resultOnly(ballBox);
     EXPECT_GT(differingInRegion(ball, flatShown, shown()), pixels(ball) / 4);
@@ -604,7 +606,7 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
     EXPECT_TRUE(dialogSeen);
     {
         const Subimages layers = readSubimages(psd);
-        EXPECT_EQ(layers.count, 4) << layers.error;   // merged, photo, ball, can
+        EXPECT_EQ(layers.count, 4) << layers.error; // merged, photo, ball, can
         EXPECT_EQ(layers.first, QSize(960, 640));
     }
     {
@@ -657,8 +659,8 @@ TEST_F(GuideScreenshots, DemoWalkThrough)
         EXPECT_TRUE(images.exists(file)) << "docs/guide.md shows images/" << file.toStdString()
                                          << ", which is not in docs/images";
     for (const QString &file : images.entryList({QStringLiteral("guide-*")}, QDir::Files))
-        EXPECT_TRUE(written.contains(file)) << "docs/images/" << file.toStdString()
-                                            << " is no longer taken by this test: remove it";
+        EXPECT_TRUE(written.contains(file))
+            << "docs/images/" << file.toStdString() << " is no longer taken by this test: remove it";
 }
 
 // Help ▸ User Guide shows the guide from the resources, with every picture
@@ -679,8 +681,8 @@ TEST_F(Sketching, HelpUserGuideShowsEveryPictureOfTheGuide)
         const QVariant data =
             browser->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/") + file));
         const QImage image = data.canConvert<QImage>() ? data.value<QImage>() : QImage::fromData(data.toByteArray());
-        EXPECT_FALSE(image.isNull())
-            << file.toStdString() << " is not in the resources: rebuild, or extend the glob in app/CMakeLists.txt";
+        EXPECT_FALSE(image.isNull()) << file.toStdString()
+                                     << " is not in the resources: rebuild, or extend the glob in app/CMakeLists.txt";
     }
 }
 

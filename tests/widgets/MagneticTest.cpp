@@ -76,10 +76,10 @@ TEST_F(Magnetic, BackspaceRemovesTheLastAnchorAndCtrlDrawsStraight)
     useTool(QStringLiteral("silhouette"));
     clickCanvas({250, 140});
     clickCanvas({160, 230});
-    clickCanvas({200, 160});                        // a stray click, 45 px inside the rim
+    clickCanvas({200, 160}); // a stray click, 45 px inside the rim
     QTest::keyClick(canvas()->viewport(), Qt::Key_Backspace);
     clickCanvas({70, 140});
-    clickCanvas({160, 50}, Qt::ControlModifier);  // a straight segment, off the rim
+    clickCanvas({160, 50}, Qt::ControlModifier); // a straight segment, off the rim
     QTest::keyClick(canvas()->viewport(), Qt::Key_Return);
     ASSERT_EQ(project().regions.size(), 1u);
     const Polyline &outline = project().regions[0].silhouette;

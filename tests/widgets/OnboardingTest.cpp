@@ -32,7 +32,8 @@ TEST_F(Sketching, HelpUserGuideShowsTheGuideWithItsPictures)
     EXPECT_TRUE(text.contains(QStringLiteral("Outlining an object"))) << text.left(200).toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("Snap Outline to Edges")));
     // The pictures come from the program's resources, beside the guide.
-    const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/magnetic-wire.jpg")));
+    const QVariant picture =
+        browser->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/magnetic-wire.jpg")));
     QImage image;
     if (picture.canConvert<QImage>())
         image = picture.value<QImage>();
@@ -143,7 +144,8 @@ TEST_F(Sketching, TheExportDialogOffersPhotoshopLayersAndRemembersTheFileTypeAnd
         EXPECT_TRUE(note->text().contains(QStringLiteral("opacity"))) << note->text().toStdString();
         d.accept();
     });
-    EXPECT_TRUE(QFileInfo::exists(QDir(out.path()).filePath(QStringLiteral("layers.tif")))) << errors.join('\n').toStdString();
+    EXPECT_TRUE(QFileInfo::exists(QDir(out.path()).filePath(QStringLiteral("layers.tif"))))
+        << errors.join('\n').toStdString();
     // The next time: layers again, as a TIFF, in that folder.
     exportThroughTheDialog(window, [&](ExportDialog &d) {
         EXPECT_EQ(d.request().kind, ExportRequest::Kind::Layered);

@@ -83,8 +83,7 @@ struct SelectionViews : Sketching {
         const QTreeWidgetItem *item = panel()->parts()->currentItem();
         if (!item)
             return {Selection::Kind::None, -1};
-        return {static_cast<Selection::Kind>(item->data(0, kKindRole).toInt()),
-                item->data(0, kIndexRole).toInt()};
+        return {static_cast<Selection::Kind>(item->data(0, kKindRole).toInt()), item->data(0, kIndexRole).toInt()};
     }
     QTreeWidgetItem *partRow(Selection::Kind kind, int index) const
     {
@@ -129,10 +128,10 @@ TEST_F(SelectionViews, SelectingOnTheCanvasShowsInThePanelAndTheEnvironment)
     const QString a = square(20, 20, 40);
     const QString b = square(100, 40, 50);
     ASSERT_EQ(project().regions.size(), 2u);
-    expectAgreeOn(b);   // the new region
+    expectAgreeOn(b); // the new region
 
     useTool(QStringLiteral("select"));
-    clickCanvas({40, 40});   // inside a
+    clickCanvas({40, 40}); // inside a
     EXPECT_EQ(env()->selection(), (Selection{a, Selection::Kind::Subregion, 0, -1}));
     expectAgreeOn(a);
     EXPECT_EQ(panelPart(), std::make_pair(Selection::Kind::Subregion, 0));
@@ -141,12 +140,12 @@ TEST_F(SelectionViews, SelectingOnTheCanvasShowsInThePanelAndTheEnvironment)
     EXPECT_FALSE(tinted(a, {80, 80}));
     EXPECT_TRUE(canvas()->regionItem(b)->highlightMask().isNull());
 
-    clickCanvas({125, 65});   // inside b
+    clickCanvas({125, 65}); // inside b
     expectAgreeOn(b);
     EXPECT_TRUE(canvas()->regionItem(a)->highlightMask().isNull());
     EXPECT_TRUE(tinted(b, {125, 65}));
 
-    clickCanvas({180, 140});   // outside both: nothing
+    clickCanvas({180, 140}); // outside both: nothing
     expectAgreeOn(QString());
     EXPECT_EQ(panelPart().first, Selection::Kind::None);
     EXPECT_EQ(panel()->parts()->topLevelItemCount(), 0);
@@ -232,7 +231,8 @@ TEST_F(SelectionViews, ASelectedSubregionsTintFollowsASplitAndItsUndo)
     ASSERT_EQ(env()->selection(), (Selection{a, Selection::Kind::Subregion, 0, -1}));
     EXPECT_TRUE(tinted(a, {90, 60}));
     // A split down the middle: subregion 0 is now the left half alone.
-    stack()->push(edit::setSplits(doc(), a, {Split{{{60, 10}, {60, 110}}, 0.0, std::nullopt}}, QStringLiteral("split")));
+    stack()->push(
+        edit::setSplits(doc(), a, {Split{{{60, 10}, {60, 110}}, 0.0, std::nullopt}}, QStringLiteral("split")));
     EXPECT_EQ(env()->selection(), (Selection{a, Selection::Kind::Subregion, 0, -1}));
     EXPECT_TRUE(tinted(a, {30, 60}));
     EXPECT_FALSE(tinted(a, {90, 60}));

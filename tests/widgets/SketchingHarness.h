@@ -65,7 +65,7 @@ struct Subimages {
 Subimages readSubimages(const QString &path);
 
 struct Sketching : ::testing::Test {
-    FreshSettings settings;   // before the window
+    FreshSettings settings; // before the window
     QTemporaryDir dir;
     MainWindow window;
     QStringList errors;
@@ -73,7 +73,9 @@ struct Sketching : ::testing::Test {
     Sketching()
     {
         window.setErrorSink([this](const QString &m) { errors << m; });
-        window.setSavePrompt([](const QString &) { return 0x00800000; /* QMessageBox::Discard */ });
+        window.setSavePrompt([](const QString &) {
+            return 0x00800000; /* QMessageBox::Discard */
+        });
         window.resize(1400, 900);
         window.show();
         (void)QTest::qWaitForWindowExposed(&window);

@@ -130,8 +130,9 @@ TEST_F(Sketching, FromPhotoToDesignAndBack)
         for (int k = 1; k <= 9; ++k) {
             const double a = M_PI / 2 * k / 9;
             // Counter-clockwise on screen (y down): (x, y) -> (x cos a + y sin a, -x sin a + y cos a).
-            const QPointF p = centre + QPointF(arm.x() * std::cos(a) + arm.y() * std::sin(a),
-                                               -arm.x() * std::sin(a) + arm.y() * std::cos(a));
+            const QPointF p = centre
+                + QPointF(arm.x() * std::cos(a) + arm.y() * std::sin(a),
+                          -arm.x() * std::sin(a) + arm.y() * std::cos(a));
             QTest::mouseMove(palettes(), p.toPoint());
         }
         QTest::mouseRelease(palettes(), Qt::LeftButton, {}, (centre + QPointF(arm.y(), -arm.x())).toPoint());
@@ -234,10 +235,10 @@ TEST_F(Sketching, AGapAlwaysComesWithAFarSideSoTheProjectSaves)
     ASSERT_NE(gap, nullptr);
     const int before = stack()->count();
     gap->setValue(12.0);
-    EXPECT_EQ(stack()->count(), before + 1);   // one step, gap and far side together
+    EXPECT_EQ(stack()->count(), before + 1); // one step, gap and far side together
     ASSERT_EQ(region().splits[0].gap, 12.0);
     ASSERT_TRUE(region().splits[0].far.has_value());
-    EXPECT_GT(region().splits[0].far->x, 115.0);   // the smaller, right-hand part
+    EXPECT_GT(region().splits[0].far->x, 115.0); // the smaller, right-hand part
     EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("Right side")))
         << window.statusBar()->currentMessage().toStdString();
     const QString saved = dir.filePath(QStringLiteral("gap.tsk"));

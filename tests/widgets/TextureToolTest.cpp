@@ -324,7 +324,7 @@ TEST_F(TextureControls, NumericFieldsPushCommandsAndFollowTheDocument)
     panel->rotationBox()->setValue(30.0);
     EXPECT_DOUBLE_EQ(texture().rotation, 30.0);
     EXPECT_EQ(stack()->undoText(), QStringLiteral("Rotate texture"));
-    panel->tileSizeBox()->setValue(width / 2);  // half as big: twice the texels a pixel
+    panel->tileSizeBox()->setValue(width / 2); // half as big: twice the texels a pixel
     panel->pinTextureS()->setValue(12.0);
     EXPECT_DOUBLE_EQ(texture().scale, 2.0);
     EXPECT_DOUBLE_EQ(texture().pinTexture.x, 12.0);
@@ -359,8 +359,8 @@ TEST_F(TextureControls, DepthSlidersChangeThePerspectiveLive)
     EXPECT_FALSE(depth->nearestSlider()->isEnabled());
     // A finer checker, so that counting its squares measures texels per pixel.
     // (Scale 4: a tile a quarter of the texture's width in pixels.)
-    window.findChild<TextureTransformPanel *>()->tileSizeBox()->setValue(
-        doc()->textureImage(texture().id)->width() / 4.0);
+    window.findChild<TextureTransformPanel *>()->tileSizeBox()->setValue(doc()->textureImage(texture().id)->width()
+                                                                         / 4.0);
     ASSERT_DOUBLE_EQ(texture().scale, 4.0);
     idle();
     const QImage flat = shown();
@@ -434,7 +434,7 @@ TEST_F(TextureControls, AShortDragOfADepthSliderIsASmallChange)
     ASSERT_NE(depth, nullptr);
     for (QWidget *w = depth; w; w = w->parentWidget())
         if (auto *dock = qobject_cast<QDockWidget *>(w))
-            dock->raise();   // the Depth tab in front
+            dock->raise(); // the Depth tab in front
     depth->perspectiveBox()->click();
     ASSERT_TRUE(doc()->region(kBall)->depth.has_value());
     QSlider *far = depth->furthestSlider();
@@ -453,14 +453,14 @@ TEST_F(TextureControls, AShortDragOfADepthSliderIsASmallChange)
     const QPoint handle = far->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, far).center();
     QTest::mousePress(far, Qt::LeftButton, {}, handle);
     for (int dx = 1; dx <= 10; ++dx) {
-        QMouseEvent move(QEvent::MouseMove, QPointF(handle + QPoint(dx, 0)), far->mapToGlobal(QPointF(handle + QPoint(dx, 0))),
-                         Qt::NoButton, Qt::LeftButton, {});
+        QMouseEvent move(QEvent::MouseMove, QPointF(handle + QPoint(dx, 0)),
+                         far->mapToGlobal(QPointF(handle + QPoint(dx, 0))), Qt::NoButton, Qt::LeftButton, {});
         QApplication::sendEvent(far, &move);
     }
     QTest::mouseRelease(far, Qt::LeftButton, {}, handle + QPoint(10, 0));
     const double after = doc()->region(kBall)->depth->furthest;
-    EXPECT_GT(after, before);               // the drag did change it
-    EXPECT_LT(after / before, 1.09);        // by at most 9 %: 2 becomes at most 2.18
+    EXPECT_GT(after, before); // the drag did change it
+    EXPECT_LT(after / before, 1.09); // by at most 9 %: 2 becomes at most 2.18
     EXPECT_NEAR(after, depth->furthestBox()->value(), 1e-9);
 }
 
@@ -496,11 +496,13 @@ TEST_F(TextureControls, Screenshots)
     for (int a = 0; a <= 35; a += 5)
         QTest::mouseMove(vp, view(pin + r * QPointF(std::cos(a * M_PI / 180), -std::sin(a * M_PI / 180))));
     shot("texture-2-rotating");
-    QTest::mouseRelease(vp, Qt::LeftButton, {}, view(pin + r * QPointF(std::cos(35 * M_PI / 180), -std::sin(35 * M_PI / 180))));
+    QTest::mouseRelease(vp, Qt::LeftButton, {},
+                        view(pin + r * QPointF(std::cos(35 * M_PI / 180), -std::sin(35 * M_PI / 180))));
 
     // The pinpoint chosen on the texture preview.
     TexturePointView *pv = window.texturePanel()->pointView();
-    QTest::mouseClick(pv, Qt::LeftButton, {}, pv->toWidget(QPointF(pv->image().width() * 0.3, pv->image().height() * 0.6)).toPoint());
+    QTest::mouseClick(pv, Qt::LeftButton, {},
+                      pv->toWidget(QPointF(pv->image().width() * 0.3, pv->image().height() * 0.6)).toPoint());
     shot("texture-3-pinpoint");
     clickCanvas({250, 290});
 

@@ -64,7 +64,6 @@ private:
     QImage m_image;
 };
 
-
 namespace {
 constexpr double kMinZoom = 1.0 / 64.0;
 constexpr double kMaxZoom = 64.0;
@@ -74,7 +73,11 @@ constexpr double kMaxZoom = 64.0;
 class ToolPreviewItem : public QGraphicsItem
 {
 public:
-    explicit ToolPreviewItem(const CanvasView *view, double z = 1e6) : m_view(view) { setZValue(z); }
+    explicit ToolPreviewItem(const CanvasView *view, double z = 1e6)
+        : m_view(view)
+    {
+        setZValue(z);
+    }
 
     void setPreview(const ToolPreview &preview)
     {
@@ -163,7 +166,7 @@ private:
     const CanvasView *m_view;
     ToolPreview m_preview;
     QRectF m_bounds;
-    double m_screenMargin = 40.0;   // screen pixels around the points: handles and labels
+    double m_screenMargin = 40.0; // screen pixels around the points: handles and labels
 };
 
 CanvasView::CanvasView(QWidget *parent)
@@ -226,8 +229,8 @@ void CanvasView::rebuild()
     m_imageItem->setZValue(0);
     // Room to pan past the edges.
     const QRectF imageRect(0, 0, image.width(), image.height());
-    m_scene->setSceneRect(imageRect.adjusted(-imageRect.width(), -imageRect.height(), imageRect.width(),
-                                             imageRect.height()));
+    m_scene->setSceneRect(
+        imageRect.adjusted(-imageRect.width(), -imageRect.height(), imageRect.width(), imageRect.height()));
     for (const Region &r : m_document->project().regions)
         syncRegion(QString::fromStdString(r.id));
 }
@@ -300,16 +303,12 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
         || event.type == ChangeEvent::Type::RegionRemoved)
         viewport()->update();
     switch (event.type) {
-    case ChangeEvent::Type::Reset:
-        rebuild();
-        break;
+    case ChangeEvent::Type::Reset: rebuild(); break;
     case ChangeEvent::Type::RegionRemoved:
         setRegionOverlay(event.regionId, QImage(), QPoint());
         syncRegion(event.regionId);
         break;
-    case ChangeEvent::Type::RegionAdded:
-        syncRegion(event.regionId);
-        break;
+    case ChangeEvent::Type::RegionAdded: syncRegion(event.regionId); break;
     case ChangeEvent::Type::RegionChanged:
         // A new outline or split renumbers the subregions: the mask is drawn again.
         syncRegion(event.regionId);
@@ -322,8 +321,7 @@ void CanvasView::onDocumentChanged(const ChangeEvent &event)
         for (auto it = m_regionItems.begin(); it != m_regionItems.end(); ++it)
             it.value()->setZValue(10 + m_document->regionIndex(it.key()));
         break;
-    case ChangeEvent::Type::TexturesChanged:
-        break;
+    case ChangeEvent::Type::TexturesChanged: break;
     }
 }
 

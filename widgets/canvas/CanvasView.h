@@ -143,7 +143,7 @@ private:
     ToolPreview m_markers;
     ToolPreviewItem *m_markerItem = nullptr;
     QPointer<SelectionModel> m_selectionModel;
-    QImage m_subregionMask;   // the selected subregion, drawn from the model's selection
+    QImage m_subregionMask; // the selected subregion, drawn from the model's selection
     QPoint m_maskTopLeft;
     bool m_silhouetteHandles = false;
 };

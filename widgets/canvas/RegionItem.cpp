@@ -74,8 +74,7 @@ void drawBadge(QPainter *painter, const QPointF &at, const QString &text, const 
 
 RegionItem::RegionItem(QGraphicsItem *parent)
     : QGraphicsItem(parent)
-{
-}
+{ }
 
 void RegionItem::setRegion(const Region &region)
 {
@@ -152,7 +151,8 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
     painter->setPen(cosmeticPen(QColor(0, 0, 0, 170), m_selected ? 4.5 : 3.5));
     painter->setBrush(Qt::NoBrush);
     painter->drawPath(path);
-    painter->setPen(cosmeticPen(m_selected ? QColor(90, 190, 255) : QColor(255, 255, 255, 230), m_selected ? 2.5 : 1.5));
+    painter->setPen(
+        cosmeticPen(m_selected ? QColor(90, 190, 255) : QColor(255, 255, 255, 230), m_selected ? 2.5 : 1.5));
     painter->drawPath(path);
 
     // Splits: dashed orange, the selected one thicker; gap and far side marked.
@@ -165,8 +165,9 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
         painter->setPen(cosmeticPen(sel ? QColor(255, 220, 80) : QColor(255, 150, 40), sel ? 3.0 : 2.0, Qt::DashLine));
         painter->drawPolyline(line);
         if (s.gap > 0 && !line.isEmpty()) {
-            drawBadge(painter, line[line.size() / 2], QCoreApplication::translate("RegionItem", "gap %1").arg(s.gap, 0, 'g', 3),
-                      QColor(255, 170, 60), z);
+            drawBadge(painter, line[line.size() / 2],
+                      QCoreApplication::translate("RegionItem", "gap %1").arg(s.gap, 0, 'g', 3), QColor(255, 170, 60),
+                      z);
         }
         if (s.far && s.gap > 0) {
             const QPointF f(s.far->x, s.far->y);
@@ -176,7 +177,8 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
             painter->drawEllipse(f, r, r);
             painter->setPen(cosmeticPen(QColor(255, 150, 40), 1.5));
             painter->drawEllipse(f, r, r);
-            drawBadge(painter, f, QCoreApplication::translate("RegionItem", "far"), QColor(255, 170, 60), z, QPointF(9, 0));
+            drawBadge(painter, f, QCoreApplication::translate("RegionItem", "far"), QColor(255, 170, 60), z,
+                      QPointF(9, 0));
         }
         if (sel)
             drawHandles(painter, line, z, m_highlight.point);

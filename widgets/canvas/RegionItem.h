@@ -39,7 +39,7 @@ public:
 
 private:
     Region m_region;
-    QRectF m_bounds;            ///< of the outline, splits and strokes, image pixels
+    QRectF m_bounds; ///< of the outline, splits and strokes, image pixels
     double m_viewZoom = 1.0;
     bool m_selected = false;
     Selection m_highlight;

@@ -10,12 +10,12 @@ namespace ts {
 
 struct Selection {
     enum class Kind {
-        None,            ///< nothing (region is empty)
-        Region,          ///< the whole region
-        Subregion,       ///< index: subregion number (RegionGrid labels)
+        None, ///< nothing (region is empty)
+        Region, ///< the whole region
+        Subregion, ///< index: subregion number (RegionGrid labels)
         SilhouettePoint, ///< point: vertex of the silhouette
-        Split,           ///< index: split; point: one of its points, or -1
-        Stroke,          ///< index: normal stroke; point: one of its canvas points, or -1
+        Split, ///< index: split; point: one of its points, or -1
+        Stroke, ///< index: normal stroke; point: one of its canvas points, or -1
     };
 
     QString region;

@@ -6,8 +6,7 @@ namespace ts {
 
 SelectionModel::SelectionModel(QObject *parent)
     : QObject(parent)
-{
-}
+{ }
 
 void SelectionModel::setDocument(Document *document)
 {
@@ -49,9 +48,7 @@ void SelectionModel::setCurrentRegion(const QString &regionId)
 void SelectionModel::documentChanged(const ChangeEvent &event)
 {
     switch (event.type) {
-    case ChangeEvent::Type::Reset:
-        setSelection({});
-        break;
+    case ChangeEvent::Type::Reset: setSelection({}); break;
     case ChangeEvent::Type::RegionRemoved:
         if (m_selection.region == event.regionId)
             setSelection({});
@@ -68,7 +65,8 @@ void SelectionModel::documentChanged(const ChangeEvent &event)
                 s = Selection::ofRegion(s.region);
             else if (s.kind == Selection::Kind::SilhouettePoint && s.point >= static_cast<int>(r->silhouette.size()))
                 s = Selection::ofRegion(s.region);
-            else if (s.kind == Selection::Kind::Subregion && (event.parts & (RegionPart::Silhouette | RegionPart::Splits))) {
+            else if (s.kind == Selection::Kind::Subregion
+                     && (event.parts & (RegionPart::Silhouette | RegionPart::Splits))) {
                 const auto g = grid(s.region);
                 if (!g || s.index >= g->subregionCount)
                     s = Selection::ofRegion(s.region);
@@ -83,8 +81,7 @@ void SelectionModel::documentChanged(const ChangeEvent &event)
         }
         break;
     }
-    default:
-        break;
+    default: break;
     }
 }
 

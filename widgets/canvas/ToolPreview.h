@@ -11,15 +11,15 @@
 namespace ts {
 
 struct PreviewShape {
-    QPolygonF points;           ///< image points
+    QPolygonF points; ///< image points
     QColor color = Qt::white;
-    double width = 2.0;         ///< screen pixels
+    double width = 2.0; ///< screen pixels
     bool closed = false;
     bool dashed = false;
-    bool handles = false;       ///< a square handle on every point (or of handlePoints)
-    QPolygonF handlePoints;     ///< when not empty: the handles go here, not on the points
-    int highlightPoint = -1;    ///< one handle drawn larger
-    QString label;              ///< drawn at the first point
+    bool handles = false; ///< a square handle on every point (or of handlePoints)
+    QPolygonF handlePoints; ///< when not empty: the handles go here, not on the points
+    int highlightPoint = -1; ///< one handle drawn larger
+    QString label; ///< drawn at the first point
     QColor fill = Qt::transparent; ///< inside of a closed shape
 };
 

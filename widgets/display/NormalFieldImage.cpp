@@ -7,8 +7,8 @@
 
 namespace ts {
 
-QImage normalFieldImage(const NormalField &field, const RegionGrid &grid, NormalDisplay mode,
-                        const QVector3D &light, double opacity)
+QImage normalFieldImage(const NormalField &field, const RegionGrid &grid, NormalDisplay mode, const QVector3D &light,
+                        double opacity)
 {
     if (field.width <= 0 || field.height <= 0 || field.width != grid.width || field.height != grid.height)
         return {};

@@ -14,7 +14,10 @@ namespace ts {
 
 struct RegionGrid;
 
-enum class NormalDisplay { Colors, Clay };
+enum class NormalDisplay {
+    Colors,
+    Clay
+};
 
 /// `light` is the direction towards the light (x right, y up, z toward the
 /// viewer); it is normalised here. `opacity` in [0, 1].

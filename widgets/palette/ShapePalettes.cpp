@@ -64,7 +64,6 @@ void ShapePalettes::layoutDiscs()
     update();
 }
 
-
 QRectF ShapePalettes::discRect(PaletteKind kind) const
 {
     return m_disc[slot(kind)];

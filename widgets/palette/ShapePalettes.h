@@ -65,7 +65,13 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    enum class Drag { None, Path, Move, Scale, Rotate };
+    enum class Drag {
+        None,
+        Path,
+        Move,
+        Scale,
+        Rotate
+    };
 
     void layoutDiscs();
     QImage shadedDisc(PaletteKind kind, int diameter) const;
@@ -85,9 +91,9 @@ private:
 
     Drag m_drag = Drag::None;
     PaletteKind m_dragKind = PaletteKind::Convex;
-    Polyline m_path;                 ///< palette points of the partner being drawn
+    Polyline m_path; ///< palette points of the partner being drawn
     int m_mergeKey = -1;
-    int m_dragIndex = -1;            ///< placement being dragged
+    int m_dragIndex = -1; ///< placement being dragged
     Placement m_dragStartPlacement;
     QPointF m_dragStartPos;
     QString m_dragRegion;

@@ -22,6 +22,6 @@ inline int slot(PaletteKind kind)
     return kind == PaletteKind::Convex ? 0 : 1;
 }
 
-constexpr double kHandleRadius = 6.0;   // widget pixels
+constexpr double kHandleRadius = 6.0; // widget pixels
 
 } // namespace ts::shapepalettes

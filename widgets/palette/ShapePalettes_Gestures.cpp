@@ -99,7 +99,7 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         m_hover = clampToUnitDisk(uv);
         m_hoverKind = *kind;
         emit normalHovered((*kind == PaletteKind::Convex ? tr("Convex palette: normal (%1, %2, %3)")
-                                                          : tr("Concave palette: normal (%1, %2, %3)"))
+                                                         : tr("Concave palette: normal (%1, %2, %3)"))
                                .arg(n.x, 0, 'f', 2)
                                .arg(n.y, 0, 'f', 2)
                                .arg(n.z, 0, 'f', 2));
@@ -158,8 +158,7 @@ void ShapePalettes::mouseMoveEvent(QMouseEvent *event)
         pushPlacement(pl, cmd(QT_TRANSLATE_NOOP("Commands", "Rotate palette placement")));
         break;
     }
-    case Drag::None:
-        break;
+    case Drag::None: break;
     }
 }
 

@@ -87,7 +87,6 @@ QImage ShapePalettes::shadedDisc(PaletteKind kind, int diameter) const
     return img;
 }
 
-
 QImage ShapePalettes::subregionImage(int subregion) const
 {
     const auto grid = currentGrid();
@@ -185,7 +184,8 @@ void ShapePalettes::paintEvent(QPaintEvent *)
         QFont f = font();
         f.setBold(true);
         p.setFont(f);
-        p.drawText(labelRect, Qt::AlignCenter, kind == PaletteKind::Convex ? tr("Convex (bump)") : tr("Concave (dent)"));
+        p.drawText(labelRect, Qt::AlignCenter,
+                   kind == PaletteKind::Convex ? tr("Convex (bump)") : tr("Concave (dent)"));
     }
     if (pending) {
         p.setPen(pendingColor);
@@ -196,10 +196,11 @@ void ShapePalettes::paintEvent(QPaintEvent *)
                    tr("Draw the partner of stroke %1 on a palette").arg(pendingIndex + 1));
     } else if (r) {
         p.setPen(QColor(200, 200, 200));
-        p.drawText(QRectF(0, 2, width(), 20), Qt::AlignCenter,
-                   activePlacement() < 0 ? tr("Click a palette to place \"%1\"")
-                                               .arg(QString::fromStdString(r->name.empty() ? r->id : r->name))
-                                         : tr("Drag to move, square: scale, circle: rotate"));
+        p.drawText(
+            QRectF(0, 2, width(), 20), Qt::AlignCenter,
+            activePlacement() < 0
+                ? tr("Click a palette to place \"%1\"").arg(QString::fromStdString(r->name.empty() ? r->id : r->name))
+                : tr("Drag to move, square: scale, circle: rotate"));
     }
 
     if (r) {

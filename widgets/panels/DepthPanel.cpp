@@ -112,7 +112,8 @@ DepthPanel::DepthPanel(ToolEnvironment *environment, DocumentPipeline *pipeline,
             return;
         std::optional<DepthRange> range;
         if (on)
-            range = DepthRange{std::min(m_nearBox->value(), m_farBox->value()), std::max(m_nearBox->value(), m_farBox->value())};
+            range = DepthRange{std::min(m_nearBox->value(), m_farBox->value()),
+                               std::max(m_nearBox->value(), m_farBox->value())};
         m_env->push(edit::setDepth(m_env->document(), m_env->currentRegion(), range));
     });
     for (bool nearest : {true, false}) {
@@ -188,7 +189,8 @@ void DepthPanel::refresh()
     m_perspective->setEnabled(r != nullptr);
     m_perspective->setChecked(r && r->depth);
     const bool on = r && r->depth;
-    for (QWidget *w : std::initializer_list<QWidget *>{m_nearSlider, m_farSlider, m_nearBox, m_farBox, m_nearLabel, m_farLabel})
+    for (QWidget *w :
+         std::initializer_list<QWidget *>{m_nearSlider, m_farSlider, m_nearBox, m_farBox, m_nearLabel, m_farLabel})
         w->setEnabled(on);
     const DepthRange range = on ? *r->depth : DepthRange{1.0, 2.0};
     if (!m_nearSlider->isSliderDown())
@@ -266,7 +268,8 @@ void DepthPanel::updateMarkers()
         // tool draws around the pin, they go left, out of the ring.
         QPointF anchor = c;
         constexpr double kClear = 70.0; // screen pixels: the tool's ring and a margin
-        const double fromPin = r->texture ? std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z : 1e9;
+        const double fromPin =
+            r->texture ? std::hypot(r->texture->pinImage.x - c.x(), r->texture->pinImage.y - c.y()) * z : 1e9;
         if (fromPin < kClear) {
             // The canvas draws the labels in the font of its class.
             QFont font = QApplication::font("QGraphicsView");
@@ -285,8 +288,7 @@ void DepthPanel::updateMarkers()
     const bool on = r->depth.has_value();
     add(e.furthestPoint, QColor(70, 140, 255),
         on ? tr("Furthest ×%1").arg(r->depth->furthest, 0, 'g', 3) : tr("Furthest"));
-    add(e.nearestPoint, QColor(255, 120, 60),
-        on ? tr("Nearest ×%1").arg(r->depth->nearest, 0, 'g', 3) : tr("Nearest"));
+    add(e.nearestPoint, QColor(255, 120, 60), on ? tr("Nearest ×%1").arg(r->depth->nearest, 0, 'g', 3) : tr("Nearest"));
     m_env->setMarkers(markers);
 }
 

@@ -389,7 +389,8 @@ void RegionsPanel::updateProperties()
     }
     m_reach->setValue(r->strokeReach);
     m_reachKey = nextMergeKey();
-    m_texture->setCurrentIndex(r->texture ? std::max(0, m_texture->findData(QString::fromStdString(r->texture->id))) : 0);
+    m_texture->setCurrentIndex(r->texture ? std::max(0, m_texture->findData(QString::fromStdString(r->texture->id)))
+                                          : 0);
     m_opacity->setValue(qRound(r->blend.opacity * 100.0));
     m_opacityKey = nextMergeKey();
     m_shading->setValue(qRound(r->blend.shading * 100.0));
@@ -491,7 +492,7 @@ void RegionsPanel::rebuildParts()
                                        : tr("seed outside the region");
         // Selecting a placement selects the subregion it applies to.
         QTreeWidgetItem *row = add(placements, tr("Placement %1 (%2)").arg(k + 1).arg(palette),
-            sub >= 0 ? Selection::Kind::Subregion : Selection::Kind::Region, sub);
+                                   sub >= 0 ? Selection::Kind::Subregion : Selection::Kind::Region, sub);
         row->setText(1, target);
         row->setToolTip(0, tr("Placement %1: %2 palette, %3").arg(k + 1).arg(palette, target));
     }
@@ -509,14 +510,15 @@ void RegionsPanel::onChanged(const ChangeEvent &event)
         return;
     }
     if (event.type == ChangeEvent::Type::RegionChanged
-        && !(event.parts & (RegionPart::Name | RegionPart::Visibility | RegionPart::TextureChoice | RegionPart::Blend))) {
+        && !(event.parts
+             & (RegionPart::Name | RegionPart::Visibility | RegionPart::TextureChoice | RegionPart::Blend))) {
         // The parts of a region: only the current one is shown. Edits made in
         // this panel keep their widgets (the one being edited stays alive).
         if (event.regionId == currentRegion() && !m_pushing) {
             rebuildParts();
             if (const Region *r = m_document ? m_document->region(event.regionId) : nullptr) {
                 const QSignalBlocker block(m_reach);
-                m_reach->setValue(r->strokeReach);  // an undo or redo of the reach
+                m_reach->setValue(r->strokeReach); // an undo or redo of the reach
             }
         }
         return;
@@ -559,7 +561,7 @@ void RegionsPanel::onSelectionChanged(const Selection &selection)
         return;
     if (selection.region != rowRegion()) {
         showRow(selection.region);
-        rebuildParts();   // selects the part row (it comes back here)
+        rebuildParts(); // selects the part row (it comes back here)
         updateProperties();
         updateButtons();
         return;
@@ -567,8 +569,8 @@ void RegionsPanel::onSelectionChanged(const Selection &selection)
     // Select the matching part row.
     m_rebuilding = true;
     QTreeWidgetItem *match = nullptr;
-    const int kind = static_cast<int>(selection.kind == Selection::Kind::SilhouettePoint ? Selection::Kind::Region
-                                                                                        : selection.kind);
+    const int kind =
+        static_cast<int>(selection.kind == Selection::Kind::SilhouettePoint ? Selection::Kind::Region : selection.kind);
     for (int t = 0; t < m_parts->topLevelItemCount() && !match; ++t) {
         QTreeWidgetItem *top = m_parts->topLevelItem(t);
         for (int c = 0; c < top->childCount(); ++c) {
@@ -655,16 +657,18 @@ void RegionsPanel::deletePart()
         const int k = part->parent()->indexOfChild(part);
         std::vector<Placement> placements = r->placements;
         placements.erase(placements.begin() + k);
-        m_document->undoStack()->push(
-            edit::setPlacements(m_document, id, std::move(placements), cmd(QT_TRANSLATE_NOOP("Commands", "Remove palette placement"))));
+        m_document->undoStack()->push(edit::setPlacements(
+            m_document, id, std::move(placements), cmd(QT_TRANSLATE_NOOP("Commands", "Remove palette placement"))));
     } else if (kind == Selection::Kind::Split) {
         std::vector<Split> splits = r->splits;
         splits.erase(splits.begin() + index);
-        m_document->undoStack()->push(edit::setSplits(m_document, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
+        m_document->undoStack()->push(
+            edit::setSplits(m_document, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
     } else if (kind == Selection::Kind::Stroke) {
         std::vector<NormalStroke> strokes = r->strokes;
         strokes.erase(strokes.begin() + index);
-        m_document->undoStack()->push(edit::setStrokes(m_document, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
+        m_document->undoStack()->push(
+            edit::setStrokes(m_document, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
     }
 }
 
@@ -692,7 +696,8 @@ void RegionsPanel::setGap(int split, double gap, int mergeKey)
         }
         s.far = sides.point[side];
         note = tr("%1 is behind. To put the other side behind, choose it under Far side, or Shift-click it "
-                  "with the Split tool.").arg(sides.name[side]);
+                  "with the Split tool.")
+                   .arg(sides.name[side]);
     }
     push(edit::setSplitGaps(m_document, id, std::move(splits), mergeKey));
     if (!note.isEmpty() && m_env)
@@ -736,7 +741,8 @@ void RegionsPanel::setTextureChoice(int index)
     const std::string texture = m_texture->itemData(index).toString().toStdString();
     if (texture.empty()) {
         if (r->texture)
-            m_document->undoStack()->push(edit::setTexture(m_document, id, std::nullopt, cmd(QT_TRANSLATE_NOOP("Commands", "Remove texture"))));
+            m_document->undoStack()->push(
+                edit::setTexture(m_document, id, std::nullopt, cmd(QT_TRANSLATE_NOOP("Commands", "Remove texture"))));
         return;
     }
     TextureBinding binding;
@@ -749,7 +755,8 @@ void RegionsPanel::setTextureChoice(int index)
     if (binding.id == texture && r->texture)
         return;
     binding.id = texture;
-    m_document->undoStack()->push(edit::setTexture(m_document, id, binding, cmd(QT_TRANSLATE_NOOP("Commands", "Change texture"))));
+    m_document->undoStack()->push(
+        edit::setTexture(m_document, id, binding, cmd(QT_TRANSLATE_NOOP("Commands", "Change texture"))));
 }
 
 void RegionsPanel::setOpacity(int percent)

@@ -98,7 +98,7 @@ private:
 
     QPointer<Document> m_document;
     QPointer<ToolEnvironment> m_env;
-    RegionLocator *m_ownLocator;   ///< follows m_document; for a panel without an environment
+    RegionLocator *m_ownLocator; ///< follows m_document; for a panel without an environment
     QListWidget *m_list;
     QToolButton *m_add;
     QToolButton *m_up;

@@ -94,16 +94,20 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     layout->addStretch();
 
     connect(m_pinX, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Move texture"), [](TextureBinding &b, double x) { b.pinImage.x = x; }, v);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Move texture"), [](TextureBinding &b, double x) { b.pinImage.x = x; }, v);
     });
     connect(m_pinY, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Move texture"), [](TextureBinding &b, double y) { b.pinImage.y = y; }, v);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Move texture"), [](TextureBinding &b, double y) { b.pinImage.y = y; }, v);
     });
     connect(m_pinS, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Shift texture"), [](TextureBinding &b, double s) { b.pinTexture.x = s; }, v);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Shift texture"), [](TextureBinding &b, double s) { b.pinTexture.x = s; }, v);
     });
     connect(m_pinT, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Shift texture"), [](TextureBinding &b, double t) { b.pinTexture.y = t; }, v);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Shift texture"), [](TextureBinding &b, double t) { b.pinTexture.y = t; }, v);
     });
     // The file's scale is texels per pixel; the field shows the size of one
     // tile of the texture on a surface facing the viewer, in image pixels:
@@ -111,11 +115,13 @@ TextureTransformPanel::TextureTransformPanel(ToolEnvironment *environment, QWidg
     connect(m_scale, &QDoubleSpinBox::valueChanged, this, [this](double tile) {
         if (tile <= 0)
             return;
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Scale texture"),
-                    [](TextureBinding &b, double s) { b.scale = s; }, textureWidth() / tile);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Scale texture"), [](TextureBinding &b, double s) { b.scale = s; },
+            textureWidth() / tile);
     });
     connect(m_rotation, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        editBinding(QT_TRANSLATE_NOOP("Commands", "Rotate texture"), [](TextureBinding &b, double r) { b.rotation = r; }, v);
+        editBinding(
+            QT_TRANSLATE_NOOP("Commands", "Rotate texture"), [](TextureBinding &b, double r) { b.rotation = r; }, v);
     });
     connect(m_wrap, &QComboBox::currentIndexChanged, this, &TextureTransformPanel::setWrap);
     connect(m_uv, &QComboBox::currentIndexChanged, this, &TextureTransformPanel::setUvMode);
@@ -163,8 +169,8 @@ void TextureTransformPanel::retranslate()
 double TextureTransformPanel::textureWidth() const
 {
     const Region *r = m_env ? m_env->currentRegionData() : nullptr;
-    const SharedImage image = r && r->texture && m_env->document() ? m_env->document()->textureImage(r->texture->id)
-                                                                    : nullptr;
+    const SharedImage image =
+        r && r->texture && m_env->document() ? m_env->document()->textureImage(r->texture->id) : nullptr;
     return image && image->width() > 0 ? image->width() : 1.0;
 }
 
@@ -213,23 +219,25 @@ void TextureTransformPanel::editBinding(const char *text, void (*change)(Texture
     if (b.pinImage != r->texture->pinImage) {
         // The pin must stay inside the region.
         const auto grid = m_env->grid(m_env->currentRegion());
-        if (!grid || !grid->isInside(static_cast<int>(std::floor(b.pinImage.x)) - grid->x0,
-                                     static_cast<int>(std::floor(b.pinImage.y)) - grid->y0)) {
+        if (!grid
+            || !grid->isInside(static_cast<int>(std::floor(b.pinImage.x)) - grid->x0,
+                               static_cast<int>(std::floor(b.pinImage.y)) - grid->y0)) {
             m_env->showMessage(tr("The pin must be inside the region."));
             refresh();
             return;
         }
     }
-    m_env->push(edit::setTexture(m_env->document(), m_env->currentRegion(), b,
-                                 QCoreApplication::translate("Commands", text)));
+    m_env->push(
+        edit::setTexture(m_env->document(), m_env->currentRegion(), b, QCoreApplication::translate("Commands", text)));
 }
 
 void TextureTransformPanel::setWrap(int index)
 {
     if (index < 0)
         return;
-    editBinding(QT_TRANSLATE_NOOP("Commands", "Change texture wrap"), [](TextureBinding &b, double w) { b.wrap = static_cast<TextureWrap>(static_cast<int>(w)); },
-         index);
+    editBinding(
+        QT_TRANSLATE_NOOP("Commands", "Change texture wrap"),
+        [](TextureBinding &b, double w) { b.wrap = static_cast<TextureWrap>(static_cast<int>(w)); }, index);
 }
 
 void TextureTransformPanel::setUvMode(int index)

@@ -41,7 +41,8 @@ QIcon thumbnailIcon(const ImageBuffer &img)
     ImageBuffer crop(side, side, img.channels(), img.type());
     for (int y = 0; y < side; ++y)
         std::copy_n(img.line(y), crop.bytesPerLine(), crop.line(y));
-    QPixmap pm = QPixmap::fromImage(toQImage(crop).scaled(kThumb, kThumb, Qt::IgnoreAspectRatio, Qt::SmoothTransformation));
+    QPixmap pm =
+        QPixmap::fromImage(toQImage(crop).scaled(kThumb, kThumb, Qt::IgnoreAspectRatio, Qt::SmoothTransformation));
     QPainter p(&pm);
     p.setPen(QColor(0, 0, 0, 90));
     p.drawRect(pm.rect().adjusted(0, 0, -1, -1));
@@ -137,7 +138,8 @@ void TexturePanel::retranslate()
     m_use->setToolTip(tr("Paste the selected texture on the selected region"));
     m_import->setToolTip(tr("Add an image file as a texture"));
     m_remove->setToolTip(tr("Remove the texture from the project (only when no region uses it)"));
-    m_pointHint->setText(tr("Pinpoint: click a point of the texture, then the point of the region that should show it."));
+    m_pointHint->setText(
+        tr("Pinpoint: click a point of the texture, then the point of the region that should show it."));
     m_pointView->setToolTip(m_pointHint->text());
 }
 
@@ -226,7 +228,10 @@ void TexturePanel::rebuild()
                 continue;
             auto *item = new QListWidgetItem(thumbnailIcon(*it->second.pixels), QString::fromStdString(id));
             item->setData(kIdRole, QString::fromStdString(id));
-            item->setToolTip(tr("%1 (%2 × %3)").arg(QString::fromStdString(path)).arg(it->second.pixels->width()).arg(it->second.pixels->height()));
+            item->setToolTip(tr("%1 (%2 × %3)")
+                                 .arg(QString::fromStdString(path))
+                                 .arg(it->second.pixels->width())
+                                 .arg(it->second.pixels->height()));
             items.push_back(item);
         }
     }
@@ -285,7 +290,8 @@ QString TexturePanel::importFile(const QString &path, QString *error)
     return QString::fromStdString(imported->id);
 }
 
-bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error)
+bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage,
+                              QString *error)
 {
     return paste(textureId, regionId, pinImage, nullptr, error);
 }

@@ -89,13 +89,13 @@ private:
     void useSelected();
     void removeSelected();
     QString selectedId() const;
-    bool paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
-               const QPointF *pinTexture, QString *error);
+    bool paste(const QString &textureId, const QString &regionId, const QPointF *pinImage, const QPointF *pinTexture,
+               QString *error);
     void updatePointView();
 
     QPointer<Document> m_document;
-    RegionLocator *m_ownLocator;              ///< follows m_document
-    QPointer<const RegionLocator> m_locator;  ///< the window's, or null: m_ownLocator
+    RegionLocator *m_ownLocator; ///< follows m_document
+    QPointer<const RegionLocator> m_locator; ///< the window's, or null: m_ownLocator
     QString m_currentRegion;
     QListWidget *m_list;
     QPushButton *m_import;

@@ -7,8 +7,7 @@ namespace ts {
 AbstractTool::AbstractTool(ToolEnvironment *environment, QObject *parent)
     : QObject(parent)
     , m_env(environment)
-{
-}
+{ }
 
 void AbstractTool::activate()
 {
@@ -22,7 +21,8 @@ void AbstractTool::deactivate()
     m_env->setToolPreview({});
 }
 
-void AbstractTool::mouseDoubleClicked(const ToolMouseEvent &) {}
+void AbstractTool::mouseDoubleClicked(const ToolMouseEvent &)
+{ }
 
 bool AbstractTool::wheelTurned(const ToolWheelEvent &)
 {

@@ -21,8 +21,8 @@ class ToolEnvironment;
 
 /// A mouse event on the canvas, with its point in image pixels.
 struct ToolMouseEvent {
-    QPointF image;                 ///< image point (spec convention)
-    QPointF view;                  ///< viewport point, for distances on screen
+    QPointF image; ///< image point (spec convention)
+    QPointF view; ///< viewport point, for distances on screen
     Qt::MouseButton button = Qt::NoButton;
     Qt::MouseButtons buttons;
     Qt::KeyboardModifiers modifiers;
@@ -30,8 +30,8 @@ struct ToolMouseEvent {
 
 /// A turn of the mouse wheel over the canvas.
 struct ToolWheelEvent {
-    QPointF image;                 ///< image point under the cursor
-    QPoint angleDelta;             ///< as QWheelEvent::angleDelta (120 a notch)
+    QPointF image; ///< image point under the cursor
+    QPoint angleDelta; ///< as QWheelEvent::angleDelta (120 a notch)
     Qt::KeyboardModifiers modifiers;
 };
 
@@ -59,7 +59,7 @@ public:
     /// Returns true when the tool used the key.
     virtual bool keyPressed(QKeyEvent *event);
     /// The cursor left the canvas.
-    virtual void mouseLeft() {}
+    virtual void mouseLeft() { }
     /// A wheel turn over the canvas. Returns true when the tool used it;
     /// otherwise the canvas zooms.
     virtual bool wheelTurned(const ToolWheelEvent &event);
@@ -81,7 +81,7 @@ protected:
     /// Distance on screen, in image pixels at the canvas's zoom.
     double imageDistance(double viewPixels) const;
     /// Refreshes what the tool draws over the canvas.
-    virtual void updatePreview() {}
+    virtual void updatePreview() { }
 
 private:
     ToolEnvironment *m_env;

@@ -18,7 +18,11 @@ class LineInput
 public:
     using Result = PolylineInput::Result;
 
-    explicit LineInput(bool closed) : m_free(closed), m_magnetic(closed), m_closed(closed) {}
+    explicit LineInput(bool closed)
+        : m_free(closed)
+        , m_magnetic(closed)
+        , m_closed(closed)
+    { }
 
     /// Before the first press: the edges to follow, or null to draw freely;
     /// distances in image pixels (MagneticInput::setDistances).

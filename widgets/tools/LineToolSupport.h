@@ -45,17 +45,13 @@ bool handlePolylineKey(LineInput &input, QKeyEvent *event, ToolEnvironment *env,
                        Finish finish)
 {
     switch (input.key(event)) {
-    case LineInput::Result::Finished:
-        finish();
-        return true;
+    case LineInput::Result::Finished: finish(); return true;
     case LineInput::Result::Cancelled:
         input.reset();
         env->showMessage(cancelledMessage);
         return true;
-    case LineInput::Result::Updated:
-        return true;
-    case LineInput::Result::None:
-        return false;
+    case LineInput::Result::Updated: return true;
+    case LineInput::Result::None: return false;
     }
     return false;
 }

@@ -6,8 +6,8 @@
 namespace ts {
 
 namespace {
-constexpr double kDragThreshold = 4.0;   // view pixels before a press becomes a drag
-constexpr double kCloseDistance = 8.0;   // view pixels to the first anchor to close the outline
+constexpr double kDragThreshold = 4.0; // view pixels before a press becomes a drag
+constexpr double kCloseDistance = 8.0; // view pixels to the first anchor to close the outline
 
 bool magnetic(const ToolMouseEvent &e)
 {
@@ -111,8 +111,7 @@ MagneticInput::Result MagneticInput::doubleClick(const ToolMouseEvent &e)
     // The first click of the double-click already placed its anchor.
     m_ignoreRelease = true;
     m_buttonDown = false;
-    return m_path->anchors().size() >= static_cast<std::size_t>(minimumAnchors()) ? Result::Finished
-                                                                                  : Result::Updated;
+    return m_path->anchors().size() >= static_cast<std::size_t>(minimumAnchors()) ? Result::Finished : Result::Updated;
 }
 
 MagneticInput::Result MagneticInput::key(QKeyEvent *e)
@@ -120,18 +119,15 @@ MagneticInput::Result MagneticInput::key(QKeyEvent *e)
     if (!isActive())
         return Result::None;
     switch (e->key()) {
-    case Qt::Key_Escape:
-        return Result::Cancelled;
+    case Qt::Key_Escape: return Result::Cancelled;
     case Qt::Key_Return:
     case Qt::Key_Enter:
-        return m_path->anchors().size() >= static_cast<std::size_t>(minimumAnchors()) ? Result::Finished
-                                                                                      : Result::None;
+        return m_path->anchors().size() >= static_cast<std::size_t>(minimumAnchors()) ? Result::Finished : Result::None;
     case Qt::Key_Backspace:
         m_path->removeLastAnchor();
         m_wire.clear();
         return isActive() ? Result::Updated : Result::Cancelled;
-    default:
-        return Result::None;
+    default: return Result::None;
     }
 }
 

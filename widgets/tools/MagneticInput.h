@@ -27,7 +27,9 @@ class MagneticInput
 public:
     using Result = PolylineInput::Result;
 
-    explicit MagneticInput(bool closed) : m_closed(closed) {}
+    explicit MagneticInput(bool closed)
+        : m_closed(closed)
+    { }
 
     /// Starts a line on these edges: call before the first press.
     void begin(std::shared_ptr<const EdgeImage> edges);

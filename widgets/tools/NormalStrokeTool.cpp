@@ -49,7 +49,6 @@ void NormalStrokeTool::deactivate()
     AbstractTool::deactivate();
 }
 
-
 bool NormalStrokeTool::keyPressed(QKeyEvent *event)
 {
     if (!m_input.isActive() && event->key() == Qt::Key_Escape && env()->pendingStroke()) {

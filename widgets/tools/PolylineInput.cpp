@@ -6,9 +6,9 @@
 namespace ts {
 
 namespace {
-constexpr double kDragThreshold = 4.0;   // view pixels before a press becomes a freehand drag
-constexpr double kCloseDistance = 8.0;   // view pixels to the first point to close a polygon
-constexpr double kFreehandStep = 0.75;   // view pixels between freehand samples
+constexpr double kDragThreshold = 4.0; // view pixels before a press becomes a freehand drag
+constexpr double kCloseDistance = 8.0; // view pixels to the first point to close a polygon
+constexpr double kFreehandStep = 0.75; // view pixels between freehand samples
 } // namespace
 
 bool PolylineInput::nearFirstPoint(const QPointF &view) const
@@ -100,19 +100,16 @@ PolylineInput::Result PolylineInput::key(QKeyEvent *e)
     if (!isActive())
         return Result::None;
     switch (e->key()) {
-    case Qt::Key_Escape:
-        return Result::Cancelled;
+    case Qt::Key_Escape: return Result::Cancelled;
     case Qt::Key_Return:
-    case Qt::Key_Enter:
-        return m_clicking ? Result::Finished : Result::None;
+    case Qt::Key_Enter: return m_clicking ? Result::Finished : Result::None;
     case Qt::Key_Backspace:
         if (m_clicking && m_points.size() > 1) {
             m_points.pop_back();
             return Result::Updated;
         }
         return m_clicking ? Result::Cancelled : Result::None;
-    default:
-        return Result::None;
+    default: return Result::None;
     }
 }
 

@@ -17,9 +17,16 @@ namespace ts {
 class PolylineInput
 {
 public:
-    enum class Result { None, Updated, Finished, Cancelled };
+    enum class Result {
+        None,
+        Updated,
+        Finished,
+        Cancelled
+    };
 
-    explicit PolylineInput(bool closed) : m_closed(closed) {}
+    explicit PolylineInput(bool closed)
+        : m_closed(closed)
+    { }
 
     Result press(const ToolMouseEvent &e);
     Result move(const ToolMouseEvent &e);
@@ -50,7 +57,7 @@ private:
     bool m_hasHover = false;
     bool m_buttonDown = false;
     bool m_freehand = false;
-    bool m_clicking = false;       ///< point-by-point input has begun
+    bool m_clicking = false; ///< point-by-point input has begun
     bool m_ignoreRelease = false;
 };
 

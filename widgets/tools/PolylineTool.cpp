@@ -12,8 +12,7 @@ namespace ts {
 
 PolylineTool::PolylineTool(ToolEnvironment *environment, QObject *parent)
     : AbstractTool(environment, parent)
-{
-}
+{ }
 
 void PolylineTool::mousePressed(const ToolMouseEvent &event)
 {
@@ -39,8 +38,7 @@ bool PolylineTool::forwardKey(QKeyEvent *event, const QString &cancelledMessage)
     return true;
 }
 
-bool PolylineTool::takeLine(const QString &outsideMessage, const QString &emptyMessage, Polyline &line,
-                            bool &clipped)
+bool PolylineTool::takeLine(const QString &outsideMessage, const QString &emptyMessage, Polyline &line, bool &clipped)
 {
     Document *doc = env()->document();
     line = m_input.take(freehandTolerance(zoomOf(env())));

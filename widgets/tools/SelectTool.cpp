@@ -168,7 +168,8 @@ void SelectTool::drag(const QPointF &p)
         std::vector<NormalStroke> strokes = r->strokes;
         strokes[static_cast<size_t>(m_dragTarget.index)].canvas = std::move(moved);
         env()->push(edit::setStrokes(doc, id, std::move(strokes),
-                                     m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke point")) : cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke")),
+                                     m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke point"))
+                                                             : cmd(QT_TRANSLATE_NOOP("Commands", "Move stroke")),
                                      m_mergeKey));
         break;
     }
@@ -176,7 +177,8 @@ void SelectTool::drag(const QPointF &p)
         std::vector<Split> splits = r->splits;
         splits[static_cast<size_t>(m_dragTarget.index)].points = std::move(moved);
         env()->push(edit::setSplits(doc, id, std::move(splits),
-                                    m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move split point")) : cmd(QT_TRANSLATE_NOOP("Commands", "Move split")),
+                                    m_dragTarget.point >= 0 ? cmd(QT_TRANSLATE_NOOP("Commands", "Move split point"))
+                                                            : cmd(QT_TRANSLATE_NOOP("Commands", "Move split")),
                                     m_mergeKey));
         break;
     }
@@ -187,8 +189,7 @@ void SelectTool::drag(const QPointF &p)
                 env()->push(*command);
         }
         break;
-    default:
-        break;
+    default: break;
     }
 }
 
@@ -223,11 +224,13 @@ bool SelectTool::deleteSelection()
         auto &canvas = strokes[static_cast<size_t>(s.index)].canvas;
         if (s.point >= 0 && canvas.size() > 2) {
             canvas.erase(canvas.begin() + s.point);
-            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke point"))));
+            env()->push(edit::setStrokes(doc, id, std::move(strokes),
+                                         cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke point"))));
             env()->setSelection({id, Selection::Kind::Stroke, s.index, -1});
         } else {
             strokes.erase(strokes.begin() + s.index);
-            env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
+            env()->push(
+                edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Delete stroke"))));
             env()->setSelection(Selection::ofRegion(id));
         }
         return true;
@@ -237,11 +240,13 @@ bool SelectTool::deleteSelection()
         auto &points = splits[static_cast<size_t>(s.index)].points;
         if (s.point >= 0 && points.size() > 2) {
             points.erase(points.begin() + s.point);
-            env()->push(edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split point"))));
+            env()->push(
+                edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split point"))));
             env()->setSelection({id, Selection::Kind::Split, s.index, -1});
         } else {
             splits.erase(splits.begin() + s.index);
-            env()->push(edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
+            env()->push(
+                edit::setSplits(doc, id, std::move(splits), cmd(QT_TRANSLATE_NOOP("Commands", "Delete split"))));
             env()->setSelection(Selection::ofRegion(id));
         }
         return true;
@@ -257,11 +262,8 @@ bool SelectTool::deleteSelection()
         return true;
     }
     case Selection::Kind::Region:
-    case Selection::Kind::Subregion:
-        env()->push(edit::removeRegion(doc, id));
-        return true;
-    case Selection::Kind::None:
-        break;
+    case Selection::Kind::Subregion: env()->push(edit::removeRegion(doc, id)); return true;
+    case Selection::Kind::None: break;
     }
     return false;
 }

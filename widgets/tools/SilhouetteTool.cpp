@@ -51,8 +51,9 @@ void SilhouetteTool::retranslate()
         setStatusHint(tr("Silhouette: click the next point; click the first point, double-click or press Enter "
                          "to close it. Backspace removes a point, Esc cancels."));
     else if (env()->isMagnetic())
-        setStatusHint(tr("Silhouette: click around an object, or drag around it: the outline follows its edges "
-                         "(Tools ▸ Magnetic Outlines turns that off). Drag a point of the selected region to move it."));
+        setStatusHint(
+            tr("Silhouette: click around an object, or drag around it: the outline follows its edges "
+               "(Tools ▸ Magnetic Outlines turns that off). Drag a point of the selected region to move it."));
     else
         setStatusHint(tr("Silhouette: drag around an object to outline it, or click point by point. "
                          "Drag a point of the selected region to move it."));
@@ -110,8 +111,7 @@ void SilhouetteTool::mousePressed(const ToolMouseEvent &event)
         updatePreview();
         retranslate();
     }
-    if (m_input.isActive() && !env()->imageRect().isEmpty() && startedLine
-        && !env()->imageRect().contains(event.image))
+    if (m_input.isActive() && !env()->imageRect().isEmpty() && startedLine && !env()->imageRect().contains(event.image))
         env()->showMessage(tr("The outline is kept inside the image: points outside it move to its edge."));
 }
 

@@ -83,8 +83,8 @@ void SplitTool::finish()
     Document *doc = env()->document();
     Polyline stroke;
     bool clipped = false;
-    if (!takeLine(tr("The split lies outside the image."), tr("A split needs a stroke: drag across the region."), stroke,
-                  clipped))
+    if (!takeLine(tr("The split lies outside the image."), tr("A split needs a stroke: drag across the region."),
+                  stroke, clipped))
         return;
     const QString id = regionUnderStroke(env(), stroke);
     const Region *r = doc->region(id);

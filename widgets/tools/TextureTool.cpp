@@ -22,8 +22,8 @@ namespace {
 
 constexpr double kMinScale = 0.01;
 constexpr double kMaxScale = 100.0;
-constexpr double kGrab = 9.0;        ///< viewport pixels around a handle that grab it
-constexpr int kWheelMergeMs = 800;   ///< wheel steps closer than this are one undo entry
+constexpr double kGrab = 9.0; ///< viewport pixels around a handle that grab it
+constexpr int kWheelMergeMs = 800; ///< wheel steps closer than this are one undo entry
 
 QString cmd(const char *text)
 {
@@ -67,7 +67,8 @@ QIcon textureIcon()
         // A small checker, turned: the texture.
         for (int j = 0; j < 4; ++j)
             for (int i = 0; i < 4; ++i)
-                p.fillRect(QRectF(-8 + 4 * i, -8 + 4 * j, 4, 4), (i + j) % 2 ? QColor(235, 235, 235) : QColor(70, 70, 70));
+                p.fillRect(QRectF(-8 + 4 * i, -8 + 4 * j, 4, 4),
+                           (i + j) % 2 ? QColor(235, 235, 235) : QColor(70, 70, 70));
         p.setPen(QPen(QColor(40, 40, 40), 1.2));
         p.setBrush(Qt::NoBrush);
         p.drawRect(QRectF(-8, -8, 16, 16));
@@ -117,7 +118,8 @@ void TextureTool::retranslate()
 void TextureTool::updateHint()
 {
     if (hasPendingPin()) {
-        setStatusHint(tr("Pinpoint: click the point of the region that should show the chosen texture point (Esc cancels)."));
+        setStatusHint(
+            tr("Pinpoint: click the point of the region that should show the chosen texture point (Esc cancels)."));
         return;
     }
     if (!binding()) {
@@ -157,7 +159,8 @@ bool TextureTool::insideRegion(const QString &regionId, const QPointF &p) const
     const auto grid = env()->grid(regionId);
     if (!grid)
         return false;
-    return grid->isInside(static_cast<int>(std::floor(p.x())) - grid->x0, static_cast<int>(std::floor(p.y())) - grid->y0);
+    return grid->isInside(static_cast<int>(std::floor(p.x())) - grid->x0,
+                          static_cast<int>(std::floor(p.y())) - grid->y0);
 }
 
 bool TextureTool::handlePositions(QPointF *pin, QPointF *rotateKnob, QPointF *scaleHandle) const
@@ -233,8 +236,8 @@ void TextureTool::mousePressed(const ToolMouseEvent &event)
     if (event.button != Qt::LeftButton || !env()->document())
         return;
     if (hasPendingPin()) {
-        QString target = insideRegion(env()->currentRegion(), event.image) ? env()->currentRegion()
-                                                                           : env()->regionAt(event.image);
+        QString target =
+            insideRegion(env()->currentRegion(), event.image) ? env()->currentRegion() : env()->regionAt(event.image);
         if (target.isEmpty()) {
             env()->showMessage(tr("Click inside a region to pin the texture there."));
             return;
@@ -289,8 +292,9 @@ void TextureTool::mousePressed(const ToolMouseEvent &event)
         return;
     }
     m_mergeKey = nextMergeKey();
-    setCursor(m_drag == Drag::Move ? Qt::ClosedHandCursor : m_drag == Drag::Rotate ? Qt::PointingHandCursor
-                                                                                    : Qt::SizeFDiagCursor);
+    setCursor(m_drag == Drag::Move         ? Qt::ClosedHandCursor
+                  : m_drag == Drag::Rotate ? Qt::PointingHandCursor
+                                           : Qt::SizeFDiagCursor);
     updatePreview();
 }
 
@@ -326,8 +330,7 @@ void TextureTool::mouseMoved(const ToolMouseEvent &event)
         apply(b, QT_TRANSLATE_NOOP("Commands", "Scale texture"), m_mergeKey);
         break;
     }
-    case Drag::None:
-        break;
+    case Drag::None: break;
     }
     updatePreview();
 }
@@ -376,9 +379,9 @@ bool TextureTool::keyPressed(QKeyEvent *event)
         }
         if (m_drag != Drag::None) {
             // Back to where the drag started; the command becomes obsolete.
-            const char *text = m_drag == Drag::Move     ? QT_TRANSLATE_NOOP("Commands", "Move texture")
-                               : m_drag == Drag::Rotate ? QT_TRANSLATE_NOOP("Commands", "Rotate texture")
-                                                        : QT_TRANSLATE_NOOP("Commands", "Scale texture");
+            const char *text = m_drag == Drag::Move ? QT_TRANSLATE_NOOP("Commands", "Move texture")
+                : m_drag == Drag::Rotate            ? QT_TRANSLATE_NOOP("Commands", "Rotate texture")
+                                                    : QT_TRANSLATE_NOOP("Commands", "Scale texture");
             apply(m_start, text, m_mergeKey);
             m_drag = Drag::None;
             updatePreview();
@@ -534,7 +537,8 @@ void TextureTool::updatePreview()
         label.width = 0.0;
         if (rotating) {
             label.points = {knob};
-            label.label = m_snap ? tr("%1° (15° steps)").arg(b->rotation, 0, 'f', 0) : tr("%1°").arg(b->rotation, 0, 'f', 1);
+            label.label =
+                m_snap ? tr("%1° (15° steps)").arg(b->rotation, 0, 'f', 0) : tr("%1°").arg(b->rotation, 0, 'f', 1);
         } else if (scaling) {
             label.points = {scale};
             label.label = tr("scale %1").arg(b->scale, 0, 'f', 3);

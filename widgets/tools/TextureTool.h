@@ -24,8 +24,19 @@ class TextureTool : public AbstractTool
     Q_OBJECT
 
 public:
-    enum class Handle { None, Pin, Inside, Rotate, Scale };
-    enum class Drag { None, Move, Rotate, Scale };
+    enum class Handle {
+        None,
+        Pin,
+        Inside,
+        Rotate,
+        Scale
+    };
+    enum class Drag {
+        None,
+        Move,
+        Rotate,
+        Scale
+    };
 
     explicit TextureTool(ToolEnvironment *environment, QObject *parent = nullptr);
     QString id() const override { return QStringLiteral("texture"); }
@@ -84,9 +95,9 @@ private:
     int m_mergeKey = -1;
     QPointF m_press;
     TextureBinding m_start;
-    double m_startAngle = 0.0;    ///< degrees, of the press point about the pin
+    double m_startAngle = 0.0; ///< degrees, of the press point about the pin
     double m_startDistance = 0.0; ///< image pixels from the pin
-    double m_dragDistance = 0.0;  ///< the scale handle follows the mouse while dragged
+    double m_dragDistance = 0.0; ///< the scale handle follows the mouse while dragged
     Handle m_hover = Handle::None;
 
     QString m_pendingTexture;

@@ -164,8 +164,7 @@ void ToolEnvironment::onDocumentChanged(const ChangeEvent &event)
             emit pendingStrokeChanged();
         }
         break;
-    default:
-        break;
+    default: break;
     }
     m_selection->documentChanged(event);
     emit documentChanged(event);

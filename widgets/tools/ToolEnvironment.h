@@ -123,15 +123,15 @@ private:
     void onDocumentChanged(const ChangeEvent &event);
 
     QPointer<Document> m_document;
-    CanvasView *m_canvas = nullptr;   // outlives the environment (both belong to the window)
-    SelectionModel *m_selection;   // a child
+    CanvasView *m_canvas = nullptr; // outlives the environment (both belong to the window)
+    SelectionModel *m_selection; // a child
     std::optional<PendingStroke> m_pending;
     RegionLocator *m_locator;
     bool m_placeForAll = false;
     bool m_magnetic = true;
     std::optional<PaletteKind> m_firstGuess;
     double m_snapDistance = 10.0;
-    std::weak_ptr<const ImageBuffer> m_edgesOf;   // the photo the edges (or the job) are for
+    std::weak_ptr<const ImageBuffer> m_edgesOf; // the photo the edges (or the job) are for
     std::shared_ptr<const EdgeImage> m_edges;
     bool m_edgesPending = false;
 };

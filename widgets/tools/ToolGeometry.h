@@ -14,8 +14,14 @@ namespace ts {
 
 QPolygonF toQPolygon(const Polyline &line);
 Polyline toPolyline(const QPolygonF &polygon);
-inline Vec2 toVec2(const QPointF &p) { return {p.x(), p.y()}; }
-inline QPointF toQPointF(const Vec2 &p) { return {p.x, p.y}; }
+inline Vec2 toVec2(const QPointF &p)
+{
+    return {p.x(), p.y()};
+}
+inline QPointF toQPointF(const Vec2 &p)
+{
+    return {p.x, p.y};
+}
 
 /// The longest connected piece of `line` inside `rect` (segments are cut at
 /// the border exactly). Empty when no part of the line is inside.

@@ -24,7 +24,8 @@ struct LargeBufferAllocator {
 
     LargeBufferAllocator() = default;
     template <typename U>
-    LargeBufferAllocator(const LargeBufferAllocator<U> &) noexcept {}
+    LargeBufferAllocator(const LargeBufferAllocator<U> &) noexcept
+    { }
 
     T *allocate(std::size_t n)
     {
@@ -45,10 +46,16 @@ struct LargeBufferAllocator {
             throw std::bad_alloc();
         return static_cast<T *>(p);
     }
-    void deallocate(T *p, std::size_t) noexcept { std::free(p); }
+    void deallocate(T *p, std::size_t) noexcept
+    {
+        std::free(p);
+    }
 
     template <typename U>
-    bool operator==(const LargeBufferAllocator<U> &) const noexcept { return true; }
+    bool operator==(const LargeBufferAllocator<U> &) const noexcept
+    {
+        return true;
+    }
 };
 
 template <typename T>

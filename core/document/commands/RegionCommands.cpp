@@ -105,7 +105,9 @@ void RemoveRegion::addCost(HistoryCost &cost) const
 }
 
 MoveRegion::MoveRegion(Document *document, int from, int to, QUndoCommand *parent)
-    : QUndoCommand(to > from ? QCoreApplication::translate("Commands", "Move region down") : QCoreApplication::translate("Commands", "Move region up"), parent)
+    : QUndoCommand(to > from ? QCoreApplication::translate("Commands", "Move region down")
+                             : QCoreApplication::translate("Commands", "Move region up"),
+                   parent)
     , m_document(document)
     , m_from(from)
     , m_to(to)
@@ -160,25 +162,25 @@ QUndoCommand *moveRegion(Document *d, int from, int to)
 
 QUndoCommand *renameRegion(Document *d, const QString &id, const std::string &name)
 {
-    return new SetRegionValue<std::string>(d, id, &Region::name, name, QCoreApplication::translate("Commands", "Rename region"));
+    return new SetRegionValue<std::string>(d, id, &Region::name, name,
+                                           QCoreApplication::translate("Commands", "Rename region"));
 }
 
 QUndoCommand *setVisible(Document *d, const QString &id, bool visible)
 {
     return new SetRegionValue<bool>(d, id, &Region::visible, visible,
-                                    visible ? QCoreApplication::translate("Commands", "Show region") : QCoreApplication::translate("Commands", "Hide region"));
+                                    visible ? QCoreApplication::translate("Commands", "Show region")
+                                            : QCoreApplication::translate("Commands", "Hide region"));
 }
 
 QUndoCommand *setSilhouette(Document *d, const QString &id, Polyline silhouette, int mergeKey, const QString &text)
 {
-    return new SetRegionValue<Polyline>(d, id, &Region::silhouette, std::move(silhouette),
-                                        text.isEmpty() ? QCoreApplication::translate("Commands", "Edit silhouette")
-                                                       : text,
-                                        mergeKey);
+    return new SetRegionValue<Polyline>(
+        d, id, &Region::silhouette, std::move(silhouette),
+        text.isEmpty() ? QCoreApplication::translate("Commands", "Edit silhouette") : text, mergeKey);
 }
 
-QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text,
-                        int mergeKey)
+QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> splits, const QString &text, int mergeKey)
 {
     return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits), text, mergeKey);
 }
@@ -186,13 +188,15 @@ QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> split
 QUndoCommand *setSplitGaps(Document *d, const QString &id, std::vector<Split> splits, int mergeKey)
 {
     return new SetRegionValue<std::vector<Split>>(d, id, &Region::splits, std::move(splits),
-                                                  QCoreApplication::translate("Commands", "Change split gap"), mergeKey);
+                                                  QCoreApplication::translate("Commands", "Change split gap"),
+                                                  mergeKey);
 }
 
-QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements,
-                            const QString &text, int mergeKey)
+QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements, const QString &text,
+                            int mergeKey)
 {
-    return new SetRegionValue<std::vector<Placement>>(d, id, &Region::placements, std::move(placements), text, mergeKey);
+    return new SetRegionValue<std::vector<Placement>>(d, id, &Region::placements, std::move(placements), text,
+                                                      mergeKey);
 }
 
 QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes, const QString &text,
@@ -204,7 +208,9 @@ QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStrok
 QUndoCommand *setContour(Document *d, const QString &id, bool contour)
 {
     return new SetRegionValue<bool>(d, id, &Region::contour, contour,
-                                    contour ? QCoreApplication::translate("Commands", "Use silhouette as contour") : QCoreApplication::translate("Commands", "Stop using silhouette as contour"));
+                                    contour
+                                        ? QCoreApplication::translate("Commands", "Use silhouette as contour")
+                                        : QCoreApplication::translate("Commands", "Stop using silhouette as contour"));
 }
 
 QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int mergeKey)
@@ -215,12 +221,12 @@ QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int m
 
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey)
 {
-    return new SetRegionValue<std::optional<DepthRange>>(d, id, &Region::depth, depth,
-                                                         QCoreApplication::translate("Commands", "Change depth"), mergeKey);
+    return new SetRegionValue<std::optional<DepthRange>>(
+        d, id, &Region::depth, depth, QCoreApplication::translate("Commands", "Change depth"), mergeKey);
 }
 
-QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,
-                         const QString &text, int mergeKey)
+QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture, const QString &text,
+                         int mergeKey)
 {
     return new SetRegionValue<std::optional<TextureBinding>>(d, id, &Region::texture, std::move(texture), text,
                                                              mergeKey);
@@ -228,12 +234,14 @@ QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBi
 
 QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode)
 {
-    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode, QCoreApplication::translate("Commands", "Change texture mapping"));
+    return new SetRegionValue<UvMode>(d, id, &Region::uv, mode,
+                                      QCoreApplication::translate("Commands", "Change texture mapping"));
 }
 
 QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey)
 {
-    return new SetRegionValue<Blend>(d, id, &Region::blend, blend, QCoreApplication::translate("Commands", "Change blending"), mergeKey);
+    return new SetRegionValue<Blend>(d, id, &Region::blend, blend,
+                                     QCoreApplication::translate("Commands", "Change blending"), mergeKey);
 }
 
 namespace {
@@ -276,9 +284,9 @@ Expected<QUndoCommand *> deleteSilhouettePoint(Document *d, const QString &id, i
     if (point < 0 || point >= static_cast<int>(r->silhouette.size()))
         return noSilhouettePoint();
     if (r->silhouette.size() <= 3)
-        return Error::failed(
-            QCoreApplication::translate("Commands", "A silhouette keeps at least three points; delete the region instead.")
-                .toStdString());
+        return Error::failed(QCoreApplication::translate(
+                                 "Commands", "A silhouette keeps at least three points; delete the region instead.")
+                                 .toStdString());
     Polyline silhouette = r->silhouette;
     silhouette.erase(silhouette.begin() + point);
     return setSilhouette(d, id, std::move(silhouette), -1,

@@ -80,18 +80,18 @@ QUndoCommand *setSplits(Document *d, const QString &id, std::vector<Split> split
                         int mergeKey = -1);
 /// Only a split's gap or far point changed: the normals stay.
 QUndoCommand *setSplitGaps(Document *d, const QString &id, std::vector<Split> splits, int mergeKey = -1);
-QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements,
-                            const QString &text, int mergeKey = -1);
-QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes,
-                         const QString &text, int mergeKey = -1);
+QUndoCommand *setPlacements(Document *d, const QString &id, std::vector<Placement> placements, const QString &text,
+                            int mergeKey = -1);
+QUndoCommand *setStrokes(Document *d, const QString &id, std::vector<NormalStroke> strokes, const QString &text,
+                         int mergeKey = -1);
 QUndoCommand *setContour(Document *d, const QString &id, bool contour);
 /// The region's stroke reach (Region::strokeReach): the normals change, as
 /// for a placement edit.
 QUndoCommand *setStrokeReach(Document *d, const QString &id, double reach, int mergeKey = -1);
 QUndoCommand *setDepth(Document *d, const QString &id, std::optional<DepthRange> depth, int mergeKey = -1);
 /// A new texture binding. Parts follow from what differs from the current one.
-QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture,
-                         const QString &text, int mergeKey = -1);
+QUndoCommand *setTexture(Document *d, const QString &id, std::optional<TextureBinding> texture, const QString &text,
+                         int mergeKey = -1);
 QUndoCommand *setUvMode(Document *d, const QString &id, UvMode mode);
 QUndoCommand *setBlend(Document *d, const QString &id, Blend blend, int mergeKey = -1);
 

@@ -18,14 +18,36 @@ namespace ts {
 
 // Heap bytes a value holds (its sizeof is the command's), by size: a
 // copy of the command costs what the original did.
-inline std::size_t heapBytesOf(const std::string &s) { return s.size() > 15 ? s.size() : 0; }
-template <typename T> std::size_t heapBytesOf(const T &) { return 0; }
-template <typename T> std::size_t heapBytesOf(const std::vector<T> &v);
-template <typename T> std::size_t heapBytesOf(const std::optional<T> &v) { return v ? heapBytesOf(*v) : 0; }
-inline std::size_t heapBytesOf(const Split &s) { return heapBytesOf(s.points); }
-inline std::size_t heapBytesOf(const NormalStroke &s) { return heapBytesOf(s.canvas) + heapBytesOf(s.path); }
-inline std::size_t heapBytesOf(const TextureBinding &b) { return heapBytesOf(b.id); }
-template <typename T> std::size_t heapBytesOf(const std::vector<T> &v)
+inline std::size_t heapBytesOf(const std::string &s)
+{
+    return s.size() > 15 ? s.size() : 0;
+}
+template <typename T>
+std::size_t heapBytesOf(const T &)
+{
+    return 0;
+}
+template <typename T>
+std::size_t heapBytesOf(const std::vector<T> &v);
+template <typename T>
+std::size_t heapBytesOf(const std::optional<T> &v)
+{
+    return v ? heapBytesOf(*v) : 0;
+}
+inline std::size_t heapBytesOf(const Split &s)
+{
+    return heapBytesOf(s.points);
+}
+inline std::size_t heapBytesOf(const NormalStroke &s)
+{
+    return heapBytesOf(s.canvas) + heapBytesOf(s.path);
+}
+inline std::size_t heapBytesOf(const TextureBinding &b)
+{
+    return heapBytesOf(b.id);
+}
+template <typename T>
+std::size_t heapBytesOf(const std::vector<T> &v)
 {
     std::size_t n = v.size() * sizeof(T);
     for (const T &e : v)
@@ -38,8 +60,8 @@ class SetRegionValue : public QUndoCommand, public HistoryEntry
 {
 public:
     /// `mergeKey` >= 0 lets consecutive commands with the same key merge.
-    SetRegionValue(Document *document, const QString &regionId, T Region::*field, T value,
-                   const QString &text, int mergeKey = -1, QUndoCommand *parent = nullptr)
+    SetRegionValue(Document *document, const QString &regionId, T Region::*field, T value, const QString &text,
+                   int mergeKey = -1, QUndoCommand *parent = nullptr)
         : QUndoCommand(text, parent)
         , m_document(document)
         , m_regionId(regionId)
@@ -84,8 +106,8 @@ public:
 
     void addCost(HistoryCost &cost) const override
     {
-        cost.add(sizeof(*this) + static_cast<std::size_t>(m_regionId.size()) * sizeof(QChar)
-                 + heapBytesOf(m_oldValue) + heapBytesOf(m_newValue));
+        cost.add(sizeof(*this) + static_cast<std::size_t>(m_regionId.size()) * sizeof(QChar) + heapBytesOf(m_oldValue)
+                 + heapBytesOf(m_newValue));
     }
 
     bool mergeWith(const QUndoCommand *other) override

@@ -184,8 +184,9 @@ Expected<QUndoCommand *> pasteTexture(Document *d, const QString &regionId, cons
         const int i = static_cast<int>(std::floor(pin.x)) - grid.x0;
         const int j = static_cast<int>(std::floor(pin.y)) - grid.y0;
         if (!grid.isInside(i, j))
-            return pinTexture ? failed(QT_TRANSLATE_NOOP("Commands", "Click inside the region to pin the texture there."))
-                              : failed(QT_TRANSLATE_NOOP("Commands", "Drop the texture inside the region."));
+            return pinTexture
+                ? failed(QT_TRANSLATE_NOOP("Commands", "Click inside the region to pin the texture there."))
+                : failed(QT_TRANSLATE_NOOP("Commands", "Drop the texture inside the region."));
     } else {
         const int k = subregionMiddlePixels(grid).front();
         pin = {grid.x0 + k % grid.width + 0.5, grid.y0 + k / grid.width + 0.5};

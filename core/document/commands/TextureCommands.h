@@ -72,7 +72,7 @@ inline constexpr double kPasteRepeatsAcross = 4.0;
 QUndoCommand *removeTexture(Document *d, const std::string &id);
 
 struct ImportedTexture {
-    std::string id;                  ///< the id the texture gets
+    std::string id; ///< the id the texture gets
     QUndoCommand *command = nullptr; ///< "Import texture": adds it to the library
 };
 

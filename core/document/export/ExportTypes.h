@@ -40,22 +40,22 @@ struct ExportControl {
 
 /// One region's layer, as render/Compositor.h's renderRegionLayer() makes it.
 struct ExportLayer {
-    QString name;               ///< the region's name (its id when the name is empty)
-    int x = 0, y = 0;           ///< image pixel of the layer's (0, 0)
+    QString name; ///< the region's name (its id when the name is empty)
+    int x = 0, y = 0; ///< image pixel of the layer's (0, 0)
     /// 4 channels, STRAIGHT alpha (coverage x texture alpha; the opacity is
     /// separate). UInt8 / UInt16: sRGB-encoded; Float32: linear light.
     ImageBuffer rgba;
-    float opacity = 1.0f;       ///< the region's blend opacity
+    float opacity = 1.0f; ///< the region's blend opacity
     bool visible = true;
 };
 
 /// A layered result: the base image, the regions' layers bottom to top (the
 /// project's region order), and the flattened composite.
 struct LayeredImage {
-    ImageBuffer base;           ///< the base image: any channels and type
+    ImageBuffer base; ///< the base image: any channels and type
     std::vector<ExportLayer> layers;
-    ImageBuffer composite;      ///< base's size; what `render` writes
-    QString baseName;           ///< name of the base layer; empty: "Background"
+    ImageBuffer composite; ///< base's size; what `render` writes
+    QString baseName; ///< name of the base layer; empty: "Background"
 
     QString baseLayerName() const { return baseName.isEmpty() ? QStringLiteral("Background") : baseName; }
 

@@ -25,7 +25,7 @@ std::optional<FlatFormat> flatFormatForPath(const QString &path)
 }
 
 Expected<void> exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options,
-                                const ExportControl &control)
+                               const ExportControl &control)
 {
     const std::optional<FlatFormat> format = flatFormatForPath(path);
     if (!format)
@@ -59,7 +59,7 @@ Expected<void> exportFlattened(const QString &path, const ImageBuffer &composite
     part.alphaChannel = -2;
     part.unassociatedAlpha = *format == FlatFormat::Tiff || *format == FlatFormat::Png;
     if (Expected<void> written = exportdetail::writeParts({part}, path, control.cancel, options.jpegQuality); !written)
-        return written;   // failed, or cancelled
+        return written; // failed, or cancelled
     control.report(1.0);
     return {};
 }

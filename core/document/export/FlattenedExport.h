@@ -19,19 +19,24 @@
 
 namespace ts {
 
-enum class FlatFormat { Png, Jpeg, Tiff, Exr };
+enum class FlatFormat {
+    Png,
+    Jpeg,
+    Tiff,
+    Exr
+};
 
 /// The format `path`'s extension names (png; jpg, jpeg; tif, tiff; exr;
 /// case-insensitive), or none.
 std::optional<FlatFormat> flatFormatForPath(const QString &path);
 
 struct FlattenedOptions {
-    int jpegQuality = 92;   ///< 1..100
+    int jpegQuality = 92; ///< 1..100
 };
 
 /// Writes `composite` (as compositeImage() makes it: the base's type and
 /// channels) to `path`.
 Expected<void> exportFlattened(const QString &path, const ImageBuffer &composite, const FlattenedOptions &options = {},
-                                const ExportControl &control = {});
+                               const ExportControl &control = {});
 
 } // namespace ts

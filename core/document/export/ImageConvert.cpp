@@ -9,7 +9,10 @@
 namespace ts::exportdetail {
 namespace {
 
-bool hasAlpha(const ImageBuffer &img) { return img.channels() == 2 || img.channels() == 4; }
+bool hasAlpha(const ImageBuffer &img)
+{
+    return img.channels() == 2 || img.channels() == 4;
+}
 
 float getFloat(const ImageBuffer &img, int x, int y, int c)
 {
@@ -171,7 +174,8 @@ ImageBuffer placeOnCanvas(const ImageBuffer &layer, int x, int y, int width, int
         return out;
     for (int j = std::max(0, y); j < std::min(height, y + layer.height()); ++j)
         std::memcpy(out.line(j) + bpp * static_cast<std::size_t>(x0),
-                    layer.line(j - y) + bpp * static_cast<std::size_t>(x0 - x), bpp * static_cast<std::size_t>(x1 - x0));
+                    layer.line(j - y) + bpp * static_cast<std::size_t>(x0 - x),
+                    bpp * static_cast<std::size_t>(x1 - x0));
     return out;
 }
 

@@ -32,7 +32,8 @@ OIIO::TypeDesc typeDescFor(PixelType type)
 QString oiioError(OIIO::ImageOutput *out, const char *what)
 {
     std::string e = out ? out->geterror() : OIIO::geterror();
-    return e.empty() ? QString::fromLatin1(what) : QStringLiteral("%1: %2").arg(QLatin1String(what), QString::fromStdString(e));
+    return e.empty() ? QString::fromLatin1(what)
+                     : QStringLiteral("%1: %2").arg(QLatin1String(what), QString::fromStdString(e));
 }
 
 OIIO::ImageSpec specFor(const EncodedPart &p, const std::string &fmt, int jpegQuality)
@@ -60,7 +61,7 @@ OIIO::ImageSpec specFor(const EncodedPart &p, const std::string &fmt, int jpegQu
     if (fmt == "openexr" || fmt == "tiff" || fmt == "png")
         spec.attribute("compression", "zip");
     if (fmt == "tiff")
-        spec.attribute("tiff:write_exif", 0);   // OIIO 2.4 fails appending pages with Exif
+        spec.attribute("tiff:write_exif", 0); // OIIO 2.4 fails appending pages with Exif
     if (fmt == "jpeg") {
         spec.attribute("Compression", "jpeg:" + std::to_string(std::clamp(jpegQuality, 1, 100)));
         spec.attribute("CompressionQuality", std::clamp(jpegQuality, 1, 100));
@@ -113,13 +114,15 @@ QString verifyParts(const std::string &fileName, const std::vector<EncodedPart> 
     std::vector<char> scratch;
     for (std::size_t k = 0; k < parts.size(); ++k) {
         if (!in->seek_subimage(static_cast<int>(k), 0))
-            return QCoreApplication::translate("Export", "the file written lacks part %1 (the disk may be full)").arg(k + 1);
+            return QCoreApplication::translate("Export", "the file written lacks part %1 (the disk may be full)")
+                .arg(k + 1);
         const OIIO::ImageSpec &spec = in->spec();
         if (spec.width != parts[k].pixels->width() || spec.height != parts[k].pixels->height())
             return QCoreApplication::translate("Export", "part %1 of the file written has the wrong size").arg(k + 1);
         scratch.resize(spec.image_bytes());
         if (!in->read_image(static_cast<int>(k), 0, 0, spec.nchannels, spec.format, scratch.data()))
-            return QCoreApplication::translate("Export", "part %1 of the file written cannot be read back (the disk may be full)")
+            return QCoreApplication::translate("Export",
+                                               "part %1 of the file written cannot be read back (the disk may be full)")
                 .arg(k + 1);
     }
     in->close();
@@ -158,9 +161,11 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
     if (!probe)
         return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
     if (parts.size() > 1 && !probe->supports("multiimage"))
-        return failure(QStringLiteral("the %1 format cannot hold several images").arg(QString::fromStdString(probe->format_name())));
+        return failure(QStringLiteral("the %1 format cannot hold several images")
+                           .arg(QString::fromStdString(probe->format_name())));
     if (!probe->supports("ioproxy"))
-        return failure(QStringLiteral("the %1 format cannot be written safely").arg(QString::fromStdString(probe->format_name())));
+        return failure(
+            QStringLiteral("the %1 format cannot be written safely").arg(QString::fromStdString(probe->format_name())));
     const std::string fmt = probe->format_name();
     probe.reset();
 
@@ -187,7 +192,7 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
         if (!output || !output->set_ioproxy(&proxy))
             return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
         error = writeAll(output.get(), hint, parts, specs, cancel, &cancelled);
-        output.reset();   // the encoder is done with the file
+        output.reset(); // the encoder is done with the file
     } else {
         // OpenImageIO 2.4 writes only the first part of a multi-part EXR or
         // multi-page TIFF through a proxy, so these go to the temporary by
@@ -202,18 +207,18 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
         if (error.isEmpty() && !cancelled)
             error = verifyParts(file.temporaryPath(), parts);
         if (!error.isEmpty())
-            file.checkRoom();   // libtiff says "write error" only: find the system's reason
+            file.checkRoom(); // libtiff says "write error" only: find the system's reason
     }
     if (file.failed())
-        return failed(file.error());   // the system's reason, not the encoder's guess
+        return failed(file.error()); // the system's reason, not the encoder's guess
     if (!error.isEmpty())
         return failure(QStringLiteral("\"%1\": %2").arg(target, error));
     if (cancel && cancel->load())
-        cancelled = true;   // during the last part: the file is complete but unwanted
+        cancelled = true; // during the last part: the file is complete but unwanted
     if (cancelled)
-        return Error::cancelled();   // the AtomicFile removes the temporary
+        return Error::cancelled(); // the AtomicFile removes the temporary
     if (batch)
-        return {};           // committed with the rest of the batch
+        return {}; // committed with the rest of the batch
     if (!file.commit())
         return failed(file.error());
     return {};

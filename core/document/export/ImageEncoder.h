@@ -23,10 +23,10 @@ namespace ts::exportdetail {
 
 struct EncodedPart {
     const ImageBuffer *pixels = nullptr;
-    std::string name;                        ///< EXR part name / TIFF ImageDescription; may be empty
-    std::vector<std::string> channelNames;   ///< empty: R, G, B, A (Y, YA for grey)
-    int alphaChannel = -1;                   ///< -2: the default (last of 2 or 4 channels)
-    bool unassociatedAlpha = false;          ///< TIFF: straight alpha
+    std::string name; ///< EXR part name / TIFF ImageDescription; may be empty
+    std::vector<std::string> channelNames; ///< empty: R, G, B, A (Y, YA for grey)
+    int alphaChannel = -1; ///< -2: the default (last of 2 or 4 channels)
+    bool unassociatedAlpha = false; ///< TIFF: straight alpha
 };
 
 /// Encodes one part in memory, in the format `nameHint`'s extension names.

@@ -19,7 +19,10 @@
 namespace ts {
 namespace {
 
-QString layerSource(int n) { return QStringLiteral("data/layer-%1.png").arg(n); }
+QString layerSource(int n)
+{
+    return QStringLiteral("data/layer-%1.png").arg(n);
+}
 
 /// Part names, unique: duplicates get " 2", " 3", ...
 std::vector<std::string> uniqueNames(const std::vector<QString> &names)
@@ -42,9 +45,9 @@ std::vector<std::string> uniqueNames(const std::vector<QString> &names)
 /// multiplied into alpha (after the conversion, so float keeps the precision).
 ImageBuffer flattenLayer(const ExportLayer &l, int w, int h)
 {
-    ImageBuffer canvas = l.rgba.isEmpty() ? ImageBuffer(w, h, 4, PixelType::Float32)
-                                          : exportdetail::toLinearFloat(
-                                                exportdetail::placeOnCanvas(l.rgba, l.x, l.y, w, h), false);
+    ImageBuffer canvas = l.rgba.isEmpty()
+        ? ImageBuffer(w, h, 4, PixelType::Float32)
+        : exportdetail::toLinearFloat(exportdetail::placeOnCanvas(l.rgba, l.x, l.y, w, h), false);
     exportdetail::multiplyAlpha(canvas, l.visible ? std::clamp(l.opacity, 0.0f, 1.0f) : 0.0f);
     return canvas;
 }
@@ -81,7 +84,7 @@ Expected<void> writeExrParts(const QString &path, const LayeredImage &image, con
     if (control.cancelled())
         return Error::cancelled();
     if (Expected<void> written = exportdetail::writeParts(parts, path, control.cancel); !written)
-        return written;   // failed, or cancelled
+        return written; // failed, or cancelled
     control.report(1.0);
     return {};
 }
@@ -92,7 +95,7 @@ Expected<Bytes> encodePng(const ImageBuffer &img)
     exportdetail::EncodedPart part;
     part.pixels = &pixels;
     part.alphaChannel = -2;
-    part.unassociatedAlpha = true;   // PNG holds straight alpha, as our layers do
+    part.unassociatedAlpha = true; // PNG holds straight alpha, as our layers do
     return exportdetail::encodePart(part, "layer.png");
 }
 
@@ -117,15 +120,16 @@ QString layeredFormatNote(LayeredFormat format)
     switch (format) {
     case LayeredFormat::LayeredTiff:
         return QCoreApplication::translate(
-            "Export", "TIFF has no layer opacity: each region's opacity is applied to its pixels, and hidden "
-                      "regions are left clear. The first page is the finished picture.");
+            "Export",
+            "TIFF has no layer opacity: each region's opacity is applied to its pixels, and hidden "
+            "regions are left clear. The first page is the finished picture.");
     case LayeredFormat::Psd:
-        return QCoreApplication::translate(
-            "Export", "Photoshop documents hold at most 30 000 pixels a side.");
+        return QCoreApplication::translate("Export", "Photoshop documents hold at most 30 000 pixels a side.");
     case LayeredFormat::MultiPartExr:
         return QCoreApplication::translate(
-            "Export", "Each layer is a full-size part in linear light; most image viewers show only the first, "
-                      "the finished picture.");
+            "Export",
+            "Each layer is a full-size part in linear light; most image viewers show only the first, "
+            "the finished picture.");
     case LayeredFormat::OpenRaster: break;
     }
     return {};
@@ -170,7 +174,8 @@ Expected<void> exportOpenRaster(const QString &path, const LayeredImage &image, 
     if (QString e = image.problem(); !e.isEmpty())
         return failure(e);
     ZipWriter zip;
-    zip.add(QStringLiteral("mimetype"), Bytes{'i', 'm', 'a', 'g', 'e', '/', 'o', 'p', 'e', 'n', 'r', 'a', 's', 't', 'e', 'r'},
+    zip.add(QStringLiteral("mimetype"),
+            Bytes{'i', 'm', 'a', 'g', 'e', '/', 'o', 'p', 'e', 'n', 'r', 'a', 's', 't', 'e', 'r'},
             ZipWriter::Compression::Store);
     const QByteArray xml = openRasterStackXml(image);
     zip.add(QStringLiteral("stack.xml"), Bytes(xml.begin(), xml.end()), ZipWriter::Compression::Deflate);
@@ -225,7 +230,7 @@ Expected<void> exportLayered(const QString &path, const LayeredImage &image, con
     const std::optional<LayeredFormat> f = layeredFormatForPath(path);
     if (!f)
         return failure(QStringLiteral("unsupported layered file type for '%1': use .psd, .ora, .tif or .exr")
-                          .arg(QFileInfo(path).fileName()));
+                           .arg(QFileInfo(path).fileName()));
     switch (*f) {
     case LayeredFormat::OpenRaster: return exportOpenRaster(path, image, control);
     case LayeredFormat::MultiPartExr: return exportMultiPartExr(path, image, control);

@@ -37,7 +37,12 @@
 
 namespace ts {
 
-enum class LayeredFormat { OpenRaster, Psd, LayeredTiff, MultiPartExr };
+enum class LayeredFormat {
+    OpenRaster,
+    Psd,
+    LayeredTiff,
+    MultiPartExr
+};
 
 /// ora; psd; tif, tiff; exr (case-insensitive), or none.
 std::optional<LayeredFormat> layeredFormatForPath(const QString &path);

@@ -61,10 +61,20 @@ toff_t seekProc(thandle_t h, toff_t offset, int whence)
     f->seek(base + offset);
     return f->position();
 }
-int closeProc(thandle_t) { return 0; }
-toff_t sizeProc(thandle_t h) { return static_cast<AtomicFile *>(h)->size(); }
-int mapProc(thandle_t, tdata_t *, toff_t *) { return 0; }
-void unmapProc(thandle_t, tdata_t, toff_t) {}
+int closeProc(thandle_t)
+{
+    return 0;
+}
+toff_t sizeProc(thandle_t h)
+{
+    return static_cast<AtomicFile *>(h)->size();
+}
+int mapProc(thandle_t, tdata_t *, toff_t *)
+{
+    return 0;
+}
+void unmapProc(thandle_t, tdata_t, toff_t)
+{ }
 
 // libtiff's messages for this file (not the process-wide handlers, which
 // other threads' image reads use): the last error is kept for the user,
@@ -76,12 +86,15 @@ int errorHandler(TIFF *, void *user, const char *module, const char *fmt, va_lis
     *static_cast<std::string *>(user) = module ? std::string(module) + ": " + text : std::string(text);
     return 1;
 }
-int warningHandler(TIFF *, void *, const char *, const char *, va_list) { return 1; }
+int warningHandler(TIFF *, void *, const char *, const char *, va_list)
+{
+    return 1;
+}
 
 struct Page {
     QString name;
     int x = 0, y = 0;
-    ImageBuffer rgba;   // 8- or 16-bit RGBA
+    ImageBuffer rgba; // 8- or 16-bit RGBA
 };
 
 bool writePage(TIFF *tif, const Page &page, int index, int count)
@@ -94,28 +107,24 @@ bool writePage(TIFF *tif, const Page &page, int index, int count)
         && TIFFSetField(tif, TIFFTAG_PAGENUMBER, static_cast<std::uint16_t>(index), static_cast<std::uint16_t>(count))
         && TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, static_cast<std::uint32_t>(img.width()))
         && TIFFSetField(tif, TIFFTAG_IMAGELENGTH, static_cast<std::uint32_t>(img.height()))
-        && TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 4)
-        && TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, bits)
+        && TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 4) && TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, bits)
         && TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_UINT)
-        && TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, extra)
-        && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_RGB)
+        && TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, extra) && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_RGB)
         && TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG)
         && TIFFSetField(tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPLEFT)
         && TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_ADOBE_DEFLATE)
         && TIFFSetField(tif, TIFFTAG_PREDICTOR, PREDICTOR_HORIZONTAL)
         && TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, TIFFDefaultStripSize(tif, 0))
-        && TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_INCH)
-        && TIFFSetField(tif, TIFFTAG_XRESOLUTION, 72.0f)
+        && TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_INCH) && TIFFSetField(tif, TIFFTAG_XRESOLUTION, 72.0f)
         && TIFFSetField(tif, TIFFTAG_YRESOLUTION, 72.0f)
         && TIFFSetField(tif, TIFFTAG_XPOSITION, static_cast<float>(page.x / 72.0))
         && TIFFSetField(tif, TIFFTAG_YPOSITION, static_cast<float>(page.y / 72.0))
-        && TIFFSetField(tif, TIFFTAG_PAGENAME, name.constData())
-        && TIFFSetField(tif, TIFFTAG_SOFTWARE, "TexSketch");
+        && TIFFSetField(tif, TIFFTAG_PAGENAME, name.constData()) && TIFFSetField(tif, TIFFTAG_SOFTWARE, "TexSketch");
     if (!ok)
         return false;
     std::vector<std::uint8_t> row(img.bytesPerLine());
     for (int y = 0; y < img.height(); ++y) {
-        std::memcpy(row.data(), img.line(y), row.size());   // libtiff may change what it is given
+        std::memcpy(row.data(), img.line(y), row.size()); // libtiff may change what it is given
         if (TIFFWriteScanline(tif, row.data(), static_cast<std::uint32_t>(y), 0) < 0)
             return false;
     }
@@ -175,7 +184,7 @@ Expected<void> exportLayeredTiff(const QString &path, const LayeredImage &image,
         control.report(static_cast<double>(k + 1) / static_cast<double>(pages.size() + 1));
     }
     if (tif)
-        TIFFClose(tif);   // writes nothing more after a failed page
+        TIFFClose(tif); // writes nothing more after a failed page
     if (cancelled)
         return Error::cancelled();
     if (!ok || file.failed())

@@ -33,27 +33,34 @@ class AtomicFileSet;
 struct RegionMaps {
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
-    std::vector<std::uint8_t> mask;   ///< width * height, 1 inside
-    std::vector<float> normals;       ///< 3 a pixel: nx, ny, nz (spec: y up)
-    std::vector<float> depth;         ///< 1 a pixel
-    std::vector<float> uv;            ///< 2 a pixel: s, t
+    std::vector<std::uint8_t> mask; ///< width * height, 1 inside
+    std::vector<float> normals; ///< 3 a pixel: nx, ny, nz (spec: y up)
+    std::vector<float> depth; ///< 1 a pixel
+    std::vector<float> uv; ///< 2 a pixel: s, t
 };
 
-enum class NormalConvention { OpenGL, DirectX };
+enum class NormalConvention {
+    OpenGL,
+    DirectX
+};
 
 struct MapExportOptions {
     NormalConvention normals = NormalConvention::OpenGL;
-    double depthMin = NAN, depthMax = NAN;   ///< PNG depth range; NaN: the region's range
-    double uvWidth = 0, uvHeight = 0;        ///< PNG uv period (texture size); 0: the region's range
+    double depthMin = NAN, depthMax = NAN; ///< PNG depth range; NaN: the region's range
+    double uvWidth = 0, uvHeight = 0; ///< PNG uv period (texture size); 0: the region's range
 };
 
-enum class MapKind { Normals, Depth, Uv };
+enum class MapKind {
+    Normals,
+    Depth,
+    Uv
+};
 
 /// Writes one map of `maps` over an image of imageWidth x imageHeight to `path`
 /// (.exr or .png). With `batch`, the file is left complete but uncommitted in
 /// it (several maps replace their files together: AtomicFileSet).
 Expected<void> exportMap(const QString &path, MapKind kind, const RegionMaps &maps, int imageWidth, int imageHeight,
-                          const MapExportOptions &options = {}, const ExportControl &control = {},
-                          AtomicFileSet *batch = nullptr);
+                         const MapExportOptions &options = {}, const ExportControl &control = {},
+                         AtomicFileSet *batch = nullptr);
 
 } // namespace ts

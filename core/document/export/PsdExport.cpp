@@ -50,13 +50,17 @@
 namespace ts {
 namespace {
 
-constexpr int kMaxSide = 30000;   // version 1 documents (the specification's limit)
+constexpr int kMaxSide = 30000; // version 1 documents (the specification's limit)
 
 /// Big-endian writer over an AtomicFile, buffered; patches earlier fields.
 class Out
 {
 public:
-    explicit Out(AtomicFile &file) : m_file(file) { m_buffer.reserve(kChunk); }
+    explicit Out(AtomicFile &file)
+        : m_file(file)
+    {
+        m_buffer.reserve(kChunk);
+    }
 
     void u8(std::uint8_t v) { put(&v, 1); }
     void u16(std::uint16_t v)
@@ -133,7 +137,7 @@ void packBits(const std::uint8_t *src, int n, std::vector<std::uint8_t> &out)
         while (i + run < n && run < 128 && src[i + run] == src[i])
             ++run;
         if (run >= 2) {
-            out.push_back(static_cast<std::uint8_t>(257 - run));   // -(run - 1)
+            out.push_back(static_cast<std::uint8_t>(257 - run)); // -(run - 1)
             out.push_back(src[i]);
             i += run;
             continue;
@@ -266,13 +270,13 @@ void writeMergedImage(Out &out, const ImageBuffer &rgba, int channels)
 struct PsdLayer {
     QString name;
     int left = 0, top = 0;
-    ImageBuffer rgba;   // 8- or 16-bit RGBA, or empty
+    ImageBuffer rgba; // 8- or 16-bit RGBA, or empty
     std::uint8_t opacity = 255;
     bool visible = true;
 };
 
-constexpr int kChannelOrder[4] = {3, 0, 1, 2};            // indices into RGBA
-constexpr std::int16_t kChannelIds[4] = {-1, 0, 1, 2};   // transparency, R, G, B
+constexpr int kChannelOrder[4] = {3, 0, 1, 2}; // indices into RGBA
+constexpr std::int16_t kChannelIds[4] = {-1, 0, 1, 2}; // transparency, R, G, B
 
 /// A layer record; returns the offsets of its four channel lengths.
 std::vector<std::uint64_t> writeLayerRecord(Out &out, const PsdLayer &l)
@@ -292,13 +296,13 @@ std::vector<std::uint64_t> writeLayerRecord(Out &out, const PsdLayer &l)
     out.tag("8BIM");
     out.tag("norm");
     out.u8(l.opacity);
-    out.u8(0);                        // clipping: base
-    out.u8(l.visible ? 0 : 0x02);     // flags
-    out.u8(0);                        // filler
+    out.u8(0); // clipping: base
+    out.u8(l.visible ? 0 : 0x02); // flags
+    out.u8(0); // filler
     const std::uint64_t extra = out.position();
     out.u32(0);
-    out.u32(0);                       // layer mask data: none
-    out.u32(0);                       // blending ranges: none
+    out.u32(0); // layer mask data: none
+    out.u32(0); // blending ranges: none
     // Pascal name, padded so that the length byte and the name fill a
     // multiple of 4 bytes.
     QByteArray latin;
@@ -325,8 +329,9 @@ std::vector<std::uint64_t> writeLayerRecord(Out &out, const PsdLayer &l)
 
 QString tooLargeForPsd()
 {
-    return QCoreApplication::translate("Export", "The layers are too large for a Photoshop document (over 4 GB). "
-                                                 "Export them as OpenRaster (.ora) or TIFF (.tif) instead.");
+    return QCoreApplication::translate("Export",
+                                       "The layers are too large for a Photoshop document (over 4 GB). "
+                                       "Export them as OpenRaster (.ora) or TIFF (.tif) instead.");
 }
 
 } // namespace
@@ -354,8 +359,8 @@ Expected<void> exportPsd(const QString &path, const LayeredImage &image, const E
 
     AtomicFile file(QFileInfo(path).absoluteFilePath().toStdString());
     auto fileError = [&] {
-        return failure(QStringLiteral("\"%1\": %2").arg(QFileInfo(path).absoluteFilePath(),
-                                                          QString::fromStdString(file.error())));
+        return failure(
+            QStringLiteral("\"%1\": %2").arg(QFileInfo(path).absoluteFilePath(), QString::fromStdString(file.error())));
     };
     if (!file.open())
         return fileError();
@@ -375,8 +380,8 @@ Expected<void> exportPsd(const QString &path, const LayeredImage &image, const E
     out.u32(static_cast<std::uint32_t>(w));
     out.u16(type == PixelType::UInt8 ? 8 : 16);
     out.u16(3);
-    out.u32(0);   // colour mode data
-    out.u32(0);   // image resources
+    out.u32(0); // colour mode data
+    out.u32(0); // image resources
 
     std::vector<PsdLayer> layers;
     layers.reserve(image.layers.size() + 1);
@@ -420,7 +425,7 @@ Expected<void> exportPsd(const QString &path, const LayeredImage &image, const E
     }
     out.zeros((4 - (out.position() - layerInfo - 4) % 4) % 4);
     const bool fits = out.closeLength(layerInfo);
-    out.u32(0);   // global layer mask info: none
+    out.u32(0); // global layer mask info: none
     if (!fits || !out.closeLength(layerAndMask))
         return failure(tooLargeForPsd());
 

@@ -16,8 +16,8 @@
 namespace ts {
 
 struct EncodedImage {
-    std::shared_ptr<const std::vector<std::uint8_t>> bytes;  ///< the file content
-    SharedImage pixels;                                       ///< decoded
+    std::shared_ptr<const std::vector<std::uint8_t>> bytes; ///< the file content
+    SharedImage pixels; ///< decoded
 
     friend bool operator==(const EncodedImage &a, const EncodedImage &b)
     {

@@ -44,7 +44,7 @@ std::vector<std::pair<std::string, QString>> namedEntries(const Project &project
     std::vector<std::pair<std::string, QString>> out{{project.image, QStringLiteral("image")}};
     std::map<std::string, QString> textures;
     for (const auto &[id, path] : project.textures)
-        textures.emplace(path, QStringLiteral("textures.") + QString::fromStdString(id));  // first id wins
+        textures.emplace(path, QStringLiteral("textures.") + QString::fromStdString(id)); // first id wins
     for (auto &[path, jsonPath] : textures)
         if (path != project.image)
             out.emplace_back(path, std::move(jsonPath));
@@ -152,7 +152,8 @@ Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits)
     TskJsonResult parsed = projectFromJson(
         QByteArray::fromRawData(reinterpret_cast<const char *>(json->data()), static_cast<qsizetype>(json->size())));
     if (!parsed)
-        return fail((parsed.line > 0 ? QStringLiteral("project.json ") : QStringLiteral("project.json: ")) + parsed.error);
+        return fail((parsed.line > 0 ? QStringLiteral("project.json ") : QStringLiteral("project.json: "))
+                    + parsed.error);
     const QString badPath = pathRulesError(*parsed.project);
     if (!badPath.isEmpty())
         return fail(QStringLiteral("project.json: ") + badPath);
@@ -207,7 +208,9 @@ QByteArray encodeTskThumbnail(const QImage &image)
     QImage scaled = image;
     const int side = std::max(image.width(), image.height());
     if (side > kTskThumbnailSide) {
-        const auto fit = [side](int n) { return std::max(1, static_cast<int>((static_cast<qint64>(n) * kTskThumbnailSide + side / 2) / side)); };
+        const auto fit = [side](int n) {
+            return std::max(1, static_cast<int>((static_cast<qint64>(n) * kTskThumbnailSide + side / 2) / side));
+        };
         scaled = image.scaled(fit(image.width()), fit(image.height()), Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
     }
     const QImage::Format format = scaled.hasAlphaChannel() ? QImage::Format_ARGB32 : QImage::Format_RGB32;
@@ -227,7 +230,9 @@ QByteArray encodeTskThumbnail(const QImage &image)
 
 Expected<void> writeTsk(const QString &path, const ProjectFile &file, const QImage &thumbnail)
 {
-    auto fail = [&path](const QString &what) { return failure(QStringLiteral("cannot save %1: %2").arg(quoted(path), what)); };
+    auto fail = [&path](const QString &what) {
+        return failure(QStringLiteral("cannot save %1: %2").arg(quoted(path), what));
+    };
 
     // Never write a file this code would refuse to read.
     const QString invalid = validateProject(file.project);
@@ -257,7 +262,8 @@ Expected<void> writeTsk(const QString &path, const ProjectFile &file, const QIma
                 return fail(QStringLiteral("there is no image data for %1 (%2)").arg(quoted(entryPath), jsonPath));
             Expected<Bytes> encoded = encodeImage(*it->second.pixels, entryPath);
             if (!encoded)
-                return fail(QStringLiteral("cannot encode the image %1: %2").arg(quoted(entryPath), errorText(encoded)));
+                return fail(
+                    QStringLiteral("cannot encode the image %1: %2").arg(quoted(entryPath), errorText(encoded)));
             bytes = std::make_shared<const Bytes>(std::move(*encoded));
         }
         writer.add(QString::fromStdString(entryPath), bytes,

@@ -32,7 +32,7 @@ TextPosition positionOf(const QByteArray &bytes, qsizetype offset)
         if (c == '\n') {
             ++pos.line;
             pos.column = 1;
-        } else if ((c & 0xC0) != 0x80) {  // not a UTF-8 continuation byte
+        } else if ((c & 0xC0) != 0x80) { // not a UTF-8 continuation byte
             ++pos.column;
         }
     }
@@ -132,8 +132,7 @@ public:
     }
 
     /// The value of `key`, or fails (unless `optional`) when it is absent.
-    bool field(const QJsonObject &o, const QString &path, const char *key, QJsonValue &out,
-               bool optional = false)
+    bool field(const QJsonObject &o, const QString &path, const char *key, QJsonValue &out, bool optional = false)
     {
         const auto it = o.constFind(QLatin1String(key));
         if (it == o.constEnd()) {
@@ -176,7 +175,7 @@ public:
         if (!field(o, path, key, v, optional))
             return false;
         if (v.isUndefined())
-            return true;  // optional and absent: keep the default
+            return true; // optional and absent: keep the default
         if (!expect(v.isBool(), member(path, key), QStringLiteral("true or false"), v))
             return false;
         out = v.toBool();
@@ -254,7 +253,7 @@ public:
         return true;
     }
 
-    template<typename Enum>
+    template <typename Enum>
     bool enumeration(const QJsonObject &o, const QString &path, const char *key,
                      std::optional<Enum> (*fromString)(const std::string &), const char *choices, Enum &out)
     {
@@ -272,7 +271,7 @@ public:
     }
 
     /// Each element of array `key` must be an object; `each` reads it.
-    template<typename T, typename Each>
+    template <typename T, typename Each>
     bool objects(const QJsonObject &o, const QString &path, const char *key, std::vector<T> &out, Each each)
     {
         QJsonArray a;
@@ -359,8 +358,8 @@ public:
     bool region(const QJsonObject &o, const QString &path, Region &r)
     {
         QJsonObject blend;
-        return string(o, path, "id", r.id) && string(o, path, "name", r.name)
-            && boolean(o, path, "visible", r.visible) && polyline(o, path, "silhouette", "x, y", r.silhouette)
+        return string(o, path, "id", r.id) && string(o, path, "name", r.name) && boolean(o, path, "visible", r.visible)
+            && polyline(o, path, "silhouette", "x, y", r.silhouette)
             && objects(o, path, "splits", r.splits, &Reader::split)
             && objects(o, path, "placements", r.placements, &Reader::placement)
             && objects(o, path, "strokes", r.strokes, &Reader::stroke) && depth(o, path, r.depth)
@@ -379,7 +378,7 @@ public:
         if (!field(o, path, "x-texsketch", v, /*optional=*/true))
             return false;
         if (!v.isObject())
-            return true;  // an older file (or another writer's value): the defaults
+            return true; // an older file (or another writer's value): the defaults
         const QString p = member(path, "x-texsketch");
         const QJsonObject x = v.toObject();
         if (x.contains(QLatin1String("stroke_reach")))
@@ -403,10 +402,11 @@ public:
             return false;
         const double version = versionValue.toDouble();
         if (version > kTskFormatVersion)
-            return fail({}, QStringLiteral("made by a newer version of TexSketch (file format version %1; this "
-                                           "version reads version %2)")
-                                .arg(version, 0, 'g', 17)
-                                .arg(kTskFormatVersion));
+            return fail({},
+                        QStringLiteral("made by a newer version of TexSketch (file format version %1; this "
+                                       "version reads version %2)")
+                            .arg(version, 0, 'g', 17)
+                            .arg(kTskFormatVersion));
         if (version != kTskFormatVersion)
             return fail(QStringLiteral("version"),
                         QStringLiteral("unsupported version %1 (this version reads version %2)")
@@ -479,7 +479,9 @@ public:
         if (!(r.strokeReach >= Region::kMinStrokeReach && r.strokeReach <= Region::kMaxStrokeReach))
             return fail(member(member(path, "x-texsketch"), "stroke_reach"),
                         QStringLiteral("must be between %1 and %2, is %3")
-                            .arg(Region::kMinStrokeReach).arg(Region::kMaxStrokeReach).arg(r.strokeReach, 0, 'g', 17));
+                            .arg(Region::kMinStrokeReach)
+                            .arg(Region::kMaxStrokeReach)
+                            .arg(r.strokeReach, 0, 'g', 17));
         if (!isValidRegionId(r.id))
             return fail(member(path, "id"),
                         QStringLiteral("\"%1\" is not a valid region id (1 to 64 of A-Z a-z 0-9 _ -)")
@@ -518,20 +520,23 @@ public:
             if (!finite(r.depth->nearest, member(dp, "nearest")) || !finite(r.depth->furthest, member(dp, "furthest")))
                 return false;
             if (r.depth->nearest <= 0.0 || r.depth->furthest <= 0.0)
-                return fail(dp, QStringLiteral("nearest and furthest must be > 0, are %1 and %2")
-                                    .arg(r.depth->nearest, 0, 'g', 17)
-                                    .arg(r.depth->furthest, 0, 'g', 17));
+                return fail(dp,
+                            QStringLiteral("nearest and furthest must be > 0, are %1 and %2")
+                                .arg(r.depth->nearest, 0, 'g', 17)
+                                .arg(r.depth->furthest, 0, 'g', 17));
             if (r.depth->nearest > r.depth->furthest)
-                return fail(dp, QStringLiteral("nearest (%1) must not be larger than furthest (%2)")
-                                    .arg(r.depth->nearest, 0, 'g', 17)
-                                    .arg(r.depth->furthest, 0, 'g', 17));
+                return fail(dp,
+                            QStringLiteral("nearest (%1) must not be larger than furthest (%2)")
+                                .arg(r.depth->nearest, 0, 'g', 17)
+                                .arg(r.depth->furthest, 0, 'g', 17));
         }
         if (r.texture) {
             const TextureBinding &t = *r.texture;
             const QString tp = member(path, "texture");
             if (project.textures.find(t.id) == project.textures.end())
-                return fail(member(tp, "id"), QStringLiteral("unknown texture id \"%1\" (not in \"textures\")")
-                                                  .arg(QString::fromStdString(t.id)));
+                return fail(member(tp, "id"),
+                            QStringLiteral("unknown texture id \"%1\" (not in \"textures\")")
+                                .arg(QString::fromStdString(t.id)));
             if (!finite(t.pinImage, member(tp, "pin_image")) || !finite(t.pinTexture, member(tp, "pin_texture"))
                 || !finite(t.scale, member(tp, "scale")) || !finite(t.rotation, member(tp, "rotation")))
                 return false;
@@ -551,9 +556,10 @@ public:
                 return false;
             for (std::size_t j = 0; j < i; ++j)
                 if (p.regions[j].id == p.regions[i].id)
-                    return fail(member(rp, "id"), QStringLiteral("duplicate region id \"%1\" (also regions[%2])")
-                                                      .arg(QString::fromStdString(p.regions[i].id))
-                                                      .arg(j));
+                    return fail(member(rp, "id"),
+                                QStringLiteral("duplicate region id \"%1\" (also regions[%2])")
+                                    .arg(QString::fromStdString(p.regions[i].id))
+                                    .arg(j));
         }
         return true;
     }
@@ -600,7 +606,8 @@ QJsonObject toJson(const Region &r)
                                       {"rotation", pl.rotation}});
     QJsonArray strokes;
     for (const NormalStroke &s : r.strokes)
-        strokes.append(QJsonObject{{"canvas", toJson(s.canvas)}, {"palette", toString(s.palette)}, {"path", toJson(s.path)}});
+        strokes.append(
+            QJsonObject{{"canvas", toJson(s.canvas)}, {"palette", toString(s.palette)}, {"path", toJson(s.path)}});
     QJsonValue depth(QJsonValue::Null);
     if (r.depth)
         depth = QJsonObject{{"nearest", r.depth->nearest}, {"furthest", r.depth->furthest}};
@@ -613,17 +620,17 @@ QJsonObject toJson(const Region &r)
                               {"rotation", r.texture->rotation},
                               {"wrap", toString(r.texture->wrap)}};
     QJsonObject o{{"id", str(r.id)},
-                       {"name", str(r.name)},
-                       {"visible", r.visible},
-                       {"silhouette", toJson(r.silhouette)},
-                       {"splits", splits},
-                       {"placements", placements},
-                       {"strokes", strokes},
-                       {"depth", depth},
-                       {"texture", texture},
-                       {"uv", toString(r.uv)},
-                       {"blend", QJsonObject{{"opacity", r.blend.opacity}, {"shading", r.blend.shading}}},
-                       {"contour", r.contour}};
+                  {"name", str(r.name)},
+                  {"visible", r.visible},
+                  {"silhouette", toJson(r.silhouette)},
+                  {"splits", splits},
+                  {"placements", placements},
+                  {"strokes", strokes},
+                  {"depth", depth},
+                  {"texture", texture},
+                  {"uv", toString(r.uv)},
+                  {"blend", QJsonObject{{"opacity", r.blend.opacity}, {"shading", r.blend.shading}}},
+                  {"contour", r.contour}};
     // The editor's own settings, only where they differ from the defaults
     // (so a file that had none keeps exactly the spec's fields).
     if (r.strokeReach != Region::kDefaultStrokeReach)
@@ -698,7 +705,11 @@ QString validateProject(const Project &project)
 QString projectLimitsError(const Project &project, const FileLimits &limits)
 {
     auto tooMany = [](const QString &path, std::size_t n, const char *what, std::int64_t limit) {
-        return QStringLiteral("%1: %2 %3, more than the limit of %4").arg(path).arg(n).arg(QLatin1String(what)).arg(limit);
+        return QStringLiteral("%1: %2 %3, more than the limit of %4")
+            .arg(path)
+            .arg(n)
+            .arg(QLatin1String(what))
+            .arg(limit);
     };
     if (project.regions.size() > static_cast<std::size_t>(limits.maxRegions))
         return tooMany(QStringLiteral("regions"), project.regions.size(), "regions", limits.maxRegions);
@@ -711,7 +722,9 @@ QString projectLimitsError(const Project &project, const FileLimits &limits)
         if (line.size() > static_cast<std::size_t>(limits.maxPointsPerPolyline))
             error = tooMany(path, line.size(), "points", limits.maxPointsPerPolyline);
         else if (total > limits.maxTotalPoints)
-            error = QStringLiteral("%1: the project has more than the limit of %2 points in all").arg(path).arg(limits.maxTotalPoints);
+            error = QStringLiteral("%1: the project has more than the limit of %2 points in all")
+                        .arg(path)
+                        .arg(limits.maxTotalPoints);
         return error.isEmpty();
     };
     auto count = [&](const QString &rp, const char *key, std::size_t n) {

@@ -25,9 +25,9 @@ inline constexpr int kTskFormatVersion = 1;
 
 struct TskJsonResult {
     std::optional<Project> project;
-    QString error;          ///< empty on success
-    int line = 0;           ///< of a syntax error, 1-based; 0 for other errors
-    int column = 0;         ///< of a syntax error, 1-based, in characters
+    QString error; ///< empty on success
+    int line = 0; ///< of a syntax error, 1-based; 0 for other errors
+    int column = 0; ///< of a syntax error, 1-based, in characters
     explicit operator bool() const { return project.has_value(); }
 };
 

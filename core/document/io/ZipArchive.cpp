@@ -61,7 +61,7 @@ struct ZipReader::Archive {
     ~Archive()
     {
         if (zip)
-            zip_discard(zip);  // read-only: nothing to write back
+            zip_discard(zip); // read-only: nothing to write back
     }
 };
 
@@ -101,9 +101,10 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
     if (!info.isFile())
         return failOpen(OpenError::NotAFile, QStringLiteral("not a file"));
     if (info.size() > limits.maxArchiveBytes)
-        return failOpen(OpenError::TooLarge, QStringLiteral("the file is %1, larger than the limit of %2")
-                                                 .arg(bytesText(info.size()), bytesText(limits.maxArchiveBytes)));
-    if (info.size() == 0)  // libzip would open it as an empty archive
+        return failOpen(OpenError::TooLarge,
+                        QStringLiteral("the file is %1, larger than the limit of %2")
+                            .arg(bytesText(info.size()), bytesText(limits.maxArchiveBytes)));
+    if (info.size() == 0) // libzip would open it as an empty archive
         return failOpen(OpenError::NotAZip, QStringLiteral("not a ZIP archive (the file is empty)"));
 
     int code = 0;
@@ -120,7 +121,7 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
             return failOpen(OpenError::NotAZip, QStringLiteral("not a valid ZIP archive (%1)").arg(what));
         if (code == ZIP_ER_NOENT)
             return failOpen(OpenError::NoSuchFile, QStringLiteral("no such file"));
-        if (code == ZIP_ER_EXISTS)   // libzip's own check of the central directory
+        if (code == ZIP_ER_EXISTS) // libzip's own check of the central directory
             return failOpen(OpenError::BadEntryName, QStringLiteral("the archive has two entries of the same name"));
         return failOpen(OpenError::Other, QStringLiteral("cannot open the ZIP archive: %1").arg(what));
     }
@@ -131,24 +132,24 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
     if (count < 0)
         return failOpen(OpenError::Other, QStringLiteral("cannot read the ZIP directory"));
     if (count > limits.maxEntries)
-        return failOpen(OpenError::TooManyEntries, QStringLiteral("the archive has %1 entries, more than the limit of %2")
-                                                       .arg(count)
-                                                       .arg(limits.maxEntries));
+        return failOpen(
+            OpenError::TooManyEntries,
+            QStringLiteral("the archive has %1 entries, more than the limit of %2").arg(count).arg(limits.maxEntries));
     m_entries.reserve(static_cast<std::size_t>(count));
     for (zip_int64_t i = 0; i < count; ++i) {
         zip_stat_t st;
         zip_stat_init(&st);
         if (zip_stat_index(zip, static_cast<zip_uint64_t>(i), ZIP_FL_ENC_GUESS, &st) != 0)
-            return failOpen(OpenError::Other, QStringLiteral("cannot read entry %1 of the ZIP directory: %2")
-                                                  .arg(i)
-                                                  .arg(zipErrorString(zip_get_error(zip))));
+            return failOpen(OpenError::Other,
+                            QStringLiteral("cannot read entry %1 of the ZIP directory: %2")
+                                .arg(i)
+                                .arg(zipErrorString(zip_get_error(zip))));
         ZipEntryInfo e;
         e.index = static_cast<std::uint64_t>(i);
         e.name = (st.valid & ZIP_STAT_NAME) && st.name ? QString::fromUtf8(st.name) : QString();
         e.size = (st.valid & ZIP_STAT_SIZE) ? static_cast<qint64>(std::min<zip_uint64_t>(st.size, INT64_MAX)) : 0;
-        e.compressedSize = (st.valid & ZIP_STAT_COMP_SIZE)
-            ? static_cast<qint64>(std::min<zip_uint64_t>(st.comp_size, INT64_MAX))
-            : 0;
+        e.compressedSize =
+            (st.valid & ZIP_STAT_COMP_SIZE) ? static_cast<qint64>(std::min<zip_uint64_t>(st.comp_size, INT64_MAX)) : 0;
         e.compressionMethod = (st.valid & ZIP_STAT_COMP_METHOD) ? st.comp_method : ZIP_CM_STORE;
         e.encrypted = (st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE;
         m_entries.push_back(std::move(e));
@@ -160,8 +161,9 @@ bool ZipReader::open(const QString &path, const ZipLimits &limits)
     QSet<QString> seen;
     for (const ZipEntryInfo &e : m_entries) {
         if (const QString why = entryNameError(e.name); !why.isEmpty())
-            return failOpen(OpenError::BadEntryName, QStringLiteral("the archive has an entry \"%1\" whose path %2")
-                                                         .arg(printableName(e.name), why));
+            return failOpen(
+                OpenError::BadEntryName,
+                QStringLiteral("the archive has an entry \"%1\" whose path %2").arg(printableName(e.name), why));
         if (seen.contains(e.name))
             return failOpen(OpenError::BadEntryName,
                             QStringLiteral("the archive has two entries named \"%1\"").arg(printableName(e.name)));
@@ -194,7 +196,8 @@ Expected<Bytes> ZipReader::read(const ZipEntryInfo &entry, qint64 maxBytes)
     if (entry.encrypted)
         return fail(QStringLiteral("the entry is encrypted"));
     if (!zip_compression_method_supported(entry.compressionMethod, 0))
-        return fail(QStringLiteral("the entry uses an unsupported compression method (%1)").arg(entry.compressionMethod));
+        return fail(
+            QStringLiteral("the entry uses an unsupported compression method (%1)").arg(entry.compressionMethod));
 
     const qint64 limit = maxBytes >= 0 ? std::min<qint64>(maxBytes, m_limits.maxEntryBytes) : m_limits.maxEntryBytes;
     if (entry.size > limit)
@@ -291,7 +294,7 @@ Expected<Bytes> ZipWriter::build() const
         return fail(QStringLiteral("cannot create the archive: %1").arg(what));
     }
     zip_error_fini(&error);
-    zip_source_keep(buffer);  // it holds the archive after zip_close()
+    zip_source_keep(buffer); // it holds the archive after zip_close()
 
     auto abandon = [&](const QString &message) {
         zip_discard(zip);
@@ -356,7 +359,7 @@ Expected<void> writeFileAtomically(const QString &path, std::span<const std::uin
     // Not QSaveFile: it reports a full disk as "Unknown error".
     const Expected<void> written = ts::writeFileAtomically(QFile::encodeName(path).toStdString(), bytes);
     if (!written)
-        return failure(QString::fromLocal8Bit(written.message()));   // the system's words, in its encoding
+        return failure(QString::fromLocal8Bit(written.message())); // the system's words, in its encoding
     return {};
 }
 

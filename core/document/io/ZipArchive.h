@@ -33,11 +33,11 @@ using ZipLimits = FileLimits;
 
 /// One entry as the central directory describes it.
 struct ZipEntryInfo {
-    std::uint64_t index = 0;              ///< libzip's index: the central directory's order
-    QString name;                         ///< as stored (UTF-8 or CP437, decoded by libzip)
-    qint64 size = 0;                      ///< uncompressed, as declared
-    qint64 compressedSize = 0;            ///< as declared
-    int compressionMethod = 0;            ///< ZIP_CM_STORE (0), ZIP_CM_DEFLATE (8), ...
+    std::uint64_t index = 0; ///< libzip's index: the central directory's order
+    QString name; ///< as stored (UTF-8 or CP437, decoded by libzip)
+    qint64 size = 0; ///< uncompressed, as declared
+    qint64 compressedSize = 0; ///< as declared
+    int compressionMethod = 0; ///< ZIP_CM_STORE (0), ZIP_CM_DEFLATE (8), ...
     bool encrypted = false;
     bool isDirectory() const { return name.endsWith(QLatin1Char('/')); }
 };
@@ -46,7 +46,16 @@ class ZipReader
 {
 public:
     /// Why open() failed, for callers that word the message themselves.
-    enum class OpenError { None, NoSuchFile, NotAFile, TooLarge, NotAZip, TooManyEntries, BadEntryName, Other };
+    enum class OpenError {
+        None,
+        NoSuchFile,
+        NotAFile,
+        TooLarge,
+        NotAZip,
+        TooManyEntries,
+        BadEntryName,
+        Other
+    };
 
     ZipReader();
     ~ZipReader();
@@ -94,7 +103,10 @@ private:
 class ZipWriter
 {
 public:
-    enum class Compression { Store, Deflate };
+    enum class Compression {
+        Store,
+        Deflate
+    };
 
     /// Adds an entry; entries are written in the order added. `data` is
     /// shared, not copied. Names must be unique (checked by build()). No

@@ -29,9 +29,21 @@ template <class F>
 struct QueuedCall {
     F call;
     char sync = 0;
-    explicit QueuedCall(F f) : call(std::move(f)) { detail::tsanRelease(&sync); }
-    QueuedCall(QueuedCall &&o) : call(std::move(o.call)) { detail::tsanRelease(&sync); }
-    QueuedCall(const QueuedCall &o) : call(o.call) { detail::tsanRelease(&sync); }
+    explicit QueuedCall(F f)
+        : call(std::move(f))
+    {
+        detail::tsanRelease(&sync);
+    }
+    QueuedCall(QueuedCall &&o)
+        : call(std::move(o.call))
+    {
+        detail::tsanRelease(&sync);
+    }
+    QueuedCall(const QueuedCall &o)
+        : call(o.call)
+    {
+        detail::tsanRelease(&sync);
+    }
     QueuedCall &operator=(const QueuedCall &) = delete;
     void operator()()
     {
@@ -56,8 +68,7 @@ public:
     explicit Worker(DocumentPipeline *owner)
         : m_owner(owner)
         , m_thread([this] { run(); })
-    {
-    }
+    { }
 
     ~Worker()
     {
@@ -72,9 +83,9 @@ public:
 
     struct Job {
         DocumentSnapshot snapshot;
-        quint64 generation = 0;   ///< which document (setDocument count)
-        quint64 serial = 0;       ///< which post
-        double normalTolerance = 1e-6;   ///< the preview quality (setNormalTolerance)
+        quint64 generation = 0; ///< which document (setDocument count)
+        quint64 serial = 0; ///< which post
+        double normalTolerance = 1e-6; ///< the preview quality (setNormalTolerance)
     };
 
     void post(Job job)
@@ -123,9 +134,8 @@ private:
             m_revision = next.snapshot.revision;
             const bool finished = runJob(next.snapshot, next.normalTolerance);
             m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
-            postToGui(m_owner, [owner = m_owner, serial = next.serial, finished] {
-                owner->onJobDone(serial, !finished);
-            });
+            postToGui(m_owner,
+                      [owner = m_owner, serial = next.serial, finished] { owner->onJobDone(serial, !finished); });
         }
     }
 
@@ -197,7 +207,8 @@ private:
             return;
         m_progressTimer.start();
         postToGui(m_owner, [owner = m_owner, fraction, regionId] {
-            emit owner->progress(fraction, QCoreApplication::translate("DocumentPipeline", "Computing %1…").arg(regionId));
+            emit owner->progress(fraction,
+                                 QCoreApplication::translate("DocumentPipeline", "Computing %1…").arg(regionId));
         });
     }
 
@@ -205,11 +216,11 @@ private:
     std::mutex m_mutex;
     std::condition_variable m_wake;
     std::optional<Job> m_pending;
-    quint64 m_generation = 0;                       // worker thread only
-    quint64 m_revision = 0;                         // worker thread only: of the running job
+    quint64 m_generation = 0; // worker thread only
+    quint64 m_revision = 0; // worker thread only: of the running job
     std::atomic<std::size_t> m_memoryBytes{0};
     std::atomic<bool> m_cancel{false};
-    bool m_cancelPending = false;                   // guarded by m_mutex
+    bool m_cancelPending = false; // guarded by m_mutex
     bool m_quit = false;
     struct Delivered {
         std::shared_ptr<const RegionGrid> grid;
@@ -217,8 +228,8 @@ private:
         std::shared_ptr<const DepthMap> depth;
         std::shared_ptr<const DistortionMap> distortion;
     };
-    std::optional<ProjectRenderer> m_renderer;      // worker thread only; one per document
-    std::map<std::string, Delivered> m_delivered;   // worker thread only
+    std::optional<ProjectRenderer> m_renderer; // worker thread only; one per document
+    std::map<std::string, Delivered> m_delivered; // worker thread only
     QElapsedTimer m_progressTimer;
     std::thread m_thread; // last: starts after the members above exist
 };
@@ -326,8 +337,7 @@ void DocumentPipeline::onDocumentChanged(const ChangeEvent &event)
             m_changedAt.insert(event.regionId, now);
         break;
     case ChangeEvent::Type::RegionMoved:
-    case ChangeEvent::Type::TexturesChanged:
-        break;
+    case ChangeEvent::Type::TexturesChanged: break;
     }
     post();
 }

@@ -31,12 +31,12 @@ struct DistortionMap;
 
 /// What the worker computed for one region.
 struct RegionResult {
-    quint64 revision = 0;                     ///< document revision of the snapshot
+    quint64 revision = 0; ///< document revision of the snapshot
     QString regionId;
     std::shared_ptr<const RegionGrid> grid;
     std::shared_ptr<const NormalField> normals;
-    int normalsLevel = 0;                     ///< 0: full resolution; > 0: a coarse preview
-    std::shared_ptr<const DepthMap> depth;    ///< null until the depth stage ran
+    int normalsLevel = 0; ///< 0: full resolution; > 0: a coarse preview
+    std::shared_ptr<const DepthMap> depth; ///< null until the depth stage ran
     /// Texture distortion per pixel (uv/UvDistortion.h); null without a texture.
     std::shared_ptr<const DistortionMap> distortion;
 };
@@ -99,11 +99,11 @@ private:
     QPointer<Document> m_document;
     std::unique_ptr<Worker> m_worker;
     QHash<QString, RegionResult> m_results;
-    QHash<QString, quint64> m_changedAt;      ///< revision of each region's last change
+    QHash<QString, quint64> m_changedAt; ///< revision of each region's last change
     quint64 m_postedRevision = 0;
-    quint64 m_postedSerial = 0;               ///< jobs posted; busy until the last is done
-    quint64 m_generation = 0;                 ///< documents followed; older results are dropped
-    quint64 m_patchRevision = 0;              ///< of the last composite patch shown
+    quint64 m_postedSerial = 0; ///< jobs posted; busy until the last is done
+    quint64 m_generation = 0; ///< documents followed; older results are dropped
+    quint64 m_patchRevision = 0; ///< of the last composite patch shown
     bool m_busy = false;
     double m_normalTolerance = 1e-6;
     int m_jobsRun = 0;

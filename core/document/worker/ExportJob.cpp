@@ -19,11 +19,15 @@ Expected<void> validateExport(const DocumentSnapshot &snapshot, const ExportRequ
     switch (request.kind) {
     case ExportRequest::Kind::Flattened:
         if (!flatFormatForPath(request.path))
-            return failure(QCoreApplication::translate("Export", "\"%1\": unsupported format (use .png, .jpg, .tif or .exr)").arg(request.path));
+            return failure(
+                QCoreApplication::translate("Export", "\"%1\": unsupported format (use .png, .jpg, .tif or .exr)")
+                    .arg(request.path));
         break;
     case ExportRequest::Kind::Layered:
         if (!layeredFormatForPath(request.path))
-            return failure(QCoreApplication::translate("Export", "\"%1\": unsupported layered format (use .psd, .tif, .ora or .exr)").arg(request.path));
+            return failure(QCoreApplication::translate(
+                               "Export", "\"%1\": unsupported layered format (use .psd, .tif, .ora or .exr)")
+                               .arg(request.path));
         if (layeredFormatForPath(request.path) == LayeredFormat::Psd)
             if (QString e = psdSizeProblem(snapshot.baseImage->width(), snapshot.baseImage->height()); !e.isEmpty())
                 return failure(e);
@@ -31,12 +35,15 @@ Expected<void> validateExport(const DocumentSnapshot &snapshot, const ExportRequ
     case ExportRequest::Kind::Maps: {
         const Region *region = snapshot.project.findRegion(request.regionId);
         if (!region)
-            return failure(QCoreApplication::translate("Export", "There is no region \"%1\".").arg(QString::fromStdString(request.regionId)));
+            return failure(QCoreApplication::translate("Export", "There is no region \"%1\".")
+                               .arg(QString::fromStdString(request.regionId)));
         if (request.maps.empty())
             return failure(QCoreApplication::translate("Export", "Choose at least one map to export."));
         for (const auto &[path, kind] : request.maps)
             if (kind == MapKind::Uv && !region->texture)
-                return failure(QCoreApplication::translate("Export", "Region \"%1\" has no texture, so it has no uv map.").arg(QString::fromStdString(request.regionId)));
+                return failure(
+                    QCoreApplication::translate("Export", "Region \"%1\" has no texture, so it has no uv map.")
+                        .arg(QString::fromStdString(request.regionId)));
         break;
     }
     }
@@ -52,7 +59,7 @@ Expected<void> runExport(const DocumentSnapshot &snapshot, const ExportRequest &
     ProjectRenderControl rc;
     rc.cancel = control.cancel;
     rc.composite = request.kind != ExportRequest::Kind::Maps;
-    rc.keepSolvers = false;   // a one-off render: free each solver once its normals are done
+    rc.keepSolvers = false; // a one-off render: free each solver once its normals are done
     rc.progress = [&](double f, const std::string &) { control.report(0.7 * f); };
     if (!renderSnapshot(snapshot, renderer, rc))
         return Error::cancelled();
@@ -63,12 +70,12 @@ Expected<void> runExport(const DocumentSnapshot &snapshot, const ExportRequest &
     switch (request.kind) {
     case ExportRequest::Kind::Flattened:
         return exportFlattened(request.path, renderer.composite(), request.flattened, write);
-    case ExportRequest::Kind::Layered:
-        return exportLayered(request.path, layeredImage(snapshot, renderer), write);
+    case ExportRequest::Kind::Layered: return exportLayered(request.path, layeredImage(snapshot, renderer), write);
     case ExportRequest::Kind::Maps: {
         const std::optional<RegionMaps> maps = regionMaps(renderer, request.regionId);
         if (!maps)
-            return failure(QCoreApplication::translate("Export", "Region \"%1\" could not be computed.").arg(QString::fromStdString(request.regionId)));
+            return failure(QCoreApplication::translate("Export", "Region \"%1\" could not be computed.")
+                               .arg(QString::fromStdString(request.regionId)));
         // All or nothing: every map is written complete before any file is
         // replaced, so a failure (a full disk at the third map) or a cancel
         // leaves every earlier file, old or absent, as it was.
@@ -77,10 +84,11 @@ Expected<void> runExport(const DocumentSnapshot &snapshot, const ExportRequest &
             Expected<void> r = exportMap(path, kind, *maps, snapshot.baseImage->width(), snapshot.baseImage->height(),
                                          request.mapOptions, write, &batch);
             if (!r)
-                return r;   // (an error or a cancel)
+                return r; // (an error or a cancel)
         }
         if (!batch.commitAll())
-            return failure(QCoreApplication::translate("Export", "cannot replace the maps: %1").arg(QString::fromStdString(batch.error())));
+            return failure(QCoreApplication::translate("Export", "cannot replace the maps: %1")
+                               .arg(QString::fromStdString(batch.error())));
         return {};
     }
     }

@@ -18,12 +18,16 @@
 namespace ts {
 
 struct ExportRequest {
-    enum class Kind { Flattened, Layered, Maps };
+    enum class Kind {
+        Flattened,
+        Layered,
+        Maps
+    };
     Kind kind = Kind::Flattened;
-    QString path;                                    ///< Flattened, Layered
+    QString path; ///< Flattened, Layered
     FlattenedOptions flattened;
-    std::string regionId;                            ///< Maps
-    std::vector<std::pair<QString, MapKind>> maps;   ///< Maps: file and which map
+    std::string regionId; ///< Maps
+    std::vector<std::pair<QString, MapKind>> maps; ///< Maps: file and which map
     MapExportOptions mapOptions;
 };
 

@@ -10,8 +10,7 @@ namespace ts {
 
 RegionLocator::RegionLocator(QObject *parent)
     : QObject(parent)
-{
-}
+{ }
 
 RegionLocator::~RegionLocator() = default;
 
@@ -50,16 +49,13 @@ void RegionLocator::onDocumentChanged(const ChangeEvent &event)
         m_cache.remove(event.regionId);
         m_gridChangedAt.remove(event.regionId);
         break;
-    case ChangeEvent::Type::RegionAdded:
-        m_gridChangedAt.insert(event.regionId, now);
-        break;
+    case ChangeEvent::Type::RegionAdded: m_gridChangedAt.insert(event.regionId, now); break;
     case ChangeEvent::Type::RegionChanged:
         if (firstStaleStage(event.parts) == PipelineStage::Grid)
             m_gridChangedAt.insert(event.regionId, now);
         break;
     case ChangeEvent::Type::RegionMoved:
-    case ChangeEvent::Type::TexturesChanged:
-        break;
+    case ChangeEvent::Type::TexturesChanged: break;
     }
     m_seenRevision = now;
 }
@@ -71,7 +67,8 @@ std::shared_ptr<const RegionGrid> RegionLocator::grid(const QString &id) const
         return nullptr;
     auto it = m_cache.find(id);
     // The same silhouette and the same cuts (a gap or far side may differ).
-    if (it != m_cache.end() && it->silhouette == r->silhouette && !(diffSplits(it->splits, r->splits) & RegionPart::Splits))
+    if (it != m_cache.end() && it->silhouette == r->silhouette
+        && !(diffSplits(it->splits, r->splits) & RegionPart::Splits))
         return it->grid;
 
     Cached cached{r->silhouette, r->splits, nullptr};

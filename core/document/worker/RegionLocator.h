@@ -45,8 +45,8 @@ public:
     void setPipeline(const DocumentPipeline *pipeline);
 
     struct Hit {
-        QString regionId;      ///< empty when no region is hit
-        int subregion = -1;    ///< the subregion of the pixel under the point
+        QString regionId; ///< empty when no region is hit
+        int subregion = -1; ///< the subregion of the pixel under the point
         explicit operator bool() const { return !regionId.isEmpty(); }
     };
 
@@ -68,7 +68,7 @@ public:
 private:
     struct Cached {
         Polyline silhouette;
-        std::vector<Split> splits;      ///< their points are what the grid depends on
+        std::vector<Split> splits; ///< their points are what the grid depends on
         std::shared_ptr<const RegionGrid> grid;
     };
 
@@ -79,7 +79,7 @@ private:
     mutable QHash<QString, Cached> m_cache;
     /// Revision of each region's last silhouette or split-cut change seen.
     QHash<QString, quint64> m_gridChangedAt;
-    quint64 m_seenRevision = 0;          ///< the document revision of the last change seen
+    quint64 m_seenRevision = 0; ///< the document revision of the last change seen
     mutable int m_builds = 0;
 };
 

@@ -10,7 +10,7 @@ namespace ts::detail {
 /// Clamps a double (possibly huge or non-finite) to [lo, hi] and converts it to int.
 inline int clampToInt(double v, int lo, int hi)
 {
-    if (!(v > lo))   // also catches NaN
+    if (!(v > lo)) // also catches NaN
         return lo;
     if (v >= hi)
         return hi;
@@ -44,7 +44,7 @@ int firstTrue(int lo, int hi, double guess, Pred pred)
         }
     }
     // Bisection on the whole range.
-    int a = lo, b = hi + 1;  // invariant: pred false below a, true from b
+    int a = lo, b = hi + 1; // invariant: pred false below a, true from b
     while (a < b) {
         const int m = a + (b - a) / 2;
         if (pred(m))

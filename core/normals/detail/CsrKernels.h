@@ -158,32 +158,62 @@ void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc
 template <class VA, class VX>
 void residual(int K, Csr<VA> A, const VX *b, const VX *x, VX *r)
 {
-    if (K == 1) residualK<1>(A, b, x, r); else if (K == 2) residualK<2>(A, b, x, r); else residualK<3>(A, b, x, r);
+    if (K == 1)
+        residualK<1>(A, b, x, r);
+    else if (K == 2)
+        residualK<2>(A, b, x, r);
+    else
+        residualK<3>(A, b, x, r);
 }
 template <class VA, class VX, class VY>
 void multiply(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 1) multiplyK<1>(A, x, y, false); else if (K == 2) multiplyK<2>(A, x, y, false); else multiplyK<3>(A, x, y, false);
+    if (K == 1)
+        multiplyK<1>(A, x, y, false);
+    else if (K == 2)
+        multiplyK<2>(A, x, y, false);
+    else
+        multiplyK<3>(A, x, y, false);
 }
 template <class VA, class VX, class VY>
 void multiplyAdd(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 1) multiplyK<1>(A, x, y, true); else if (K == 2) multiplyK<2>(A, x, y, true); else multiplyK<3>(A, x, y, true);
+    if (K == 1)
+        multiplyK<1>(A, x, y, true);
+    else if (K == 2)
+        multiplyK<2>(A, x, y, true);
+    else
+        multiplyK<3>(A, x, y, true);
 }
 template <class VA, class VX>
 void gaussSeidel(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
 {
-    if (K == 1) gaussSeidelK<1>(A, invDiag, b, x, forward); else if (K == 2) gaussSeidelK<2>(A, invDiag, b, x, forward); else gaussSeidelK<3>(A, invDiag, b, x, forward);
+    if (K == 1)
+        gaussSeidelK<1>(A, invDiag, b, x, forward);
+    else if (K == 2)
+        gaussSeidelK<2>(A, invDiag, b, x, forward);
+    else
+        gaussSeidelK<3>(A, invDiag, b, x, forward);
 }
 template <class VA, class VX>
 void gaussSeidelFromZero(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
-    if (K == 1) gaussSeidelZeroK<1>(A, invDiag, b, x); else if (K == 2) gaussSeidelZeroK<2>(A, invDiag, b, x); else gaussSeidelZeroK<3>(A, invDiag, b, x);
+    if (K == 1)
+        gaussSeidelZeroK<1>(A, invDiag, b, x);
+    else if (K == 2)
+        gaussSeidelZeroK<2>(A, invDiag, b, x);
+    else
+        gaussSeidelZeroK<3>(A, invDiag, b, x);
 }
 template <class VA, class VX>
 void residualRestrict(int K, Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
-    if (K == 1) residualRestrictK<1>(A, P, b, x, bc, nc); else if (K == 2) residualRestrictK<2>(A, P, b, x, bc, nc); else residualRestrictK<3>(A, P, b, x, bc, nc);
+    if (K == 1)
+        residualRestrictK<1>(A, P, b, x, bc, nc);
+    else if (K == 2)
+        residualRestrictK<2>(A, P, b, x, bc, nc);
+    else
+        residualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // A CSR matrix with float values that owns its arrays (prolongations).
@@ -192,7 +222,10 @@ struct CsrF {
     std::vector<int> ptr, col;
     std::vector<float> val;
     Csr<float> view() const { return {rows, ptr.data(), col.data(), val.data()}; }
-    std::size_t bytes() const { return ptr.capacity() * sizeof(int) + col.capacity() * sizeof(int) + val.capacity() * sizeof(float); }
+    std::size_t bytes() const
+    {
+        return ptr.capacity() * sizeof(int) + col.capacity() * sizeof(int) + val.capacity() * sizeof(float);
+    }
 };
 
 inline CsrF transposeCsr(const CsrF &A)
@@ -235,9 +268,13 @@ void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
 template <class VX>
 void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
 {
-    if (K == 1) restrictK<1>(P, x, y, nc); else if (K == 2) restrictK<2>(P, x, y, nc); else restrictK<3>(P, x, y, nc);
+    if (K == 1)
+        restrictK<1>(P, x, y, nc);
+    else if (K == 2)
+        restrictK<2>(P, x, y, nc);
+    else
+        restrictK<3>(P, x, y, nc);
 }
-
 
 inline double norm2(const std::vector<double> &v)
 {

@@ -8,7 +8,6 @@
 
 #include "normals/detail/CsrKernels.h"
 
-
 namespace ts::normalsolver {
 
 // ---------------------------------------------------------------------------
@@ -25,21 +24,25 @@ namespace ts::normalsolver {
 // small CSR table. The diagonal (with W) is an array.
 
 enum : std::uint8_t {
-    kRight = 1, kLeft = 2, kDown = 4, kUp = 8, kAllLinks = 15,
-    kInterior = 16,          // the operator's row is the constant stencil
-    kProlongationRow = 32,   // P_0's row is a stored one (ProlongationRows)
+    kRight = 1,
+    kLeft = 2,
+    kDown = 4,
+    kUp = 8,
+    kAllLinks = 15,
+    kInterior = 16, // the operator's row is the constant stencil
+    kProlongationRow = 32, // P_0's row is a stored one (ProlongationRows)
 };
 
 struct FineTopology {
     int n = 0;
-    std::vector<int> up, down;          // linked node above / below, -1 none
-    std::vector<std::uint8_t> flags;    // kRight | kLeft | kDown | kUp, kInterior
+    std::vector<int> up, down; // linked node above / below, -1 none
+    std::vector<std::uint8_t> flags; // kRight | kLeft | kDown | kUp, kInterior
     // Off-diagonal W-free entries of the rows that are not interior.
     std::vector<int> specialNode, specialPtr, specialCol;
     std::vector<float> specialVal;
-    float cn = 0, cd = 0, c2 = 0;       // interior stencil: neighbours, diagonal neighbours, two away
-    std::vector<float> invDiag;         // 1 / the operator's diagonal (with W); 0 for an empty row
-    std::vector<float> diag;            // the diagonal itself (the residuals; empty in the low-memory mode)
+    float cn = 0, cd = 0, c2 = 0; // interior stencil: neighbours, diagonal neighbours, two away
+    std::vector<float> invDiag; // 1 / the operator's diagonal (with W); 0 for an empty row
+    std::vector<float> diag; // the diagonal itself (the residuals; empty in the low-memory mode)
 
     // The diagonal of the W-free part at node a: smoothness * degree +
     // curvature * (4 for a's own x and y second difference, 1 for each
@@ -56,10 +59,14 @@ struct FineTopology {
         int cf = 0;
         cf += rowTriple(a) ? 4 : 0;
         cf += colTriple(a) ? 4 : 0;
-        if (f & kLeft) cf += rowTriple(a - 1) ? 1 : 0;
-        if (f & kRight) cf += rowTriple(a + 1) ? 1 : 0;
-        if (f & kUp) cf += colTriple(up[q]) ? 1 : 0;
-        if (f & kDown) cf += colTriple(down[q]) ? 1 : 0;
+        if (f & kLeft)
+            cf += rowTriple(a - 1) ? 1 : 0;
+        if (f & kRight)
+            cf += rowTriple(a + 1) ? 1 : 0;
+        if (f & kUp)
+            cf += colTriple(up[q]) ? 1 : 0;
+        if (f & kDown)
+            cf += colTriple(down[q]) ? 1 : 0;
         cf += 2 * squaresAt(a);
         return smoothness * deg + curvature * cf;
     }
@@ -80,11 +87,14 @@ struct FineTopology {
         const auto q = static_cast<size_t>(a);
         const std::uint8_t f = flags[q];
         int k = square(a) ? 1 : 0;
-        if ((f & kLeft) && square(a - 1)) ++k;
+        if ((f & kLeft) && square(a - 1))
+            ++k;
         if (f & kUp) {
             const int u = up[q];
-            if (square(u)) ++k;
-            if ((flags[static_cast<size_t>(u)] & kLeft) && square(u - 1)) ++k;
+            if (square(u))
+                ++k;
+            if ((flags[static_cast<size_t>(u)] & kLeft) && square(u - 1))
+                ++k;
         }
         return k;
     }
@@ -102,7 +112,9 @@ struct FineTopology {
     int left(int a) const { return flags[static_cast<size_t>(a)] & kLeft ? a - 1 : -1; }
     std::size_t bytes() const
     {
-        return (up.capacity() + down.capacity() + specialNode.capacity() + specialPtr.capacity() + specialCol.capacity()) * sizeof(int)
+        return (up.capacity() + down.capacity() + specialNode.capacity() + specialPtr.capacity()
+                + specialCol.capacity())
+            * sizeof(int)
             + flags.capacity() + (specialVal.capacity() + invDiag.capacity() + diag.capacity()) * sizeof(float);
     }
 };
@@ -127,7 +139,8 @@ struct FineRows {
                 f(j, c2);
             return;
         }
-        const auto sp = static_cast<size_t>(std::lower_bound(T.specialNode.begin(), T.specialNode.end(), i) - T.specialNode.begin());
+        const auto sp = static_cast<size_t>(std::lower_bound(T.specialNode.begin(), T.specialNode.end(), i)
+                                            - T.specialNode.begin());
         for (int e = T.specialPtr[sp]; e < T.specialPtr[sp + 1]; ++e)
             f(T.specialCol[static_cast<size_t>(e)], static_cast<double>(T.specialVal[static_cast<size_t>(e)]));
     }
@@ -194,7 +207,7 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
     const int ns = static_cast<int>(A.specialNode.size());
     const int *sn = A.specialNode.data();
     const float *inv = A.invDiag.data();
-    float v1[K] = {}, v2[K] = {};   // x at the previous and the one before (in sweep order)
+    float v1[K] = {}, v2[K] = {}; // x at the previous and the one before (in sweep order)
     if (forward) {
         int sp = 0;
         for (int i = 0; i < A.n; ++i) {
@@ -271,21 +284,42 @@ void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
 
 inline void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
 {
-    if (K == 1) fineResidualInPlaceK<1>(A, x, b); else if (K == 2) fineResidualInPlaceK<2>(A, x, b); else fineResidualInPlaceK<3>(A, x, b);
+    if (K == 1)
+        fineResidualInPlaceK<1>(A, x, b);
+    else if (K == 2)
+        fineResidualInPlaceK<2>(A, x, b);
+    else
+        fineResidualInPlaceK<3>(A, x, b);
 }
 
 inline void fineGaussSeidel(int K, const FineTopology &A, const float *b, float *x, bool forward)
 {
-    if (K == 1) fineGaussSeidelK<1, false>(A, b, x, forward); else if (K == 2) fineGaussSeidelK<2, false>(A, b, x, forward); else fineGaussSeidelK<3, false>(A, b, x, forward);
+    if (K == 1)
+        fineGaussSeidelK<1, false>(A, b, x, forward);
+    else if (K == 2)
+        fineGaussSeidelK<2, false>(A, b, x, forward);
+    else
+        fineGaussSeidelK<3, false>(A, b, x, forward);
 }
 inline void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float *x)
 {
-    if (K == 1) fineGaussSeidelK<1, true>(A, b, x, true); else if (K == 2) fineGaussSeidelK<2, true>(A, b, x, true); else fineGaussSeidelK<3, true>(A, b, x, true);
+    if (K == 1)
+        fineGaussSeidelK<1, true>(A, b, x, true);
+    else if (K == 2)
+        fineGaussSeidelK<2, true>(A, b, x, true);
+    else
+        fineGaussSeidelK<3, true>(A, b, x, true);
 }
 template <class Prol>
-void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
+void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc,
+                          int nc)
 {
-    if (K == 1) fineResidualRestrictK<1>(A, P, b, x, bc, nc); else if (K == 2) fineResidualRestrictK<2>(A, P, b, x, bc, nc); else fineResidualRestrictK<3>(A, P, b, x, bc, nc);
+    if (K == 1)
+        fineResidualRestrictK<1>(A, P, b, x, bc, nc);
+    else if (K == 2)
+        fineResidualRestrictK<2>(A, P, b, x, bc, nc);
+    else
+        fineResidualRestrictK<3>(A, P, b, x, bc, nc);
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:
@@ -325,18 +359,18 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, int 
         return T.rowTriple(i) ? x[K * (i - 1) + k] - 2.0 * x[K * i + k] + x[K * (i + 1) + k] : 0.0;
     };
     auto colSecond = [&](int i, int k) {
-        return T.colTriple(i) ? x[K * T.up[static_cast<size_t>(i)] + k] - 2.0 * x[K * i + k]
-                                    + x[K * T.down[static_cast<size_t>(i)] + k]
-                              : 0.0;
+        return T.colTriple(i)
+            ? x[K * T.up[static_cast<size_t>(i)] + k] - 2.0 * x[K * i + k] + x[K * T.down[static_cast<size_t>(i)] + k]
+            : 0.0;
     };
-    const bool wholeGrid = ringMask < 0;   // scratch for every node: two plain passes
+    const bool wholeGrid = ringMask < 0; // scratch for every node: two plain passes
     if (wholeGrid) {
-        ringMask = -1;                     // (all bits: slot(i) = i)
+        ringMask = -1; // (all bits: slot(i) = i)
         if (c != 0.0)
             for (int i = 0; i < n; ++i)
                 mixed(i, ring + K * i);
     }
-    int done = wholeGrid ? n : 0;   // the mixed differences are in the ring for the nodes below `done`
+    int done = wholeGrid ? n : 0; // the mixed differences are in the ring for the nodes below `done`
     for (int i = 0; i < n; ++i) {
         int nb[4];
         neighbours(i, nb);
@@ -360,12 +394,17 @@ void applyFineK(const FineTopology &T, const float *w, const float *target, int 
             const int u = nb[3];
             for (int k = 0; k < K; ++k) {
                 double v = -2.0 * (rowSecond(i, k) + colSecond(i, k));
-                if (f & kLeft) v += rowSecond(i - 1, k);
-                if (f & kRight) v += rowSecond(i + 1, k);
-                if (f & kUp) v += colSecond(u, k);
-                if (f & kDown) v += colSecond(nb[2], k);
+                if (f & kLeft)
+                    v += rowSecond(i - 1, k);
+                if (f & kRight)
+                    v += rowSecond(i + 1, k);
+                if (f & kUp)
+                    v += colSecond(u, k);
+                if (f & kDown)
+                    v += colSecond(nb[2], k);
                 double m = slot(i)[k];
-                if (f & kLeft) m -= slot(i - 1)[k];
+                if (f & kLeft)
+                    m -= slot(i - 1)[k];
                 if (f & kUp) {
                     m -= slot(u)[k];
                     if (T.flags[static_cast<size_t>(u)] & kLeft)

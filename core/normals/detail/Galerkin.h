@@ -37,8 +37,8 @@ struct CsrRows {
 };
 
 template <class Rows>
-void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr,
-                        std::vector<int> &outCol, std::vector<float> &outVal)
+void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr, std::vector<int> &outCol,
+                        std::vector<float> &outVal)
 {
     const int nc = R.rows;
     const Csr<float> r = R.view(), p = P.view();
@@ -47,7 +47,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
     outPtr.assign(static_cast<size_t>(nc) + 1, 0);
     outCol.clear();
     outVal.clear();
-    outCol.reserve(static_cast<size_t>(nc) * 48);  // untouched capacity costs no pages
+    outCol.reserve(static_cast<size_t>(nc) * 48); // untouched capacity costs no pages
     outVal.reserve(static_cast<size_t>(nc) * 48);
     for (int I = 0; I < nc; ++I) {
         cols.clear();
@@ -79,7 +79,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
             outCol.push_back(J);
             outVal.push_back(v);
         }
-        if (diagonal < outVal.size())   // (always: a row's own aggregate is in its pattern)
+        if (diagonal < outVal.size()) // (always: a row's own aggregate is in its pattern)
             outVal[diagonal] = static_cast<float>(-offDiagonal);
         outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
     }
@@ -97,7 +97,10 @@ struct FineStencil {
     double smoothness, curvature;
     int slotOf[25];
 
-    FineStencil(const RegionGrid &grid, double s, double c) : g(grid), smoothness(s), curvature(c)
+    FineStencil(const RegionGrid &grid, double s, double c)
+        : g(grid)
+        , smoothness(s)
+        , curvature(c)
     {
         std::fill(std::begin(slotOf), std::end(slotOf), -1);
         for (int k = 0; k < 13; ++k)
@@ -109,10 +112,22 @@ struct FineStencil {
         const int W = g.width;
         int k = 0;
         const auto q = static_cast<size_t>(p);
-        if (g.linkRight[q]) { dx[k] = 1; dy[k++] = 0; }
-        if (p % W > 0 && g.linkRight[q - 1]) { dx[k] = -1; dy[k++] = 0; }
-        if (g.linkDown[q]) { dx[k] = 0; dy[k++] = 1; }
-        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) { dx[k] = 0; dy[k++] = -1; }
+        if (g.linkRight[q]) {
+            dx[k] = 1;
+            dy[k++] = 0;
+        }
+        if (p % W > 0 && g.linkRight[q - 1]) {
+            dx[k] = -1;
+            dy[k++] = 0;
+        }
+        if (g.linkDown[q]) {
+            dx[k] = 0;
+            dy[k++] = 1;
+        }
+        if (p >= W && g.linkDown[q - static_cast<size_t>(W)]) {
+            dx[k] = 0;
+            dy[k++] = -1;
+        }
         return k;
     }
     void row(int p, double weight, double *r) const
@@ -135,7 +150,7 @@ struct FineStencil {
         auto in = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; };
         auto linkR = [&](int x, int y) { return in(x, y) && g.linkRight[static_cast<size_t>(y * W + x)] != 0; };
         auto linkD = [&](int x, int y) { return in(x, y) && g.linkDown[static_cast<size_t>(y * W + x)] != 0; };
-        auto add = [&](const int (*t)[3], int m, double weight) {
+        auto add = [&](const int(*t)[3], int m, double weight) {
             double cp = 0.0;
             for (int k = 0; k < m; ++k)
                 if (t[k][0] == 0 && t[k][1] == 0)
@@ -156,7 +171,7 @@ struct FineStencil {
         }
         for (int b = -1; b <= 0; ++b)
             for (int a = -1; a <= 0; ++a) {
-                const int x = i + a, y = j + b;   // the square's top left
+                const int x = i + a, y = j + b; // the square's top left
                 if (linkR(x, y) && linkD(x, y) && linkD(x + 1, y) && linkR(x, y + 1)) {
                     const int t[4][3] = {{a, b, 1}, {a + 1, b, -1}, {a, b + 1, -1}, {a + 1, b + 1, 1}};
                     add(t, 4, 2.0);
@@ -169,8 +184,8 @@ struct FineStencil {
 // first, so no page is touched twice). alloc(nnz) returns the col and val
 // arrays to fill.
 template <class V, class Alloc>
-void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
-                  const float *weight, double smoothness, double curvature, int *ptr, Alloc alloc)
+void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel, const float *weight,
+                  double smoothness, double curvature, int *ptr, Alloc alloc)
 {
     const FineStencil st(g, smoothness, curvature);
     const int W = g.width;
@@ -181,7 +196,7 @@ void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::
         st.row(pixel[static_cast<size_t>(a)], weight ? weight[a] : 0.0, r);
         int c = 0;
         for (int k = 0; k < 13; ++k)
-            c += r[k] != 0.0 || k == 6;  // the diagonal is always stored
+            c += r[k] != 0.0 || k == 6; // the diagonal is always stored
         ptr[a + 1] = ptr[a] + c;
     }
     auto [col, val] = alloc(ptr[n]);
@@ -200,7 +215,7 @@ void assembleFine(const RegionGrid &g, const std::vector<int> &node, const std::
 }
 
 inline SpMat assembleFineOperator(const RegionGrid &g, const std::vector<int> &node, const std::vector<int> &pixel,
-                           const float *weight, double smoothness, double curvature)
+                                  const float *weight, double smoothness, double curvature)
 {
     const int n = static_cast<int>(pixel.size());
     SpMat A(n, n);

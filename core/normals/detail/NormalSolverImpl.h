@@ -33,13 +33,12 @@ inline double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-
 struct Level {
     // Topology (setGrid).
     int n = 0;
-    std::vector<int> bx, by;   // block coordinates of each node (only while coarsening)
-    SpMat L;                   // link Laplacian of this level (only while coarsening)
-    CsrF P;                    // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
+    std::vector<int> bx, by; // block coordinates of each node (only while coarsening)
+    SpMat L; // link Laplacian of this level (only while coarsening)
+    CsrF P; // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
     // Coarse levels (l >= 1): the Galerkin pattern (fixed per grid), the
     // Galerkin projection abar of the W-independent smoothness L + curvature
     // H (once per grid and energy weights), and the operator af = abar
@@ -47,7 +46,7 @@ struct Level {
     // float: they only feed the preconditioner. The fine level (l = 0) has
     // none of these: see FineTopology.
     std::vector<int> ptr, col;
-    std::vector<int> diag;     // position of the diagonal entry of each row
+    std::vector<int> diag; // position of the diagonal entry of each row
     std::vector<float> abar;
     std::vector<float> af, invDf;
     // Work vectors, K per node, float (t, s: nested iteration, coarse levels).
@@ -59,7 +58,9 @@ struct Level {
     {
         // (col and abar: the entries, not the reserved capacity beyond them, which has no pages)
         return (ptr.capacity() + col.size() + diag.capacity()) * sizeof(int)
-            + (abar.size() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity() + s.capacity()) * sizeof(float)
+            + (abar.size() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity()
+               + s.capacity())
+            * sizeof(float)
             + P.bytes();
     }
 };
@@ -76,7 +77,6 @@ void release(std::vector<T> &v)
     std::vector<T>().swap(v);
 }
 
-
 } // namespace normalsolver
 
 using namespace normalsolver;
@@ -86,10 +86,10 @@ struct NormalSolver::Impl {
     std::shared_ptr<const RegionGrid> gridPtr;
     const RegionGrid &grid() const { return *gridPtr; }
     bool hasGrid = false;
-    std::vector<Level> levels;  // reserved: Level moves are copies of big matrices
-    FineTopology fine;          // level 0 without stored matrices
-    std::vector<int> fineAgg;   // level-1 aggregate of each fine node (P_0 from it and the links)
-    ProlongationRows fineRows;  // P_0's stored rows (along outlines, splits and holes)
+    std::vector<Level> levels; // reserved: Level moves are copies of big matrices
+    FineTopology fine; // level 0 without stored matrices
+    std::vector<int> fineAgg; // level-1 aggregate of each fine node (P_0 from it and the links)
+    ProlongationRows fineRows; // P_0's stored rows (along outlines, splits and holes)
     FineProlongation P0() const { return {fine, fineAgg.data(), &fineRows}; }
     void buildFineProlongationRows(const std::vector<int> &pixel);
     // f(P_0): the stored one when there is one (the default mode), else recomputed.
@@ -102,30 +102,33 @@ struct NormalSolver::Impl {
             f(P0());
     }
     detail::DataTerm data;
-    bool hasBase = false;       // the W-independent operators for the current smoothness / curvature
+    bool hasBase = false; // the W-independent operators for the current smoothness / curvature
     double baseSmoothness = 0.0, baseCurvature = 0.0;
     bool hasSystem = false;
     // The fine operator as an assembled double CSR matrix, exactly as before
     // the multigrid existed: built on demand for the Gauss-Seidel reference
     // (and a one-level hierarchy), not for the multigrid solve.
     SpMat A0;
-    std::vector<double> invDiag0;               // 1 / diag(A0)
-    std::vector<double> rhs0;                   // W t, K per node, for A0
+    std::vector<double> invDiag0; // 1 / diag(A0)
+    std::vector<double> rhs0; // W t, K per node, for A0
     bool hasA0 = false;
     void ensureA0();
     // Solve-time vectors (allocated by the first solve, kept for the next).
-    std::vector<double> lapRing;                // scratch of the matrix-free fine operator (fineRingMask + 1 slots)
+    std::vector<double> lapRing; // scratch of the matrix-free fine operator (fineRingMask + 1 slots)
     int ringMask = 0;
     // The scratch of applyFine: a ring in the low-memory mode, a slot per node otherwise.
-    size_t ringSlots() const { return options.lowMemory ? static_cast<size_t>(ringMask) + 1 : static_cast<size_t>(data.nodeCount); }
+    size_t ringSlots() const
+    {
+        return options.lowMemory ? static_cast<size_t>(ringMask) + 1 : static_cast<size_t>(data.nodeCount);
+    }
     int ringArgument() const { return options.lowMemory ? ringMask : -1; }
-    std::vector<double> cgR, cgP, cgQ;          // CG work vectors (z is the fine level's float x)
-    std::vector<double> u;                      // the unknowns, K per node
-    std::vector<int> scatter;                   // column -> position, for the Galerkin updates
-    Eigen::SparseMatrix<double> coarseA;        // coarsest operator (pattern fixed per grid)
+    std::vector<double> cgR, cgP, cgQ; // CG work vectors (z is the fine level's float x)
+    std::vector<double> u; // the unknowns, K per node
+    std::vector<int> scatter; // column -> position, for the Galerkin updates
+    Eigen::SparseMatrix<double> coarseA; // coarsest operator (pattern fixed per grid)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse;
     Eigen::MatrixXd coarseB, coarseX;
-    int deltaUpdates = 0;                       // in-place W updates since the last full one
+    int deltaUpdates = 0; // in-place W updates since the last full one
     double pendingSetupSeconds = 0.0;
 
     int K() const { return detail::componentCount(options.energy.formulation); }
@@ -152,7 +155,7 @@ struct NormalSolver::Impl {
     void ensureWorkVectors();
     /// Frees the work vectors (all but `keep`, when it is one of them).
     void releaseWorkVectors(const std::vector<double> &keep = {});
-    struct CycleOps;   // the V-cycle's level operations (NormalSolver.cpp)
+    struct CycleOps; // the V-cycle's level operations (NormalSolver.cpp)
     void vcycle(size_t level);
     void coarseSolve(Level &lv);
     double fineBaseDiagonal(int a) const;

@@ -123,7 +123,7 @@ bool makeRowAffine(std::vector<std::pair<int, double>> &ent, double x, double y,
 constexpr int kMaxProlongationRow = 16;
 
 struct ProlongationRows {
-    std::vector<int> node;       // sorted
+    std::vector<int> node; // sorted
     std::vector<int> ptr{0}, col;
     std::vector<float> val;
     std::size_t bytes() const
@@ -143,16 +143,21 @@ struct FineProlongation {
         const auto q = static_cast<size_t>(a);
         const std::uint8_t fl = T.flags[q];
         if ((fl & kProlongationRow) && stored) {
-            const auto k = static_cast<size_t>(std::lower_bound(stored->node.begin(), stored->node.end(), a) - stored->node.begin());
+            const auto k = static_cast<size_t>(std::lower_bound(stored->node.begin(), stored->node.end(), a)
+                                               - stored->node.begin());
             for (int e = stored->ptr[k]; e < stored->ptr[k + 1]; ++e)
                 f(stored->col[static_cast<size_t>(e)], stored->val[static_cast<size_t>(e)]);
             return;
         }
         int nb[4], deg = 0;
-        if (fl & kUp) nb[deg++] = T.up[q];
-        if (fl & kLeft) nb[deg++] = a - 1;
-        if (fl & kRight) nb[deg++] = a + 1;
-        if (fl & kDown) nb[deg++] = T.down[q];
+        if (fl & kUp)
+            nb[deg++] = T.up[q];
+        if (fl & kLeft)
+            nb[deg++] = a - 1;
+        if (fl & kRight)
+            nb[deg++] = a + 1;
+        if (fl & kDown)
+            nb[deg++] = T.down[q];
         // The own entry 1 - omega, each neighbour's omega / degree.
         static constexpr float kNeighbour[5] = {0.0f, float(kOmega), float(kOmega / 2), float(kOmega / 3),
                                                 float(kOmega / 4)};
@@ -241,7 +246,12 @@ void fineProlongK(const Prol &P, const VX *xc, VY *y, bool add)
 template <class Prol, class VX, class VY>
 void fineProlong(int K, const Prol &P, const VX *xc, VY *y, bool add)
 {
-    if (K == 1) fineProlongK<1>(P, xc, y, add); else if (K == 2) fineProlongK<2>(P, xc, y, add); else fineProlongK<3>(P, xc, y, add);
+    if (K == 1)
+        fineProlongK<1>(P, xc, y, add);
+    else if (K == 2)
+        fineProlongK<2>(P, xc, y, add);
+    else
+        fineProlongK<3>(P, xc, y, add);
 }
 
 // y = P_0^T x (y has nc rows).
@@ -259,7 +269,12 @@ void fineRestrictK(const Prol &P, const float *x, float *y, int nc)
 template <class Prol>
 void fineRestrict(int K, const Prol &P, const float *x, float *y, int nc)
 {
-    if (K == 1) fineRestrictK<1>(P, x, y, nc); else if (K == 2) fineRestrictK<2>(P, x, y, nc); else fineRestrictK<3>(P, x, y, nc);
+    if (K == 1)
+        fineRestrictK<1>(P, x, y, nc);
+    else if (K == 2)
+        fineRestrictK<2>(P, x, y, nc);
+    else
+        fineRestrictK<3>(P, x, y, nc);
 }
 
 } // namespace ts::normalsolver

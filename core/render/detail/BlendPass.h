@@ -50,9 +50,7 @@ inline void decodePixel(const ImageBuffer &img, int x, int y, float *o)
             v[c] = (hasAlpha && c == nc - 1) ? p[c] / 65535.0f : lut[p[c]];
         break;
     }
-    case PixelType::Float32:
-        std::memcpy(v, img.line(y) + 4 * k, 4 * static_cast<std::size_t>(nc));
-        break;
+    case PixelType::Float32: std::memcpy(v, img.line(y) + 4 * k, 4 * static_cast<std::size_t>(nc)); break;
     }
     float r, g, b, a;
     if (nc <= 2) {
@@ -73,13 +71,15 @@ inline void decodePixel(const ImageBuffer &img, int x, int y, float *o)
 /// The base image's row y, for decoding the pixels a kernel first touches:
 /// 8-bit RGB(A) inline, other types through decodePixel().
 struct BaseRow {
-    const ImageBuffer *img = nullptr;   ///< null: transparent start
+    const ImageBuffer *img = nullptr; ///< null: transparent start
     const std::uint8_t *line = nullptr;
     int channels = 0;
-    bool rgb8 = false;                   ///< UInt8 with 3 or 4 channels
+    bool rgb8 = false; ///< UInt8 with 3 or 4 channels
     int y = 0;
 
-    BaseRow(const ImageBuffer *base, int row) : img(base), y(row)
+    BaseRow(const ImageBuffer *base, int row)
+        : img(base)
+        , y(row)
     {
         if (!base)
             return;
@@ -110,12 +110,12 @@ struct BaseRow {
 /// the base (or transparent) when the row's layers have not touched it yet.
 /// Every kernel path blends through here, so the result depends only on the
 /// texel and the pixel's k and g.
-TS_ALWAYS_INLINE void blendPixel(Vec4 t, float k, float g, float *w, std::uint8_t &touched, const BaseRow &base,
-                                 int x, const float *lut8)
+TS_ALWAYS_INLINE void blendPixel(Vec4 t, float k, float g, float *w, std::uint8_t &touched, const BaseRow &base, int x,
+                                 const float *lut8)
 {
     const float kg = k * g;
 #if defined(__SSE2__)
-    const Vec4 src = t * Vec4(_mm_setr_ps(kg, kg, kg, k));   // lane 3: alpha = k * t.a
+    const Vec4 src = t * Vec4(_mm_setr_ps(kg, kg, kg, k)); // lane 3: alpha = k * t.a
     const float alpha = _mm_cvtss_f32(_mm_shuffle_ps(src.v, src.v, _MM_SHUFFLE(3, 3, 3, 3)));
 #else
     const float m[4] = {kg, kg, kg, k};
@@ -142,15 +142,18 @@ TS_ALWAYS_INLINE void blendPixel(Vec4 t, float k, float g, float *w, std::uint8_
 /// over the texels the sample pass stored.
 struct RowBlend {
     const RowScratch &S;
-    float *wRow;            ///< indexed by image x
-    std::uint8_t *tRow;     ///< touched flags, indexed by image x
+    float *wRow; ///< indexed by image x
+    std::uint8_t *tRow; ///< touched flags, indexed by image x
     BaseRow base;
     const float *lut8;
 
     RowBlend(const RowScratch &scratch, float *w, std::uint8_t *t, const ImageBuffer *initFrom, int y)
-        : S(scratch), wRow(w), tRow(t), base(initFrom, y), lut8(srgb8ToLinearTable())
-    {
-    }
+        : S(scratch)
+        , wRow(w)
+        , tRow(t)
+        , base(initFrom, y)
+        , lut8(srgb8ToLinearTable())
+    { }
     TS_ALWAYS_INLINE void operator()(std::size_t q, Vec4 col) const
     {
         const int px = S.x[q];

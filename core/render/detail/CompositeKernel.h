@@ -41,15 +41,15 @@ using RowEncoder = void (*)(const float *wRow, const std::uint8_t *tRow, int x0,
 /// a first pass so the texel loads that follow run back to back (the CPU
 /// overlaps their cache misses) with their addresses known ahead.
 struct RowScratch {
-    std::vector<int> x;              ///< image x of each drawn pixel
-    std::vector<float> s, t;         ///< texture point, wrapped into one period
-    std::vector<float> footprint;    ///< trilinear: lod; anisotropic: 4 Jacobian entries
+    std::vector<int> x; ///< image x of each drawn pixel
+    std::vector<float> s, t; ///< texture point, wrapped into one period
+    std::vector<float> footprint; ///< trilinear: lod; anisotropic: 4 Jacobian entries
     /// First texel row of the pixel's finer level (the kernels without the
     /// AVX2 tap code, which prefetch from their own taps).
     std::vector<const void *> prefetch;
-    std::vector<float> k;            ///< coverage * opacity
+    std::vector<float> k; ///< coverage * opacity
     std::vector<float> gain;
-    std::vector<float> col;          ///< 4 floats a pixel: the sampled texel (kernels that blend in a third pass)
+    std::vector<float> col; ///< 4 floats a pixel: the sampled texel (kernels that blend in a third pass)
     /// Room for n pixels and the padding of a last group of 8 (called by
     /// the caller of the kernel, not by it).
     void reserve(std::size_t n);
@@ -59,7 +59,7 @@ struct RowScratch {
 /// not change per pixel is computed once here, not in the inner loop.
 struct LayerPass {
     const RegionLayer *layer = nullptr;
-    PixelRect r;                      ///< the target rectangle clipped to the coverage
+    PixelRect r; ///< the target rectangle clipped to the coverage
     float opacity = 1.0f;
     float a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
     const LightingMap *light = nullptr;
@@ -68,7 +68,7 @@ struct LayerPass {
     /// The transform is a rotation and uniform scale sigma (a == d, b == -c):
     /// trilinear lod = uvFootprintLog2(J) + logScale + lodBias.
     bool similarity = false;
-    float logScale = 0.0f;             ///< log2(sigma)
+    float logScale = 0.0f; ///< log2(sigma)
     /// Composites row y, pixels [r.x, r.x + r.width), into wRow / tRow
     /// (indexed by image x). `initFrom`: the base image to decode a pixel
     /// from when first touched, or null (transparent start).

@@ -52,8 +52,8 @@ inline void uvAt(const RegionUvMap &uv, int i, int j, float *st, float *jac)
             }
         }
     };
-    diff(1, 0, jac);       // ds/dx, dt/dx
-    diff(0, 1, jac + 2);   // ds/dy, dt/dy
+    diff(1, 0, jac); // ds/dx, dt/dx
+    diff(0, 1, jac + 2); // ds/dy, dt/dy
 }
 
 /// uv at image pixel (x, y), from the pixel itself or its nearest neighbour
@@ -91,8 +91,8 @@ inline bool fetchUv(const RegionUvMap &uv, int x, int y, float *st, float *jac)
 /// neighbours: per axis the one-sided difference of smaller magnitude among
 /// the neighbours with uv (a jump across a split or the edge is ignored).
 /// `row` points at row j of uv.st; rows above/below may be null.
-TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const float *down, int i, int width,
-                                       float s, float t, float *jac)
+TS_ALWAYS_INLINE void jacobianFromRows(const float *up, const float *row, const float *down, int i, int width, float s,
+                                       float t, float *jac)
 {
     auto pick = [&](const float *minus, const float *plus, float *out) {
         float best = -1.0f;
@@ -122,7 +122,8 @@ TS_ALWAYS_INLINE const void *texelAddress(const MipTexture::Level &L, float u, f
 {
     const int ix = std::clamp(static_cast<int>(u - 0.5f), 0, L.width - 1);
     const int iy = std::clamp(static_cast<int>(v - 0.5f), 0, L.height - 1);
-    const std::size_t k = 4 * (static_cast<std::size_t>(iy) * static_cast<std::size_t>(L.width) + static_cast<std::size_t>(ix));
+    const std::size_t k =
+        4 * (static_cast<std::size_t>(iy) * static_cast<std::size_t>(L.width) + static_cast<std::size_t>(ix));
     if constexpr (F16)
         return L.rgba16.data() + k;
     else
@@ -136,24 +137,37 @@ struct GatherRow {
     const MipTexture &tex;
     const SampleOptions &sampling;
     int y;
-    float a, b, c, d, e, f;              ///< the texture transform
+    float a, b, c, d, e, f; ///< the texture transform
     int texW, texH, lastLevel;
-    const float *covRow;                 ///< coverage, indexed by image x
+    const float *covRow; ///< coverage, indexed by image x
     /// The uv map's rows j = y - uv.y0, j - 1 and j + 1 (null outside the map).
     const float *stRow = nullptr, *stUp = nullptr, *stDown = nullptr;
-    const float *jacRow = nullptr;       ///< the stored Jacobian's row j, or null
-    const float *lodRow = nullptr;       ///< the stored footprintLog2's row j, or null
-    const float *lightRow = nullptr;     ///< gain, indexed by image x, valid on [lx0, lx1)
+    const float *jacRow = nullptr; ///< the stored Jacobian's row j, or null
+    const float *lodRow = nullptr; ///< the stored footprintLog2's row j, or null
+    const float *lightRow = nullptr; ///< gain, indexed by image x, valid on [lx0, lx1)
     int lx0 = 0, lx1 = 0;
-    float shading, flat;                 ///< gain = shading * light + flat
-    int ux0 = 0, ux1 = 0;                ///< pixels of the row whose own uv pixel exists
-    int xEnd;                            ///< P.r.x + P.r.width
+    float shading, flat; ///< gain = shading * light + flat
+    int ux0 = 0, ux1 = 0; ///< pixels of the row whose own uv pixel exists
+    int xEnd; ///< P.r.x + P.r.width
 
     TS_ALWAYS_INLINE GatherRow(const LayerPass &pass, int row)
-        : P(pass), uv(*pass.layer->uv), tex(*pass.layer->texture), sampling(*pass.sampling), y(row), a(pass.a),
-          b(pass.b), c(pass.c), d(pass.d), e(pass.e), f(pass.f), texW(tex.width()), texH(tex.height()),
-          lastLevel(tex.levelCount() - 1), shading(pass.shading), flat(1.0f - pass.shading),
-          xEnd(pass.r.x + pass.r.width)
+        : P(pass)
+        , uv(*pass.layer->uv)
+        , tex(*pass.layer->texture)
+        , sampling(*pass.sampling)
+        , y(row)
+        , a(pass.a)
+        , b(pass.b)
+        , c(pass.c)
+        , d(pass.d)
+        , e(pass.e)
+        , f(pass.f)
+        , texW(tex.width())
+        , texH(tex.height())
+        , lastLevel(tex.levelCount() - 1)
+        , shading(pass.shading)
+        , flat(1.0f - pass.shading)
+        , xEnd(pass.r.x + pass.r.width)
     {
         const RegionCoverage &cov = *pass.layer->coverage;
         covRow = cov.alpha.data() + static_cast<std::size_t>(y - cov.y0) * static_cast<std::size_t>(cov.width) - cov.x0;
@@ -173,7 +187,8 @@ struct GatherRow {
         }
         const LightingMap *light = pass.light;
         if (light && y >= light->y0 && y < light->y0 + light->height) {
-            lightRow = light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
+            lightRow =
+                light->gain.data() + static_cast<std::size_t>(y - light->y0) * static_cast<std::size_t>(light->width);
             lightRow -= light->x0;
             lx0 = light->x0;
             lx1 = light->x0 + light->width;
@@ -271,8 +286,8 @@ TS_ALWAYS_INLINE __m256 wrap8(__m256 s, __m256 period)
         const __m256 reach = _mm256_set1_ps(kClampReach);
         return _mm256_min_ps(_mm256_max_ps(s, _mm256_sub_ps(_mm256_setzero_ps(), reach)), _mm256_add_ps(period, reach));
     } else {
-        const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_GE_OQ),
-                                            _mm256_cmp_ps(s, period, _CMP_LT_OQ));
+        const __m256 inside =
+            _mm256_and_ps(_mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_GE_OQ), _mm256_cmp_ps(s, period, _CMP_LT_OQ));
         if (_mm256_movemask_ps(inside) == 0xff)
             return s;
         const __m256 w = _mm256_fnmadd_ps(period, _mm256_floor_ps(_mm256_div_ps(s, period)), s);
@@ -298,17 +313,25 @@ struct Gather8 {
     __m256 bias, logScale, noFootprint;
 
     TS_ALWAYS_INLINE explicit Gather8(const GatherRow &R)
-        : A(_mm256_set1_ps(R.a)), B(_mm256_set1_ps(R.b)), C(_mm256_set1_ps(R.c)), D(_mm256_set1_ps(R.d)),
-          E(_mm256_set1_ps(R.e)), Fo(_mm256_set1_ps(R.f)),
-          periodS(_mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * R.texW : R.texW))),
-          periodT(_mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * R.texH : R.texH))),
-          zero(_mm256_setzero_ps()), one(_mm256_set1_ps(1.0f)),
-          absMask(_mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff))), inf(_mm256_set1_ps(INFINITY)),
-          opacity(_mm256_set1_ps(R.P.opacity)), shading(_mm256_set1_ps(R.shading)), flat(_mm256_set1_ps(R.flat)),
-          bias(_mm256_set1_ps(R.sampling.lodBias)), logScale(_mm256_set1_ps(R.P.logScale)),
-          noFootprint(_mm256_set1_ps(kNoFootprint))
-    {
-    }
+        : A(_mm256_set1_ps(R.a))
+        , B(_mm256_set1_ps(R.b))
+        , C(_mm256_set1_ps(R.c))
+        , D(_mm256_set1_ps(R.d))
+        , E(_mm256_set1_ps(R.e))
+        , Fo(_mm256_set1_ps(R.f))
+        , periodS(_mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * R.texW : R.texW)))
+        , periodT(_mm256_set1_ps(static_cast<float>(W == TextureWrap::Mirror ? 2 * R.texH : R.texH)))
+        , zero(_mm256_setzero_ps())
+        , one(_mm256_set1_ps(1.0f))
+        , absMask(_mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)))
+        , inf(_mm256_set1_ps(INFINITY))
+        , opacity(_mm256_set1_ps(R.P.opacity))
+        , shading(_mm256_set1_ps(R.shading))
+        , flat(_mm256_set1_ps(R.flat))
+        , bias(_mm256_set1_ps(R.sampling.lodBias))
+        , logScale(_mm256_set1_ps(R.P.logScale))
+        , noFootprint(_mm256_set1_ps(kNoFootprint))
+    { }
 
     TS_ALWAYS_INLINE bool operator()(const GatherRow &R, int x8, RowScratch &S, int &n) const
     {
@@ -331,7 +354,7 @@ struct Gather8 {
         __m256 gain = one;
         if (R.lightRow && x8 + 8 > R.lx0 && x8 < R.lx1) {
             if (x8 < R.lx0 || x8 + 8 > R.lx1)
-                return false;   // the lighting map ends inside the group
+                return false; // the lighting map ends inside the group
             gain = _mm256_fmadd_ps(shading, _mm256_loadu_ps(R.lightRow + x8), flat);
         }
         const std::size_t q = static_cast<std::size_t>(n);
@@ -344,7 +367,8 @@ struct Gather8 {
         if constexpr (F == TextureFilter::Trilinear) {
             const __m256 lod0 = _mm256_loadu_ps(R.lodRow + (x8 - R.uv.x0));
             const __m256 lod = _mm256_add_ps(_mm256_add_ps(lod0, logScale), bias);
-            _mm256_storeu_ps(&S.footprint[q], _mm256_blendv_ps(lod, bias, _mm256_cmp_ps(lod0, noFootprint, _CMP_EQ_OQ)));
+            _mm256_storeu_ps(&S.footprint[q],
+                             _mm256_blendv_ps(lod, bias, _mm256_cmp_ps(lod0, noFootprint, _CMP_EQ_OQ)));
         } else if constexpr (F == TextureFilter::Anisotropic) {
             // A J, two pixels a register: [a c a c] [j0 j0 j2 j2] + [b d b d] [j1 j1 j3 j3].
             const float *jp = R.jacRow + 4 * (x8 - R.uv.x0);
@@ -376,8 +400,9 @@ TS_ALWAYS_INLINE int gatherRow(const GatherRow &R, RowScratch &S)
     int x = R.P.r.x;
 #if defined(__AVX2__) && defined(__FMA__)
     if constexpr (kHasTapCode<F, F16>) {
-        if (R.stRow && (F == TextureFilter::Bilinear || (F == TextureFilter::Trilinear && R.lodRow && R.P.similarity)
-                        || (F == TextureFilter::Anisotropic && R.jacRow))) {
+        if (R.stRow
+            && (F == TextureFilter::Bilinear || (F == TextureFilter::Trilinear && R.lodRow && R.P.similarity)
+                || (F == TextureFilter::Anisotropic && R.jacRow))) {
             const Gather8<F, W> gather8(R);
             const int vx0 = std::max(R.P.r.x, R.ux0), vx1 = std::min(R.xEnd, R.ux1);
             for (; x < vx0; ++x)

@@ -25,7 +25,9 @@ void parallelFor(const cv::Range &range, const Body &body)
     struct Loop final : cv::ParallelLoopBody {
         const Body &body;
         mutable char start = 0, end = 0; // TSan sync points
-        explicit Loop(const Body &b) : body(b) {}
+        explicit Loop(const Body &b)
+            : body(b)
+        { }
         void operator()(const cv::Range &r) const override
         {
             tsanAcquire(&start);

@@ -40,7 +40,7 @@ TS_ALWAYS_INLINE void encodeSrgb8Pixel(const Srgb8Encoder &enc, const float *w, 
 {
     float r = w[0], g = w[1], bl = w[2];
     const float al = w[3];
-    if (al != 1.0f) {   // 1 / 1 = 1: the division changes nothing
+    if (al != 1.0f) { // 1 / 1 = 1: the division changes nothing
         const float inv = al > 0.0f ? 1.0f / al : 0.0f;
         r *= inv;
         g *= inv;
@@ -61,11 +61,11 @@ static_assert(offsetof(Srgb8Encoder, threshold) >= sizeof(Srgb8Encoder::start) +
 /// encodeSrgb8() on 8 lanes: two gathers from the same tables, the same codes.
 TS_ALWAYS_INLINE __m256i encodeSrgb8x8(const Srgb8Encoder &enc, __m256 l)
 {
-    l = _mm256_min_ps(_mm256_max_ps(l, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));   // NaN: max gives 0
+    l = _mm256_min_ps(_mm256_max_ps(l, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)); // NaN: max gives 0
     const __m256i bin = _mm256_cvttps_epi32(_mm256_mul_ps(l, _mm256_set1_ps(4096.0f)));
     // 32-bit loads at byte offsets of start[] (the struct's threshold[] follows, so none reads outside it).
-    const __m256i code = _mm256_and_si256(
-        _mm256_i32gather_epi32(reinterpret_cast<const int *>(enc.start), bin, 1), _mm256_set1_epi32(0xff));
+    const __m256i code = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int *>(enc.start), bin, 1),
+                                          _mm256_set1_epi32(0xff));
     const __m256 next = _mm256_i32gather_ps(enc.threshold + 1, code, 4);
     return _mm256_sub_epi32(code, _mm256_castps_si256(_mm256_cmp_ps(l, next, _CMP_GE_OQ)));
 }
@@ -83,7 +83,7 @@ void encodeRowSrgb8(const float *wRow, const std::uint8_t *tRow, int x0, int x1,
 #if defined(__AVX2__) && defined(__FMA__)
     const __m256i toNatural = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
     // In each 128-bit lane: RGBA x 4 -> RGB x 4 in the low 12 bytes.
-    const __m256i rgbaToRgb = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,   //
+    const __m256i rgbaToRgb = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, //
                                                0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
     const __m256i packRgb = _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 3, 7);
     for (; x + 8 <= x1; x += 8) {
@@ -108,15 +108,15 @@ void encodeRowSrgb8(const float *wRow, const std::uint8_t *tRow, int x0, int x1,
         const __m256 G = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
         const __m256 B = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
         const __m256 A = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-        const __m256 inv = _mm256_and_ps(_mm256_div_ps(_mm256_set1_ps(1.0f), A),
-                                         _mm256_cmp_ps(A, _mm256_setzero_ps(), _CMP_GT_OQ));
+        const __m256 inv =
+            _mm256_and_ps(_mm256_div_ps(_mm256_set1_ps(1.0f), A), _mm256_cmp_ps(A, _mm256_setzero_ps(), _CMP_GT_OQ));
         __m256i px = encodeSrgb8x8(enc, _mm256_mul_ps(R, inv));
         px = _mm256_or_si256(px, _mm256_slli_epi32(encodeSrgb8x8(enc, _mm256_mul_ps(G, inv)), 8));
         px = _mm256_or_si256(px, _mm256_slli_epi32(encodeSrgb8x8(enc, _mm256_mul_ps(B, inv)), 16));
         if constexpr (NC == 4) {
             __m256 pa = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(A, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
                                       _mm256_set1_ps(255.0f));
-            __asm__("" : "+x"(pa));   // as alphaCode8: no fused multiply-add
+            __asm__("" : "+x"(pa)); // as alphaCode8: no fused multiply-add
             const __m256i code = _mm256_cvttps_epi32(_mm256_add_ps(pa, _mm256_set1_ps(0.5f)));
             px = _mm256_or_si256(px, _mm256_slli_epi32(code, 24));
             _mm256_storeu_si256(reinterpret_cast<__m256i *>(p), _mm256_permutevar8x32_epi32(px, toNatural));

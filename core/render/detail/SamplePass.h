@@ -125,10 +125,10 @@ TS_ALWAYS_INLINE void sampleAnisotropicGroups(const RowScratch &S, int n, const 
         const __m256 t0 = _mm256_unpacklo_ps(p04, p15), t1 = _mm256_unpackhi_ps(p04, p15);
         const __m256 t2 = _mm256_unpacklo_ps(p26, p37), t3 = _mm256_unpackhi_ps(p26, p37);
         AnisoGroup G;
-        anisoFootprint(_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
-                       _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)),
-                       _mm256_loadu_ps(&S.s[q0]), _mm256_loadu_ps(&S.t[q0]), sampling.lodBias, sampling.maxAnisotropy,
-                       lanes, G);
+        anisoFootprint(
+            _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+            _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)),
+            _mm256_loadu_ps(&S.s[q0]), _mm256_loadu_ps(&S.t[q0]), sampling.lodBias, sampling.maxAnisotropy, lanes, G);
         Vec4 acc[8];
         alignas(32) float ps[8], pt[8], lod[8];
         _mm256_store_ps(lod, G.lod);
@@ -141,7 +141,8 @@ TS_ALWAYS_INLINE void sampleAnisotropicGroups(const RowScratch &S, int n, const 
             for (int i = 0; i < lanes; ++i)
                 if (k < G.n[i])
                     acc[i] = acc[i]
-                        + (((g.fast >> i) & 1) ? fastLookup(g, i, T) : detail::trilinear<true>(tex, ps[i], pt[i], lod[i], W));
+                        + (((g.fast >> i) & 1) ? fastLookup(g, i, T)
+                                               : detail::trilinear<true>(tex, ps[i], pt[i], lod[i], W));
             tapS = _mm256_add_ps(tapS, G.dx);
             tapT = _mm256_add_ps(tapT, G.dy);
         }

@@ -37,9 +37,15 @@ inline namespace TS_KERNEL_NS {
 #if defined(__SSE2__)
 struct Vec4 {
     __m128 v;
-    Vec4() : v(_mm_setzero_ps()) {}
-    explicit Vec4(__m128 x) : v(x) {}
-    explicit Vec4(float x) : v(_mm_set1_ps(x)) {}
+    Vec4()
+        : v(_mm_setzero_ps())
+    { }
+    explicit Vec4(__m128 x)
+        : v(x)
+    { }
+    explicit Vec4(float x)
+        : v(_mm_set1_ps(x))
+    { }
     static Vec4 load(const float *p) { return Vec4(_mm_loadu_ps(p)); }
     void store(float *p) const { _mm_storeu_ps(p, v); }
     friend Vec4 operator+(Vec4 a, Vec4 b) { return Vec4(_mm_add_ps(a.v, b.v)); }
@@ -52,16 +58,44 @@ struct Vec4 {
     float v[4] = {0, 0, 0, 0};
     Vec4() = default;
     explicit Vec4(float x) { v[0] = v[1] = v[2] = v[3] = x; }
-    static Vec4 load(const float *p) { Vec4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
+    static Vec4 load(const float *p)
+    {
+        Vec4 r;
+        std::memcpy(r.v, p, sizeof r.v);
+        return r;
+    }
     void store(float *p) const { std::memcpy(p, v, sizeof v); }
-    friend Vec4 operator+(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] += b.v[i]; return a; }
-    friend Vec4 operator-(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] -= b.v[i]; return a; }
-    friend Vec4 operator*(Vec4 a, Vec4 b) { for (int i = 0; i < 4; ++i) a.v[i] *= b.v[i]; return a; }
-    friend Vec4 operator*(Vec4 a, float b) { for (int i = 0; i < 4; ++i) a.v[i] *= b; return a; }
+    friend Vec4 operator+(Vec4 a, Vec4 b)
+    {
+        for (int i = 0; i < 4; ++i)
+            a.v[i] += b.v[i];
+        return a;
+    }
+    friend Vec4 operator-(Vec4 a, Vec4 b)
+    {
+        for (int i = 0; i < 4; ++i)
+            a.v[i] -= b.v[i];
+        return a;
+    }
+    friend Vec4 operator*(Vec4 a, Vec4 b)
+    {
+        for (int i = 0; i < 4; ++i)
+            a.v[i] *= b.v[i];
+        return a;
+    }
+    friend Vec4 operator*(Vec4 a, float b)
+    {
+        for (int i = 0; i < 4; ++i)
+            a.v[i] *= b;
+        return a;
+    }
 };
 #endif
 
-inline Vec4 lerp(Vec4 a, Vec4 b, float t) { return a + (b - a) * t; }
+inline Vec4 lerp(Vec4 a, Vec4 b, float t)
+{
+    return a + (b - a) * t;
+}
 
 /// a * b + c: one rounding (a fused multiply-add) in the AVX2 + FMA build, two
 /// in the plain one. Written out where the compositor's vector and scalar
@@ -109,7 +143,7 @@ inline float fastLog2(float x)
     const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 127);
     bits = (bits & 0x007fffffu) | 0x3f800000u;
     float m;
-    std::memcpy(&m, &bits, 4);   // m in [1, 2)
+    std::memcpy(&m, &bits, 4); // m in [1, 2)
     // Minimax-style cubic for log2(m) on [1, 2).
     const float p = ((0.15824871f * m - 1.05187502f) * m + 3.04788156f) * m - 2.15415694f;
     return e + p;
@@ -125,14 +159,12 @@ inline int modIndex(int i, int n)
 inline int wrapOne(int i, int n, TextureWrap wrap)
 {
     switch (wrap) {
-    case TextureWrap::Repeat:
-        return (i >= 0 && i < n) ? i : modIndex(i, n);
+    case TextureWrap::Repeat: return (i >= 0 && i < n) ? i : modIndex(i, n);
     case TextureWrap::Mirror: {
         const int m = (i >= 0 && i < n) ? i : modIndex(i, 2 * n);
         return m < n ? m : 2 * n - 1 - m;
     }
-    case TextureWrap::Clamp:
-        return std::clamp(i, 0, n - 1);
+    case TextureWrap::Clamp: return std::clamp(i, 0, n - 1);
     }
     return 0;
 }
@@ -186,7 +218,7 @@ TS_ALWAYS_INLINE Vec4 bilinearFixed16(const MipTexture::Level &L, float u, float
     const std::uint16_t *r0 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y0) * static_cast<std::size_t>(L.width);
     const std::uint16_t *r1 = L.rgba16.data() + 4 * static_cast<std::size_t>(b.y1) * static_cast<std::size_t>(L.width);
 #if defined(__AVX2__) && defined(__FMA__)
-    if (b.x1 == b.x0 + 1) {   // each row's two texels widened at once: [left | right]
+    if (b.x1 == b.x0 + 1) { // each row's two texels widened at once: [left | right]
         const __m256 top = _mm256_cvtepi32_ps(
             _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(r0 + 4 * b.x0))));
         const __m256 bot = _mm256_cvtepi32_ps(
@@ -199,7 +231,7 @@ TS_ALWAYS_INLINE Vec4 bilinearFixed16(const MipTexture::Level &L, float u, float
 #if defined(__SSE2__)
     const __m128i zero = _mm_setzero_si128();
     __m128i a0, a1, c0, c1;
-    if (b.x1 == b.x0 + 1) {   // both texels of a row in one 16-byte load
+    if (b.x1 == b.x0 + 1) { // both texels of a row in one 16-byte load
         const __m128i ta = _mm_loadu_si128(reinterpret_cast<const __m128i *>(r0 + 4 * b.x0));
         const __m128i tc = _mm_loadu_si128(reinterpret_cast<const __m128i *>(r1 + 4 * b.x0));
         a0 = _mm_unpacklo_epi16(ta, zero);
@@ -242,8 +274,8 @@ inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wr
     const int x = wrapOne(floorToInt(u), L.width, wrap);
     const int y = wrapOne(floorToInt(v), L.height, wrap);
     if constexpr (F16) {
-        const std::uint16_t *p = L.rgba16.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(L.width)
-                                                       + static_cast<std::size_t>(x));
+        const std::uint16_t *p = L.rgba16.data()
+            + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(L.width) + static_cast<std::size_t>(x));
         const float f[4] = {p[0] / 65535.0f, p[1] / 65535.0f, p[2] / 65535.0f, p[3] / 65535.0f};
         return Vec4::load(f);
     } else {
@@ -260,7 +292,8 @@ inline Vec4 nearest(const MipTexture::Level &L, float u, float v, TextureWrap wr
 TS_ALWAYS_INLINE bool trilinearFixed16Avx2(const MipTexture::Level &A, const MipTexture::Level &B, float s, float t,
                                            float f, Vec4 &out)
 {
-    const __m128 xy = _mm_sub_ps(_mm_setr_ps(s * A.scaleS, t * A.scaleT, s * B.scaleS, t * B.scaleT), _mm_set1_ps(0.5f));
+    const __m128 xy =
+        _mm_sub_ps(_mm_setr_ps(s * A.scaleS, t * A.scaleT, s * B.scaleS, t * B.scaleT), _mm_set1_ps(0.5f));
     const __m128 fl = _mm_floor_ps(xy);
     const __m128i i = _mm_cvttps_epi32(fl);
     // In range when 0 <= i <= n - 2 on every axis of both levels.
@@ -277,7 +310,7 @@ TS_ALWAYS_INLINE bool trilinearFixed16Avx2(const MipTexture::Level &A, const Mip
     const std::size_t wa = static_cast<std::size_t>(A.width), wb = static_cast<std::size_t>(B.width);
     const std::uint16_t *pa = A.rgba16.data() + 4 * (ya * wa + xa);
     const std::uint16_t *pb = B.rgba16.data() + 4 * (yb * wb + xb);
-    auto pair = [](const std::uint16_t *p) {   // two neighbouring texels: [left | right]
+    auto pair = [](const std::uint16_t *p) { // two neighbouring texels: [left | right]
         return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p))));
     };
     const __m256 topA = pair(pa), botA = pair(pa + 4 * wa);
@@ -286,7 +319,7 @@ TS_ALWAYS_INLINE bool trilinearFixed16Avx2(const MipTexture::Level &A, const Mip
     const __m256 vB = _mm256_fmadd_ps(_mm256_sub_ps(botB, topB), _mm256_set1_ps(fr[3]), topB);
     const __m256 left = _mm256_permute2f128_ps(vA, vB, 0x20), right = _mm256_permute2f128_ps(vA, vB, 0x31);
     const __m256 fx = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_set1_ps(fr[0])), _mm_set1_ps(fr[2]), 1);
-    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left);   // [level A | level B]
+    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left); // [level A | level B]
     const __m128 a = _mm256_castps256_ps128(h), b = _mm256_extractf128_ps(h, 1);
     out = Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(b, a), _mm_set1_ps(f), a), _mm_set1_ps(1.0f / 65535.0f)));
     return true;
@@ -326,7 +359,7 @@ TS_ALWAYS_INLINE Vec4 trilinear(const MipTexture &tex, float s, float t, float l
 
 /// How far outside the texture a clamped texture point is held (texels of
 /// level 0): far beyond any footprint's reach, well inside int and exact in float.
-inline constexpr float kClampReach = 4194304.0f;   // 2^22
+inline constexpr float kClampReach = 4194304.0f; // 2^22
 
 /// Wraps s into one period of the texture (repeat: [0, w), mirror: [0, 2w)),
 /// so later arithmetic keeps its precision. Clamp leaves it.
@@ -342,7 +375,7 @@ TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
     const float period = static_cast<float>(wrap == TextureWrap::Repeat ? n : 2 * n);
     if (s >= 0.0f && s < period)
         return s;
-    const float w = nmadd(period, std::floor(s / period), s);   // the compositor's wrap8 does the same
+    const float w = nmadd(period, std::floor(s / period), s); // the compositor's wrap8 does the same
     // In [0, period) but for rounding, which can leave it just below 0 (the
     // lookups wrap that) or at period. Beyond float's precision (|s| past
     // about 2^24 periods, or not finite) it is anything: the start of the
@@ -352,7 +385,7 @@ TS_ALWAYS_INLINE float wrapCoordinate(float s, int n, TextureWrap wrap)
 
 template <bool F16>
 TS_ALWAYS_INLINE Vec4 sampleTrilinear(const MipTexture &tex, float s, float t, const float *j, TextureWrap wrap,
-                                       const SampleOptions &opt)
+                                      const SampleOptions &opt)
 {
     const float lx = j[0] * j[0] + j[1] * j[1];
     const float ly = j[2] * j[2] + j[3] * j[3];

@@ -25,7 +25,7 @@ inline namespace TS_KERNEL_NS {
 template <TextureFilter F, bool F16>
 inline constexpr bool kHasTapCode =
 #if defined(__AVX2__) && defined(__FMA__)
-    F16 && F != TextureFilter::Nearest;
+    F16 &&F != TextureFilter::Nearest;
 #else
     false;
 #endif
@@ -46,10 +46,10 @@ TS_ALWAYS_INLINE __m256i lookup16(const std::int32_t *table, __m256i idx)
 /// The 16-bit levels of a texture as the tap code reads them (at most 16).
 struct LevelTable {
     float scaleS[16], scaleT[16];
-    std::int32_t width[16], maxX[16], maxY[16];   ///< maxX = width - 2: the last x of a 2 x 2 block
+    std::int32_t width[16], maxX[16], maxY[16]; ///< maxX = width - 2: the last x of a 2 x 2 block
     const std::uint16_t *texels[16];
     int last = 0;
-    bool usable = false;                          ///< <= 16 levels, offsets fit in 32 bits
+    bool usable = false; ///< <= 16 levels, offsets fit in 32 bits
 
     explicit LevelTable(const MipTexture &tex)
     {
@@ -75,10 +75,10 @@ struct LevelTable {
 /// lane is "fast" when its 2 x 2 texel blocks lie inside their levels (no
 /// wrapping), "dual" when it blends two levels.
 struct alignas(32) TapGroup {
-    std::int32_t offA[8], offB[8];   ///< u16 offset of the block's top-left texel in level A / B
+    std::int32_t offA[8], offB[8]; ///< u16 offset of the block's top-left texel in level A / B
     std::int32_t levA[8], levB[8];
     float fxA[8], fyA[8], fxB[8], fyB[8], f[8];
-    int fast = 0, dual = 0;          ///< lane bit masks
+    int fast = 0, dual = 0; ///< lane bit masks
 };
 
 /// Floor, fraction and block-in-level test of one axis: x = u - 1/2.
@@ -87,8 +87,9 @@ TS_ALWAYS_INLINE __m256i axisTaps(__m256 x, __m256i maxI, __m256 &frac, __m256i 
     const __m256 fl = _mm256_floor_ps(x);
     const __m256i i = _mm256_cvttps_epi32(fl);
     frac = _mm256_sub_ps(x, fl);
-    inRange = _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i), _mm256_cmpgt_epi32(i, maxI)),
-                                  _mm256_set1_epi32(-1));
+    inRange =
+        _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i), _mm256_cmpgt_epi32(i, maxI)),
+                            _mm256_set1_epi32(-1));
     return i;
 }
 
@@ -111,14 +112,14 @@ TS_ALWAYS_INLINE void computeTaps(__m256 s, __m256 t, __m256 lod, const LevelTab
     } else {
         const __m256 lastF = _mm256_set1_ps(static_cast<float>(T.last));
         const __m256i pos = _mm256_castps_si256(_mm256_cmp_ps(lod, _mm256_setzero_ps(), _CMP_GT_OQ));
-        const __m256i k = _mm256_cvttps_epi32(_mm256_min_ps(lod, lastF));   // lod > last: k = last
+        const __m256i k = _mm256_cvttps_epi32(_mm256_min_ps(lod, lastF)); // lod > last: k = last
         const __m256i lastI = _mm256_set1_epi32(T.last);
         levA = _mm256_and_si256(pos, k);
         const __m256i two = _mm256_and_si256(pos, _mm256_cmpgt_epi32(lastI, k));
         const __m256 fr = _mm256_sub_ps(lod, _mm256_cvtepi32_ps(k));
         dual = _mm256_and_si256(two, _mm256_castps_si256(_mm256_cmp_ps(fr, _mm256_set1_ps(1.0f / 256.0f), _CMP_GE_OQ)));
         f = _mm256_and_ps(fr, _mm256_castsi256_ps(dual));
-        levB = _mm256_sub_epi32(levA, dual);   // dual lanes: k + 1
+        levB = _mm256_sub_epi32(levA, dual); // dual lanes: k + 1
         const __m256 sA = lookup16(T.scaleS, levA), tA = lookup16(T.scaleT, levA);
         const __m256 sB = lookup16(T.scaleS, levB), tB = lookup16(T.scaleT, levB);
         uA = _mm256_fmsub_ps(s, sA, half);
@@ -142,10 +143,11 @@ TS_ALWAYS_INLINE void computeTaps(__m256 s, __m256 t, __m256 lod, const LevelTab
         __m256i inXB, inYB;
         const __m256i ixB = axisTaps(uB, lookup16(T.maxX, levB), fxB, inXB);
         const __m256i iyB = axisTaps(vB, lookup16(T.maxY, levB), fyB, inYB);
-        const __m256i offB = _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iyB, lookup16(T.width, levB)), ixB), 2);
+        const __m256i offB =
+            _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iyB, lookup16(T.width, levB)), ixB), 2);
         // A dual lane also needs level B's block inside.
-        fast = _mm256_and_si256(fast, _mm256_or_si256(_mm256_andnot_si256(dual, _mm256_set1_epi32(-1)),
-                                                      _mm256_and_si256(inXB, inYB)));
+        fast = _mm256_and_si256(
+            fast, _mm256_or_si256(_mm256_andnot_si256(dual, _mm256_set1_epi32(-1)), _mm256_and_si256(inXB, inYB)));
         _mm256_store_si256(reinterpret_cast<__m256i *>(g.offB), offB);
         _mm256_store_si256(reinterpret_cast<__m256i *>(g.levB), levB);
         _mm256_store_ps(g.fxB, fxB);
@@ -177,8 +179,8 @@ TS_ALWAYS_INLINE void computeTaps(const RowScratch &S, std::size_t i0, const Lev
 TS_ALWAYS_INLINE __m256 fastLog2x8(__m256 x)
 {
     const __m256i bits = _mm256_castps_si256(x);
-    const __m256 e = _mm256_cvtepi32_ps(
-        _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(0xff)), _mm256_set1_epi32(127)));
+    const __m256 e = _mm256_cvtepi32_ps(_mm256_sub_epi32(
+        _mm256_and_si256(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(0xff)), _mm256_set1_epi32(127)));
     const __m256 m = _mm256_castsi256_ps(
         _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
     __m256 p = _mm256_fmadd_ps(_mm256_set1_ps(0.15824871f), m, _mm256_set1_ps(-1.05187502f));
@@ -194,7 +196,7 @@ struct AnisoGroup {
     alignas(32) std::int32_t n[8];
     alignas(32) float invN[8];
     __m256 lod, ps, pt, dx, dy;
-    int maxN = 1;   ///< the largest n of the group's lanes
+    int maxN = 1; ///< the largest n of the group's lanes
 };
 
 /// j0..j3 = ds/dx, dt/dx, ds/dy, dt/dy of 8 pixels (their texture transform applied).
@@ -208,12 +210,13 @@ TS_ALWAYS_INLINE void anisoFootprint(__m256 j0, __m256 j1, __m256 j2, __m256 j3,
     const __m256 c = _mm256_fmadd_ps(j1, j1, _mm256_mul_ps(j3, j3));
     const __m256 h = _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(a, c));
     const __m256 amc = _mm256_sub_ps(a, c);
-    const __m256 d = _mm256_sqrt_ps(_mm256_max_ps(zero, _mm256_fmadd_ps(_mm256_mul_ps(_mm256_set1_ps(0.25f), amc), amc,
-                                                                        _mm256_mul_ps(b, b))));
+    const __m256 d = _mm256_sqrt_ps(
+        _mm256_max_ps(zero, _mm256_fmadd_ps(_mm256_mul_ps(_mm256_set1_ps(0.25f), amc), amc, _mm256_mul_ps(b, b))));
     const __m256 lmax = _mm256_add_ps(h, d), lmin = _mm256_max_ps(zero, _mm256_sub_ps(h, d));
-    const __m256 magnified = _mm256_cmp_ps(lmax, one, _CMP_LE_OQ);   // no pyramid needed along either axis
+    const __m256 magnified = _mm256_cmp_ps(lmax, one, _CMP_LE_OQ); // no pyramid needed along either axis
     const __m256 lodMag = _mm256_add_ps(
-        bias, _mm256_and_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), fastLog2x8(lmax)), _mm256_cmp_ps(lmax, zero, _CMP_GT_OQ)));
+        bias,
+        _mm256_and_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), fastLog2x8(lmax)), _mm256_cmp_ps(lmax, zero, _CMP_GT_OQ)));
     const __m256 smax = _mm256_sqrt_ps(lmax), smin = _mm256_sqrt_ps(lmin);
     const int maxN = std::max(1, maxAnisotropy);
     const __m256 maxNf = _mm256_set1_ps(static_cast<float>(maxN));
@@ -263,20 +266,24 @@ TS_ALWAYS_INLINE Vec4 fastLookup(const TapGroup &g, int i, const LevelTable &T)
     const std::uint16_t *a = T.texels[g.levA[i]] + g.offA[i];
     const std::size_t rowA = 4 * static_cast<std::size_t>(T.width[g.levA[i]]);
     const __m256 topA = texelPair(a), botA = texelPair(a + rowA);
-    const __m256 colA = _mm256_fmadd_ps(_mm256_sub_ps(botA, topA), _mm256_broadcast_ss(&g.fyA[i]), topA);   // [left | right]
+    const __m256 colA =
+        _mm256_fmadd_ps(_mm256_sub_ps(botA, topA), _mm256_broadcast_ss(&g.fyA[i]), topA); // [left | right]
     if (!((g.dual >> i) & 1)) {
         const __m128 l = _mm256_castps256_ps128(colA), r = _mm256_extractf128_ps(colA, 1);
-        return Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(r, l), _mm_broadcast_ss(&g.fxA[i]), l), _mm_set1_ps(1.0f / 65535.0f)));
+        return Vec4(
+            _mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(r, l), _mm_broadcast_ss(&g.fxA[i]), l), _mm_set1_ps(1.0f / 65535.0f)));
     }
     const std::uint16_t *b = T.texels[g.levB[i]] + g.offB[i];
     const std::size_t rowB = 4 * static_cast<std::size_t>(T.width[g.levB[i]]);
     const __m256 topB = texelPair(b), botB = texelPair(b + rowB);
     const __m256 colB = _mm256_fmadd_ps(_mm256_sub_ps(botB, topB), _mm256_broadcast_ss(&g.fyB[i]), topB);
     const __m256 left = _mm256_permute2f128_ps(colA, colB, 0x20), right = _mm256_permute2f128_ps(colA, colB, 0x31);
-    const __m256 fx = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(&g.fxA[i])), _mm_broadcast_ss(&g.fxB[i]), 1);
-    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left);   // [level A | level B]
+    const __m256 fx =
+        _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(&g.fxA[i])), _mm_broadcast_ss(&g.fxB[i]), 1);
+    const __m256 h = _mm256_fmadd_ps(_mm256_sub_ps(right, left), fx, left); // [level A | level B]
     const __m128 va = _mm256_castps256_ps128(h), vb = _mm256_extractf128_ps(h, 1);
-    return Vec4(_mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(vb, va), _mm_broadcast_ss(&g.f[i]), va), _mm_set1_ps(1.0f / 65535.0f)));
+    return Vec4(
+        _mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(vb, va), _mm_broadcast_ss(&g.f[i]), va), _mm_set1_ps(1.0f / 65535.0f)));
 }
 
 /// Prefetches the texel rows the fast lanes of a group will read.

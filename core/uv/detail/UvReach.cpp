@@ -61,10 +61,14 @@ std::vector<int> linkComponents(const UvLinks &L, int &count)
                     queue.push_back(nb);
                 }
             };
-            if (i + 1 < w && L.right[k]) visit(k + 1);
-            if (i > 0 && L.right[k - 1]) visit(k - 1);
-            if (j + 1 < h && L.down[k]) visit(k + W);
-            if (j > 0 && L.down[k - W]) visit(k - W);
+            if (i + 1 < w && L.right[k])
+                visit(k + 1);
+            if (i > 0 && L.right[k - 1])
+                visit(k - 1);
+            if (j + 1 < h && L.down[k])
+                visit(k + W);
+            if (j > 0 && L.down[k - W])
+                visit(k - W);
         }
         ++count;
     }

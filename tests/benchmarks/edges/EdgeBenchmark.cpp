@@ -37,13 +37,16 @@ using namespace ts;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double ms(Clock::time_point a, Clock::time_point b)
+{
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
 struct Photo {
     ImageBuffer image;
-    double cx, cy, a, b;    // the ellipse
+    double cx, cy, a, b; // the ellipse
 };
 
 Photo makePhoto(double megapixels)
@@ -118,7 +121,8 @@ int main(int argc, char **argv)
     const double zoom = 1600.0 / photo.image.width();
     const double spacing = 48.0 / zoom, radius = 10.0 / zoom;
     MagneticPath path(edges, true);
-    const double perimeter = kPi * (3 * (photo.a + photo.b) - std::sqrt((3 * photo.a + photo.b) * (photo.a + 3 * photo.b)));
+    const double perimeter =
+        kPi * (3 * (photo.a + photo.b) - std::sqrt((3 * photo.a + photo.b) * (photo.a + 3 * photo.b)));
     const int events = static_cast<int>(perimeter / step);
     std::vector<double> times;
     times.reserve(static_cast<std::size_t>(events));

@@ -117,7 +117,7 @@ void runSize(double mp, int gsSweeps, double regionCurvature)
         mgTime = std::min(mgTime, now() - t1);
     }
     rusage ruMg{};
-    getrusage(RUSAGE_SELF, &ruMg);  // peak of setup + cold solves (before the edits and the GS reference matrix)
+    getrusage(RUSAGE_SELF, &ruMg); // peak of setup + cold solves (before the edits and the GS reference matrix)
     const double sweep = solver.timeGaussSeidelSweep(5);
 
     // A stroke edit: warm start from the previous field, same pixels.
@@ -164,11 +164,12 @@ void runSize(double mp, int gsSweeps, double regionCurvature)
 
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("| %.2f | %lld | %d | %.3f (grid %.3f) | %.3f | %d | %.2e | %.1f | %.3f (%d it) | %.4f (%lld px) | %.3f (%d it) | %.4f | %s%d sweeps, %.2e | %.1f | %.0fx | %.0f | %.0f |\n",
-                mp, static_cast<long long>(p.grid.pixelCount), solver.levelCount(), setup, gridSetup, mgTime, mg.iterations,
-                mg.relativeResidual, mgTime / sweep, warmTime, warm.iterations, resetup, changedPixels, moveTime,
-                move.iterations, sweep, gs.converged ? "" : ">= ", gs.iterations, gs.relativeResidual, gsTime,
-                gsTime / mgTime, static_cast<double>(ruMg.ru_maxrss) / 1024.0, static_cast<double>(ru.ru_maxrss) / 1024.0);
+    std::printf(
+        "| %.2f | %lld | %d | %.3f (grid %.3f) | %.3f | %d | %.2e | %.1f | %.3f (%d it) | %.4f (%lld px) | %.3f (%d it) | %.4f | %s%d sweeps, %.2e | %.1f | %.0fx | %.0f | %.0f |\n",
+        mp, static_cast<long long>(p.grid.pixelCount), solver.levelCount(), setup, gridSetup, mgTime, mg.iterations,
+        mg.relativeResidual, mgTime / sweep, warmTime, warm.iterations, resetup, changedPixels, moveTime,
+        move.iterations, sweep, gs.converged ? "" : ">= ", gs.iterations, gs.relativeResidual, gsTime, gsTime / mgTime,
+        static_cast<double>(ruMg.ru_maxrss) / 1024.0, static_cast<double>(ru.ru_maxrss) / 1024.0);
     std::fflush(stdout);
     (void)warmup;
 }
@@ -201,7 +202,8 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    std::printf("| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | stroke-move re-setup s | stroke-move warm solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB (MG setup + solve) | peak MiB (whole run) |\n");
+    std::printf(
+        "| MP | pixels | levels | MG setup s | MG solve s | CG it | rel. residual | work units | warm re-solve s | stroke-move re-setup s | stroke-move warm solve s | GS sweep s | GS result | GS s | GS / MG solve | peak MiB (MG setup + solve) | peak MiB (whole run) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::fflush(stdout);
     for (double mp : sizes) {

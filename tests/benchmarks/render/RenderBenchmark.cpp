@@ -40,7 +40,7 @@ double cpuMs()
 }
 
 struct Timing {
-    double wall = 0, cpu = 0;   ///< medians, ms
+    double wall = 0, cpu = 0; ///< medians, ms
 };
 
 Timing measure(int repeats, const std::function<void()> &f)
@@ -65,12 +65,12 @@ struct Scene {
     ImageBuffer base;
     ImageBuffer textureImage;
     MipTexture texture;
-    RegionUvMap uv;            // with its Jacobian, as the worker keeps it
-    RegionUvMap uvNoJacobian;  // the same without: the compositor takes it from neighbours
+    RegionUvMap uv; // with its Jacobian, as the worker keeps it
+    RegionUvMap uvNoJacobian; // the same without: the compositor takes it from neighbours
     RegionCoverage coverage;
     LightingMap lighting;
-    cv::Mat mapXY;       // CV_32FC2 for cv::remap
-    cv::Mat textureMat;  // CV_8UC3 view of textureImage
+    cv::Mat mapXY; // CV_32FC2 for cv::remap
+    cv::Mat textureMat; // CV_8UC3 view of textureImage
 };
 
 Scene makeScene(double megapixels)
@@ -118,7 +118,7 @@ Scene makeScene(double megapixels)
     }
     s.lighting = estimateLighting(s.base, s.coverage);
     s.uvNoJacobian = s.uv;
-    computeUvJacobian(s.uv);   // once per uv solve, as the worker does
+    computeUvJacobian(s.uv); // once per uv solve, as the worker does
     s.textureMat = cv::Mat(512, 512, CV_8UC3, s.textureImage.data());
     return s;
 }
@@ -134,16 +134,14 @@ void run(Scene &s, int repeats, const char *label)
     const double mp = static_cast<double>(s.side) * s.side / 1e6;
 
     cv::Mat remapped;
-    const Timing remap = measure(repeats, [&] {
-        cv::remap(s.textureMat, remapped, s.mapXY, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_WRAP);
-    });
+    const Timing remap = measure(
+        repeats, [&] { cv::remap(s.textureMat, remapped, s.mapXY, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_WRAP); });
     // The same texels the compositor reads: level 0 of the pyramid, float RGBA.
     const MipTexture::Level &l0 = s.texture.level(0);
     cv::Mat level0(l0.height, l0.width, CV_32FC4, const_cast<float *>(l0.rgba.data()));
     cv::Mat remappedF;
-    const Timing remapF = measure(repeats, [&] {
-        cv::remap(level0, remappedF, s.mapXY, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_WRAP);
-    });
+    const Timing remapF = measure(
+        repeats, [&] { cv::remap(level0, remappedF, s.mapXY, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_WRAP); });
     ImageBuffer out(s.base.width(), s.base.height(), 3, PixelType::UInt8);
     const Timing copy = measure(repeats, [&] { std::memcpy(out.data(), s.base.data(), s.base.byteCount()); });
 
@@ -162,7 +160,8 @@ void run(Scene &s, int repeats, const char *label)
     });
     Timing trilinearNoJacobian;
     {
-        RegionLayer layer{&s.texture, &s.uvNoJacobian, &s.coverage, &s.lighting, {}, TextureWrap::Repeat, 1.0f, 0.6f, true};
+        RegionLayer layer{&s.texture, &s.uvNoJacobian, &s.coverage, &s.lighting, {}, TextureWrap::Repeat, 1.0f, 0.6f,
+                          true};
         CompositeOptions o;
         o.sampling.filter = TextureFilter::Trilinear;
         trilinearNoJacobian = measure(repeats, [&] { out = compositeImage(s.base, std::span(&layer, 1), o); });
@@ -196,9 +195,10 @@ void run(Scene &s, int repeats, const char *label)
     for (const Row &r : rows)
         std::printf("  %-46s %9.2f %9.2f %10.2f %10.2f %10.1f\n", r.name, r.t.wall, r.t.cpu, r.t.cpu / remap.cpu,
                     r.t.wall / remap.wall, r.t.cpu / std::max(copy.cpu, 1e-3));
-    std::printf("  targets (CPU time): trilinear + shading <= 1.5 x remap: %s (%.2f); bilinear <= 1.0 x remap: %s (%.2f)\n",
-                trilinearShaded.cpu <= 1.5 * remap.cpu ? "met" : "MISSED", trilinearShaded.cpu / remap.cpu,
-                bilinear.cpu <= 1.0 * remap.cpu ? "met" : "MISSED", bilinear.cpu / remap.cpu);
+    std::printf(
+        "  targets (CPU time): trilinear + shading <= 1.5 x remap: %s (%.2f); bilinear <= 1.0 x remap: %s (%.2f)\n",
+        trilinearShaded.cpu <= 1.5 * remap.cpu ? "met" : "MISSED", trilinearShaded.cpu / remap.cpu,
+        bilinear.cpu <= 1.0 * remap.cpu ? "met" : "MISSED", bilinear.cpu / remap.cpu);
 }
 
 } // namespace

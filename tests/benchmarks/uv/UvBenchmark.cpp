@@ -35,7 +35,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Best of `runs`, in CPU seconds of this process (the machine is shared, so
 // wall time mostly measures the other processes); the wall time of the same
@@ -77,9 +80,12 @@ RegionGrid diskGrid(int size, double radius)
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i) {
             const size_t k = static_cast<size_t>(g.index(i, j));
-            if (!g.inside[k]) continue;
-            if (i + 1 < size && g.inside[k + 1]) g.linkRight[k] = 1;
-            if (j + 1 < size && g.inside[k + static_cast<size_t>(size)]) g.linkDown[k] = 1;
+            if (!g.inside[k])
+                continue;
+            if (i + 1 < size && g.inside[k + 1])
+                g.linkRight[k] = 1;
+            if (j + 1 < size && g.inside[k + static_cast<size_t>(size)])
+                g.linkDown[k] = 1;
         }
     labelSubregions(g);
     return g;
@@ -98,7 +104,8 @@ NormalField sphereField(const RegionGrid &g, double R, double noise, double vort
     const double c = 0.5 * (g.width - 1);
     for (int j = 0; j < g.height; ++j)
         for (int i = 0; i < g.width; ++i) {
-            if (!g.isInside(i, j)) continue;
+            if (!g.isInside(i, j))
+                continue;
             const double X = i - c, Y = j - c;
             const double z = std::sqrt(std::max(1e-9, R * R - X * X - Y * Y));
             double gx = X / z - vortex * Y, gy = Y / z + vortex * X;
@@ -123,12 +130,18 @@ double rmsVsSphere(const RegionGrid &g, const DepthMap &d, double R)
     auto truth = [&](int i, int j) { return -std::sqrt(std::max(0.0, R * R - (i - c) * (i - c) - (j - c) * (j - c))); };
     for (int j = 0; j < g.height; ++j)
         for (int i = 0; i < g.width; ++i)
-            if (g.isInside(i, j)) { mean += d.at(i, j) - truth(i, j); ++n; }
+            if (g.isInside(i, j)) {
+                mean += d.at(i, j) - truth(i, j);
+                ++n;
+            }
     mean /= static_cast<double>(n);
     double s = 0;
     for (int j = 0; j < g.height; ++j)
         for (int i = 0; i < g.width; ++i)
-            if (g.isInside(i, j)) { const double e = d.at(i, j) - truth(i, j) - mean; s += e * e; }
+            if (g.isInside(i, j)) {
+                const double e = d.at(i, j) - truth(i, j) - mean;
+                s += e * e;
+            }
     return std::sqrt(s / static_cast<double>(n));
 }
 
@@ -139,7 +152,10 @@ void quality()
     const int size = 512;
     const double R = 256, r = 230;
     const RegionGrid g = diskGrid(size, r);
-    struct Case { const char *name; double noise, vortex; };
+    struct Case {
+        const char *name;
+        double noise, vortex;
+    };
     for (Case c : {Case{"exact sphere", 0, 0}, Case{"noisy slopes sigma 0.05", 0.05, 0},
                    Case{"noisy slopes sigma 0.2", 0.2, 0}, Case{"vortex k=0.002", 0, 0.002},
                    Case{"vortex k=0.01", 0, 0.01}, Case{"noise 0.1 + vortex 0.005", 0.1, 0.005}}) {
@@ -159,15 +175,23 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
     std::vector<int> id(n, -1);
     int m = 0;
     for (size_t k = 0; k < n; ++k)
-        if (g.inside[k]) id[k] = m++;
+        if (g.inside[k])
+            id[k] = m++;
     std::vector<Eigen::Triplet<double>> t;
     const int w = g.width;
     for (size_t k = 0; k < n; ++k) {
-        if (id[k] < 0) continue;
-        auto link = [&](size_t o) { t.emplace_back(id[k], id[k], 1); t.emplace_back(id[o], id[o], 1);
-                                    t.emplace_back(id[k], id[o], -1); t.emplace_back(id[o], id[k], -1); };
-        if (g.linkRight[k]) link(k + 1);
-        if (g.linkDown[k]) link(k + static_cast<size_t>(w));
+        if (id[k] < 0)
+            continue;
+        auto link = [&](size_t o) {
+            t.emplace_back(id[k], id[k], 1);
+            t.emplace_back(id[o], id[o], 1);
+            t.emplace_back(id[k], id[o], -1);
+            t.emplace_back(id[o], id[k], -1);
+        };
+        if (g.linkRight[k])
+            link(k + 1);
+        if (g.linkDown[k])
+            link(k + static_cast<size_t>(w));
     }
     t.emplace_back(0, 0, 1.0);
     Eigen::SparseMatrix<double> A(m, m);
@@ -188,9 +212,13 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
     s.wDown.assign(g.linkDown.begin(), g.linkDown.end());
     s.active = g.inside;
     s.anchor.assign(n, 0.0f);
-    for (size_t k = 0; k < n; ++k) if (id[k] == 0) s.anchor[k] = 1.0f;
+    for (size_t k = 0; k < n; ++k)
+        if (id[k] == 0)
+            s.anchor[k] = 1.0f;
     std::vector<double> rhs(n, 0.0);
-    for (size_t k = 0; k < n; ++k) if (id[k] >= 0) rhs[k] = b[id[k]];
+    for (size_t k = 0; k < n; ++k)
+        if (id[k] >= 0)
+            rhs[k] = b[id[k]];
     t0 = Clock::now();
     LinkPoissonSolver solver(s, {1e-6, 200, 3000, 1});
     const double setup = since(t0);
@@ -207,9 +235,12 @@ int main(int argc, char **argv)
     double mp = 2.0;
     bool doQuality = false, doLdlt = false;
     for (int a = 1; a < argc; ++a) {
-        if (!std::strcmp(argv[a], "--quality")) doQuality = true;
-        else if (!std::strcmp(argv[a], "--ldlt")) doLdlt = true;
-        else mp = std::atof(argv[a]);
+        if (!std::strcmp(argv[a], "--quality"))
+            doQuality = true;
+        else if (!std::strcmp(argv[a], "--ldlt"))
+            doLdlt = true;
+        else
+            mp = std::atof(argv[a]);
     }
     // A disk of mp megapixels: pi r^2 = mp * 1e6.
     const double radius = std::sqrt(mp * 1e6 / 3.14159265358979);
@@ -217,8 +248,8 @@ int main(int argc, char **argv)
     const RegionGrid g = diskGrid(size, radius);
     const NormalField f = sphereField(g, radius * 1.02, 0.0, 0.0, 1);
     std::printf("# times: CPU seconds of this process, best of a few runs\n");
-    std::printf("# texsketch_bench_uv: sphere region, %lld inside pixels (%.2f MP), grid %d x %d\n",
-                g.pixelCount, static_cast<double>(g.pixelCount) / 1e6, size, size);
+    std::printf("# texsketch_bench_uv: sphere region, %lld inside pixels (%.2f MP), grid %d x %d\n", g.pixelCount,
+                static_cast<double>(g.pixelCount) / 1e6, size, size);
 
     DepthOptions poisson, path;
     path.method = DepthOptions::Method::Path;
@@ -241,7 +272,7 @@ int main(int argc, char **argv)
     std::printf("perspective ratio map         %8.3f s\n", tRatio);
     UvLinks links;
     UvLinkOptions linkOptions;
-    linkOptions.principalPoint = Vec2{0.5 * size, 0.5 * size};   // the region fills the image
+    linkOptions.principalPoint = Vec2{0.5 * size, 0.5 * size}; // the region fills the image
     const double tLinks = bestOf(3, [&] { links = buildUvLinks(g, f, depth, ratio, splitLinks, {}, linkOptions); });
     std::printf("uv link offsets               %8.3f s\n", tLinks);
     const Vec2 pin{size * 0.5 + 0.3, size * 0.5 - 0.2};
@@ -268,8 +299,9 @@ int main(int argc, char **argv)
         ++step;
         applyTextureTransform(prop, TextureTransform::fromBinding(b), uv);
     });
-    std::printf("texture transform alone       %8.4f s  (best of 20 drag steps; no depth, no propagation: %.0fx cheaper than propagate)\n",
-                tTransform, tProp / tTransform);
+    std::printf(
+        "texture transform alone       %8.4f s  (best of 20 drag steps; no depth, no propagation: %.0fx cheaper than propagate)\n",
+        tTransform, tProp / tTransform);
 
     const DistortionSummary dp = measureUvDistortion(links, prop).summary;
     const DistortionSummary dg = measureUvDistortion(links, glob).summary;

@@ -79,7 +79,8 @@ TEST(MiddlePixel, NearestInsidePixelToTheCentroid)
 
 TEST(IntegrateDepth, PlaneIsExactForBothMethods)
 {
-    const RegionGrid g = makeGrid(64, 48, [](int i, int j) { return (i - 32) * (i - 32) + (j - 24) * (j - 24) < 22 * 22; });
+    const RegionGrid g =
+        makeGrid(64, 48, [](int i, int j) { return (i - 32) * (i - 32) + (j - 24) * (j - 24) < 22 * 22; });
     const double a = 0.7, b = -0.3;
     const NormalField f = makeField(g, [&](int, int, double *n) { test::normalFromSlope(a, b, n); });
     for (auto m : {DepthOptions::Method::Path, DepthOptions::Method::Poisson}) {
@@ -198,7 +199,7 @@ TEST(IntegrateDepth, EachSubregionStartsAtItsMiddle)
 TEST(IntegrateDepth, InconsistentGridGivesZerosNotACrash)
 {
     RegionGrid g = makeRect(6, 4);
-    g.label.clear();   // e.g. filled by hand without labelSubregions
+    g.label.clear(); // e.g. filled by hand without labelSubregions
     const NormalField f = makeField(g, [](int, int, double *n) { test::normalFromSlope(1.0, 0.0, n); });
     const DepthMap d = estimateDepth(g, f, {});
     ASSERT_EQ(d.depth.size(), 24u);

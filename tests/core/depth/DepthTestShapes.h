@@ -13,7 +13,10 @@
 
 namespace ts::test {
 
-inline RegionGrid makeRect(int w, int h) { return makeGrid(w, h, [](int, int) { return true; }); }
+inline RegionGrid makeRect(int w, int h)
+{
+    return makeGrid(w, h, [](int, int) { return true; });
+}
 
 /// Normal field on `grid`: fn(i, j, n) writes the (unit or not) normal of
 /// grid pixel (i, j); it is normalised here. Outside pixels stay 0.

@@ -23,8 +23,10 @@ LinkLaplacian randomSystem(int w, int h, unsigned seed, double holeFraction)
     s.wDown.assign(n, 1.0f);
     s.anchor.assign(n, 0.0f);
     for (size_t k = 0; k < n; ++k) {
-        if (u(rng) < holeFraction) s.wRight[k] = 0.0f;
-        if (u(rng) < holeFraction) s.wDown[k] = 0.0f;
+        if (u(rng) < holeFraction)
+            s.wRight[k] = 0.0f;
+        if (u(rng) < holeFraction)
+            s.wDown[k] = 0.0f;
     }
     s.anchor[n / 2] = 1.0f;
     return s;
@@ -70,13 +72,18 @@ TEST(LinkPoissonSolver, IntegrableTargetsAreRecoveredAndShiftInvariant)
     const int w = s.width;
     // One component is required: every row keeps its horizontal links and
     // column 0 its vertical ones; the other vertical links are random.
-    for (int j = 0; j < s.height; ++j) s.wDown[static_cast<size_t>(j * w)] = 1.0f;
+    for (int j = 0; j < s.height; ++j)
+        s.wDown[static_cast<size_t>(j * w)] = 1.0f;
     std::fill(s.wRight.begin(), s.wRight.end(), 1.0f);
-    auto field = [](size_t k) { return std::sin(0.1 * static_cast<double>(k % 64)) * 5.0 + 0.02 * static_cast<double>(k / 64); };
+    auto field = [](size_t k) {
+        return std::sin(0.1 * static_cast<double>(k % 64)) * 5.0 + 0.02 * static_cast<double>(k / 64);
+    };
     std::vector<float> oR(n, 0.0f), oD(n, 0.0f);
     for (size_t k = 0; k < n; ++k) {
-        if (k % 64 + 1 < 64) oR[k] = static_cast<float>(field(k + 1) - field(k));
-        if (k + 64 < n) oD[k] = static_cast<float>(field(k + 64) - field(k));
+        if (k % 64 + 1 < 64)
+            oR[k] = static_cast<float>(field(k + 1) - field(k));
+        if (k + 64 < n)
+            oD[k] = static_cast<float>(field(k + 64) - field(k));
     }
     LinkPoissonOptions o;
     o.tolerance = 1e-10;

@@ -15,7 +15,7 @@ TEST(Perspective, LinearInDepthBetweenNearestAndFurthest)
     EXPECT_DOUBLE_EQ(perspectiveRatio(0.0, e, range), 1.0);
     EXPECT_DOUBLE_EQ(perspectiveRatio(20.0, e, range), 2.0);
     EXPECT_DOUBLE_EQ(perspectiveRatio(5.0, e, range), 1.25);
-    EXPECT_DOUBLE_EQ(perspectiveRatio(-3.0, e, range), 1.0);    // clamped
+    EXPECT_DOUBLE_EQ(perspectiveRatio(-3.0, e, range), 1.0); // clamped
     EXPECT_DOUBLE_EQ(perspectiveRatio(5.0, e, std::nullopt), 1.0);
     // A flat region: the nearest ratio.
     e.furthestDepth = 0.0;

@@ -46,7 +46,11 @@ TEST(SplitGaps, FarSideIsGapFurther)
     for (bool farRight : {true, false}) {
         const Region r = splitRect(7.5, farRight);
         const RegionGrid g = buildRegionGrid(r, 100, 100);
-        const NormalField f = test::makeField(g, [](int, int, double *n) { n[0] = 0; n[1] = 0; n[2] = 1; });
+        const NormalField f = test::makeField(g, [](int, int, double *n) {
+            n[0] = 0;
+            n[1] = 0;
+            n[2] = 1;
+        });
         const DepthMap d = estimateDepth(g, f, r.splits);
         const float left = d.at(5, 10), right = d.at(35, 10);
         EXPECT_NEAR(farRight ? right - left : left - right, 7.5, 1e-4);

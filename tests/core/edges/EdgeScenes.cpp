@@ -36,9 +36,7 @@ Polyline truthOf(Shape shape)
 {
     Polyline p;
     switch (shape) {
-    case Shape::Disc:
-        arc(p, {160, 140}, 90, 0, 2 * kPi);
-        break;
+    case Shape::Disc: arc(p, {160, 140}, 90, 0, 2 * kPi); break;
     case Shape::Ellipse: {
         const double c = std::cos(0.35), s = std::sin(0.35);
         const int steps = 3000;

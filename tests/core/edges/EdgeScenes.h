@@ -12,17 +12,21 @@
 namespace ts::test {
 
 struct EdgeScene {
-    ImageBuffer image;       ///< 8-bit RGB
-    Polyline truth;          ///< the object's outline, a point every 0.25 px or so
+    ImageBuffer image; ///< 8-bit RGB
+    Polyline truth; ///< the object's outline, a point every 0.25 px or so
 };
 
-enum class Shape { Disc, Ellipse, Cup };
+enum class Shape {
+    Disc,
+    Ellipse,
+    Cup
+};
 
 struct SceneOptions {
     Shape shape = Shape::Disc;
     std::uint32_t seed = 1;
-    double noise = 6.0;             ///< standard deviation, levels of 255
-    double background = 40.0;       ///< contrast of the background texture, levels of 255
+    double noise = 6.0; ///< standard deviation, levels of 255
+    double background = 40.0; ///< contrast of the background texture, levels of 255
     /// When > 0: on the object's right-hand side (x beyond the centre by
     /// more than half its half-width), its colour fades to the background's
     /// mean, leaving an edge this much of full contrast (0..1).

@@ -57,12 +57,12 @@ TEST(EdgeSnap, RoughOutlinesSnapOntoTheObject)
             const Polyline snapped = snapToEdges(edges, rough);
             const double iou = test::intersectionOverUnion(snapped, scene.truth, 320, 280);
             const double mean = test::meanDistance(snapped, scene.truth);
-            const std::string summary = (testing::Message()
-                                         << nameOf(shape) << " seed " << seed << ": " << count << " points, IoU "
-                                         << test::intersectionOverUnion(rough, scene.truth, 320, 280) << " -> " << iou
-                                         << ", mean distance " << test::meanDistance(rough, scene.truth) << " -> "
-                                         << mean << " px, max " << test::maxDistance(snapped, scene.truth))
-                                            .GetString();
+            const std::string summary =
+                (testing::Message() << nameOf(shape) << " seed " << seed << ": " << count << " points, IoU "
+                                    << test::intersectionOverUnion(rough, scene.truth, 320, 280) << " -> " << iou
+                                    << ", mean distance " << test::meanDistance(rough, scene.truth) << " -> " << mean
+                                    << " px, max " << test::maxDistance(snapped, scene.truth))
+                    .GetString();
             std::printf("%s\n", summary.c_str());
             SCOPED_TRACE(summary);
             EXPECT_GE(iou, 0.98);
@@ -95,10 +95,10 @@ TEST(EdgeSnap, AWeakEdgeDoesNotPullTheOutlineOntoTheBackground)
         double worst = 0;
         for (const Vec2 &p : weakSide)
             worst = std::max(worst, std::abs(length(p - Vec2{160, 140}) - 90.0));
-        const std::string summary = (testing::Message() << "seed " << seed << ": worst on the weak side " << worst
-                                                        << " px, IoU "
-                                                        << test::intersectionOverUnion(snapped, scene.truth, 320, 280))
-                                        .GetString();
+        const std::string summary =
+            (testing::Message() << "seed " << seed << ": worst on the weak side " << worst << " px, IoU "
+                                << test::intersectionOverUnion(snapped, scene.truth, 320, 280))
+                .GetString();
         std::printf("%s\n", summary.c_str());
         SCOPED_TRACE(summary);
         ASSERT_GT(weakSide.size(), 50u);
@@ -264,7 +264,7 @@ TEST(EdgeSnap, OddInputGivesALineOrNothingNeverACrash)
         const Polyline outside{{-1e6, -1e6}, {1e6, -1e6}, {1e6, 1e6}, {-1e6, 1e6}};
         const Polyline snapped = snapToEdges(*edges, outside, {.distance = 5});
         EXPECT_GE(snapped.size(), 3u);
-        EXPECT_LE(snapped.size(), 64u);  // the long line, simplified back to a few points
+        EXPECT_LE(snapped.size(), 64u); // the long line, simplified back to a few points
         const Polyline broken{{nan, 1}, {2, nan}, {3, 3}};
         EXPECT_EQ(snapToEdges(*edges, broken).size(), broken.size()); // given back, for the caller to refuse
         // A distance beyond reason is held to 200 px.

@@ -94,12 +94,11 @@ TEST(MagneticPath, TwelveClicksOutlineTheObject)
             const Polyline outline = path.finish();
             const double iou = test::intersectionOverUnion(outline, scene.truth, 320, 280);
             const double mean = test::meanDistance(outline, scene.truth);
-            const std::string summary = (testing::Message()
-                                         << static_cast<int>(shape) << " seed " << seed << ": IoU " << iou
-                                         << ", mean distance " << mean << " px, max "
-                                         << test::maxDistance(outline, scene.truth) << ", " << outline.size()
-                                         << " points")
-                                            .GetString();
+            const std::string summary =
+                (testing::Message() << static_cast<int>(shape) << " seed " << seed << ": IoU " << iou
+                                    << ", mean distance " << mean << " px, max "
+                                    << test::maxDistance(outline, scene.truth) << ", " << outline.size() << " points")
+                    .GetString();
             std::printf("%s\n", summary.c_str());
             SCOPED_TRACE(summary);
             EXPECT_GE(iou, 0.98);

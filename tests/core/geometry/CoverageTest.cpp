@@ -56,7 +56,7 @@ TEST(Coverage, HalfPixelEdgesAreHalfCovered)
     EXPECT_FLOAT_EQ(m.at(0, 5), 0.5f);
     EXPECT_FLOAT_EQ(m.at(10, 5), 0.5f);
     EXPECT_FLOAT_EQ(m.at(5, 5), 1.0f);
-    EXPECT_FLOAT_EQ(m.at(5, 0), 0.75f);  // top row: 5.25 .. 6
+    EXPECT_FLOAT_EQ(m.at(5, 0), 0.75f); // top row: 5.25 .. 6
     EXPECT_FLOAT_EQ(m.at(0, 0), 0.375f);
     EXPECT_NEAR(sum(m), 10 * 9.75, 1e-9);
 }
@@ -95,8 +95,8 @@ TEST(Coverage, PentagramEvenOddArea)
         star.push_back({50 + R * std::cos(a), 50 + R * std::sin(a)});
     }
     const double rIn = R * std::cos(2 * std::numbers::pi / 5) / std::cos(std::numbers::pi / 5);
-    const double tips = 5 * R * rIn * std::sin(std::numbers::pi / 5)
-        - 2.5 * rIn * rIn * std::sin(2 * std::numbers::pi / 5);
+    const double tips =
+        5 * R * rIn * std::sin(std::numbers::pi / 5) - 2.5 * rIn * rIn * std::sin(2 * std::numbers::pi / 5);
     const CoverageMap m = silhouetteCoverage(star, 100, 100);
     EXPECT_NEAR(sum(m), tips, 1e-3 * tips);
     EXPECT_FLOAT_EQ(m.at(50 - m.x0, 50 - m.y0), 0.0f) << "the hole";
@@ -105,7 +105,7 @@ TEST(Coverage, PentagramEvenOddArea)
 TEST(Coverage, GridRectangleAndDegenerateInput)
 {
     Region region;
-    region.silhouette = {{10.25, 10.25}, {20.75, 10.25}, {20.75, 20.75}, {10.25, 20.75}};  // multiples of 1/16: exact
+    region.silhouette = {{10.25, 10.25}, {20.75, 10.25}, {20.75, 20.75}, {10.25, 20.75}}; // multiples of 1/16: exact
     const RegionGrid g = buildRegionGrid(region, 64, 64);
     const CoverageMap m = silhouetteCoverageForGrid(region.silhouette, g, 64, 64);
     EXPECT_EQ(m.x0, g.x0 - 1);

@@ -39,7 +39,7 @@ Polyline denseCircle(int n, double r, bool repeatFirst)
 
 TEST(Simplify, KeepsEndpointsAndReducesADenseCircle)
 {
-    const Polyline circle = denseCircle(2000, 80, true);  // open, explicitly closed
+    const Polyline circle = denseCircle(2000, 80, true); // open, explicitly closed
     const Polyline s = simplifyPolyline(circle);
     ASSERT_GE(s.size(), 3u);
     EXPECT_EQ(s.front(), circle.front());
@@ -117,7 +117,7 @@ TEST(FreehandCleanup, CleansAndKeepsEnds)
         const double a = std::numbers::pi * k / 500;
         raw.push_back({50 + 30 * std::cos(a) + jitter(rng), 50 + 30 * std::sin(a) + jitter(rng)});
         if (k % 7 == 0)
-            raw.push_back(raw.back());  // repeated samples
+            raw.push_back(raw.back()); // repeated samples
     }
     raw.push_back({std::numeric_limits<double>::quiet_NaN(), 1});
     raw.push_back(raw[raw.size() - 2]);

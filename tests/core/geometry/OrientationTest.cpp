@@ -35,7 +35,7 @@ TEST(Orientation, ExactOnNearlyCollinearPoints)
         const double l = lambda(rng);
         long long cx = std::llround(static_cast<double>(ax) + l * static_cast<double>(bx - ax)) + jitter(rng);
         long long cy = std::llround(static_cast<double>(ay) + l * static_cast<double>(by - ay)) + jitter(rng);
-        if (trial % 4 == 0) {  // exactly collinear: c = a + m (b - a)
+        if (trial % 4 == 0) { // exactly collinear: c = a + m (b - a)
             const long long m = (trial % 8 == 0) ? 2 : -1;
             cx = ax + m * (bx - ax);
             cy = ay + m * (by - ay);
@@ -59,14 +59,14 @@ TEST(Orientation, ExactOnNearlyCollinearPoints)
 TEST(Orientation, PerturbedSideIsNeverZero)
 {
     // Points on the segment's line take the side given by the tie-break.
-    EXPECT_EQ(perturbedSide({0, 0}, {0, 10}, {0, 5}), 1);     // dy > 0
-    EXPECT_EQ(perturbedSide({0, 10}, {0, 0}, {0, 5}), -1);    // dy < 0
-    EXPECT_EQ(perturbedSide({0, 0}, {10, 0}, {5, 0}), -1);    // horizontal, dx > 0
+    EXPECT_EQ(perturbedSide({0, 0}, {0, 10}, {0, 5}), 1); // dy > 0
+    EXPECT_EQ(perturbedSide({0, 10}, {0, 0}, {0, 5}), -1); // dy < 0
+    EXPECT_EQ(perturbedSide({0, 0}, {10, 0}, {5, 0}), -1); // horizontal, dx > 0
     EXPECT_EQ(perturbedSide({10, 0}, {0, 0}, {5, 0}), 1);
     // Consistent with a real translation by a small (d, d^2).
     const double d = 1e-4;
     const Vec2 p{1, 2}, q{7, 5};
-    const Vec2 c{3, 3};  // on the line
+    const Vec2 c{3, 3}; // on the line
     EXPECT_EQ(perturbedSide(p, q, c), orient2d({p.x + d, p.y + d * d}, {q.x + d, q.y + d * d}, c));
 }
 

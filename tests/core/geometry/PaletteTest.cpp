@@ -13,7 +13,10 @@
 namespace ts {
 namespace {
 
-double norm(Normal3 n) { return std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z); }
+double norm(Normal3 n)
+{
+    return std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+}
 
 TEST(PaletteNormal, UnitAndMatchesTheFormulas)
 {
@@ -92,7 +95,7 @@ TEST(PlacementTransform, MatchesTheSpecFormula)
     Vec2 r = t.toPalette({110, 50});
     EXPECT_NEAR(r.x, 0.2, 1e-15);
     EXPECT_NEAR(r.y, -0.2, 1e-15);
-    r = t.toPalette({100, 40});  // 10 px up in the image
+    r = t.toPalette({100, 40}); // 10 px up in the image
     EXPECT_NEAR(r.x, 0.1, 1e-15);
     EXPECT_NEAR(r.y, -0.1, 1e-15);
 
@@ -178,7 +181,7 @@ TEST(PlacementFitting, PutsTheOutlinesBoxInsideTheDisc)
     const PlacementTransform t(p);
     EXPECT_NEAR(t.toPalette({100, 100}).x, -0.95, 1e-12);
     EXPECT_NEAR(t.toPalette({300, 100}).x, 0.95, 1e-12);
-    EXPECT_NEAR(t.toPalette({200, 50}).y, 0.475, 1e-12);   // image y down, palette v up
+    EXPECT_NEAR(t.toPalette({200, 50}).y, 0.475, 1e-12); // image y down, palette v up
     EXPECT_EQ(placementFitting(PaletteKind::Convex, {}).scale, Placement{}.scale);
 }
 

@@ -155,8 +155,8 @@ TEST(RegionMask, SelfIntersectingSilhouettesUseEvenOdd)
     EXPECT_EQ(subregionAt(g, c), -1) << "the centre of a pentagram is a hole";
     // Area of the five tips: decagon outline minus the inner pentagon.
     const double R = 35, rIn = R * std::cos(2 * std::numbers::pi / 5) / std::cos(std::numbers::pi / 5);
-    const double tips = 5 * R * rIn * std::sin(std::numbers::pi / 5)
-        - 2.5 * rIn * rIn * std::sin(2 * std::numbers::pi / 5);
+    const double tips =
+        5 * R * rIn * std::sin(std::numbers::pi / 5) - 2.5 * rIn * rIn * std::sin(2 * std::numbers::pi / 5);
     EXPECT_NEAR(static_cast<double>(g.pixelCount), tips, 0.03 * tips);
 }
 
@@ -170,7 +170,7 @@ TEST(RegionMask, RandomPolygonsMatchBruteForce)
         Polyline poly;
         const int n = count(rng);
         for (int k = 0; k < n; ++k) {
-            if (trial % 3 == 0)  // on half-pixel lattice: vertices on centres and pixel edges
+            if (trial % 3 == 0) // on half-pixel lattice: vertices on centres and pixel edges
                 poly.push_back({half(rng) * 0.5, half(rng) * 0.5});
             else
                 poly.push_back({coord(rng), coord(rng)});
@@ -213,12 +213,12 @@ TEST(RegionMask, DegenerateInputsGiveEmptyGrids)
         {},
         {{5, 5}},
         {{5, 5}, {20, 20}},
-        {{5, 5}, {10, 10}, {20, 20}},                  // collinear: zero area
-        {{5, 5}, {20, 5}, {5, 5}, {20, 5}},            // zero area, repeated points
+        {{5, 5}, {10, 10}, {20, 20}}, // collinear: zero area
+        {{5, 5}, {20, 5}, {5, 5}, {20, 5}}, // zero area, repeated points
         {{5, 5}, {20, 5}, {nan, 20}},
         {{5, 5}, {inf, 5}, {20, 20}},
-        {{5, 5}, {1e300, 5}, {20, 20}},                // beyond kMaxCoordinate
-        {{5, 5}, {5.1, 5}, {5.1, 5.1}},                // covers no pixel centre
+        {{5, 5}, {1e300, 5}, {20, 20}}, // beyond kMaxCoordinate
+        {{5, 5}, {5.1, 5}, {5.1, 5.1}}, // covers no pixel centre
     };
     for (size_t k = 0; k < cases.size(); ++k) {
         SCOPED_TRACE(k);
@@ -290,7 +290,7 @@ TEST(RegionSplits, SplitThroughPixelCentresIsolatesNoPixel)
     ASSERT_EQ(g.subregionCount, 2);
     std::vector<long long> counts = regionPixelCounts(g).perSubregion;
     std::sort(counts.begin(), counts.end());
-    EXPECT_EQ(counts, (std::vector<long long>{435, 465}));  // the 30 diagonal pixels go to one side
+    EXPECT_EQ(counts, (std::vector<long long>{435, 465})); // the 30 diagonal pixels go to one side
     const int diagonalSide = subregionAt(g, {0.5, 0.5});
     for (int i = 0; i < 30; ++i)
         EXPECT_EQ(subregionAt(g, {i + 0.5, i + 0.5}), diagonalSide);
@@ -301,9 +301,10 @@ TEST(RegionSplits, SplitThroughPixelCentresIsolatesNoPixel)
     EXPECT_EQ(regionPixelCounts(h).perSubregion, (std::vector<long long>{11 * 30, 9 * 30}));
 
     // A polyline whose vertices all sit on pixel centres still separates.
-    const RegionGrid z = buildRegionGrid(
-        makeRegion(rect(0, 0, 30, 30), {{{-2.5, 3.5}, {5.5, 3.5}, {5.5, 10.5}, {12.5, 17.5}, {12.5, 25.5}, {32.5, 25.5}}}),
-        30, 30);
+    const RegionGrid z =
+        buildRegionGrid(makeRegion(rect(0, 0, 30, 30),
+                                   {{{-2.5, 3.5}, {5.5, 3.5}, {5.5, 10.5}, {12.5, 17.5}, {12.5, 25.5}, {32.5, 25.5}}}),
+                        30, 30);
     EXPECT_EQ(z.subregionCount, 2);
     EXPECT_EQ(regionPixelCounts(z).total, 900);
 }
@@ -321,7 +322,7 @@ TEST(RegionSplits, FootprintCutsEqualTheBruteForcePredicate)
             Polyline p;
             const int n = pointCount(rng);
             for (int k = 0; k < n; ++k) {
-                if (trial % 2 == 0)  // half-pixel lattice: through centres, along rows and columns
+                if (trial % 2 == 0) // half-pixel lattice: through centres, along rows and columns
                     p.push_back({half(rng) * 0.5, half(rng) * 0.5});
                 else
                     p.push_back({coord(rng), coord(rng)});
@@ -377,7 +378,8 @@ TEST(RegionSplits, PredicateAgreesWithFloatingPointInGeneralPosition)
 TEST(RegionSplits, BadSplitsAreIgnored)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const Region region = makeRegion(rect(0, 0, 20, 20), {{}, {{5, 5}}, {{5, 5}, {5, 5}}, {{10, -1}, {nan, 30}}, {{10, -1}, {1e300, 30}}});
+    const Region region = makeRegion(rect(0, 0, 20, 20),
+                                     {{}, {{5, 5}}, {{5, 5}, {5, 5}}, {{10, -1}, {nan, 30}}, {{10, -1}, {1e300, 30}}});
     const RegionGrid g = buildRegionGrid(region, 20, 20);
     EXPECT_EQ(g.subregionCount, 1);
     EXPECT_EQ(std::count(g.linkRight.begin(), g.linkRight.end(), 1), 19 * 20);
@@ -436,8 +438,8 @@ TEST(RegionSplits, FourMegapixelRegionIsFast)
     Polyline zigzag;
     for (int k = 0; k <= 200; ++k)
         zigzag.push_back({k * 10.0 + 3.3, 1000.0 + ((k % 2) ? 7.7 : -7.7)});
-    const Region region = makeRegion(rect(3, 3, 2003, 2003),
-                                     {zigzag, {{700.3, -10}, {700.3, 3000}}, {{1400.6, -10}, {1400.6, 3000}}});
+    const Region region =
+        makeRegion(rect(3, 3, 2003, 2003), {zigzag, {{700.3, -10}, {700.3, 3000}}, {{1400.6, -10}, {1400.6, 3000}}});
     const auto start = std::chrono::steady_clock::now();
     const RegionGrid g = buildRegionGrid(region, 2100, 2100);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -452,7 +454,8 @@ TEST(RegionSplits, FourMegapixelRegionIsFast)
     const auto start2 = std::chrono::steady_clock::now();
     const RegionGrid c = buildRegionGrid(circleRegion, 2100, 2100);
     const double seconds2 = std::chrono::duration<double>(std::chrono::steady_clock::now() - start2).count();
-    EXPECT_NEAR(static_cast<double>(c.pixelCount), std::numbers::pi * 1040 * 1040, 0.001 * std::numbers::pi * 1040 * 1040);
+    EXPECT_NEAR(static_cast<double>(c.pixelCount), std::numbers::pi * 1040 * 1040,
+                0.001 * std::numbers::pi * 1040 * 1040);
     EXPECT_LT(seconds2, 2.0);
 }
 
@@ -462,8 +465,8 @@ TEST(RegionStats, LookupsAndCounts)
     const RegionGrid g = buildRegionGrid(region, 64, 64);
     EXPECT_EQ(subregionAt(g, {15, 15}), 0);
     EXPECT_EQ(subregionAt(g, {25, 15}), 1);
-    EXPECT_EQ(subregionAt(g, {10.0, 10.0}), 0);   // pixel (10, 10): inside
-    EXPECT_EQ(subregionAt(g, {30.0, 15}), -1);    // pixel (30, 15): outside
+    EXPECT_EQ(subregionAt(g, {10.0, 10.0}), 0); // pixel (10, 10): inside
+    EXPECT_EQ(subregionAt(g, {30.0, 15}), -1); // pixel (30, 15): outside
     EXPECT_EQ(subregionAt(g, {5, 5}), -1);
     EXPECT_EQ(subregionAt(g, {std::numeric_limits<double>::quiet_NaN(), 15}), -1);
     EXPECT_EQ(subregionAt(g, {1e300, -1e300}), -1);
@@ -486,8 +489,8 @@ TEST(RegionMask, SpansAreSortedAndDisjoint)
     const Polyline star{{5, 5}, {35, 30}, {35, 5}, {5, 30}, {20, 0}};
     const std::vector<PixelSpan> spans = silhouetteSpans(star, 40, 40);
     for (size_t k = 1; k < spans.size(); ++k) {
-        const bool ordered = spans[k - 1].y < spans[k].y
-            || (spans[k - 1].y == spans[k].y && spans[k - 1].xEnd < spans[k].xBegin);
+        const bool ordered =
+            spans[k - 1].y < spans[k].y || (spans[k - 1].y == spans[k].y && spans[k - 1].xEnd < spans[k].xBegin);
         EXPECT_TRUE(ordered) << k;
     }
     long long total = 0;

@@ -15,9 +15,9 @@ namespace {
 TEST(RotationDrag, ScreenAnglesAreCounterClockwiseWithYDown)
 {
     const Vec2 c{10, 20};
-    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {15, 20}), 0.0);     // right
-    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {10, 15}), 90.0);    // up on screen (y smaller)
-    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {10, 25}), -90.0);   // down on screen
+    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {15, 20}), 0.0); // right
+    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {10, 15}), 90.0); // up on screen (y smaller)
+    EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {10, 25}), -90.0); // down on screen
     EXPECT_DOUBLE_EQ(std::abs(screenAngleDegrees(c, {5, 20})), 180.0);
     EXPECT_DOUBLE_EQ(screenAngleDegrees(c, {13, 17}), 45.0);
     EXPECT_DOUBLE_EQ(screenAngleDegrees(c, c), 0.0);

@@ -62,8 +62,7 @@ void expectGoodLine(const Polyline &poly, const std::vector<StrokePixel> &px, in
         ASSERT_NEAR(p.t, t, 1e-12) << k;
         ASSERT_LE(d, std::sqrt(0.5) + 1e-12) << "pixel not on the stroke";
         if (consecutive && k > 0) {
-            ASSERT_EQ(std::abs(p.x - px[k - 1].x) + std::abs(p.y - px[k - 1].y), 1)
-                << "not 4-connected at " << k;
+            ASSERT_EQ(std::abs(p.x - px[k - 1].x) + std::abs(p.y - px[k - 1].y), 1) << "not 4-connected at " << k;
         }
     }
     // The set is 4-connected.
@@ -121,7 +120,7 @@ TEST(StrokePixels, ThroughCornersStaysFourConnected)
 {
     const Polyline s{{0, 0}, {10, 10}};
     const auto px = strokePixels(s, 0, 0, 20, 20);
-    EXPECT_EQ(px.size(), 19u);  // 10 diagonal pixels and 9 bridges
+    EXPECT_EQ(px.size(), 19u); // 10 diagonal pixels and 9 bridges
     expectGoodLine(s, px, 0, 0, 20, 20);
     EXPECT_TRUE(monotone(px));
     // A bend exactly at a corner, continuing into the diagonal cell.
@@ -214,9 +213,9 @@ TEST(StrokePixels, InRegionKeepsOnlyInsidePixels)
     const auto px = strokePixelsInRegion({{0.5, 15.5}, {40.5, 15.5}}, g);
     ASSERT_EQ(px.size(), 20u);
     for (size_t k = 0; k < px.size(); ++k) {
-        EXPECT_EQ(px[k].x, static_cast<int>(k));  // grid coordinates
+        EXPECT_EQ(px[k].x, static_cast<int>(k)); // grid coordinates
         EXPECT_EQ(px[k].y, 5);
-        EXPECT_DOUBLE_EQ(px[k].t, (10.0 + static_cast<double>(k)) / 40.0);  // centre 10.5 + k
+        EXPECT_DOUBLE_EQ(px[k].t, (10.0 + static_cast<double>(k)) / 40.0); // centre 10.5 + k
     }
     EXPECT_TRUE(strokePixelsInRegion({{0.5, 0.5}, {5.5, 5.5}}, g).empty());
     EXPECT_TRUE(strokePixelsInRegion({{0.5, 0.5}, {5.5, 5.5}}, RegionGrid{}).empty());
@@ -234,7 +233,7 @@ TEST(StrokePixels, DegenerateStrokes)
     EXPECT_TRUE(strokePixels({{3.2, 4.7}, {5, 5}}, 0, 0, 0, 10).empty());
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const auto withNan = strokePixels({{1.5, 1.5}, {nan, 3}, {5.5, 1.5}}, 0, 0, 10, 10);
-    EXPECT_EQ(withNan.size(), 5u);  // the bad point is dropped
+    EXPECT_EQ(withNan.size(), 5u); // the bad point is dropped
     for (const StrokePixel &p : withNan)
         EXPECT_TRUE(std::isfinite(p.t));
 }

@@ -30,8 +30,9 @@ struct AtomicFileTest : ::testing::Test {
     fs::path dir;
     void SetUp() override
     {
-        dir = fs::path(::testing::TempDir()) / ("atomic-" + std::to_string(::getpid()) + "-"
-                                                + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = fs::path(::testing::TempDir())
+            / ("atomic-" + std::to_string(::getpid()) + "-"
+               + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
@@ -79,7 +80,7 @@ TEST_F(AtomicFileTest, ReplacesTheFileWholeAndKeepsItsPermissions)
     const std::string data(100000, 'n');
     EXPECT_TRUE(writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}));
     EXPECT_EQ(contents(target), data);
-    struct stat st {};
+    struct stat st { };
     ASSERT_EQ(::stat(target.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 07777, 0640u);
     EXPECT_EQ(entries(), std::vector<std::string>{"a.bin"});
@@ -103,7 +104,8 @@ TEST_F(AtomicFileTest, AFullDiskKeepsTheOldFileAndSaysWhy)
     std::string error;
     {
         FileSizeLimit limit(16 * 1024);
-        error = writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}).message();
+        error =
+            writeFileAtomically(target, {reinterpret_cast<const std::uint8_t *>(data.data()), data.size()}).message();
     }
     EXPECT_EQ(error, "cannot write the file: File too large");
     EXPECT_EQ(contents(target), "the old content");
@@ -112,7 +114,8 @@ TEST_F(AtomicFileTest, AFullDiskKeepsTheOldFileAndSaysWhy)
 
 TEST_F(AtomicFileTest, AFolderThatIsNotThereOrAFolderAsTargetFail)
 {
-    EXPECT_EQ(writeFileAtomically(file("no/such/a.bin"), {}).message(), "cannot create the file: No such file or directory");
+    EXPECT_EQ(writeFileAtomically(file("no/such/a.bin"), {}).message(),
+              "cannot create the file: No such file or directory");
     fs::create_directory(dir / "sub");
     EXPECT_EQ(writeFileAtomically(file("sub"), {}).message(), "cannot create the file: Is a directory");
     EXPECT_EQ(entries(), std::vector<std::string>{"sub"});
@@ -126,9 +129,9 @@ TEST_F(AtomicFileTest, AbandonedOrFailedWritesLeaveNothing)
         AtomicFile f(target);
         ASSERT_TRUE(f.open());
         EXPECT_TRUE(f.write("new", 3));
-        EXPECT_EQ(entries().size(), 2u);   // the temporary, hidden
+        EXPECT_EQ(entries().size(), 2u); // the temporary, hidden
         EXPECT_EQ(fs::path(f.temporaryPath()).filename().string().rfind(".a.bin-", 0), 0u);
-    }   // not committed
+    } // not committed
     EXPECT_EQ(contents(target), "old");
     EXPECT_EQ(entries(), std::vector<std::string>{"a.bin"});
 }
@@ -137,7 +140,7 @@ TEST_F(AtomicFileTest, AbandonedOrFailedWritesLeaveNothing)
 // lost the error of a full disk and left a truncated file with "success".
 TEST_F(AtomicFileTest, ImageWritersReportAFullDiskForEveryFormat)
 {
-    const ImageBuffer img = noise(200, 150);   // 90 000 bytes of noise: no format packs it in 8 KiB
+    const ImageBuffer img = noise(200, 150); // 90 000 bytes of noise: no format packs it in 8 KiB
     for (const char *name : {"out.png", "out.jpg", "out.tif", "out.exr"}) {
         SCOPED_TRACE(name);
         const std::string target = file(name);

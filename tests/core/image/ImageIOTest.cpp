@@ -53,7 +53,7 @@ TEST(ImageIO, SixteenBitAndFloatKeepTheirPrecision)
     EXPECT_EQ(*back16, img16);
 
     ImageBuffer imgF(2, 2, 4, PixelType::Float32);
-    put<float>(imgF, 0, 0, 0, 3.25f);   // above 1: HDR
+    put<float>(imgF, 0, 0, 0, 3.25f); // above 1: HDR
     put<float>(imgF, 1, 1, 2, -0.5f);
     put<float>(imgF, 1, 0, 3, 1.0f);
     const Expected<std::vector<std::uint8_t>> exr = encodeImage(imgF, "a.exr");
@@ -75,7 +75,7 @@ TEST(ImageIO, TallImagesReadBackRowForRow)
         for (int y = 0; y < img.height(); ++y)
             for (int x = 0; x < img.width(); ++x)
                 for (int c = 0; c < img.channels(); ++c) {
-                    const int v = jpg ? (y * 5) % 200 + 20 : (y * 7 + x * 3 + c * 11) % 251;   // smooth rows for JPEG
+                    const int v = jpg ? (y * 5) % 200 + 20 : (y * 7 + x * 3 + c * 11) % 251; // smooth rows for JPEG
                     if (exr)
                         put<float>(img, x, y, c, static_cast<float>(v) / 8.0f);
                     else
@@ -134,18 +134,18 @@ void put32(std::vector<std::uint8_t> &out, std::uint32_t v)
 std::vector<std::uint8_t> tiffHeaderClaiming(std::uint32_t w, std::uint32_t h)
 {
     std::vector<std::uint8_t> out{'I', 'I', 42, 0};
-    put32(out, 8);   // the first directory
-    const std::pair<std::uint16_t, std::uint32_t> tags[] = {
-        {256, w}, {257, h}, {258, 8}, {259, 1}, {262, 1}, {273, 0}, {277, 1}, {278, h}, {279, w * h}};
+    put32(out, 8); // the first directory
+    const std::pair<std::uint16_t, std::uint32_t> tags[] = {{256, w}, {257, h}, {258, 8}, {259, 1},    {262, 1},
+                                                            {273, 0}, {277, 1}, {278, h}, {279, w * h}};
     put16(out, static_cast<std::uint32_t>(std::size(tags)));
     for (const auto &[tag, value] : tags) {
         const bool isShort = tag == 258 || tag == 259 || tag == 262 || tag == 277;
         put16(out, tag);
-        put16(out, isShort ? 3 : 4);   // SHORT or LONG
+        put16(out, isShort ? 3 : 4); // SHORT or LONG
         put32(out, 1);
         put32(out, value);
     }
-    put32(out, 0);   // no next directory
+    put32(out, 0); // no next directory
     return out;
 }
 
@@ -192,7 +192,8 @@ TEST(ImageIO, AHundredMegapixelImageIsRefusedFromItsHeaderBeforeDecoding)
     // 11648 x 8736 = 101 756 928 pixels (a medium-format camera's photo):
     // over FileLimits::maxImagePixels (80 000 000). The files hold headers only, so a message about the
     // size (not about broken data) shows the size was checked first.
-    const std::string expected = "the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels";
+    const std::string expected =
+        "the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of 80 000 000 pixels";
     EXPECT_EQ(decodeImage(pngHeaderClaiming(11648, 8736), "a.png").message(), expected);
     EXPECT_EQ(decodeImage(tiffHeaderClaiming(11648, 8736), "a.tif").message(), expected);
     EXPECT_EQ(imageSizeError(11648, 8736, FileLimits{}), expected);
@@ -202,7 +203,7 @@ TEST(ImageIO, AHundredMegapixelImageIsRefusedFromItsHeaderBeforeDecoding)
     EXPECT_EQ(imageSizeError(10000, 8000, FileLimits{}), "");
     EXPECT_NE(imageSizeError(10000, 8001, FileLimits{}), "");
     EXPECT_NE(imageSizeError(10000, 10000, FileLimits{}), "");
-    EXPECT_EQ(imageSizeError(32768, 2441, FileLimits{}), "");   // 79 986 688
+    EXPECT_EQ(imageSizeError(32768, 2441, FileLimits{}), ""); // 79 986 688
     EXPECT_NE(imageSizeError(32768, 2442, FileLimits{}), "");
 
     // The same from a file on disk, and a file over the byte limit.

@@ -25,7 +25,7 @@ Expected<int> quarter(int n)
 {
     Expected<int> h = half(n);
     if (!h)
-        return h.error();   // passed up unchanged
+        return h.error(); // passed up unchanged
     return half(*h);
 }
 
@@ -70,8 +70,11 @@ TEST(Expected, passesAnErrorUpUnchanged)
 
 TEST(Expected, keepsUtf8Messages)
 {
-    const Expected<int> r = Error::failed("\xE2\x80\x9C" "caf\xC3\xA9.png\xE2\x80\x9D: no such file");
-    EXPECT_EQ(r.message(), "\xE2\x80\x9C" "caf\xC3\xA9.png\xE2\x80\x9D: no such file");
+    const Expected<int> r = Error::failed("\xE2\x80\x9C"
+                                          "caf\xC3\xA9.png\xE2\x80\x9D: no such file");
+    EXPECT_EQ(r.message(),
+              "\xE2\x80\x9C"
+              "caf\xC3\xA9.png\xE2\x80\x9D: no such file");
 }
 
 TEST(Expected, holdsAMoveOnlyValue)

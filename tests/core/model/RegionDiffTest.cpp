@@ -49,11 +49,18 @@ std::vector<FieldEdit> everyFieldEdit()
         {"visible", [](Region &r) { r.visible = false; }, RegionPart::Visibility},
         {"silhouette", [](Region &r) { r.silhouette[2].x += 0.5; }, RegionPart::Silhouette},
         {"splits: a point", [](Region &r) { r.splits[1].points[0].y = 11; }, RegionPart::Splits},
-        {"splits: one more", [](Region &r) { r.splits.push_back({{{10, 30}, {50, 30}}, 0.0, std::nullopt}); },
+        {"splits: one more",
+         [](Region &r) {
+             r.splits.push_back({{{10, 30}, {50, 30}}, 0.0, std::nullopt});
+         },
          RegionPart::Splits},
         {"splits: one fewer", [](Region &r) { r.splits.pop_back(); }, RegionPart::Splits},
         {"splits: a gap", [](Region &r) { r.splits[0].gap = 6.0; }, RegionPart::SplitGaps},
-        {"splits: a far side", [](Region &r) { r.splits[0].far = Vec2{30, 12}; }, RegionPart::SplitGaps},
+        {"splits: a far side",
+         [](Region &r) {
+             r.splits[0].far = Vec2{30, 12};
+         },
+         RegionPart::SplitGaps},
         {"splits: a far side cleared", [](Region &r) { r.splits[0].far.reset(); }, RegionPart::SplitGaps},
         {"placements", [](Region &r) { r.placements[0].rotation = 30; }, RegionPart::Placements},
         {"strokeReach", [](Region &r) { r.strokeReach = 3.0; }, RegionPart::Placements},
@@ -63,12 +70,19 @@ std::vector<FieldEdit> everyFieldEdit()
         {"depth: none", [](Region &r) { r.depth.reset(); }, RegionPart::Depth},
         {"texture: id", [](Region &r) { r.texture->id = "marble"; }, RegionPart::TextureChoice},
         {"texture: wrap", [](Region &r) { r.texture->wrap = TextureWrap::Clamp; }, RegionPart::TextureChoice},
-        {"texture: pinImage", [](Region &r) { r.texture->pinImage = {31, 26}; }, RegionPart::PinImage},
-        {"texture: pinTexture", [](Region &r) { r.texture->pinTexture = {0, 0}; }, RegionPart::TextureTransform},
+        {"texture: pinImage",
+         [](Region &r) {
+             r.texture->pinImage = {31, 26};
+         },
+         RegionPart::PinImage},
+        {"texture: pinTexture",
+         [](Region &r) {
+             r.texture->pinTexture = {0, 0};
+         },
+         RegionPart::TextureTransform},
         {"texture: scale", [](Region &r) { r.texture->scale = 3.0; }, RegionPart::TextureTransform},
         {"texture: rotation", [](Region &r) { r.texture->rotation = -10.0; }, RegionPart::TextureTransform},
-        {"texture: none",
-         [](Region &r) { r.texture.reset(); },
+        {"texture: none", [](Region &r) { r.texture.reset(); },
          RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform},
         {"uv", [](Region &r) { r.uv = UvMode::Global; }, RegionPart::UvMode},
         {"blend: opacity", [](Region &r) { r.blend.opacity = 0.5; }, RegionPart::Blend},
@@ -106,8 +120,9 @@ TEST(RegionDiff, SeveralFieldsGiveTheUnionOfTheirParts)
     after.splits[1].points[1].y = 39;
     after.texture->scale = 4.0;
     after.texture->pinImage = {20, 20};
-    EXPECT_EQ(diffRegion(before, after), RegionPart::Name | RegionPart::Splits | RegionPart::SplitGaps
-                                             | RegionPart::TextureTransform | RegionPart::PinImage);
+    EXPECT_EQ(diffRegion(before, after),
+              RegionPart::Name | RegionPart::Splits | RegionPart::SplitGaps | RegionPart::TextureTransform
+                  | RegionPart::PinImage);
 }
 
 TEST(RegionDiff, AddingATextureChangesTheChoiceThePinAndTheTransform)
@@ -115,7 +130,8 @@ TEST(RegionDiff, AddingATextureChangesTheChoiceThePinAndTheTransform)
     Region before = fullRegion();
     before.texture.reset();
     const Region after = fullRegion();
-    EXPECT_EQ(diffRegion(before, after), RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform);
+    EXPECT_EQ(diffRegion(before, after),
+              RegionPart::TextureChoice | RegionPart::PinImage | RegionPart::TextureTransform);
     EXPECT_EQ(diffTexture(std::nullopt, std::nullopt), RegionParts());
 }
 

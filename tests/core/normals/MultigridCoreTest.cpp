@@ -88,7 +88,8 @@ Solved solveLaplacian(int n, int K, const std::vector<double> &exact, bool scale
         },
         [] { return false; }, [&](int it, double) { s.lastIteration = it; });
     for (size_t m = 0; m < x.size(); ++m)
-        s.maxError[m % static_cast<size_t>(K)] = std::max(s.maxError[m % static_cast<size_t>(K)], std::abs(x[m] - exact[m]));
+        s.maxError[m % static_cast<size_t>(K)] =
+            std::max(s.maxError[m % static_cast<size_t>(K)], std::abs(x[m] - exact[m]));
     return s;
 }
 

@@ -20,7 +20,7 @@ using namespace ts::test;
 namespace {
 
 /// Mean angular error (degrees) of `f` against `truth(i, j)` over the inside.
-template<typename Truth>
+template <typename Truth>
 double meanError(const RegionGrid &g, const NormalField &f, Truth truth)
 {
     double s = 0.0;
@@ -108,7 +108,8 @@ struct Bumps {
 /// Mean angle (degrees) between two fields of the same disc at two
 /// resolutions, at the same points of the region (nearest pixel of d0),
 /// within 0.9 r.
-double fieldDifference(const Disc &d0, const NormalField &f0, const Disc &d1, const RegionGrid &g1, const NormalField &f1)
+double fieldDifference(const Disc &d0, const NormalField &f0, const Disc &d1, const RegionGrid &g1,
+                       const NormalField &f1)
 {
     double s = 0.0;
     long n = 0;
@@ -199,7 +200,8 @@ TEST(NormalShapeGoals, PlacementAloneIsReproducedExactly)
         for (int j = 0; j < g.height; ++j)
             for (int i = 0; i < g.width; ++i)
                 if (g.isInside(i, j))
-                    worst = std::max(worst, angleDeg(r.field.at(i, j), c.prior.data() + 3 * static_cast<size_t>(g.index(i, j))));
+                    worst = std::max(
+                        worst, angleDeg(r.field.at(i, j), c.prior.data() + 3 * static_cast<size_t>(g.index(i, j))));
         EXPECT_LT(worst, 1e-3) << across;
     }
 }
@@ -223,7 +225,6 @@ TEST(NormalShapeGoals, StrokesRefineATooFlatPlacement)
         EXPECT_LT(eRefined, 5.0);
     }
 }
-
 
 // The stroke reach sets how far the strokes' change extends: a short reach
 // keeps the placement away from the strokes (the error grows toward the

@@ -137,8 +137,8 @@ TEST(NormalSolver, SphereFromOccludingContourAlone)
     NormalConstraints c = NormalConstraints::emptyFor(g);
     for (int j = 0; j < g.height; ++j)
         for (int i = 0; i < g.width; ++i)
-            if (g.isInside(i, j) && (!g.isInside(i + 1, j) || !g.isInside(i - 1, j) || !g.isInside(i, j + 1) ||
-                                     !g.isInside(i, j - 1))) {
+            if (g.isInside(i, j)
+                && (!g.isInside(i + 1, j) || !g.isInside(i - 1, j) || !g.isInside(i, j + 1) || !g.isInside(i, j - 1))) {
                 const double x = i + 0.5 - d.cx(), y = -(j + 0.5 - d.cy()), l = std::hypot(x, y);
                 c.setSpecified(i, j, NormalConstraints::Contour, float(x / l), float(y / l), 0.0f);
             }
@@ -173,8 +173,9 @@ struct Roof {
     }
     RegionGrid grid(bool split) const
     {
-        return makeGrid(w, h, [](int, int) { return true; },
-                        [this, split](int i, int, bool right) { return split && right && i == ridge - 1; });
+        return makeGrid(
+            w, h, [](int, int) { return true; },
+            [this, split](int i, int, bool right) { return split && right && i == ridge - 1; });
     }
     NormalConstraints strokes(const RegionGrid &g) const
     {
@@ -210,8 +211,8 @@ TEST(NormalSolver, RoofIsSharpAtASplitRidgeAndSmoothWithout)
 TEST(NormalSolver, SubregionWithoutDataIsExactlyFlat)
 {
     // Two halves split down the middle; only the left has a stroke.
-    const RegionGrid g = makeGrid(40, 30, [](int, int) { return true; },
-                                  [](int i, int, bool right) { return right && i == 19; });
+    const RegionGrid g = makeGrid(
+        40, 30, [](int, int) { return true; }, [](int i, int, bool right) { return right && i == 19; });
     ASSERT_EQ(g.subregionCount, 2);
     NormalConstraints c = NormalConstraints::emptyFor(g);
     for (int j = 0; j < 30; ++j)
@@ -258,7 +259,7 @@ TEST(NormalSolver, StaysFiniteAtSilhouettes)
     for (auto f : {NormalFormulation::ProjectedXY, NormalFormulation::ThreeComponents}) {
         NormalSolverOptions o;
         o.energy.formulation = f;
-        o.energy.strokeWeight = 1e6;  // extreme: overshoot is likely
+        o.energy.strokeWeight = 1e6; // extreme: overshoot is likely
         const NormalSolveResult r = solveNormalField(g, c, o);
         expectUnitAndFinite(g, r.field);
         EXPECT_TRUE(std::isfinite(r.relativeResidual));
@@ -272,7 +273,7 @@ TEST(NormalSolver, MultigridAgreesWithGaussSeidel)
     const NormalConstraints c = fourStrokes(d, g);
     NormalSolverOptions mg;
     mg.tolerance = 1e-10;
-    mg.coarsestSize = 20;  // force several levels on this small grid
+    mg.coarsestSize = 20; // force several levels on this small grid
     NormalSolverOptions gs = mg;
     gs.method = NormalSolverOptions::Method::GaussSeidel;
     gs.maxSweeps = 200000;
@@ -285,7 +286,7 @@ TEST(NormalSolver, MultigridAgreesWithGaussSeidel)
     ASSERT_TRUE(a.converged);
     ASSERT_TRUE(b.converged) << b.relativeResidual;
     EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-3);
-    EXPECT_LT(a.iterations * 30, b.iterations);  // measured: 14 iterations against 700 sweeps
+    EXPECT_LT(a.iterations * 30, b.iterations); // measured: 14 iterations against 700 sweeps
 }
 
 TEST(NormalSolver, WarmStartConvergesInFewerIterations)
@@ -313,7 +314,7 @@ TEST(NormalSolver, WarmStartConvergesInFewerIterations)
     ASSERT_TRUE(cold.converged);
     ASSERT_TRUE(warm.converged);
     EXPECT_LT(warm.iterations, cold.iterations);
-    EXPECT_EQ(warm.setupSeconds, 0.0);  // the rhs-only update was counted on `cold`
+    EXPECT_EQ(warm.setupSeconds, 0.0); // the rhs-only update was counted on `cold`
     EXPECT_LT(maxAngleBetween(g, cold.field, warm.field), 0.01);
 }
 
@@ -376,7 +377,8 @@ TEST(NormalSolver, ResultDoesNotDependOnWhereTheRegionIs)
     const RegionGrid g = d.grid();
     const int W = g.width + 5, H = g.height + 4, si = 3, sj = 1;
     const RegionGrid shifted = makeGrid(W, H, [&](int i, int j) { return g.isInside(i - si, j - sj); });
-    const RegionGrid moved = makeGrid(g.width, g.height, [&](int i, int j) { return g.isInside(i, j); }, {}, 1234, 567);
+    const RegionGrid moved = makeGrid(
+        g.width, g.height, [&](int i, int j) { return g.isInside(i, j); }, {}, 1234, 567);
     const NormalConstraints c = fourStrokes(d, g);
     NormalConstraints cs = NormalConstraints::emptyFor(shifted);
     for (int j = 0; j < g.height; ++j)
@@ -403,7 +405,7 @@ TEST(NormalSolver, ResultDoesNotDependOnWhereTheRegionIs)
                 worstMoved = std::max(worstMoved, angleDeg(a.field.at(i, j), m.field.at(i, j)));
             }
     EXPECT_LT(worst, 1e-3);
-    EXPECT_LT(worstMoved, 1e-5);  // acos of a dot product of identical floats
+    EXPECT_LT(worstMoved, 1e-5); // acos of a dot product of identical floats
     EXPECT_EQ(a.field.n, m.field.n);
 }
 
@@ -415,8 +417,8 @@ TEST(NormalSolver, ScalingAllWeightsChangesNothing)
     NormalSolverOptions o;
     o.tolerance = 1e-9;
     NormalSolverOptions big = o;
-    for (double *w : {&big.energy.strokeWeight, &big.energy.contourWeight,
-                      &big.energy.smoothness, &big.energy.curvature, &big.energy.pixelCurvature})
+    for (double *w : {&big.energy.strokeWeight, &big.energy.contourWeight, &big.energy.smoothness,
+                      &big.energy.curvature, &big.energy.pixelCurvature})
         *w *= 1e8;
     const NormalSolveResult a = solveNormalField(g, c, o);
     const NormalSolveResult b = solveNormalField(g, c, big);
@@ -479,13 +481,13 @@ TEST(NormalSolver, SplitsAndHolesConvergeAsFastAsThePlainDisc)
         d.size(), d.size(),
         [&](int i, int j) {
             const double dx = i + 0.5 - hx, dy = j + 0.5 - hy;
-            return d.inside(i, j) && dx * dx + dy * dy >= 15.0 * 15.0;   // a hole
+            return d.inside(i, j) && dx * dx + dy * dy >= 15.0 * 15.0; // a hole
         },
         [&](int i, int j, bool right) {
             const int c = static_cast<int>(d.cx());
             if (right)
-                return i == c && j < c + 20;                 // a vertical split, most of the way down
-            return j == c + 10 && i > c - 60 && i < c - 5;   // a horizontal one on the left
+                return i == c && j < c + 20; // a vertical split, most of the way down
+            return j == c + 10 && i > c - 60 && i < c - 5; // a horizontal one on the left
         });
     ASSERT_GE(cut.subregionCount, 1);
     const NormalSolveResult a = solveNormalField(plain, fourStrokes(d, plain));
@@ -495,7 +497,7 @@ TEST(NormalSolver, SplitsAndHolesConvergeAsFastAsThePlainDisc)
     ASSERT_TRUE(a.converged);
     ASSERT_TRUE(b.converged);
     EXPECT_LE(b.iterations, a.iterations + 1);
-    EXPECT_LE(b.iterations, 12);   // measured: 10 on both
+    EXPECT_LE(b.iterations, 12); // measured: 10 on both
     expectUnitAndFinite(cut, b.field);
 }
 
@@ -515,7 +517,7 @@ TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
     NormalSolveControl ctl;
     ctl.progress = [&](double f, int, double) {
         ++calls;
-        EXPECT_GE(f, lastFraction - 1e-12);   // one bar across both components
+        EXPECT_GE(f, lastFraction - 1e-12); // one bar across both components
         lastFraction = f;
     };
     ctl.preview = [&](const NormalField &, int) { ADD_FAILURE() << "no preview when solving in turn"; };
@@ -560,11 +562,11 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     ASSERT_TRUE(first.converged);
     const double perPixel = static_cast<double>(solver.memoryBytes()) / pixels;
     EXPECT_LT(perPixel, 300.0);
-    EXPECT_GT(perPixel, 100.0);   // the count covers the real arrays (u and the CG's r, p, q alone are 64 bytes a pixel)
+    EXPECT_GT(perPixel, 100.0); // the count covers the real arrays (u and the CG's r, p, q alone are 64 bytes a pixel)
     solver.releaseSolveMemory();
     const double afterRelease = static_cast<double>(solver.memoryBytes()) / pixels;
     EXPECT_LT(afterRelease, perPixel - 80.0);
-    const NormalSolveResult again = solver.solve();   // the next solve allocates them again
+    const NormalSolveResult again = solver.solve(); // the next solve allocates them again
     ASSERT_TRUE(again.converged);
     EXPECT_EQ(again.field.n, first.field.n);
 
@@ -579,7 +581,7 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     ASSERT_TRUE(r.converged);
     EXPECT_LT(maxAngleBetween(g, r.field, first.field), 1e-3);
     EXPECT_LT(leanSetUp, afterRelease - 20.0);
-    EXPECT_LT(static_cast<double>(lean.memoryBytes()) / pixels, leanSetUp + 20.0);   // u only is left
+    EXPECT_LT(static_cast<double>(lean.memoryBytes()) / pixels, leanSetUp + 20.0); // u only is left
 }
 
 TEST(NormalSolver, ReportsProgressPreviewAndCancels)
@@ -653,8 +655,8 @@ TEST(NormalSolver, StrokeEditsUpdateTheHierarchyLikeAFreshSetup)
     NormalSolverOptions o;
     o.tolerance = 1e-9;
     NormalSolver solver(g, o);
-    std::vector<NormalConstraints> edits = {base, shifted(2, 1), shifted(-3, 2), base, exactPlacement(d, g),
-                                            shifted(1, -1)};
+    std::vector<NormalConstraints> edits = {base, shifted(2, 1),        shifted(-3, 2),
+                                            base, exactPlacement(d, g), shifted(1, -1)};
     NormalSolveResult prev;
     for (size_t k = 0; k < edits.size(); ++k) {
         solver.setConstraints(edits[k]);

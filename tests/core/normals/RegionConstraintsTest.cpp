@@ -90,10 +90,10 @@ TEST(RegionConstraints, ContourNormalsLieInTheImagePlaneAndPointOut)
         EXPECT_EQ(k.kind[p], NormalConstraints::Contour) << x << "," << y;
         return std::array<float, 3>{k.specified[3 * p], k.specified[3 * p + 1], k.specified[3 * p + 2]};
     };
-    EXPECT_EQ(at(30, 10), (std::array<float, 3>{0, 1, 0}));   // top edge: up (y up)
-    EXPECT_EQ(at(30, 29), (std::array<float, 3>{0, -1, 0}));  // bottom edge: down
-    EXPECT_EQ(at(10, 20), (std::array<float, 3>{-1, 0, 0}));  // left
-    EXPECT_EQ(at(49, 20), (std::array<float, 3>{1, 0, 0}));   // right
+    EXPECT_EQ(at(30, 10), (std::array<float, 3>{0, 1, 0})); // top edge: up (y up)
+    EXPECT_EQ(at(30, 29), (std::array<float, 3>{0, -1, 0})); // bottom edge: down
+    EXPECT_EQ(at(10, 20), (std::array<float, 3>{-1, 0, 0})); // left
+    EXPECT_EQ(at(49, 20), (std::array<float, 3>{1, 0, 0})); // right
     EXPECT_EQ(k.kind[static_cast<size_t>(g.index(20, 10))], NormalConstraints::None);
 
     // Clipped by the image border: no contour along the border.
@@ -119,14 +119,14 @@ TEST(RegionConstraints, StrokePixelsTakeThePaletteNormalAtTheSameArcLength)
     region.strokes.push_back(s);
     s.palette = PaletteKind::Concave;
     s.canvas = {{c.x, c.y - r}, {c.x, c.y + 0.5 * r}};
-    s.path = {{0.0, 1.0}, {0.0, -0.5}};  // canvas goes down the image, palette down (v decreasing)
+    s.path = {{0.0, 1.0}, {0.0, -0.5}}; // canvas goes down the image, palette down (v decreasing)
     region.strokes.push_back(s);
     const RegionGrid g = buildRegionGrid(region, 200, 200);
     const NormalConstraints k = buildNormalConstraints(region, g);
     int specified = 0;
     for (size_t p = 0; p < k.kind.size(); ++p)
         specified += k.kind[p] == NormalConstraints::Stroke;
-    EXPECT_GE(specified, 100 + 75 - 1 - 4);  // both lines, crossing once
+    EXPECT_GE(specified, 100 + 75 - 1 - 4); // both lines, crossing once
     // On the horizontal stroke, at x = c.x + 20.5 px: t = (20 + 50.5 ...) -> u = x / r.
     const int i = static_cast<int>(c.x + 20) - g.x0, j = static_cast<int>(c.y) - g.y0;
     const auto p = static_cast<size_t>(g.index(i, j));
@@ -156,13 +156,13 @@ TEST(RegionConstraints, PlacementSeedsPickSubregionsAndNullSeedTakesTheRest)
     left.seed = Vec2{5, 5};
     left.anchor = {10, 10};
     left.center = {0.5, 0.0};
-    left.scale = 0.0;  // every pixel maps to palette (0.5, 0)
+    left.scale = 0.0; // every pixel maps to palette (0.5, 0)
     Placement rest = left;
     rest.seed.reset();
     rest.center = {0.0, -0.6};
     rest.palette = PaletteKind::Concave;
     Placement outside = left;
-    outside.seed = Vec2{500, 500};  // not in the region: ignored
+    outside.seed = Vec2{500, 500}; // not in the region: ignored
     outside.center = {0.9, 0.0};
     region.placements = {rest, left, outside};
     const RegionGrid g = buildRegionGrid(region, 100, 100);
@@ -218,7 +218,7 @@ TEST(RegionConstraints, AWarmStartFromTheFieldBeforeAPlacementConvergesToIt)
         NormalSolver solver;
         solver.setGrid(shared);
         solver.setConstraints(buildNormalConstraints(region, g));
-        const NormalSolveResult before = solver.solve(nullptr, {});  // flat: no data
+        const NormalSolveResult before = solver.solve(nullptr, {}); // flat: no data
         solver.setConstraints(buildNormalConstraints(r, g));
         const NormalSolveResult warm = solver.solve(&before.field, {});
         NormalSolver fresh;

@@ -54,7 +54,7 @@ TEST(FirstStaleStage, FollowsTheTableOfTheArchitecture)
     Region c = b;
     c.splits[0].gap = 4;
     c.splits[0].far = Vec2{50, 60};
-    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Depth);   // the normals stay
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Depth); // the normals stay
 
     b = a;
     b.strokes.push_back({{{30, 50}, {70, 50}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}});
@@ -76,7 +76,7 @@ TEST(FirstStaleStage, FollowsTheTableOfTheArchitecture)
     c.texture->rotation = 45;
     c.texture->scale = 2;
     c.texture->pinTexture = {3, 4};
-    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::UvTransform);  // no propagation
+    EXPECT_EQ(firstStaleStage(b, c), PipelineStage::UvTransform); // no propagation
     c = b;
     c.texture->pinImage = {51, 50};
     EXPECT_EQ(firstStaleStage(b, c), PipelineStage::Uv);
@@ -97,20 +97,13 @@ TEST(FirstStaleStage, MapsEachPartToItsStage)
         RegionPart part;
         PipelineStage stage;
     } table[] = {
-        {RegionPart::Name, PipelineStage::UpToDate},
-        {RegionPart::Visibility, PipelineStage::Composite},
-        {RegionPart::Silhouette, PipelineStage::Grid},
-        {RegionPart::Splits, PipelineStage::Grid},
-        {RegionPart::SplitGaps, PipelineStage::Depth},
-        {RegionPart::Placements, PipelineStage::Normals},
-        {RegionPart::Strokes, PipelineStage::Normals},
-        {RegionPart::Contour, PipelineStage::Normals},
-        {RegionPart::Depth, PipelineStage::Uv},
-        {RegionPart::TextureChoice, PipelineStage::Composite},
-        {RegionPart::PinImage, PipelineStage::Uv},
-        {RegionPart::TextureTransform, PipelineStage::UvTransform},
-        {RegionPart::UvMode, PipelineStage::Uv},
-        {RegionPart::Blend, PipelineStage::Composite},
+        {RegionPart::Name, PipelineStage::UpToDate},   {RegionPart::Visibility, PipelineStage::Composite},
+        {RegionPart::Silhouette, PipelineStage::Grid}, {RegionPart::Splits, PipelineStage::Grid},
+        {RegionPart::SplitGaps, PipelineStage::Depth}, {RegionPart::Placements, PipelineStage::Normals},
+        {RegionPart::Strokes, PipelineStage::Normals}, {RegionPart::Contour, PipelineStage::Normals},
+        {RegionPart::Depth, PipelineStage::Uv},        {RegionPart::TextureChoice, PipelineStage::Composite},
+        {RegionPart::PinImage, PipelineStage::Uv},     {RegionPart::TextureTransform, PipelineStage::UvTransform},
+        {RegionPart::UvMode, PipelineStage::Uv},       {RegionPart::Blend, PipelineStage::Composite},
     };
     unsigned covered = 0;
     for (const auto &row : table) {
@@ -231,7 +224,7 @@ TEST(RegionPipeline, ALooserNormalToleranceStopsSoonerAndATighterOneSolvesAgain)
     EXPECT_GT(pipeline.stats().lastResidual, 1e-6);
     const auto loose = pipeline.normals();
 
-    ASSERT_TRUE(pipeline.update(region, 120, 120));   // the default, 1e-6
+    ASSERT_TRUE(pipeline.update(region, 120, 120)); // the default, 1e-6
     EXPECT_EQ(pipeline.stats().normalSolves, 2);
     EXPECT_LE(pipeline.stats().lastResidual, 1e-6);
     EXPECT_LT(quickIterations, pipeline.stats().lastIterations);
@@ -246,7 +239,7 @@ TEST(RegionPipeline, ALooserNormalToleranceStopsSoonerAndATighterOneSolvesAgain)
     EXPECT_LT(worst, 5.0);
     EXPECT_GT(worst, 0.0);
 
-    ASSERT_TRUE(pipeline.update(region, 120, 120, quick));   // looser than the field: kept
+    ASSERT_TRUE(pipeline.update(region, 120, 120, quick)); // looser than the field: kept
     EXPECT_EQ(pipeline.stats().normalSolves, 2);
     EXPECT_EQ(pipeline.normals(), tight);
 }
@@ -276,9 +269,9 @@ TEST(RegionPipeline, AOneOffRenderFreesTheSolverAndGivesTheSameNormals)
     region.strokes.push_back({{{30, 60}, {90, 60}}, PaletteKind::Convex, {{-0.9, 0}, {0.9, 0}}});
     ASSERT_TRUE(kept.update(region, 120, 120));
     ASSERT_TRUE(oneOff.update(region, 120, 120, freeing));
-    EXPECT_EQ(kept.stats().solverSetups, 1);    // the stroke reused the set-up
-    EXPECT_EQ(oneOff.stats().solverSetups, 2);  // it had been freed
-    EXPECT_LT(worstAngle(), 0.05);   // both solved to 1e-6, from nearly the same warm start
+    EXPECT_EQ(kept.stats().solverSetups, 1); // the stroke reused the set-up
+    EXPECT_EQ(oneOff.stats().solverSetups, 2); // it had been freed
+    EXPECT_LT(worstAngle(), 0.05); // both solved to 1e-6, from nearly the same warm start
 }
 
 TEST(RegionPipeline, ACancelledUpdateResumesLater)
@@ -329,8 +322,8 @@ TEST(RegionPipeline, TextureStagesGiveUvDepthAndDistortion)
     const size_t pin = uv.index(60 - uv.x0, 60 - uv.y0);
     const size_t W = static_cast<size_t>(uv.width);
     for (int c = 0; c < 2; ++c) {
-        const double mean = 0.25 * (uv.st[2 * pin + c] + uv.st[2 * (pin - 1) + c] + uv.st[2 * (pin - W) + c]
-                                    + uv.st[2 * (pin - W - 1) + c]);
+        const double mean = 0.25
+            * (uv.st[2 * pin + c] + uv.st[2 * (pin - 1) + c] + uv.st[2 * (pin - W) + c] + uv.st[2 * (pin - W - 1) + c]);
         EXPECT_NEAR(mean, 0.0, 1e-3);
         EXPECT_NEAR(uv.st[2 * pin + c], 0.5, 0.02);
     }
@@ -400,7 +393,7 @@ TEST(RegionPipeline, APinLeftOutsideBySilhouetteEditIsHeldAtTheNearestInsidePoin
     EXPECT_FALSE(pipeline.surfaceCoords()->pinMoved);
     const std::vector<float> before = pipeline.uvMap()->st;
 
-    Region moved = disc(40, 60, 12);   // the pin (80.25, 60.5) is now right of it
+    Region moved = disc(40, 60, 12); // the pin (80.25, 60.5) is now right of it
     moved.texture = region.texture;
     ASSERT_TRUE(pipeline.update(moved, inputs));
     const SurfaceCoords &c = *pipeline.surfaceCoords();

@@ -50,7 +50,7 @@ TEST(ColorSpace, CompositorEncoderRoundsExactly)
         ASSERT_LE(std::abs(got - exact), 1) << l;
         off += got != exact;
     }
-    EXPECT_LE(off, 20);   // only where float rounding meets a threshold
+    EXPECT_LE(off, 20); // only where float rounding meets a threshold
     EXPECT_EQ(encodeSrgb8(e, -1.0f), 0);
     EXPECT_EQ(encodeSrgb8(e, 2.0f), 255);
     EXPECT_EQ(encodeSrgb8(e, std::nanf("")), 0);

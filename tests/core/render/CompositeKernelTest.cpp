@@ -71,7 +71,7 @@ TEST(CompositeKernel, RowEncodersGiveTheGeneralEncodersBits)
                                                    : detail::rowEncoderSse2(PixelType::UInt8, channels);
             if (!encode) {
                 EXPECT_TRUE(avx2) << "the plain build always has the 8-bit encoders";
-                continue;   // no AVX2 on this CPU
+                continue; // no AVX2 on this CPU
             }
             // Whole row, and sub-ranges that start and end off a group of 8.
             for (auto [x0, x1] : {std::pair{0, n}, std::pair{3, n - 5}, std::pair{13, 14}, std::pair{9, 30}}) {
@@ -87,10 +87,11 @@ TEST(CompositeKernel, RowEncodersGiveTheGeneralEncodersBits)
                     for (int c = 0; c < channels; ++c) {
                         const int g = general.line(0)[channels * x + c], f = fast.line(0)[channels * x + c];
                         if (g != f) {
-                            ADD_FAILURE() << "channels " << channels << " avx2 " << avx2 << " pixel " << x << " channel "
-                                          << c << ": general " << g << ", row encoder " << f << " (w = "
-                                          << w[4 * static_cast<std::size_t>(x) + static_cast<std::size_t>(c)] << ", a = "
-                                          << w[4 * static_cast<std::size_t>(x) + 3] << ")";
+                            ADD_FAILURE()
+                                << "channels " << channels << " avx2 " << avx2 << " pixel " << x << " channel " << c
+                                << ": general " << g << ", row encoder " << f
+                                << " (w = " << w[4 * static_cast<std::size_t>(x) + static_cast<std::size_t>(c)]
+                                << ", a = " << w[4 * static_cast<std::size_t>(x) + 3] << ")";
                             ++mismatches;
                         }
                     }
@@ -137,7 +138,7 @@ TEST(CompositeKernel, ResultDoesNotDependOnHowTheImageIsCut)
     // the texture point and the blend shows in the output.
     const ImageBuffer base8 = test::randomImage(150, 70, 3, PixelType::UInt8, 51u);
     const ImageBuffer baseF = test::randomImage(150, 70, 3, PixelType::Float32, 53u);
-    const MipTexture tex(test::randomImage(64, 48, 4, PixelType::UInt8, 52u));   // with alpha, not a power of 2
+    const MipTexture tex(test::randomImage(64, 48, 4, PixelType::UInt8, 52u)); // with alpha, not a power of 2
     RegionUvMap uv = test::uvFromFunction(9, 4, 130, 60, [](double x, double y, float &s, float &t) {
         s = static_cast<float>(1.7 * x + 0.004 * x * x);
         t = static_cast<float>(0.9 * y + 1.5 * std::sin(x / 7.0));
@@ -181,7 +182,7 @@ TEST(CompositeKernel, AnisotropicTapsAgreeAcrossBuilds)
     const ImageBuffer base = test::randomImage(160, 60, 3, PixelType::UInt8, 71u);
     const MipTexture tex(test::randomImage(128, 128, 3, PixelType::UInt8, 72u));
     RegionUvMap uv = test::uvFromFunction(0, 0, 160, 60, [](double x, double y, float &s, float &t) {
-        const double stretch = 1.0 + x * x / 1500.0;   // 1 at the left, 18 at the right
+        const double stretch = 1.0 + x * x / 1500.0; // 1 at the left, 18 at the right
         s = static_cast<float>(stretch * x * 0.5);
         t = static_cast<float>(1.1 * y + 0.3 * x);
     });
@@ -190,8 +191,8 @@ TEST(CompositeKernel, AnisotropicTapsAgreeAcrossBuilds)
     for (double angle : {0.0, 27.0, 90.0}) {
         CompositeOptions sse2, avx2;
         sse2.useAvx2 = false;
-        RegionLayer layer{&tex, &uv, &cov, nullptr, textureTransform(3, 4, 1.0, angle), TextureWrap::Repeat, 1.0f,
-                          0.0f, true};
+        RegionLayer layer{&tex, &uv,  &cov, nullptr, textureTransform(3, 4, 1.0, angle), TextureWrap::Repeat,
+                          1.0f, 0.0f, true};
         const ImageBuffer a = compositeImage(base, std::span(&layer, 1), sse2);
         const ImageBuffer b = compositeImage(base, std::span(&layer, 1), avx2);
         int worst = 0, count = 0;
@@ -234,7 +235,6 @@ TEST(CompositeKernel, TexturesWithManyLevelsAgreeAcrossBuilds)
     }
 }
 
-
 TEST(CompositeKernel, AbsurdTransformsDrawWithoutReadingOutsideTheTexture)
 {
     // Texture points far beyond float's precision (a scale of 1e30 from a
@@ -251,8 +251,8 @@ TEST(CompositeKernel, AbsurdTransformsDrawWithoutReadingOutsideTheTexture)
     computeUvJacobian(uv);
     const RegionCoverage cov = test::constantCoverage(0, 0, 40, 20, 1.0f);
     for (bool avx2 : {true, false})
-        for (TextureFilter f : {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear,
-                                TextureFilter::Anisotropic})
+        for (TextureFilter f :
+             {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear, TextureFilter::Anisotropic})
             for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Mirror, TextureWrap::Clamp})
                 for (const UvAffine &A : {textureTransform(0, 0, 1e30, 0), textureTransform(0, 0, 1e30, 33),
                                           textureTransform(3e9, -7e12, 1.0, 10), textureTransform(0, 0, 1e-30, 0),
@@ -264,8 +264,9 @@ TEST(CompositeKernel, AbsurdTransformsDrawWithoutReadingOutsideTheTexture)
                     const ImageBuffer out = compositeImage(base, std::span(&layer, 1), o);
                     const auto *px = reinterpret_cast<const float *>(out.data());
                     for (std::size_t k = 0; k < out.byteCount() / sizeof(float); ++k) {
-                        ASSERT_TRUE(std::isfinite(px[k])) << avx2 << " " << static_cast<int>(f) << " "
-                                                          << static_cast<int>(wrap) << " " << A.a << " " << A.e << " " << k;
+                        ASSERT_TRUE(std::isfinite(px[k]))
+                            << avx2 << " " << static_cast<int>(f) << " " << static_cast<int>(wrap) << " " << A.a << " "
+                            << A.e << " " << k;
                         ASSERT_GE(px[k], -1e-6f);
                         ASSERT_LE(px[k], 1.0f + 1e-6f);
                     }

@@ -54,7 +54,7 @@ TEST(Compositor, PixelsOutsideEveryRegionEqualTheBaseExactly)
                     }
                 }
             EXPECT_GT(outside, 20000);
-            EXPECT_GT(changed, 5000);   // the regions did paint
+            EXPECT_GT(changed, 5000); // the regions did paint
         }
 }
 
@@ -65,15 +65,15 @@ TEST(Compositor, OpacityAndCoverageBlendInLinearLight)
     const MipTexture tex = constantTexture(0.8f, 0.8f, 0.8f);
     const RegionUvMap uv = test::affineUv(0, 0, 10, 10, 1, 0, 0, 1);
     RegionCoverage cov = test::constantCoverage(0, 0, 10, 10, 1.0f);
-    cov.alpha[0] = 0.5f;    // (0, 0)
-    cov.alpha[1] = 0.25f;   // (1, 0)
-    cov.alpha[2] = 0.0f;    // (2, 0)
+    cov.alpha[0] = 0.5f; // (0, 0)
+    cov.alpha[1] = 0.25f; // (1, 0)
+    cov.alpha[2] = 0.0f; // (2, 0)
     RegionLayer layer{&tex, &uv, &cov, nullptr, {}, TextureWrap::Repeat, 0.5f, 0.0f, true};
     const ImageBuffer out = compositeImage(base, std::span(&layer, 1));
-    EXPECT_FLOAT_EQ(floatAt(out, 0, 0, 0), 0.2f * 0.75f + 0.8f * 0.25f);    // k = 0.25: 0.35
-    EXPECT_FLOAT_EQ(floatAt(out, 1, 0, 1), 0.2f * 0.875f + 0.8f * 0.125f);  // k = 0.125: 0.275
+    EXPECT_FLOAT_EQ(floatAt(out, 0, 0, 0), 0.2f * 0.75f + 0.8f * 0.25f); // k = 0.25: 0.35
+    EXPECT_FLOAT_EQ(floatAt(out, 1, 0, 1), 0.2f * 0.875f + 0.8f * 0.125f); // k = 0.125: 0.275
     EXPECT_FLOAT_EQ(floatAt(out, 2, 0, 2), 0.2f);
-    EXPECT_FLOAT_EQ(floatAt(out, 5, 5, 0), 0.5f);                           // k = 0.5
+    EXPECT_FLOAT_EQ(floatAt(out, 5, 5, 0), 0.5f); // k = 0.5
 
     // 8-bit: sRGB decoded, blended, encoded. Base 128, texture 200, opacity 0.5.
     ImageBuffer base8(4, 4, 3, PixelType::UInt8);
@@ -87,7 +87,7 @@ TEST(Compositor, OpacityAndCoverageBlendInLinearLight)
     const ImageBuffer out8 = compositeImage(base8, std::span(&l8, 1));
     const float want = 0.5f * (srgbToLinear(128 / 255.0f) + srgbToLinear(200 / 255.0f));
     EXPECT_EQ(out8.line(2)[3], static_cast<int>(std::lround(linearToSrgb(want) * 255)));
-    EXPECT_EQ(out8.line(2)[3], 169);   // blending the sRGB codes would give 164
+    EXPECT_EQ(out8.line(2)[3], 169); // blending the sRGB codes would give 164
 }
 
 TEST(Compositor, TextureAlphaAndBaseAlpha)
@@ -152,9 +152,9 @@ TEST(Compositor, EdgeRingTakesTheNeighboursUvExtended)
     CompositeOptions o;
     o.sampling.filter = TextureFilter::Bilinear;
     const ImageBuffer out = compositeImage(base, std::span(&layer, 1), o);
-    EXPECT_FLOAT_EQ(floatAt(out, 1, 1, 0), 1.0f);   // s = 1.5 extrapolated from column 2
-    EXPECT_FLOAT_EQ(floatAt(out, 6, 1, 0), 6.0f);   // s = 6.5 from column 5
-    EXPECT_FLOAT_EQ(floatAt(out, 0, 1, 0), -1.0f);  // no coverage: base
+    EXPECT_FLOAT_EQ(floatAt(out, 1, 1, 0), 1.0f); // s = 1.5 extrapolated from column 2
+    EXPECT_FLOAT_EQ(floatAt(out, 6, 1, 0), 6.0f); // s = 6.5 from column 5
+    EXPECT_FLOAT_EQ(floatAt(out, 0, 1, 0), -1.0f); // no coverage: base
 }
 
 TEST(Compositor, TextureTransformMovesTheTexture)
@@ -165,11 +165,11 @@ TEST(Compositor, TextureTransformMovesTheTexture)
         std::memcpy(ramp.data() + 4 * i, &v, 4);
     }
     const MipTexture tex(ramp);
-    const RegionUvMap uv = test::affineUv(0, 0, 8, 8, 1, 0, 0, 1, -4.0, -4.0);   // offsets from a pin at (4, 4)
+    const RegionUvMap uv = test::affineUv(0, 0, 8, 8, 1, 0, 0, 1, -4.0, -4.0); // offsets from a pin at (4, 4)
     const RegionCoverage cov = test::constantCoverage(0, 0, 8, 8, 1.0f);
     const ImageBuffer base = test::constantFloatImage(8, 8, 1, {0.0f});
-    RegionLayer layer{&tex, &uv, &cov, nullptr, textureTransform(20.0, 0.5, 2.0, 0.0), TextureWrap::Clamp, 1.0f,
-                      0.0f, true};
+    RegionLayer layer{&tex, &uv,  &cov, nullptr, textureTransform(20.0, 0.5, 2.0, 0.0), TextureWrap::Clamp,
+                      1.0f, 0.0f, true};
     CompositeOptions o;
     o.sampling.filter = TextureFilter::Bilinear;
     const ImageBuffer out = compositeImage(base, std::span(&layer, 1), o);
@@ -196,12 +196,12 @@ TEST(Compositor, ShadingModulatesByTheBaseLighting)
     const RegionUvMap uv = test::affineUv(0, 0, 40, 20, 1, 0, 0, 1);
     const RegionCoverage cov = test::constantCoverage(0, 0, 40, 20, 1.0f);
     LightingOptions lo;
-    lo.meanSigmaFraction = 100.0f;   // the smoothed mean becomes the region's mean
+    lo.meanSigmaFraction = 100.0f; // the smoothed mean becomes the region's mean
     const LightingMap light = estimateLighting(base, cov, lo);
     RegionLayer layer{&tex, &uv, &cov, &light, {}, TextureWrap::Repeat, 1.0f, 1.0f, true};
     ImageBuffer out = compositeImage(base, std::span(&layer, 1));
-    EXPECT_NEAR(floatAt(out, 5, 10, 0), 0.5f * 0.5f, 0.01);   // gain 0.1 / 0.2
-    EXPECT_NEAR(floatAt(out, 35, 10, 0), 0.5f * 1.5f, 0.01);  // gain 0.3 / 0.2
+    EXPECT_NEAR(floatAt(out, 5, 10, 0), 0.5f * 0.5f, 0.01); // gain 0.1 / 0.2
+    EXPECT_NEAR(floatAt(out, 35, 10, 0), 0.5f * 1.5f, 0.01); // gain 0.3 / 0.2
     layer.shading = 0.5f;
     out = compositeImage(base, std::span(&layer, 1));
     EXPECT_NEAR(floatAt(out, 5, 10, 0), 0.5f * 0.75f, 0.01);
@@ -224,8 +224,8 @@ TEST(Compositor, RegionLayerIsStraightAlphaOverItsBounds)
     EXPECT_EQ(r.y0, 20);
     ASSERT_EQ(r.rgba.width(), 30);
     ASSERT_EQ(r.rgba.channels(), 4);
-    EXPECT_EQ(r.rgba.line(0)[0], 200);   // straight colour, not premultiplied
-    EXPECT_EQ(r.rgba.line(0)[3], 64);    // alpha = coverage 0.25 (opacity not applied)
+    EXPECT_EQ(r.rgba.line(0)[0], 200); // straight colour, not premultiplied
+    EXPECT_EQ(r.rgba.line(0)[3], 64); // alpha = coverage 0.25 (opacity not applied)
     EXPECT_EQ(r.rgba.line(5)[4 * 5 + 3], 255);
     EXPECT_EQ(r.rgba.line(5)[4 * 5 + 1], 200);
     // Clipped to the image.
@@ -320,8 +320,8 @@ TEST(Compositor, FixedPointTexelsMatchTheFloatPath)
             RegionLayer a{&fixed, &uv, &cov, nullptr, textureTransform(5, 7, 1.5, 33), w, 0.8f, 0.0f, true};
             RegionLayer b = a;
             b.texture = &floating;
-            const auto [worst, count] = codeDifference(compositeImage(base, std::span(&a, 1), o),
-                                                       compositeImage(base, std::span(&b, 1), o));
+            const auto [worst, count] =
+                codeDifference(compositeImage(base, std::span(&a, 1), o), compositeImage(base, std::span(&b, 1), o));
             EXPECT_LE(worst, 1) << static_cast<int>(f) << " " << static_cast<int>(w);
             EXPECT_LT(count, 120 * 90 * 3 / 100) << static_cast<int>(f) << " " << static_cast<int>(w);
         }
@@ -341,7 +341,8 @@ TEST(Compositor, Sse2AndAvx2KernelsAgree)
         CompositeOptions sse2, avx2;
         sse2.sampling.filter = avx2.sampling.filter = f;
         sse2.useAvx2 = false;
-        RegionLayer layer{&tex, &uv, &cov, nullptr, textureTransform(3, 4, 1.2, -20), TextureWrap::Repeat, 1.0f, 0.0f, true};
+        RegionLayer layer{&tex, &uv,  &cov, nullptr, textureTransform(3, 4, 1.2, -20), TextureWrap::Repeat,
+                          1.0f, 0.0f, true};
         const auto [worst, count] = codeDifference(compositeImage(base, std::span(&layer, 1), sse2),
                                                    compositeImage(base, std::span(&layer, 1), avx2));
         EXPECT_LE(worst, 1);

@@ -33,7 +33,8 @@ TEST(MipTexture, LevelSizesHalveDownToOneTexel)
     }
 }
 
-class MipMeans : public ::testing::TestWithParam<std::tuple<int, int, PixelType>> {};
+class MipMeans : public ::testing::TestWithParam<std::tuple<int, int, PixelType>>
+{ };
 
 TEST_P(MipMeans, EveryLevelKeepsTheTextureMean)
 {
@@ -58,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, MipMeans,
 TEST(MipTexture, LevelZeroKeepsSixteenBitAndFloatPrecision)
 {
     ImageBuffer src16(2, 1, 1, PixelType::UInt16);
-    const std::uint16_t v16[2] = {1000, 1001};   // adjacent codes stay distinct
+    const std::uint16_t v16[2] = {1000, 1001}; // adjacent codes stay distinct
     std::memcpy(src16.data(), v16, 4);
     const MipTexture t16(src16);
     EXPECT_FLOAT_EQ(t16.level(0).texel(0, 0)[0], srgb16ToLinearTable()[1000]);
@@ -67,8 +68,8 @@ TEST(MipTexture, LevelZeroKeepsSixteenBitAndFloatPrecision)
 
     const ImageBuffer srcF = test::constantFloatImage(2, 2, 3, {0.123456789f, 7.5f, -0.25f});
     const MipTexture tf(srcF);
-    EXPECT_FLOAT_EQ(tf.level(0).texel(1, 1)[0], 0.123456789f);   // float is linear: kept as is
-    EXPECT_FLOAT_EQ(tf.level(0).texel(1, 1)[1], 7.5f);           // HDR values survive
+    EXPECT_FLOAT_EQ(tf.level(0).texel(1, 1)[0], 0.123456789f); // float is linear: kept as is
+    EXPECT_FLOAT_EQ(tf.level(0).texel(1, 1)[1], 7.5f); // HDR values survive
     EXPECT_FLOAT_EQ(tf.level(0).texel(1, 1)[3], 1.0f);
 }
 
@@ -105,7 +106,7 @@ TEST(MipTexture, FixedPointLevelsAreWithinHalfAStepOfTheFloatLevels)
         for (std::size_t i = 0; i < l.rgba.size(); ++i)
             worst = std::max(worst, std::abs(l.rgba16[i] / 65535.0 - static_cast<double>(l.rgba[i])));
     }
-    EXPECT_LE(worst, 0.502 / 65535.0);   // half a step, plus float rounding
+    EXPECT_LE(worst, 0.502 / 65535.0); // half a step, plus float rounding
     EXPECT_FALSE(MipTexture(test::constantFloatImage(4, 4, 3, {0.5f, 2.0f, 0.1f})).hasFixed16());
 }
 

@@ -94,7 +94,8 @@ inline ImageBuffer constantFloatImage(int w, int h, int channels, std::vector<fl
     ImageBuffer img(w, h, channels, PixelType::Float32);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            std::memcpy(img.line(y) + 4 * static_cast<size_t>(x * channels), value.data(), 4 * static_cast<size_t>(channels));
+            std::memcpy(img.line(y) + 4 * static_cast<size_t>(x * channels), value.data(),
+                        4 * static_cast<size_t>(channels));
     return img;
 }
 

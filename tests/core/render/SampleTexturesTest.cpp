@@ -41,8 +41,8 @@ TEST(SampleTextures, EveryKindHasItsSizeContentAndId)
 
 TEST(SampleTextures, PeriodicKindsTileSeamlessly)
 {
-    for (SampleTexture k : {SampleTexture::Checker, SampleTexture::Bricks, SampleTexture::WovenFabric,
-                            SampleTexture::Marble}) {
+    for (SampleTexture k :
+         {SampleTexture::Checker, SampleTexture::Bricks, SampleTexture::WovenFabric, SampleTexture::Marble}) {
         const ImageBuffer img = generateSampleTexture(k, 128, 128);
         // Across the seam (last column to first) the change is like that
         // between neighbouring columns inside.

@@ -71,8 +71,8 @@ TEST(Sampler, NearestWrapsExactlyAtKnownPoints)
         float repeat, mirror, clamp;
     };
     const Case cases[] = {
-        {0.5f, 0, 0, 0},     {3.5f, 3, 3, 3},   {-0.5f, 3, 0, 0},  {4.5f, 0, 3, 3},
-        {9.5f, 1, 1, 3},     {-2.5f, 1, 2, 0},  {-7.5f, 0, 0, 0},  {1003.25f, 3, 3, 3},
+        {0.5f, 0, 0, 0}, {3.5f, 3, 3, 3},  {-0.5f, 3, 0, 0}, {4.5f, 0, 3, 3},
+        {9.5f, 1, 1, 3}, {-2.5f, 1, 2, 0}, {-7.5f, 0, 0, 0}, {1003.25f, 3, 3, 3},
     };
     for (const Case &c : cases) {
         EXPECT_FLOAT_EQ(sampleR(t, c.s, 0.5f, TextureWrap::Repeat, TextureFilter::Nearest), c.repeat) << c.s;
@@ -94,8 +94,8 @@ TEST(Sampler, BilinearIsExactAtTexelCentresAndAcrossTheSeam)
         EXPECT_FLOAT_EQ(sampleR(t, 4.0f, 0.5f, TextureWrap::Mirror, f), 3.0f);
         EXPECT_FLOAT_EQ(sampleR(t, -10.0f, 0.5f, TextureWrap::Clamp, f), 0.0f);
         EXPECT_FLOAT_EQ(sampleR(t, 10.0f, 0.5f, TextureWrap::Clamp, f), 3.0f);
-        EXPECT_FLOAT_EQ(sampleR(t, 6.25f, 0.5f, TextureWrap::Repeat, f), 1.75f);   // as at 6.25 - 4
-        EXPECT_FLOAT_EQ(sampleR(t, 5.25f, 0.5f, TextureWrap::Mirror, f), 2.25f);   // as at 8 - 5.25
+        EXPECT_FLOAT_EQ(sampleR(t, 6.25f, 0.5f, TextureWrap::Repeat, f), 1.75f); // as at 6.25 - 4
+        EXPECT_FLOAT_EQ(sampleR(t, 5.25f, 0.5f, TextureWrap::Mirror, f), 2.25f); // as at 8 - 5.25
     }
 }
 
@@ -114,14 +114,14 @@ std::vector<float> renderScaled(const MipTexture &t, int n, float kx, float ky, 
     const float a = angleDeg * std::numbers::pi_v<float> / 180.0f;
     const float c = std::cos(a), s = std::sin(a);
     // st = R * diag(kx, ky) * (x, y)
-    const float J[4] = {c * kx, s * kx, -s * ky, c * ky};   // ds/dx, dt/dx, ds/dy, dt/dy
+    const float J[4] = {c * kx, s * kx, -s * ky, c * ky}; // ds/dx, dt/dx, ds/dy, dt/dy
     std::vector<float> img(static_cast<size_t>(n) * static_cast<size_t>(n));
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const float px = x + 0.5f, py = y + 0.5f;
             const float ss = J[0] * px + J[2] * py + 0.37f, tt = J[1] * px + J[3] * py + 0.61f;
-            img[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)]
-                = sampleTexture(t, ss, tt, J, TextureWrap::Repeat, o).r;
+            img[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)] =
+                sampleTexture(t, ss, tt, J, TextureWrap::Repeat, o).r;
         }
     return img;
 }
@@ -147,7 +147,8 @@ double energyAbove(const std::vector<float> &img, int n, double fmin)
             C acc = 0;
             for (int y = 0; y < n; ++y)
                 acc += rows[static_cast<size_t>(y * n + u)] * std::polar(1.0, -2 * std::numbers::pi * v * y / n);
-            const double fu = std::min(u, n - u) / static_cast<double>(n), fv = std::min(v, n - v) / static_cast<double>(n);
+            const double fu = std::min(u, n - u) / static_cast<double>(n),
+                         fv = std::min(v, n - v) / static_cast<double>(n);
             if ((u != 0 || v != 0) && std::max(fu, fv) >= fmin)
                 e += std::norm(acc);
         }
@@ -165,7 +166,8 @@ struct AliasCase {
     float k, angle;
 };
 
-class DownscaledChecker : public ::testing::TestWithParam<AliasCase> {};
+class DownscaledChecker : public ::testing::TestWithParam<AliasCase>
+{ };
 
 // The checker's cells are 4 texels (period 8); scaled down k > 4 times every
 // harmonic lies above the pixel Nyquist frequency, so the exact band-limited
@@ -186,9 +188,10 @@ TEST_P(DownscaledChecker, FilteredHasNoAliasingPointSampledHas)
     EXPECT_LT(energyAbove(trilinear, 64, 0.0), kThreshold);
     EXPECT_LT(energyAbove(aniso, 64, 0.25), kThreshold);
     EXPECT_LT(energyAbove(aniso, 64, 0.0), kThreshold);
-    std::printf("k %.1f angle %.0f: aliasing RMS nearest %.4f (above 1/4 cycle %.4f), trilinear %.4f, anisotropic %.4f\n",
-                c.k, c.angle, energyAbove(nearest, 64, 0.0), energyAbove(nearest, 64, 0.25),
-                energyAbove(trilinear, 64, 0.0), energyAbove(aniso, 64, 0.0));
+    std::printf(
+        "k %.1f angle %.0f: aliasing RMS nearest %.4f (above 1/4 cycle %.4f), trilinear %.4f, anisotropic %.4f\n", c.k,
+        c.angle, energyAbove(nearest, 64, 0.0), energyAbove(nearest, 64, 0.25), energyAbove(trilinear, 64, 0.0),
+        energyAbove(aniso, 64, 0.0));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, DownscaledChecker,
@@ -233,13 +236,14 @@ TEST(Sampler, GrazingAngleAnisotropicKeepsDetailWithoutAliasing)
     const auto nearest = renderScaled(t, 64, 1.0f, 7.3f, 0.0f, with(TextureFilter::Nearest));
     const auto tri = renderScaled(t, 64, 1.0f, 7.3f, 0.0f, with(TextureFilter::Trilinear));
     const auto aniso = renderScaled(t, 64, 1.0f, 7.3f, 0.0f, with(TextureFilter::Anisotropic));
-    std::printf("grazing: aliasing nearest %.4f trilinear %.4f anisotropic %.4f; detail kept trilinear %.3f anisotropic %.3f of 0.25\n",
-                energyAbove(nearest, 64, 0.25), energyAbove(tri, 64, 0.25), energyAbove(aniso, 64, 0.25),
-                amplitudeAlongX(tri, 64), amplitudeAlongX(aniso, 64));
+    std::printf(
+        "grazing: aliasing nearest %.4f trilinear %.4f anisotropic %.4f; detail kept trilinear %.3f anisotropic %.3f of 0.25\n",
+        energyAbove(nearest, 64, 0.25), energyAbove(tri, 64, 0.25), energyAbove(aniso, 64, 0.25),
+        amplitudeAlongX(tri, 64), amplitudeAlongX(aniso, 64));
     EXPECT_GT(energyAbove(nearest, 64, 0.25), 0.04);
     EXPECT_LT(energyAbove(tri, 64, 0.25), 0.01);
     EXPECT_LT(energyAbove(aniso, 64, 0.25), 0.01);
-    EXPECT_GT(amplitudeAlongX(aniso, 64), 0.2);    // of 0.25
+    EXPECT_GT(amplitudeAlongX(aniso, 64), 0.2); // of 0.25
     EXPECT_LT(amplitudeAlongX(tri, 64), 0.1);
 }
 

@@ -41,7 +41,7 @@ TEST(TiledComposite, IncrementalUpdateMatchesFullCompositeAndTouchesOnlyDirtyTil
     layer.transform.e = 17.25;
     const PixelRect dirty = layerBounds(layer, base->width(), base->height());
     const std::vector<int> updated = tc.update(std::span(&layer, 1), dirty);
-    EXPECT_EQ(updated, (std::vector<int>{1, 4}));   // (300..420, 200..300): tiles (1, 0) and (1, 1) of 256
+    EXPECT_EQ(updated, (std::vector<int>{1, 4})); // (300..420, 200..300): tiles (1, 0) and (1, 1) of 256
     EXPECT_EQ(tc.image(), compositeImage(*base, std::span(&layer, 1)));
     for (int y = 0; y < base->height(); ++y)
         for (int x = 0; x < base->width(); ++x) {

@@ -20,7 +20,8 @@ UvMap fromScratch(const RegionGrid &g, const NormalField &f, UvMode mode, const 
     const DepthMap d = estimateDepth(g, f, {});
     const std::vector<float> r = perspectiveRatioMap(d, g.inside, DepthRange{1.0, 1.5});
     const UvLinks links = buildUvLinks(g, f, d, r, SplitLinks{}, {});
-    const SurfaceCoords c = mode == UvMode::Propagate ? propagateUv(links, b.pinImage) : solveUvGlobal(links, b.pinImage);
+    const SurfaceCoords c =
+        mode == UvMode::Propagate ? propagateUv(links, b.pinImage) : solveUvGlobal(links, b.pinImage);
     return applyTextureTransform(c, b);
 }
 
@@ -36,7 +37,8 @@ TEST(TextureTransform, MoveScaleRotateEqualsRecomputingFromScratch)
         const DepthMap d = estimateDepth(g, f, {});
         const std::vector<float> r = perspectiveRatioMap(d, g.inside, DepthRange{1.0, 1.5});
         const UvLinks links = buildUvLinks(g, f, d, r, SplitLinks{}, {});
-        const SurfaceCoords cached = mode == UvMode::Propagate ? propagateUv(links, b0.pinImage) : solveUvGlobal(links, b0.pinImage);
+        const SurfaceCoords cached =
+            mode == UvMode::Propagate ? propagateUv(links, b0.pinImage) : solveUvGlobal(links, b0.pinImage);
         UvMap reused;
         for (int step = 0; step < 4; ++step) {
             TextureBinding b = b0;
@@ -79,7 +81,11 @@ TEST(TextureTransform, AxesAndRotationSense)
 TEST(TextureTransform, PinShowsPinTexture)
 {
     const RegionGrid g = test::makeRect(8, 8);
-    const NormalField f = test::makeField(g, [](int, int, double *n) { n[0] = 0.2; n[1] = 0.1; n[2] = 1; });
+    const NormalField f = test::makeField(g, [](int, int, double *n) {
+        n[0] = 0.2;
+        n[1] = 0.1;
+        n[2] = 1;
+    });
     TextureBinding b;
     b.pinImage = {3.5, 4.5};
     b.pinTexture = {100, 200};

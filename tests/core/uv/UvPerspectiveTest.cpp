@@ -22,7 +22,8 @@ constexpr double kTilt = std::numbers::pi / 4;
 // (principal point (50, 60), the region's centre), `depth` 1 -> 2.
 UvPipeline tiltedPlane(DepthRange range = {1.0, 2.0}, std::optional<Vec2> principal = Vec2{50, 60})
 {
-    const RegionGrid g = test::makeGrid(60, 60, [](int, int) { return true; }, {}, 20, 30);
+    const RegionGrid g = test::makeGrid(
+        60, 60, [](int, int) { return true; }, {}, 20, 30);
     return test::runUv(g, test::tiltedBackField(g, kTilt), {}, range, principal);
 }
 
@@ -50,18 +51,19 @@ TEST(UvPerspective, TiltedPlaneDoublesTexelsAtTheFarEdgeAlongRowsAndColumns)
         b.scale = 3.0;
         const UvMap uv = applyTextureTransform(c, b);
         for (int i : {w / 2, 8, w - 9}) {
-            const double farH = texelsPerPixel(g, uv, i, 0, i + 1, 0), nearH = texelsPerPixel(g, uv, i, h - 1, i + 1, h - 1);
+            const double farH = texelsPerPixel(g, uv, i, 0, i + 1, 0),
+                         nearH = texelsPerPixel(g, uv, i, h - 1, i + 1, h - 1);
             const double farV = texelsPerPixel(g, uv, i, 0, i, 1), nearV = texelsPerPixel(g, uv, i, h - 2, i, h - 1);
             SCOPED_TRACE(testing::Message() << "mode " << static_cast<int>(mode) << " column " << i);
             EXPECT_NEAR(farH / nearH, 2.0, 0.2);
-            EXPECT_NEAR(nearH, 3.0, 0.1);                    // scale * ratio
+            EXPECT_NEAR(nearH, 3.0, 0.1); // scale * ratio
             if (i == w / 2)
                 RecordProperty(std::string(mode == UvMode::Global ? "global" : "propagate") + "_ratios",
                                std::to_string(farH / nearH) + "," + std::to_string(farV / nearV));
             if (i == w / 2) {
                 // On the principal point's column the vertical step has no lateral part.
                 EXPECT_NEAR(farV / nearV, 2.0, 0.2);
-                EXPECT_NEAR(nearV, 3.0 * std::sqrt(2.0), 0.15);   // scale * ratio * sqrt 2 (45 degrees)
+                EXPECT_NEAR(nearV, 3.0 * std::sqrt(2.0), 0.15); // scale * ratio * sqrt 2 (45 degrees)
             } else {
                 // Away from it, the lateral part (r_b - r_a)(x - c_x) adds to the step.
                 const double x = g.x0 + i + 0.5 - 50.0, dr = 1.0 / (h - 1);
@@ -98,7 +100,9 @@ TEST(UvPerspective, TextureLinesConvergeToAVanishingPointOnTheCentreColumn)
             SCOPED_TRACE(testing::Message() << "R " << R << " mode " << static_cast<int>(mode));
             const SurfaceCoords c = test::solveUv(p, mode, test::pixelCentre(g, 12, 40));
             // U on the centre column's line (c_x = 50), per row: the line U = U_c(j) is x = 50.
-            struct Line { double a, b, worst; };
+            struct Line {
+                double a, b, worst;
+            };
             auto isoLine = [&](double offsetAtBottom) {
                 // The iso-U line through (50 + offset, bottom row centre).
                 const int jb = g.height - 1;
@@ -126,7 +130,10 @@ TEST(UvPerspective, TextureLinesConvergeToAVanishingPointOnTheCentreColumn)
                 double sy = 0, sx = 0, syy = 0, sxy = 0;
                 const double m = static_cast<double>(xs.size());
                 for (size_t q = 0; q < xs.size(); ++q) {
-                    sy += ys[q]; sx += xs[q]; syy += ys[q] * ys[q]; sxy += xs[q] * ys[q];
+                    sy += ys[q];
+                    sx += xs[q];
+                    syy += ys[q] * ys[q];
+                    sxy += xs[q] * ys[q];
                 }
                 Line l;
                 l.b = (m * sxy - sx * sy) / (m * syy - sy * sy);
@@ -176,8 +183,10 @@ TEST(UvPerspective, NullDepthIsOrthographicBitForBit)
     const UvPipeline local = test::runUv(g, test::tiltedBackField(g, kTilt), {}, std::nullopt, std::nullopt);
     for (const UvPipeline *p : {&none, &with}) {
         ASSERT_EQ(p->links.rightFwd.size(), local.links.rightFwd.size());
-        EXPECT_EQ(std::memcmp(p->links.rightFwd.data(), local.links.rightFwd.data(), 4 * local.links.rightFwd.size()), 0);
-        EXPECT_EQ(std::memcmp(p->links.rightBwd.data(), local.links.rightBwd.data(), 4 * local.links.rightBwd.size()), 0);
+        EXPECT_EQ(std::memcmp(p->links.rightFwd.data(), local.links.rightFwd.data(), 4 * local.links.rightFwd.size()),
+                  0);
+        EXPECT_EQ(std::memcmp(p->links.rightBwd.data(), local.links.rightBwd.data(), 4 * local.links.rightBwd.size()),
+                  0);
         EXPECT_EQ(std::memcmp(p->links.downFwd.data(), local.links.downFwd.data(), 4 * local.links.downFwd.size()), 0);
         EXPECT_EQ(std::memcmp(p->links.downBwd.data(), local.links.downBwd.data(), 4 * local.links.downBwd.size()), 0);
     }
@@ -202,7 +211,8 @@ TEST(UvBridges, VerticalSplitOnATiltedPlaneJumpsAcrossIt)
         r.splits = {s};
         const RegionGrid g = buildRegionGrid(r, 100, 100);
         ASSERT_EQ(g.subregionCount, 2);
-        for (std::optional<DepthRange> range : {std::optional<DepthRange>{}, std::optional<DepthRange>{DepthRange{1.0, 1.5}}}) {
+        for (std::optional<DepthRange> range :
+             {std::optional<DepthRange>{}, std::optional<DepthRange>{DepthRange{1.0, 1.5}}}) {
             const UvPipeline p = test::runUv(g, test::tiltedBackField(g, kTilt), r.splits, range, Vec2{50, 50});
             EXPECT_EQ(p.links.bridgeCount, g.height);
             for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
@@ -232,15 +242,15 @@ TEST(UvBridges, DiagonalSplitOnATiltedPlaneKeepsEachLinksDirection)
     Region r;
     r.silhouette = {{5, 5}, {55, 5}, {55, 55}, {5, 55}};
     Split s;
-    s.points = {{0.0, 0.3}, {60.0, 60.3}};   // y = x + 0.3: cuts right and down links
+    s.points = {{0.0, 0.3}, {60.0, 60.3}}; // y = x + 0.3: cuts right and down links
     s.gap = gap;
-    s.far = Vec2{45, 15};                     // the upper-right side is further
+    s.far = Vec2{45, 15}; // the upper-right side is further
     r.splits = {s};
     const RegionGrid g = buildRegionGrid(r, 100, 100);
     ASSERT_EQ(g.subregionCount, 2);
     const NormalField f = test::tiltedBackField(g, kTilt);
     const UvPipeline p = test::runUv(g, f, r.splits);
-    const UvPipeline whole = test::runUv(g, f);   // the continuous offsets
+    const UvPipeline whole = test::runUv(g, f); // the continuous offsets
     ASSERT_GT(p.links.bridgeCount, 10);
     const size_t W = static_cast<size_t>(g.width);
     double excess[2] = {0, 0};
@@ -285,7 +295,9 @@ TEST(UvBridges, DiagonalSplitOnATiltedPlaneKeepsEachLinksDirection)
     // right links are bridges).
     double m = 1e30;
     for (const SplitLink &l : p.splitLinks.links)
-        m = std::min(m, std::abs(static_cast<double>(p.depth.depth[static_cast<size_t>(l.b)]) - p.depth.depth[static_cast<size_t>(l.a)]));
+        m = std::min(m,
+                     std::abs(static_cast<double>(p.depth.depth[static_cast<size_t>(l.b)])
+                              - p.depth.depth[static_cast<size_t>(l.a)]));
     int rights = 0, downs = 0;
     for (size_t k = 0; k < p.links.pixels(); ++k) {
         rights += p.links.right[k] == UvBridge;

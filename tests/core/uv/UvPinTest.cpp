@@ -17,8 +17,10 @@ using test::UvPipeline;
 // point shows pin_texture exactly there, and scale and rotation turn about it.
 TEST(UvPin, PinTextureLandsExactlyAtASubPixelPinImage)
 {
-    const RegionGrid g = test::makeGrid(60, 60, [](int, int) { return true; }, {}, 20, 30);
-    const UvPipeline p = test::runUv(g, test::tiltedBackField(g, std::numbers::pi / 4), {}, DepthRange{1.0, 2.0}, Vec2{50, 60});
+    const RegionGrid g = test::makeGrid(
+        60, 60, [](int, int) { return true; }, {}, 20, 30);
+    const UvPipeline p =
+        test::runUv(g, test::tiltedBackField(g, std::numbers::pi / 4), {}, DepthRange{1.0, 2.0}, Vec2{50, 60});
     const Vec2 pin{20 + 12.83, 30 + 40.17};
     for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
         SCOPED_TRACE(static_cast<int>(mode));
@@ -101,8 +103,10 @@ TEST(UvPin, PinOutsideMovesToTheNearestInsidePixel)
 TEST(UvPin, IslandsContinueFromTheNearestReachedPixelAcrossTheGap)
 {
     auto inGap = [](int i, int) { return (i >= 14 && i < 20) || (i >= 30 && i < 33); };
-    const RegionGrid broken = test::makeGrid(45, 20, [&](int i, int j) { return !inGap(i, j); }, {}, 3, 4);
-    const RegionGrid whole = test::makeGrid(45, 20, [](int, int) { return true; }, {}, 3, 4);
+    const RegionGrid broken = test::makeGrid(
+        45, 20, [&](int i, int j) { return !inGap(i, j); }, {}, 3, 4);
+    const RegionGrid whole = test::makeGrid(
+        45, 20, [](int, int) { return true; }, {}, 3, 4);
     const double tilt = 0.5;
     const UvPipeline pb = test::runUv(broken, test::tiltedBackField(broken, tilt));
     const UvPipeline pw = test::runUv(whole, test::tiltedBackField(whole, tilt));

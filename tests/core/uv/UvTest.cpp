@@ -24,9 +24,18 @@ Pipeline run(RegionGrid grid, NormalField normals, std::vector<Split> splits = {
     return test::runUv(std::move(grid), std::move(normals), std::move(splits), range);
 }
 
-SurfaceCoords solve(const Pipeline &p, UvMode mode, Vec2 pin) { return test::solveUv(p, mode, pin); }
-Vec2 centre(const RegionGrid &g, int i, int j) { return test::pixelCentre(g, i, j); }
-NormalField facing(const RegionGrid &g) { return test::facingField(g); }
+SurfaceCoords solve(const Pipeline &p, UvMode mode, Vec2 pin)
+{
+    return test::solveUv(p, mode, pin);
+}
+Vec2 centre(const RegionGrid &g, int i, int j)
+{
+    return test::pixelCentre(g, i, j);
+}
+NormalField facing(const RegionGrid &g)
+{
+    return test::facingField(g);
+}
 
 TEST(TangentPlaneOffset, RotatesIntoTheImagePlaneKeepingLength)
 {
@@ -54,7 +63,8 @@ TEST(TangentPlaneOffset, RotatesIntoTheImagePlaneKeepingLength)
 
 TEST(Uv, FacingPlaneGivesPixelOffsets)
 {
-    const RegionGrid g = test::makeGrid(30, 20, [](int i, int j) { return (i - 15) * (i - 15) + (j - 10) * (j - 10) < 80; }, {}, 100, 50);
+    const RegionGrid g = test::makeGrid(
+        30, 20, [](int i, int j) { return (i - 15) * (i - 15) + (j - 10) * (j - 10) < 80; }, {}, 100, 50);
     const Pipeline p = run(g, facing(g));
     for (UvMode mode : {UvMode::Propagate, UvMode::Global}) {
         const SurfaceCoords c = solve(p, mode, {115.2, 60.9});
@@ -159,7 +169,7 @@ TEST(Uv, GappedSplitWithoutFarPointIsContinuous)
     r.silhouette = {{0, 0}, {20, 0}, {20, 10}, {0, 10}};
     Split s;
     s.points = {{10.05, -1.0}, {10.05, 11.0}};
-    s.gap = 5.0;   // far missing: counts as gap 0
+    s.gap = 5.0; // far missing: counts as gap 0
     r.splits = {s};
     const RegionGrid g = buildRegionGrid(r, 100, 100);
     const Pipeline p = run(g, facing(g), r.splits);

@@ -48,11 +48,18 @@ inline SurfaceCoords solveUv(const UvPipeline &p, UvMode mode, Vec2 pin)
     return mode == UvMode::Propagate ? propagateUv(p.links, pin) : solveUvGlobal(p.links, pin);
 }
 
-inline Vec2 pixelCentre(const RegionGrid &g, int i, int j) { return {g.x0 + i + 0.5, g.y0 + j + 0.5}; }
+inline Vec2 pixelCentre(const RegionGrid &g, int i, int j)
+{
+    return {g.x0 + i + 0.5, g.y0 + j + 0.5};
+}
 
 inline NormalField facingField(const RegionGrid &g)
 {
-    return makeField(g, [](int, int, double *n) { n[0] = 0; n[1] = 0; n[2] = 1; });
+    return makeField(g, [](int, int, double *n) {
+        n[0] = 0;
+        n[1] = 0;
+        n[2] = 1;
+    });
 }
 
 /// A plane tilted back by `angle` (its top further away): n = (0, sin, cos).
@@ -72,7 +79,9 @@ inline Vec2 bilinearAt(const RegionGrid &g, const std::vector<float> &v, Vec2 p)
     const double fx = p.x - g.x0 - 0.5, fy = p.y - g.y0 - 0.5;
     const int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
     const double tx = fx - i, ty = fy - j;
-    auto at = [&](int a, int b, int c) { return static_cast<double>(v[2 * static_cast<size_t>(g.index(a, b)) + static_cast<size_t>(c)]); };
+    auto at = [&](int a, int b, int c) {
+        return static_cast<double>(v[2 * static_cast<size_t>(g.index(a, b)) + static_cast<size_t>(c)]);
+    };
     Vec2 out;
     for (int c = 0; c < 2; ++c) {
         const double top = (1 - tx) * at(i, j, c) + tx * at(i + 1, j, c);

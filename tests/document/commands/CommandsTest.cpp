@@ -104,7 +104,7 @@ TEST_F(Fixture, SilhouetteEditAndDragMerge)
         s[0].x = 4 - step;
         stack->push(edit::setSilhouette(doc.get(), A, s, key));
     }
-    EXPECT_EQ(stack->count(), 1);                      // one drag, one entry
+    EXPECT_EQ(stack->count(), 1); // one drag, one entry
     EXPECT_EQ(a().silhouette[0].x, -1.0);
     EXPECT_EQ(lastParts(), RegionParts(RegionPart::Silhouette));
     stack->undo();

@@ -83,7 +83,7 @@ TEST(Document, SnapshotIsAnIndependentCopySharingPixels)
     EXPECT_EQ(s.baseImage.get(), d->baseImage().get()); // shared, not copied
 
     d->undoStack()->push(edit::renameRegion(d.get(), QStringLiteral("a"), "Changed"));
-    EXPECT_EQ(s.project.regions[0].name, "a");           // the snapshot did not move
+    EXPECT_EQ(s.project.regions[0].name, "a"); // the snapshot did not move
     EXPECT_EQ(d->project().regions[0].name, "Changed");
     EXPECT_GT(d->revision(), s.revision);
 }

@@ -99,8 +99,8 @@ TEST_F(Edits, AMergedDragNamesWhatDiffersBetweenItsEnds)
     stack->push(edit::setTexture(doc.get(), A, moved, QStringLiteral("Move"), key));
     EXPECT_EQ(lastParts(), RegionParts(RegionPart::PinImage));
     TextureBinding back = moved;
-    back.pinImage = b.pinImage;   // the pin back where it was
-    back.rotation = 20;           // but turned
+    back.pinImage = b.pinImage; // the pin back where it was
+    back.rotation = 20; // but turned
     stack->push(edit::setTexture(doc.get(), A, back, QStringLiteral("Move"), key));
     EXPECT_EQ(lastParts(), RegionPart::PinImage | RegionPart::TextureTransform);
     ASSERT_EQ(stack->count(), 2);
@@ -120,7 +120,12 @@ TEST_F(Edits, MoveSilhouettePoint)
     auto cmd = edit::moveSilhouettePoint(doc.get(), A, 2, Vec2{26.5, 27.0});
     ASSERT_TRUE(cmd) << cmd.message();
     EXPECT_EQ((*cmd)->text(), QStringLiteral("Move silhouette point"));
-    pushUndoRedo(*cmd, [](Region &r) { r.silhouette[2] = {26.5, 27.0}; }, RegionPart::Silhouette);
+    pushUndoRedo(
+        *cmd,
+        [](Region &r) {
+            r.silhouette[2] = {26.5, 27.0};
+        },
+        RegionPart::Silhouette);
 }
 
 TEST_F(Edits, AMoveSilhouettePointDragIsOneEntry)
@@ -157,7 +162,8 @@ TEST_F(Edits, DeleteSilhouettePoint)
     auto cmd = edit::deleteSilhouettePoint(doc.get(), A, 1);
     ASSERT_TRUE(cmd) << cmd.message();
     EXPECT_EQ((*cmd)->text(), QStringLiteral("Delete silhouette point"));
-    pushUndoRedo(*cmd, [](Region &r) { r.silhouette.erase(r.silhouette.begin() + 1); }, RegionPart::Silhouette);
+    pushUndoRedo(
+        *cmd, [](Region &r) { r.silhouette.erase(r.silhouette.begin() + 1); }, RegionPart::Silhouette);
     EXPECT_EQ(a().silhouette.size(), 4u);
 }
 
@@ -176,43 +182,51 @@ TEST_F(Edits, DeleteSilhouettePointKeepsThree)
 
 TEST_F(Edits, SetSplitFarGivesTheDefaultGap)
 {
-    stack->push(edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 0.0, std::nullopt}}, QStringLiteral("Add split")));
+    stack->push(
+        edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 0.0, std::nullopt}}, QStringLiteral("Add split")));
     auto cmd = edit::setSplitFar(doc.get(), A, 0, Vec2{10.5, 8.5});
     ASSERT_TRUE(cmd) << cmd.message();
     EXPECT_EQ((*cmd)->text(), QStringLiteral("Mark far side"));
-    pushUndoRedo(*cmd,
-                 [](Region &r) {
-                     r.splits[0].far = Vec2{10.5, 8.5};
-                     r.splits[0].gap = 10.0;
-                 },
-                 RegionPart::SplitGaps);
+    pushUndoRedo(
+        *cmd,
+        [](Region &r) {
+            r.splits[0].far = Vec2{10.5, 8.5};
+            r.splits[0].gap = 10.0;
+        },
+        RegionPart::SplitGaps);
     EXPECT_EQ(edit::kDefaultSplitGap, 10.0);
 }
 
 TEST_F(Edits, SetSplitFarKeepsAGapThatIsSet)
 {
-    stack->push(edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 3.5, Vec2{10.5, 8.5}}},
-                                QStringLiteral("Add split")));
+    stack->push(
+        edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 3.5, Vec2{10.5, 8.5}}}, QStringLiteral("Add split")));
     auto cmd = edit::setSplitFar(doc.get(), A, 0, Vec2{10.5, 20.5});
     ASSERT_TRUE(cmd);
-    pushUndoRedo(*cmd, [](Region &r) { r.splits[0].far = Vec2{10.5, 20.5}; }, RegionPart::SplitGaps);
+    pushUndoRedo(
+        *cmd,
+        [](Region &r) {
+            r.splits[0].far = Vec2{10.5, 20.5};
+        },
+        RegionPart::SplitGaps);
     EXPECT_EQ(a().splits[0].gap, 3.5);
     EXPECT_FALSE(edit::setSplitFar(doc.get(), A, 1, Vec2{1, 1}));
 }
 
 TEST_F(Edits, ClearSplitFarTakesTheGapToo)
 {
-    stack->push(edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 3.5, Vec2{10.5, 8.5}}},
-                                QStringLiteral("Add split")));
+    stack->push(
+        edit::setSplits(doc.get(), A, {Split{{{0, 14}, {30, 14}}, 3.5, Vec2{10.5, 8.5}}}, QStringLiteral("Add split")));
     auto cmd = edit::clearSplitFar(doc.get(), A, 0);
     ASSERT_TRUE(cmd) << cmd.message();
     EXPECT_EQ((*cmd)->text(), QStringLiteral("Clear far side"));
-    pushUndoRedo(*cmd,
-                 [](Region &r) {
-                     r.splits[0].far.reset();
-                     r.splits[0].gap = 0.0;
-                 },
-                 RegionPart::SplitGaps);
+    pushUndoRedo(
+        *cmd,
+        [](Region &r) {
+            r.splits[0].far.reset();
+            r.splits[0].gap = 0.0;
+        },
+        RegionPart::SplitGaps);
     // Nothing to clear now.
     const auto again = edit::clearSplitFar(doc.get(), A, 0);
     ASSERT_FALSE(again);

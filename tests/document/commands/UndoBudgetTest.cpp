@@ -52,7 +52,7 @@ TEST_F(Budget, ATextureCountsOnlyWhileOnlyTheHistoryHoldsIt)
     stack->push(new AddTexture(doc.get(), "t", "textures/t.png", image));
     EXPECT_LT(undoHistoryBytes(*doc), 1000u); // the document holds the pixels
     stack->undo();
-    EXPECT_GE(undoHistoryBytes(*doc), one);   // now only the redo entry does
+    EXPECT_GE(undoHistoryBytes(*doc), one); // now only the redo entry does
     EXPECT_LT(undoHistoryBytes(*doc), one + 1000);
     stack->redo();
     stack->push(new RemoveTexture(doc.get(), "t"));

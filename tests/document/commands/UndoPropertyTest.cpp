@@ -87,8 +87,7 @@ public:
     RandomEditor(Document *doc, unsigned seed)
         : m_doc(doc)
         , m_rng(seed)
-    {
-    }
+    { }
 
     /// One random user action: an edit (maybe a drag of several merged
     /// steps, maybe a macro), an undo or a redo. True for an undo or a redo.
@@ -228,12 +227,8 @@ private:
         const Region start = *m_doc->region(id);
         QUndoStack *stack = m_doc->undoStack();
         switch (what % 13) {
-        case 0:
-            stack->push(edit::renameRegion(m_doc, id, "name " + std::to_string(uniform(0, 9))));
-            break;
-        case 1:
-            stack->push(edit::setVisible(m_doc, id, uniform(0, 1) != 0));
-            break;
+        case 0: stack->push(edit::renameRegion(m_doc, id, "name " + std::to_string(uniform(0, 9)))); break;
+        case 1: stack->push(edit::setVisible(m_doc, id, uniform(0, 1) != 0)); break;
         case 2:
             drag([&](int key, bool back) {
                 Polyline p = back ? start.silhouette : m_doc->region(id)->silhouette;
@@ -291,9 +286,7 @@ private:
             stack->push(edit::setStrokes(m_doc, id, std::move(strokes), QStringLiteral("Add normal stroke")));
             break;
         }
-        case 7:
-            stack->push(edit::setContour(m_doc, id, uniform(0, 1) != 0));
-            break;
+        case 7: stack->push(edit::setContour(m_doc, id, uniform(0, 1) != 0)); break;
         case 8:
             drag([&](int key, bool back) {
                 std::optional<DepthRange> d = back ? start.depth : std::optional<DepthRange>();
@@ -313,9 +306,7 @@ private:
                                         QStringLiteral("Move texture"), key);
             });
             break;
-        case 11:
-            stack->push(edit::setUvMode(m_doc, id, static_cast<UvMode>(uniform(0, 1))));
-            break;
+        case 11: stack->push(edit::setUvMode(m_doc, id, static_cast<UvMode>(uniform(0, 1)))); break;
         case 12:
             drag([&](int key, bool back) {
                 Blend b = back ? start.blend : Blend{coord(0, 1), coord(0, 1)};
@@ -388,12 +379,8 @@ private:
             *before = *after;
             break;
         }
-        case ChangeEvent::Type::TexturesChanged:
-            expected.textures = now.textures;
-            break;
-        case ChangeEvent::Type::Reset:
-            expected = now;
-            break;
+        case ChangeEvent::Type::TexturesChanged: expected.textures = now.textures; break;
+        case ChangeEvent::Type::Reset: expected = now; break;
         }
         if (!(expected == now))
             fail("the document changed more than its event says");
@@ -407,8 +394,7 @@ private:
 };
 
 class UndoProperty : public ::testing::TestWithParam<unsigned>
-{
-};
+{ };
 
 } // namespace
 
@@ -467,8 +453,7 @@ std::string state(const Document &doc)
 }
 
 class UndoPropertyWithBudget : public ::testing::TestWithParam<unsigned>
-{
-};
+{ };
 
 } // namespace
 

@@ -73,7 +73,8 @@ inline ImageBuffer readStored(const std::string &path, const std::uint8_t *bytes
 
 inline ImageBuffer decodeStored(const QByteArray &bytes, const std::string &hint)
 {
-    return readStored(hint, reinterpret_cast<const std::uint8_t *>(bytes.constData()), static_cast<size_t>(bytes.size()));
+    return readStored(hint, reinterpret_cast<const std::uint8_t *>(bytes.constData()),
+                      static_cast<size_t>(bytes.size()));
 }
 
 } // namespace ts::test

@@ -76,7 +76,7 @@ TEST(FlattenedExport, JpegQualityChangesTheSize)
               QFileInfo(dir.filePath(QStringLiteral("hi.jpg"))).size() / 2);
     const Expected<ImageBuffer> back = readImageFile(dir.filePath(QStringLiteral("hi.jpg")).toStdString());
     ASSERT_TRUE(back);
-    EXPECT_EQ(back->channels(), 3);   // JPEG has no alpha
+    EXPECT_EQ(back->channels(), 3); // JPEG has no alpha
 }
 
 // Written through a temporary file, an export still gets a document's
@@ -96,7 +96,7 @@ TEST(FlattenedExport, AnExportIsReadableByOthersOrKeepsTheReplacedFilesPermissio
     ASSERT_TRUE(exportFlattened(kept, img).ok());
     EXPECT_FALSE(QFile::permissions(kept) & QFile::ReadOther);
     EXPECT_FALSE(QFile::permissions(kept) & QFile::ReadGroup);
-    EXPECT_EQ(test::filesIn(dir.path()).size(), 2);   // no temporary left behind
+    EXPECT_EQ(test::filesIn(dir.path()).size(), 2); // no temporary left behind
 }
 
 TEST(FlattenedExport, FailedExportLeavesNothing)

@@ -94,10 +94,10 @@ TEST(OpenRaster, ReadBackWithPlainZipAndXmlReaders)
     const QByteArray raw = test::readAll(path);
     ASSERT_GT(raw.size(), 54);
     EXPECT_EQ(raw.left(4), QByteArray("PK\x03\x04", 4));
-    EXPECT_EQ(le16(raw, 6) & 0x8, 0);           // general purpose flag: no data descriptor
-    EXPECT_EQ(le16(raw, 8), 0);                 // method: stored
-    EXPECT_EQ(le16(raw, 26), 8);                // name length
-    EXPECT_EQ(le16(raw, 28), 0);                // extra field length
+    EXPECT_EQ(le16(raw, 6) & 0x8, 0); // general purpose flag: no data descriptor
+    EXPECT_EQ(le16(raw, 8), 0); // method: stored
+    EXPECT_EQ(le16(raw, 26), 8); // name length
+    EXPECT_EQ(le16(raw, 28), 0); // extra field length
     EXPECT_EQ(raw.mid(30, 8), QByteArray("mimetype"));
     EXPECT_EQ(raw.mid(38, 16), QByteArray("image/openraster"));
 
@@ -129,7 +129,8 @@ TEST(OpenRaster, ReadBackWithPlainZipAndXmlReaders)
         } else if (xml.name() == QLatin1String("layer")) {
             layers.push_back({a.value(QLatin1String("name")).toString(), a.value(QLatin1String("src")).toString(),
                               a.value(QLatin1String("x")).toInt(), a.value(QLatin1String("y")).toInt(),
-                              a.value(QLatin1String("opacity")).toDouble(), a.value(QLatin1String("visibility")).toString()});
+                              a.value(QLatin1String("opacity")).toDouble(),
+                              a.value(QLatin1String("visibility")).toString()});
         }
     }
     ASSERT_FALSE(xml.hasError()) << xml.errorString().toStdString();
@@ -179,7 +180,7 @@ TEST(MultiPartExr, PartNamesReadBackWithOpenImageIO)
 {
     QTemporaryDir dir;
     LayeredImage img = sampleLayers();
-    img.layers.push_back(img.layers[0]);   // a duplicate name
+    img.layers.push_back(img.layers[0]); // a duplicate name
     const QString path = dir.filePath(QStringLiteral("layers.exr"));
     ASSERT_TRUE(exportLayered(path, img).ok());
     auto in = OIIO::ImageInput::open(path.toStdString());
@@ -191,15 +192,16 @@ TEST(MultiPartExr, PartNamesReadBackWithOpenImageIO)
         EXPECT_EQ(in->spec().height, 48);
         EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"Composite", "Background", "Left ball", "Right & <ball> \"2\"",
-                                               "Left ball 2"}));
+    EXPECT_EQ(
+        names,
+        (std::vector<std::string>{"Composite", "Background", "Left ball", "Right & <ball> \"2\"", "Left ball 2"}));
     // Part "Left ball": pixel (5, 7) is the layer's (0, 0), alpha times opacity 0.75.
     ASSERT_TRUE(in->seek_subimage(2, 0));
     std::vector<float> px(static_cast<size_t>(64 * 48 * 4));
     ASSERT_TRUE(in->read_image(2, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
     const float a = img.layers[0].rgba.valueAt(0, 0, 3) * 0.75f;
     EXPECT_NEAR(px[(7 * 64 + 5) * 4 + 3], a, 1e-6);
-    EXPECT_FLOAT_EQ(px[3], 0.0f);   // outside the layer: transparent
+    EXPECT_FLOAT_EQ(px[3], 0.0f); // outside the layer: transparent
 }
 
 /// Reads every subimage of `path` with OpenImageIO as stored (straight alpha).
@@ -220,8 +222,14 @@ std::vector<Subimage> readSubimages(const QString &path)
         return out;
     for (int s = 0; in->seek_subimage(s, 0); ++s) {
         const OIIO::ImageSpec &spec = in->spec();
-        Subimage sub{spec.get_string_attribute("oiio:subimagename"), spec.x, spec.y, spec.width, spec.height,
-                     spec.nchannels, spec.format, {}};
+        Subimage sub{spec.get_string_attribute("oiio:subimagename"),
+                     spec.x,
+                     spec.y,
+                     spec.width,
+                     spec.height,
+                     spec.nchannels,
+                     spec.format,
+                     {}};
         sub.pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
         if (!sub.pixels.empty()) {
             EXPECT_TRUE(in->read_image(s, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, sub.pixels.data()))
@@ -255,11 +263,11 @@ TEST(Psd, LayersAreNamedAtTheirBoundsOverTheMergedImageAsOpenImageIOReadsThem)
 {
     QTemporaryDir dir;
     LayeredImage img = sampleLayers();
-    img.base = test::patternImage(64, 48, 1, PixelType::UInt8, 7u);   // a grey photo
+    img.base = test::patternImage(64, 48, 1, PixelType::UInt8, 7u); // a grey photo
     const QString path = dir.filePath(QStringLiteral("layers.psd"));
     ASSERT_TRUE(exportLayered(path, img).ok());
     const std::vector<Subimage> subs = readSubimages(path);
-    ASSERT_EQ(subs.size(), 4u);   // merged, base, two regions (bottom first)
+    ASSERT_EQ(subs.size(), 4u); // merged, base, two regions (bottom first)
     EXPECT_EQ(subs[0].channels, 3);
     EXPECT_EQ(subs[0].format, OIIO::TypeDesc::UINT8);
     EXPECT_LT(maxDifference(subs[0], img.composite), 1e-6f);
@@ -268,7 +276,7 @@ TEST(Psd, LayersAreNamedAtTheirBoundsOverTheMergedImageAsOpenImageIOReadsThem)
     EXPECT_EQ(subs[2].name, "Left ball");
     EXPECT_EQ(subs[2].x, 5);
     EXPECT_EQ(subs[2].y, 7);
-    EXPECT_LT(maxDifference(subs[2], img.layers[0].rgba), 1e-6f);   // opacity not baked in
+    EXPECT_LT(maxDifference(subs[2], img.layers[0].rgba), 1e-6f); // opacity not baked in
     EXPECT_EQ(subs[3].name, "Right & <ball> \"2\"");
     EXPECT_EQ(subs[3].x, 30);
     EXPECT_EQ(subs[3].y, 20);
@@ -292,8 +300,14 @@ PsdFile parsePsd(const QByteArray &b)
     PsdFile f;
     int at = 0;
     auto u8 = [&] { return static_cast<std::uint8_t>(b[at++]); };
-    auto u16 = [&] { const int v = (u8() << 8); return v | u8(); };
-    auto u32 = [&] { const std::uint32_t hi = static_cast<std::uint32_t>(u16()); return (hi << 16) | static_cast<std::uint32_t>(u16()); };
+    auto u16 = [&] {
+        const int v = (u8() << 8);
+        return v | u8();
+    };
+    auto u32 = [&] {
+        const std::uint32_t hi = static_cast<std::uint32_t>(u16());
+        return (hi << 16) | static_cast<std::uint32_t>(u16());
+    };
     auto i32 = [&] { return static_cast<std::int32_t>(u32()); };
     EXPECT_EQ(b.left(4), QByteArray("8BPS"));
     at = 4;
@@ -304,10 +318,10 @@ PsdFile parsePsd(const QByteArray &b)
     f.width = static_cast<int>(u32());
     f.depth = u16();
     f.mode = u16();
-    at += static_cast<int>(u32());   // colour mode data
-    at += static_cast<int>(u32());   // image resources
-    u32();                           // layer and mask information length
-    u32();                           // layer info length
+    at += static_cast<int>(u32()); // colour mode data
+    at += static_cast<int>(u32()); // image resources
+    u32(); // layer and mask information length
+    u32(); // layer info length
     f.layerCount = static_cast<std::int16_t>(u16());
     for (int k = 0; k < std::abs(f.layerCount); ++k) {
         PsdRecord r{};
@@ -324,8 +338,8 @@ PsdFile parsePsd(const QByteArray &b)
         r.flags = u8();
         u8();
         const int extraEnd = static_cast<int>(u32()) + at;
-        at += static_cast<int>(u32());   // layer mask
-        at += static_cast<int>(u32());   // blending ranges
+        at += static_cast<int>(u32()); // layer mask
+        at += static_cast<int>(u32()); // blending ranges
         const int nameStart = at;
         const int n = u8();
         r.pascalName = b.mid(at, n);
@@ -353,7 +367,7 @@ TEST(Psd, LayerRecordsCarryOpacityVisibilityAndTheFullName)
 {
     QTemporaryDir dir;
     LayeredImage img = sampleLayers();
-    img.layers[0].name = QStringLiteral("Tasse \u2615 \u676f");   // not Latin-1
+    img.layers[0].name = QStringLiteral("Tasse \u2615 \u676f"); // not Latin-1
     ExportLayer empty;
     empty.name = QStringLiteral("Untextured");
     img.layers.push_back(empty);
@@ -372,11 +386,11 @@ TEST(Psd, LayerRecordsCarryOpacityVisibilityAndTheFullName)
     const PsdRecord &left = f.records[1];
     EXPECT_EQ(left.unicodeName, img.layers[0].name);
     EXPECT_EQ(left.pascalName, QByteArray("Tasse ? ?"));
-    EXPECT_EQ(left.opacity, 191);   // 0.75
+    EXPECT_EQ(left.opacity, 191); // 0.75
     EXPECT_EQ(left.flags & 0x02, 0);
     EXPECT_EQ((std::vector<int>{left.top, left.left, left.bottom, left.right}), (std::vector<int>{7, 5, 17, 25}));
     EXPECT_EQ(f.records[2].opacity, 255);
-    EXPECT_EQ(f.records[2].flags & 0x02, 0x02);   // hidden
+    EXPECT_EQ(f.records[2].flags & 0x02, 0x02); // hidden
     EXPECT_EQ(f.records[3].unicodeName, QStringLiteral("Untextured"));
     EXPECT_EQ(f.records[3].bottom - f.records[3].top, 0);
 
@@ -415,8 +429,8 @@ TEST(Psd, SixteenBitAndFloatPicturesGiveSixteenBitDocuments)
         ASSERT_EQ(subs.size(), 4u);
         EXPECT_EQ(subs[1].format, OIIO::TypeDesc::UINT16);
         // 16-bit: exact; float: sRGB-encoded to 16 bits.
-        const ImageBuffer want = type == PixelType::Float32 ? exportdetail::toPngPixels(img.layers[0].rgba)
-                                                            : img.layers[0].rgba;
+        const ImageBuffer want =
+            type == PixelType::Float32 ? exportdetail::toPngPixels(img.layers[0].rgba) : img.layers[0].rgba;
         EXPECT_LE(maxDifference(subs[2], want), 0.5f / 65535.0f);
         EXPECT_LE(maxDifference(subs[0], exportdetail::toPngPixels(img.composite)), 0.5f / 65535.0f);
     }

@@ -37,7 +37,10 @@ struct ReadBack {
     std::vector<std::string> channels;
     int width = 0, height = 0;
     std::vector<float> px;
-    float at(int x, int y, int c) const { return px[static_cast<size_t>((y * width + x) * static_cast<int>(channels.size()) + c)]; }
+    float at(int x, int y, int c) const
+    {
+        return px[static_cast<size_t>((y * width + x) * static_cast<int>(channels.size()) + c)];
+    }
 };
 
 ReadBack readExr(const QString &path)
@@ -73,8 +76,8 @@ TEST(MapExport, NormalsExrChannelsAndValues)
     EXPECT_FLOAT_EQ(r.at(12, 21, 2), m.normals[20]);
     EXPECT_FLOAT_EQ(r.at(12, 21, 3), 1.0f);
     for (int c = 0; c < 4; ++c) {
-        EXPECT_EQ(r.at(13, 22, c), 0.0f);   // masked-out pixel of the box
-        EXPECT_EQ(r.at(0, 0, c), 0.0f);     // outside
+        EXPECT_EQ(r.at(13, 22, c), 0.0f); // masked-out pixel of the box
+        EXPECT_EQ(r.at(0, 0, c), 0.0f); // outside
     }
     MapExportOptions dx;
     dx.normals = NormalConvention::DirectX;
@@ -96,7 +99,7 @@ TEST(MapExport, DepthAndUvExrChannelsAndValues)
     EXPECT_FLOAT_EQ(rd.at(13, 22, 1), 0.0f);
     const ReadBack ru = readExr(u);
     EXPECT_EQ(ru.channels, (std::vector<std::string>{"R", "G", "A"}));
-    EXPECT_FLOAT_EQ(ru.at(12, 21, 0), 2.5f);        // s before wrap
+    EXPECT_FLOAT_EQ(ru.at(12, 21, 0), 2.5f); // s before wrap
     EXPECT_FLOAT_EQ(ru.at(12, 21, 1), 1006.25f);
     EXPECT_FLOAT_EQ(ru.at(12, 21, 2), 1.0f);
     EXPECT_FLOAT_EQ(ru.at(5, 5, 2), 0.0f);
@@ -123,15 +126,15 @@ TEST(MapExport, SixteenBitPng)
     ASSERT_TRUE(exportMap(u, MapKind::Uv, m, 40, 30, o).ok());
     const Expected<ImageBuffer> ru = readImageFile(u.toStdString());
     ASSERT_TRUE(ru);
-    EXPECT_NEAR(ru->valueAt(12, 21, 0), 2.5 / 4, 1.0 / 65535);          // fract(2.5 / 4)
-    EXPECT_NEAR(ru->valueAt(12, 21, 1), 1006.25 / 8 - 125, 1.0 / 65535);  // fract(125.78125)
+    EXPECT_NEAR(ru->valueAt(12, 21, 0), 2.5 / 4, 1.0 / 65535); // fract(2.5 / 4)
+    EXPECT_NEAR(ru->valueAt(12, 21, 1), 1006.25 / 8 - 125, 1.0 / 65535); // fract(125.78125)
 
     const QString d = dir.filePath(QStringLiteral("d.png"));
     ASSERT_TRUE(exportMap(d, MapKind::Depth, m, 40, 30).ok());
     const Expected<ImageBuffer> rd = readImageFile(d.toStdString());
     ASSERT_TRUE(rd);
     EXPECT_EQ(rd->channels(), 2);
-    EXPECT_NEAR(rd->valueAt(12, 21, 0), 6.0 / 10, 1.0 / 65535);   // depths 100..110 inside
+    EXPECT_NEAR(rd->valueAt(12, 21, 0), 6.0 / 10, 1.0 / 65535); // depths 100..110 inside
 }
 
 TEST(MapExport, FailuresLeaveNothing)

@@ -70,7 +70,8 @@ inline Bytes noisePng(int w, int h)
     const Bytes noise = noiseBytes(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
+            const std::size_t i =
+                (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
             image.setPixel(x, y, qRgb(noise[i], noise[i + 1], noise[i + 2]));
         }
     QByteArray png;
@@ -111,7 +112,7 @@ inline Bytes pngHeaderClaiming(std::uint32_t w, std::uint32_t h)
     for (std::uint32_t v : {w, h})
         for (int s = 24; s >= 0; s -= 8)
             ihdr.push_back(static_cast<std::uint8_t>(v >> s));
-    ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8-bit RGB, deflate, no filter, no interlace
+    ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0}); // 8-bit RGB, deflate, no filter, no interlace
     chunk("IHDR", ihdr);
     chunk("IDAT", {0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01});
     chunk("IEND", {});

@@ -25,7 +25,8 @@ namespace {
 QByteArray sha(const QString &path)
 {
     QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256) : QByteArray();
+    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256)
+                                       : QByteArray();
 }
 
 ProjectFile projectAround(const Bytes &png)
@@ -50,7 +51,7 @@ int delaySpan(qint64 oneSaveMs, int floorMs)
 
 struct KillCounts {
     int kills = 0;
-    int interrupted = 0;   ///< kills that left a temporary: the kill came in the middle of a save
+    int interrupted = 0; ///< kills that left a temporary: the kill came in the middle of a save
     int sawA = 0, sawB = 0;
 };
 
@@ -84,7 +85,7 @@ KillCounts killRepeatedly(const QString &mode, const QString &a, const QString &
         EXPECT_TRUE(out.contains("ready")) << child.readAllStandardError().constData();
         QThread::msleep(static_cast<unsigned long>(delay(random)));
         EXPECT_EQ(child.state(), QProcess::Running) << "the loop stopped: " << child.readAllStandardError().constData();
-        child.kill();   // SIGKILL: no clean-up of any kind
+        child.kill(); // SIGKILL: no clean-up of any kind
         EXPECT_TRUE(child.waitForFinished(10000));
         ++counts.kills;
 
@@ -116,7 +117,8 @@ TEST(SaveKill, AKilledProjectSaveLeavesTheOldFileOrTheNewOne)
     ASSERT_TRUE(QFile::copy(a, target));
     QElapsedTimer timer;
     timer.start();
-    ASSERT_EQ(errorText(writeTsk(dir.filePath(QStringLiteral("timed.tsk")), projectAround(noisePng(900, 700)))), QString());
+    ASSERT_EQ(errorText(writeTsk(dir.filePath(QStringLiteral("timed.tsk")), projectAround(noisePng(900, 700)))),
+              QString());
     const int span = delaySpan(timer.elapsed(), 250);
 
     const KillCounts counts = killRepeatedly(QStringLiteral("tsk"), a, b, target, 60, span, [](const QString &t) {

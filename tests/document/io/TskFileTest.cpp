@@ -48,8 +48,8 @@ protected:
         ASSERT_FALSE(r) << "accepted " << file.toStdString();
         const QString prefix = QLatin1Char('"') + file + QStringLiteral("\": ");
         EXPECT_TRUE(errorText(r).startsWith(prefix)) << "message: " << r.message();
-        EXPECT_TRUE(errorText(r).contains(needle)) << "message: " << r.message()
-                                              << "\nexpected to contain: " << needle.toStdString();
+        EXPECT_TRUE(errorText(r).contains(needle))
+            << "message: " << r.message() << "\nexpected to contain: " << needle.toStdString();
     }
 
     void expectJsonError(const std::string &json, const QString &needle)
@@ -114,15 +114,12 @@ TEST_F(TskFileTest, OpensAFileWrittenByAnotherProgram)
 {
     // Deflated entries in another order after mimetype, a directory entry, a
     // thumbnail and entries TexSketch does not know.
-    const std::vector<RawEntry> entries = {{"mimetype", toBytes(std::string(kMime)), false},
-                                           {"textures/", {}, false},
-                                           {"textures/checker.png", pngBytes(8, 8, 2), true},
-                                           {"Thumbnails/thumbnail.png", pngBytes(4, 4), true},
-                                           {"thumbnail.png", pngBytes(16, 12), true},
-                                           {"image.png", pngBytes(32, 24, 1), true},
-                                           {"history/undo.bin", Bytes(300, 1), true},
-                                           {"project.json", toBytes(specExampleJson()), true},
-                                           {"zzz.txt", toBytes(std::string("ignored")), false}};
+    const std::vector<RawEntry> entries = {
+        {"mimetype", toBytes(std::string(kMime)), false},   {"textures/", {}, false},
+        {"textures/checker.png", pngBytes(8, 8, 2), true},  {"Thumbnails/thumbnail.png", pngBytes(4, 4), true},
+        {"thumbnail.png", pngBytes(16, 12), true},          {"image.png", pngBytes(32, 24, 1), true},
+        {"history/undo.bin", Bytes(300, 1), true},          {"project.json", toBytes(specExampleJson()), true},
+        {"zzz.txt", toBytes(std::string("ignored")), false}};
     const Expected<ProjectFile> r = readTsk(raw("other.tsk", entries));
     ASSERT_TRUE(r) << r.message();
     EXPECT_EQ(r->images.size(), 2u);
@@ -147,7 +144,8 @@ TEST_F(TskFileTest, OpensTheGoldenFileFromPythonsZipfile)
 
 TEST_F(TskFileTest, UnknownFieldsAreIgnored)
 {
-    std::string json = replaced(specExampleJson(), "\"version\": 1,", "\"version\": 1, \"x-texsketch\": {\"view\": [1, 2]},");
+    std::string json =
+        replaced(specExampleJson(), "\"version\": 1,", "\"version\": 1, \"x-texsketch\": {\"view\": [1, 2]},");
     json = replaced(json, "\"contour\": false", "\"contour\": false, \"x-texsketch\": 5, \"hint\": \"x\"");
     const Expected<ProjectFile> r = readTsk(raw("unknown.tsk", validEntries(json)));
     ASSERT_TRUE(r) << r.message();
@@ -166,7 +164,7 @@ TEST_F(TskFileTest, TheSpecExampleRoundTrips)
     EXPECT_EQ(*second, first);
     EXPECT_EQ(second->project, first.project);
     for (const auto &[name, image] : first.images) {
-        EXPECT_EQ(*second->images.at(name).bytes, *image.bytes) << name;  // stored bytes unchanged
+        EXPECT_EQ(*second->images.at(name).bytes, *image.bytes) << name; // stored bytes unchanged
         EXPECT_EQ(*second->images.at(name).pixels, *image.pixels) << name;
     }
 
@@ -228,7 +226,9 @@ TEST_F(TskFileTest, AWrittenFileIsAPlainZipWithMimetypeFirstAtByte38)
         EXPECT_EQ(zip_file_extra_fields_count(zip, static_cast<zip_uint64_t>(i), ZIP_FL_LOCAL), 0) << names.back();
         EXPECT_EQ(zip_file_extra_fields_count(zip, static_cast<zip_uint64_t>(i), ZIP_FL_CENTRAL), 0) << names.back();
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"mimetype", "project.json", "image.png", "textures/checker.png", "thumbnail.png"}));
+    EXPECT_EQ(
+        names,
+        (std::vector<std::string>{"mimetype", "project.json", "image.png", "textures/checker.png", "thumbnail.png"}));
     zip_stat_t st;
     ASSERT_EQ(zip_stat_index(zip, 0, 0, &st), 0);
     EXPECT_EQ(st.comp_method, ZIP_CM_STORE);
@@ -343,7 +343,8 @@ TEST_F(TskFileTest, TheWriterRefusesWhatTheReaderWouldReject)
     f = valid;
     f.project.textures["checker"] = "../outside.png";
     error = errorText(writeTsk(path("w.tsk"), f));
-    EXPECT_TRUE(error.contains("textures.checker: \"../outside.png\" is not a valid entry path")) << error.toStdString();
+    EXPECT_TRUE(error.contains("textures.checker: \"../outside.png\" is not a valid entry path"))
+        << error.toStdString();
 
     f = valid;
     f.images.erase("textures/checker.png");
@@ -494,8 +495,10 @@ TEST_F(TskFileTest, NaNAndInfinity)
 
 TEST_F(TskFileTest, AbsolutePath)
 {
-    std::vector<RawEntry> entries = validEntries(replaced(specExampleJson(), "\"image\": \"image.png\"", "\"image\": \"/image.png\""));
-    expectReadError(raw("abs.tsk", entries), "project.json: image: \"/image.png\" is not a valid entry path: it is absolute");
+    std::vector<RawEntry> entries =
+        validEntries(replaced(specExampleJson(), "\"image\": \"image.png\"", "\"image\": \"/image.png\""));
+    expectReadError(raw("abs.tsk", entries),
+                    "project.json: image: \"/image.png\" is not a valid entry path: it is absolute");
     // The archive itself holding an absolute entry is refused before
     // anything is read from it.
     entries.push_back({"/image.png", pngBytes(4, 4), false});
@@ -506,20 +509,25 @@ TEST_F(TskFileTest, AbsolutePath)
 
 TEST_F(TskFileTest, DotDotPath)
 {
-    expectJsonError(replaced(specExampleJson(), "\"textures/checker.png\"", "\"textures/../../checker.png\""),
-                    "project.json: textures.checker: \"textures/../../checker.png\" is not a valid entry path: it contains \"..\"");
+    expectJsonError(
+        replaced(specExampleJson(), "\"textures/checker.png\"", "\"textures/../../checker.png\""),
+        "project.json: textures.checker: \"textures/../../checker.png\" is not a valid entry path: it contains \"..\"");
 }
 
 TEST_F(TskFileTest, OtherPathRules)
 {
     const std::string json = specExampleJson();
-    expectJsonError(replaced(json, "\"textures/checker.png\"", "\"textures\\\\checker.png\""), "it contains a backslash");
+    expectJsonError(replaced(json, "\"textures/checker.png\"", "\"textures\\\\checker.png\""),
+                    "it contains a backslash");
     expectJsonError(replaced(json, "\"textures/checker.png\"", "\"textures//checker.png\""), "it has an empty segment");
     expectJsonError(replaced(json, "\"textures/checker.png\"", "\"textures/\""), "it has an empty segment");
     expectJsonError(replaced(json, "\"textures/checker.png\"", "\"./checker.png\""), "it contains a \".\" segment");
-    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"\""), "image: \"\" is not a valid entry path: it is empty");
-    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"thumbnail.png\""), "reserved by the format");
-    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"project.json\""), "reserved by the format");
+    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"\""),
+                    "image: \"\" is not a valid entry path: it is empty");
+    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"thumbnail.png\""),
+                    "reserved by the format");
+    expectJsonError(replaced(json, "\"image\": \"image.png\"", "\"image\": \"project.json\""),
+                    "reserved by the format");
     EXPECT_EQ(entryPathError("a/b.c/d..e.png"), QString());
     EXPECT_EQ(entryPathError("..."), QString());
     EXPECT_EQ(entryPathError("images/\xc3\xa9t\xc3\xa9.png"), QString());
@@ -527,8 +535,9 @@ TEST_F(TskFileTest, OtherPathRules)
 
 TEST_F(TskFileTest, MissingNamedEntry)
 {
-    expectReadError(raw("m.tsk", without(validEntries(), "textures/checker.png")),
-                    "project.json names the image \"textures/checker.png\" (textures.checker), but the archive has no such entry");
+    expectReadError(
+        raw("m.tsk", without(validEntries(), "textures/checker.png")),
+        "project.json names the image \"textures/checker.png\" (textures.checker), but the archive has no such entry");
     expectReadError(raw("m.tsk", without(validEntries(), "image.png")), "names the image \"image.png\" (image)");
 }
 
@@ -538,27 +547,36 @@ TEST_F(TskFileTest, UndecodableImage)
                     "image \"image.png\": cannot decode the image");
     Bytes truncated = pngBytes(32, 24);
     truncated.resize(truncated.size() / 2);
-    expectReadError(raw("u.tsk", with(validEntries(), "textures/checker.png", truncated)), "image \"textures/checker.png\": ");
+    expectReadError(raw("u.tsk", with(validEntries(), "textures/checker.png", truncated)),
+                    "image \"textures/checker.png\": ");
     expectReadError(raw("u.tsk", with(validEntries(), "image.png", {})), "image \"image.png\": ");
 }
 
 TEST_F(TskFileTest, TooLargeImageDimensions)
 {
-    expectReadError(raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(100000, 100000))),
-                    "image \"image.png\": the image is 100000 x 100000 pixels, larger than the limit of 32768 pixels a side");
-    expectReadError(raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(30000, 30000))),
-                    "image \"image.png\": the image is 30000 x 30000 pixels (900 000 000 in all), more than the limit of "
-                    "80 000 000 pixels");
+    expectReadError(
+        raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(100000, 100000))),
+        "image \"image.png\": the image is 100000 x 100000 pixels, larger than the limit of 32768 pixels a side");
+    expectReadError(
+        raw("big.tsk", with(validEntries(), "image.png", pngHeaderClaiming(30000, 30000))),
+        "image \"image.png\": the image is 30000 x 30000 pixels (900 000 000 in all), more than the limit of "
+        "80 000 000 pixels");
 
     TskLimits limits;
     limits.maxImageSide = 31;
-    expectReadError(validFile(), "image \"image.png\": the image is 32 x 24 pixels, larger than the limit of 31 pixels a side", limits);
+    expectReadError(validFile(),
+                    "image \"image.png\": the image is 32 x 24 pixels, larger than the limit of 31 pixels a side",
+                    limits);
     limits = {};
     limits.maxImagePixels = 32 * 24 - 1;
-    expectReadError(validFile(), "image \"image.png\": the image is 32 x 24 pixels (768 in all), more than the limit of 767 pixels", limits);
+    expectReadError(validFile(),
+                    "image \"image.png\": the image is 32 x 24 pixels (768 in all), more than the limit of 767 pixels",
+                    limits);
     limits = {};
     limits.maxTotalPixels = 32 * 24 + 63;
-    expectReadError(validFile(), "the images add up to more than the limit of 831 pixels (at image \"textures/checker.png\")", limits);
+    expectReadError(validFile(),
+                    "the images add up to more than the limit of 831 pixels (at image \"textures/checker.png\")",
+                    limits);
     limits.maxTotalPixels = 32 * 24 + 64;
     EXPECT_TRUE(readTsk(validFile(), limits));
 }
@@ -569,8 +587,12 @@ TEST_F(TskFileTest, EntryLargerThanTheLimit)
     const QString file = raw("large.tsk", with(validEntries(), "image.png", image));
     TskLimits limits;
     limits.maxEntryBytes = static_cast<qint64>(image.size()) - 1;
-    expectReadError(file, QStringLiteral("image \"image.png\": the entry is %1 bytes uncompressed, larger than the limit of %2 bytes")
-                              .arg(image.size()).arg(image.size() - 1), limits);
+    expectReadError(
+        file,
+        QStringLiteral("image \"image.png\": the entry is %1 bytes uncompressed, larger than the limit of %2 bytes")
+            .arg(image.size())
+            .arg(image.size() - 1),
+        limits);
     limits.maxEntryBytes = static_cast<qint64>(image.size());
     EXPECT_TRUE(readTsk(file, limits));
 
@@ -580,7 +602,8 @@ TEST_F(TskFileTest, EntryLargerThanTheLimit)
 
     limits = {};
     limits.maxTotalBytes = static_cast<qint64>(specExampleJson().size() + 23 + pngBytes(32, 24, 1).size());
-    expectReadError(validFile(), "image \"textures/checker.png\": the entries read add up to more than the limit", limits);
+    expectReadError(validFile(), "image \"textures/checker.png\": the entries read add up to more than the limit",
+                    limits);
 
     limits = {};
     limits.maxEntries = 3;
@@ -595,7 +618,8 @@ TEST_F(TskFileTest, CompressionRatioBomb)
 {
     // project.json padded with 8 MiB of spaces: valid JSON that deflates
     // about 1000 to 1.
-    const std::string padded = replaced(specExampleJson(), "\"version\": 1,", "\"version\": 1," + std::string(8 << 20, ' '));
+    const std::string padded =
+        replaced(specExampleJson(), "\"version\": 1,", "\"version\": 1," + std::string(8 << 20, ' '));
     TskLimits limits;
     limits.maxCompressionRatio = 100;
     expectReadError(raw("bomb.tsk", validEntries(padded)), "project.json: the entry's compression ratio", limits);
@@ -677,14 +701,16 @@ TEST_F(TskFileTest, CountLimitsOfTheProject)
     expectReadError(file, "project.json: regions[0].silhouette: 3 points, more than the limit of 2", limits);
     limits = {};
     limits.maxTotalPoints = 8;
-    expectReadError(file, "project.json: regions[0].strokes[0].path: the project has more than the limit of 8 points in all",
+    expectReadError(file,
+                    "project.json: regions[0].strokes[0].path: the project has more than the limit of 8 points in all",
                     limits);
     limits.maxTotalPoints = 9;
     EXPECT_TRUE(readTsk(file, limits));
 
     // A stroke count past the default limit, in a real file.
     std::string json = specExampleJson();
-    const std::string stroke = "{ \"canvas\": [[130, 115], [170, 115]], \"palette\": \"convex\", \"path\": [[-0.8, 0.0], [0.8, 0.0]] }";
+    const std::string stroke =
+        "{ \"canvas\": [[130, 115], [170, 115]], \"palette\": \"convex\", \"path\": [[-0.8, 0.0], [0.8, 0.0]] }";
     std::string many;
     for (int i = 0; i < FileLimits{}.maxPolylinesPerRegion + 1; ++i)
         many += (i ? ", " : "") + stroke;
@@ -706,7 +732,8 @@ TEST_F(TskFileTest, TheWriterRefusesAProjectPastTheLimits)
     }
     const QString target = dir.filePath(QStringLiteral("many.tsk"));
     const QString error = errorText(writeTsk(target, file));
-    EXPECT_TRUE(error.contains(QStringLiteral("regions: 1001 regions, more than the limit of 1000"))) << error.toStdString();
+    EXPECT_TRUE(error.contains(QStringLiteral("regions: 1001 regions, more than the limit of 1000")))
+        << error.toStdString();
     EXPECT_FALSE(QFile::exists(target));
 }
 
@@ -715,9 +742,10 @@ TEST_F(TskFileTest, AHundredMegapixelImageIsRefusedFromItsHeader)
     // 11648 x 8736 (101.8 megapixels, a medium-format camera's photo). The
     // PNG holds a header only: the size is refused before any decoding (the
     // data would not decode).
-    expectReadError(raw("huge.tsk", with(validEntries(), "image.png", pngHeaderClaiming(11648, 8736))),
-                    "image \"image.png\": the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of "
-                    "80 000 000 pixels");
+    expectReadError(
+        raw("huge.tsk", with(validEntries(), "image.png", pngHeaderClaiming(11648, 8736))),
+        "image \"image.png\": the image is 11648 x 8736 pixels (101 756 928 in all), more than the limit of "
+        "80 000 000 pixels");
     expectReadError(raw("huge.tsk", with(validEntries(), "textures/checker.png", pngHeaderClaiming(10000, 10000))),
                     "image \"textures/checker.png\": the image is 10000 x 10000 pixels (100 000 000 in all)");
     // At the limit, the size passes and the decoder has its say.

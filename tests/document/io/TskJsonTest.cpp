@@ -26,8 +26,8 @@ void expectError(const std::string &json, const QString &needle)
 {
     const TskJsonResult r = parse(json);
     ASSERT_FALSE(r) << "accepted: " << json;
-    EXPECT_TRUE(r.error.contains(needle)) << "message: " << r.error.toStdString() << "\nexpected to contain: "
-                                          << needle.toStdString();
+    EXPECT_TRUE(r.error.contains(needle))
+        << "message: " << r.error.toStdString() << "\nexpected to contain: " << needle.toStdString();
 }
 
 std::string example()
@@ -94,14 +94,22 @@ TEST(TskJson, RoundTripsAndIsDeterministic)
     EXPECT_EQ(*again.project, *r.project);
     EXPECT_EQ(projectToJson(*again.project), once);
     EXPECT_TRUE(once.endsWith('\n'));
-    EXPECT_TRUE(once.contains("\n    \"format\": \"texsketch\""));  // indented
+    EXPECT_TRUE(once.contains("\n    \"format\": \"texsketch\"")); // indented
 }
 
 TEST(TskJson, NumbersRoundTripExactly)
 {
     Project p = *parse(example()).project;
-    const std::vector<double> values = {0.1, 1e-7, 123456.789012345, 1.0 / 3.0, 5e-324, 1.7976931348623157e308,
-                                        -2.5e-300, 0.30000000000000004, 9007199254740993.0, 4.35};
+    const std::vector<double> values = {0.1,
+                                        1e-7,
+                                        123456.789012345,
+                                        1.0 / 3.0,
+                                        5e-324,
+                                        1.7976931348623157e308,
+                                        -2.5e-300,
+                                        0.30000000000000004,
+                                        9007199254740993.0,
+                                        4.35};
     p.regions[0].silhouette.clear();
     for (std::size_t i = 0; i + 1 < values.size(); ++i)
         p.regions[0].silhouette.push_back({values[i], values[i + 1]});
@@ -126,8 +134,9 @@ TEST(TskJson, WritesExactlyTheSpecFields)
     const QJsonObject o = projectToJsonObject(p);
     EXPECT_EQ(o.keys(), (QStringList{"format", "image", "regions", "textures", "version"}));
     const QJsonObject region = o["regions"].toArray()[0].toObject();
-    EXPECT_EQ(region.keys(), (QStringList{"blend", "contour", "depth", "id", "name", "placements", "silhouette",
-                                          "splits", "strokes", "texture", "uv", "visible"}));
+    EXPECT_EQ(region.keys(),
+              (QStringList{"blend", "contour", "depth", "id", "name", "placements", "silhouette", "splits", "strokes",
+                           "texture", "uv", "visible"}));
     EXPECT_EQ(o["version"].toInteger(), 1);
     EXPECT_TRUE(region["splits"].toArray()[0].toObject().contains("far"));
     EXPECT_TRUE(region["depth"].isNull());
@@ -135,8 +144,10 @@ TEST(TskJson, WritesExactlyTheSpecFields)
 
 TEST(TskJson, UnknownFieldsAreIgnored)
 {
-    std::string json = replaced(example(), "\"version\": 1,", "\"version\": 1, \"x-texsketch\": {\"zoom\": 2}, \"future\": [1, 2],");
-    json = replaced(json, "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"colour\": \"red\"}, \"other\": null,");
+    std::string json =
+        replaced(example(), "\"version\": 1,", "\"version\": 1, \"x-texsketch\": {\"zoom\": 2}, \"future\": [1, 2],");
+    json = replaced(json, "\"uv\": \"propagate\",",
+                    "\"uv\": \"propagate\", \"x-texsketch\": {\"colour\": \"red\"}, \"other\": null,");
     json = replaced(json, "\"gap\": 0.0,", "\"gap\": 0.0, \"smooth\": true,");
     const TskJsonResult r = parse(json);
     ASSERT_TRUE(r) << r.error.toStdString();
@@ -172,13 +183,16 @@ TEST(TskJson, StrokeReachIsSavedUnderTheRegionsOwnKey)
     ASSERT_TRUE(back) << back.error.toStdString();
     EXPECT_EQ(back.project->regions[0].strokeReach, 0.35);
     // Other keys of the object are ignored; a wrong type or range is an error.
-    r = parse(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 2, \"zoom\": 3},"));
+    r = parse(replaced(example(), "\"uv\": \"propagate\",",
+                       "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 2, \"zoom\": 3},"));
     ASSERT_TRUE(r) << r.error.toStdString();
     EXPECT_EQ(r.project->regions[0].strokeReach, 2.0);
-    expectError(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": \"far\"},"),
+    expectError(replaced(example(), "\"uv\": \"propagate\",",
+                         "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": \"far\"},"),
                 "regions[0].x-texsketch.stroke_reach: expected a number, found a string");
-    expectError(replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 0},"),
-                "regions[0].x-texsketch.stroke_reach: must be between 0.02 and 20, is 0");
+    expectError(
+        replaced(example(), "\"uv\": \"propagate\",", "\"uv\": \"propagate\", \"x-texsketch\": {\"stroke_reach\": 0},"),
+        "regions[0].x-texsketch.stroke_reach: must be between 0.02 and 20, is 0");
 }
 
 TEST(TskJson, FarIsOptionalWhenTheGapIsZeroAndRequiredWhenPositive)
@@ -188,7 +202,8 @@ TEST(TskJson, FarIsOptionalWhenTheGapIsZeroAndRequiredWhenPositive)
                 "regions[0].splits[0].far: a split with a gap > 0 needs a \"far\" point");
     expectError(replaced(example(), "\"gap\": 0.0, \"far\": null", "\"gap\": 2.5"),
                 "regions[0].splits[0].far: a split with a gap > 0 needs a \"far\" point");
-    const TskJsonResult r = parse(replaced(example(), "\"gap\": 0.0, \"far\": null", "\"gap\": 2.5, \"far\": [150, 140]"));
+    const TskJsonResult r =
+        parse(replaced(example(), "\"gap\": 0.0, \"far\": null", "\"gap\": 2.5, \"far\": [150, 140]"));
     ASSERT_TRUE(r) << r.error.toStdString();
     EXPECT_EQ(r.project->regions[0].splits[0].gap, 2.5);
     EXPECT_EQ(r.project->regions[0].splits[0].far, (Vec2{150, 140}));
@@ -279,7 +294,8 @@ TEST(TskJson, RejectsANewerVersion)
     expectError("{\"format\": \"texsketch\", \"version\": 7, \"everything\": \"else\"}", "made by a newer version");
     expectError(replaced(example(), "\"version\": 1", "\"version\": 0"), "version: unsupported version 0");
     expectError(replaced(example(), "\"version\": 1", "\"version\": 1.5"), "made by a newer version");
-    expectError(replaced(example(), "\"version\": 1", "\"version\": \"1\""), "version: expected a number, found a string");
+    expectError(replaced(example(), "\"version\": 1", "\"version\": \"1\""),
+                "version: expected a number, found a string");
     expectError(replaced(example(), "\"version\": 1,", ""), "missing required field \"version\"");
     ASSERT_TRUE(parse(replaced(example(), "\"version\": 1", "\"version\": 1.0")));
 }
@@ -293,7 +309,8 @@ TEST(TskJson, RejectsMissingRequiredFields)
                 "regions[0]: missing required field \"silhouette\"");
     expectError(replaced(example(), "\"name\": \"Left ball\",", ""), "regions[0]: missing required field \"name\"");
     expectError(replaced(example(), "\"depth\": null,", ""), "regions[0]: missing required field \"depth\"");
-    expectError(replaced(example(), "\"seed\": null, ", ""), "regions[0].placements[0]: missing required field \"seed\"");
+    expectError(replaced(example(), "\"seed\": null, ", ""),
+                "regions[0].placements[0]: missing required field \"seed\"");
     expectError(replaced(example(), "\"wrap\": \"repeat\"", "\"x\": 0"),
                 "regions[0].texture: missing required field \"wrap\"");
     expectError(replaced(example(), "\"opacity\": 1.0, ", ""), "regions[0].blend: missing required field \"opacity\"");
@@ -301,19 +318,25 @@ TEST(TskJson, RejectsMissingRequiredFields)
 
 TEST(TskJson, RejectsMistypedFields)
 {
-    expectError(replaced(example(), "[180.0, 82.0]", "\"180, 82\""), "regions[0].silhouette[1]: expected [x, y] numbers");
-    expectError(replaced(example(), "[180.0, 82.0]", "[180.0, 82.0, 3]"), "regions[0].silhouette[1]: expected [x, y] numbers");
+    expectError(replaced(example(), "[180.0, 82.0]", "\"180, 82\""),
+                "regions[0].silhouette[1]: expected [x, y] numbers");
+    expectError(replaced(example(), "[180.0, 82.0]", "[180.0, 82.0, 3]"),
+                "regions[0].silhouette[1]: expected [x, y] numbers");
     expectError(replaced(example(), "[-0.8, 0.0]", "[-0.8]"), "regions[0].strokes[0].path[0]: expected [u, v] numbers");
     expectError(replaced(example(), "\"visible\": true", "\"visible\": \"yes\""),
                 "regions[0].visible: expected true or false, found a string");
-    expectError(replaced(example(), "\"regions\": [", "\"regions\": 3, \"old\": ["), "regions: expected an array, found a number");
-    expectError(replaced(example(), "\"gap\": 0.0", "\"gap\": \"0\""), "regions[0].splits[0].gap: expected a number, found a string");
+    expectError(replaced(example(), "\"regions\": [", "\"regions\": 3, \"old\": ["),
+                "regions: expected an array, found a number");
+    expectError(replaced(example(), "\"gap\": 0.0", "\"gap\": \"0\""),
+                "regions[0].splits[0].gap: expected a number, found a string");
     expectError(replaced(example(), "\"depth\": null", "\"depth\": 1"), "regions[0].depth: expected null or an object");
-    expectError(replaced(example(), "\"textures\": { \"checker\": \"textures/checker.png\" }", "\"textures\": { \"checker\": 3 }"),
+    expectError(replaced(example(), "\"textures\": { \"checker\": \"textures/checker.png\" }",
+                         "\"textures\": { \"checker\": 3 }"),
                 "textures.checker: expected an entry path string, found a number");
     expectError(replaced(example(), "\"pin_texture\": [0, 0]", "\"pin_texture\": null"),
                 "regions[0].texture.pin_texture: expected [s, t] numbers");
-    expectError(replaced(example(), "\"splits\": [ {", "\"splits\": [ 5, {"), "regions[0].splits[0]: expected an object, found a number");
+    expectError(replaced(example(), "\"splits\": [ {", "\"splits\": [ 5, {"),
+                "regions[0].splits[0]: expected an object, found a number");
 }
 
 TEST(TskJson, RejectsBadEnums)
@@ -324,7 +347,8 @@ TEST(TskJson, RejectsBadEnums)
                 "regions[0].texture.wrap: expected \"repeat\", \"mirror\" or \"clamp\", found \"Repeat\"");
     expectError(replaced(example(), "\"uv\": \"propagate\"", "\"uv\": 1"),
                 "regions[0].uv: expected \"propagate\" or \"global\", found a number");
-    TskJsonResult r = parse(replaced(replaced(example(), "\"wrap\": \"repeat\"", "\"wrap\": \"mirror\""), "\"uv\": \"propagate\"", "\"uv\": \"global\""));
+    TskJsonResult r = parse(replaced(replaced(example(), "\"wrap\": \"repeat\"", "\"wrap\": \"mirror\""),
+                                     "\"uv\": \"propagate\"", "\"uv\": \"global\""));
     ASSERT_TRUE(r);
     EXPECT_EQ(r.project->regions[0].texture->wrap, TextureWrap::Mirror);
     EXPECT_EQ(r.project->regions[0].uv, UvMode::Global);
@@ -335,16 +359,20 @@ TEST(TskJson, RejectsShortPolylines)
     expectError(replaced(example(), ", [175.5, 150.0]]", "]"), "regions[0].silhouette: needs at least 3 points, has 2");
     expectError(replaced(example(), "[[100, 120], [200, 118]]", "[[100, 120]]"),
                 "regions[0].splits[0].points: needs at least 2 points, has 1");
-    expectError(replaced(example(), "[[130, 115], [170, 115]]", "[]"), "regions[0].strokes[0].canvas: needs at least 2 points, has 0");
+    expectError(replaced(example(), "[[130, 115], [170, 115]]", "[]"),
+                "regions[0].strokes[0].canvas: needs at least 2 points, has 0");
     expectError(replaced(example(), "[[-0.8, 0.0], [0.8, 0.0]]", "[[0.8, 0.0]]"),
                 "regions[0].strokes[0].path: needs at least 2 points, has 1");
 }
 
 TEST(TskJson, RejectsBadAndDuplicateRegionIds)
 {
-    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"ball left\""), "regions[0].id: \"ball left\" is not a valid region id");
-    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"\""), "regions[0].id: \"\" is not a valid region id");
-    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"" + std::string(65, 'a') + "\""), "is not a valid region id");
+    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"ball left\""),
+                "regions[0].id: \"ball left\" is not a valid region id");
+    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"\""),
+                "regions[0].id: \"\" is not a valid region id");
+    expectError(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"" + std::string(65, 'a') + "\""),
+                "is not a valid region id");
     ASSERT_TRUE(parse(replaced(example(), "\"id\": \"ball-left\"", "\"id\": \"" + std::string(64, 'a') + "\"")));
 
     const std::string json = example();
@@ -353,8 +381,8 @@ TEST(TskJson, RejectsBadAndDuplicateRegionIds)
     const std::string region = json.substr(begin, end - begin);
     const std::string two = json.substr(0, end) + ",\n" + region + json.substr(end);
     expectError(two, "regions[1].id: duplicate region id \"ball-left\" (also regions[0])");
-    const std::string distinct =
-        json.substr(0, end) + ",\n" + replaced(region, "\"id\": \"ball-left\"", "\"id\": \"ball-right\"") + json.substr(end);
+    const std::string distinct = json.substr(0, end) + ",\n"
+        + replaced(region, "\"id\": \"ball-left\"", "\"id\": \"ball-right\"") + json.substr(end);
     const TskJsonResult r = parse(distinct);
     ASSERT_TRUE(r) << r.error.toStdString();
     EXPECT_EQ(r.project->regions[0].id, "ball-left");
@@ -368,9 +396,10 @@ TEST(TskJson, RejectsAnUnknownTextureId)
     expectError(replaced(example(), "\"textures\": { \"checker\": \"textures/checker.png\" }", "\"textures\": {}"),
                 "unknown texture id \"checker\"");
     // texture: null needs no texture.
-    const TskJsonResult r = parse(replaced(replaced(example(), "\"textures\": { \"checker\": \"textures/checker.png\" }", "\"textures\": {}"),
-                                           "\"texture\": { \"id\": \"checker\", \"pin_image\": [150, 115], \"pin_texture\": [0, 0],\n                   \"scale\": 1.0, \"rotation\": 0.0, \"wrap\": \"repeat\" }",
-                                           "\"texture\": null"));
+    const TskJsonResult r = parse(replaced(
+        replaced(example(), "\"textures\": { \"checker\": \"textures/checker.png\" }", "\"textures\": {}"),
+        "\"texture\": { \"id\": \"checker\", \"pin_image\": [150, 115], \"pin_texture\": [0, 0],\n                   \"scale\": 1.0, \"rotation\": 0.0, \"wrap\": \"repeat\" }",
+        "\"texture\": null"));
     ASSERT_TRUE(r) << r.error.toStdString();
     EXPECT_FALSE(r.project->regions[0].texture);
 }
@@ -383,11 +412,14 @@ TEST(TskJson, RejectsBadDepthAndBlend)
                 "regions[0].depth: nearest and furthest must be > 0");
     expectError(replaced(example(), "\"depth\": null", "\"depth\": {\"nearest\": 1}"),
                 "regions[0].depth: missing required field \"furthest\"");
-    const TskJsonResult r = parse(replaced(example(), "\"depth\": null", "\"depth\": {\"nearest\": 0.9, \"furthest\": 1.25}"));
+    const TskJsonResult r =
+        parse(replaced(example(), "\"depth\": null", "\"depth\": {\"nearest\": 0.9, \"furthest\": 1.25}"));
     ASSERT_TRUE(r);
     EXPECT_EQ(r.project->regions[0].depth, (DepthRange{0.9, 1.25}));
     ASSERT_TRUE(parse(replaced(example(), "\"depth\": null", "\"depth\": {\"nearest\": 1, \"furthest\": 1}")));
 
-    expectError(replaced(example(), "\"opacity\": 1.0", "\"opacity\": 1.5"), "regions[0].blend.opacity: must be between 0 and 1, is 1.5");
-    expectError(replaced(example(), "\"shading\": 0.0", "\"shading\": -0.1"), "regions[0].blend.shading: must be between 0 and 1, is -0.1");
+    expectError(replaced(example(), "\"opacity\": 1.0", "\"opacity\": 1.5"),
+                "regions[0].blend.opacity: must be between 0 and 1, is 1.5");
+    expectError(replaced(example(), "\"shading\": 0.0", "\"shading\": -0.1"),
+                "regions[0].blend.shading: must be between 0 and 1, is -0.1");
 }

@@ -65,7 +65,7 @@ std::vector<LocalHeader> localHeaders(const Bytes &b)
 struct CentralHeader {
     std::string name;
     std::uint16_t extraLength = 0, commentLength = 0;
-    std::size_t offset = 0;  ///< of this central header
+    std::size_t offset = 0; ///< of this central header
 };
 
 std::vector<CentralHeader> centralHeaders(const Bytes &b)
@@ -248,7 +248,8 @@ TEST_F(ZipArchiveTest, EnforcesArchiveAndEntryCountLimits)
 TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
 {
     const Bytes noise = noiseBytes(4000);
-    writeRawZip(path("sizes.zip"), {{"noise", noise, true}, {"noise2", noise, false}, {"zeros", Bytes(1 << 20, 0), true}});
+    writeRawZip(path("sizes.zip"),
+                {{"noise", noise, true}, {"noise2", noise, false}, {"zeros", Bytes(1 << 20, 0), true}});
     ZipLimits limits;
     limits.maxEntryBytes = 3999;
     ZipReader r;
@@ -257,7 +258,7 @@ TEST_F(ZipArchiveTest, EnforcesEntryTotalAndRatioLimits)
     EXPECT_FALSE(got);
     EXPECT_TRUE(errorText(got).contains("the entry is 4000 bytes uncompressed, larger than the limit of 3999 bytes"))
         << got.message();
-    EXPECT_FALSE(r.read("noise", 100));  // a per-read limit too
+    EXPECT_FALSE(r.read("noise", 100)); // a per-read limit too
     EXPECT_TRUE(errorText(r.read("noise", 4000)).contains("limit of 3999"));
 
     limits.maxEntryBytes = 1 << 21;

@@ -120,8 +120,8 @@ TEST(DocumentPipeline, UndoDuringASolveIsImmediateAndWins)
     const QString a = QStringLiteral("a");
     const auto before = pipeline.result(a)->normals;
 
-    doc->undoStack()->push(edit::setStrokes(doc.get(), a, {horizontalStroke(300, 20, 580)},
-                                            QStringLiteral("Add normal stroke")));
+    doc->undoStack()->push(
+        edit::setStrokes(doc.get(), a, {horizontalStroke(300, 20, 580)}, QStringLiteral("Add normal stroke")));
     // The command returned at once: the solve is running on the worker.
     EXPECT_TRUE(pipeline.isBusy());
     doc->undoStack()->undo();

@@ -79,8 +79,8 @@ TEST_F(Locator, FindsTheTopmostRegionUnderAPoint)
 TEST_F(Locator, GivesTheSubregionAcrossASplit)
 {
     // A split across a at y = 30: the pixels above are subregion 0, below 1.
-    stack->push(edit::setSplits(doc.get(), A, {Split{{{5, 30}, {55, 30}}, 0.0, std::nullopt}},
-                                QStringLiteral("Add split")));
+    stack->push(
+        edit::setSplits(doc.get(), A, {Split{{{5, 30}, {55, 30}}, 0.0, std::nullopt}}, QStringLiteral("Add split")));
     ASSERT_EQ(locator.grid(A)->subregionCount, 2);
     EXPECT_EQ(locator.at({20.5, 15.5}).subregion, 0);
     EXPECT_EQ(locator.at({20.5, 45.5}).subregion, 1);
@@ -113,10 +113,12 @@ TEST_F(Locator, ReusesTheGridAfterAnUnrelatedEdit)
     EXPECT_EQ(locator.gridBuilds(), 1);
     stack->push(edit::renameRegion(doc.get(), A, "Box"));
     stack->push(edit::setBlend(doc.get(), A, Blend{0.5, 0.5}));
-    stack->push(edit::setStrokes(doc.get(), A, {NormalStroke{{{15, 15}, {45, 15}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}}},
+    stack->push(edit::setStrokes(doc.get(), A,
+                                 {NormalStroke{{{15, 15}, {45, 15}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}}},
                                  QStringLiteral("Stroke")));
     // A split's gap is not a cut: the grid stays.
-    stack->push(edit::setSplits(doc.get(), A, {Split{{{5, 30}, {55, 30}}, 0.0, std::nullopt}}, QStringLiteral("Split")));
+    stack->push(
+        edit::setSplits(doc.get(), A, {Split{{{5, 30}, {55, 30}}, 0.0, std::nullopt}}, QStringLiteral("Split")));
     const auto split = locator.grid(A);
     EXPECT_NE(split, before);
     EXPECT_EQ(locator.gridBuilds(), 2);
@@ -192,7 +194,8 @@ TEST_F(Locator, TakesTheWorkersGridWhenItIsCurrent)
     EXPECT_EQ(second.gridBuilds(), 1);
 
     // A stroke edit does not change the grid; b's grid comes from the worker.
-    stack->push(edit::setStrokes(doc.get(), A, {NormalStroke{{{15, 15}, {45, 15}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}}},
+    stack->push(edit::setStrokes(doc.get(), A,
+                                 {NormalStroke{{{15, 15}, {45, 15}}, PaletteKind::Convex, {{-0.5, 0}, {0.5, 0}}}},
                                  QStringLiteral("Stroke")));
     ASSERT_TRUE(pipeline.waitUntilIdle(60000));
     EXPECT_EQ(locator.grid(B), pipeline.result(B)->grid);

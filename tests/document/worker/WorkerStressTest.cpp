@@ -96,8 +96,9 @@ public:
                 m_lastChange[e.regionId] = m_doc->revision();
         });
         QObject::connect(pipeline, &DocumentPipeline::regionUpdated, [this](const QString &id) { onRegion(id); });
-        QObject::connect(pipeline, &DocumentPipeline::compositeUpdated,
-                         [this](const QImage &patch, const QPoint &at, quint64 revision) { onPatch(patch, at, revision); });
+        QObject::connect(
+            pipeline, &DocumentPipeline::compositeUpdated,
+            [this](const QImage &patch, const QPoint &at, quint64 revision) { onPatch(patch, at, revision); });
     }
 
     int failures = 0;
@@ -222,15 +223,9 @@ TEST(WorkerStress, EditsUndosAndTextureDragsWhileSolvesRun)
             }
             break;
         }
-        case 5:
-            stack->undo();
-            break;
-        case 6:
-            stack->redo();
-            break;
-        case 7:
-            stack->push(edit::setBlend(doc.get(), id, Blend{uniform(5, 10) / 10.0, uniform(0, 5) / 10.0}));
-            break;
+        case 5: stack->undo(); break;
+        case 6: stack->redo(); break;
+        case 7: stack->push(edit::setBlend(doc.get(), id, Blend{uniform(5, 10) / 10.0, uniform(0, 5) / 10.0})); break;
         }
         if (pipeline.isBusy())
             ++busyEdits;
