@@ -3,6 +3,7 @@
 #include "mainwindow/MainWindow.h"
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "canvas/CanvasView.h"
 #include "panels/RegionsPanel.h"
 #include "textures/TexturePanel.h"
@@ -59,11 +60,10 @@ bool MainWindow::eventFilter(QObject *watched, QEvent *event)
             const QPointF at = m_canvas->mapToScene(drop->position().toPoint());
             // The topmost visible region under the drop point takes the texture.
             const QString target = m_toolEnvironment->locator()->at({at.x(), at.y()}).regionId;
-            QString error;
             if (target.isEmpty())
                 statusBar()->showMessage(tr("Drop the texture on a region."), 5000);
-            else if (!m_texturePanel->useTexture(textureId, target, &at, &error))
-                statusBar()->showMessage(error, 5000);
+            else if (const auto used = m_texturePanel->useTexture(textureId, target, &at); !used)
+                statusBar()->showMessage(errorText(used), 5000);
             else
                 m_toolEnvironment->setCurrentRegion(target);   // the panels now edit the region that got it
             drop->acceptProposedAction();

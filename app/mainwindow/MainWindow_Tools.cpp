@@ -3,6 +3,7 @@
 #include "mainwindow/MainWindow.h"
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "canvas/CanvasView.h"
 #include "commands/RegionCommands.h"
 #include "edges/EdgeImage.h"
@@ -59,8 +60,7 @@ void MainWindow::createTools()
     connect(m_canvas, &CanvasView::documentReplaced, m_toolEnvironment, &ToolEnvironment::setDocument);
     m_regionsPanel->setEnvironment(m_toolEnvironment);
     // The textures panel applies a texture to the selected region.
-    connect(m_toolEnvironment->selectionModel(), &SelectionModel::currentRegionChanged, m_texturePanel,
-            &TexturePanel::setCurrentRegion);
+    m_texturePanel->setSelectionModel(m_toolEnvironment->selectionModel());
 
     m_tools = {new SilhouetteTool(m_toolEnvironment, this), new SplitTool(m_toolEnvironment, this),
                new NormalStrokeTool(m_toolEnvironment, this), new SelectTool(m_toolEnvironment, this)};
@@ -143,9 +143,8 @@ void MainWindow::createTools()
             });
     connect(textureTool, &TextureTool::pinRequested, this,
             [this](const QString &regionId, const QString &textureId, const QPointF &texturePoint, const QPointF &imagePoint) {
-                QString error;
-                if (!m_texturePanel->pinTexture(textureId, texturePoint, regionId, imagePoint, &error))
-                    statusBar()->showMessage(error, 5000);
+                if (const auto pinned = m_texturePanel->pinTexture(textureId, texturePoint, regionId, imagePoint); !pinned)
+                    statusBar()->showMessage(errorText(pinned), 5000);
             });
     connect(textureTool, &TextureTool::pendingPinChanged, this, [this](bool pending) {
         if (!pending)

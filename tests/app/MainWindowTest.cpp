@@ -302,9 +302,8 @@ TEST_F(Window, PastingATextureShowsItOnTheCanvasAndUndoRemovesIt)
     EXPECT_NE(before.pixel(300, 330), photo.pixel(300, 330));
     EXPECT_EQ(before.pixel(640, 300), photo.pixel(640, 300));
 
-    QString error;
-    ASSERT_TRUE(window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr, &error))
-        << error.toStdString();
+    const auto used = window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr);
+    ASSERT_TRUE(used) << used.message();
     EXPECT_EQ(window.document()->undoStack()->count(), 1); // one entry: import and paste
     EXPECT_EQ(window.document()->region(QStringLiteral("can"))->texture->id, "spiral");
     EXPECT_EQ(window.document()->project().textures.count("spiral"), 1u);
@@ -355,8 +354,8 @@ TEST_F(Window, ExportsLayersThatReadBackRight)
 {
     QTemporaryDir dir;
     ASSERT_TRUE(window.openFile(kDemo));
-    QString error;
-    ASSERT_TRUE(window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr, &error));
+    const auto used = window.texturePanel()->useTexture(QStringLiteral("spiral"), QStringLiteral("can"), nullptr);
+    ASSERT_TRUE(used) << used.message();
     ExportRequest request;
     request.kind = ExportRequest::Kind::Layered;
     request.path = dir.filePath(QStringLiteral("demo.ora"));

@@ -158,9 +158,8 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     dragCanvas(circle({100, 75}, 40, 60));
     ASSERT_EQ(project().regions.size(), 1u);
     const QString id = QString::fromStdString(project().regions[0].id);
-    QString error;
-    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("bricks"), id, nullptr, &error))
-        << error.toStdString();
+    const auto used = window.findChild<TexturePanel *>()->useTexture(QStringLiteral("bricks"), id, nullptr);
+    ASSERT_TRUE(used) << used.message();
     const TextureBinding &b = *project().regions[0].texture;
     const double texels = doc()->textureImage(b.id)->width();
     const RegionGrid grid = buildRegionGrid(project().regions[0], 200, 150);
@@ -196,9 +195,8 @@ TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
     // The built-in samples say so.
     EXPECT_TRUE(panel->list()->item(0)->text().contains(QStringLiteral("built-in")))
         << panel->list()->item(0)->text().toStdString();
-    QString error;
-    ASSERT_TRUE(panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr, &error))
-        << error.toStdString();
+    const auto used = panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr);
+    ASSERT_TRUE(used) << used.message();
     EXPECT_EQ(ids(), before);
     // Now in the project, "bricks" is no longer marked built-in.
     const int row = static_cast<int>(before.indexOf(QStringLiteral("bricks")));
@@ -244,8 +242,8 @@ TEST_F(Sketching, TheTextureToolsHintFollowsATexturePastedOnTheSelectedRegion)
     ASSERT_EQ(env()->currentRegion(), id);
     auto hint = [this] { return window.findChild<QLabel *>(QStringLiteral("toolHint"))->text(); };
     EXPECT_TRUE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
-    QString error;
-    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr, &error));
+    const auto used = window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr);
+    ASSERT_TRUE(used) << used.message();
     EXPECT_FALSE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
     EXPECT_TRUE(hint().contains(QStringLiteral("rotate"))) << hint().toStdString();
 }

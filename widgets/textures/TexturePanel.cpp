@@ -2,7 +2,9 @@
 
 #include "textures/TexturePointView.h"
 
+#include "ErrorText.h"
 #include "QImageConversion.h"
+#include "canvas/SelectionModel.h"
 #include "commands/RegionCommands.h"
 #include "commands/TextureCommands.h"
 #include "depth/DepthIntegration.h"
@@ -122,7 +124,7 @@ TexturePanel::TexturePanel(QWidget *parent)
     connect(m_list, &QListWidget::currentItemChanged, this, [this] {
         const QListWidgetItem *item = m_list->currentItem();
         m_remove->setEnabled(item && !item->data(kSampleRole).toBool());
-        m_use->setEnabled(item && !m_currentRegion.isEmpty());
+        m_use->setEnabled(item && !currentRegion().isEmpty());
         updatePointView();
     });
     retranslate();
@@ -160,15 +162,29 @@ void TexturePanel::setDocument(Document *document)
         connect(m_document, &Document::changed, this, [this](const ChangeEvent &e) {
             if (e.type == ChangeEvent::Type::TexturesChanged || e.type == ChangeEvent::Type::Reset)
                 rebuild();
-            else if (e.regionId == m_currentRegion)
+            else if (e.regionId == currentRegion())
                 updatePointView();
         });
     rebuild();
 }
 
-void TexturePanel::setCurrentRegion(const QString &regionId)
+void TexturePanel::setSelectionModel(const SelectionModel *selection)
 {
-    m_currentRegion = regionId;
+    if (m_selection)
+        disconnect(m_selection, nullptr, this, nullptr);
+    m_selection = selection;
+    if (m_selection)
+        connect(m_selection, &SelectionModel::currentRegionChanged, this, &TexturePanel::currentRegionChanged);
+    currentRegionChanged(currentRegion());
+}
+
+QString TexturePanel::currentRegion() const
+{
+    return m_selection ? m_selection->currentRegion() : QString();
+}
+
+void TexturePanel::currentRegionChanged(const QString &regionId)
+{
     m_use->setEnabled(m_list->currentItem() && !regionId.isEmpty());
     // Show the region's own texture, so that its pinned point can be seen and moved.
     const Region *r = m_document ? m_document->region(regionId) : nullptr;
@@ -203,7 +219,7 @@ void TexturePanel::updatePointView()
         }
         m_pointView->setImage(image);
     }
-    const Region *r = m_document ? m_document->region(m_currentRegion) : nullptr;
+    const Region *r = m_document ? m_document->region(currentRegion()) : nullptr;
     if (r && r->texture && QString::fromStdString(r->texture->id) == id)
         m_pointView->setPinnedPoint(QPointF(r->texture->pinTexture.x, r->texture->pinTexture.y));
     else
@@ -256,7 +272,7 @@ void TexturePanel::rebuild()
         if (m_list->item(row)->data(kIdRole).toString() == current)
             m_list->setCurrentRow(row);
     m_remove->setEnabled(m_list->currentItem() && !m_list->currentItem()->data(kSampleRole).toBool());
-    m_use->setEnabled(m_list->currentItem() && !m_currentRegion.isEmpty());
+    m_use->setEnabled(m_list->currentItem() && !currentRegion().isEmpty());
 }
 
 void TexturePanel::setLocator(const RegionLocator *locator)
@@ -270,45 +286,39 @@ QString TexturePanel::selectedId() const
     return item ? item->data(kIdRole).toString() : QString();
 }
 
-QString TexturePanel::importFile(const QString &path, QString *error)
+Expected<QString> TexturePanel::importFile(const QString &path)
 {
-    if (!m_document) {
-        *error = QCoreApplication::translate("Commands", "Open a photo first.");
-        return {};
-    }
+    if (!m_document)
+        return failure(QCoreApplication::translate("Commands", "Open a photo first."));
     auto imported = edit::importTexture(m_document, path);
-    if (!imported) {
-        *error = QString::fromStdString(imported.message());
-        return {};
-    }
+    if (!imported)
+        return imported.error();
     m_document->undoStack()->push(imported->command);
     return QString::fromStdString(imported->id);
 }
 
-bool TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error)
+Expected<void> TexturePanel::useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage)
 {
-    return paste(textureId, regionId, pinImage, nullptr, error);
+    return paste(textureId, regionId, pinImage, nullptr);
 }
 
-bool TexturePanel::pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
-                              const QPointF &pinImage, QString *error)
+Expected<void> TexturePanel::pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
+                                        const QPointF &pinImage)
 {
-    const bool ok = paste(textureId, regionId, &pinImage, &pinTexture, error);
-    if (ok) {
+    auto pinned = paste(textureId, regionId, &pinImage, &pinTexture);
+    if (pinned) {
         clearChosenPoint();
         updatePointView();
     }
-    return ok;
+    return pinned;
 }
 
-bool TexturePanel::paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
-                         const QPointF *pinTexture, QString *error)
+Expected<void> TexturePanel::paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
+                                   const QPointF *pinTexture)
 {
     const auto grid = m_document ? (m_locator ? m_locator.data() : m_ownLocator)->grid(regionId) : nullptr;
-    if (!grid) {
-        *error = QCoreApplication::translate("Commands", "Select a region first: draw a silhouette around an object.");
-        return false;
-    }
+    if (!grid)
+        return failure(QCoreApplication::translate("Commands", "Select a region first: draw a silhouette around an object."));
     std::optional<Vec2> pin;
     if (pinImage)
         pin = Vec2{pinImage->x(), pinImage->y()};
@@ -316,12 +326,10 @@ bool TexturePanel::paste(const QString &textureId, const QString &regionId, cons
     if (pinTexture)
         texturePoint = Vec2{pinTexture->x(), pinTexture->y()};
     auto command = edit::pasteTexture(m_document, regionId, textureId.toStdString(), *grid, pin, texturePoint);
-    if (!command) {
-        *error = QString::fromStdString(command.message());
-        return false;
-    }
+    if (!command)
+        return command.error();
     m_document->undoStack()->push(*command);
-    return true;
+    return {};
 }
 
 void TexturePanel::importDialog()
@@ -331,11 +339,9 @@ void TexturePanel::importDialog()
         tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.exr *.bmp *.webp *.tga *.hdr);;All files (*)"));
     if (!paths.isEmpty() && m_rememberImport)
         m_rememberImport(paths.front());
-    for (const QString &path : paths) {
-        QString error;
-        if (importFile(path, &error).isEmpty())
-            emit message(tr("Could not import the texture. %1").arg(error));
-    }
+    for (const QString &path : paths)
+        if (const auto imported = importFile(path); !imported)
+            emit message(tr("Could not import the texture. %1").arg(errorText(imported)));
 }
 
 void TexturePanel::useSelected()
@@ -343,9 +349,8 @@ void TexturePanel::useSelected()
     const QString id = selectedId();
     if (id.isEmpty())
         return;
-    QString error;
-    if (!useTexture(id, m_currentRegion, nullptr, &error))
-        emit message(error);
+    if (const auto used = useTexture(id, currentRegion(), nullptr); !used)
+        emit message(errorText(used));
 }
 
 void TexturePanel::removeSelected()

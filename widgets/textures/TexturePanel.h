@@ -4,13 +4,16 @@
 // (regular, near-regular, irregular), as thumbnails. Import adds any image
 // OpenImageIO reads; "Use" (or a double-click, or dragging a thumbnail onto
 // a region) pastes a texture on a region, pinned at the region's middle.
-// Every change is a command on the document's undo stack.
+// Every change is a command on the document's undo stack. The region "Use"
+// pastes on is the selection model's current region (canvas/SelectionModel.h);
+// the panel reads it there and keeps no copy.
 //
 // Pinpoint: below the thumbnails, an enlarged preview of the selected texture;
 // clicking it chooses a texture point (pinpointChosen()), and the next click in
 // a region pins that point there (pinTexture(), one "Pin texture" entry).
 
 #include "Document.h"
+#include "model/Expected.h"
 
 #include <QPointer>
 #include <QWidget>
@@ -25,6 +28,7 @@ class QPushButton;
 namespace ts {
 
 class RegionLocator;
+class SelectionModel;
 class TexturePointView;
 
 class TexturePanel : public QWidget
@@ -41,21 +45,23 @@ public:
     /// Where the panel finds a region's grid (the window's locator, which
     /// must follow the same document); without one, its own.
     void setLocator(const RegionLocator *locator);
-    /// The region "Use" pastes on.
-    void setCurrentRegion(const QString &regionId);
+    /// The selection "Use" pastes on (the environment's, which must follow
+    /// the same document); without one, "Use" has no region.
+    void setSelectionModel(const SelectionModel *selection);
     QListWidget *list() const { return m_list; }
 
-    /// Imports an image file as a texture; returns its id, or empty with *error set.
-    QString importFile(const QString &path, QString *error);
+    /// Imports an image file as a texture; returns its id, or the error
+    /// that says why it cannot.
+    Expected<QString> importFile(const QString &path);
     /// Pastes texture `textureId` (a project texture or a sample id) on a
     /// region, pinned at `pinImage`, or at the region's middle when null.
-    /// One undo entry. Returns false with *error set when it cannot.
-    bool useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage, QString *error);
+    /// One undo entry, or the error that says why it cannot.
+    Expected<void> useTexture(const QString &textureId, const QString &regionId, const QPointF *pinImage);
     /// Pastes texture `textureId` on a region (if it is not there yet) so that
     /// image point `pinImage` shows texture point `pinTexture`: one "Pin
-    /// texture" entry. Returns false with *error set when it cannot.
-    bool pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
-                    const QPointF &pinImage, QString *error);
+    /// texture" entry, or the error that says why it cannot.
+    Expected<void> pinTexture(const QString &textureId, const QPointF &pinTexture, const QString &regionId,
+                              const QPointF &pinImage);
 
     /// The enlarged preview of the selected texture, where the pinpoint is chosen.
     TexturePointView *pointView() const { return m_pointView; }
@@ -89,14 +95,18 @@ private:
     void useSelected();
     void removeSelected();
     QString selectedId() const;
-    bool paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
-               const QPointF *pinTexture, QString *error);
+    /// The selection model's current region, or empty (no selection model).
+    QString currentRegion() const;
+    /// Refreshes the view for a new current region: shows its texture.
+    void currentRegionChanged(const QString &regionId);
+    Expected<void> paste(const QString &textureId, const QString &regionId, const QPointF *pinImage,
+                         const QPointF *pinTexture);
     void updatePointView();
 
     QPointer<Document> m_document;
     RegionLocator *m_ownLocator;              ///< follows m_document
     QPointer<const RegionLocator> m_locator;  ///< the window's, or null: m_ownLocator
-    QString m_currentRegion;
+    QPointer<const SelectionModel> m_selection;  ///< the current region's one owner
     QListWidget *m_list;
     QPushButton *m_import;
     QPushButton *m_use;
