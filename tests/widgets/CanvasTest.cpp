@@ -7,6 +7,7 @@
 #include "canvas/RegionItem.h"
 #include "commands/RegionCommands.h"
 #include "panels/RegionsPanel.h"
+#include "ErrorText.h"
 #include "panels/TextureTransformPanel.h"
 #include "textures/TexturePanel.h"
 #include "worker/DocumentPipeline.h"
@@ -16,6 +17,7 @@
 #include "geometry/RegionGrid.h"
 
 #include <QPainter>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QStyleOptionGraphicsItem>
@@ -175,6 +177,45 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     panel->tileSizeBox()->setValue(2 * tile);
     EXPECT_EQ(stack()->count(), steps + 1) << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
     EXPECT_NEAR(project().regions[0].texture->scale, before / 2, before * 1e-3);
+}
+
+// The texture panel's "Use" pastes on the selection model's current region
+// (the panel keeps no copy of it), and its errors say what is wrong.
+TEST_F(Sketching, TheTexturePanelUsesTheSelectedRegionAndSaysWhyItCannot)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    auto *panel = window.findChild<TexturePanel *>();
+    QPushButton *use = nullptr;
+    for (QPushButton *button : panel->findChildren<QPushButton *>())
+        if (button->text() == QStringLiteral("Use"))
+            use = button;
+    ASSERT_NE(use, nullptr);
+
+    const auto unknown = panel->useTexture(QStringLiteral("bricks"), QStringLiteral("no such region"), nullptr);
+    ASSERT_FALSE(unknown);
+    EXPECT_EQ(errorText(unknown), QStringLiteral("Select a region first: draw a silhouette around an object."));
+    const auto missing = panel->importFile(QStringLiteral("/no/such/texture.png"));
+    ASSERT_FALSE(missing);
+    EXPECT_FALSE(errorText(missing).isEmpty());
+    EXPECT_EQ(stack()->count(), 1); // the silhouette only
+
+    int row = -1;
+    for (int k = 0; k < panel->list()->count(); ++k)
+        if (panel->list()->item(k)->data(Qt::UserRole + 1).toString() == QStringLiteral("bricks"))
+            row = k;
+    ASSERT_GE(row, 0);
+    env()->setCurrentRegion(QString());
+    panel->list()->setCurrentRow(row);
+    EXPECT_FALSE(use->isEnabled()); // no region selected
+    env()->setCurrentRegion(id);
+    EXPECT_TRUE(use->isEnabled());
+    use->click();
+    ASSERT_TRUE(project().regions[0].texture.has_value());
+    EXPECT_EQ(project().regions[0].texture->id, "bricks");
 }
 
 TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
