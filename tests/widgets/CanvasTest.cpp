@@ -7,6 +7,7 @@
 #include "canvas/RegionItem.h"
 #include "commands/RegionCommands.h"
 #include "panels/RegionsPanel.h"
+#include "ErrorText.h"
 #include "panels/TextureTransformPanel.h"
 #include "textures/TexturePanel.h"
 #include "worker/DocumentPipeline.h"
@@ -16,6 +17,7 @@
 #include "geometry/RegionGrid.h"
 
 #include <QPainter>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QStyleOptionGraphicsItem>
@@ -158,9 +160,8 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     dragCanvas(circle({100, 75}, 40, 60));
     ASSERT_EQ(project().regions.size(), 1u);
     const QString id = QString::fromStdString(project().regions[0].id);
-    QString error;
-    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("bricks"), id, nullptr, &error))
-        << error.toStdString();
+    const auto used = window.findChild<TexturePanel *>()->useTexture(QStringLiteral("bricks"), id, nullptr);
+    ASSERT_TRUE(used) << used.message();
     const TextureBinding &b = *project().regions[0].texture;
     const double texels = doc()->textureImage(b.id)->width();
     const RegionGrid grid = buildRegionGrid(project().regions[0], 200, 150);
@@ -177,6 +178,45 @@ TEST_F(Sketching, APastedTextureRepeatsAFewTimesAcrossTheRegionAndShowsItsTileSi
     EXPECT_EQ(stack()->count(), steps + 1)
         << panel->tileSizeBox()->value() << " " << env()->currentRegion().toStdString();
     EXPECT_NEAR(project().regions[0].texture->scale, before / 2, before * 1e-3);
+}
+
+// The texture panel's "Use" pastes on the selection model's current region
+// (the panel keeps no copy of it), and its errors say what is wrong.
+TEST_F(Sketching, TheTexturePanelUsesTheSelectedRegionAndSaysWhyItCannot)
+{
+    ASSERT_TRUE(window.openFile(makePhoto())) << errors.join('\n').toStdString();
+    useTool(QStringLiteral("silhouette"));
+    dragCanvas(circle({100, 75}, 40, 60));
+    ASSERT_EQ(project().regions.size(), 1u);
+    const QString id = QString::fromStdString(project().regions[0].id);
+    auto *panel = window.findChild<TexturePanel *>();
+    QPushButton *use = nullptr;
+    for (QPushButton *button : panel->findChildren<QPushButton *>())
+        if (button->text() == QStringLiteral("Use"))
+            use = button;
+    ASSERT_NE(use, nullptr);
+
+    const auto unknown = panel->useTexture(QStringLiteral("bricks"), QStringLiteral("no such region"), nullptr);
+    ASSERT_FALSE(unknown);
+    EXPECT_EQ(errorText(unknown), QStringLiteral("Select a region first: draw a silhouette around an object."));
+    const auto missing = panel->importFile(QStringLiteral("/no/such/texture.png"));
+    ASSERT_FALSE(missing);
+    EXPECT_FALSE(errorText(missing).isEmpty());
+    EXPECT_EQ(stack()->count(), 1); // the silhouette only
+
+    int row = -1;
+    for (int k = 0; k < panel->list()->count(); ++k)
+        if (panel->list()->item(k)->data(Qt::UserRole + 1).toString() == QStringLiteral("bricks"))
+            row = k;
+    ASSERT_GE(row, 0);
+    env()->setCurrentRegion(QString());
+    panel->list()->setCurrentRow(row);
+    EXPECT_FALSE(use->isEnabled()); // no region selected
+    env()->setCurrentRegion(id);
+    EXPECT_TRUE(use->isEnabled());
+    use->click();
+    ASSERT_TRUE(project().regions[0].texture.has_value());
+    EXPECT_EQ(project().regions[0].texture->id, "bricks");
 }
 
 TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
@@ -197,10 +237,9 @@ TEST_F(Sketching, TexturesKeepTheirPlaceInThePanelWhenUsed)
     // The built-in samples say so.
     EXPECT_TRUE(panel->list()->item(0)->text().contains(QStringLiteral("built-in")))
         << panel->list()->item(0)->text().toStdString();
-    QString error;
-    ASSERT_TRUE(
-        panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr, &error))
-        << error.toStdString();
+    const auto used =
+        panel->useTexture(QStringLiteral("bricks"), QString::fromStdString(project().regions[0].id), nullptr);
+    ASSERT_TRUE(used) << used.message();
     EXPECT_EQ(ids(), before);
     // Now in the project, "bricks" is no longer marked built-in.
     const int row = static_cast<int>(before.indexOf(QStringLiteral("bricks")));
@@ -246,8 +285,8 @@ TEST_F(Sketching, TheTextureToolsHintFollowsATexturePastedOnTheSelectedRegion)
     ASSERT_EQ(env()->currentRegion(), id);
     auto hint = [this] { return window.findChild<QLabel *>(QStringLiteral("toolHint"))->text(); };
     EXPECT_TRUE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
-    QString error;
-    ASSERT_TRUE(window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr, &error));
+    const auto used = window.findChild<TexturePanel *>()->useTexture(QStringLiteral("checker"), id, nullptr);
+    ASSERT_TRUE(used) << used.message();
     EXPECT_FALSE(hint().contains(QStringLiteral("select a region with a texture"))) << hint().toStdString();
     EXPECT_TRUE(hint().contains(QStringLiteral("rotate"))) << hint().toStdString();
 }
