@@ -7,7 +7,7 @@
 # $TEXSKETCH_GUIDE_IMAGES (packaging/dev.sh guide-images: docs/images).
 texsketch_add_test(texsketch_widgets_tests
     SOURCES SketchingHarness.cpp
-            SketchingTest.cpp ToolsTest.cpp CliCountsTest.cpp ScreenshotTest.cpp TextureToolTest.cpp MagneticTest.cpp CanvasTest.cpp OnboardingTest.cpp SelectionTest.cpp
+            SketchingTest.cpp ToolsTest.cpp CliCountsTest.cpp ScreenshotTest.cpp TextureToolTest.cpp MagneticTest.cpp CanvasTest.cpp OnboardingTest.cpp SelectionTest.cpp PaletteToolsTest.cpp
             EndToEndTest.cpp GuideScreenshotsTest.cpp
     LIBS texsketch_app texsketch_edge_scenes Qt6::Test OpenImageIO::OpenImageIO libzip::zip GUI)
 add_dependencies(texsketch_widgets_tests texsketch-cli)

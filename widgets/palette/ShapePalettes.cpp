@@ -3,6 +3,8 @@
 #include "commands/RegionCommands.h"
 #include "geometry/PlacementTransform.h"
 #include "geometry/RegionStats.h"
+#include "palette/PartnerPathTool.h"
+#include "palette/PlacementTool.h"
 #include "palette/ShapePalettesDetail.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
@@ -19,18 +21,52 @@ using namespace shapepalettes;
 ShapePalettes::ShapePalettes(ToolEnvironment *environment, QWidget *parent)
     : QWidget(parent)
     , m_env(environment)
+    , m_partnerTool(new PartnerPathTool(environment, this))
+    , m_placementTool(new PlacementTool(environment, this))
 {
     setObjectName(QStringLiteral("shapePalettes"));
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    addTool(m_partnerTool);
+    addTool(m_placementTool);
     connect(m_env, &ToolEnvironment::selectionChanged, this, [this] { update(); });
     connect(m_env, &ToolEnvironment::pendingStrokeChanged, this, [this] {
-        if (m_drag == Drag::Path && !m_env->pendingStroke())
-            m_drag = Drag::None;
+        updateActiveTool();
         update();
     });
     connect(m_env, &ToolEnvironment::documentChanged, this, [this] { update(); });
+    updateActiveTool();
+}
+
+void ShapePalettes::addTool(AbstractTool *tool)
+{
+    connect(tool, &AbstractTool::statusHintChanged, this, [this, tool](const QString &hint) {
+        if (tool == m_activeTool)
+            emit statusHintChanged(hint);
+    });
+    connect(tool, &AbstractTool::cursorChanged, this, [this, tool](const QCursor &cursor) {
+        if (tool == m_activeTool)
+            setCursor(cursor);
+    });
+}
+
+void ShapePalettes::updateActiveTool()
+{
+    AbstractTool *wanted = m_env->pendingStroke() ? static_cast<AbstractTool *>(m_partnerTool) : m_placementTool;
+    if (wanted == m_activeTool)
+        return;
+    if (m_activeTool)
+        m_activeTool->deactivate();
+    m_activeTool = wanted;
+    m_activeTool->activate();
+    setCursor(m_activeTool->cursor());
+    emit statusHintChanged(m_activeTool->statusHint());
+}
+
+QString ShapePalettes::statusHint() const
+{
+    return m_activeTool ? m_activeTool->statusHint() : QString();
 }
 
 void ShapePalettes::changeEvent(QEvent *event)
@@ -38,6 +74,10 @@ void ShapePalettes::changeEvent(QEvent *event)
     QWidget::changeEvent(event);
     if (event->type() == QEvent::PaletteChange)
         update();
+    if (event->type() == QEvent::LanguageChange) {
+        m_partnerTool->retranslate();
+        m_placementTool->retranslate();
+    }
 }
 
 void ShapePalettes::resizeEvent(QResizeEvent *)
@@ -220,22 +260,6 @@ Placement ShapePalettes::newPlacement(PaletteKind kind, Vec2 uv) const
             }
     }
     return pl;
-}
-
-void ShapePalettes::pushPlacement(const Placement &placement, const QString &text)
-{
-    Document *doc = m_env->document();
-    const Region *r = doc ? doc->region(m_dragRegion) : nullptr;
-    if (!r)
-        return;
-    std::vector<Placement> placements = r->placements;
-    if (m_dragIndex < 0 || m_dragIndex >= static_cast<int>(placements.size())) {
-        placements.push_back(placement);
-        m_dragIndex = static_cast<int>(placements.size()) - 1;
-    } else {
-        placements[static_cast<size_t>(m_dragIndex)] = placement;
-    }
-    m_env->push(edit::setPlacements(doc, m_dragRegion, std::move(placements), text, m_mergeKey));
 }
 
 bool ShapePalettes::removeActivePlacement()

@@ -9,17 +9,31 @@
 //     it, drag inside it to move it, drag the square handle to scale it and
 //     the round handle to rotate it; each drag is one undo entry.
 // Hovering shows the normal under the cursor (normalHovered).
+//
+// The two gestures are tools sharing AbstractTool's life cycle: a
+// PartnerPathTool, active exactly while a normal stroke waits for its partner,
+// and a PlacementTool, active otherwise. The palettes host them: they
+// activate and deactivate them as the pending stroke comes and goes, forward
+// them their mouse and key events, show their cursor, relay their status hint
+// (statusHintChanged) and retranslate them on QEvent::LanguageChange. In the
+// ToolMouseEvent the palettes send, `view` and `image` both hold the point in
+// widget coordinates (the palettes have no image; a tool converts it with
+// toPalette()). The drag state lives in the tools; painting only reads it.
 
 #include "model/Project.h"
 
 #include <QImage>
 #include <QPointer>
+#include <QTransform>
 #include <QWidget>
 
 #include <optional>
 
 namespace ts {
 
+class AbstractTool;
+class PartnerPathTool;
+class PlacementTool;
 class ToolEnvironment;
 struct RegionGrid;
 
@@ -50,9 +64,24 @@ public:
     /// Removes the active placement (a command). Returns false when there is none.
     bool removeActivePlacement();
 
+    /// A new placement for the selected subregion, centred at palette point uv.
+    Placement newPlacement(PaletteKind kind, Vec2 uv) const;
+    /// Image pixels -> widget points for a placement's outline.
+    QTransform imageToWidget(const Placement &placement) const;
+
+    /// The gesture tools, and the one active (the partner-path tool while a
+    /// normal stroke waits for its partner, the placement tool otherwise).
+    PartnerPathTool *partnerPathTool() const { return m_partnerTool; }
+    PlacementTool *placementTool() const { return m_placementTool; }
+    AbstractTool *activeTool() const { return m_activeTool; }
+    /// The active gesture tool's status hint.
+    QString statusHint() const;
+
 signals:
     /// A one-line text for the status bar: the normal under the cursor, or empty.
     void normalHovered(const QString &text);
+    /// The active gesture tool changed, or its status hint did.
+    void statusHintChanged(const QString &hint);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -65,17 +94,13 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    enum class Drag { None, Path, Move, Scale, Rotate };
-
     void layoutDiscs();
+    /// Activates the tool the pending stroke calls for (deactivating the other).
+    void updateActiveTool();
+    void addTool(AbstractTool *tool);
     QImage shadedDisc(PaletteKind kind, int diameter) const;
     int selectedSubregion() const;
     std::shared_ptr<const RegionGrid> currentGrid() const;
-    /// A new placement for the selected subregion, centred at palette point uv.
-    Placement newPlacement(PaletteKind kind, Vec2 uv) const;
-    QTransform imageToWidget(const Placement &placement) const;
-    void pushPlacement(const Placement &placement, const QString &text);
-    void finishPath();
     void drawPlacement(QPainter &p, const Region &region, const Placement &placement, bool active) const;
     QImage subregionImage(int subregion) const;
 
@@ -83,14 +108,9 @@ private:
     QRectF m_disc[2];
     QImage m_shaded[2];
 
-    Drag m_drag = Drag::None;
-    PaletteKind m_dragKind = PaletteKind::Convex;
-    Polyline m_path;                 ///< palette points of the partner being drawn
-    int m_mergeKey = -1;
-    int m_dragIndex = -1;            ///< placement being dragged
-    Placement m_dragStartPlacement;
-    QPointF m_dragStartPos;
-    QString m_dragRegion;
+    PartnerPathTool *m_partnerTool;     // children
+    PlacementTool *m_placementTool;
+    AbstractTool *m_activeTool = nullptr;
     std::optional<Vec2> m_hover;
     PaletteKind m_hoverKind = PaletteKind::Convex;
 };

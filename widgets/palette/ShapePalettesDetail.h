@@ -1,8 +1,10 @@
 #pragma once
 
-// What the files of ShapePalettes share (ShapePalettes.cpp: layout,
-// coordinates and placements; ShapePalettes_Gestures.cpp: the mouse and keys;
-// ShapePalettes_Paint.cpp: drawing). Not for use elsewhere.
+// What the files of ShapePalettes and its gesture tools share
+// (ShapePalettes.cpp: layout, coordinates, placements and the tools' life
+// cycle; ShapePalettes_Gestures.cpp: the mouse and keys, forwarded to the
+// active tool; ShapePalettes_Paint.cpp: drawing; PartnerPathTool.cpp and
+// PlacementTool.cpp: the gestures). Not for use elsewhere.
 
 #include "model/Project.h"
 

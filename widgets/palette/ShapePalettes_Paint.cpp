@@ -8,6 +8,7 @@
 #include "geometry/PlacementTransform.h"
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
+#include "palette/PartnerPathTool.h"
 #include "palette/ShapePalettesDetail.h"
 #include "tools/ToolEnvironment.h"
 #include "tools/ToolGeometry.h"
@@ -237,10 +238,10 @@ void ShapePalettes::paintEvent(QPaintEvent *)
             badge(p, line.first(), QString::number(i + 1), color);
         }
     }
-    if (m_drag == Drag::Path && !m_path.empty()) {
+    if (m_partnerTool->isDrawing() && !m_partnerTool->path().empty()) {
         QPolygonF line;
-        for (const Vec2 &uv : m_path)
-            line << toWidget(m_dragKind, uv);
+        for (const Vec2 &uv : m_partnerTool->path())
+            line << toWidget(m_partnerTool->palette(), uv);
         p.setBrush(Qt::NoBrush);
         p.setPen(pen(QColor(0, 0, 0, 180), 5.0));
         p.drawPolyline(line);

@@ -19,6 +19,11 @@ void AbstractTool::activate()
 void AbstractTool::deactivate()
 {
     m_active = false;
+    clearPreview();
+}
+
+void AbstractTool::clearPreview()
+{
     m_env->setToolPreview({});
 }
 

@@ -82,6 +82,9 @@ protected:
     double imageDistance(double viewPixels) const;
     /// Refreshes what the tool draws over the canvas.
     virtual void updatePreview() {}
+    /// Removes what the tool draws (on deactivation): by default the
+    /// canvas's tool preview; a tool drawing elsewhere overrides it.
+    virtual void clearPreview();
 
 private:
     ToolEnvironment *m_env;
