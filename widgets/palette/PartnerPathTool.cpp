@@ -16,14 +16,6 @@ namespace ts {
 
 using namespace shapepalettes;
 
-namespace {
-// The gesture's messages keep the palettes' translation context.
-QString paletteText(const char *text)
-{
-    return QCoreApplication::translate("ts::ShapePalettes", text);
-}
-} // namespace
-
 PartnerPathTool::PartnerPathTool(ToolEnvironment *environment, ShapePalettes *palettes)
     : AbstractTool(environment, palettes)
     , m_palettes(palettes)

@@ -17,14 +17,6 @@ namespace ts {
 
 using namespace shapepalettes;
 
-namespace {
-// The gesture's messages keep the palettes' translation context.
-QString paletteText(const char *text)
-{
-    return QCoreApplication::translate("ts::ShapePalettes", text);
-}
-} // namespace
-
 PlacementTool::PlacementTool(ToolEnvironment *environment, ShapePalettes *palettes)
     : AbstractTool(environment, palettes)
     , m_palettes(palettes)

@@ -18,6 +18,13 @@ inline QString cmd(const char *text)
     return QCoreApplication::translate("Commands", text);
 }
 
+/// A message of the palettes' gestures, in the palettes' translation context
+/// (the gesture tools keep the texts the palettes had).
+inline QString paletteText(const char *text)
+{
+    return QCoreApplication::translate("ts::ShapePalettes", text);
+}
+
 /// The index of a palette in the widget's arrays (convex first).
 inline int slot(PaletteKind kind)
 {

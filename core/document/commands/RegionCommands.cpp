@@ -256,6 +256,17 @@ Error noSplit()
     return Error::failed(QCoreApplication::translate("Commands", "The region has no such split.").toStdString());
 }
 
+/// A copy of region `id`'s splits to edit split `split` of, or why not.
+Expected<std::vector<Split>> splitsToEdit(Document *d, const QString &id, int split)
+{
+    const Region *r = d->region(id);
+    if (!r)
+        return noRegion();
+    if (split < 0 || split >= static_cast<int>(r->splits.size()))
+        return noSplit();
+    return r->splits;
+}
+
 Error noSilhouettePoint()
 {
     return Error::failed(QCoreApplication::translate("Commands", "The silhouette has no such point.").toStdString());
@@ -295,12 +306,10 @@ Expected<QUndoCommand *> deleteSilhouettePoint(Document *d, const QString &id, i
 
 Expected<QUndoCommand *> setSplitFar(Document *d, const QString &id, int split, Vec2 far)
 {
-    const Region *r = d->region(id);
-    if (!r)
-        return noRegion();
-    if (split < 0 || split >= static_cast<int>(r->splits.size()))
-        return noSplit();
-    std::vector<Split> splits = r->splits;
+    Expected<std::vector<Split>> edited = splitsToEdit(d, id, split);
+    if (!edited)
+        return edited.error();
+    std::vector<Split> splits = std::move(*edited);
     Split &s = splits[static_cast<std::size_t>(split)];
     s.far = far;
     if (s.gap <= 0.0)
@@ -310,12 +319,10 @@ Expected<QUndoCommand *> setSplitFar(Document *d, const QString &id, int split, 
 
 Expected<QUndoCommand *> clearSplitFar(Document *d, const QString &id, int split)
 {
-    const Region *r = d->region(id);
-    if (!r)
-        return noRegion();
-    if (split < 0 || split >= static_cast<int>(r->splits.size()))
-        return noSplit();
-    std::vector<Split> splits = r->splits;
+    Expected<std::vector<Split>> edited = splitsToEdit(d, id, split);
+    if (!edited)
+        return edited.error();
+    std::vector<Split> splits = std::move(*edited);
     Split &s = splits[static_cast<std::size_t>(split)];
     if (!s.far)
         return Error::failed(QCoreApplication::translate("Commands", "The split has no far side.").toStdString());
