@@ -1114,6 +1114,28 @@ Wiederherstellen? Wenn Sie sie verwerfen, wird sie gelöscht.</translation>
     </message>
 </context>
 <context>
+    <name>ts::PartnerPathTool</name>
+    <message>
+        <source>Partner Path</source>
+        <translation>Partnerpfad</translation>
+    </message>
+    <message>
+        <source>Draw the stroke&apos;s partner on the convex or concave palette, in the same direction. Esc cancels the stroke.</source>
+        <translation>Zeichnen Sie den Partner des Strichs auf der konvexen oder konkaven Palette, in derselben Richtung. Esc bricht den Strich ab.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::PlacementTool</name>
+    <message>
+        <source>Palette Placement</source>
+        <translation>Platzierung auf der Palette</translation>
+    </message>
+    <message>
+        <source>Press on a palette to place the selected region; drag inside its outline to move it, the square to scale it, the circle to rotate it. Delete removes it.</source>
+        <translation>Klicken Sie auf eine Palette, um den ausgewählten Bereich zu platzieren; innerhalb des Umrisses ziehen verschiebt ihn, das Quadrat skaliert, der Kreis dreht. Entf entfernt ihn.</translation>
+    </message>
+</context>
+<context>
     <name>ts::PolylineTool</name>
     <message>
         <source>First point placed: click the next points, then double-click or press Enter to end the line; Esc cancels.</source>

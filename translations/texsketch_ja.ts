@@ -1114,6 +1114,28 @@ Restore it? If you discard it, it is deleted.</source>
     </message>
 </context>
 <context>
+    <name>ts::PartnerPathTool</name>
+    <message>
+        <source>Partner Path</source>
+        <translation>パートナーパス</translation>
+    </message>
+    <message>
+        <source>Draw the stroke&apos;s partner on the convex or concave palette, in the same direction. Esc cancels the stroke.</source>
+        <translation>凸または凹のパレットに、同じ向きでストロークのパートナーを描きます。Esc でストロークを取り消します。</translation>
+    </message>
+</context>
+<context>
+    <name>ts::PlacementTool</name>
+    <message>
+        <source>Palette Placement</source>
+        <translation>パレット上の配置</translation>
+    </message>
+    <message>
+        <source>Press on a palette to place the selected region; drag inside its outline to move it, the square to scale it, the circle to rotate it. Delete removes it.</source>
+        <translation>パレットを押すと選択した領域を配置します。輪郭の内側をドラッグすると移動、四角で拡大縮小、円で回転します。Delete で削除します。</translation>
+    </message>
+</context>
+<context>
     <name>ts::PolylineTool</name>
     <message>
         <source>First point placed: click the next points, then double-click or press Enter to end the line; Esc cancels.</source>

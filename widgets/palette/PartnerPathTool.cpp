@@ -54,7 +54,8 @@ void PartnerPathTool::mousePressed(const ToolMouseEvent &event)
         return;
     const auto kind = m_palettes->paletteAt(event.view);
     if (!kind) {
-        env()->showMessage(paletteText("Draw the partner path on one of the two palettes."));
+        env()->showMessage(
+            paletteText(QT_TRANSLATE_NOOP("ts::ShapePalettes", "Draw the partner path on one of the two palettes.")));
         return;
     }
     m_drawing = true;
@@ -119,7 +120,10 @@ void PartnerPathTool::finish()
     env()->setPendingStroke(std::nullopt);
     env()->push(edit::setStrokes(doc, id, std::move(strokes), cmd(QT_TRANSLATE_NOOP("Commands", "Add normal stroke"))));
     env()->setSelection({id, Selection::Kind::Stroke, index, -1});
-    env()->showMessage(paletteText("Normal stroke %1 added. Draw the next one on the canvas.").arg(index + 1), 6000);
+    env()->showMessage(
+        paletteText(QT_TRANSLATE_NOOP("ts::ShapePalettes", "Normal stroke %1 added. Draw the next one on the canvas."))
+            .arg(index + 1),
+        6000);
 }
 
 bool PartnerPathTool::keyPressed(QKeyEvent *event)
@@ -129,7 +133,7 @@ bool PartnerPathTool::keyPressed(QKeyEvent *event)
     m_drawing = false;
     m_path.clear();
     env()->setPendingStroke(std::nullopt);
-    env()->showMessage(paletteText("Normal stroke cancelled."));
+    env()->showMessage(paletteText(QT_TRANSLATE_NOOP("ts::ShapePalettes", "Normal stroke cancelled.")));
     return true;
 }
 

@@ -56,8 +56,8 @@ void PlacementTool::mousePressed(const ToolMouseEvent &event)
     const auto kind = m_palettes->paletteAt(w);
     const Region *r = env()->currentRegionData();
     if (!r) {
-        env()->showMessage(
-            paletteText("Select a region (or draw one with the Silhouette tool) to place it on a palette."));
+        env()->showMessage(paletteText(QT_TRANSLATE_NOOP(
+            "ts::ShapePalettes", "Select a region (or draw one with the Silhouette tool) to place it on a palette.")));
         return;
     }
     m_region = env()->currentRegion();
@@ -96,9 +96,11 @@ void PlacementTool::mousePressed(const ToolMouseEvent &event)
     m_drag = Drag::Move;
     m_startPlacement = m_palettes->newPlacement(*kind, clampToUnitDisk(m_palettes->toPalette(*kind, w)));
     pushPlacement(m_startPlacement, cmd(QT_TRANSLATE_NOOP("Commands", "Place on palette")));
-    env()->showMessage(paletteText("Placed. Drag inside the outline to move it, the square to scale it, the circle "
-                                   "to rotate it."),
-                       6000);
+    env()->showMessage(
+        paletteText(QT_TRANSLATE_NOOP("ts::ShapePalettes",
+                                      "Placed. Drag inside the outline to move it, the square to scale it, the circle "
+                                      "to rotate it.")),
+        6000);
 }
 
 void PlacementTool::updateCursor(const QPointF &w)
