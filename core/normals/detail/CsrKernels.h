@@ -11,9 +11,23 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 namespace ts::normalsolver {
+
+/// Calls f(std::integral_constant<int, K>{}) for the run-time component count
+/// K = 1, 2 or 3, so that each kernel is compiled for a fixed K.
+template <class F>
+inline void withK(int K, F &&f)
+{
+    if (K == 1)
+        f(std::integral_constant<int, 1>{});
+    else if (K == 2)
+        f(std::integral_constant<int, 2>{});
+    else
+        f(std::integral_constant<int, 3>{});
+}
 
 using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
@@ -158,62 +172,32 @@ void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc
 template <class VA, class VX>
 void residual(int K, Csr<VA> A, const VX *b, const VX *x, VX *r)
 {
-    if (K == 1)
-        residualK<1>(A, b, x, r);
-    else if (K == 2)
-        residualK<2>(A, b, x, r);
-    else
-        residualK<3>(A, b, x, r);
+    withK(K, [&](auto k) { residualK<k.value>(A, b, x, r); });
 }
 template <class VA, class VX, class VY>
 void multiply(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 1)
-        multiplyK<1>(A, x, y, false);
-    else if (K == 2)
-        multiplyK<2>(A, x, y, false);
-    else
-        multiplyK<3>(A, x, y, false);
+    withK(K, [&](auto k) { multiplyK<k.value>(A, x, y, false); });
 }
 template <class VA, class VX, class VY>
 void multiplyAdd(int K, Csr<VA> A, const VX *x, VY *y)
 {
-    if (K == 1)
-        multiplyK<1>(A, x, y, true);
-    else if (K == 2)
-        multiplyK<2>(A, x, y, true);
-    else
-        multiplyK<3>(A, x, y, true);
+    withK(K, [&](auto k) { multiplyK<k.value>(A, x, y, true); });
 }
 template <class VA, class VX>
 void gaussSeidel(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
 {
-    if (K == 1)
-        gaussSeidelK<1>(A, invDiag, b, x, forward);
-    else if (K == 2)
-        gaussSeidelK<2>(A, invDiag, b, x, forward);
-    else
-        gaussSeidelK<3>(A, invDiag, b, x, forward);
+    withK(K, [&](auto k) { gaussSeidelK<k.value>(A, invDiag, b, x, forward); });
 }
 template <class VA, class VX>
 void gaussSeidelFromZero(int K, Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
-    if (K == 1)
-        gaussSeidelZeroK<1>(A, invDiag, b, x);
-    else if (K == 2)
-        gaussSeidelZeroK<2>(A, invDiag, b, x);
-    else
-        gaussSeidelZeroK<3>(A, invDiag, b, x);
+    withK(K, [&](auto k) { gaussSeidelZeroK<k.value>(A, invDiag, b, x); });
 }
 template <class VA, class VX>
 void residualRestrict(int K, Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
-    if (K == 1)
-        residualRestrictK<1>(A, P, b, x, bc, nc);
-    else if (K == 2)
-        residualRestrictK<2>(A, P, b, x, bc, nc);
-    else
-        residualRestrictK<3>(A, P, b, x, bc, nc);
+    withK(K, [&](auto k) { residualRestrictK<k.value>(A, P, b, x, bc, nc); });
 }
 
 // A CSR matrix with float values that owns its arrays (prolongations).
@@ -268,12 +252,7 @@ void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
 template <class VX>
 void restrictBy(int K, Csr<float> P, const VX *x, VX *y, int nc)
 {
-    if (K == 1)
-        restrictK<1>(P, x, y, nc);
-    else if (K == 2)
-        restrictK<2>(P, x, y, nc);
-    else
-        restrictK<3>(P, x, y, nc);
+    withK(K, [&](auto k) { restrictK<k.value>(P, x, y, nc); });
 }
 
 inline double norm2(const std::vector<double> &v)

@@ -284,42 +284,22 @@ void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
 
 inline void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
 {
-    if (K == 1)
-        fineResidualInPlaceK<1>(A, x, b);
-    else if (K == 2)
-        fineResidualInPlaceK<2>(A, x, b);
-    else
-        fineResidualInPlaceK<3>(A, x, b);
+    withK(K, [&](auto k) { fineResidualInPlaceK<k.value>(A, x, b); });
 }
 
 inline void fineGaussSeidel(int K, const FineTopology &A, const float *b, float *x, bool forward)
 {
-    if (K == 1)
-        fineGaussSeidelK<1, false>(A, b, x, forward);
-    else if (K == 2)
-        fineGaussSeidelK<2, false>(A, b, x, forward);
-    else
-        fineGaussSeidelK<3, false>(A, b, x, forward);
+    withK(K, [&](auto k) { fineGaussSeidelK<k.value, false>(A, b, x, forward); });
 }
 inline void fineGaussSeidelFromZero(int K, const FineTopology &A, const float *b, float *x)
 {
-    if (K == 1)
-        fineGaussSeidelK<1, true>(A, b, x, true);
-    else if (K == 2)
-        fineGaussSeidelK<2, true>(A, b, x, true);
-    else
-        fineGaussSeidelK<3, true>(A, b, x, true);
+    withK(K, [&](auto k) { fineGaussSeidelK<k.value, true>(A, b, x, true); });
 }
 template <class Prol>
 void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc,
                           int nc)
 {
-    if (K == 1)
-        fineResidualRestrictK<1>(A, P, b, x, bc, nc);
-    else if (K == 2)
-        fineResidualRestrictK<2>(A, P, b, x, bc, nc);
-    else
-        fineResidualRestrictK<3>(A, P, b, x, bc, nc);
+    withK(K, [&](auto k) { fineResidualRestrictK<k.value>(A, P, b, x, bc, nc); });
 }
 
 // The fine operator of NormalEnergy.h, matrix-free, in double:

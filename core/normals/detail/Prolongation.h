@@ -246,12 +246,7 @@ void fineProlongK(const Prol &P, const VX *xc, VY *y, bool add)
 template <class Prol, class VX, class VY>
 void fineProlong(int K, const Prol &P, const VX *xc, VY *y, bool add)
 {
-    if (K == 1)
-        fineProlongK<1>(P, xc, y, add);
-    else if (K == 2)
-        fineProlongK<2>(P, xc, y, add);
-    else
-        fineProlongK<3>(P, xc, y, add);
+    withK(K, [&](auto k) { fineProlongK<k.value>(P, xc, y, add); });
 }
 
 // y = P_0^T x (y has nc rows).
@@ -269,12 +264,7 @@ void fineRestrictK(const Prol &P, const float *x, float *y, int nc)
 template <class Prol>
 void fineRestrict(int K, const Prol &P, const float *x, float *y, int nc)
 {
-    if (K == 1)
-        fineRestrictK<1>(P, x, y, nc);
-    else if (K == 2)
-        fineRestrictK<2>(P, x, y, nc);
-    else
-        fineRestrictK<3>(P, x, y, nc);
+    withK(K, [&](auto k) { fineRestrictK<k.value>(P, x, y, nc); });
 }
 
 } // namespace ts::normalsolver
