@@ -14,6 +14,14 @@
 #include <type_traits>
 #include <vector>
 
+// Inlined into their callers whatever the compiler's heuristics say: the
+// kernels' loops, and the per-row helpers inside them.
+#if defined(__GNUC__)
+#define TS_NORMALS_INLINE inline __attribute__((always_inline))
+#else
+#define TS_NORMALS_INLINE inline
+#endif
+
 namespace ts::normalsolver {
 
 /// Calls f(std::integral_constant<int, K>{}) for the run-time component count
@@ -53,7 +61,7 @@ inline Csr<double> view(const SpMat &A)
 
 // r = b - A x
 template <int K, class VA, class VX>
-void residualK(Csr<VA> A, const VX *b, const VX *x, VX *r)
+TS_NORMALS_INLINE void residualK(Csr<VA> A, const VX *b, const VX *x, VX *r)
 {
     for (int i = 0; i < A.n; ++i) {
         VX s[K];
@@ -72,7 +80,7 @@ void residualK(Csr<VA> A, const VX *b, const VX *x, VX *r)
 
 // y = A x (add = false) or y += A x (add = true)
 template <int K, class VA, class VX, class VY>
-void multiplyK(Csr<VA> A, const VX *x, VY *y, bool add)
+TS_NORMALS_INLINE void multiplyK(Csr<VA> A, const VX *x, VY *y, bool add)
 {
     for (int i = 0; i < A.n; ++i) {
         VY s[K] = {};
@@ -112,7 +120,7 @@ inline void gsRow(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, int i)
 
 // One Gauss-Seidel sweep (the paper's solver, and the V-cycle's smoother).
 template <int K, class VA, class VX>
-void gaussSeidelK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
+TS_NORMALS_INLINE void gaussSeidelK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward)
 {
     if (forward) {
         for (int i = 0; i < A.n; ++i)
@@ -127,7 +135,7 @@ void gaussSeidelK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, bool forward
 // only the entries left of the diagonal contribute, and x is written, not
 // read, so it need not be cleared first.
 template <int K, class VA, class VX>
-void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
+TS_NORMALS_INLINE void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
     for (int i = 0; i < A.n; ++i) {
         VX s[K];
@@ -147,7 +155,7 @@ void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 
 // bc = P^T (b - A x) (R = P^T given as P's rows), without storing the residual.
 template <int K, class VA, class VX>
-void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
+TS_NORMALS_INLINE void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, const VX *x, VX *bc, int nc)
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
     for (int i = 0; i < A.n; ++i) {
@@ -237,7 +245,7 @@ inline CsrF transposeCsr(const CsrF &A)
 
 // y = P^T x (restriction by scattering P's rows; y has nc rows).
 template <int K, class VX>
-void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
+TS_NORMALS_INLINE void restrictK(Csr<float> P, const VX *x, VX *y, int nc)
 {
     std::fill(y, y + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
     for (int i = 0; i < P.n; ++i)

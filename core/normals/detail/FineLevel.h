@@ -151,11 +151,6 @@ struct FineRows {
 // forward sweep, -1 backward, 0 otherwise) names the neighbour written just
 // before: its term is added last, so a sweep's dependency chain from one node
 // to the next is one multiply-add long.
-#if defined(__GNUC__)
-#define TS_NORMALS_INLINE inline __attribute__((always_inline))
-#else
-#define TS_NORMALS_INLINE inline
-#endif
 template <int K, bool Lower, int Dir>
 TS_NORMALS_INLINE void fineOffDiagonal(const FineTopology &A, int i, int sp, const float *x, float *s,
                                        const float *near1 = nullptr, const float *near2 = nullptr)
@@ -202,7 +197,7 @@ TS_NORMALS_INLINE void fineOffDiagonal(const FineTopology &A, int i, int sp, con
 // sweep from x = 0 (only the entries left of the diagonal contribute). The
 // last two values written stay in registers for the next rows.
 template <int K, bool FromZero>
-void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forward)
+TS_NORMALS_INLINE void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forward)
 {
     const int ns = static_cast<int>(A.specialNode.size());
     const int *sn = A.specialNode.data();
@@ -242,7 +237,7 @@ void fineGaussSeidelK(const FineTopology &A, const float *b, float *x, bool forw
 // f(i, r) for every fine row i, r = (b - A x)_i (K values); f may overwrite
 // row i of b, which is read before.
 template <int K, class F>
-void forEachFineResidual(const FineTopology &A, const float *b, const float *x, F &&f)
+TS_NORMALS_INLINE void forEachFineResidual(const FineTopology &A, const float *b, const float *x, F &&f)
 {
     const int ns = static_cast<int>(A.specialNode.size());
     int sp = 0;
@@ -260,7 +255,8 @@ void forEachFineResidual(const FineTopology &A, const float *b, const float *x, 
 
 // bc = P_0^T (b - A x) on the fine level.
 template <int K, class Prol>
-void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b, const float *x, float *bc, int nc)
+TS_NORMALS_INLINE void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b, const float *x,
+                                             float *bc, int nc)
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
     forEachFineResidual<K>(A, b, x, [&](int i, const float *r) {
@@ -274,7 +270,7 @@ void fineResidualRestrictK(const FineTopology &A, const Prol &P, const float *b,
 
 // b -= A x on the fine level (b and x distinct).
 template <int K>
-void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
+TS_NORMALS_INLINE void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
 {
     forEachFineResidual<K>(A, b, x, [&](int i, const float *r) {
         for (int c = 0; c < K; ++c)
@@ -310,8 +306,9 @@ void fineResidualRestrict(int K, const FineTopology &A, const Prol &P, const flo
 // the low-memory mode). With withRhs: y = W t - A x instead (t the data
 // term's targets).
 template <int K>
-void applyFineK(const FineTopology &T, const float *w, const float *target, int targetStride, double s, double c,
-                const double *x, double *ring, int ringMask, bool withRhs, double *y, double *dotXY)
+TS_NORMALS_INLINE void applyFineK(const FineTopology &T, const float *w, const float *target, int targetStride,
+                                  double s, double c, const double *x, double *ring, int ringMask, bool withRhs,
+                                  double *y, double *dotXY)
 {
     double dot[K] = {};
     const int n = T.n;

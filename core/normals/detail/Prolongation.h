@@ -230,7 +230,7 @@ struct StoredProlongation {
 
 // y (+)= P_0 xc on the fine level.
 template <int K, class Prol, class VX, class VY>
-void fineProlongK(const Prol &P, const VX *xc, VY *y, bool add)
+TS_NORMALS_INLINE void fineProlongK(const Prol &P, const VX *xc, VY *y, bool add)
 {
     for (int a = 0; a < P.rows(); ++a) {
         VY s[K] = {};
@@ -251,7 +251,7 @@ void fineProlong(int K, const Prol &P, const VX *xc, VY *y, bool add)
 
 // y = P_0^T x (y has nc rows).
 template <int K, class Prol>
-void fineRestrictK(const Prol &P, const float *x, float *y, int nc)
+TS_NORMALS_INLINE void fineRestrictK(const Prol &P, const float *x, float *y, int nc)
 {
     std::fill(y, y + static_cast<size_t>(K) * static_cast<size_t>(nc), 0.0f);
     for (int a = 0; a < P.rows(); ++a)
