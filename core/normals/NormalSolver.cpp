@@ -399,10 +399,12 @@ void NormalSolver::setOptions(const NormalSolverOptions &options)
         || a.regionSize != b.regionSize || a.smoothness != b.smoothness || a.curvature != b.curvature
         || a.pixelCurvature != b.pixelCurvature || a.formulation != b.formulation;
     d->options = options;
-    if (topo && d->hasGrid)
+    if (topo && d->hasTopology)
         d->buildTopology();
-    if (energy)
+    if (energy) {
         d->hasSystem = false; // (a smoothness / curvature change also rebuilds the base, in setConstraints)
+        d->hasData = false;
+    }
 }
 
 const NormalSolverOptions &NormalSolver::options() const
@@ -422,9 +424,22 @@ void NormalSolver::setGrid(std::shared_ptr<const RegionGrid> grid)
     d->gridPtr = std::move(grid);
     d->hasGrid = true;
     d->hasSystem = false;
+    d->hasData = false;
     d->data = {};
     d->releaseWorkVectors();
-    d->buildTopology();
+    // The topology is built by the first solve that needs it (or prepare()).
+    d->levels.clear();
+    d->fine = FineTopology{};
+    d->fineRows = ProlongationRows{};
+    release(d->fineAgg);
+    release(d->scatter);
+    d->coarseA = Eigen::SparseMatrix<double>();
+    SpMat().swap(d->A0);
+    release(d->invDiag0);
+    release(d->rhs0);
+    d->hasA0 = false;
+    d->hasTopology = false;
+    d->hasBase = false;
 }
 
 void NormalSolver::setConstraints(const NormalConstraints &constraints)
@@ -436,7 +451,35 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
     const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
     release(d->data.node); // (pixel -> node: only the Gauss-Seidel reference needs it, and rebuilds it)
+    d->hasData = true;
+    d->zeroRhs = std::all_of(d->data.target.begin(), d->data.target.end(), [](float t) { return t == 0.0f; });
+    if (!d->hasTopology && d->zeroRhs) {
+        d->hasSystem = false; // d = 0 needs no operators; prepare() or a later solve builds them
+        return;
+    }
+    d->ensureTopology();
     d->buildOperators(previous, previousValid);
+}
+
+bool NormalSolver::prepare(const std::atomic<bool> *cancel)
+{
+    if (!d->hasGrid)
+        return true;
+    auto cancelled = [&] { return cancel && cancel->load(std::memory_order_relaxed); };
+    if (cancelled())
+        return false;
+    d->ensureTopology();
+    if (!d->hasData || cancelled())
+        return !cancelled();
+    if (!d->hasSystem)
+        d->buildOperators({}, false);
+    d->pendingSetupSeconds = 0.0; // (done ahead: not part of the next solve's wait)
+    return true;
+}
+
+bool NormalSolver::isPrepared() const
+{
+    return !d->hasGrid || (d->hasTopology && (!d->hasData || d->hasSystem));
 }
 
 NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const NormalSolveControl &control)
@@ -444,14 +487,23 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     NormalSolveResult res;
     if (!d->hasGrid)
         return res;
-    if (!d->hasSystem)
+    if (!d->hasData)
         setConstraints(NormalConstraints::emptyFor(d->grid()));
+    // The exact answer of a zero right-hand side is d = 0 (the placement, or
+    // flat), whatever the start: no set-up and no iteration for it.
+    const bool exact = d->zeroRhs && !d->hasSystem;
+    if (!exact && !d->hasSystem) {
+        d->ensureTopology();
+        d->buildOperators({}, false);
+    }
     const auto t0 = Clock::now();
     std::vector<double> &u = d->u; // kept: no fresh pages on every solve
-    const bool warm = warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
+    const bool warm = !exact && warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
     if (!warm)
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
-    if (d->data.nodeCount > 0) {
+    if (exact) {
+        res.converged = true; // (relative residual 0: b = 0 and A 0 = 0)
+    } else if (d->data.nodeCount > 0) {
         if (d->options.method == NormalSolverOptions::Method::GaussSeidel)
             res = d->solveGaussSeidel(u, control);
         else if (!d->options.lowMemory || d->K() == 1)
@@ -492,10 +544,12 @@ std::size_t NormalSolver::memoryBytes() const
 
 double NormalSolver::timeGaussSeidelSweep(int sweeps)
 {
-    if (!d->hasGrid || d->data.nodeCount == 0)
+    if (!d->hasGrid)
         return 0.0;
-    if (!d->hasSystem)
+    if (!d->hasData)
         setConstraints(NormalConstraints::emptyFor(d->grid()));
+    if (d->data.nodeCount == 0)
+        return 0.0;
     const int K = d->K();
     std::vector<double> u(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(K), 0.0);
     sweeps = std::max(1, sweeps);
@@ -509,12 +563,12 @@ double NormalSolver::timeGaussSeidelSweep(int sweeps)
 
 int NormalSolver::levelCount() const
 {
-    return static_cast<int>(d->levels.size());
+    return std::max<int>(1, static_cast<int>(d->levels.size()));
 }
 
 long long NormalSolver::unknownCount() const
 {
-    return d->levels.empty() ? 0 : d->levels.front().n;
+    return d->hasGrid ? d->grid().pixelCount : 0;
 }
 
 NormalSolveResult solveNormalField(const RegionGrid &grid, const NormalConstraints &constraints,

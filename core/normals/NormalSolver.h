@@ -93,10 +93,12 @@ struct NormalSolveResult {
 };
 
 /// A solver for one region grid that sets up once and solves many times.
-/// setGrid() does the topology work (node numbering, aggregates,
-/// prolongations); setConstraints() assembles the operator and its Galerkin
-/// hierarchy, or, when only the targets changed (same pixels, same weights,
-/// e.g. a stroke's palette path was edited), just the right-hand side.
+/// The set-up has two parts: the topology work (node numbering, aggregates,
+/// prolongations) once per grid, and the operator with its Galerkin
+/// hierarchy once per set of weights, or, when only the targets changed
+/// (same pixels, same weights, e.g. a stroke's palette path was edited),
+/// just the right-hand side. setConstraints() does both when they are due,
+/// unless the right-hand side is zero (see prepare()).
 /// Not thread-safe; one solve at a time.
 class NormalSolver
 {
@@ -118,6 +120,18 @@ public:
     /// The same without a copy: the solver keeps a reference to `grid`.
     void setGrid(std::shared_ptr<const RegionGrid> grid);
     void setConstraints(const NormalConstraints &constraints);
+    /// Builds now what the next solve would otherwise build first: the grid's
+    /// topology and hierarchy and, once constraints are set, the operators.
+    /// setGrid() and setConstraints() defer it while the constraints have a
+    /// right-hand side of zero (no stroke or contour pixel: a placement
+    /// alone, or a flat region), whose exact answer needs none of it; a
+    /// caller with idle time (the editor, after showing such a result)
+    /// prepares here, so that the first stroke costs only a Galerkin update.
+    /// Returns false when `cancel` stopped it (between its stages; what was
+    /// built stays).
+    bool prepare(const std::atomic<bool> *cancel = nullptr);
+    /// Whether the next solve would build nothing first.
+    bool isPrepared() const;
 
     /// Solves from `warmStart` (a previous field on the same grid, e.g. before
     /// a stroke edit) or, when null, from zero.
@@ -134,7 +148,7 @@ public:
     /// Bytes the solver holds now (its arrays' capacities).
     std::size_t memoryBytes() const;
 
-    int levelCount() const; ///< multigrid levels (1 before setConstraints)
+    int levelCount() const; ///< multigrid levels (1 before the set-up)
     long long unknownCount() const; ///< inside pixels
 
 private:

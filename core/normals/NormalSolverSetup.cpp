@@ -260,6 +260,7 @@ void NormalSolver::Impl::buildTopology()
         release(lv.by);
     }
     hasBase = false;
+    hasTopology = true;
     pendingSetupSeconds += secondsSince(t0);
     buildBase();
 }

@@ -171,11 +171,9 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 NormalSolverOptions o = d->solver.options();
                 o.lowMemory = !control.keepSolver;
                 d->solver.setOptions(o);
-                d->solver.setGrid(d->grid);
+                d->solver.setGrid(d->grid); // (the set-up itself waits for a solve that needs it)
                 d->solverHasGrid = true;
                 ++d->stats.solverSetups;
-                seconds.solverSetup = since(t0);
-                t0 = Clock::now();
             }
             if (d->solver.options().energy.reach != region.strokeReach
                 || d->solver.options().tolerance != control.normalTolerance) {
@@ -185,7 +183,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 d->solver.setOptions(o);
             }
             d->solver.setConstraints(buildNormalConstraints(region, grid));
-            seconds.constraints = since(t0);
+            const double constraintsSeconds = since(t0);
             t0 = Clock::now();
             NormalSolveControl solveControl;
             solveControl.cancel = control.cancel;
@@ -204,7 +202,12 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
                 return false;
             }
             ++d->stats.normalSolves;
-            seconds.solve = since(t0);
+            // The set-up (topology, hierarchy, operators) happens in
+            // setConstraints or in solve, whichever first needs it.
+            seconds.solverSetup = result.setupSeconds;
+            seconds.solve = result.solveSeconds;
+            seconds.constraints =
+                std::max(0.0, constraintsSeconds + since(t0) - result.setupSeconds - result.solveSeconds);
             d->normalsTolerance = control.normalTolerance;
             d->stats.lastIterations = result.iterations;
             d->stats.lastResidual = result.relativeResidual;
@@ -385,6 +388,18 @@ std::size_t bytesOf(const std::vector<T> &v)
     return v.capacity() * sizeof(T);
 }
 } // namespace
+
+bool RegionPipeline::prepareSolver(const std::atomic<bool> *cancel)
+{
+    if (!solverNeedsPreparing())
+        return true;
+    return d->solver.prepare(cancel);
+}
+
+bool RegionPipeline::solverNeedsPreparing() const
+{
+    return d->solverHasGrid && !d->solver.isPrepared();
+}
 
 std::size_t RegionPipeline::memoryBytes() const
 {

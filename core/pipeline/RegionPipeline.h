@@ -87,8 +87,9 @@ struct PipelineStats {
     int lastIterations = 0;
     double lastResidual = 0.0;
     /// Wall seconds of each stage the last time it ran (docs/performance.md's
-    /// stage table): the grid with the split links; the normal solver's grid
-    /// set-up; the constraints with their Galerkin update; the solve; depth
+    /// stage table): the grid with the split links; the normal solver's
+    /// set-up (topology, hierarchy, operators: whatever the solve needed
+    /// built; none for a placement alone); the constraints; the solve; depth
     /// with the split gaps; the uv links, solve, distortion and Jacobian; the
     /// coverage and lighting the composite needs.
     struct StageSeconds {
@@ -120,6 +121,13 @@ public:
 
     std::shared_ptr<const RegionGrid> grid() const;
     std::shared_ptr<const NormalField> normals() const;
+    /// Builds the normal solver's set-up that update() left for later (its
+    /// normals needed none: a placement alone, or a flat region), so that
+    /// the first stroke is a quick update of it. For idle time in the
+    /// editor; false when `cancel` stopped it (the next call goes on).
+    bool prepareSolver(const std::atomic<bool> *cancel = nullptr);
+    /// Whether prepareSolver() has anything to do.
+    bool solverNeedsPreparing() const;
     /// Depth after split gaps; null before the depth stage ran.
     std::shared_ptr<const DepthMap> depth() const;
     /// Surface coordinates relative to the pin; null without a texture. Their

@@ -86,6 +86,17 @@ struct NormalSolver::Impl {
     std::shared_ptr<const RegionGrid> gridPtr;
     const RegionGrid &grid() const { return *gridPtr; }
     bool hasGrid = false;
+    // The set-up is built when a solve first needs it (ensureTopology): a
+    // right-hand side of zero (no stroke or contour pixel: a placement alone,
+    // or a flat region) has the exact answer d = 0 and needs none of it.
+    bool hasTopology = false;
+    bool hasData = false; ///< setConstraints ran for this grid and these energy weights
+    bool zeroRhs = false; ///< every target t - p is 0: d = 0 solves the system exactly
+    void ensureTopology()
+    {
+        if (!hasTopology)
+            buildTopology();
+    }
     std::vector<Level> levels; // reserved: Level moves are copies of big matrices
     FineTopology fine; // level 0 without stored matrices
     std::vector<int> fineAgg; // level-1 aggregate of each fine node (P_0 from it and the links)

@@ -671,3 +671,67 @@ TEST(NormalSolver, StrokeEditsUpdateTheHierarchyLikeAFreshSetup)
         prev = r;
     }
 }
+
+TEST(NormalSolver, APlacementAloneIsExactWithoutASetUpUntilPrepared)
+{
+    // A placement with no stroke or contour has a right-hand side of zero:
+    // the correction d = 0 is the exact answer, so nothing of the multigrid
+    // hierarchy is built for it until prepare() (the editor's idle time) or
+    // a solve with strokes asks for it.
+    const Disc d{80.0};
+    const RegionGrid g = d.grid();
+    const NormalConstraints placed = exactPlacement(d, g);
+    NormalSolver solver(g);
+    solver.setConstraints(placed);
+    EXPECT_FALSE(solver.isPrepared());
+    EXPECT_EQ(solver.levelCount(), 1);
+    EXPECT_EQ(solver.unknownCount(), g.pixelCount);
+    const NormalSolveResult r = solver.solve();
+    ASSERT_TRUE(r.converged);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_FALSE(solver.isPrepared());
+    // Bit for bit the placement's (nx, ny), nz from them.
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            if (!g.isInside(i, j))
+                continue;
+            const size_t p = static_cast<size_t>(g.index(i, j));
+            ASSERT_EQ(r.field.n[3 * p], placed.prior[3 * p]);
+            ASSERT_EQ(r.field.n[3 * p + 1], placed.prior[3 * p + 1]);
+        }
+    const Errors e = sphereErrors(d, g, r.field);
+    EXPECT_LT(e.meanInside, 0.01);
+
+    // A cancelled preparation builds nothing; a finished one everything.
+    std::atomic<bool> cancel{true};
+    EXPECT_FALSE(solver.prepare(&cancel));
+    EXPECT_FALSE(solver.isPrepared());
+    EXPECT_TRUE(solver.prepare());
+    EXPECT_TRUE(solver.isPrepared());
+    EXPECT_GE(solver.levelCount(), 3);
+    // The same exact field from the prepared hierarchy.
+    const NormalSolveResult again = solver.solve(&r.field);
+    ASSERT_TRUE(again.converged);
+    EXPECT_LT(maxAngleBetween(g, again.field, r.field), 1e-3);
+
+    // Strokes on top: the prepared solver gives what a fresh one gives.
+    NormalConstraints stroked = placed;
+    const NormalConstraints strokes = fourStrokes(Disc{60.0, 22}, g);
+    for (size_t k = 0; k < strokes.kind.size(); ++k)
+        if (strokes.kind[k])
+            stroked.setSpecified(static_cast<int>(k) % g.width, static_cast<int>(k) / g.width,
+                                 NormalConstraints::Stroke, strokes.specified[3 * k], strokes.specified[3 * k + 1],
+                                 strokes.specified[3 * k + 2]);
+    NormalSolverOptions o;
+    o.tolerance = 1e-9;
+    solver.setOptions(o);
+    solver.setConstraints(stroked);
+    EXPECT_TRUE(solver.isPrepared());
+    const NormalSolveResult shaped = solver.solve(&again.field);
+    const NormalSolveResult fresh = solveNormalField(g, stroked, o);
+    ASSERT_TRUE(shaped.converged);
+    ASSERT_TRUE(fresh.converged);
+    EXPECT_GT(fresh.iterations, 0);
+    EXPECT_LT(maxAngleBetween(g, shaped.field, fresh.field), 1e-3);
+    EXPECT_GT(maxAngleBetween(g, shaped.field, r.field), 1.0); // the strokes did reshape it
+}
