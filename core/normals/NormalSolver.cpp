@@ -446,11 +446,11 @@ void NormalSolver::setConstraints(const NormalConstraints &constraints)
 {
     if (!d->hasGrid)
         return;
-    detail::DataTerm next = detail::buildDataTerm(d->grid(), constraints, d->options.energy);
+    // (Without pixel -> node: only the Gauss-Seidel reference needs it, and builds it.)
+    detail::DataTerm next = detail::buildDataTerm(d->grid(), constraints, d->options.energy, false);
     std::vector<float> previous = std::move(d->data.weight);
     const bool previousValid = d->hasSystem && previous.size() == next.weight.size();
     d->data = std::move(next);
-    release(d->data.node); // (pixel -> node: only the Gauss-Seidel reference needs it, and rebuilds it)
     d->hasData = true;
     d->zeroRhs = std::all_of(d->data.target.begin(), d->data.target.end(), [](float t) { return t == 0.0f; });
     if (!d->hasTopology && d->zeroRhs) {
@@ -499,7 +499,9 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     const auto t0 = Clock::now();
     std::vector<double> &u = d->u; // kept: no fresh pages on every solve
     const bool warm = !exact && warmStart && detail::fromNormalField(d->grid(), d->data, *warmStart, u);
-    if (!warm)
+    if (exact)
+        u.clear(); // d = 0 (toNormalField reads an empty u as that)
+    else if (!warm)
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
     if (exact) {
         res.converged = true; // (relative residual 0: b = 0 and A 0 = 0)
@@ -513,7 +515,7 @@ NormalSolveResult NormalSolver::solve(const NormalField *warmStart, const Normal
     } else {
         res.converged = true;
     }
-    if (u.size() != static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()))
+    if (!exact && u.size() != static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()))
         u.assign(static_cast<size_t>(d->data.nodeCount) * static_cast<size_t>(d->K()), 0.0);
     if (d->options.lowMemory) {
         std::vector<double> kept = std::move(u);

@@ -39,12 +39,14 @@ struct DataTerm {
 /// Numbers the inside pixels in row-major order and computes w_i, t_i of
 /// NormalEnergy.h for the correction d = u - p: a stroke or contour pixel
 /// gets its weight and target t - p, a placed pixel the prior weight toward
-/// 0 (flat prior in subregions without data).
-DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints,
-                       const NormalEnergyOptions &options);
+/// 0 (flat prior in subregions without data). Without `nodeMap`, `node`
+/// stays empty (the solver does not need pixel -> node). Row bands run in
+/// parallel.
+DataTerm buildDataTerm(const RegionGrid &grid, const NormalConstraints &constraints, const NormalEnergyOptions &options,
+                       bool nodeMap = true);
 
 /// Unknowns (the corrections d, K per node) to unit normals u = p + d; flat
-/// nodes become (0, 0, 1).
+/// nodes become (0, 0, 1). An empty `u` is d = 0 (the placement itself).
 NormalField toNormalField(const RegionGrid &grid, const DataTerm &data, const std::vector<double> &u,
                           NormalFormulation formulation);
 

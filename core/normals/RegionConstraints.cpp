@@ -5,6 +5,8 @@
 #include "geometry/PlacementTransform.h"
 #include "geometry/StrokePixels.h"
 
+#include "detail/ParallelFor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -72,17 +74,20 @@ NormalConstraints buildNormalConstraints(const Region &region, const RegionGrid 
     std::vector<std::optional<PlacementTransform>> transforms(region.placements.size());
     for (size_t k = 0; k < region.placements.size(); ++k)
         transforms[k].emplace(region.placements[k]);
-    for (int j = 0; j < grid.height; ++j)
-        for (int i = 0; i < grid.width; ++i) {
-            if (!grid.isInside(i, j))
-                continue;
-            const int label = grid.label[static_cast<size_t>(grid.index(i, j))];
-            if (label < 0 || label >= subregions || placementOf[static_cast<size_t>(label)] < 0)
-                continue;
-            const PlacementTransform &t = *transforms[static_cast<size_t>(placementOf[static_cast<size_t>(label)])];
-            const Normal3 n = t.normalAt(Vec2{grid.x0 + i + 0.5, grid.y0 + j + 0.5});
-            c.setPrior(i, j, float(n.x), float(n.y), float(n.z));
-        }
+    // (Rows in parallel: each pixel is its own.)
+    detail::parallelFor(cv::Range(0, grid.height), [&](const cv::Range &rows) {
+        for (int j = rows.start; j < rows.end; ++j)
+            for (int i = 0; i < grid.width; ++i) {
+                if (!grid.isInside(i, j))
+                    continue;
+                const int label = grid.label[static_cast<size_t>(grid.index(i, j))];
+                if (label < 0 || label >= subregions || placementOf[static_cast<size_t>(label)] < 0)
+                    continue;
+                const PlacementTransform &t = *transforms[static_cast<size_t>(placementOf[static_cast<size_t>(label)])];
+                const Normal3 n = t.normalAt(Vec2{grid.x0 + i + 0.5, grid.y0 + j + 0.5});
+                c.setPrior(i, j, float(n.x), float(n.y), float(n.z));
+            }
+    });
 
     // Contour first, so strokes overwrite it.
     if (region.contour && region.silhouette.size() >= 3) {

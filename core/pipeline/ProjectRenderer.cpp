@@ -1,6 +1,6 @@
 #include "pipeline/ProjectRenderer.h"
 
-#include "render/detail/ParallelFor.h"
+#include "detail/ParallelFor.h"
 
 #include <opencv2/core/utility.hpp>
 

@@ -2,7 +2,7 @@
 
 #include "render/ColorSpace.h"
 #include "render/detail/CompositeKernelImpl.h"
-#include "render/detail/ParallelFor.h"
+#include "detail/ParallelFor.h"
 
 #include <opencv2/core.hpp>
 

@@ -1,6 +1,6 @@
 #include "render/TiledComposite.h"
 
-#include "render/detail/ParallelFor.h"
+#include "detail/ParallelFor.h"
 
 #include <opencv2/core.hpp>
 
