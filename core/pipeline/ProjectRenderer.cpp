@@ -31,6 +31,14 @@ const RegionPipeline *ProjectRenderer::pipeline(const std::string &regionId) con
     return it == m_pipelines.end() ? nullptr : &it->second;
 }
 
+bool ProjectRenderer::prepareSolvers(const std::atomic<bool> *cancel)
+{
+    for (auto &[id, p] : m_pipelines)
+        if (!p.prepareSolver(cancel))
+            return false;
+    return true;
+}
+
 std::size_t ProjectRenderer::memoryBytes() const
 {
     std::size_t n = m_composite.byteCount();

@@ -63,6 +63,10 @@ public:
     const ImageBuffer &composite() const { return m_composite; }
     /// The pipeline of a region, or null.
     const RegionPipeline *pipeline(const std::string &regionId) const;
+    /// Builds the normal solver set-ups the last update() left for later
+    /// (RegionPipeline::prepareSolver), so that a first stroke is quick. For
+    /// the editor's idle time; false when `cancel` stopped it.
+    bool prepareSolvers(const std::atomic<bool> *cancel = nullptr);
     /// Bytes the region pipelines and the composite hold (tests).
     std::size_t memoryBytes() const;
     /// The layers in project order (for layered exports).

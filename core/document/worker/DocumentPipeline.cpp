@@ -183,6 +183,11 @@ private:
             if (r.finished && !m_cancel && m_renderer->refine(job.project, r.dirty, CompositeOptions{}, &m_cancel))
                 sendPatch(r.dirty);
         }
+        // Everything is shown; the normal solvers that a placement alone did
+        // not need are set up now, while the user looks, so that the first
+        // stroke is a quick update of them. A newer edit stops this.
+        if (r.finished && !m_cancel)
+            m_renderer->prepareSolvers(&m_cancel);
         return r.finished;
     }
 

@@ -419,3 +419,37 @@ TEST(RegionPipeline, APinLeftOutsideBySilhouetteEditIsHeldAtTheNearestInsidePoin
     }
     EXPECT_LT(worst, 0.05);
 }
+
+// A placement alone needs no normal solve: the pipeline shows it at once and
+// leaves the solver's set-up for prepareSolver() (the editor's idle time).
+// The first stroke then solves from the prepared set-up, with the same
+// normals as a pipeline that never deferred anything.
+TEST(RegionPipeline, APlacementAloneLeavesTheSolverSetUpForIdleTime)
+{
+    Region region = disc(60, 60, 40);
+    RegionPipeline pipeline;
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_TRUE(pipeline.solverNeedsPreparing());
+    EXPECT_EQ(pipeline.stats().lastIterations, 0);
+    const std::size_t deferred = pipeline.memoryBytes();
+    std::atomic<bool> cancel{true};
+    EXPECT_FALSE(pipeline.prepareSolver(&cancel));
+    EXPECT_TRUE(pipeline.solverNeedsPreparing());
+    EXPECT_TRUE(pipeline.prepareSolver());
+    EXPECT_FALSE(pipeline.solverNeedsPreparing());
+    EXPECT_GT(pipeline.memoryBytes(), deferred); // the hierarchy exists now
+
+    region.strokes.push_back({{{30, 60}, {90, 60}}, PaletteKind::Convex, {{-0.9, 0}, {0.9, 0}}});
+    ASSERT_TRUE(pipeline.update(region, 120, 120));
+    EXPECT_EQ(pipeline.stats().solverSetups, 1);
+    EXPECT_GT(pipeline.stats().lastIterations, 0);
+    RegionPipeline direct;
+    ASSERT_TRUE(direct.update(region, 120, 120));
+    const RegionGrid &g = *pipeline.grid();
+    double worst = 0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j))
+                worst = std::max(worst, angleDeg(pipeline.normals()->at(i, j), direct.normals()->at(i, j)));
+    EXPECT_LT(worst, 0.05);
+}
