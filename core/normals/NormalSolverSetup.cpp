@@ -14,74 +14,152 @@ void NormalSolver::Impl::buildTopology()
     const auto t0 = Clock::now();
     const RegionGrid &grid = this->grid();
     levels.clear();
-    levels.reserve(32);
+    levels.reserve(32); // (levels are built in place: a Level copies on a move)
     release(fineAgg);
     hasSystem = false;
-    const int W = grid.width, H = grid.height;
-    {
-        // (A block: Eigen's sparse matrices copy on a move, so the local must go.)
-        std::vector<int> node(static_cast<size_t>(W) * static_cast<size_t>(H), -1);
-        Level fine;
-        {
-            size_t count = 0;
-            for (size_t p = 0; p < node.size(); ++p)
-                count += grid.inside[p] != 0;
-            fine.bx.reserve(count);
-            fine.by.reserve(count);
+    const int W = grid.width;
+    const size_t npix = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
+    // The fine level straight from the grid's links: nodes in row-major
+    // order, and level 1's aggregates (the linked nodes of each 2 x 2 block)
+    // and link graph, with no fine link Laplacian.
+    std::vector<int> node(npix, -1), pixel;
+    pixel.reserve(static_cast<size_t>(std::max<long long>(0, grid.pixelCount)));
+    for (size_t p = 0; p < npix; ++p)
+        if (grid.inside[p]) {
+            node[p] = static_cast<int>(pixel.size());
+            pixel.push_back(static_cast<int>(p));
         }
-        for (int j = 0; j < H; ++j)
-            for (int i = 0; i < W; ++i)
-                if (grid.inside[static_cast<size_t>(grid.index(i, j))]) {
-                    node[static_cast<size_t>(grid.index(i, j))] = fine.n++;
-                    fine.bx.push_back(i);
-                    fine.by.push_back(j);
-                }
-        // Link Laplacian, row by row in node order: up, left, self, right, down.
-        fine.L.resize(fine.n, fine.n);
-        fine.L.resizeNonZeros(static_cast<Eigen::Index>(fine.n) * 5);
-        {
-            int out = 0;
-            for (int a = 0; a < fine.n; ++a) {
-                const int p = fine.by[static_cast<size_t>(a)] * W + fine.bx[static_cast<size_t>(a)];
-                const auto q = static_cast<size_t>(p);
-                const bool up = p >= W && grid.linkDown[q - static_cast<size_t>(W)];
-                const bool left = p % W > 0 && grid.linkRight[q - 1];
-                const bool right = grid.linkRight[q] && p % W + 1 < W;
-                const bool down = grid.linkDown[q] && p / W + 1 < H;
-                fine.L.outerIndexPtr()[a] = out;
-                auto put = [&](int col, double v) {
-                    fine.L.innerIndexPtr()[out] = col;
-                    fine.L.valuePtr()[out] = v;
-                    ++out;
-                };
-                if (up)
-                    put(node[q - static_cast<size_t>(W)], -1.0);
-                if (left)
-                    put(node[q - 1], -1.0);
-                const int deg = int(up) + int(left) + int(right) + int(down);
-                if (deg > 0)
-                    put(a, deg);
-                if (right)
-                    put(node[q + 1], -1.0);
-                if (down)
-                    put(node[q + static_cast<size_t>(W)], -1.0);
+    levels.emplace_back();
+    levels.back().n = static_cast<int>(pixel.size());
+    // Linked neighbours of node a to the right and below (the links b > a).
+    auto forEachLaterLink = [&](int a, auto &&f) {
+        const auto q = static_cast<size_t>(pixel[static_cast<size_t>(a)]);
+        if (grid.linkRight[q] && static_cast<int>(q % static_cast<size_t>(W)) + 1 < W)
+            f(node[q + 1]);
+        if (grid.linkDown[q] && q + static_cast<size_t>(W) < npix)
+            f(node[q + static_cast<size_t>(W)]);
+    };
+    const int maxCoarse = std::max(1, options.coarsestSize);
+    if (levels.front().n > maxCoarse) {
+        const int n = levels.front().n;
+        auto block = [&](int a) {
+            const int p = pixel[static_cast<size_t>(a)];
+            return std::pair{(p % W) >> 1, (p / W) >> 1};
+        };
+        // Union-find over links inside the same block (roots are the smallest node).
+        std::vector<int> parent(static_cast<size_t>(n));
+        std::iota(parent.begin(), parent.end(), 0);
+        auto find = [&](int a) {
+            while (parent[static_cast<size_t>(a)] != a) {
+                parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+                a = parent[static_cast<size_t>(a)];
             }
-            fine.L.outerIndexPtr()[fine.n] = out;
-            fine.L.resizeNonZeros(out);
+            return a;
+        };
+        for (int a = 0; a < n; ++a) {
+            const auto ba = block(a);
+            forEachLaterLink(a, [&](int b) {
+                if (block(b) != ba)
+                    return;
+                const int ra = find(a), rb = find(b);
+                if (ra != rb)
+                    parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+            });
         }
-        release(node);
-        levels.push_back(std::move(fine));
+        std::vector<int> agg(static_cast<size_t>(n), -1);
+        int nc = 0;
+        for (int a = 0; a < n; ++a) {
+            const int r = find(a);
+            if (agg[static_cast<size_t>(r)] < 0)
+                agg[static_cast<size_t>(r)] = nc++;
+            agg[static_cast<size_t>(a)] = agg[static_cast<size_t>(r)];
+        }
+        release(parent);
+        if (nc <= n * 9 / 10) {
+            // The aggregate graph P0^T L P0 of the fine link Laplacian L: minus
+            // the links between two aggregates, and on the diagonal the links
+            // leaving one (zeros dropped), rows in order with sorted columns.
+            levels.emplace_back();
+            Level &c = levels.back();
+            c.n = nc;
+            c.bx.resize(static_cast<size_t>(nc));
+            c.by.resize(static_cast<size_t>(nc));
+            std::vector<int> start(static_cast<size_t>(nc) + 1, 0), members(static_cast<size_t>(n));
+            for (int a = n; a-- > 0;) {
+                // (each aggregate's block is that of its first node)
+                const auto [bx, by] = block(a);
+                c.bx[static_cast<size_t>(agg[static_cast<size_t>(a)])] = bx;
+                c.by[static_cast<size_t>(agg[static_cast<size_t>(a)])] = by;
+                ++start[static_cast<size_t>(agg[static_cast<size_t>(a)]) + 1];
+            }
+            for (int I = 0; I < nc; ++I)
+                start[static_cast<size_t>(I) + 1] += start[static_cast<size_t>(I)];
+            {
+                std::vector<int> next(start.begin(), start.end() - 1);
+                for (int a = 0; a < n; ++a)
+                    members[static_cast<size_t>(next[static_cast<size_t>(agg[static_cast<size_t>(a)])]++)] = a;
+            }
+            std::vector<std::pair<int, int>> row; // (aggregate, links to it)
+            std::vector<int> cp(static_cast<size_t>(nc) + 1, 0), ci;
+            std::vector<double> cv;
+            ci.reserve(static_cast<size_t>(nc) * 5);
+            cv.reserve(static_cast<size_t>(nc) * 5);
+            for (int I = 0; I < nc; ++I) {
+                row.clear();
+                int leaving = 0;
+                for (int m = start[static_cast<size_t>(I)]; m < start[static_cast<size_t>(I) + 1]; ++m) {
+                    const int a = members[static_cast<size_t>(m)];
+                    const auto q = static_cast<size_t>(pixel[static_cast<size_t>(a)]);
+                    auto link = [&](int b) {
+                        const int J = agg[static_cast<size_t>(b)];
+                        if (J == I)
+                            return;
+                        ++leaving;
+                        for (auto &e : row)
+                            if (e.first == J) {
+                                ++e.second;
+                                return;
+                            }
+                        row.emplace_back(J, 1);
+                    };
+                    if (q >= static_cast<size_t>(W) && grid.linkDown[q - static_cast<size_t>(W)])
+                        link(node[q - static_cast<size_t>(W)]);
+                    if (q % static_cast<size_t>(W) > 0 && grid.linkRight[q - 1])
+                        link(node[q - 1]);
+                    forEachLaterLink(a, link);
+                }
+                if (leaving > 0)
+                    row.emplace_back(I, -leaving);
+                std::sort(row.begin(), row.end());
+                for (const auto &[J, links] : row) {
+                    ci.push_back(J);
+                    cv.push_back(-static_cast<double>(links));
+                }
+                cp[static_cast<size_t>(I) + 1] = static_cast<int>(ci.size());
+            }
+            c.L =
+                Eigen::Map<const SpMat>(nc, nc, static_cast<Eigen::Index>(ci.size()), cp.data(), ci.data(), cv.data());
+            fineAgg = std::move(agg); // P_0 is computed from these and the links (FineProlongation)
+        }
     }
+    release(node);
 
     // Positions (fine pixels) of the nodes of the level being coarsened:
     // pixels, then the centroids of the aggregates (makeRowAffine).
-    std::vector<double> posX(levels.back().bx.begin(), levels.back().bx.end());
-    std::vector<double> posY(levels.back().by.begin(), levels.back().by.end());
-    // Coarsening: aggregate the linked nodes of each 2 x 2 block.
-    const int maxCoarse = std::max(1, options.coarsestSize);
-    while (levels.back().n > maxCoarse && levels.size() < 30) {
-        if (levels.size() >= 2)
-            SpMat().swap(levels[levels.size() - 2].L); // only the last level's L is needed to go on
+    std::vector<double> posX, posY;
+    if (levels.size() > 1) {
+        const AggregateCentres centres =
+            aggregateCentres(levels.front().n, fineAgg.data(), levels[1].n, [&](int a, double &x, double &y) {
+                x = pixel[static_cast<size_t>(a)] % W;
+                y = pixel[static_cast<size_t>(a)] / W;
+            });
+        posX = centres.x;
+        posY = centres.y;
+    }
+    release(pixel);
+    // Coarsening of the coarse levels: aggregate the linked nodes of each 2 x 2 block.
+    while (levels.size() >= 2 && levels.back().n > maxCoarse && levels.size() < 30) {
+        SpMat().swap(levels[levels.size() - 2].L); // only the last level's L is needed to go on
         Level &f = levels.back();
         const int n = f.n;
         // Union-find over links inside the same parent block.
@@ -121,8 +199,6 @@ void NormalSolver::Impl::buildTopology()
         release(parent);
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
-        if (levels.size() == 1)
-            fineAgg = agg; // P_0 is recomputed from these and the links (FineProlongation)
         AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {
             x = posX[static_cast<size_t>(a)];
             y = posY[static_cast<size_t>(a)];
@@ -250,7 +326,14 @@ void NormalSolver::Impl::buildTopology()
             c.L.resizeNonZeros(out);
             c.L.data().squeeze();
         }
-        levels.push_back(std::move(c));
+        {
+            // (in place: a Level's move copies)
+            Level &added = levels.emplace_back();
+            added.n = c.n;
+            added.bx.swap(c.bx);
+            added.by.swap(c.by);
+            added.L.swap(c.L);
+        }
         posX.swap(centres.x);
         posY.swap(centres.y);
     }

@@ -8,6 +8,8 @@
 #include "geometry/RegionGrid.h"
 #include "normals/detail/CsrKernels.h"
 
+#include "detail/ParallelFor.h"
+
 #include <utility>
 
 namespace ts::normalsolver {
@@ -15,7 +17,7 @@ namespace ts::normalsolver {
 // Galerkin product C = R A P (R = P^T, given as its own rows), structural:
 // every product term gets an entry even when the values cancel, so the
 // pattern of R X P for any X with A's pattern is inside C's. Row by row with
-// a dense accumulator, no intermediate A P; straight into C's arrays.
+// a dense accumulator, no intermediate A P, in bands of rows on both cores.
 // It projects the W-free operators only, which annihilate constants (every
 // term of the membrane and the thin plate is a difference) while P's rows
 // sum to 1, so every row of C sums to 0 exactly. Each row's diagonal is set
@@ -42,47 +44,78 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
 {
     const int nc = R.rows;
     const Csr<float> r = R.view(), p = P.view();
-    std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
-    std::vector<double> acc(static_cast<size_t>(nc), 0.0);
-    outPtr.assign(static_cast<size_t>(nc) + 1, 0);
-    outCol.clear();
-    outVal.clear();
-    outCol.reserve(static_cast<size_t>(nc) * 48); // untouched capacity costs no pages
-    outVal.reserve(static_cast<size_t>(nc) * 48);
-    for (int I = 0; I < nc; ++I) {
-        cols.clear();
-        for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
-            const int i = r.col[e];
-            const double ri = static_cast<double>(r.val[e]);
-            A.forEach(i, [&](int j, double a) {
-                const double ra = ri * a;
-                for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g) {
-                    const int J = p.col[g];
-                    if (mark[static_cast<size_t>(J)] != I) {
-                        mark[static_cast<size_t>(J)] = I;
-                        acc[static_cast<size_t>(J)] = 0.0;
-                        cols.push_back(J);
-                    }
-                    acc[static_cast<size_t>(J)] += ra * static_cast<double>(p.val[g]);
+    // Bands of rows on both cores, each into its own arrays, then joined.
+    const int bands = nc >= 20000 ? 4 : 1;
+    struct Band {
+        std::vector<int> rowEnd, col; // rowEnd: the end of each row in col / val
+        std::vector<float> val;
+    };
+    std::vector<Band> out(static_cast<size_t>(bands));
+    auto bandStart = [&](int b) { return static_cast<int>(static_cast<long long>(nc) * b / bands); };
+    detail::parallelFor(cv::Range(0, bands), [&](const cv::Range &range) {
+        std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
+        std::vector<double> acc(static_cast<size_t>(nc), 0.0);
+        for (int b = range.start; b < range.end; ++b) {
+            Band &band = out[static_cast<size_t>(b)];
+            const int first = bandStart(b), last = bandStart(b + 1);
+            band.rowEnd.reserve(static_cast<size_t>(last - first));
+            band.col.reserve(static_cast<size_t>(last - first) * 32);
+            band.val.reserve(static_cast<size_t>(last - first) * 32);
+            for (int I = first; I < last; ++I) {
+                cols.clear();
+                for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
+                    const int i = r.col[e];
+                    const double ri = static_cast<double>(r.val[e]);
+                    A.forEach(i, [&](int j, double a) {
+                        const double ra = ri * a;
+                        for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g) {
+                            const int J = p.col[g];
+                            if (mark[static_cast<size_t>(J)] != I) {
+                                mark[static_cast<size_t>(J)] = I;
+                                acc[static_cast<size_t>(J)] = 0.0;
+                                cols.push_back(J);
+                            }
+                            acc[static_cast<size_t>(J)] += ra * static_cast<double>(p.val[g]);
+                        }
+                    });
                 }
-            });
+                std::sort(cols.begin(), cols.end());
+                double offDiagonal = 0.0;
+                size_t diagonal = band.val.size() + cols.size();
+                for (int J : cols) {
+                    const float v = static_cast<float>(acc[static_cast<size_t>(J)]);
+                    if (J == I)
+                        diagonal = band.val.size();
+                    else
+                        offDiagonal += static_cast<double>(v);
+                    band.col.push_back(J);
+                    band.val.push_back(v);
+                }
+                if (diagonal < band.val.size()) // (always: a row's own aggregate is in its pattern)
+                    band.val[diagonal] = static_cast<float>(-offDiagonal);
+                band.rowEnd.push_back(static_cast<int>(band.col.size()));
+            }
         }
-        std::sort(cols.begin(), cols.end());
-        double offDiagonal = 0.0;
-        size_t diagonal = outVal.size();
-        for (int J : cols) {
-            const float v = static_cast<float>(acc[static_cast<size_t>(J)]);
-            if (J == I)
-                diagonal = outVal.size();
-            else
-                offDiagonal += static_cast<double>(v);
-            outCol.push_back(J);
-            outVal.push_back(v);
+    });
+    std::vector<size_t> offset(static_cast<size_t>(bands) + 1, 0);
+    for (int b = 0; b < bands; ++b)
+        offset[static_cast<size_t>(b) + 1] = offset[static_cast<size_t>(b)] + out[static_cast<size_t>(b)].col.size();
+    outPtr.resize(static_cast<size_t>(nc) + 1);
+    outPtr[0] = 0;
+    outCol.resize(offset.back());
+    outVal.resize(offset.back());
+    detail::parallelFor(cv::Range(0, bands), [&](const cv::Range &range) {
+        for (int b = range.start; b < range.end; ++b) {
+            Band &band = out[static_cast<size_t>(b)];
+            const size_t o = offset[static_cast<size_t>(b)];
+            const int first = bandStart(b);
+            for (size_t k = 0; k < band.rowEnd.size(); ++k)
+                outPtr[static_cast<size_t>(first) + k + 1] = static_cast<int>(o) + band.rowEnd[k];
+            std::copy(band.col.begin(), band.col.end(), outCol.begin() + static_cast<std::ptrdiff_t>(o));
+            std::copy(band.val.begin(), band.val.end(), outVal.begin() + static_cast<std::ptrdiff_t>(o));
+            band = Band{}; // (freed as soon as copied)
         }
-        if (diagonal < outVal.size()) // (always: a row's own aggregate is in its pattern)
-            outVal[diagonal] = static_cast<float>(-offDiagonal);
-        outPtr[static_cast<size_t>(I) + 1] = static_cast<int>(outCol.size());
-    }
+    });
 }
 
 // The fine operator W + smoothness L + curvature H of NormalEnergy.h (H the
