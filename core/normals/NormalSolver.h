@@ -51,6 +51,10 @@ struct NormalSolverOptions {
     int residualEvery = 10; ///< Gauss-Seidel: check the residual every this many sweeps
     int coarsestSize = 2000; ///< multigrid: stop coarsening at this many nodes
     int smoothingSweeps = 1; ///< multigrid: Gauss-Seidel sweeps before and after the coarse correction
+    /// multigrid: the first coarse level's rows of the regular interior
+    /// copied from one computed row (the same floats); false computes every
+    /// row (for the tests that check they are the same).
+    bool regularStencilRows = true;
     int previewLevel = 2; ///< multigrid: level of the coarse preview (each level has ~1/4 the nodes of the one below)
     /// For a one-off solve (a render from the command line, an export):
     /// the least memory, at some cost in time. The components (nx, ny) are

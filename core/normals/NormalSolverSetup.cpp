@@ -404,6 +404,57 @@ void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel
     fineRows.val.shrink_to_fit();
 }
 
+// Level 1's rows of the regular interior (Galerkin.h): a coarse node whose
+// block's surroundings, 4 pixels beyond it on every side (the reach of its
+// R row, the fine stencil and the prolongation rows), are all constant fine
+// rows with computed prolongation rows in full aggregates.
+RegularRows NormalSolver::Impl::regularRows(const std::vector<int> &node, int coarseCount) const
+{
+    const RegionGrid &grid = this->grid();
+    const int W = grid.width, H = grid.height;
+    RegularRows r;
+    r.blocksW = (W + 1) / 2;
+    const int blocksH = (H + 1) / 2;
+    r.regular.assign(static_cast<size_t>(coarseCount), 0);
+    r.blockX.assign(static_cast<size_t>(coarseCount), -1);
+    r.blockY.assign(static_cast<size_t>(coarseCount), -1);
+    r.nodeAt.assign(static_cast<size_t>(r.blocksW) * static_cast<size_t>(blocksH), -1);
+    std::vector<std::uint8_t> members(static_cast<size_t>(coarseCount), 0);
+    for (int a = 0; a < fine.n; ++a)
+        ++members[static_cast<size_t>(fineAgg[static_cast<size_t>(a)])];
+    // Summed-area table of the good pixels.
+    std::vector<int> sat(static_cast<size_t>(W + 1) * static_cast<size_t>(H + 1), 0);
+    auto at = [&](int i, int j) -> int & { return sat[static_cast<size_t>(j) * static_cast<size_t>(W + 1) + i]; };
+    for (int j = 0; j < H; ++j) {
+        int rowSum = 0;
+        for (int i = 0; i < W; ++i) {
+            const int a = node[static_cast<size_t>(j) * static_cast<size_t>(W) + static_cast<size_t>(i)];
+            if (a >= 0) {
+                const int I = fineAgg[static_cast<size_t>(a)];
+                if (r.blockX[static_cast<size_t>(I)] < 0) {
+                    r.blockX[static_cast<size_t>(I)] = i >> 1;
+                    r.blockY[static_cast<size_t>(I)] = j >> 1;
+                }
+                const std::uint8_t fl = fine.flags[static_cast<size_t>(a)];
+                rowSum += (fl & kInterior) && !(fl & kProlongationRow) && members[static_cast<size_t>(I)] == 4;
+            }
+            at(i + 1, j + 1) = at(i + 1, j) + rowSum;
+        }
+    }
+    constexpr int reach = 4, side = 2 * reach + 2;
+    for (int I = 0; I < coarseCount; ++I) {
+        if (members[static_cast<size_t>(I)] != 4)
+            continue;
+        const int X = r.blockX[static_cast<size_t>(I)], Y = r.blockY[static_cast<size_t>(I)];
+        r.nodeAt[static_cast<size_t>(Y) * static_cast<size_t>(r.blocksW) + static_cast<size_t>(X)] = I;
+        const int x0 = 2 * X - reach, y0 = 2 * Y - reach, x1 = x0 + side, y1 = y0 + side;
+        if (x0 < 0 || y0 < 0 || x1 > W || y1 > H)
+            continue;
+        r.regular[static_cast<size_t>(I)] = at(x1, y1) - at(x0, y1) - at(x1, y0) + at(x0, y0) == side * side;
+    }
+    return r;
+}
+
 namespace {
 std::vector<int> diagonalPositions(int n, const int *ptr, const int *col)
 {
@@ -529,7 +580,9 @@ void NormalSolver::Impl::buildBase()
                 f.P = P0().materialise(c.n); // the same values the V-cycle computes on the fly
             const CsrF R = transposeCsr(f.P); // only while projecting
             if (l == 1) {
-                galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar);
+                const RegularRows regular = options.regularStencilRows ? regularRows(node, c.n) : RegularRows{};
+                galerkinStructural(R, FineRows{fine, e.smoothness, e.curvature}, f.P, c.ptr, c.col, c.abar,
+                                   options.regularStencilRows ? &regular : nullptr);
                 if (options.lowMemory)
                     f.P = CsrF{}; // recomputed where used
             } else

@@ -38,9 +38,22 @@ struct CsrRows {
     }
 };
 
+// The coarse rows of the regular interior, whose Galerkin rows are one
+// stencil up to translation: every fine node near the row's block has the
+// constant fine row, a computed prolongation row and a full 2 x 2
+// aggregate. galerkinStructural computes the first such row of each band and
+// copies it to the others (the same products in the same order: the same
+// floats).
+struct RegularRows {
+    std::vector<std::uint8_t> regular; ///< per coarse node
+    std::vector<int> blockX, blockY; ///< per coarse node: its 2 x 2 block
+    int blocksW = 0;
+    std::vector<int> nodeAt; ///< per block (row-major): the coarse node of a full block, -1 otherwise
+};
+
 template <class Rows>
 void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr, std::vector<int> &outCol,
-                        std::vector<float> &outVal)
+                        std::vector<float> &outVal, const RegularRows *regular = nullptr)
 {
     const int nc = R.rows;
     const Csr<float> r = R.view(), p = P.view();
@@ -55,6 +68,11 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
     detail::parallelFor(cv::Range(0, bands), [&](const cv::Range &range) {
         std::vector<int> mark(static_cast<size_t>(nc), -1), cols;
         std::vector<double> acc(static_cast<size_t>(nc), 0.0);
+        struct Entry {
+            int dx, dy;
+            float v;
+        };
+        std::vector<Entry> stencil; // the band's regular row, by block offsets
         for (int b = range.start; b < range.end; ++b) {
             Band &band = out[static_cast<size_t>(b)];
             const int first = bandStart(b), last = bandStart(b + 1);
@@ -62,6 +80,31 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
             band.col.reserve(static_cast<size_t>(last - first) * 32);
             band.val.reserve(static_cast<size_t>(last - first) * 32);
             for (int I = first; I < last; ++I) {
+                const bool isRegular = regular && regular->regular[static_cast<size_t>(I)];
+                if (isRegular && !stencil.empty()) {
+                    // The stencil's columns, in the same (sorted) order; any
+                    // doubt and the row is computed after all.
+                    const int X = regular->blockX[static_cast<size_t>(I)], Y = regular->blockY[static_cast<size_t>(I)];
+                    const size_t at = band.col.size();
+                    bool ok = true;
+                    for (const Entry &e : stencil) {
+                        const int J =
+                            regular->nodeAt[static_cast<size_t>(Y + e.dy) * static_cast<size_t>(regular->blocksW)
+                                            + static_cast<size_t>(X + e.dx)];
+                        if (J < 0 || (band.col.size() > at && J <= band.col.back())) {
+                            ok = false;
+                            break;
+                        }
+                        band.col.push_back(J);
+                        band.val.push_back(e.v);
+                    }
+                    if (ok) {
+                        band.rowEnd.push_back(static_cast<int>(band.col.size()));
+                        continue;
+                    }
+                    band.col.resize(at);
+                    band.val.resize(at);
+                }
                 cols.clear();
                 for (int e = r.ptr[I]; e < r.ptr[I + 1]; ++e) {
                     const int i = r.col[e];
@@ -93,6 +136,13 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
                 }
                 if (diagonal < band.val.size()) // (always: a row's own aggregate is in its pattern)
                     band.val[diagonal] = static_cast<float>(-offDiagonal);
+                if (isRegular && stencil.empty()) {
+                    const int X = regular->blockX[static_cast<size_t>(I)], Y = regular->blockY[static_cast<size_t>(I)];
+                    for (size_t k = band.col.size() - cols.size(); k < band.col.size(); ++k) {
+                        const auto J = static_cast<size_t>(band.col[k]);
+                        stencil.push_back({regular->blockX[J] - X, regular->blockY[J] - Y, band.val[k]});
+                    }
+                }
                 band.rowEnd.push_back(static_cast<int>(band.col.size()));
             }
         }

@@ -158,6 +158,7 @@ struct NormalSolver::Impl {
 
     void buildTopology();
     void buildBase();
+    RegularRows regularRows(const std::vector<int> &node, int coarseCount) const;
     void buildOperators(const std::vector<float> &previousWeights, bool previousValid);
     void galerkinWFull();
     void galerkinWDelta(const std::vector<float> &previousWeights, const std::vector<int> &changed);

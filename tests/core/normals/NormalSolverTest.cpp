@@ -735,3 +735,42 @@ TEST(NormalSolver, APlacementAloneIsExactWithoutASetUpUntilPrepared)
     EXPECT_LT(maxAngleBetween(g, shaped.field, fresh.field), 1e-3);
     EXPECT_GT(maxAngleBetween(g, shaped.field, r.field), 1.0); // the strokes did reshape it
 }
+
+// The first coarse level's rows of the regular interior are copied from one
+// computed row: the hierarchy is the one every row computed gives, float for
+// float, so the iterations and the field are exactly the same, on a disc
+// with a hole, cuts that end inside it and a split that separates a part.
+TEST(NormalSolver, RegularStencilRowsGiveExactlyTheComputedHierarchy)
+{
+    const Disc d{110.0};
+    const double hx = d.cx() + 40.0, hy = d.cy() - 30.0;
+    const int c = static_cast<int>(d.cx());
+    const RegionGrid cut = makeGrid(
+        d.size(), d.size(),
+        [&](int i, int j) {
+            const double dx = i + 0.5 - hx, dy = j + 0.5 - hy;
+            return d.inside(i, j) && dx * dx + dy * dy >= 15.0 * 15.0;
+        },
+        [&](int i, int j, bool right) {
+            if (right)
+                return i == c && j < c + 20; // down most of the way
+            return (j == c + 10 && i > c - 60 && i < c - 5) || j == c + 70; // a cut, and a part split off
+        });
+    ASSERT_GE(cut.subregionCount, 2);
+    for (int coarsest : {2000, 60}) {
+        NormalSolverOptions copied;
+        copied.coarsestSize = coarsest;
+        NormalSolverOptions computed = copied;
+        computed.regularStencilRows = false;
+        NormalConstraints strokes = fourStrokes(d, cut);
+        for (int i = 0; i < cut.width; ++i)
+            if (cut.isInside(i, c + 80)) // data in the part split off
+                strokes.setSpecified(i, c + 80, NormalConstraints::Stroke, 0.0f, -0.6f, 0.8f);
+        const NormalSolveResult a = solveNormalField(cut, strokes, copied);
+        const NormalSolveResult b = solveNormalField(cut, strokes, computed);
+        ASSERT_TRUE(a.converged);
+        EXPECT_EQ(a.iterations, b.iterations) << coarsest;
+        EXPECT_EQ(a.relativeResidual, b.relativeResidual) << coarsest;
+        EXPECT_TRUE(a.field.n == b.field.n) << coarsest;
+    }
+}
