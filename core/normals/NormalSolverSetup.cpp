@@ -137,8 +137,11 @@ void NormalSolver::Impl::buildTopology()
                 }
                 cp[static_cast<size_t>(I) + 1] = static_cast<int>(ci.size());
             }
-            c.L =
-                Eigen::Map<const SpMat>(nc, nc, static_cast<Eigen::Index>(ci.size()), cp.data(), ci.data(), cv.data());
+            c.L.resize(nc, nc);
+            c.L.resizeNonZeros(static_cast<Eigen::Index>(ci.size()));
+            std::copy(cp.begin(), cp.end(), c.L.outerIndexPtr());
+            std::copy(ci.begin(), ci.end(), c.L.innerIndexPtr());
+            std::copy(cv.begin(), cv.end(), c.L.valuePtr());
             fineAgg = std::move(agg); // P_0 is computed from these and the links (FineProlongation)
         }
     }
