@@ -3,7 +3,6 @@
 // factorisation.
 
 #include "normals/detail/NormalSolverImpl.h"
-#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -190,14 +189,10 @@ void NormalSolver::Impl::buildOperators(const std::vector<float> &previousWeight
     } else {
         for (size_t i = 0; i < n; ++i)
             setFineDiagonal(i);
-        auto tq = Clock::now();
         galerkinWFull();
-        std::fprintf(stderr, "  galerkinWFull %.3f\n", secondsSince(tq));
         deltaUpdates = 0;
     }
-    auto tq2 = Clock::now();
     refactorCoarsest();
-    std::fprintf(stderr, "  refactor %.3f\n", secondsSince(tq2));
     hasSystem = true;
     if (options.lowMemory) {
         // A one-off solve needs the operators, not the W-free projections they
