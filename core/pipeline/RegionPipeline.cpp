@@ -15,6 +15,7 @@
 #include "uv/TextureTransform.h"
 #include "uv/UvLinks.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -321,6 +322,18 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         d->valid = PipelineStage::UpToDate;
     }
     return true;
+}
+
+PipelineStage RegionPipeline::staleStage(const Region &region, int imageWidth, int imageHeight) const
+{
+    if (!d->region || d->imageWidth != imageWidth || d->imageHeight != imageHeight)
+        return PipelineStage::Grid;
+    return std::min(d->valid, firstStaleStage(*d->region, region));
+}
+
+bool RegionPipeline::isUpToDate() const
+{
+    return d->region && d->valid == PipelineStage::UpToDate;
 }
 
 std::shared_ptr<const RegionGrid> RegionPipeline::grid() const

@@ -118,6 +118,16 @@ public:
     /// Only the geometry and normals (no base image needed): image size only.
     bool update(const Region &region, int imageWidth, int imageHeight, const PipelineControl &control = {});
 
+    /// The first stage update() would redo for `region` over an image of
+    /// the given size (UpToDate: none), without changing anything. A change
+    /// of the base image or of the normal tolerance is not counted.
+    PipelineStage staleStage(const Region &region, int imageWidth, int imageHeight) const;
+
+    /// True when the last update() finished: every stage is cached and
+    /// layer() is whole. After a cancelled one, layer() may point at arrays
+    /// a stage has let go of, and must not be composited.
+    bool isUpToDate() const;
+
     std::shared_ptr<const RegionGrid> grid() const;
     std::shared_ptr<const NormalField> normals() const;
     /// Depth after split gaps; null before the depth stage ran.
