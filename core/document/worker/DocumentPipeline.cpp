@@ -4,12 +4,15 @@
 #include "detail/TsanSync.h"
 #include "pipeline/ProjectRenderer.h"
 #include "pipeline/RegionPipeline.h"
+#include "pipeline/RegionPreview.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QThread>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -86,6 +89,8 @@ public:
         quint64 generation = 0; ///< which document (setDocument count)
         quint64 serial = 0; ///< which post
         double normalTolerance = 1e-6; ///< the preview quality (setNormalTolerance)
+        RegionPreviewOptions previewOptions;
+        bool previews = true; ///< quick previews of big regions first
     };
 
     void post(Job job)
@@ -129,18 +134,25 @@ private:
                 // use, and none of it is kept (its solvers, its composite).
                 m_renderer.emplace();
                 m_delivered.clear();
+                m_previews.clear();
+                m_previewMips.clear();
+                m_previewImage = ImageBuffer();
+                m_previewArea = {};
+                m_shownBounds.clear();
             }
             m_generation = next.generation;
             m_revision = next.snapshot.revision;
-            const bool finished = runJob(next.snapshot, next.normalTolerance);
+            const bool finished = runJob(next);
             m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
             postToGui(m_owner,
                       [owner = m_owner, serial = next.serial, finished] { owner->onJobDone(serial, !finished); });
         }
     }
 
-    bool runJob(const DocumentSnapshot &job, double normalTolerance)
+    bool runJob(const Job &next)
     {
+        const DocumentSnapshot &job = next.snapshot;
+        const double normalTolerance = next.normalTolerance;
         ProjectRenderControl control;
         control.cancel = &m_cancel;
         control.normalTolerance = normalTolerance;
@@ -172,24 +184,169 @@ private:
         };
         for (auto it = m_delivered.begin(); it != m_delivered.end();)
             it = job.project.findRegion(it->first) ? std::next(it) : m_delivered.erase(it);
+        for (auto it = m_previews.begin(); it != m_previews.end();)
+            it = job.project.findRegion(it->first) ? std::next(it) : m_previews.erase(it);
+        for (auto it = m_shownBounds.begin(); it != m_shownBounds.end();)
+            it = job.project.findRegion(it->first) ? std::next(it) : m_shownBounds.erase(it);
 
         // First a quick composite (trilinear), so a drag follows the mouse;
         // then, unless a newer edit is already waiting, the full quality one
         // (anisotropic) over the same pixels.
         control.compositing.sampling.filter = TextureFilter::Trilinear;
+        if (next.previews && !runPreviews(job, next.previewOptions, control.compositing))
+            return false;
         const ProjectRenderResult r = m_renderer->update(job.project, job.baseImage, job.textures, control);
-        if (!r.dirty.isEmpty()) {
-            sendPatch(r.dirty);
-            if (r.finished && !m_cancel && m_renderer->refine(job.project, r.dirty, CompositeOptions{}, &m_cancel))
-                sendPatch(r.dirty);
+        PixelRect dirty = r.dirty;
+        if (r.finished) {
+            for (const Region &region : job.project.regions)
+                if (const RegionPipeline *p = m_renderer->pipeline(region.id))
+                    m_shownBounds[region.id] = p->bounds();
+            if (!m_previewArea.isEmpty()) {
+                // Every pixel a preview drew is drawn again from the full
+                // result, also where the update found nothing changed.
+                coverPreviewArea(job, control.compositing);
+                dirty = dirty.united(m_previewArea);
+                m_previewArea = {};
+                for (auto &[id, preview] : m_previews)
+                    preview.releaseFullResolution();
+            }
+        }
+        if (!dirty.isEmpty()) {
+            sendPatch(dirty);
+            if (r.finished && !m_cancel && m_renderer->refine(job.project, dirty, CompositeOptions{}, &m_cancel))
+                sendPatch(dirty);
         }
         return r.finished;
     }
 
-    void sendPatch(const PixelRect &dirty)
+    /// The quick previews of the big regions whose pixels this job changes
+    /// (their grid, normals, depth or uv is stale): one composite patch over
+    /// them, then their preview results. False when cancelled.
+    bool runPreviews(const DocumentSnapshot &job, const RegionPreviewOptions &options, const CompositeOptions &quick)
+    {
+        if (!job.baseImage || job.baseImage->isEmpty())
+            return true;
+        const ImageBuffer &base = *job.baseImage;
+        const int w = base.width(), h = base.height();
+        PipelineInputs inputs;
+        inputs.base = &base;
+        inputs.texture = [&](const std::string &id) { return previewMip(id, job.textures); };
+        struct Done {
+            const Region *region;
+            RegionPreview *preview;
+            PipelineStage stale;
+        };
+        std::vector<Done> done;
+        for (const Region &region : job.project.regions) {
+            const RegionPipeline *p = m_renderer->pipeline(region.id);
+            const PipelineStage stale = p ? p->staleStage(region, w, h) : PipelineStage::Grid;
+            if (stale > PipelineStage::Uv)
+                continue;
+            auto it = m_previews.find(region.id);
+            if (it == m_previews.end())
+                it = m_previews.emplace(region.id, RegionPreview(options)).first;
+            RegionPreview &preview = it->second;
+            if (preview.scaleFor(region, w, h) <= 0.0)
+                continue;
+            if (m_cancel)
+                return false;
+            if (!preview.update(region, inputs, &m_cancel, p)) {
+                if (m_cancel)
+                    return false;
+                continue;
+            }
+            done.push_back({&region, &preview, stale});
+        }
+        if (done.empty())
+            return true;
+
+        // The regions in order: the previews, and the others as last shown.
+        std::vector<RegionLayer> layers;
+        PixelRect rect;
+        for (const Region &region : job.project.regions) {
+            const auto d = std::find_if(done.begin(), done.end(), [&](const Done &x) { return x.region == &region; });
+            if (d != done.end()) {
+                layers.push_back(d->preview->layer());
+                rect = rect.united(d->preview->bounds());
+                if (auto shown = m_shownBounds.find(region.id); shown != m_shownBounds.end())
+                    rect = rect.united(shown->second); // where its last full result was drawn
+            } else if (const RegionPipeline *p = m_renderer->pipeline(region.id); p && p->isUpToDate()) {
+                layers.push_back(p->layer());
+            }
+        }
+        rect = rect.intersected({0, 0, w, h});
+        if (rect.isEmpty())
+            return true;
+        if (m_previewImage.width() != w || m_previewImage.height() != h || m_previewImage.channels() != base.channels()
+            || m_previewImage.type() != base.type())
+            m_previewImage = ImageBuffer(w, h, base.channels(), base.type());
+        // Bilinear: the preview's uv map has no stored Jacobian, and the
+        // mip levels would be taken from the neighbours pixel by pixel.
+        CompositeOptions previewComposite = quick;
+        previewComposite.sampling.filter = TextureFilter::Bilinear;
+        compositeRectParallel(base, layers, rect, m_previewImage, previewComposite);
+        if (m_cancel)
+            return false;
+        m_previewArea = m_previewArea.united(rect);
+        sendImagePatch(m_previewImage, rect);
+
+        // The preview results: the exact grid with the coarse normals, where
+        // the edit changed them (a pin or gap edit keeps the full normals shown).
+        for (const Done &d : done) {
+            if (d.stale > PipelineStage::Normals)
+                continue;
+            if (m_cancel)
+                return false;
+            RegionResult result;
+            result.revision = job.revision;
+            result.regionId = QString::fromStdString(d.region->id);
+            result.grid = d.preview->grid();
+            result.normals = d.preview->normals();
+            result.normalsLevel = std::max(1, static_cast<int>(std::lround(std::log2(1.0 / d.preview->scale()))));
+            result.preview = true;
+            m_delivered.erase(d.region->id); // the full result is delivered after it, whatever it is
+            deliver(result);
+        }
+        return true;
+    }
+
+    /// Composites the pixels previews drew from the renderer's current
+    /// layers (into its composite, as update() would have).
+    void coverPreviewArea(const DocumentSnapshot &job, const CompositeOptions &quick)
+    {
+        const ImageBuffer &c = m_renderer->composite();
+        if (c.width() > 0 && c.height() > 0) {
+            m_renderer->refine(job.project, m_previewArea, quick);
+            return;
+        }
+        // No composite yet (no layer draws anything): the base's pixels.
+        if (job.baseImage && m_previewImage.width() == job.baseImage->width()
+            && m_previewImage.height() == job.baseImage->height()) {
+            compositeRectParallel(*job.baseImage, {}, m_previewArea, m_previewImage, quick);
+            sendImagePatch(m_previewImage, m_previewArea);
+        }
+        m_previewArea = {};
+    }
+
+    SharedMipTexture previewMip(const std::string &id, const std::map<std::string, SharedImage> &textures)
+    {
+        auto t = textures.find(id);
+        if (t == textures.end() || !t->second)
+            return nullptr;
+        auto &cached = m_previewMips[id];
+        if (cached.first != t->second) {
+            cached.first = t->second;
+            cached.second = std::make_shared<const MipTexture>(*t->second);
+        }
+        return cached.second;
+    }
+
+    void sendPatch(const PixelRect &dirty) { sendImagePatch(m_renderer->composite(), dirty); }
+
+    void sendImagePatch(const ImageBuffer &image, const PixelRect &dirty)
     {
         const QRect rect(dirty.x, dirty.y, dirty.width, dirty.height);
-        QImage patch = toQImage(m_renderer->composite(), rect);
+        QImage patch = toQImage(image, rect);
         postToGui(m_owner, [owner = m_owner, patch, at = rect.topLeft(), g = m_generation, r = m_revision] {
             owner->acceptPatch(g, r, patch, at);
         });
@@ -230,6 +387,15 @@ private:
     };
     std::optional<ProjectRenderer> m_renderer; // worker thread only; one per document
     std::map<std::string, Delivered> m_delivered; // worker thread only
+    // Worker thread only: the previews (RegionPreview.h) of the regions, the
+    // mip pyramids they sample, the buffer they are composited into, the
+    // pixels they drew that no full result has drawn again yet, and where
+    // each region's last full result was drawn.
+    std::map<std::string, RegionPreview> m_previews;
+    std::map<std::string, std::pair<SharedImage, SharedMipTexture>> m_previewMips;
+    ImageBuffer m_previewImage;
+    PixelRect m_previewArea;
+    std::map<std::string, PixelRect> m_shownBounds;
     QElapsedTimer m_progressTimer;
     std::thread m_thread; // last: starts after the members above exist
 };
@@ -284,6 +450,12 @@ void DocumentPipeline::setNormalTolerance(double tolerance)
     post(); // a tighter tolerance solves the fields again; a looser one waits for the next edit
 }
 
+void DocumentPipeline::setPreviewOptions(const RegionPreviewOptions &options, bool enabled)
+{
+    m_previewOptions = options;
+    m_previewEnabled = enabled;
+}
+
 void DocumentPipeline::cancel()
 {
     m_worker->cancel();
@@ -308,7 +480,8 @@ void DocumentPipeline::post()
     if (!m_document)
         return;
     m_postedRevision = m_document->revision();
-    m_worker->post({m_document->snapshot(), m_generation, ++m_postedSerial, m_normalTolerance});
+    m_worker->post({m_document->snapshot(), m_generation, ++m_postedSerial, m_normalTolerance, m_previewOptions,
+                    m_previewEnabled});
     if (!m_busy) {
         m_busy = true;
         emit busyChanged(true);

@@ -16,6 +16,7 @@
 #include "Document.h"
 #include "depth/DepthMap.h"
 #include "normals/NormalField.h"
+#include "pipeline/RegionPreview.h"
 
 #include <QHash>
 #include <QImage>
@@ -39,6 +40,10 @@ struct RegionResult {
     std::shared_ptr<const DepthMap> depth; ///< null until the depth stage ran
     /// Texture distortion per pixel (uv/UvDistortion.h); null without a texture.
     std::shared_ptr<const DistortionMap> distortion;
+    /// The quick low-resolution preview (pipeline/RegionPreview.h): the exact
+    /// grid with coarse normals brought up to it, no depth; the full result
+    /// of the same revision follows.
+    bool preview = false;
 };
 
 class DocumentPipeline : public QObject
@@ -62,6 +67,11 @@ public:
     void setNormalTolerance(double tolerance);
     double normalTolerance() const { return m_normalTolerance; }
 
+    /// When and how big regions get a quick preview before their full result
+    /// (pipeline/RegionPreview.h); previews on by default. Exports and the
+    /// command line never make one.
+    void setPreviewOptions(const RegionPreviewOptions &options, bool enabled = true);
+
     bool isBusy() const { return m_busy; }
     /// Stops the running job; what was computed so far stays shown.
     void cancel();
@@ -81,7 +91,10 @@ signals:
     void regionUpdated(const QString &regionId);
     /// Pixels of the composite changed: `patch` (8-bit RGBA) goes at image
     /// pixel `topLeft`, computed from the document at `revision`. Patches
-    /// arrive in order, their revisions never decrease; each is right for its job.
+    /// arrive in order, their revisions never decrease; each is right for its
+    /// job. After an edit that changes a big region's pixels, the first patch
+    /// of a job is its quick preview (pipeline/RegionPreview.h), which a later
+    /// patch always covers again with the full result.
     void compositeUpdated(const QImage &patch, const QPoint &topLeft, quint64 revision);
     /// Progress of the running job: a fraction in [0, 1] and a short text.
     void progress(double fraction, const QString &text);
@@ -106,6 +119,8 @@ private:
     quint64 m_patchRevision = 0; ///< of the last composite patch shown
     bool m_busy = false;
     double m_normalTolerance = 1e-6;
+    RegionPreviewOptions m_previewOptions;
+    bool m_previewEnabled = true;
     int m_jobsRun = 0;
 };
 
