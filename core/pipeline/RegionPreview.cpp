@@ -2,7 +2,7 @@
 
 #include "geometry/SilhouetteCoverage.h"
 #include "render/Lighting.h"
-#include "render/detail/ParallelFor.h"
+#include "detail/ParallelFor.h"
 #include "uv/SurfaceCoords.h"
 #include "uv/TextureTransform.h"
 
