@@ -60,6 +60,36 @@ std::string lastError(const OIIO::ImageInput *in)
     return e;
 }
 
+/// Checks the header of an opened image against the limits: an error, or
+/// empty.
+std::string headerError(const OIIO::ImageSpec &spec, const ImageLimits &limits)
+{
+    if (spec.nchannels <= 0 || spec.depth > 1)
+        return spec.depth > 1 ? "the image is a volume (3D), not a picture" : "the image has no pixels";
+    return imageSizeError(spec.width, spec.height, limits);
+}
+
+/// Decodes the pixels of an opened image into `image` (its size, at most 4
+/// of its channels, in the buffer's type).
+bool readPixels(OIIO::ImageInput &in, ImageBuffer &image)
+{
+    const OIIO::ImageSpec &spec = in.spec();
+    const int channels = image.channels();
+    const OIIO::TypeDesc type = typeDescFor(image.type());
+    if (spec.tile_width == 0 && spec.depth <= 1) {
+        // Scanline files in bands straight into the buffer: read_image()
+        // would go through a scratch buffer of up to 64 MB for a large photo.
+        constexpr int band = 64;
+        for (int y = 0; y < spec.height; y += band) {
+            const int yEnd = std::min(spec.height, y + band);
+            if (!in.read_scanlines(0, 0, spec.y + y, spec.y + yEnd, 0, 0, channels, type, image.line(y)))
+                return false;
+        }
+        return true;
+    }
+    return in.read_image(0, 0, 0, channels, type, image.data());
+}
+
 Expected<ImageBuffer> readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimits &limits)
 {
     if (!in)
@@ -67,29 +97,22 @@ Expected<ImageBuffer> readFrom(OIIO::ImageInput::unique_ptr in, const ImageLimit
     // The size from the header, before any pixel is allocated: OpenImageIO
     // itself enforces no general limit.
     const OIIO::ImageSpec &spec = in->spec();
-    if (spec.nchannels <= 0 || spec.depth > 1)
-        return Error::failed(spec.depth > 1 ? "the image is a volume (3D), not a picture" : "the image has no pixels");
-    if (std::string e = imageSizeError(spec.width, spec.height, limits); !e.empty())
+    if (std::string e = headerError(spec, limits); !e.empty())
         return Error::failed(std::move(e));
-    const int channels = std::min(spec.nchannels, 4);
-    const PixelType type = pixelTypeFor(spec.format);
-    ImageBuffer image(spec.width, spec.height, channels, type);
-    bool ok = true;
-    if (spec.tile_width == 0 && spec.depth <= 1) {
-        // Scanline files in bands straight into the buffer: read_image()
-        // would go through a scratch buffer of up to 64 MB for a large photo.
-        constexpr int band = 64;
-        for (int y = 0; y < spec.height && ok; y += band) {
-            const int yEnd = std::min(spec.height, y + band);
-            ok = in->read_scanlines(0, 0, spec.y + y, spec.y + yEnd, 0, 0, channels, typeDescFor(type), image.line(y));
-        }
-    } else {
-        ok = in->read_image(0, 0, 0, channels, typeDescFor(type), image.data());
-    }
-    if (!ok)
+    ImageBuffer image(spec.width, spec.height, std::min(spec.nchannels, 4), pixelTypeFor(spec.format));
+    if (!readPixels(*in, image))
         return Error::failed("cannot decode the image: " + lastError(in.get()));
     in->close();
     return image;
+}
+
+OIIO::ImageInput::unique_ptr openInMemory(OIIO::Filesystem::IOMemReader &reader, const std::string &nameHint)
+{
+    OIIO::ImageSpec config = straightAlphaConfig();
+    // With a configuration, the proxy must travel inside it.
+    OIIO::Filesystem::IOProxy *proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    return OIIO::ImageInput::open(nameHint, &config, &reader);
 }
 
 } // namespace
@@ -100,12 +123,28 @@ Expected<ImageBuffer> decodeImage(std::span<const std::uint8_t> bytes, const std
     if (bytes.empty())
         return Error::failed("the image data is empty");
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    OIIO::ImageSpec config = straightAlphaConfig();
-    // With a configuration, the proxy must travel inside it.
-    OIIO::Filesystem::IOProxy *proxy = &reader;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(nameHint, &config, &reader);
-    return readFrom(std::move(in), limits);
+    return readFrom(openInMemory(reader, nameHint), limits);
+}
+
+Expected<void> decodeImageInto(std::span<const std::uint8_t> bytes, const std::string &nameHint, ImageBuffer &out,
+                               const ImageLimits &limits)
+{
+    if (bytes.empty())
+        return Error::failed("the image data is empty");
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    auto in = openInMemory(reader, nameHint);
+    if (!in)
+        return Error::failed(notAnImage());
+    const OIIO::ImageSpec &spec = in->spec();
+    if (std::string e = headerError(spec, limits); !e.empty())
+        return Error::failed(std::move(e));
+    if (spec.width != out.width() || spec.height != out.height() || std::min(spec.nchannels, 4) != out.channels()
+        || pixelTypeFor(spec.format) != out.type())
+        return Error::failed("the image is not the size or kind its header said");
+    if (!readPixels(*in, out))
+        return Error::failed("cannot decode the image: " + lastError(in.get()));
+    in->close();
+    return {};
 }
 
 Expected<ImageBuffer> readImageFile(const std::string &path, const ImageLimits &limits)
@@ -137,6 +176,7 @@ Expected<ImageInfo> probeImage(std::span<const std::uint8_t> bytes, const std::s
     info.width = in->spec().width;
     info.height = in->spec().height;
     info.channels = in->spec().nchannels;
+    info.type = pixelTypeFor(in->spec().format);
     return info;
 }
 

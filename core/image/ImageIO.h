@@ -26,12 +26,19 @@ using ImageLimits = FileLimits;
 Expected<ImageBuffer> decodeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint,
                                   const ImageLimits &limits = {});
 
+/// decodeImage() into `out`, which must already have the size, channels
+/// (at most 4) and type the image decodes to (probeImage()): a caller can
+/// hand the buffer to work that needs only its size while the pixels come.
+Expected<void> decodeImageInto(std::span<const std::uint8_t> bytes, const std::string &nameHint, ImageBuffer &out,
+                               const ImageLimits &limits = {});
+
 /// Reads an image file: at most limits.maxImageFileBytes, then as decodeImage().
 Expected<ImageBuffer> readImageFile(const std::string &path, const ImageLimits &limits = {});
 
 /// The size of an encoded image, as its header gives it.
 struct ImageInfo {
     int width = 0, height = 0, channels = 0;
+    PixelType type = PixelType::UInt8; ///< as decodeImage() keeps it
 };
 /// Reads only the size of an encoded image, without decoding its pixels.
 Expected<ImageInfo> probeImage(std::span<const std::uint8_t> bytes, const std::string &nameHint);

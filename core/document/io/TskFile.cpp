@@ -8,6 +8,7 @@
 #include <QBuffer>
 #include <QDir>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <utility>
@@ -114,7 +115,7 @@ QString entryPathError(const std::string &path)
     return {};
 }
 
-Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits)
+Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits, const TskReadOptions &options)
 {
     auto fail = [&path](const QString &what) { return failure(quoted(path) + QStringLiteral(": ") + what); };
 
@@ -189,6 +190,14 @@ Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits)
                             .arg(limits.maxTotalPixels)
                             .arg(quoted(entryPath)));
 
+        const bool isTexture = std::any_of(file.project.textures.begin(), file.project.textures.end(),
+                                           [&](const auto &t) { return t.second == entryPath; });
+        if (!options.decodeBaseImage && entryPath == file.project.image && !isTexture) {
+            EncodedImage image; // decodeTskImage() makes the pixels
+            image.bytes = std::make_shared<const Bytes>(std::move(*bytes));
+            file.images.emplace(entryPath, std::move(image));
+            continue;
+        }
         Expected<ImageBuffer> decoded = decodeImage(data, entryPath, limits);
         if (!decoded)
             return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(decoded)));
@@ -199,6 +208,15 @@ Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits)
     }
     // thumbnail.png and anything else: ignored.
     return file;
+}
+
+Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPath, std::span<const std::uint8_t> bytes,
+                              ImageBuffer &out, const TskLimits &limits)
+{
+    if (Expected<void> decoded = decodeImageInto(bytes, entryPath, out, limits); !decoded)
+        return failure(quoted(tskPath) + QStringLiteral(": ")
+                       + QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(decoded)));
+    return {};
 }
 
 QByteArray encodeTskThumbnail(const QImage &image)

@@ -13,16 +13,36 @@
 #include <QImage>
 #include <QString>
 
+#include <cstdint>
+#include <span>
+#include <string>
+
 namespace ts {
 
 /// Limits a reader enforces: all of FileLimits (image/FileLimits.h, the one
 /// place they are defined; docs/file-format.md lists them).
 using TskLimits = FileLimits;
 
+struct TskReadOptions {
+    /// false (a one-off render): the base image's header is read and checked
+    /// against the limits, but its pixels are left for decodeTskImage(), so
+    /// that they can be decoded while other work runs: its EncodedImage has
+    /// the file bytes and no pixels. (A base image that is also a texture is
+    /// decoded all the same.)
+    bool decodeBaseImage = true;
+};
+
 /// Reads a .tsk file. Never throws, never crashes on bad input: every error
 /// the spec lists comes back as a message that names the file and what is
 /// wrong.
-Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits = {});
+Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits = {}, const TskReadOptions &options = {});
+
+/// Decodes the entry `entryPath` of the .tsk file `tskPath` that readTsk()
+/// left encoded (`bytes`) into `out`, which has the size, channels and type
+/// of the entry's header (probeImage(); at most 4 channels). Thread-safe. An
+/// error's message is readTsk()'s for an image that does not decode.
+Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPath, std::span<const std::uint8_t> bytes,
+                              ImageBuffer &out, const TskLimits &limits = {});
 
 /// Writes a .tsk file atomically (image/AtomicFile.h: the old file stays
 /// until the new one is complete, whatever happens during the save) and
