@@ -179,6 +179,81 @@ bool ProjectRenderer::compositeBands(const Project &project, const PixelRect &re
     return !stopped;
 }
 
+bool ProjectRenderer::renderOneOff(const Project &project, const std::map<std::string, SharedImage> &textures,
+                                   const OneOffRender &render, const ProjectRenderControl &control)
+{
+    m_pipelines.clear();
+    m_bounds.clear();
+    m_order.clear();
+    m_mips.clear();
+    m_base.reset();
+    m_composite = ImageBuffer();
+    m_pending = {};
+    if (render.width <= 0 || render.height <= 0)
+        return false;
+    auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
+    PipelineControl pc;
+    pc.cancel = control.cancel;
+    pc.keepSolver = false; // a one-off render: free each solver once its normals are done
+    pc.normalTolerance = control.normalTolerance;
+
+    // 1. Grids and normals: the image's size only.
+    for (const Region &region : project.regions)
+        if (!m_pipelines[region.id].update(region, render.width, render.height, pc))
+            return false;
+    if (cancelled())
+        return false;
+
+    // 2. The pixels start coming.
+    const std::shared_ptr<ImageBuffer> base = render.startBase ? render.startBase() : nullptr;
+    if (!base || base->width() != render.width || base->height() != render.height)
+        return false;
+
+    // 3. Depth, texture coordinates and coverage read no pixel: the only
+    // stage that does is the lighting, which a region without shading skips.
+    PipelineInputs inputs;
+    inputs.base = base.get();
+    inputs.texture = [&](const std::string &id) { return mipFor(id, textures); };
+    for (const Region &region : project.regions) {
+        Region unshaded = region;
+        unshaded.blend.shading = 0.0;
+        if (!m_pipelines[region.id].update(unshaded, inputs, pc))
+            return false;
+    }
+
+    // 4. The lighting, from the pixels (a blend change: the composite stage only).
+    if (!render.waitBase || !render.waitBase())
+        return false;
+    for (const Region &region : project.regions)
+        if (region.blend.shading > 0.0 && !m_pipelines[region.id].update(region, inputs, pc))
+            return false;
+
+    // 5. The composite in place, bands of rows in parallel, handed on in order.
+    std::vector<RegionLayer> layers;
+    for (const Region &r : project.regions)
+        layers.push_back(m_pipelines[r.id].layer());
+    constexpr int kBand = 64;
+    const int step = std::max(kBand, render.bandRows);
+    for (int y0 = 0; y0 < render.height; y0 += step) {
+        if (cancelled())
+            return false;
+        const int y1 = std::min(render.height, y0 + step);
+        const int bands = (y1 - y0 + kBand - 1) / kBand;
+        ts::detail::parallelFor(cv::Range(0, bands), [&](const cv::Range &range) {
+            for (int b = range.start; b < range.end; ++b) {
+                const int y = y0 + b * kBand;
+                // Row y of the base is read before row y is written, and
+                // only by the band that writes it: the composite can take
+                // the base's place.
+                compositeRect(*base, layers, {0, y, render.width, std::min(kBand, y1 - y)}, *base, control.compositing);
+            }
+        });
+        if (render.rows && !render.rows(*base, y0, y1))
+            return false;
+    }
+    return true;
+}
+
 bool ProjectRenderer::refine(const Project &project, const PixelRect &rect, const CompositeOptions &options,
                              const std::atomic<bool> *cancel)
 {

@@ -36,6 +36,36 @@ struct ProjectRenderControl {
     CompositeOptions compositing;
 };
 
+/// A one-off render (texsketch-cli render) that never holds the base image's
+/// pixels, the composite and the normal solvers at once, and lets reading
+/// and writing the image overlap the regions' computation. The grid and the
+/// normals of every region need only the image's size; the depth, texture
+/// coordinates and coverage need no pixel either; only the lighting and the
+/// composite read the base. So:
+///   1. every region's grid and normals (the engine's memory peak, with no
+///      image in memory);
+///   2. startBase(): the caller starts reading the pixels into the buffer it
+///      returns (final size, channels and type; its pixels may still arrive);
+///   3. every region's depth, texture coordinates and coverage, while they do;
+///   4. waitBase(), then the regions' lighting from the pixels;
+///   5. the composite, band by band in place over the base buffer (the base
+///      is no longer needed, so no second photo-sized buffer), each finished
+///      band of rows handed to rows() in order, while the next is composited.
+/// The pixels are the same as update() then composite() gives.
+struct OneOffRender {
+    int width = 0, height = 0; ///< the base image's size
+    /// Returns the buffer the base pixels go into; null stops the render.
+    std::function<std::shared_ptr<ImageBuffer>()> startBase;
+    /// Returns once the pixels are all in that buffer; false (they could not
+    /// be read) stops the render.
+    std::function<bool()> waitBase;
+    /// Rows [y0, y1) of the composite (the base buffer) are final. Called in
+    /// order of rows, from the calling thread; false stops the render.
+    std::function<bool(const ImageBuffer &composite, int y0, int y1)> rows;
+    /// Rows composited between two calls of rows().
+    int bandRows = 256;
+};
+
 struct ProjectRenderResult {
     bool finished = false; ///< false: cancelled
     PixelRect dirty; ///< composite pixels that changed (empty: none)
@@ -53,6 +83,13 @@ public:
     ProjectRenderResult update(const Project &project, const SharedImage &base,
                                const std::map<std::string, SharedImage> &textures,
                                const ProjectRenderControl &control = {});
+
+    /// Renders `project` once as OneOffRender describes (a fresh renderer;
+    /// the solvers are freed as soon as their normals are done). Returns
+    /// false when stopped by a callback or cancelled. Afterwards pipeline()
+    /// gives each region's stages; composite() stays empty.
+    bool renderOneOff(const Project &project, const std::map<std::string, SharedImage> &textures,
+                      const OneOffRender &render, const ProjectRenderControl &control = {});
 
     /// Composites `rect` again with `options` (after a quick update). Returns
     /// false when cancelled before the end; the rect is then partly refined.

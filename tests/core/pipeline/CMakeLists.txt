@@ -1,1 +1,1 @@
-texsketch_add_test(texsketch_pipeline_tests SOURCES RegionPipelineTest.cpp GoldenImageTest.cpp LIBS texsketch_core)
+texsketch_add_test(texsketch_pipeline_tests SOURCES RegionPipelineTest.cpp GoldenImageTest.cpp OneOffRenderTest.cpp LIBS texsketch_core)
