@@ -36,16 +36,16 @@ QString oiioError(OIIO::ImageOutput *out, const char *what)
                      : QStringLiteral("%1: %2").arg(QLatin1String(what), QString::fromStdString(e));
 }
 
-OIIO::ImageSpec specFor(const EncodedPart &p, const std::string &fmt, int jpegQuality)
+OIIO::ImageSpec specFor(const EncodedPart &p, int width, int height, int channels, PixelType type,
+                        const std::string &fmt, int jpegQuality)
 {
-    const ImageBuffer &img = *p.pixels;
-    OIIO::ImageSpec spec(img.width(), img.height(), img.channels(), typeDescFor(img.type()));
+    OIIO::ImageSpec spec(width, height, channels, typeDescFor(type));
     if (!p.channelNames.empty())
         spec.channelnames = p.channelNames;
-    else if (img.channels() <= 2)
-        spec.channelnames = img.channels() == 1 ? std::vector<std::string>{"Y"} : std::vector<std::string>{"Y", "A"};
+    else if (channels <= 2)
+        spec.channelnames = channels == 1 ? std::vector<std::string>{"Y"} : std::vector<std::string>{"Y", "A"};
     if (p.alphaChannel == -2)
-        spec.alpha_channel = (img.channels() == 2 || img.channels() == 4) ? img.channels() - 1 : -1;
+        spec.alpha_channel = (channels == 2 || channels == 4) ? channels - 1 : -1;
     else
         spec.alpha_channel = p.alphaChannel;
     if (!p.name.empty()) {
@@ -67,6 +67,12 @@ OIIO::ImageSpec specFor(const EncodedPart &p, const std::string &fmt, int jpegQu
         spec.attribute("CompressionQuality", std::clamp(jpegQuality, 1, 100));
     }
     return spec;
+}
+
+OIIO::ImageSpec specFor(const EncodedPart &p, const std::string &fmt, int jpegQuality)
+{
+    const ImageBuffer &img = *p.pixels;
+    return specFor(p, img.width(), img.height(), img.channels(), img.type(), fmt, jpegQuality);
 }
 
 QString writeAll(OIIO::ImageOutput *output, const std::string &name, const std::vector<EncodedPart> &parts,
@@ -219,6 +225,66 @@ Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &
         return Error::cancelled(); // the AtomicFile removes the temporary
     if (batch)
         return {}; // committed with the rest of the batch
+    if (!file.commit())
+        return failed(file.error());
+    return {};
+}
+
+Expected<void> writeRows(const RowSource &source, const QString &path, int jpegQuality)
+{
+    if (source.width <= 0 || source.height <= 0 || source.channels <= 0 || !source.next)
+        return failure(QStringLiteral("an image to write is empty"));
+    const QFileInfo info(path);
+    const std::string hint = "out." + info.suffix().toLower().toStdString();
+    auto output = OIIO::ImageOutput::create(hint);
+    if (!output)
+        return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
+    if (!output->supports("ioproxy"))
+        return failure(QStringLiteral("the %1 format cannot be written safely")
+                           .arg(QString::fromStdString(output->format_name())));
+    const std::string fmt = output->format_name();
+    const QString target = info.absoluteFilePath();
+    auto failed = [&target](const std::string &why) {
+        return failure(QStringLiteral("\"%1\": %2").arg(target, QString::fromStdString(why)));
+    };
+    AtomicFile file(QFile::encodeName(target).toStdString());
+    if (!file.open())
+        return failed(file.error());
+    const OIIO::ImageSpec spec =
+        specFor(source.part, source.width, source.height, source.channels, source.type, fmt, jpegQuality);
+    QString error;
+    bool stopped = false;
+    {
+        AtomicFileProxy proxy(file);
+        if (!output->set_ioproxy(&proxy))
+            return failure(QStringLiteral("unsupported image format for '%1'").arg(info.fileName()));
+        if (!output->open(hint, spec)) {
+            error = oiioError(output.get(), "cannot start the file");
+        } else {
+            const OIIO::TypeDesc type = typeDescFor(source.type);
+            for (int y = 0; y < source.height && error.isEmpty();) {
+                int rows = 0;
+                const std::uint8_t *data = source.next(y, rows);
+                if (!data) {
+                    stopped = true;
+                    break;
+                }
+                rows = std::clamp(rows, 1, source.height - y);
+                if (!output->write_scanlines(y, y + rows, 0, type, data))
+                    error = oiioError(output.get(), "cannot encode the image");
+                y += rows;
+            }
+            if (!output->close() && error.isEmpty() && !stopped)
+                error = oiioError(output.get(), "cannot finish the file");
+        }
+        output.reset(); // the encoder is done with the file
+    }
+    if (file.failed())
+        return failed(file.error()); // the system's reason, not the encoder's guess
+    if (!error.isEmpty())
+        return failure(QStringLiteral("\"%1\": %2").arg(target, error));
+    if (stopped)
+        return Error::cancelled(); // the AtomicFile removes the temporary
     if (!file.commit())
         return failed(file.error());
     return {};

@@ -12,6 +12,7 @@
 #include <atomic>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,23 @@ Expected<std::vector<std::uint8_t>> encodePart(const EncodedPart &part, const st
 /// file stays a member of it, uncommitted (the caller commits the batch).
 Expected<void> writeParts(const std::vector<EncodedPart> &parts, const QString &path, const std::atomic<bool> *cancel,
                           int jpegQuality = 92, AtomicFileSet *batch = nullptr);
+
+/// An image handed to the encoder a band of rows at a time (writeRows()).
+struct RowSource {
+    EncodedPart part; ///< names and alpha; `pixels` is unused
+    int width = 0, height = 0, channels = 0;
+    PixelType type = PixelType::UInt8;
+    /// Called from the thread writeRows() runs on, with the first row not
+    /// written yet: blocks until rows from `y` on are ready, then returns row
+    /// y (rows of width * channels samples, contiguous) and sets `rows` to how
+    /// many follow it there (at least 1). Null stops the writing (the caller
+    /// failed or cancelled: writeRows() then says Cancelled).
+    std::function<const std::uint8_t *(int y, int &rows)> next;
+};
+
+/// Writes one image to `path` as writeParts() does (atomically, every write
+/// checked), its rows pulled from `source` as they come, so that the image
+/// need never be whole in memory and encoding overlaps making it.
+Expected<void> writeRows(const RowSource &source, const QString &path, int jpegQuality = 92);
 
 } // namespace ts::exportdetail
