@@ -62,7 +62,7 @@ target_link_libraries(texsketch PRIVATE texsketch_app texsketch_warnings)
 target_compile_definitions(texsketch PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")
 
 # The command-line tool: Qt Core/Gui only, no widgets.
-add_library(texsketch_cli STATIC cli/Cli.h cli/Cli.cpp)
+add_library(texsketch_cli STATIC cli/Cli.h cli/Cli.cpp cli/RenderCommand.h cli/RenderCommand.cpp)
 target_include_directories(texsketch_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texsketch_cli PUBLIC texsketch_document)
 target_compile_definitions(texsketch_cli PRIVATE TEXSKETCH_VERSION="${TEXSKETCH_VERSION_STRING}")

@@ -1,4 +1,5 @@
 #include "cli/Cli.h"
+#include "cli/RenderCommand.h"
 
 #include "Document.h"
 #include "ErrorText.h"
@@ -268,20 +269,34 @@ int cmdRender(const QStringList &args)
     const Parsed p = parse(args, {QStringLiteral("-o"), QStringLiteral("--output"), QStringLiteral("--quality")});
     requirePositional(p, 1, "P.tsk");
     const QString out = requireOption(p, QStringLiteral("-o"));
-    FlattenedOptions options;
+    RenderCommandOptions options;
     if (auto q = p.options.find(QStringLiteral("--quality")); q != p.options.end()) {
         bool ok = false;
-        options.jpegQuality = q->second.toInt(&ok);
-        if (!ok || options.jpegQuality < 1 || options.jpegQuality > 100)
+        options.flattened.jpegQuality = q->second.toInt(&ok);
+        if (!ok || options.flattened.jpegQuality < 1 || options.flattened.jpegQuality > 100)
             throw UsageError{QStringLiteral("--quality takes a number from 1 to 100")};
     }
     if (const int rc = checkOutput(p.positional[0], out))
         return rc;
-    ExportRequest request;
-    request.kind = ExportRequest::Kind::Flattened;
-    request.path = out;
-    request.flattened = options;
-    return runRequest(p.positional[0], request);
+    options.warn = [](const QString &line) {
+        std::fprintf(g_errorStream, "warning: %s\n", line.toUtf8().constData());
+        std::fflush(g_errorStream);
+    };
+    // TEXSKETCH_CLI_TIMINGS=1: where the time went, on stderr (benchmarks).
+    RenderTimings timings;
+    const bool showTimings = qEnvironmentVariableIntValue("TEXSKETCH_CLI_TIMINGS") != 0;
+    if (showTimings)
+        options.timings = &timings;
+    const Expected<void> rendered = renderProjectFile(p.positional[0], out, options);
+    if (showTimings)
+        std::fprintf(g_errorStream,
+                     "timings (s since start): project read %.2f, normals %.2f, photo decoded %.2f, depth and uv "
+                     "%.2f, lighting %.2f, composited %.2f, written %.2f\n",
+                     timings.load, timings.normals, timings.decodeEnd, timings.engineEnd, timings.lightingEnd,
+                     timings.compositeEnd, timings.writeEnd);
+    if (!rendered)
+        return fail(CliBadInput, errorText(rendered));
+    return CliOk;
 }
 
 int cmdExportLayers(const QStringList &args)

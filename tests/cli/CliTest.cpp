@@ -14,8 +14,11 @@
 #include <QTemporaryDir>
 
 #include "Document.h"
+#include "ErrorText.h"
 #include "commands/RegionCommands.h"
 #include "image/ImageIO.h"
+#include "io/ZipArchive.h"
+#include "worker/ExportJob.h"
 
 #include <gtest/gtest.h>
 
@@ -260,6 +263,66 @@ TEST_F(Cli, RenderKeepsPixelsOutsideEveryRegionAndTexturesTheBall)
         }
     EXPECT_EQ(differentOutside, 0);
     EXPECT_GT(differentInside, inside * 9 / 10); // the checker covers the ball
+}
+
+TEST_F(Cli, RenderGivesTheEditorsExportInEveryFormat)
+{
+    // The command line decodes the photo while the regions are computed and
+    // encodes the composite while it is made; the editor's export renders,
+    // then writes. Their pixels are the same.
+    const QString demo = QStringLiteral(TEXSKETCH_DEMO_PROJECT);
+    auto doc = ts::Document::load(demo);
+    ASSERT_TRUE(doc) << ts::errorText(doc).toStdString();
+    for (const char *ext : {"png", "tif", "exr", "jpg"}) {
+        const QString out = path(QStringLiteral("cli.%1").arg(QLatin1String(ext)));
+        const QString ref = path(QStringLiteral("editor.%1").arg(QLatin1String(ext)));
+        CliRun r = cli({QStringLiteral("render"), demo, QStringLiteral("-o"), out});
+        ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+        EXPECT_TRUE(r.err.isEmpty()) << r.err.constData();
+        ts::ExportRequest request;
+        request.kind = ts::ExportRequest::Kind::Flattened;
+        request.path = ref;
+        ASSERT_TRUE(ts::runExport((*doc)->snapshot(), request));
+        const auto a = ts::readImageFile(out.toStdString());
+        const auto b = ts::readImageFile(ref.toStdString());
+        ASSERT_TRUE(a && b) << ext;
+        EXPECT_EQ(a->type(), b->type()) << ext;
+        EXPECT_EQ(a->channels(), b->channels()) << ext;
+        EXPECT_TRUE(*a == *b) << ext << ": the pixels differ";
+    }
+}
+
+TEST_F(Cli, ABrokenPhotoIsAnErrorWithNoOutput)
+{
+    // A photo whose header is sound but whose pixel data is cut short: the
+    // header passes the checks on reading, the pixels fail while the
+    // regions are computed.
+    ts::ZipReader demo;
+    ASSERT_TRUE(demo.open(QStringLiteral(TEXSKETCH_DEMO_PROJECT)));
+    ts::ZipWriter writer;
+    for (const ts::ZipEntryInfo &e : demo.entries()) {
+        auto bytes = demo.read(e);
+        ASSERT_TRUE(bytes);
+        if (e.name == QLatin1String("image.png")) {
+            bytes->resize(bytes->size() / 2);
+            bytes->resize(bytes->size() + 12, 0); // a chunk header of nonsense
+        }
+        writer.add(e.name, std::move(*bytes),
+                   e.compressionMethod == 0 ? ts::ZipWriter::Compression::Store : ts::ZipWriter::Compression::Deflate);
+    }
+    const QString tsk = path(QStringLiteral("broken.tsk"));
+    ASSERT_TRUE(writer.write(tsk));
+    for (const char *ext : {"png", "jpg"}) {
+        const QString out = path(QStringLiteral("out.%1").arg(QLatin1String(ext)));
+        CliRun r = cli({QStringLiteral("render"), tsk, QStringLiteral("-o"), out});
+        EXPECT_EQ(r.exitCode, 1);
+        expectOneErrorLine(r);
+        EXPECT_TRUE(r.err.contains("broken.tsk")) << r.err.constData();
+        EXPECT_TRUE(r.err.contains("image \"image.png\"")) << r.err.constData();
+        EXPECT_FALSE(QFile::exists(out));
+    }
+    EXPECT_EQ(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries),
+              QStringList{QStringLiteral("broken.tsk")});
 }
 
 TEST_F(Cli, RenderFailuresLeaveNoOutput)
