@@ -61,11 +61,6 @@ public:
         std::lock_guard lock(m_mutex);
         m_writerDone = true;
     }
-    bool isWriterDone()
-    {
-        std::lock_guard lock(m_mutex);
-        return m_writerDone;
-    }
 
 private:
     std::mutex m_mutex;
@@ -151,6 +146,8 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
                                     errorText(probed)));
         info = *probed;
         info.channels = std::min(info.channels, 4);
+        // Read again when decoded: not held while the normals are solved.
+        baseBytes.reset();
     }
     timings.load = seconds();
 
@@ -182,11 +179,16 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
         band = convert(*format, raw);
         return band.data();
     };
+    // Started with the first rows, so that its temporary file exists only
+    // while it is written.
     Expected<void> written;
-    std::thread writer([&] {
-        written = exportdetail::writeRows(source, outPath, options.flattened.jpegQuality);
-        handOver.writerDone();
-    });
+    std::thread writer;
+    auto startWriter = [&] {
+        writer = std::thread([&] {
+            written = exportdetail::writeRows(source, outPath, options.flattened.jpegQuality);
+            handOver.writerDone();
+        });
+    };
 
     // The photo's thread: decoded while the regions' depth and texture
     // coordinates are computed.
@@ -198,8 +200,6 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
     render.height = info.height;
     render.startBase = [&]() -> std::shared_ptr<ImageBuffer> {
         timings.normals = seconds();
-        if (handOver.isWriterDone())
-            return nullptr; // the output cannot be written: no need to go on
         if (decodedBase) {
             // Also a texture: the composite, made in place, needs its own copy.
             base = std::make_shared<ImageBuffer>(*decodedBase);
@@ -207,9 +207,8 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
             return base;
         }
         base = std::make_shared<ImageBuffer>(info.width, info.height, info.channels, info.type);
-        decoder = std::thread([&, bytes = std::move(baseBytes)]() mutable {
-            decoded = decodeTskImage(projectPath, project.image, *bytes, *base);
-            bytes.reset();
+        decoder = std::thread([&] {
+            decoded = decodeTskImage(projectPath, project.image, *base);
             timings.decodeEnd = seconds();
         });
         return base;
@@ -222,8 +221,10 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
     };
     bool firstRows = true;
     render.rows = [&](const ImageBuffer &composite, int, int y1) {
-        if (firstRows)
+        if (firstRows) {
             timings.lightingEnd = seconds();
+            startWriter();
+        }
         firstRows = false;
         return handOver.publish(composite, y1);
     };
@@ -234,7 +235,8 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
     if (decoder.joinable())
         decoder.join();
     handOver.stop();
-    writer.join();
+    if (writer.joinable())
+        writer.join();
     timings.writeEnd = seconds();
     if (options.timings)
         *options.timings = timings;
@@ -259,10 +261,10 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
         }
 
     if (!decoded)
-        return decoded; // the photo does not decode (the writer removed its file)
+        return decoded; // the photo does not decode (the writer removed its file, if any)
     if (!written && !written.cancelled())
         return written; // the output cannot be written
-    if (!rendered || !written)
+    if (!rendered || firstRows || !written)
         return failure(QStringLiteral("%1: the image could not be rendered").arg(quotedPath(projectPath)));
     return {};
 }

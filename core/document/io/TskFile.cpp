@@ -219,6 +219,22 @@ Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPa
     return {};
 }
 
+Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPath, ImageBuffer &out,
+                              const TskLimits &limits)
+{
+    auto fail = [&tskPath](const QString &what) { return failure(quoted(tskPath) + QStringLiteral(": ") + what); };
+    ZipReader zip;
+    if (!zip.open(tskPath, limits))
+        return fail(zip.errorString());
+    const ZipEntryInfo *entry = zip.find(QString::fromStdString(entryPath));
+    if (!entry)
+        return fail(QStringLiteral("the archive has no entry %1 any more").arg(quoted(entryPath)));
+    const Expected<Bytes> bytes = zip.read(*entry);
+    if (!bytes)
+        return fail(QStringLiteral("image %1: %2").arg(quoted(entryPath), errorText(bytes)));
+    return decodeTskImage(tskPath, entryPath, *bytes, out, limits);
+}
+
 QByteArray encodeTskThumbnail(const QImage &image)
 {
     if (image.isNull())

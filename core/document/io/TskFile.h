@@ -43,6 +43,10 @@ Expected<ProjectFile> readTsk(const QString &path, const TskLimits &limits = {},
 /// error's message is readTsk()'s for an image that does not decode.
 Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPath, std::span<const std::uint8_t> bytes,
                               ImageBuffer &out, const TskLimits &limits = {});
+/// The same, reading the entry from the file again: the caller need not
+/// hold the image's file bytes while other work runs.
+Expected<void> decodeTskImage(const QString &tskPath, const std::string &entryPath, ImageBuffer &out,
+                              const TskLimits &limits = {});
 
 /// Writes a .tsk file atomically (image/AtomicFile.h: the old file stays
 /// until the new one is complete, whatever happens during the save) and
