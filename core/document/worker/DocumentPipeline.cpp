@@ -432,7 +432,10 @@ void DocumentPipeline::setDocument(Document *document)
     if (!m_document) {
         // An empty job of the new generation: the worker lets go of what it
         // computed for the old document.
-        m_worker->post({DocumentSnapshot{}, m_generation, ++m_postedSerial});
+        Worker::Job empty;
+        empty.generation = m_generation;
+        empty.serial = ++m_postedSerial;
+        m_worker->post(std::move(empty));
         return;
     }
     connect(m_document, &Document::changed, this, &DocumentPipeline::onDocumentChanged);
