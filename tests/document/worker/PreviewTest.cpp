@@ -203,8 +203,9 @@ TEST(DocumentPipelinePreview, ASupersededJobLeavesNoneOfItsPreview)
     ASSERT_TRUE(pipeline.waitUntilIdle(120000));
     // No full result of the grown outline was shown, and no pixel of its preview stays.
     for (const Screen::Event &e : screen.events) {
-        if (e.kind == 'F')
+        if (e.kind == 'F') {
             EXPECT_NE(e.revision, grownRevision);
+        }
     }
     EXPECT_EQ(screen.image, exactComposite(*doc));
     EXPECT_FALSE(pipeline.result(id)->preview);
