@@ -2,6 +2,8 @@
 #include "mainwindow/MainWindow.h"
 #include "mainwindow/Recovery.h"
 
+#include "detail/HugePages.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSettings>
@@ -10,6 +12,7 @@
 
 int main(int argc, char *argv[])
 {
+    ts::startWithHugePages(argv); // (the engine's first update of a photo is mostly fresh memory)
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("TexSketch"));
     QApplication::setOrganizationName(QStringLiteral("TexSketch"));

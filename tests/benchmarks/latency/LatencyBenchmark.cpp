@@ -16,6 +16,7 @@
 // Times are medians over the repeats. The GUI's own painting of a patch is not
 // included (the canvas puts it into its pixmap: a few milliseconds).
 
+#include "detail/HugePages.h"
 #include "Document.h"
 #include "commands/RegionCommands.h"
 #include "image/ImageIO.h"
@@ -129,6 +130,9 @@ double median(std::vector<double> v)
 
 int main(int argc, char **argv)
 {
+    // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
+    ts::startWithHugePages(argv);
+    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
     QCoreApplication app(argc, argv);
     std::vector<double> sizes{1, 2, 4};
     int repeats = 1;

@@ -17,6 +17,7 @@
 // scale (NormalEnergyOptions::curvature = BETA, pixelCurvature = 0) instead
 // of the default weights.
 
+#include "detail/HugePages.h"
 #include "geometry/RegionGrid.h"
 #include "normals/NormalSolver.h"
 
@@ -178,6 +179,9 @@ void runSize(double mp, int gsSweeps, double regionCurvature)
 
 int main(int argc, char **argv)
 {
+    // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
+    ts::startWithHugePages(argv);
+    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
     std::vector<double> sizes = {0.25, 1.0, 4.0};
     int gsSweeps = 10000;
     double regionCurvature = 0.0;

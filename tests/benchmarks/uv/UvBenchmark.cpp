@@ -8,6 +8,7 @@
 // --ldlt:    Eigen SimplicialLDLT on the same depth system, for comparison
 //            with the multigrid-preconditioned CG.
 
+#include "detail/HugePages.h"
 #include "depth/EstimateDepth.h"
 #include "depth/LinkPoissonSolver.h"
 #include "depth/Perspective.h"
@@ -232,6 +233,9 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
 
 int main(int argc, char **argv)
 {
+    // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
+    ts::startWithHugePages(argv);
+    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
     double mp = 2.0;
     bool doQuality = false, doLdlt = false;
     for (int a = 1; a < argc; ++a) {
