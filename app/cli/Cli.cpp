@@ -8,6 +8,8 @@
 #include "export/MapExport.h"
 #include "geometry/RegionGrid.h"
 #include "geometry/RegionStats.h"
+#include "io/TskFile.h"
+#include "pipeline/RegionPipeline.h"
 #include "uv/SurfaceCoords.h"
 #include "worker/ExportJob.h"
 #include "worker/ProjectOutputs.h"
@@ -172,15 +174,8 @@ void warnMovedPins(const Document &doc)
     for (const Region &r : doc.project().regions) {
         if (!r.texture)
             continue;
-        const auto grid = locator.grid(QString::fromStdString(r.id));
-        const PinPlacement pin =
-            placePin(grid->x0, grid->y0, grid->width, grid->height, grid->inside, r.texture->pinImage);
-        if (!pin.moved)
-            continue;
-        std::fprintf(g_errorStream,
-                     "warning: region \"%s\": pin_image (%g, %g) is outside the region; the texture is pinned at "
-                     "the nearest inside point (%g, %g)\n",
-                     r.id.c_str(), r.texture->pinImage.x, r.texture->pinImage.y, pin.point.x, pin.point.y);
+        if (const QString warning = movedPinWarning(r, *locator.grid(QString::fromStdString(r.id))); !warning.isEmpty())
+            std::fprintf(g_errorStream, "warning: %s\n", warning.toUtf8().constData());
     }
     std::fflush(g_errorStream);
 }
@@ -199,24 +194,39 @@ int cmdInfo(const QStringList &args)
 {
     const Parsed p = parse(args, {});
     requirePositional(p, 1, "P.tsk");
-    const Expected<std::unique_ptr<Document>> loaded = loadProject(p.positional[0]);
-    if (!loaded)
-        return fail(CliBadInput, errorText(loaded));
-    const std::unique_ptr<Document> &doc = *loaded;
+    const QString path = p.positional[0];
+    // The project and its textures; of the photo only its header: the depth
+    // needs the image's size, not its pixels.
+    TskReadOptions readOptions;
+    readOptions.decodeBaseImage = false;
+    Expected<ProjectFile> file = readTsk(path, {}, readOptions);
+    if (!file)
+        return fail(CliBadInput, errorText(file));
+    const Project &project = file->project;
+    const EncodedImage *base = file->baseImage();
+    const Expected<ImageInfo> size = projectImageInfo(base ? *base : EncodedImage{}, project.image, path);
+    if (!size)
+        return fail(CliBadInput, errorText(size));
 
-    // Depth needs the normals: every stage up to depth runs, no compositing.
-    const DocumentSnapshot snapshot = doc->snapshot();
-    ProjectRenderer renderer;
-    ProjectRenderControl control;
-    control.composite = false;
-    control.keepSolvers = false;
-    renderSnapshot(snapshot, renderer, control);
+    // Every stage up to depth, one region at a time, each solver freed when
+    // its normals are done: no texture coordinates, no compositing.
+    std::map<std::string, RegionPipeline> pipelines;
+    for (const Region &r : project.regions) {
+        PipelineControl control;
+        control.keepSolver = false;
+        control.lastStage = PipelineStage::Depth;
+        RegionPipeline &pipeline = pipelines[r.id];
+        pipeline.update(r, size->width, size->height, control);
+        if (const QString warning = movedPinWarning(r, *pipeline.grid()); !warning.isEmpty())
+            std::fprintf(g_errorStream, "warning: %s\n", warning.toUtf8().constData());
+    }
+    std::fflush(g_errorStream);
 
-    QJsonObject image{{QStringLiteral("width"), doc->imageWidth()}, {QStringLiteral("height"), doc->imageHeight()}};
+    QJsonObject image{{QStringLiteral("width"), size->width}, {QStringLiteral("height"), size->height}};
     QJsonArray regions;
     auto point = [](Vec2 p) { return QJsonArray{p.x, p.y}; };
-    for (const Region &r : doc->project().regions) {
-        const RegionPipeline *p = renderer.pipeline(r.id);
+    for (const Region &r : project.regions) {
+        const RegionPipeline *p = &pipelines.at(r.id);
         const RegionGrid &grid = *p->grid();
         QJsonObject o;
         o[QStringLiteral("id")] = QString::fromStdString(r.id);

@@ -104,6 +104,35 @@ QString quotedPath(const QString &path)
 
 } // namespace
 
+Expected<ImageInfo> projectImageInfo(const EncodedImage &image, const std::string &name, const QString &projectPath)
+{
+    if (image.pixels)
+        return ImageInfo{image.pixels->width(), image.pixels->height(), image.pixels->channels(), image.pixels->type()};
+    if (!image.bytes)
+        return failure(QCoreApplication::translate("Export", "There is no image to export."));
+    Expected<ImageInfo> probed = probeImage(*image.bytes, name);
+    if (!probed) // (readTsk() read the same header)
+        return failure(QStringLiteral("%1: image %2: %3")
+                           .arg(quotedPath(projectPath), quotedPath(QString::fromStdString(name)), errorText(probed)));
+    probed->channels = std::min(probed->channels, 4);
+    return probed;
+}
+
+QString movedPinWarning(const Region &region, const RegionGrid &grid)
+{
+    if (!region.texture)
+        return {};
+    const PinPlacement pin = placePin(grid.x0, grid.y0, grid.width, grid.height, grid.inside, region.texture->pinImage);
+    if (!pin.moved)
+        return {};
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "region \"%s\": pin_image (%g, %g) is outside the region; the texture is pinned at the "
+                  "nearest inside point (%g, %g)",
+                  region.id.c_str(), region.texture->pinImage.x, region.texture->pinImage.y, pin.point.x, pin.point.y);
+    return QString::fromUtf8(line);
+}
+
 Expected<void> renderProjectFile(const QString &projectPath, const QString &outPath,
                                  const RenderCommandOptions &options)
 {
@@ -135,20 +164,13 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
     std::shared_ptr<const std::vector<std::uint8_t>> baseBytes = std::move(baseEntry->second.bytes);
     const SharedImage decodedBase = baseEntry->second.pixels; // when it is also a texture
     baseEntry->second = EncodedImage{};
-    ImageInfo info;
-    if (decodedBase) {
-        info = {decodedBase->width(), decodedBase->height(), decodedBase->channels(), decodedBase->type()};
-    } else {
-        const Expected<ImageInfo> probed = probeImage(*baseBytes, project.image);
-        if (!probed) // readTsk() read the same header
-            return failure(QStringLiteral("%1: image %2: %3")
-                               .arg(quotedPath(projectPath), quotedPath(QString::fromStdString(project.image)),
-                                    errorText(probed)));
-        info = *probed;
-        info.channels = std::min(info.channels, 4);
-        // Read again when decoded: not held while the normals are solved.
-        baseBytes.reset();
-    }
+    const Expected<ImageInfo> probed =
+        projectImageInfo(EncodedImage{baseBytes, decodedBase}, project.image, projectPath);
+    if (!probed)
+        return probed.error();
+    const ImageInfo info = *probed;
+    if (!decodedBase)
+        baseBytes.reset(); // read again when decoded: not held while the normals are solved
     timings.load = seconds();
 
     // The encoder's thread: rows as the composite makes them.
@@ -247,17 +269,8 @@ Expected<void> renderProjectFile(const QString &projectPath, const QString &outP
             const RegionPipeline *p = renderer.pipeline(r.id);
             if (!r.texture || !p || !p->grid())
                 continue;
-            const RegionGrid &grid = *p->grid();
-            const PinPlacement pin =
-                placePin(grid.x0, grid.y0, grid.width, grid.height, grid.inside, r.texture->pinImage);
-            if (!pin.moved)
-                continue;
-            char line[512];
-            std::snprintf(line, sizeof line,
-                          "region \"%s\": pin_image (%g, %g) is outside the region; the texture is pinned at the "
-                          "nearest inside point (%g, %g)",
-                          r.id.c_str(), r.texture->pinImage.x, r.texture->pinImage.y, pin.point.x, pin.point.y);
-            options.warn(QString::fromUtf8(line));
+            if (const QString warning = movedPinWarning(r, *p->grid()); !warning.isEmpty())
+                options.warn(warning);
         }
 
     if (!decoded)

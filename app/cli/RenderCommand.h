@@ -9,6 +9,7 @@
 // atomically: on any failure there is no output file.
 
 #include "export/FlattenedExport.h"
+#include "image/ImageIO.h"
 #include "model/Expected.h"
 
 #include <QString>
@@ -34,6 +35,21 @@ struct RenderCommandOptions {
     /// Seconds since the start of each step, when given.
     RenderTimings *timings = nullptr;
 };
+
+struct EncodedImage;
+struct Region;
+struct RegionGrid;
+
+/// The size, channels (at most 4) and type of a project's photo from the
+/// file's header, when readTsk() left it encoded (or from its pixels, when
+/// it is also a texture and was decoded). An error names the project and the
+/// image.
+Expected<ImageInfo> projectImageInfo(const EncodedImage &image, const std::string &name, const QString &projectPath);
+
+/// The warning (without "warning: ") for a region whose pin_image is outside
+/// it, where the texture is then pinned; empty when the pin is inside or
+/// there is no texture.
+QString movedPinWarning(const Region &region, const RegionGrid &grid);
 
 /// Renders the project at `projectPath` into `outPath` (png, jpg, tif or exr
 /// by its extension). An error's message names the file and the problem.

@@ -222,8 +222,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         d->valid = PipelineStage::Depth;
     }
 
-    if (!inputs) // geometry and normals only
-        return true;
+    if (control.lastStage <= PipelineStage::Normals || (!inputs && control.lastStage != PipelineStage::Depth))
+        return true; // (without a base image: geometry and normals only, unless the depth is asked for)
 
     if (d->valid <= PipelineStage::Depth) {
         if (cancelled())
@@ -244,6 +244,8 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
         seconds.depth = since(t0);
         d->valid = PipelineStage::Uv;
     }
+    if (!inputs || control.lastStage <= PipelineStage::Depth)
+        return true;
 
     if (d->valid <= PipelineStage::Uv) {
         if (cancelled())

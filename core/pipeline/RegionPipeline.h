@@ -74,6 +74,11 @@ struct PipelineControl {
     /// renders and exports keep the default. A field solved more loosely
     /// than asked is solved again.
     double normalTolerance = 1e-6;
+    /// The last stage to bring up to date; the later ones stay stale for a
+    /// next update() (the command line's info needs the depth only). The
+    /// form of update() without a base image stops after the normals unless
+    /// this asks for the depth, and never runs the stages after it.
+    PipelineStage lastStage = PipelineStage::UpToDate;
 };
 
 /// Counts of the work done, for tests and benchmarks.
