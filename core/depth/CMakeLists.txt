@@ -2,7 +2,7 @@
 # the link least-squares solver shared with core/uv. Eigen only in .cpp files.
 target_sources(texsketch_core PRIVATE
     DepthMap.h
-    detail/LargeBuffer.h
+    detail/LargeBuffer.h detail/ParallelRows.h
     DepthIntegration.h DepthIntegration.cpp
     EstimateDepth.h EstimateDepth.cpp
     LinkPoissonSolver.h LinkPoissonSolver.cpp

@@ -1,5 +1,8 @@
 #include "depth/DepthIntegration.h"
 
+#include "depth/detail/LargeBuffer.h"
+#include "depth/detail/ParallelRows.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,71 +17,92 @@ size_t idx(int i, int j, int w)
     return static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
 }
 
-struct Slopes {
-    std::vector<float> gx, gy;
-};
-
-Slopes computeSlopes(const RegionGrid &grid, const NormalField &normals, double maxSlope)
+// Clamped slopes (dd/dx, dd/dy) per pixel, interleaved; 0 outside the region
+// or without normals. By bands of rows, on both cores.
+detail::LargeVector<float> computeSlopes(const RegionGrid &grid, const NormalField &normals, double maxSlope)
 {
-    const size_t n = static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height);
-    Slopes s;
-    s.gx.assign(n, 0.0f);
-    s.gy.assign(n, 0.0f);
+    const size_t W = static_cast<size_t>(grid.width), n = W * static_cast<size_t>(grid.height);
+    detail::LargeVector<float> g;
+    g.resize(2 * n);
     const bool haveNormals = normals.width == grid.width && normals.height == grid.height && normals.n.size() >= 3 * n;
-    if (!haveNormals)
-        return s;
-    for (size_t k = 0; k < n; ++k) {
-        if (!grid.inside[k])
-            continue;
-        const float *v = normals.n.data() + 3 * k;
-        depthSlope(v[0], v[1], v[2], maxSlope, s.gx[k], s.gy[k]);
-    }
-    return s;
-}
-
-// Target differences d_b - d_a of the right and down links.
-void linkTargets(const RegionGrid &grid, const Slopes &s, std::vector<float> &oR, std::vector<float> &oD)
-{
-    const int w = grid.width, h = grid.height;
-    oR.assign(s.gx.size(), 0.0f);
-    oD.assign(s.gx.size(), 0.0f);
-    for (int j = 0; j < h; ++j) {
-        for (int i = 0; i < w; ++i) {
-            const size_t k = idx(i, j, w);
-            if (i + 1 < w)
-                oR[k] = 0.5f * (s.gx[k] + s.gx[k + 1]);
-            if (j + 1 < h)
-                oD[k] = 0.5f * (s.gy[k] + s.gy[k + static_cast<size_t>(w)]);
+    detail::parallelRows(grid.height, static_cast<long long>(n), [&](int j0, int j1) {
+        for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k) {
+            if (!haveNormals || !grid.inside[k]) {
+                g[2 * k] = g[2 * k + 1] = 0.0f;
+                continue;
+            }
+            const float *v = normals.n.data() + 3 * k;
+            depthSlope(v[0], v[1], v[2], maxSlope, g[2 * k], g[2 * k + 1]);
         }
-    }
+    });
+    return g;
 }
 
-// Breadth-first path integration from every subregion's middle pixel.
-std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> &middles, const std::vector<float> &oR,
-                                 const std::vector<float> &oD)
+// Target differences d_b - d_a of the right and down links (b = k + 1, k + w).
+float targetRight(const float *g, size_t k)
+{
+    return 0.5f * (g[2 * k] + g[2 * k + 2]);
+}
+float targetDown(const float *g, size_t k, size_t W)
+{
+    return 0.5f * (g[2 * k + 1] + g[2 * (k + W) + 1]);
+}
+
+// Breadth-first path integration from every subregion's middle pixel, in one
+// pass: a pixel leaves the queue only after every pixel one step closer, so
+// its value is taken as it leaves.
+std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> &middles, const float *g)
 {
     const int w = grid.width, h = grid.height;
     const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+    const size_t W = static_cast<size_t>(w);
     std::vector<float> d(n, 0.0f);
-    std::vector<int> dist(n, -1);
-    std::vector<int> queue;
-    queue.reserve(static_cast<size_t>(grid.pixelCount));
+    detail::LargeVector<int> dist;
+    dist.assign(n, -1);
+    detail::LargeVector<int> queue;
+    queue.resize(std::max<size_t>(static_cast<size_t>(std::max(0LL, grid.pixelCount)), middles.size()) + 1);
+    size_t tail = 0;
+    auto push = [&](size_t k) {
+        if (tail == queue.size())
+            queue.resize(2 * queue.size());
+        queue[tail++] = static_cast<int>(k);
+    };
     for (int m : middles) {
         if (m < 0)
             continue;
         dist[static_cast<size_t>(m)] = 0;
-        queue.push_back(m);
+        push(static_cast<size_t>(m));
     }
-    // Pass 1: BFS distances. Pass 2 (same order): each pixel from its
-    // neighbours one step closer, all known by then.
-    for (size_t q = 0; q < queue.size(); ++q) {
+    for (size_t q = 0; q < tail; ++q) {
         const size_t k = static_cast<size_t>(queue[q]);
-        const int i = static_cast<int>(k % static_cast<size_t>(w)), j = static_cast<int>(k / static_cast<size_t>(w));
-        const int dk = dist[k] + 1;
+        const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
+        const int dk = dist[k];
+        if (dk > 0) {
+            const int before = dk - 1;
+            double sum = 0.0;
+            int count = 0;
+            if (i + 1 < w && grid.linkRight[k] && dist[k + 1] == before) {
+                sum += d[k + 1] - targetRight(g, k);
+                ++count;
+            }
+            if (i > 0 && grid.linkRight[k - 1] && dist[k - 1] == before) {
+                sum += d[k - 1] + targetRight(g, k - 1);
+                ++count;
+            }
+            if (j + 1 < h && grid.linkDown[k] && dist[k + W] == before) {
+                sum += d[k + W] - targetDown(g, k, W);
+                ++count;
+            }
+            if (j > 0 && grid.linkDown[k - W] && dist[k - W] == before) {
+                sum += d[k - W] + targetDown(g, k - W, W);
+                ++count;
+            }
+            d[k] = count > 0 ? static_cast<float>(sum / count) : 0.0f;
+        }
         auto visit = [&](size_t nb) {
             if (dist[nb] < 0) {
-                dist[nb] = dk;
-                queue.push_back(static_cast<int>(nb));
+                dist[nb] = dk + 1;
+                push(nb);
             }
         };
         if (i + 1 < w && grid.linkRight[k])
@@ -86,38 +110,39 @@ std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> 
         if (i > 0 && grid.linkRight[k - 1])
             visit(k - 1);
         if (j + 1 < h && grid.linkDown[k])
-            visit(k + static_cast<size_t>(w));
-        if (j > 0 && grid.linkDown[k - static_cast<size_t>(w)])
-            visit(k - static_cast<size_t>(w));
-    }
-    for (size_t q = 0; q < queue.size(); ++q) {
-        const size_t k = static_cast<size_t>(queue[q]);
-        if (dist[k] == 0)
-            continue;
-        const int i = static_cast<int>(k % static_cast<size_t>(w)), j = static_cast<int>(k / static_cast<size_t>(w));
-        const int before = dist[k] - 1;
-        double sum = 0.0;
-        int count = 0;
-        const size_t W = static_cast<size_t>(w);
-        if (i + 1 < w && grid.linkRight[k] && dist[k + 1] == before) {
-            sum += d[k + 1] - oR[k];
-            ++count;
-        }
-        if (i > 0 && grid.linkRight[k - 1] && dist[k - 1] == before) {
-            sum += d[k - 1] + oR[k - 1];
-            ++count;
-        }
-        if (j + 1 < h && grid.linkDown[k] && dist[k + W] == before) {
-            sum += d[k + W] - oD[k];
-            ++count;
-        }
-        if (j > 0 && grid.linkDown[k - W] && dist[k - W] == before) {
-            sum += d[k - W] + oD[k - W];
-            ++count;
-        }
-        d[k] = count > 0 ? static_cast<float>(sum / count) : 0.0f;
+            visit(k + W);
+        if (j > 0 && grid.linkDown[k - W])
+            visit(k - W);
     }
     return d;
+}
+
+// The least-squares right-hand side of the link targets (LinkPoissonSolver.h,
+// linkRhs: the same sums in the same order, gathered per pixel so that rows
+// run in parallel).
+void depthRhs(const RegionGrid &grid, const float *g, double *b)
+{
+    const int w = grid.width, h = grid.height;
+    const size_t W = static_cast<size_t>(w), n = W * static_cast<size_t>(h);
+    const std::uint8_t *in = grid.inside.data(), *lr = grid.linkRight.data(), *ld = grid.linkDown.data();
+    detail::parallelRows(h, static_cast<long long>(n), [&](int j0, int j1) {
+        for (int j = j0; j < j1; ++j)
+            for (int i = 0; i < w; ++i) {
+                const size_t k = static_cast<size_t>(j) * W + static_cast<size_t>(i);
+                double v = 0.0;
+                if (in[k]) {
+                    if (j > 0 && in[k - W] && ld[k - W])
+                        v += static_cast<double>(targetDown(g, k - W, W));
+                    if (i > 0 && in[k - 1] && lr[k - 1])
+                        v += static_cast<double>(targetRight(g, k - 1));
+                    if (i + 1 < w && lr[k] && in[k + 1])
+                        v -= static_cast<double>(targetRight(g, k));
+                    if (j + 1 < h && ld[k] && in[k + W])
+                        v -= static_cast<double>(targetDown(g, k, W));
+                }
+                b[k] = v;
+            }
+    });
 }
 
 } // namespace
@@ -226,34 +251,36 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
         out.depth.assign(n, 0.0f); // empty or inconsistent grid: nothing to integrate
         return out;
     }
-    const Slopes s = computeSlopes(grid, normals, options.maxSlope);
-    std::vector<float> oR, oD;
-    linkTargets(grid, s, oR, oD);
+    const detail::LargeVector<float> g = computeSlopes(grid, normals, options.maxSlope);
     const std::vector<int> middles = subregionMiddlePixels(grid);
 
     const bool poisson = options.method == DepthOptions::Method::Poisson;
     if (!poisson || options.warmStartFromPath)
-        out.depth = integratePath(grid, middles, oR, oD);
+        out.depth = integratePath(grid, middles, g.data());
     if (poisson) {
+        // The links and the mask are read in place (unit weights).
         LinkLaplacian sys;
         sys.width = grid.width;
         sys.height = grid.height;
-        sys.wRight.resize(n);
-        sys.wDown.resize(n);
-        for (size_t k = 0; k < n; ++k) {
-            sys.wRight[k] = grid.linkRight[k] ? 1.0f : 0.0f;
-            sys.wDown[k] = grid.linkDown[k] ? 1.0f : 0.0f;
-        }
+        sys.unitRight = grid.linkRight.data();
+        sys.unitDown = grid.linkDown.data();
+        sys.activeMask = grid.inside.data();
         for (int m : middles)
             if (m >= 0)
                 sys.anchorPixels.push_back(m);
-        sys.active = grid.inside;
-        const std::vector<double> rhs = linkRhs(sys, oR, oD);
-        std::vector<double> x;
-        if (!out.depth.empty())
-            x.assign(out.depth.begin(), out.depth.end());
+        detail::LargeVector<double> rhs, x;
+        rhs.resize(n);
+        x.resize(n);
+        depthRhs(grid, g.data(), rhs.data());
+        const bool warm = !out.depth.empty();
+        if (warm)
+            detail::parallelRows(grid.height, static_cast<long long>(n), [&](int j0, int j1) {
+                const size_t W = static_cast<size_t>(grid.width);
+                for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k)
+                    x[k] = out.depth[k];
+            });
         LinkPoissonSolver solver(sys, options.solver);
-        const LinkPoissonStats st = solver.solve(rhs, x);
+        const LinkPoissonStats st = solver.solve(rhs.data(), x.data(), warm);
         out.iterations = st.iterations;
         out.relativeResidual = st.relativeResidual;
         out.depth.resize(n);
@@ -263,10 +290,13 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
         for (size_t l = 0; l < middles.size(); ++l)
             if (middles[l] >= 0)
                 shift[l] = x[static_cast<size_t>(middles[l])];
-        for (size_t k = 0; k < n; ++k) {
-            const int l = grid.label[k];
-            out.depth[k] = l >= 0 ? static_cast<float>(x[k] - shift[static_cast<size_t>(l)]) : 0.0f;
-        }
+        detail::parallelRows(grid.height, static_cast<long long>(n), [&](int j0, int j1) {
+            const size_t W = static_cast<size_t>(grid.width);
+            for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k) {
+                const int l = grid.label[k];
+                out.depth[k] = l >= 0 ? static_cast<float>(x[k] - shift[static_cast<size_t>(l)]) : 0.0f;
+            }
+        });
     }
     out.extremes = findDepthExtremes(out, grid.inside);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

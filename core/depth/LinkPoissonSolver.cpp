@@ -2,6 +2,7 @@
 
 #include "depth/detail/LargeBuffer.h"
 #include "detail/Multigrid.h"
+#include "depth/detail/ParallelRows.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -22,16 +23,28 @@ double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+using detail::forRowBands;
+using Bands = detail::RowBands;
+
 /// Row-major floats with P zeros before and after, so the kernels can read
 /// k +- 1 and k +- w without boundary branches.
 struct PaddedArray {
     detail::LargeVector<float> v;
     std::ptrdiff_t pad = 0;
 
+    /// All zeros.
     void init(size_t n, std::ptrdiff_t p)
     {
         pad = p;
         v.assign(n + 2 * static_cast<size_t>(p), 0.0f);
+    }
+    /// Zero padding, the n entries left for the caller to write.
+    void initPadding(size_t n, std::ptrdiff_t p)
+    {
+        pad = p;
+        v.resize(n + 2 * static_cast<size_t>(p));
+        std::fill(v.begin(), v.begin() + p, 0.0f);
+        std::fill(v.end() - p, v.end(), 0.0f);
     }
     float &operator[](size_t k) { return v[static_cast<size_t>(pad) + k]; }
     float operator[](size_t k) const { return v[static_cast<size_t>(pad) + k]; }
@@ -48,7 +61,7 @@ struct Level {
     detail::LargeVector<float> diag; // anchor + sum of incident link weights; 0 = inactive
     detail::LargeVector<float> invDiag; // 1 / diag, 0 where inactive
     PaddedArray xv; // iterate (float: it is only a preconditioner)
-    detail::LargeVector<float> b, r;
+    detail::LargeVector<float> b;
     long long active = 0;
 
     size_t size() const { return static_cast<size_t>(w) * static_cast<size_t>(h); }
@@ -60,31 +73,63 @@ struct Level {
     void finish()
     {
         const size_t n = size();
-        invDiag.assign(n, 0.0f);
-        for (size_t k = 0; k < n; ++k)
-            if (diag[k] != 0.0f)
-                invDiag[k] = 1.0f / diag[k];
+        invDiag.resize(n);
         xv.init(n, pad());
-        b.assign(n, 0.0f);
-        r.assign(n, 0.0f);
+        b.resize(n);
+        forRowBands(Bands(h), static_cast<long long>(n), [&](int j0, int j1, int) {
+            const size_t k1 = static_cast<size_t>(j1) * static_cast<size_t>(w);
+            for (size_t k = static_cast<size_t>(j0) * static_cast<size_t>(w); k < k1; ++k)
+                invDiag[k] = diag[k] != 0.0f ? 1.0f / diag[k] : 0.0f;
+        });
     }
 };
 
-// y = A x (x padded like the level, y plain; inactive entries get 0).
-void applyLevel(const Level &L, const double *x, double *y)
+// y = A x over rows [j0, j1) (x padded like the level, y plain; inactive
+// entries get 0); returns the sum of x_k y_k there.
+double applyRows(const Level &L, const double *x, double *y, int j0, int j1)
 {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    const std::ptrdiff_t W = L.w;
+    const std::ptrdiff_t k0 = j0 * W, k1 = j1 * W;
     const float *wr = L.wr(), *wd = L.wd();
     const float *dg = L.diag.data();
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    double sum = 0.0;
+    for (std::ptrdiff_t k = k0; k < k1; ++k) {
         if (dg[k] == 0.0f) {
             y[k] = 0.0;
             continue;
         }
-        y[k] = static_cast<double>(dg[k]) * x[k]
+        const double v = static_cast<double>(dg[k]) * x[k]
             - (static_cast<double>(wr[k]) * x[k + 1] + static_cast<double>(wr[k - 1]) * x[k - 1]
                + static_cast<double>(wd[k]) * x[k + W] + static_cast<double>(wd[k - W]) * x[k - W]);
+        y[k] = v;
+        sum += x[k] * v;
     }
+    return sum;
+}
+
+// y = A x on the whole level, on both cores; returns x . y (summed by band).
+double applyLevel(const Level &L, const double *x, double *y)
+{
+    const Bands bands(L.h);
+    double part[64];
+    forRowBands(bands, static_cast<long long>(L.size()),
+                [&](int j0, int j1, int b) { part[b] = applyRows(L, x, y, j0, j1); });
+    double sum = 0.0;
+    for (int b = 0; b < bands.count; ++b)
+        sum += part[b];
+    return sum;
+}
+
+// The first forward sweep from x = 0: the neighbours not yet visited are 0,
+// so only the left and upper ones are read (the same arithmetic as a sweep
+// over zeros), and every entry is written, inactive ones 0.
+void gaussSeidelForwardFromZero(Level &L)
+{
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
+    float *x = L.x();
+    const float *wr = L.wr(), *wd = L.wd(), *id = L.invDiag.data(), *b = L.b.data();
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+        x[k] = id[k] != 0.0f ? (b[k] + wr[k - 1] * x[k - 1] + wd[k - W] * x[k - W]) * id[k] : 0.0f;
 }
 
 void gaussSeidelForward(Level &L)
@@ -107,17 +152,18 @@ void gaussSeidelBackward(Level &L)
             x[k] = (b[k] + wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]) * id[k];
 }
 
-// r = b - A x on a level (float).
-void residual(Level &L)
+// Residual r = b - A x of one fine row (float), into r[0 .. w).
+void residualRow(const Level &L, int j, float *r)
 {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(L.size()), W = L.w;
-    const float *x = L.x();
+    const std::ptrdiff_t W = L.w, k0 = j * W;
+    const float *x = L.xv.base();
     const float *wr = L.wr(), *wd = L.wd(), *dg = L.diag.data(), *b = L.b.data();
-    float *r = L.r.data();
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-        r[k] = dg[k] == 0.0f ? 0.0f
+    for (std::ptrdiff_t i = 0; i < W; ++i) {
+        const std::ptrdiff_t k = k0 + i;
+        r[i] = dg[k] == 0.0f ? 0.0f
                              : b[k]
                 - (dg[k] * x[k] - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
+    }
 }
 
 } // namespace
@@ -146,39 +192,70 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
     L0.w = s.width;
     L0.h = s.height;
     const size_t n = L0.size();
-    L0.wR.init(n, L0.pad());
-    L0.wD.init(n, L0.pad());
-    L0.diag.assign(n, 0.0f);
-    auto isActive = [&](size_t k) { return !s.active.empty() && s.active[k] != 0; };
-    for (int j = 0; j < L0.h; ++j) {
-        for (int i = 0; i < L0.w; ++i) {
-            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(L0.w) + static_cast<size_t>(i);
-            if (!isActive(k))
-                continue;
-            if (i + 1 < L0.w && isActive(k + 1) && s.wRight[k] > 0.0f)
-                L0.wR[k] = s.wRight[k];
-            if (j + 1 < L0.h && isActive(k + static_cast<size_t>(L0.w)) && s.wDown[k] > 0.0f)
-                L0.wD[k] = s.wDown[k];
+    const size_t W = static_cast<size_t>(L0.w);
+    L0.wR.initPadding(n, L0.pad());
+    L0.wD.initPadding(n, L0.pad());
+    L0.diag.resize(n);
+    const std::uint8_t *act = s.active.size() == n ? s.active.data() : (s.active.empty() ? s.activeMask : nullptr);
+    const bool dense = s.anchor.size() == n;
+    const bool unitR = s.wRight.size() != n && s.unitRight, unitD = s.wDown.size() != n && s.unitDown;
+    auto isActive = [&](size_t k) { return act && act[k] != 0; };
+    auto weightRight = [&](size_t k) {
+        return unitR ? (s.unitRight[k] ? 1.0f : 0.0f) : (s.wRight.size() == n ? s.wRight[k] : 0.0f);
+    };
+    auto weightDown = [&](size_t k) {
+        return unitD ? (s.unitDown[k] ? 1.0f : 0.0f) : (s.wDown.size() == n ? s.wDown[k] : 0.0f);
+    };
+    // The links of active pairs, by bands of rows.
+    const Bands bands0(L0.h);
+    forRowBands(bands0, static_cast<long long>(n), [&](int j0, int j1, int) {
+        for (int j = j0; j < j1; ++j) {
+            for (size_t i = 0; i < W; ++i) {
+                const size_t k = static_cast<size_t>(j) * W + i;
+                float wr = 0.0f, wd = 0.0f;
+                if (isActive(k)) {
+                    if (i + 1 < W && isActive(k + 1)) {
+                        const float v = weightRight(k);
+                        wr = v > 0.0f ? v : 0.0f;
+                    }
+                    if (j + 1 < L0.h && isActive(k + W)) {
+                        const float v = weightDown(k);
+                        wd = v > 0.0f ? v : 0.0f;
+                    }
+                }
+                L0.wR[k] = wr;
+                L0.wD[k] = wd;
+            }
         }
-    }
-    for (int j = 0; j < L0.h; ++j) {
-        for (int i = 0; i < L0.w; ++i) {
-            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(L0.w) + static_cast<size_t>(i);
-            if (!isActive(k))
-                continue;
-            float dg = s.anchor.size() == n ? std::max(0.0f, s.anchor[k]) : 0.0f;
-            dg += L0.wR[k] + L0.wD[k];
-            if (i > 0)
-                dg += L0.wR[k - 1];
-            if (j > 0)
-                dg += L0.wD[k - static_cast<size_t>(L0.w)];
-            // An active pixel with neither links nor anchor is its own
-            // unanchored component: leave it out (x = 0) rather than singular.
-            L0.diag[k] = dg;
-            if (dg > 0.0f)
-                ++L0.active;
+    });
+    // The diagonal: anchor plus incident links.
+    long long activePart[64] = {};
+    forRowBands(bands0, static_cast<long long>(n), [&](int j0, int j1, int band) {
+        long long count = 0;
+        for (int j = j0; j < j1; ++j) {
+            for (size_t i = 0; i < W; ++i) {
+                const size_t k = static_cast<size_t>(j) * W + i;
+                if (!isActive(k)) {
+                    L0.diag[k] = 0.0f;
+                    continue;
+                }
+                float dg = dense ? std::max(0.0f, s.anchor[k]) : 0.0f;
+                dg += L0.wR[k] + L0.wD[k];
+                if (i > 0)
+                    dg += L0.wR[k - 1];
+                if (j > 0)
+                    dg += L0.wD[k - W];
+                // An active pixel with neither links nor anchor is its own
+                // unanchored component: leave it out (x = 0) rather than singular.
+                L0.diag[k] = dg;
+                if (dg > 0.0f)
+                    ++count;
+            }
         }
-    }
+        activePart[band] = count;
+    });
+    for (int b = 0; b < bands0.count; ++b)
+        L0.active += activePart[b];
     for (int k : s.anchorPixels) {
         const size_t kk = static_cast<size_t>(k);
         if (k >= 0 && kk < n && isActive(kk)) {
@@ -189,50 +266,65 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
     }
     levels.push_back(std::move(L0));
 
-    // Coarsen by 2 x 2 aggregation until small.
+    // Coarsen by 2 x 2 aggregation until small; each coarse row from its two
+    // fine rows (the same sums, in the same order, as a pass over the fine grid).
     while (levels.back().active > options.coarsestSize && (levels.back().w > 1 || levels.back().h > 1)) {
         const Level &F = levels.back();
         Level C;
         C.w = (F.w + 1) / 2;
         C.h = (F.h + 1) / 2;
         const size_t nc = C.size();
-        C.wR.init(nc, C.pad());
-        C.wD.init(nc, C.pad());
-        std::vector<float> sumDiag(nc, 0.0f), internal(nc, 0.0f);
-        std::vector<std::uint8_t> act(nc, 0);
-        for (int j = 0; j < F.h; ++j) {
-            for (int i = 0; i < F.w; ++i) {
-                const size_t k = static_cast<size_t>(j) * static_cast<size_t>(F.w) + static_cast<size_t>(i);
-                if (F.diag[k] == 0.0f)
-                    continue;
-                const size_t c = static_cast<size_t>(j / 2) * static_cast<size_t>(C.w) + static_cast<size_t>(i / 2);
-                act[c] = 1;
-                sumDiag[c] += F.diag[k];
-                if (F.wR[k] > 0.0f) {
-                    if ((i & 1) == 0)
-                        internal[c] += F.wR[k];
-                    else
-                        C.wR[c] += F.wR[k];
-                }
-                if (F.wD[k] > 0.0f) {
-                    if ((j & 1) == 0)
-                        internal[c] += F.wD[k];
-                    else
-                        C.wD[c] += F.wD[k];
+        C.wR.initPadding(nc, C.pad());
+        C.wD.initPadding(nc, C.pad());
+        C.diag.resize(nc);
+        const Bands bands(C.h, 16);
+        long long part[64] = {};
+        forRowBands(bands, static_cast<long long>(F.size()), [&](int jc0, int jc1, int band) {
+            long long count = 0;
+            for (int jc = jc0; jc < jc1; ++jc) {
+                for (int ic = 0; ic < C.w; ++ic) {
+                    const size_t c = static_cast<size_t>(jc) * static_cast<size_t>(C.w) + static_cast<size_t>(ic);
+                    float sumDiag = 0.0f, internal = 0.0f, cr = 0.0f, cd = 0.0f;
+                    bool any = false;
+                    for (int j = 2 * jc; j < std::min(2 * jc + 2, F.h); ++j) {
+                        for (int i = 2 * ic; i < std::min(2 * ic + 2, F.w); ++i) {
+                            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(F.w) + static_cast<size_t>(i);
+                            if (F.diag[k] == 0.0f)
+                                continue;
+                            any = true;
+                            sumDiag += F.diag[k];
+                            if (F.wR[k] > 0.0f) {
+                                if ((i & 1) == 0)
+                                    internal += F.wR[k];
+                                else
+                                    cr += F.wR[k];
+                            }
+                            if (F.wD[k] > 0.0f) {
+                                if ((j & 1) == 0)
+                                    internal += F.wD[k];
+                                else
+                                    cd += F.wD[k];
+                            }
+                        }
+                    }
+                    C.wR[c] = cr;
+                    C.wD[c] = cd;
+                    if (!any) {
+                        C.diag[c] = 0.0f;
+                        continue;
+                    }
+                    // Galerkin diagonal: sum over the block of A minus twice the internal links.
+                    float dg = sumDiag - 2.0f * internal;
+                    if (dg <= 0.0f)
+                        dg = 1e-12f; // rounding only: a block always keeps its external links or anchor
+                    C.diag[c] = dg;
+                    ++count;
                 }
             }
-        }
-        C.diag.assign(nc, 0.0f);
-        for (size_t c = 0; c < nc; ++c) {
-            if (!act[c])
-                continue;
-            // Galerkin diagonal: sum over the block of A minus twice the internal links.
-            float dg = sumDiag[c] - 2.0f * internal[c];
-            if (dg <= 0.0f)
-                dg = 1e-12f; // rounding only: a block always keeps its external links or anchor
-            C.diag[c] = dg;
-            ++C.active;
-        }
+            part[band] = count;
+        });
+        for (int b = 0; b < bands.count; ++b)
+            C.active += part[b];
         if (C.active >= F.active)
             break;
         levels.push_back(std::move(C));
@@ -309,23 +401,32 @@ struct LinkPoissonSolver::Impl::CycleOps {
     void preSmooth(std::size_t l)
     {
         Level &L = s.levels[l];
-        std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
-        for (int i = 0; i < s.options.smoothingSweeps; ++i)
+        if (s.options.smoothingSweeps <= 0) {
+            std::fill(L.xv.v.begin(), L.xv.v.end(), 0.0f);
+            return;
+        }
+        gaussSeidelForwardFromZero(L);
+        for (int i = 1; i < s.options.smoothingSweeps; ++i)
             gaussSeidelForward(L);
     }
     void restrictResidual(std::size_t l)
     {
         Level &L = s.levels[l], &C = s.levels[l + 1];
-        residual(L);
-        // P^T: sums over the 2 x 2 blocks.
-        std::fill(C.b.begin(), C.b.end(), 0.0f);
-        const size_t W = static_cast<size_t>(L.w), CW = static_cast<size_t>(C.w);
-        for (int j = 0; j < L.h; ++j) {
-            const float *rr = L.r.data() + static_cast<size_t>(j) * W;
-            float *cb = C.b.data() + static_cast<size_t>(j / 2) * CW;
-            for (int i = 0; i < L.w; ++i)
-                cb[i / 2] += rr[i];
-        }
+        // P^T (b - A x): each coarse row sums the residuals of its two fine
+        // rows over 2 x 2 blocks, the rows by bands on both cores.
+        const size_t CW = static_cast<size_t>(C.w);
+        forRowBands(Bands(C.h, 16), static_cast<long long>(L.size()), [&](int jc0, int jc1, int) {
+            std::vector<float> row(static_cast<size_t>(L.w));
+            for (int jc = jc0; jc < jc1; ++jc) {
+                float *cb = C.b.data() + static_cast<size_t>(jc) * CW;
+                std::fill(cb, cb + CW, 0.0f);
+                for (int j = 2 * jc; j < std::min(2 * jc + 2, L.h); ++j) {
+                    residualRow(L, j, row.data());
+                    for (int i = 0; i < L.w; ++i)
+                        cb[i / 2] += row[static_cast<size_t>(i)];
+                }
+            }
+        });
     }
     void prolongAdd(std::size_t l)
     {
@@ -334,14 +435,16 @@ struct LinkPoissonSolver::Impl::CycleOps {
         const float alpha = static_cast<float>(s.options.coarseScale);
         const float *cx = C.x();
         float *x = L.x();
-        for (int j = 0; j < L.h; ++j) {
-            float *xr = x + static_cast<size_t>(j) * W;
-            const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
-            const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
-            for (int i = 0; i < L.w; ++i)
-                if (id[i] != 0.0f)
-                    xr[i] += alpha * cxr[i / 2];
-        }
+        forRowBands(Bands(L.h), static_cast<long long>(L.size()), [&](int j0, int j1, int) {
+            for (int j = j0; j < j1; ++j) {
+                float *xr = x + static_cast<size_t>(j) * W;
+                const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
+                const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
+                for (int i = 0; i < L.w; ++i)
+                    if (id[i] != 0.0f)
+                        xr[i] += alpha * cxr[i / 2];
+            }
+        });
     }
     void postSmooth(std::size_t l)
     {
@@ -387,6 +490,15 @@ double LinkPoissonSolver::setupSeconds() const
 
 LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::vector<double> &x)
 {
+    const size_t n = d->levels.empty() ? 0 : d->levels[0].size();
+    const bool warm = x.size() == n;
+    if (!warm)
+        x.resize(n);
+    return solve(rhs.data(), x.data(), warm);
+}
+
+LinkPoissonStats LinkPoissonSolver::solve(const double *rhs, double *x, bool warmStart)
+{
     const auto t0 = Clock::now();
     LinkPoissonStats st;
     if (d->levels.empty())
@@ -394,41 +506,55 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     Level &L0 = d->levels[0];
     const size_t n = L0.size();
     const size_t P = static_cast<size_t>(L0.pad());
-    if (x.size() != n)
-        x.assign(n, 0.0);
     // CG vectors; the preconditioned residual z is read straight from the
-    // multigrid's float iterate (L0.x(), scaled), saving one array.
+    // multigrid's float iterate (L0.x(), scaled), saving one array. r and q
+    // are written before they are read; p's padding must be 0.
     auto &r = d->r, &pp = d->p, &q = d->q;
-    r.assign(n, 0.0);
-    pp.assign(n + 2 * P, 0.0); // padded, as applyLevel reads neighbours
-    q.assign(n, 0.0);
+    r.resize(n);
+    pp.resize(n + 2 * P);
+    std::fill(pp.begin(), pp.begin() + static_cast<std::ptrdiff_t>(P), 0.0);
+    std::fill(pp.end() - static_cast<std::ptrdiff_t>(P), pp.end(), 0.0);
+    q.resize(n);
     double *p = pp.data() + P;
     const float *dg = L0.diag.data();
 
-    double bnorm2 = 0.0;
-    for (size_t k = 0; k < n; ++k) {
-        if (dg[k] == 0.0f) {
-            x[k] = 0.0;
-            continue;
+    // p = x (0 where inactive), then r = rhs - A p, and |rhs|, by bands.
+    const Bands bands(L0.h);
+    double part[64];
+    forRowBands(bands, static_cast<long long>(n), [&](int j0, int j1, int b) {
+        const size_t k0 = static_cast<size_t>(j0) * static_cast<size_t>(L0.w);
+        const size_t k1 = static_cast<size_t>(j1) * static_cast<size_t>(L0.w);
+        double sum = 0.0;
+        for (size_t k = k0; k < k1; ++k) {
+            if (dg[k] == 0.0f || !warmStart)
+                x[k] = 0.0;
+            p[k] = x[k];
+            if (dg[k] != 0.0f)
+                sum += rhs[k] * rhs[k];
         }
-        bnorm2 += rhs[k] * rhs[k];
-    }
+        part[b] = sum;
+    });
+    double bnorm2 = 0.0;
+    for (int b = 0; b < bands.count; ++b)
+        bnorm2 += part[b];
     const double bnorm = std::sqrt(bnorm2);
     if (bnorm == 0.0) {
-        std::fill(x.begin(), x.end(), 0.0);
+        std::fill(x, x + n, 0.0);
         st.converged = true;
         st.solveSeconds = secondsSince(t0);
         return st;
     }
-    std::copy(x.begin(), x.end(), p);
     applyLevel(L0, p, q.data());
-    for (size_t k = 0; k < n; ++k)
-        r[k] = dg[k] == 0.0f ? 0.0 : rhs[k] - q[k];
+    forRowBands(bands, static_cast<long long>(n), [&](int j0, int j1, int) {
+        const size_t k1 = static_cast<size_t>(j1) * static_cast<size_t>(L0.w);
+        for (size_t k = static_cast<size_t>(j0) * static_cast<size_t>(L0.w); k < k1; ++k)
+            r[k] = dg[k] == 0.0f ? 0.0 : rhs[k] - q[k];
+    });
     // Conjugate gradients preconditioned by one V-cycle (detail/Multigrid.h),
     // r handed to the float V-cycle scaled to its root mean square.
     mg::PcgVectors vec;
     vec.n = n;
-    vec.x = x.data();
+    vec.x = x;
     vec.r = r.data();
     vec.p = p;
     vec.q = q.data();
@@ -439,14 +565,7 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
     pcgOptions.maxIterations = d->options.maxIterations;
     pcgOptions.scaleForFloat = true;
     const mg::PcgResult cg = mg::pcg(
-        vec, bnorm, pcgOptions,
-        [&](const double *pv, double *qv, double *pq) {
-            applyLevel(L0, pv, qv);
-            double sum = 0.0;
-            for (size_t k = 0; k < n; ++k)
-                sum += pv[k] * qv[k];
-            pq[0] = sum;
-        },
+        vec, bnorm, pcgOptions, [&](const double *pv, double *qv, double *pq) { pq[0] = applyLevel(L0, pv, qv); },
         [&] { d->vcycle(0); }, [] { return false; }, [](int, double) {});
     const int it = cg.iterations;
     const double rel = cg.relativeResidual;
@@ -460,21 +579,27 @@ LinkPoissonStats LinkPoissonSolver::solve(const std::vector<double> &rhs, std::v
 std::vector<double> linkRhs(const LinkLaplacian &s, const std::vector<float> &oRight, const std::vector<float> &oDown)
 {
     const int w = s.width, h = s.height;
-    std::vector<double> b(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0);
-    auto act = [&](size_t k) { return !s.active.empty() && s.active[k] != 0; };
+    const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+    std::vector<double> b(n, 0.0);
+    const std::uint8_t *mask = s.active.size() == n ? s.active.data() : (s.active.empty() ? s.activeMask : nullptr);
+    auto act = [&](size_t k) { return mask && mask[k] != 0; };
+    auto wr = [&](size_t k) {
+        return s.wRight.size() == n ? s.wRight[k] : (s.unitRight && s.unitRight[k] ? 1.0f : 0.0f);
+    };
+    auto wd = [&](size_t k) { return s.wDown.size() == n ? s.wDown[k] : (s.unitDown && s.unitDown[k] ? 1.0f : 0.0f); };
     for (int j = 0; j < h; ++j) {
         for (int i = 0; i < w; ++i) {
             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
             if (!act(k))
                 continue;
-            if (i + 1 < w && s.wRight[k] > 0.0f && act(k + 1)) {
-                const double v = static_cast<double>(s.wRight[k]) * oRight[k];
+            if (i + 1 < w && wr(k) > 0.0f && act(k + 1)) {
+                const double v = static_cast<double>(wr(k)) * oRight[k];
                 b[k] -= v;
                 b[k + 1] += v;
             }
             const size_t kd = k + static_cast<size_t>(w);
-            if (j + 1 < h && s.wDown[k] > 0.0f && act(kd)) {
-                const double v = static_cast<double>(s.wDown[k]) * oDown[k];
+            if (j + 1 < h && wd(k) > 0.0f && act(kd)) {
+                const double v = static_cast<double>(wd(k)) * oDown[k];
                 b[k] -= v;
                 b[kd] += v;
             }
@@ -488,20 +613,26 @@ double linkEnergy(const LinkLaplacian &s, const std::vector<float> &oRight, cons
 {
     const int w = s.width, h = s.height;
     double e = 0.0;
-    auto act = [&](size_t k) { return !s.active.empty() && s.active[k] != 0; };
+    const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+    const std::uint8_t *mask = s.active.size() == n ? s.active.data() : (s.active.empty() ? s.activeMask : nullptr);
+    auto act = [&](size_t k) { return mask && mask[k] != 0; };
+    auto wr = [&](size_t k) {
+        return s.wRight.size() == n ? s.wRight[k] : (s.unitRight && s.unitRight[k] ? 1.0f : 0.0f);
+    };
+    auto wd = [&](size_t k) { return s.wDown.size() == n ? s.wDown[k] : (s.unitDown && s.unitDown[k] ? 1.0f : 0.0f); };
     for (int j = 0; j < h; ++j) {
         for (int i = 0; i < w; ++i) {
             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
             if (!act(k))
                 continue;
-            if (i + 1 < w && s.wRight[k] > 0.0f && act(k + 1)) {
+            if (i + 1 < w && wr(k) > 0.0f && act(k + 1)) {
                 const double r = x[k + 1] - x[k] - oRight[k];
-                e += s.wRight[k] * r * r;
+                e += wr(k) * r * r;
             }
             const size_t kd = k + static_cast<size_t>(w);
-            if (j + 1 < h && s.wDown[k] > 0.0f && act(kd)) {
+            if (j + 1 < h && wd(k) > 0.0f && act(kd)) {
                 const double r = x[kd] - x[k] - oDown[k];
-                e += s.wDown[k] * r * r;
+                e += wd(k) * r * r;
             }
         }
     }

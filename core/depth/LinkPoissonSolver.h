@@ -26,6 +26,10 @@
 // Laplacian (coarse link weight = number of fine links between two blocks,
 // coarse anchor = sum of the block's anchors), so a block straddling a split
 // only makes the coarse correction less effective there, never wrong.
+// Both cores: the operator, the residual and its restriction, the
+// prolongation and the set-up of each level run in bands of rows
+// (detail/ParallelFor.h); the bands and the order of their partial sums
+// depend only on the grid, so the result does not depend on the thread count.
 // Smoother: lexicographic Gauss-Seidel, forward before and backward after the
 // coarse correction (the V-cycle is symmetric, as CG needs), the coarse
 // correction over-scaled by LinkPoissonOptions::coarseScale; coarsest level:
@@ -52,6 +56,15 @@ struct LinkLaplacian {
     std::vector<float> anchor; ///< >= 0, width * height; empty means all 0
     std::vector<int> anchorPixels; ///< more anchors, of weight 1, by grid index (cheaper than a dense `anchor`)
     std::vector<std::uint8_t> active; ///< 1 = unknown; links touching an inactive pixel are ignored
+    /// Alternatively, read in place and not copied (each width * height, or
+    /// null): unit weights where unitRight / unitDown are non-zero (used when
+    /// wRight / wDown are empty), and the unknowns where activeMask is
+    /// non-zero (used when `active` is empty). The pointed-to arrays must
+    /// outlive the calls that read them (the solver's constructor, linkRhs,
+    /// linkEnergy).
+    const std::uint8_t *unitRight = nullptr;
+    const std::uint8_t *unitDown = nullptr;
+    const std::uint8_t *activeMask = nullptr;
 };
 
 struct LinkPoissonOptions {
@@ -90,6 +103,9 @@ public:
     /// from 0; on return inactive entries are 0. Not thread-safe (shared
     /// workspace); one solve at a time.
     LinkPoissonStats solve(const std::vector<double> &rhs, std::vector<double> &x);
+    /// The same on caller-owned arrays of width * height: `x` holds the warm
+    /// start when `warmStart`, else anything (it is then started from 0).
+    LinkPoissonStats solve(const double *rhs, double *x, bool warmStart);
 
     int levelCount() const;
     long long unknownCount() const;

@@ -1,6 +1,7 @@
 #include "uv/UvLinks.h"
 
 #include "depth/DepthIntegration.h"
+#include "depth/detail/ParallelRows.h"
 #include "uv/SurfaceCoords.h"
 
 #include <algorithm>
@@ -108,15 +109,24 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     const int w = grid.width, h = grid.height;
     const size_t n = L.pixels();
     L.inside = grid.inside;
-    L.right.assign(n, UvNoLink);
-    L.down.assign(n, UvNoLink);
-    L.rightFwd.assign(2 * n, 0.0f);
-    L.rightBwd.assign(2 * n, 0.0f);
-    L.downFwd.assign(2 * n, 0.0f);
-    L.downBwd.assign(2 * n, 0.0f);
-    if (n == 0 || grid.inside.size() != n || depth.depth.size() != n || grid.label.size() != n
-        || grid.linkRight.size() != n || grid.linkDown.size() != n)
+    const bool consistent = n > 0 && grid.inside.size() == n && depth.depth.size() == n && grid.label.size() == n
+        && grid.linkRight.size() == n && grid.linkDown.size() == n;
+    if (!consistent) {
+        L.right.assign(n, UvNoLink);
+        L.down.assign(n, UvNoLink);
+        L.rightFwd.assign(2 * n, 0.0f);
+        L.rightBwd.assign(2 * n, 0.0f);
+        L.downFwd.assign(2 * n, 0.0f);
+        L.downBwd.assign(2 * n, 0.0f);
         return L;
+    }
+    // Every entry is written by the pass over the pixels below.
+    L.right.resize(n);
+    L.down.resize(n);
+    L.rightFwd.resize(2 * n);
+    L.rightBwd.resize(2 * n);
+    L.downFwd.resize(2 * n);
+    L.downBwd.resize(2 * n);
     static const float facing[3] = {0.0f, 0.0f, 1.0f};
     const bool haveNormals = normals.width == w && normals.height == h && normals.n.size() >= 3 * n;
     auto nrm = [&](size_t k) { return haveNormals ? normals.n.data() + 3 * k : facing; };
@@ -128,16 +138,22 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
     const double cx = perspective ? options.principalPoint->x : 0.0;
     const double cy = perspective ? options.principalPoint->y : 0.0;
     // The clamped depth slopes, once per pixel (only when something needs them).
-    std::vector<float> slopes;
+    const size_t W = static_cast<size_t>(w);
+    detail::LargeVector<float> slopes;
     auto computeSlopes = [&] {
         if (!slopes.empty())
             return;
-        slopes.assign(2 * n, 0.0f);
-        for (size_t k = 0; k < n; ++k)
-            if (grid.inside[k]) {
+        slopes.resize(2 * n);
+        detail::parallelRows(h, static_cast<long long>(n), [&](int j0, int j1) {
+            for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k) {
+                if (!grid.inside[k]) {
+                    slopes[2 * k] = slopes[2 * k + 1] = 0.0f;
+                    continue;
+                }
                 const float *v = nrm(k);
                 depthSlope(v[0], v[1], v[2], options.maxSlope, slopes[2 * k], slopes[2 * k + 1]);
             }
+        });
     };
     if (perspective)
         computeSlopes();
@@ -192,15 +208,27 @@ UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const D
                   isRight, kind, length);
     };
 
-    for (int j = 0; j < h; ++j) {
-        for (int i = 0; i < w; ++i) {
-            const size_t k = static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i);
-            if (i + 1 < w && grid.linkRight[k])
-                setLinkAt(k, k + 1, i, j, true, UvLink, -1.0);
-            if (j + 1 < h && grid.linkDown[k])
-                setLinkAt(k, k + static_cast<size_t>(w), i, j, false, UvLink, -1.0);
+    // The links that survive the splits, each pixel's two written at its own
+    // index (so rows run in parallel); no link: kind 0 and zero offsets.
+    detail::parallelRows(h, static_cast<long long>(n), [&](int j0, int j1) {
+        for (int j = j0; j < j1; ++j) {
+            for (int i = 0; i < w; ++i) {
+                const size_t k = static_cast<size_t>(j) * W + static_cast<size_t>(i);
+                if (i + 1 < w && grid.linkRight[k]) {
+                    setLinkAt(k, k + 1, i, j, true, UvLink, -1.0);
+                } else {
+                    L.right[k] = UvNoLink;
+                    L.rightFwd[2 * k] = L.rightFwd[2 * k + 1] = L.rightBwd[2 * k] = L.rightBwd[2 * k + 1] = 0.0f;
+                }
+                if (j + 1 < h && grid.linkDown[k]) {
+                    setLinkAt(k, k + W, i, j, false, UvLink, -1.0);
+                } else {
+                    L.down[k] = UvNoLink;
+                    L.downFwd[2 * k] = L.downFwd[2 * k + 1] = L.downBwd[2 * k] = L.downBwd[2 * k + 1] = 0.0f;
+                }
+            }
         }
-    }
+    });
 
     // Cut links.
     std::vector<int> farLabel(splits.size(), -1);

@@ -52,6 +52,7 @@
 
 #include "depth/DepthMap.h"
 #include "depth/SplitGaps.h"
+#include "depth/detail/LargeBuffer.h"
 #include "geometry/RegionGrid.h"
 #include "normals/NormalField.h"
 
@@ -85,12 +86,14 @@ struct UvLinks {
     int x0 = 0, y0 = 0;
     int width = 0, height = 0;
     std::vector<std::uint8_t> inside; ///< copy of the grid's mask
-    std::vector<std::uint8_t> right; ///< UvLinkKind of the link k -> k + 1
-    std::vector<std::uint8_t> down; ///< UvLinkKind of the link k -> k + width
+    /// The per-link arrays are large (34 bytes a pixel): they are held in
+    /// huge-page buffers (depth/detail/LargeBuffer.h), filled in one pass.
+    detail::LargeVector<std::uint8_t> right; ///< UvLinkKind of the link k -> k + 1
+    detail::LargeVector<std::uint8_t> down; ///< UvLinkKind of the link k -> k + width
     /// 2 floats per grid pixel k (surface coordinate offsets, image axes):
     /// rightFwd: k -> k+1 in k's frame; rightBwd: k+1 -> k in (k+1)'s frame;
     /// downFwd / downBwd likewise for k <-> k+width.
-    std::vector<float> rightFwd, rightBwd, downFwd, downBwd;
+    detail::LargeVector<float> rightFwd, rightBwd, downFwd, downBwd;
     long long bridgeCount = 0;
     double seconds = 0.0;
 
@@ -100,7 +103,8 @@ struct UvLinks {
 /// Builds the offsets. `ratio` is from perspectiveRatioMap (empty: r = 1);
 /// `depth` is the final depth (after split gaps); `links` from
 /// findSplitLinks for these `splits`. Linear in the pixels; the stage to redo
-/// when the normals, the depth or the perspective change.
+/// when the normals, the depth or the perspective change. The pixels' links
+/// are built by bands of rows on both cores.
 UvLinks buildUvLinks(const RegionGrid &grid, const NormalField &normals, const DepthMap &depth,
                      const std::vector<float> &ratio, const SplitLinks &links, const std::vector<Split> &splits,
                      const UvLinkOptions &options = {});

@@ -1,15 +1,22 @@
 #pragma once
 
-// An allocator for the solvers' large scratch arrays (private to core/depth
-// and core/uv .cpp files). Arrays of 4 MiB or more are 2 MiB aligned and, on
+// An allocator for the large per-pixel arrays of core/depth and core/uv (their
+// scratch arrays, and the link offsets of uv/UvLinks.h). Arrays of 4 MiB or more are 2 MiB aligned and, on
 // Linux, marked for transparent huge pages (madvise), so first touching a
 // multi-megapixel array costs a few hundred page faults instead of tens of
 // thousands; on the shared development VM that was half the depth stage's
 // time. Smaller arrays use malloc.
+//
+// resize() leaves new elements default-initialised (uninitialised for
+// arithmetic types): the solvers write every element before reading it, and
+// a value-initialising resize would zero, and so first touch, each page once
+// more. assign(n, value) still fills.
 
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -49,6 +56,18 @@ struct LargeBufferAllocator {
     void deallocate(T *p, std::size_t) noexcept
     {
         std::free(p);
+    }
+
+    /// Default- rather than value-initialisation (see above).
+    template <typename U>
+    void construct(U *p) noexcept(std::is_nothrow_default_constructible_v<U>)
+    {
+        ::new (static_cast<void *>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U *p, Args &&...args)
+    {
+        ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
     }
 
     template <typename U>
