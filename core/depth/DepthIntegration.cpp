@@ -75,7 +75,8 @@ std::vector<float> integratePath(const RegionGrid &grid, const std::vector<int> 
     }
     for (size_t q = 0; q < tail; ++q) {
         const size_t k = static_cast<size_t>(queue[q]);
-        const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
+        const size_t row = k / W;
+        const int i = static_cast<int>(k - row * W), j = static_cast<int>(row);
         const int dk = dist[k];
         if (dk > 0) {
             const int before = dk - 1;

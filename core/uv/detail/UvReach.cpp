@@ -54,7 +54,8 @@ std::vector<int> linkComponents(const UvLinks &L, int &count)
         queue.assign(1, s);
         for (size_t q = 0; q < queue.size(); ++q) {
             const size_t k = queue[q];
-            const int i = static_cast<int>(k % W), j = static_cast<int>(k / W);
+            const size_t row = k / W;
+            const int i = static_cast<int>(k - row * W), j = static_cast<int>(row);
             auto visit = [&](size_t nb) {
                 if (label[nb] < 0) {
                     label[nb] = count;
