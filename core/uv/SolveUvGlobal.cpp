@@ -1,5 +1,7 @@
 #include "uv/SolveUvGlobal.h"
 
+#include "depth/detail/LargeBuffer.h"
+#include "depth/detail/ParallelRows.h"
 #include "uv/PropagateUv.h"
 #include "uv/detail/UvReach.h"
 
@@ -29,39 +31,73 @@ SurfaceCoords solveUvGlobal(const UvLinks &L, Vec2 pinImage, const UvGlobalOptio
     for (std::uint8_t v : out.valid)
         out.pixelsReached += v;
 
+    // Unit weights on the usable links (any kind), read in place, as is the
+    // mask of the unknowns.
     LinkLaplacian sys;
     sys.width = w;
     sys.height = h;
-    sys.wRight.resize(n);
-    sys.wDown.resize(n);
-    for (size_t k = 0; k < n; ++k) {
-        sys.wRight[k] = L.right[k] ? 1.0f : 0.0f;
-        sys.wDown[k] = L.down[k] ? 1.0f : 0.0f;
-    }
+    sys.unitRight = L.right.data();
+    sys.unitDown = L.down.data();
+    sys.activeMask = out.valid.data();
     sys.anchorPixels = {static_cast<int>(pin)};
     for (const detail::IslandSeed &s : seeds)
         sys.anchorPixels.push_back(s.to);
-    sys.active = out.valid;
-    LinkPoissonSolver solver(sys, options.solver);
 
     SurfaceCoords warm;
     if (options.warmStartFromPropagation)
         warm = propagateUv(L, pinImage);
-    std::vector<float> oR(n), oD(n);
-    std::vector<double> xs[2];
-    for (int c = 0; c < 2; ++c) {
-        for (size_t k = 0; k < n; ++k) {
-            oR[k] = 0.5f * (L.rightFwd[2 * k + c] - L.rightBwd[2 * k + c]);
-            oD[k] = 0.5f * (L.downFwd[2 * k + c] - L.downBwd[2 * k + c]);
-        }
-        const std::vector<double> rhs = linkRhs(sys, oR, oD);
-        std::vector<double> &x = xs[c];
-        if (options.warmStartFromPropagation && warm.valid.size() == n) {
-            x.resize(n);
+    const bool useWarm = options.warmStartFromPropagation && warm.valid.size() == n;
+    const std::uint8_t *act = out.valid.data();
+    // The two components are independent systems with one matrix: each gets
+    // its own solver (set-up and workspace) and its own core. Inside a
+    // component the solver's band loops then run in that core's thread, with
+    // the same bands, so the result does not depend on how many run at once.
+    LinkPoissonStats stats[2];
+    detail::LargeVector<double> xs[2];
+    auto solveComponent = [&](int c) {
+        // The right-hand side of the targets o = (forward - backward) / 2
+        // (linkRhs: the same sums in the same order, gathered per pixel).
+        detail::LargeVector<double> rhs;
+        rhs.resize(n);
+        detail::parallelRows(h, static_cast<long long>(n), [&](int j0, int j1) {
+            const size_t W = static_cast<size_t>(w);
+            auto oR = [&](size_t k) { return 0.5f * (L.rightFwd[2 * k + c] - L.rightBwd[2 * k + c]); };
+            auto oD = [&](size_t k) { return 0.5f * (L.downFwd[2 * k + c] - L.downBwd[2 * k + c]); };
+            for (int j = j0; j < j1; ++j)
+                for (int i = 0; i < w; ++i) {
+                    const size_t k = static_cast<size_t>(j) * W + static_cast<size_t>(i);
+                    double v = 0.0;
+                    if (act[k]) {
+                        if (j > 0 && act[k - W] && L.down[k - W])
+                            v += static_cast<double>(oD(k - W));
+                        if (i > 0 && act[k - 1] && L.right[k - 1])
+                            v += static_cast<double>(oR(k - 1));
+                        if (i + 1 < w && L.right[k] && act[k + 1])
+                            v -= static_cast<double>(oR(k));
+                        if (j + 1 < h && L.down[k] && act[k + W])
+                            v -= static_cast<double>(oD(k));
+                    }
+                    rhs[k] = v;
+                }
+        });
+        detail::LargeVector<double> &x = xs[c];
+        x.resize(n);
+        if (useWarm)
             for (size_t k = 0; k < n; ++k)
                 x[k] = warm.coords[2 * k + c];
-        }
-        const LinkPoissonStats st = solver.solve(rhs, x);
+        LinkPoissonSolver solver(sys, options.solver);
+        stats[c] = solver.solve(rhs.data(), x.data(), useWarm);
+    };
+    if (static_cast<long long>(n) >= detail::parallelMinWork) {
+        detail::parallelFor(cv::Range(0, 2), [&](const cv::Range &r) {
+            for (int c = r.start; c < r.end; ++c)
+                solveComponent(c);
+        });
+    } else {
+        solveComponent(0);
+        solveComponent(1);
+    }
+    for (const LinkPoissonStats &st : stats) {
         out.iterations = std::max(out.iterations, st.iterations);
         out.relativeResidual = std::max(out.relativeResidual, st.relativeResidual);
     }
