@@ -13,7 +13,9 @@
 // (the pin itself counted at distance 1). Parts with no usable path from the
 // pin are entered across their gap and propagated the same way from their
 // entry pixel; last, every coordinate is shifted so that (0, 0) is exactly
-// at the pin point (uv/SurfaceCoords.h). O(N log F), F the front's size.
+// at the pin point (uv/SurfaceCoords.h). The front is a bucket queue over the
+// integer squared distances (the heap's order, docs/algorithms/depth-uv.md):
+// about linear in the pixels.
 
 #include "uv/SurfaceCoords.h"
 #include "uv/UvLinks.h"
