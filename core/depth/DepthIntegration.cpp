@@ -256,9 +256,10 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
     const std::vector<int> middles = subregionMiddlePixels(grid);
 
     const bool poisson = options.method == DepthOptions::Method::Poisson;
-    if (!poisson || options.warmStartFromPath)
+    const bool path = !poisson || options.warmStartFromPath;
+    if (!poisson) {
         out.depth = integratePath(grid, middles, g.data());
-    if (poisson) {
+    } else {
         // The links and the mask are read in place (unit weights).
         LinkLaplacian sys;
         sys.width = grid.width;
@@ -270,9 +271,30 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
             if (m >= 0)
                 sys.anchorPixels.push_back(m);
         detail::LargeVector<double> rhs, x;
-        rhs.resize(n);
+        LinkPoissonSolver solver;
+        // The path integration (sequential) beside the right-hand side and
+        // the solver's set-up, each on its own core; the set-up's band loops
+        // then run in its thread, with the same bands.
+        auto task = [&](int t) {
+            if (t == 0) {
+                if (path)
+                    out.depth = integratePath(grid, middles, g.data());
+                return;
+            }
+            rhs.resize(n);
+            depthRhs(grid, g.data(), rhs.data());
+            solver = LinkPoissonSolver(sys, options.solver);
+        };
+        if (path && static_cast<long long>(n) >= detail::parallelMinWork) {
+            detail::parallelFor(cv::Range(0, 2), [&](const cv::Range &r) {
+                for (int t = r.start; t < r.end; ++t)
+                    task(t);
+            });
+        } else {
+            task(0);
+            task(1);
+        }
         x.resize(n);
-        depthRhs(grid, g.data(), rhs.data());
         const bool warm = !out.depth.empty();
         if (warm)
             detail::parallelRows(grid.height, static_cast<long long>(n), [&](int j0, int j1) {
@@ -280,7 +302,6 @@ DepthMap integrateDepth(const RegionGrid &grid, const NormalField &normals, cons
                 for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k)
                     x[k] = out.depth[k];
             });
-        LinkPoissonSolver solver(sys, options.solver);
         const LinkPoissonStats st = solver.solve(rhs.data(), x.data(), warm);
         out.iterations = st.iterations;
         out.relativeResidual = st.relativeResidual;

@@ -1,5 +1,6 @@
 #include "depth/SplitGaps.h"
 
+#include "depth/detail/ParallelRows.h"
 #include "geometry/SplitCuts.h"
 
 #include <Eigen/Sparse>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -160,23 +162,40 @@ DepthMap applySplitGaps(const RegionGrid &grid, const NormalField &normals, Dept
         }
     }
 
-    // Apply, then shift each group so its nearest pixel is at 0.
+    // Apply, then shift each group so its nearest pixel is at 0; by bands of
+    // rows on both cores (a minimum does not depend on the order).
+    std::vector<int> group(static_cast<size_t>(S));
+    for (int l = 0; l < S; ++l)
+        group[static_cast<size_t>(l)] = find(l);
+    const detail::RowBands bands(grid.height);
+    std::vector<double> bandMin(static_cast<size_t>(bands.count) * static_cast<size_t>(S),
+                                std::numeric_limits<double>::infinity());
+    const size_t W = static_cast<size_t>(grid.width);
+    detail::forRowBands(bands, static_cast<long long>(n), [&](int j0, int j1, int b) {
+        double *mins = bandMin.data() + static_cast<size_t>(b) * static_cast<size_t>(S);
+        for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k) {
+            const int l = grid.label[k];
+            if (l < 0)
+                continue;
+            const double v = depth.depth[k] + c[static_cast<size_t>(l)];
+            depth.depth[k] = static_cast<float>(v);
+            double &m = mins[group[static_cast<size_t>(l)]];
+            m = std::min(m, v);
+        }
+    });
     std::vector<double> groupMin(static_cast<size_t>(S), std::numeric_limits<double>::infinity());
-    for (size_t k = 0; k < n; ++k) {
-        const int l = grid.label[k];
-        if (l < 0)
-            continue;
-        const double v = depth.depth[k] + c[static_cast<size_t>(l)];
-        depth.depth[k] = static_cast<float>(v);
-        double &m = groupMin[static_cast<size_t>(find(l))];
-        m = std::min(m, v);
-    }
-    for (size_t k = 0; k < n; ++k) {
-        const int l = grid.label[k];
-        if (l < 0)
-            continue;
-        depth.depth[k] = static_cast<float>(depth.depth[k] - groupMin[static_cast<size_t>(find(l))]);
-    }
+    for (int b = 0; b < bands.count; ++b)
+        for (size_t l = 0; l < static_cast<size_t>(S); ++l)
+            groupMin[l] = std::min(groupMin[l], bandMin[static_cast<size_t>(b) * static_cast<size_t>(S) + l]);
+    detail::parallelRows(grid.height, static_cast<long long>(n), [&](int j0, int j1) {
+        for (size_t k = static_cast<size_t>(j0) * W; k < static_cast<size_t>(j1) * W; ++k) {
+            const int l = grid.label[k];
+            if (l < 0)
+                continue;
+            depth.depth[k] =
+                static_cast<float>(depth.depth[k] - groupMin[static_cast<size_t>(group[static_cast<size_t>(l)])]);
+        }
+    });
     depth.extremes = findDepthExtremes(depth, grid.inside);
     depth.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return depth;
