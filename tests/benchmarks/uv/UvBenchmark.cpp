@@ -247,7 +247,8 @@ int main(int argc, char **argv)
     const int size = static_cast<int>(std::ceil(2 * radius)) + 2;
     const RegionGrid g = diskGrid(size, radius);
     const NormalField f = sphereField(g, radius * 1.02, 0.0, 0.0, 1);
-    std::printf("# times: CPU seconds of this process, best of a few runs\n");
+    std::printf(
+        "# times: CPU seconds of this process (both cores added up), best of a few runs, with that run's wall time\n");
     std::printf("# texsketch_bench_uv: sphere region, %lld inside pixels (%.2f MP), grid %d x %d\n", g.pixelCount,
                 static_cast<double>(g.pixelCount) / 1e6, size, size);
 
@@ -255,8 +256,8 @@ int main(int argc, char **argv)
     path.method = DepthOptions::Method::Path;
     DepthMap depth;
     const double tPoisson = bestOf(3, [&] { depth = integrateDepth(g, f, poisson); });
-    std::printf("depth, Poisson (default)      %8.3f s  (%d CG iterations, rel. residual %.1e)\n", tPoisson,
-                depth.iterations, depth.relativeResidual);
+    std::printf("depth, Poisson (default)      %8.3f s  (wall %.3f s; %d CG iterations, rel. residual %.1e)\n",
+                tPoisson, lastWall, depth.iterations, depth.relativeResidual);
     DepthOptions cold = poisson;
     cold.warmStartFromPath = false;
     DepthMap coldDepth;
@@ -274,14 +275,15 @@ int main(int argc, char **argv)
     UvLinkOptions linkOptions;
     linkOptions.principalPoint = Vec2{0.5 * size, 0.5 * size}; // the region fills the image
     const double tLinks = bestOf(3, [&] { links = buildUvLinks(g, f, depth, ratio, splitLinks, {}, linkOptions); });
-    std::printf("uv link offsets               %8.3f s\n", tLinks);
+    std::printf("uv link offsets               %8.3f s  (wall %.3f s)\n", tLinks, lastWall);
     const Vec2 pin{size * 0.5 + 0.3, size * 0.5 - 0.2};
     SurfaceCoords prop, glob;
     const double tProp = bestOf(3, [&] { prop = propagateUv(links, pin); });
-    std::printf("uv propagate                  %8.3f s  (%lld pixels)\n", tProp, prop.pixelsReached);
+    std::printf("uv propagate                  %8.3f s  (wall %.3f s; %lld pixels)\n", tProp, lastWall,
+                prop.pixelsReached);
     const double tGlob = bestOf(2, [&] { glob = solveUvGlobal(links, pin); });
-    std::printf("uv global                     %8.3f s  (%d CG iterations, rel. residual %.1e)\n", tGlob,
-                glob.iterations, glob.relativeResidual);
+    std::printf("uv global                     %8.3f s  (wall %.3f s; %d CG iterations, rel. residual %.1e)\n", tGlob,
+                lastWall, glob.iterations, glob.relativeResidual);
     UvGlobalOptions warm;
     warm.warmStartFromPropagation = true;
     SurfaceCoords globWarm;
