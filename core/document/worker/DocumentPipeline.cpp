@@ -113,6 +113,8 @@ public:
         m_cancel = true;
     }
     std::size_t memoryBytes() const { return m_memoryBytes.load(std::memory_order_relaxed); }
+    /// Setting up solvers after a job (see run()).
+    bool preparing() const { return m_preparing.load(); }
 
 private:
     void run()
@@ -144,8 +146,20 @@ private:
             m_revision = next.snapshot.revision;
             const bool finished = runJob(next);
             m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
+            if (finished && !m_cancel)
+                m_preparing.store(true);
             postToGui(m_owner,
                       [owner = m_owner, serial = next.serial, finished] { owner->onJobDone(serial, !finished); });
+            if (m_preparing.load()) {
+                // Everything is shown and the editor is idle: the normal
+                // solvers that a placement alone (or a flat region) did not
+                // need are set up now, while the user looks, so that the
+                // first stroke is a quick update of them. Not a job (no
+                // progress, nothing to stop); a newer edit stops it.
+                m_renderer->prepareSolvers(&m_cancel);
+                m_memoryBytes.store(m_renderer->memoryBytes(), std::memory_order_relaxed);
+                m_preparing.store(false);
+            }
         }
     }
 
@@ -216,11 +230,6 @@ private:
             if (r.finished && !m_cancel && m_renderer->refine(job.project, dirty, CompositeOptions{}, &m_cancel))
                 sendPatch(dirty);
         }
-        // Everything is shown; the normal solvers that a placement alone did
-        // not need are set up now, while the user looks, so that the first
-        // stroke is a quick update of them. A newer edit stops this.
-        if (r.finished && !m_cancel)
-            m_renderer->prepareSolvers(&m_cancel);
         return r.finished;
     }
 
@@ -381,6 +390,7 @@ private:
     quint64 m_generation = 0; // worker thread only
     quint64 m_revision = 0; // worker thread only: of the running job
     std::atomic<std::size_t> m_memoryBytes{0};
+    std::atomic<bool> m_preparing{false};
     std::atomic<bool> m_cancel{false};
     bool m_cancelPending = false; // guarded by m_mutex
     bool m_quit = false;
@@ -473,7 +483,8 @@ bool DocumentPipeline::waitUntilIdle(int timeoutMs)
 {
     QElapsedTimer timer;
     timer.start();
-    while (m_busy || m_postedRevision != (m_document ? m_document->revision() : m_postedRevision)) {
+    while (m_busy || m_worker->preparing()
+           || m_postedRevision != (m_document ? m_document->revision() : m_postedRevision)) {
         if (timer.elapsed() > timeoutMs)
             return false;
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
