@@ -132,7 +132,7 @@ int main(int argc, char **argv)
 {
     // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
     ts::startWithHugePages(argv);
-    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
+    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
     QCoreApplication app(argc, argv);
     std::vector<double> sizes{1, 2, 4};
     int repeats = 1;

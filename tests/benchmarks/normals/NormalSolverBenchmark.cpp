@@ -181,7 +181,7 @@ int main(int argc, char **argv)
 {
     // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
     ts::startWithHugePages(argv);
-    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
+    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
     std::vector<double> sizes = {0.25, 1.0, 4.0};
     int gsSweeps = 10000;
     double regionCurvature = 0.0;

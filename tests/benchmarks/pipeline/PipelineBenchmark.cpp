@@ -47,7 +47,7 @@ int main(int argc, char **argv)
 {
     // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
     ts::startWithHugePages(argv);
-    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
+    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
     const double mp = argc > 1 ? std::atof(argv[1]) : 2.0;
     const int steps = argc > 2 ? std::atoi(argv[2]) : 30;
     const double tolerance = argc > 3 ? std::atof(argv[3]) : 1e-6;

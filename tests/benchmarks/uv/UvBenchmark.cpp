@@ -235,7 +235,7 @@ int main(int argc, char **argv)
 {
     // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
     ts::startWithHugePages(argv);
-    std::printf("malloc huge pages: %s\n", ts::startedWithHugePages() ? "on" : "off");
+    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
     double mp = 2.0;
     bool doQuality = false, doLdlt = false;
     for (int a = 1; a < argc; ++a) {
