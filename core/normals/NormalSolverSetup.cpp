@@ -9,6 +9,35 @@
 
 namespace ts {
 
+namespace {
+
+// Disjoint sets of nodes whose root is always the smallest member, so that
+// the aggregates are numbered in the order of their first node.
+struct UnionFind {
+    std::vector<int> parent;
+    explicit UnionFind(int n)
+        : parent(static_cast<size_t>(n))
+    {
+        std::iota(parent.begin(), parent.end(), 0);
+    }
+    int find(int a)
+    {
+        while (parent[static_cast<size_t>(a)] != a) {
+            parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+            a = parent[static_cast<size_t>(a)];
+        }
+        return a;
+    }
+    void unite(int a, int b)
+    {
+        const int ra = find(a), rb = find(b);
+        if (ra != rb)
+            parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+};
+
+} // namespace
+
 void NormalSolver::Impl::buildTopology()
 {
     const auto t0 = Clock::now();
@@ -47,34 +76,24 @@ void NormalSolver::Impl::buildTopology()
             return std::pair{(p % W) >> 1, (p / W) >> 1};
         };
         // Union-find over links inside the same block (roots are the smallest node).
-        std::vector<int> parent(static_cast<size_t>(n));
-        std::iota(parent.begin(), parent.end(), 0);
-        auto find = [&](int a) {
-            while (parent[static_cast<size_t>(a)] != a) {
-                parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
-                a = parent[static_cast<size_t>(a)];
-            }
-            return a;
-        };
+        UnionFind sets(n);
         for (int a = 0; a < n; ++a) {
             const auto ba = block(a);
             forEachLaterLink(a, [&](int b) {
                 if (block(b) != ba)
                     return;
-                const int ra = find(a), rb = find(b);
-                if (ra != rb)
-                    parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+                sets.unite(a, b);
             });
         }
         std::vector<int> agg(static_cast<size_t>(n), -1);
         int nc = 0;
         for (int a = 0; a < n; ++a) {
-            const int r = find(a);
+            const int r = sets.find(a);
             if (agg[static_cast<size_t>(r)] < 0)
                 agg[static_cast<size_t>(r)] = nc++;
             agg[static_cast<size_t>(a)] = agg[static_cast<size_t>(r)];
         }
-        release(parent);
+        sets = UnionFind(0);
         if (nc <= n * 9 / 10) {
             // The aggregate graph P0^T L P0 of the fine link Laplacian L: minus
             // the links between two aggregates, and on the diagonal the links
@@ -166,15 +185,7 @@ void NormalSolver::Impl::buildTopology()
         Level &f = levels.back();
         const int n = f.n;
         // Union-find over links inside the same parent block.
-        std::vector<int> parent(static_cast<size_t>(n));
-        std::iota(parent.begin(), parent.end(), 0);
-        auto find = [&](int a) {
-            while (parent[static_cast<size_t>(a)] != a) {
-                parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
-                a = parent[static_cast<size_t>(a)];
-            }
-            return a;
-        };
+        UnionFind sets(n);
         for (int a = 0; a < n; ++a) {
             const int pa = f.bx[static_cast<size_t>(a)] >> 1, qa = f.by[static_cast<size_t>(a)] >> 1;
             for (SpMat::InnerIterator it(f.L, a); it; ++it) {
@@ -183,15 +194,13 @@ void NormalSolver::Impl::buildTopology()
                     continue;
                 if ((f.bx[static_cast<size_t>(b)] >> 1) != pa || (f.by[static_cast<size_t>(b)] >> 1) != qa)
                     continue;
-                const int ra = find(a), rb = find(b);
-                if (ra != rb)
-                    parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+                sets.unite(a, b);
             }
         }
         std::vector<int> agg(static_cast<size_t>(n), -1);
         Level c;
         for (int a = 0; a < n; ++a) {
-            const int r = find(a);
+            const int r = sets.find(a);
             if (agg[static_cast<size_t>(r)] < 0) {
                 agg[static_cast<size_t>(r)] = c.n++;
                 c.bx.push_back(f.bx[static_cast<size_t>(a)] >> 1);
@@ -199,7 +208,7 @@ void NormalSolver::Impl::buildTopology()
             }
             agg[static_cast<size_t>(a)] = agg[static_cast<size_t>(r)];
         }
-        release(parent);
+        sets = UnionFind(0);
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
         AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {

@@ -24,9 +24,7 @@
 
 namespace ts {
 
-namespace {
-
-UvAffine affineOf(const TextureBinding &binding)
+UvAffine textureAffine(const TextureBinding &binding)
 {
     // Surface coordinates (relative to the pin) -> texture points; the one
     // definition of the texture transform is uv/TextureTransform.h.
@@ -43,7 +41,7 @@ UvAffine affineOf(const TextureBinding &binding)
     return a;
 }
 
-} // namespace
+namespace { } // namespace
 
 PipelineStage firstStaleStage(RegionParts parts)
 {
@@ -294,7 +292,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
 
     if (d->valid <= PipelineStage::UvTransform) {
         if (region.texture)
-            d->layer.transform = affineOf(*region.texture);
+            d->layer.transform = textureAffine(*region.texture);
         {
             const std::lock_guard lock(d->textureUvMutex);
             d->textureUv.reset();

@@ -58,6 +58,10 @@ PipelineStage firstStaleStage(RegionParts parts);
 /// `from` and `to`: firstStaleStage(diffRegion(from, to)).
 PipelineStage firstStaleStage(const Region &from, const Region &to);
 
+/// The texture transform of `binding` as the compositor takes it: surface
+/// coordinates (relative to the pin) to texture points.
+UvAffine textureAffine(const TextureBinding &binding);
+
 struct PipelineControl {
     const std::atomic<bool> *cancel = nullptr;
     /// Progress of the running stage in [0, 1].

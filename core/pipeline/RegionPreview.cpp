@@ -33,21 +33,6 @@ Vec2 scaled(Vec2 p, double s)
     return Vec2{p.x * s, p.y * s};
 }
 
-UvAffine affineOf(const TextureBinding &binding)
-{
-    const TextureTransform t = TextureTransform::fromBinding(binding);
-    double m[4];
-    t.matrix(m);
-    UvAffine a;
-    a.a = m[0];
-    a.b = m[1];
-    a.c = m[2];
-    a.d = m[3];
-    a.e = t.pinTexture.x;
-    a.f = t.pinTexture.y;
-    return a;
-}
-
 /// Where full-resolution pixels take their values from at low resolution:
 /// the bilinear neighbours of the matching subregion, else the nearest such
 /// pixel close by.
@@ -441,7 +426,7 @@ bool RegionPreview::update(const Region &region, const PipelineInputs &inputs, c
     l.uv = d->surface.get();
     l.coverage = coverage;
     l.lighting = lighting;
-    l.transform = affineOf(*region.texture);
+    l.transform = textureAffine(*region.texture);
     l.wrap = region.texture->wrap;
     l.opacity = static_cast<float>(region.blend.opacity);
     l.shading = static_cast<float>(region.blend.shading);

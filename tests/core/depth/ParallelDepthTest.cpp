@@ -7,7 +7,7 @@
 
 #include "DepthTestShapes.h"
 
-#include <opencv2/core/utility.hpp>
+#include "support/WithThreads.h"
 
 #include <gtest/gtest.h>
 
@@ -18,16 +18,7 @@
 namespace ts {
 namespace {
 
-/// Runs f with OpenCV's pool limited to `threads` (0: one thread, the caller's), then restores it.
-template <class F>
-auto withThreads(int threads, F &&f)
-{
-    const int before = cv::getNumThreads();
-    cv::setNumThreads(threads);
-    auto result = f();
-    cv::setNumThreads(before);
-    return result;
-}
+using test::withThreads;
 
 // A disc with a hole, cut in two by a vertical line of removed links (two
 // subregions): 480 x 360, well above the size where the loops fork.

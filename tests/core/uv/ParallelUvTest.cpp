@@ -6,7 +6,7 @@
 #include "UvTestPipeline.h"
 #include "uv/UvDistortion.h"
 
-#include <opencv2/core/utility.hpp>
+#include "support/WithThreads.h"
 
 #include <gtest/gtest.h>
 
@@ -17,15 +17,7 @@
 namespace ts {
 namespace {
 
-template <class F>
-auto withThreads(int threads, F &&f)
-{
-    const int before = cv::getNumThreads();
-    cv::setNumThreads(threads);
-    auto result = f();
-    cv::setNumThreads(before);
-    return result;
-}
+using test::withThreads;
 
 // A sphere in a disc with two holes and a gapped split (a bridge), 420 x 380:
 // the front goes round the holes and comes back towards the pin.
