@@ -3,6 +3,7 @@
 // are computed and the composite is made in place, band by band.
 
 #include "pipeline/ProjectRenderer.h"
+#include "support/PlacedDisc.h"
 #include "render/SampleTextures.h"
 
 #include <gtest/gtest.h>
@@ -17,16 +18,7 @@ namespace {
 
 Region disc(const std::string &id, double cx, double cy, double r, double shading)
 {
-    Region region;
-    region.id = id;
-    for (int k = 0; k < 64; ++k) {
-        const double a = 2 * M_PI * k / 64;
-        region.silhouette.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    Placement p;
-    p.anchor = {cx, cy};
-    p.scale = 1.0 / r;
-    region.placements.push_back(p);
+    Region region = test::placedDisc(id, cx, cy, r, 64);
     region.depth = DepthRange{1.0, 1.5};
     TextureBinding t;
     t.id = "checker";

@@ -1,6 +1,7 @@
 // The per-region pipeline reruns only the stages an edit made stale.
 
 #include "pipeline/RegionPipeline.h"
+#include "support/PlacedDisc.h"
 #include "render/SampleTextures.h"
 #include "uv/SurfaceCoords.h"
 #include "uv/UvDistortion.h"
@@ -16,16 +17,7 @@ namespace {
 
 Region disc(double cx, double cy, double r)
 {
-    Region region;
-    region.id = "disc";
-    for (int k = 0; k < 64; ++k) {
-        const double a = 2 * M_PI * k / 64;
-        region.silhouette.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    Placement p;
-    p.anchor = {cx, cy};
-    p.scale = 1.0 / r;
-    region.placements.push_back(p);
+    Region region = test::placedDisc("disc", cx, cy, r, 64);
     return region;
 }
 

@@ -2,6 +2,7 @@
 // surface coordinates brought up to the full grid, close to the full result.
 
 #include "pipeline/RegionPreview.h"
+#include "support/PlacedDisc.h"
 
 #include "geometry/RegionGrid.h"
 #include "render/SampleTextures.h"
@@ -18,16 +19,7 @@ namespace {
 
 Region placedSphere(double cx, double cy, double r)
 {
-    Region region;
-    region.id = "sphere";
-    for (int k = 0; k < 128; ++k) {
-        const double a = 2 * M_PI * k / 128;
-        region.silhouette.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    Placement p;
-    p.anchor = {cx, cy};
-    p.scale = 1.0 / r;
-    region.placements.push_back(p);
+    Region region = test::placedDisc("sphere", cx, cy, r);
     region.depth = DepthRange{1.0, 1.3};
     region.texture = TextureBinding{"checker", {cx + 3.3, cy - 2.2}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
     return region;

@@ -3,6 +3,7 @@
 // none of its preview behind, and exports never see one.
 
 #include "worker/DocumentPipeline.h"
+#include "support/PlacedDisc.h"
 
 #include "QImageConversion.h"
 #include "commands/RegionCommands.h"
@@ -27,17 +28,8 @@ namespace {
 
 Region texturedBall(double cx, double cy, double r)
 {
-    Region region;
-    region.id = "ball";
+    Region region = test::placedDisc("ball", cx, cy, r);
     region.name = "ball";
-    for (int k = 0; k < 128; ++k) {
-        const double a = 2 * M_PI * k / 128;
-        region.silhouette.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    Placement p;
-    p.anchor = {cx, cy};
-    p.scale = 1.0 / r;
-    region.placements.push_back(p);
     region.texture = TextureBinding{"checker", {cx, cy}, {0, 0}, 1.0, 0.0, TextureWrap::Repeat};
     region.blend = {1.0, 0.5};
     return region;
