@@ -10,9 +10,18 @@
 
 #include <cstdio>
 
+namespace {
+bool always(int, char **)
+{
+    return true;
+}
+} // namespace
+
+// (the engine's first update of a photo is mostly fresh memory)
+TS_PREINIT_START_WITH_HUGE_PAGES(always)
+
 int main(int argc, char *argv[])
 {
-    ts::startWithHugePages(argv); // (the engine's first update of a photo is mostly fresh memory)
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("TexSketch"));
     QApplication::setOrganizationName(QStringLiteral("TexSketch"));

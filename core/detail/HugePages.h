@@ -23,11 +23,14 @@
 // when GLIBC_TUNABLES already sets any of glibc.malloc's (whoever started us
 // chose), when TEXSKETCH_HUGEPAGES=0, in sanitizer builds (their allocators
 // read no glibc tunable), or when exec fails (the program goes on as it is).
-// Header-only; call it first thing in main().
+// Header-only. Call it from the executable's preinit array
+// (TS_PREINIT_START_WITH_HUGE_PAGES below), which runs before the shared
+// libraries' initialisers: the first start then costs almost nothing, where
+// calling it from main() would pay the libraries' start-up (about 0.3 s
+// here) twice.
 
 #include <cstdlib>
 #include <cstring>
-#include <string>
 
 #if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #include <unistd.h>
@@ -36,27 +39,64 @@
 
 namespace ts {
 
-inline void startWithHugePages([[maybe_unused]] char *argv[])
+/// Starts this program again with the tunables above when the environment
+/// `envp` does not choose them. Runs before the C library's own start-up
+/// (from the preinit array), so it reads `envp` itself and calls nothing
+/// that needs the environment or the heap.
+inline void startWithHugePages([[maybe_unused]] char **argv, [[maybe_unused]] char **envp)
 {
 #ifdef TS_MALLOC_HUGE_PAGES
-    if (const char *off = std::getenv("TEXSKETCH_HUGEPAGES"); off && std::strcmp(off, "0") == 0)
+    static const char ours[] = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=1073741824:glibc.malloc.arena_max=1";
+    static const char name[] = "GLIBC_TUNABLES=";
+    static char merged[4096];
+    static char *env[2048];
+    const size_t nameLength = sizeof name - 1;
+    const char *previous = nullptr;
+    size_t n = 0;
+    for (char **e = envp; e && *e; ++e) {
+        if (std::strcmp(*e, "TEXSKETCH_HUGEPAGES=0") == 0)
+            return;
+        if (std::strncmp(*e, name, nameLength) == 0) {
+            if (std::strstr(*e, "glibc.malloc."))
+                return; // chosen by whoever started us (or by us, before the exec)
+            previous = *e + nameLength;
+            continue;
+        }
+        if (n + 2 >= sizeof env / sizeof env[0])
+            return;
+        env[n++] = *e;
+    }
+    const size_t previousLength = previous ? std::strlen(previous) : 0;
+    if (nameLength + previousLength + 1 + sizeof ours > sizeof merged)
         return;
-    const char *tunables = std::getenv("GLIBC_TUNABLES");
-    if (tunables && std::strstr(tunables, "glibc.malloc."))
-        return;
-    const std::string ours = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=1073741824:glibc.malloc.arena_max=1";
-    const std::string previous = tunables ? tunables : "";
-    const std::string value = previous.empty() ? ours : previous + ":" + ours;
-    if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
-        return;
-    ::execv("/proc/self/exe", argv);
-    // Not possible here: go on as we are, and leave our children as they were.
-    if (tunables)
-        ::setenv("GLIBC_TUNABLES", previous.c_str(), 1);
-    else
-        ::unsetenv("GLIBC_TUNABLES");
+    char *out = merged;
+    std::memcpy(out, name, nameLength);
+    out += nameLength;
+    if (previousLength > 0) {
+        std::memcpy(out, previous, previousLength);
+        out += previousLength;
+        *out++ = ':';
+    }
+    std::memcpy(out, ours, sizeof ours); // (with its terminating zero)
+    env[n++] = merged;
+    env[n] = nullptr;
+    ::execve("/proc/self/exe", argv, env);
+    // Not possible here: the program goes on as it is.
 #endif
 }
+
+/// Registers `filter(argc, argv)` -> startWithHugePages(argv, envp) in the
+/// executable's preinit array (use once, in the file with main()).
+#define TS_PREINIT_START_WITH_HUGE_PAGES(filter)                                                                       \
+    namespace {                                                                                                        \
+    void tsPreinitHugePages(int argc, char **argv, char **envp)                                                        \
+    {                                                                                                                  \
+        if (filter(argc, argv))                                                                                        \
+            ts::startWithHugePages(argv, envp);                                                                        \
+    }                                                                                                                  \
+    [[gnu::used, gnu::section(".preinit_array")]] void (*const tsPreinitHugePagesEntry)(int, char **,                  \
+                                                                                        char **) = tsPreinitHugePages; \
+    }
 
 /// Whether this process started with malloc set for big arrays (for benchmarks to say).
 inline bool startedWithHugePages()

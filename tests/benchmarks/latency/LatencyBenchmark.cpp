@@ -128,10 +128,18 @@ double median(std::vector<double> v)
 
 } // namespace
 
+namespace {
+bool always(int, char **)
+{
+    return true;
+}
+} // namespace
+
+// As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
+TS_PREINIT_START_WITH_HUGE_PAGES(always)
+
 int main(int argc, char **argv)
 {
-    // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
-    ts::startWithHugePages(argv);
     std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
     QCoreApplication app(argc, argv);
     std::vector<double> sizes{1, 2, 4};
