@@ -10,15 +10,8 @@
 
 #include <cstdio>
 
-namespace {
-bool always(int, char **)
-{
-    return true;
-}
-} // namespace
-
 // (the engine's first update of a photo is mostly fresh memory)
-TS_PREINIT_START_WITH_HUGE_PAGES(always)
+TS_PREINIT_START_WITH_HUGE_PAGES(ts::everyStart)
 
 int main(int argc, char *argv[])
 {

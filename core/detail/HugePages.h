@@ -29,6 +29,7 @@
 // calling it from main() would pay the libraries' start-up (about 0.3 s
 // here) twice.
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -98,11 +99,23 @@ inline void startWithHugePages([[maybe_unused]] char **argv, [[maybe_unused]] ch
                                                                                         char **) = tsPreinitHugePages; \
     }
 
+/// The filter of a program that always wants the settings (the editor, the benchmarks).
+inline bool everyStart(int, char **)
+{
+    return true;
+}
+
 /// Whether this process started with malloc set for big arrays (for benchmarks to say).
 inline bool startedWithHugePages()
 {
     const char *tunables = std::getenv("GLIBC_TUNABLES");
     return tunables && std::strstr(tunables, "glibc.malloc.hugetlb=1") != nullptr;
+}
+
+/// One line saying whether the settings are on, for a benchmark's output.
+inline void printMallocSettings()
+{
+    std::printf("malloc for big arrays (huge pages, one heap): %s\n", startedWithHugePages() ? "on" : "off");
 }
 
 } // namespace ts

@@ -128,19 +128,12 @@ double median(std::vector<double> v)
 
 } // namespace
 
-namespace {
-bool always(int, char **)
-{
-    return true;
-}
-} // namespace
-
 // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
-TS_PREINIT_START_WITH_HUGE_PAGES(always)
+TS_PREINIT_START_WITH_HUGE_PAGES(ts::everyStart)
 
 int main(int argc, char **argv)
 {
-    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
+    ts::printMallocSettings();
     QCoreApplication app(argc, argv);
     std::vector<double> sizes{1, 2, 4};
     int repeats = 1;

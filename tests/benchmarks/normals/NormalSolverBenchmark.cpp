@@ -177,19 +177,12 @@ void runSize(double mp, int gsSweeps, double regionCurvature)
 
 } // namespace
 
-namespace {
-bool always(int, char **)
-{
-    return true;
-}
-} // namespace
-
 // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
-TS_PREINIT_START_WITH_HUGE_PAGES(always)
+TS_PREINIT_START_WITH_HUGE_PAGES(ts::everyStart)
 
 int main(int argc, char **argv)
 {
-    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
+    ts::printMallocSettings();
     std::vector<double> sizes = {0.25, 1.0, 4.0};
     int gsSweeps = 10000;
     double regionCurvature = 0.0;

@@ -43,19 +43,12 @@ double cpuNow()
 
 } // namespace
 
-namespace {
-bool always(int, char **)
-{
-    return true;
-}
-} // namespace
-
 // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
-TS_PREINIT_START_WITH_HUGE_PAGES(always)
+TS_PREINIT_START_WITH_HUGE_PAGES(ts::everyStart)
 
 int main(int argc, char **argv)
 {
-    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
+    ts::printMallocSettings();
     const double mp = argc > 1 ? std::atof(argv[1]) : 2.0;
     const int steps = argc > 2 ? std::atoi(argv[2]) : 30;
     const double tolerance = argc > 3 ? std::atof(argv[3]) : 1e-6;

@@ -231,19 +231,12 @@ void ldltComparison(const RegionGrid &g, const NormalField &f)
 
 } // namespace
 
-namespace {
-bool always(int, char **)
-{
-    return true;
-}
-} // namespace
-
 // As the editor and the command line run (detail/HugePages.h); TEXSKETCH_HUGEPAGES=0 for without.
-TS_PREINIT_START_WITH_HUGE_PAGES(always)
+TS_PREINIT_START_WITH_HUGE_PAGES(ts::everyStart)
 
 int main(int argc, char **argv)
 {
-    std::printf("malloc for big arrays (huge pages, one heap): %s\n", ts::startedWithHugePages() ? "on" : "off");
+    ts::printMallocSettings();
     double mp = 2.0;
     bool doQuality = false, doLdlt = false;
     for (int a = 1; a < argc; ++a) {
