@@ -164,6 +164,12 @@ int cmdNew(const QStringList &args)
     return CliOk;
 }
 
+/// One "warning: " line on the error stream.
+void printWarning(const QString &line)
+{
+    std::fprintf(g_errorStream, "warning: %s\n", line.toUtf8().constData());
+}
+
 /// A pin outside its region (an edited silhouette, a hand-written file) is
 /// used at the nearest inside pixel centre (uv/SurfaceCoords.h); the file is
 /// not changed. One warning line per such region; the exit code stays 0.
@@ -175,7 +181,7 @@ void warnMovedPins(const Document &doc)
         if (!r.texture)
             continue;
         if (const QString warning = movedPinWarning(r, *locator.grid(QString::fromStdString(r.id))); !warning.isEmpty())
-            std::fprintf(g_errorStream, "warning: %s\n", warning.toUtf8().constData());
+            printWarning(warning);
     }
     std::fflush(g_errorStream);
 }
@@ -218,7 +224,7 @@ int cmdInfo(const QStringList &args)
         RegionPipeline &pipeline = pipelines[r.id];
         pipeline.update(r, size->width, size->height, control);
         if (const QString warning = movedPinWarning(r, *pipeline.grid()); !warning.isEmpty())
-            std::fprintf(g_errorStream, "warning: %s\n", warning.toUtf8().constData());
+            printWarning(warning);
     }
     std::fflush(g_errorStream);
 
@@ -289,7 +295,7 @@ int cmdRender(const QStringList &args)
     if (const int rc = checkOutput(p.positional[0], out))
         return rc;
     options.warn = [](const QString &line) {
-        std::fprintf(g_errorStream, "warning: %s\n", line.toUtf8().constData());
+        printWarning(line);
         std::fflush(g_errorStream);
     };
     // TEXSKETCH_CLI_TIMINGS=1: where the time went, on stderr (benchmarks).
