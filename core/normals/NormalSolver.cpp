@@ -224,15 +224,20 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
                                 static_cast<int>(l));
             }
         }
-        // The fine level: u += P t_1, the residual updated to match (in
-        // float, like the V-cycle), then one V-cycle on it.
+        // The fine level: u += P t_1, its residual b - A u in double, then
+        // one V-cycle on it. (Not updated in float from the one before, as
+        // the V-cycle's are: A P t_1 of a smooth field is a sum of terms some
+        // 1e5 times its size that cancel, at 1e5 x float's epsilon per
+        // pixel, larger than the residual itself from about 400 px across;
+        // the start was then 30 degrees off at 800 px, and the CG needed as
+        // many iterations as from zero.)
         if (levels.size() > 1) {
             withP0([&](const auto &P) { fineProlong(K, P, levels[1].t.data(), f.x.data(), false); });
             for (size_t k = 0; k < N; ++k)
                 u[k] += f.x[k];
+            (void)relResidual(u, cgR);
             for (size_t k = 0; k < N; ++k)
                 f.b[k] = static_cast<float>(cgR[k]);
-            fineResidualInPlace(K, fine, f.x.data(), f.b.data());
         }
         vcycle(0);
         for (size_t k = 0; k < N; ++k)

@@ -113,6 +113,9 @@ void NormalSolver::Impl::buildTopology()
             }
             for (int I = 0; I < nc; ++I)
                 start[static_cast<size_t>(I) + 1] += start[static_cast<size_t>(I)];
+            c.pixels.resize(static_cast<size_t>(nc));
+            for (int I = 0; I < nc; ++I)
+                c.pixels[static_cast<size_t>(I)] = start[static_cast<size_t>(I) + 1] - start[static_cast<size_t>(I)];
             {
                 std::vector<int> next(start.begin(), start.end() - 1);
                 for (int a = 0; a < n; ++a)
@@ -211,6 +214,9 @@ void NormalSolver::Impl::buildTopology()
         sets = UnionFind(0);
         if (c.n > n * 9 / 10)
             break; // no useful coarsening left (e.g. a thin, split-up region)
+        c.pixels.assign(static_cast<size_t>(c.n), 0);
+        for (int a = 0; a < n; ++a)
+            c.pixels[static_cast<size_t>(agg[static_cast<size_t>(a)])] += f.pixels[static_cast<size_t>(a)];
         AggregateCentres centres = aggregateCentres(n, agg.data(), c.n, [&](int a, double &x, double &y) {
             x = posX[static_cast<size_t>(a)];
             y = posY[static_cast<size_t>(a)];
@@ -238,9 +244,53 @@ void NormalSolver::Impl::buildTopology()
                 P.col.reserve(bound);
                 P.val.reserve(bound);
             }
+            // The bilinear row (Prolongation.h, kBilinear) of node a when a,
+            // its neighbours outside its block across and up or down and the
+            // one diagonally across are whole blocks of this level, linked in
+            // a square along whole edges, in whole blocks of the next level.
+            const int level = static_cast<int>(levels.size()) - 1;
+            const long long whole = 1LL << (2 * level), wholeCoarse = whole * 4;
+            const double wholeEdge = -static_cast<double>(1 << level);
+            auto bilinearRow = [&](int a, std::vector<std::pair<int, double>> &row) {
+                if (f.pixels[static_cast<size_t>(a)] != whole)
+                    return false;
+                const int sx = (f.bx[static_cast<size_t>(a)] & 1) ? 1 : -1;
+                const int sy = (f.by[static_cast<size_t>(a)] & 1) ? 1 : -1;
+                // The whole node linked to `from` at block offset (dx, dy), or -1.
+                auto neighbour = [&](int from, int dx, int dy) {
+                    const int x = f.bx[static_cast<size_t>(from)] + dx, y = f.by[static_cast<size_t>(from)] + dy;
+                    for (int e = lp[from]; e < lp[from + 1]; ++e) {
+                        const int b = li[e];
+                        if (b != from && lv[e] == wholeEdge && f.pixels[static_cast<size_t>(b)] == whole
+                            && f.bx[static_cast<size_t>(b)] == x && f.by[static_cast<size_t>(b)] == y)
+                            return b;
+                    }
+                    return -1;
+                };
+                const int h = neighbour(a, sx, 0), v = neighbour(a, 0, sy);
+                const int dg = h >= 0 ? neighbour(h, 0, sy) : -1;
+                if (v < 0 || dg < 0 || neighbour(v, sx, 0) != dg)
+                    return false;
+                const int J[4] = {agg[static_cast<size_t>(a)], agg[static_cast<size_t>(h)], agg[static_cast<size_t>(v)],
+                                  agg[static_cast<size_t>(dg)]};
+                for (const int j : J)
+                    if (c.pixels[static_cast<size_t>(j)] != wholeCoarse)
+                        return false;
+                row.assign({{J[0], kBilinear[0]}, {J[1], kBilinear[1]}, {J[2], kBilinear[1]}, {J[3], kBilinear[2]}});
+                return true;
+            };
             std::vector<std::pair<int, double>> ent;
             ent.reserve(8);
             for (int a = 0; a < n; ++a) {
+                if (bilinearRow(a, ent)) {
+                    std::sort(ent.begin(), ent.end());
+                    for (const auto &x : ent) {
+                        P.col.push_back(x.first);
+                        P.val.push_back(static_cast<float>(x.second));
+                    }
+                    P.ptr[static_cast<size_t>(a) + 1] = static_cast<int>(P.col.size());
+                    continue;
+                }
                 double dd = 0.0;
                 for (int e = lp[a]; e < lp[a + 1]; ++e)
                     if (li[e] == a)
@@ -344,6 +394,7 @@ void NormalSolver::Impl::buildTopology()
             added.n = c.n;
             added.bx.swap(c.bx);
             added.by.swap(c.by);
+            added.pixels.swap(c.pixels);
             added.L.swap(c.L);
         }
         posX.swap(centres.x);
@@ -353,6 +404,7 @@ void NormalSolver::Impl::buildTopology()
         SpMat().swap(lv.L); // (assigning an empty matrix keeps the old buffer)
         release(lv.bx);
         release(lv.by);
+        release(lv.pixels);
     }
     hasBase = false;
     hasTopology = true;
@@ -448,7 +500,7 @@ RegularRows NormalSolver::Impl::regularRows(const std::vector<int> &node, int co
                     r.blockY[static_cast<size_t>(I)] = j >> 1;
                 }
                 const std::uint8_t fl = fine.flags[static_cast<size_t>(a)];
-                rowSum += (fl & kInterior) && !(fl & kProlongationRow) && members[static_cast<size_t>(I)] == 4;
+                rowSum += (fl & kInterior) && (fl & kBilinearRow) && members[static_cast<size_t>(I)] == 4;
             }
             at(i + 1, j + 1) = at(i + 1, j) + rowSum;
         }
@@ -542,6 +594,29 @@ void NormalSolver::Impl::buildBase()
             if (fine.full(a - 1) && fine.full(a + 1) && fine.full(fine.up[static_cast<size_t>(a)])
                 && fine.full(fine.down[static_cast<size_t>(a)]))
                 fine.flags[static_cast<size_t>(a)] |= kInterior;
+        }
+        // Bilinear rows of P_0 (Prolongation.h, kBilinear): the node, its
+        // neighbours outside its block across and up or down, and the one
+        // diagonally across, linked in a square, in four whole 2 x 2 blocks.
+        if (levels.size() > 1) {
+            std::vector<std::uint8_t> members(static_cast<size_t>(levels[1].n), 0);
+            for (int a = 0; a < n; ++a)
+                ++members[static_cast<size_t>(fineAgg[static_cast<size_t>(a)])];
+            auto whole = [&](int b) { return members[static_cast<size_t>(fineAgg[static_cast<size_t>(b)])] == 4; };
+            for (int a = 0; a < n; ++a) {
+                const int p = pixel[static_cast<size_t>(a)];
+                const bool right = (p % W) & 1, down = (p / W) & 1;
+                const std::uint8_t across = right ? kRight : kLeft, vertical = down ? kDown : kUp;
+                if ((fine.flags[static_cast<size_t>(a)] & (across | vertical)) != (across | vertical) || !whole(a))
+                    continue;
+                const int h = right ? a + 1 : a - 1;
+                const int v = down ? fine.down[static_cast<size_t>(a)] : fine.up[static_cast<size_t>(a)];
+                if (!(fine.flags[static_cast<size_t>(h)] & vertical) || !(fine.flags[static_cast<size_t>(v)] & across))
+                    continue;
+                const int dg = down ? fine.down[static_cast<size_t>(h)] : fine.up[static_cast<size_t>(h)];
+                if (whole(h) && whole(v) && whole(dg))
+                    fine.flags[static_cast<size_t>(a)] |= kBilinearRow;
+            }
         }
         const double s = e.smoothness, c = e.curvature;
         fine.cn = static_cast<float>(-s - 8.0 * c);

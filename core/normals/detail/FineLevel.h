@@ -31,12 +31,13 @@ enum : std::uint8_t {
     kAllLinks = 15,
     kInterior = 16, // the operator's row is the constant stencil
     kProlongationRow = 32, // P_0's row is a stored one (ProlongationRows)
+    kBilinearRow = 64, // P_0's row is the bilinear one (Prolongation.h)
 };
 
 struct FineTopology {
     int n = 0;
     std::vector<int> up, down; // linked node above / below, -1 none
-    std::vector<std::uint8_t> flags; // kRight | kLeft | kDown | kUp, kInterior
+    std::vector<std::uint8_t> flags; // kRight | kLeft | kDown | kUp, kInterior, kProlongationRow, kBilinearRow
     // Off-diagonal W-free entries of the rows that are not interior.
     std::vector<int> specialNode, specialPtr, specialCol;
     std::vector<float> specialVal;
@@ -266,21 +267,6 @@ TS_NORMALS_INLINE void fineResidualRestrictK(const FineTopology &A, const Prol &
                 t[c] += p * r[c];
         });
     });
-}
-
-// b -= A x on the fine level (b and x distinct).
-template <int K>
-TS_NORMALS_INLINE void fineResidualInPlaceK(const FineTopology &A, const float *x, float *b)
-{
-    forEachFineResidual<K>(A, b, x, [&](int i, const float *r) {
-        for (int c = 0; c < K; ++c)
-            b[K * i + c] = r[c];
-    });
-}
-
-inline void fineResidualInPlace(int K, const FineTopology &A, const float *x, float *b)
-{
-    withK(K, [&](auto k) { fineResidualInPlaceK<k.value>(A, x, b); });
 }
 
 inline void fineGaussSeidel(int K, const FineTopology &A, const float *b, float *x, bool forward)

@@ -37,6 +37,7 @@ struct Level {
     // Topology (setGrid).
     int n = 0;
     std::vector<int> bx, by; // block coordinates of each node (only while coarsening)
+    std::vector<int> pixels; // fine pixels in each node (only while coarsening)
     SpMat L; // link Laplacian of this level (only while coarsening)
     CsrF P; // prolongation: level+1 -> this level (n x n_coarse); empty on the coarsest
     // Coarse levels (l >= 1): the Galerkin pattern (fixed per grid), the

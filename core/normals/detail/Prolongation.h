@@ -23,6 +23,20 @@ namespace ts::normalsolver {
 // sphere, and the default energy 5 instead of 4.
 constexpr double kOmega = 1.0;
 
+// The rows of the regular interior: bilinear interpolation between the
+// centres of the four 2 x 2 aggregates around the node (its own, the one
+// across, the one above or below, the one diagonally across): 9/16, 3/16,
+// 3/16, 1/16. They reproduce 1, x, y and xy exactly, and x^2, y^2 up to a
+// constant, so every coarse space holds the quadratic fields, which the
+// thin plate needs (the smoothed aggregation's rows, 1/2 own and 1/4 of each
+// of the two outside neighbours, reproduce affine fields but lose xy: a
+// twist cost far more on the coarse levels than on the fine one). Measured
+// on the sphere from four strokes at 100 to 800 px across: 6, 10, 15, 21 CG
+// iterations before, 5, 7, 10, 12 with these rows (and the nested
+// iteration's fine residual in double, NormalSolver.cpp). Nodes along
+// outlines, splits and holes keep the smoothed aggregation's rows.
+constexpr float kBilinear[3] = {9.0f / 16, 3.0f / 16, 1.0f / 16};
+
 struct AggregateCentres {
     std::vector<double> x, y;
 };
@@ -149,6 +163,20 @@ struct FineProlongation {
                 f(stored->col[static_cast<size_t>(e)], stored->val[static_cast<size_t>(e)]);
             return;
         }
+        const int own = agg[q];
+        if (fl & kBilinearRow) {
+            // The neighbours outside a's block, across and up or down, and
+            // the one diagonally across (all linked: see kBilinearRow).
+            const int h = (fl & kRight) && agg[static_cast<size_t>(a) + 1] != own ? a + 1 : a - 1;
+            const bool up = (fl & kUp) && agg[static_cast<size_t>(T.up[q])] != own;
+            const int v = up ? T.up[q] : T.down[q];
+            const int dg = up ? T.up[static_cast<size_t>(h)] : T.down[static_cast<size_t>(h)];
+            f(own, kBilinear[0]);
+            f(agg[static_cast<size_t>(h)], kBilinear[1]);
+            f(agg[static_cast<size_t>(v)], kBilinear[1]);
+            f(agg[static_cast<size_t>(dg)], kBilinear[2]);
+            return;
+        }
         int nb[4], deg = 0;
         if (fl & kUp)
             nb[deg++] = T.up[q];
@@ -161,7 +189,6 @@ struct FineProlongation {
         // The own entry 1 - omega, each neighbour's omega / degree.
         static constexpr float kNeighbour[5] = {0.0f, float(kOmega), float(kOmega / 2), float(kOmega / 3),
                                                 float(kOmega / 4)};
-        const int own = agg[q];
         if (deg == 0) {
             f(own, 1.0f);
             return;
