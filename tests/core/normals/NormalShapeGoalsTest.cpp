@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 using namespace ts;
 using namespace ts::test;
@@ -145,6 +146,31 @@ TEST(NormalShapeGoals, SphereFromFourStrokesAtEverySize)
         std::printf("sphere, %g px: %.2f deg, %d iterations\n", across, e, r.iterations);
         EXPECT_LT(e, 4.0) << across;
     }
+}
+
+// The solver's work hardly grows with the size (docs/algorithms/normals.md,
+// "The solver"): 5, 7, 10 CG iterations at 100, 200, 400 px for the sphere,
+// 6, 6, 7 for the bumps (before the interior's bilinear prolongation rows and
+// the nested iteration's residual in double: 6, 10, 15 and 8, 9, 11).
+TEST(NormalShapeGoals, IterationsHardlyGrowWithTheSize)
+{
+    std::vector<int> sphere, bumps;
+    for (const int across : {100, 200, 400}) {
+        const Disc d{0.5 * across};
+        const RegionGrid g = d.grid();
+        const NormalSolveResult r = solveNormalField(g, sphereStrokes(d, g, NormalConstraints::emptyFor(g)));
+        ASSERT_TRUE(r.converged);
+        sphere.push_back(r.iterations);
+        const Bumps b{across};
+        const RegionGrid gb = b.grid();
+        const NormalSolveResult rb = solveNormalField(gb, b.strokes(gb));
+        ASSERT_TRUE(rb.converged);
+        bumps.push_back(rb.iterations);
+    }
+    EXPECT_LE(sphere[2], 11);
+    EXPECT_LE(sphere[2] - sphere[0], 5);
+    EXPECT_LE(bumps[2], 8);
+    EXPECT_LE(bumps[2] - bumps[0], 2);
 }
 
 TEST(NormalShapeGoals, TwoBumpsFromSixLinesAtEverySize)
