@@ -80,10 +80,11 @@ void Preferences::save() const
 
 double Preferences::normalTolerance(Quality quality)
 {
-    // Best is what exports use. Fast stops at a residual a thousand times
-    // larger: within 0.4 degrees of the Best field on a stroked sphere
-    // (RegionPipeline test), in 12 multigrid iterations instead of 22 at
-    // 1 MP with four strokes (docs/performance.md, "Shape quality").
+    // Best is what exports use. The tolerance is the normal solver's stop
+    // (the energy norm of its last step, NormalSolverOptions::Stop). Fast
+    // stops at a thousand times Best's: within 0.4 degrees of the Best field
+    // on a stroked sphere (RegionPipeline test); Best is within about 0.001
+    // degrees of the exact field (docs/performance.md, "Shape quality").
     switch (quality) {
     case Quality::Fast: return 1e-3;
     case Quality::Balanced: return 1e-4;

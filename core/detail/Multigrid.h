@@ -65,7 +65,18 @@ struct PcgVectors {
 };
 
 struct PcgOptions {
-    double tolerance = 1e-6; ///< stop at |r| / bnorm <= tolerance
+    /// What the tolerance measures: the residual |r| / bnorm, or the
+    /// energy norm of the last step, sqrt(sum_c alpha_c r_c . z_c /
+    /// energyReference) (= |x_{k+1} - x_k|_A relative to the solution's
+    /// |x|_A when energyReference is b . x: the Hestenes-Stiefel estimate of
+    /// x_k's error in the energy norm, which CG's x_{k+1} is below).
+    enum class Stop {
+        Residual,
+        StepEnergy
+    };
+    Stop stop = Stop::Residual;
+    double tolerance = 1e-6; ///< stop at that measure <= tolerance
+    double energyReference = 0.0; ///< StepEnergy: b . x of the solution (an estimate); <= 0: Residual instead
     int maxIterations = 200;
     /// Hand r to the (float) preconditioner divided by its root mean square
     /// (of the previous iteration), so that tiny or huge right-hand sides
@@ -76,6 +87,7 @@ struct PcgOptions {
 struct PcgResult {
     int iterations = 0;
     double relativeResidual = 0.0; ///< of the CG recurrence's r
+    double stepEnergy = 0.0; ///< the last step's relative energy norm (Stop::StepEnergy)
     bool converged = false;
     bool cancelled = false;
 };
@@ -84,7 +96,8 @@ struct PcgResult {
 ///   apply(const double *p, double *q, double *pq): q = A p, and pq[c] = p_c . q_c;
 ///   precondition(): zOut = M^-1 zIn (one V-cycle);
 ///   cancelled() -> bool: checked before each iteration;
-///   progress(int iteration, double relativeResidual): after each one.
+///   progress(int iteration, double measure): after each one, with what the
+///   tolerance measures (the relative residual, or the step's energy).
 /// `bnorm` is |b| (1 when b = 0, so that the residual is absolute).
 template <class Apply, class Precondition, class Cancelled, class Progress>
 PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Apply &&apply, Precondition &&precondition,
@@ -97,8 +110,11 @@ PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Appl
     for (std::size_t m = 0; m < n; ++m)
         rr += v.r[m] * v.r[m];
     double rel = std::sqrt(rr) / bnorm;
+    const bool byEnergy = options.stop == PcgOptions::Stop::StepEnergy && options.energyReference > 0.0
+        && std::isfinite(options.energyReference);
+    double step = byEnergy ? 1.0 : 0.0;
     int it = 0;
-    if (rel > options.tolerance) {
+    if (rel > 0.0 && (byEnergy || rel > options.tolerance)) {
         auto scaleFor = [&](double sumSquares) {
             if (!options.scaleForFloat)
                 return 1.0;
@@ -159,8 +175,15 @@ PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Appl
             for (std::size_t c = 0; c < K; ++c)
                 rzOld[c] *= zScale;
             rel = std::sqrt(rr) / bnorm;
-            progress(it, rel);
-            if (rel <= options.tolerance)
+            if (byEnergy) {
+                // |x_{k+1} - x_k|_A^2 = alpha^2 p . A p = alpha r . z per component.
+                double e = 0.0;
+                for (std::size_t c = 0; c < K; ++c)
+                    e += alpha[c] * rz[c];
+                step = std::sqrt(std::max(0.0, e) / options.energyReference);
+            }
+            progress(it, byEnergy ? step : rel);
+            if ((byEnergy ? step : rel) <= options.tolerance || rel == 0.0)
                 break;
             precondition();
             zScale = inScale;
@@ -179,7 +202,8 @@ PcgResult pcg(const PcgVectors &v, double bnorm, const PcgOptions &options, Appl
     }
     res.iterations = it;
     res.relativeResidual = rel;
-    res.converged = rel <= options.tolerance;
+    res.stepEnergy = step;
+    res.converged = (byEnergy ? step : rel) <= options.tolerance || rel == 0.0;
     return res;
 }
 

@@ -59,6 +59,22 @@ void NormalSolver::Impl::applyFine(const double *x, double *y, bool withRhs, dou
                       withRhs, y, dotXY);
 }
 
+// b . u over the solved components (b = W t, t the data term's targets).
+double NormalSolver::Impl::rhsDot(std::span<const double> u) const
+{
+    const size_t K = static_cast<size_t>(this->K()), V = static_cast<size_t>(VK());
+    const size_t off = static_cast<size_t>(componentOffset());
+    double s = 0.0;
+    for (size_t k = 0; k < data.weight.size(); ++k) {
+        const double w = data.weight[k];
+        if (w == 0.0)
+            continue;
+        for (size_t c = 0; c < V; ++c)
+            s += w * static_cast<double>(data.target[k * K + off + c]) * u[k * V + c];
+    }
+    return s;
+}
+
 double NormalSolver::Impl::rhsNorm() const
 {
     const size_t K = static_cast<size_t>(this->K()), V = static_cast<size_t>(VK());
@@ -263,6 +279,10 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
     mg::PcgOptions pcgOptions;
     pcgOptions.tolerance = options.tolerance;
     pcgOptions.maxIterations = options.maxIterations;
+    if (options.stop == NormalSolverOptions::Stop::StepEnergy) {
+        pcgOptions.stop = mg::PcgOptions::Stop::StepEnergy;
+        pcgOptions.energyReference = rhsDot(u); // |u|_A^2 at the solution; the nested iteration's u is close
+    }
     const mg::PcgResult cg = mg::pcg(
         vec, nb, pcgOptions,
         [&](const double *x, double *y, double *xy) { applyFine(x, y, false, xy); }, // q = A p and p . q in one pass
@@ -275,10 +295,11 @@ NormalSolveResult NormalSolver::Impl::solveMultigrid(std::span<double> u, const 
     const double rel = cg.relativeResidual;
     res.cancelled = cg.cancelled;
     res.iterations = it;
+    res.stepEnergy = cg.stepEnergy;
     // The CG recurrence's residual (it drifts from b - A u only at round-off
     // level, far below 1e-6; the tests check the true one).
     res.relativeResidual = rel;
-    res.converged = rel <= options.tolerance;
+    res.converged = cg.converged;
     return res;
 }
 
@@ -339,6 +360,7 @@ NormalSolveResult NormalSolver::Impl::solveComponentsInTurn(std::vector<double> 
         const double bc = rhsNorm();
         const NormalSolveResult rc = solveMultigrid(uc, cc);
         res.iterations = std::max(res.iterations, rc.iterations);
+        res.stepEnergy = std::max(res.stepEnergy, rc.stepEnergy);
         res.converged = res.converged && rc.converged;
         // Back to |r_c|: rc's residual is relative to |b_c| (or absolute when b_c = 0).
         const double rAbs = rc.relativeResidual * (bc > 0.0 ? bc : 1.0);

@@ -25,7 +25,8 @@
 // Both solve the nx, ny (and nz) systems together (they share the matrix).
 // Relative residual = |b - A u| / |b| over all components stacked (|b| is
 // that of the right-hand side, not of the initial residual, so warm and cold
-// starts are comparable).
+// starts are comparable). The multigrid solve stops on the error's energy
+// norm by default (NormalSolverOptions::Stop).
 
 #include "normals/NormalEnergy.h"
 #include "normals/NormalField.h"
@@ -43,9 +44,26 @@ struct NormalSolverOptions {
         GaussSeidel
     };
 
+    /// What the multigrid solve's tolerance measures (Gauss-Seidel: always
+    /// the residual).
+    enum class Stop {
+        /// The energy norm of the last CG step relative to the solution's,
+        /// |u_{k+1} - u_k|_A / |u|_A (estimated as b . u after the nested
+        /// iteration): the error in the norm of the energy itself, which does
+        /// not depend on the resolution. At 1e-6 the field is within about
+        /// 0.002 degrees of the exact one, at any size (docs/algorithms/normals.md).
+        StepEnergy,
+        /// The relative residual |b - A u| / |b|. For the fourth-order
+        /// operator it weighs the finest wiggles ever more with the size
+        /// (c grows with L^2), so it asks for more iterations the larger the
+        /// region for the same field.
+        Residual
+    };
+
     NormalEnergyOptions energy;
     Method method = Method::Multigrid;
-    double tolerance = 1e-6; ///< stop at this relative residual
+    Stop stop = Stop::StepEnergy;
+    double tolerance = 1e-6; ///< stop at this measure (see Stop)
     int maxIterations = 100; ///< multigrid-CG iterations
     int maxSweeps = 10000; ///< Gauss-Seidel sweeps
     int residualEvery = 10; ///< Gauss-Seidel: check the residual every this many sweeps
@@ -77,7 +95,8 @@ struct NormalSolveControl {
     const std::atomic<bool> *cancel = nullptr;
     /// Called after every iteration (every residualEvery sweeps for
     /// Gauss-Seidel): fraction in [0, 1] of the way to the tolerance
-    /// (log-residual scale), iterations so far, current relative residual.
+    /// (log scale), iterations so far, and the measure the tolerance is
+    /// compared with (the relative residual, or the step's energy: Stop).
     std::function<void(double fraction, int iterations, double relativeResidual)> progress;
     /// Multigrid only: called once, before the fine iterations, with a coarse
     /// approximation (the solution of a coarse level, prolongated to the full
@@ -90,6 +109,9 @@ struct NormalSolveResult {
     NormalField field; ///< unit normals inside, (0, 0, 0) outside
     int iterations = 0; ///< CG iterations, or Gauss-Seidel sweeps
     double relativeResidual = 0.0;
+    /// Stop::StepEnergy: the last step's relative energy norm (what the
+    /// tolerance was compared with); 0 otherwise.
+    double stepEnergy = 0.0;
     bool converged = false;
     bool cancelled = false; ///< field then holds the last iterate
     double setupSeconds = 0.0; ///< assembly + hierarchy, when this solve had to (re)do it

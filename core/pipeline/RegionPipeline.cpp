@@ -210,6 +210,7 @@ bool RegionPipeline::run(const Region &region, int imageWidth, int imageHeight, 
             d->normalsTolerance = control.normalTolerance;
             d->stats.lastIterations = result.iterations;
             d->stats.lastResidual = result.relativeResidual;
+            d->stats.lastStepEnergy = result.stepEnergy;
             d->normals = std::make_shared<const NormalField>(std::move(result.field));
             if (!control.keepSolver) {
                 d->solver = NormalSolver();

@@ -95,6 +95,7 @@ struct PipelineStats {
     int transforms = 0; ///< uv transform updates
     int lastIterations = 0;
     double lastResidual = 0.0;
+    double lastStepEnergy = 0.0; ///< what the normal tolerance is compared with (NormalSolverOptions::Stop)
     /// Wall seconds of each stage the last time it ran (docs/performance.md's
     /// stage table): the grid with the split links; the normal solver's
     /// set-up (topology, hierarchy, operators: whatever the solve needed

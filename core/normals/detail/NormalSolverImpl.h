@@ -175,6 +175,7 @@ struct NormalSolver::Impl {
     /// y = A x (withRhs: W t - A x); dotXY (K values): x . y per component.
     void applyFine(const double *x, double *y, bool withRhs, double *dotXY = nullptr);
     double rhsNorm() const;
+    double rhsDot(std::span<const double> u) const;
     NormalSolveResult solveMultigrid(std::span<double> u, const NormalSolveControl &control);
     NormalSolveResult solveGaussSeidel(std::vector<double> &u, const NormalSolveControl &control);
     NormalSolveResult solveComponentsInTurn(std::vector<double> &u, const NormalSolveControl &control);

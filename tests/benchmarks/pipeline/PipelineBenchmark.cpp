@@ -132,8 +132,8 @@ int main(int argc, char **argv)
                 "uv %.3f | coverage and lighting %.3f | the rest (composite) %.3f\n",
                 st.grid, st.solverSetup, st.constraints, st.solve, st.depth, st.uv, st.composite,
                 firstTime - (st.grid + st.solverSetup + st.constraints + st.solve + st.depth + st.uv + st.composite));
-    std::printf("normal solve to %.0e: %d iterations, relative residual %.2e\n", tolerance, before.lastIterations,
-                before.lastResidual);
+    std::printf("normal solve to %.0e: %d iterations, last step's energy %.2e, relative residual %.2e\n", tolerance,
+                before.lastIterations, before.lastStepEnergy, before.lastResidual);
     std::printf("drag step (rotation + scale), median of %d: %.1f ms; fastest %.1f ms; slowest %.1f ms\n", steps,
                 1e3 * times[times.size() / 2], 1e3 * times.front(), 1e3 * times.back());
     std::printf("drag step CPU time (both threads together), median: %.1f ms\n", 1e3 * cpu[cpu.size() / 2]);

@@ -173,6 +173,41 @@ TEST(NormalShapeGoals, IterationsHardlyGrowWithTheSize)
     EXPECT_LE(bumps[2] - bumps[0], 2);
 }
 
+// The default stop (the energy norm of the last step, 1e-6) gives the field
+// of a solve to a residual of 1e-11 within 0.002 degrees everywhere, in
+// fewer iterations than the residual stop at 1e-6 from 400 px across, and in
+// a count that hardly grows with the size (docs/algorithms/normals.md, "The solver").
+TEST(NormalShapeGoals, TheDefaultStopIsExactToAThousandthOfADegreeAtEverySize)
+{
+    NormalSolverOptions tight, residual;
+    tight.stop = residual.stop = NormalSolverOptions::Stop::Residual;
+    tight.tolerance = 1e-11;
+    tight.maxIterations = 400;
+    auto check = [&](const char *scene, int across, const RegionGrid &g, const NormalConstraints &c) {
+        const NormalSolveResult byDefault = solveNormalField(g, c);
+        const NormalSolveResult exact = solveNormalField(g, c, tight);
+        const NormalSolveResult byResidual = solveNormalField(g, c, residual);
+        ASSERT_TRUE(byDefault.converged && exact.converged && byResidual.converged);
+        const double e = maxAngleBetween(g, byDefault.field, exact.field);
+        std::printf("%s, %d px: %d iterations (residual stop %d), %.5f deg from the exact field\n", scene, across,
+                    byDefault.iterations, byResidual.iterations, e);
+        EXPECT_LT(e, 0.002) << scene << across;
+        if (across >= 400) // (at 100 px the residual stop is the looser one)
+            EXPECT_LT(byDefault.iterations, byResidual.iterations) << scene << across;
+        EXPECT_LE(byDefault.iterations, 8) << scene << across;
+        EXPECT_LT(byDefault.stepEnergy, 1e-6);
+    };
+    for (const int across : {100, 400}) {
+        const Disc d{0.5 * across};
+        const RegionGrid g = d.grid();
+        check("sphere", across, g, sphereStrokes(d, g, NormalConstraints::emptyFor(g)));
+        check("too-flat placement + strokes", across, g, sphereStrokes(d, g, flatPlacement(d, g, 0.6)));
+        const Bumps b{across};
+        const RegionGrid gb = b.grid();
+        check("bumps", across, gb, b.strokes(gb));
+    }
+}
+
 TEST(NormalShapeGoals, TwoBumpsFromSixLinesAtEverySize)
 {
     for (const int across : {100, 400}) {

@@ -92,16 +92,6 @@ void expectUnitAndFinite(const RegionGrid &g, const NormalField &f)
         }
 }
 
-double maxAngleBetween(const RegionGrid &g, const NormalField &a, const NormalField &b)
-{
-    double m = 0.0;
-    for (int j = 0; j < g.height; ++j)
-        for (int i = 0; i < g.width; ++i)
-            if (g.isInside(i, j))
-                m = std::max(m, angleDeg(a.at(i, j), b.at(i, j)));
-    return m;
-}
-
 } // namespace
 
 TEST(NormalSolver, SphereFromFourStrokesThroughItsCentre)
@@ -459,6 +449,7 @@ TEST(NormalSolver, ThinPlateIterationCountGrowsSlowlyWithResolution)
         const RegionGrid g = d.grid();
         NormalSolverOptions o;
         o.maxIterations = 60;
+        o.stop = NormalSolverOptions::Stop::Residual; // (the default stop: NormalShapeGoals.IterationsHardlyGrow...)
         const NormalSolveResult res = solveNormalField(g, fourStrokes(d, g), o);
         ASSERT_TRUE(res.converged) << r;
         EXPECT_LT(res.relativeResidual, 1e-6) << r;
@@ -526,7 +517,8 @@ TEST(NormalSolver, ComponentsInTurnGiveTheSameField)
     const NormalSolveResult b = solver.solve(nullptr, ctl);
     ASSERT_TRUE(a.converged);
     ASSERT_TRUE(b.converged);
-    EXPECT_LE(b.relativeResidual, 1e-9);
+    EXPECT_LE(b.stepEnergy, 1e-9); // each component's
+    EXPECT_GT(b.stepEnergy, 0.0);
     EXPECT_GT(calls, 2);
     EXPECT_GT(lastFraction, 0.99);
     EXPECT_LT(maxAngleBetween(g, a.field, b.field), 1e-4);

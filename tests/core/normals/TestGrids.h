@@ -53,4 +53,15 @@ inline double angleDeg(const float *a, const float *b)
     return angleDeg(a, std::array<double, 3>{b[0], b[1], b[2]});
 }
 
+/// The largest angle (degrees) between two fields over the grid's inside.
+inline double maxAngleBetween(const RegionGrid &g, const NormalField &a, const NormalField &b)
+{
+    double m = 0.0;
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i)
+            if (g.isInside(i, j))
+                m = std::max(m, angleDeg(a.at(i, j), b.at(i, j)));
+    return m;
+}
+
 } // namespace ts::test

@@ -199,7 +199,7 @@ TEST(RegionPipeline, RerunsOnlyWhatAnEditMadeStale)
 }
 
 // The preview quality: a looser tolerance stops the solve sooner (fewer
-// iterations, a larger residual, still near the sphere); asking for more
+// iterations, a larger last step, still near the sphere); asking for more
 // accuracy than the field has solves it again without any edit, and asking
 // for less does not.
 TEST(RegionPipeline, ALooserNormalToleranceStopsSoonerAndATighterOneSolvesAgain)
@@ -212,13 +212,13 @@ TEST(RegionPipeline, ALooserNormalToleranceStopsSoonerAndATighterOneSolvesAgain)
     ASSERT_TRUE(pipeline.update(region, 120, 120, quick));
     EXPECT_EQ(pipeline.stats().normalSolves, 1);
     const int quickIterations = pipeline.stats().lastIterations;
-    EXPECT_LE(pipeline.stats().lastResidual, 1e-3);
-    EXPECT_GT(pipeline.stats().lastResidual, 1e-6);
+    EXPECT_LE(pipeline.stats().lastStepEnergy, 1e-3);
+    EXPECT_GT(pipeline.stats().lastStepEnergy, 1e-6);
     const auto loose = pipeline.normals();
 
     ASSERT_TRUE(pipeline.update(region, 120, 120)); // the default, 1e-6
     EXPECT_EQ(pipeline.stats().normalSolves, 2);
-    EXPECT_LE(pipeline.stats().lastResidual, 1e-6);
+    EXPECT_LE(pipeline.stats().lastStepEnergy, 1e-6);
     EXPECT_LT(quickIterations, pipeline.stats().lastIterations);
     const auto tight = pipeline.normals();
     // The quick field is close to the accurate one already.
