@@ -62,6 +62,14 @@ struct Level {
     detail::LargeVector<float> invDiag; // 1 / diag, 0 where inactive
     PaddedArray xv; // iterate (float: it is only a preconditioner)
     detail::LargeVector<float> b;
+    // 1 where the cell is part of its 2 x 2 block's coarse node, 0 elsewhere
+    // (inactive, or in a smaller linked part of a block that a split or an
+    // outline cuts in two); empty on the coarsest level.
+    detail::LargeVector<float> toCoarse;
+    // The cells of a block's smaller parts, each joined to the coarse node of
+    // a neighbouring block it is linked to (cell, coarse node); their rows of
+    // P are there instead of in toCoarse.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> moved;
     long long active = 0;
 
     size_t size() const { return static_cast<size_t>(w) * static_cast<size_t>(h); }
@@ -164,6 +172,17 @@ void residualRow(const Level &L, int j, float *r)
                              : b[k]
                 - (dg[k] * x[k] - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
     }
+}
+
+// The residual of cell k alone.
+float residualAt(const Level &L, std::ptrdiff_t k)
+{
+    const std::ptrdiff_t W = L.w;
+    const float *x = L.xv.base();
+    const float *wr = L.wr(), *wd = L.wd();
+    return L.b[static_cast<size_t>(k)]
+        - (L.diag[static_cast<size_t>(k)] * x[k]
+           - (wr[k] * x[k + 1] + wr[k - 1] * x[k - 1] + wd[k] * x[k + W] + wd[k - W] * x[k - W]));
 }
 
 } // namespace
@@ -269,7 +288,7 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
     // Coarsen by 2 x 2 aggregation until small; each coarse row from its two
     // fine rows (the same sums, in the same order, as a pass over the fine grid).
     while (levels.back().active > options.coarsestSize && (levels.back().w > 1 || levels.back().h > 1)) {
-        const Level &F = levels.back();
+        Level &F = levels.back();
         Level C;
         C.w = (F.w + 1) / 2;
         C.h = (F.h + 1) / 2;
@@ -279,6 +298,79 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
         C.diag.resize(nc);
         const Bands bands(C.h, 16);
         long long part[64] = {};
+        // Which cells of each block make its coarse node: the largest set of
+        // them linked inside the block (all of them, unless a split or the
+        // outline cuts the block in two). The cells of the other parts join
+        // the node of a neighbouring block they are linked to (on their side
+        // of the cut), or, linked to none, are left to the smoother. A coarse
+        // node that straddled a split tied the two sides' corrections
+        // together, and the smoother alone had to make the step between
+        // them: on a 512 x 512 square cut across at row 301, 91 CG iterations
+        // instead of 11 (the same as a cut on a block boundary at every
+        // level, row 256).
+        F.toCoarse.assign(F.size(), 0.0f);
+        forRowBands(bands, static_cast<long long>(F.size()), [&](int jc0, int jc1, int) {
+            for (int jc = jc0; jc < jc1; ++jc)
+                for (int ic = 0; ic < C.w; ++ic) {
+                    // The block's cells 0 1 / 2 3 (-1: none or inactive).
+                    std::ptrdiff_t cell[4];
+                    int root[4];
+                    for (int q = 0; q < 4; ++q) {
+                        const int i = 2 * ic + (q & 1), j = 2 * jc + (q >> 1);
+                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(j) * F.w + i;
+                        cell[q] = i < F.w && j < F.h && F.diag[static_cast<size_t>(k)] != 0.0f ? k : -1;
+                        root[q] = q;
+                    }
+                    auto find = [&](int q) {
+                        while (root[q] != q)
+                            q = root[q];
+                        return q;
+                    };
+                    auto unite = [&](int a, int b, float weight) {
+                        if (cell[a] >= 0 && cell[b] >= 0 && weight > 0.0f)
+                            root[std::max(find(a), find(b))] = std::min(find(a), find(b));
+                    };
+                    if (cell[0] >= 0) {
+                        unite(0, 1, F.wR[static_cast<size_t>(cell[0])]);
+                        unite(0, 2, F.wD[static_cast<size_t>(cell[0])]);
+                    }
+                    if (cell[1] >= 0)
+                        unite(1, 3, F.wD[static_cast<size_t>(cell[1])]);
+                    if (cell[2] >= 0)
+                        unite(2, 3, F.wR[static_cast<size_t>(cell[2])]);
+                    int size[4] = {0, 0, 0, 0};
+                    for (int q = 0; q < 4; ++q)
+                        if (cell[q] >= 0)
+                            ++size[find(q)];
+                    const int best = static_cast<int>(std::max_element(size, size + 4) - size);
+                    for (int q = 0; q < 4; ++q)
+                        if (cell[q] >= 0 && find(q) == best)
+                            F.toCoarse[static_cast<size_t>(cell[q])] = 1.0f;
+                }
+        });
+        const float *in = F.toCoarse.data();
+        F.moved.clear();
+        {
+            const std::ptrdiff_t W = F.w;
+            const float *wr = F.wr(), *wd = F.wd();
+            for (int j = 0; j < F.h; ++j)
+                for (int i = 0; i < F.w; ++i) {
+                    const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(j) * W + i;
+                    if (in[k] != 0.0f || F.diag[static_cast<size_t>(k)] == 0.0f)
+                        continue;
+                    // A linked neighbour in another block that is in that block's node.
+                    const std::ptrdiff_t nb[4] = {
+                        (i & 1) && wr[k] > 0.0f ? k + 1 : -1, !(i & 1) && wr[k - 1] > 0.0f ? k - 1 : -1,
+                        (j & 1) && wd[k] > 0.0f ? k + W : -1, !(j & 1) && wd[k - W] > 0.0f ? k - W : -1};
+                    for (const std::ptrdiff_t l : nb)
+                        if (l >= 0 && in[l] != 0.0f) {
+                            const int li = static_cast<int>(l % W), lj = static_cast<int>(l / W);
+                            F.moved.emplace_back(static_cast<std::uint32_t>(k),
+                                                 static_cast<std::uint32_t>((lj / 2) * C.w + li / 2));
+                            break;
+                        }
+                }
+        }
         forRowBands(bands, static_cast<long long>(F.size()), [&](int jc0, int jc1, int band) {
             long long count = 0;
             for (int jc = jc0; jc < jc1; ++jc) {
@@ -289,20 +381,21 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
                     for (int j = 2 * jc; j < std::min(2 * jc + 2, F.h); ++j) {
                         for (int i = 2 * ic; i < std::min(2 * ic + 2, F.w); ++i) {
                             const size_t k = static_cast<size_t>(j) * static_cast<size_t>(F.w) + static_cast<size_t>(i);
-                            if (F.diag[k] == 0.0f)
+                            if (in[k] == 0.0f)
                                 continue;
                             any = true;
                             sumDiag += F.diag[k];
+                            // (a link inside the block joins two cells of the same part)
                             if (F.wR[k] > 0.0f) {
                                 if ((i & 1) == 0)
                                     internal += F.wR[k];
-                                else
+                                else if (i + 1 < F.w && in[k + 1] != 0.0f)
                                     cr += F.wR[k];
                             }
                             if (F.wD[k] > 0.0f) {
                                 if ((j & 1) == 0)
                                     internal += F.wD[k];
-                                else
+                                else if (j + 1 < F.h && in[k + static_cast<size_t>(F.w)] != 0.0f)
                                     cd += F.wD[k];
                             }
                         }
@@ -325,6 +418,64 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
         });
         for (int b = 0; b < bands.count; ++b)
             C.active += part[b];
+        if (!F.moved.empty()) {
+            // Each moved cell's row of A into its node's: its diagonal; each
+            // of its links inside the node twice off it, one to a 4-neighbour
+            // node a coarse link, one to another node (diagonally: not a
+            // coarse link of the 5-point level) left out of both nodes.
+            std::vector<std::int64_t> nodeOf; // a moved cell's node, by cell (only for them)
+            std::vector<std::uint32_t> movedCells;
+            movedCells.reserve(F.moved.size());
+            for (const auto &[k, c] : F.moved)
+                movedCells.push_back(k);
+            auto coarseOf = [&](std::ptrdiff_t l) -> std::int64_t {
+                if (in[l] != 0.0f) {
+                    const int li = static_cast<int>(l % F.w), lj = static_cast<int>(l / F.w);
+                    return static_cast<std::int64_t>(lj / 2) * C.w + li / 2;
+                }
+                const auto it = std::lower_bound(movedCells.begin(), movedCells.end(), static_cast<std::uint32_t>(l));
+                if (it != movedCells.end() && *it == static_cast<std::uint32_t>(l))
+                    return F.moved[static_cast<size_t>(it - movedCells.begin())].second;
+                return -1;
+            };
+            const std::ptrdiff_t W = F.w;
+            const float *wr = F.wr(), *wd = F.wd();
+            for (const auto &[ku, cu] : F.moved) {
+                const auto k = static_cast<std::ptrdiff_t>(ku);
+                const auto c = static_cast<std::int64_t>(cu);
+                C.diag[static_cast<size_t>(c)] += F.diag[static_cast<size_t>(k)];
+                const std::ptrdiff_t nb[4] = {k + 1, k - 1, k + W, k - W};
+                const float w[4] = {wr[k], wr[k - 1], wd[k], wd[k - W]};
+                for (int e = 0; e < 4; ++e) {
+                    if (w[e] <= 0.0f)
+                        continue;
+                    const std::int64_t d = coarseOf(nb[e]);
+                    if (d < 0)
+                        continue; // to a cell of no node: stays on the diagonal
+                    if (d == c) {
+                        C.diag[static_cast<size_t>(c)] -= w[e]; // (its other half from the other end)
+                        if (in[nb[e]] != 0.0f)
+                            C.diag[static_cast<size_t>(c)] -= w[e];
+                        continue;
+                    }
+                    // A link between two moved cells is counted from its first end only.
+                    if (in[nb[e]] == 0.0f && nb[e] < k)
+                        continue;
+                    const std::int64_t ci = c % C.w, cj = c / C.w, di = d % C.w, dj = d / C.w;
+                    if (cj == dj && (di == ci + 1 || di == ci - 1))
+                        C.wR[static_cast<size_t>(std::min(c, d))] += w[e];
+                    else if (ci == di && (dj == cj + 1 || dj == cj - 1))
+                        C.wD[static_cast<size_t>(std::min(c, d))] += w[e];
+                    else {
+                        C.diag[static_cast<size_t>(c)] -= w[e];
+                        C.diag[static_cast<size_t>(d)] -= w[e];
+                    }
+                }
+            }
+            for (const auto &[k, c] : F.moved)
+                if (C.diag[c] <= 0.0f)
+                    C.diag[c] = 1e-12f;
+        }
         if (C.active >= F.active)
             break;
         levels.push_back(std::move(C));
@@ -422,11 +573,14 @@ struct LinkPoissonSolver::Impl::CycleOps {
                 std::fill(cb, cb + CW, 0.0f);
                 for (int j = 2 * jc; j < std::min(2 * jc + 2, L.h); ++j) {
                     residualRow(L, j, row.data());
+                    const float *m = L.toCoarse.data() + static_cast<size_t>(j) * static_cast<size_t>(L.w);
                     for (int i = 0; i < L.w; ++i)
-                        cb[i / 2] += row[static_cast<size_t>(i)];
+                        cb[i / 2] += m[i] * row[static_cast<size_t>(i)];
                 }
             }
         });
+        for (const auto &[k, c] : L.moved)
+            C.b[c] += residualAt(L, static_cast<std::ptrdiff_t>(k));
     }
     void prolongAdd(std::size_t l)
     {
@@ -438,13 +592,14 @@ struct LinkPoissonSolver::Impl::CycleOps {
         forRowBands(Bands(L.h), static_cast<long long>(L.size()), [&](int j0, int j1, int) {
             for (int j = j0; j < j1; ++j) {
                 float *xr = x + static_cast<size_t>(j) * W;
-                const float *id = L.invDiag.data() + static_cast<size_t>(j) * W;
+                const float *m = L.toCoarse.data() + static_cast<size_t>(j) * W;
                 const float *cxr = cx + static_cast<size_t>(j / 2) * CW;
                 for (int i = 0; i < L.w; ++i)
-                    if (id[i] != 0.0f)
-                        xr[i] += alpha * cxr[i / 2];
+                    xr[i] += alpha * m[i] * cxr[i / 2];
             }
         });
+        for (const auto &[k, c] : L.moved)
+            x[k] += alpha * cx[c];
     }
     void postSmooth(std::size_t l)
     {

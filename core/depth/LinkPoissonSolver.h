@@ -21,11 +21,14 @@
 //
 // The solver: conjugate gradients preconditioned by one symmetric V-cycle of a
 // link-aware aggregation multigrid. Level k+1 aggregates 2 x 2 blocks of level
-// k; its operator is the exact Galerkin product P^T A P for the
-// piecewise-constant prolongation P, which is again a weighted 5-point graph
-// Laplacian (coarse link weight = number of fine links between two blocks,
-// coarse anchor = sum of the block's anchors), so a block straddling a split
-// only makes the coarse correction less effective there, never wrong.
+// k; its operator is the Galerkin product P^T A P for the piecewise-constant
+// prolongation P, which is again a weighted 5-point graph Laplacian (coarse
+// link weight = number of fine links between two blocks, coarse anchor = sum
+// of the block's anchors). A block that a split or the outline cuts in two
+// keeps only its largest linked part; the cells of the others join a linked
+// neighbouring block's node (a link of theirs between two diagonal coarse
+// nodes is dropped from both, the one departure from Galerkin), so no coarse
+// node straddles a split (docs/algorithms/depth-uv.md).
 // Both cores: the operator, the residual and its restriction, the
 // prolongation and the set-up of each level run in bands of rows
 // (detail/ParallelFor.h); the bands and the order of their partial sums

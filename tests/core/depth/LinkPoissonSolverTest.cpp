@@ -121,5 +121,43 @@ TEST(LinkPoissonSolver, IterationsDoNotGrowMuchWithSize)
     }
 }
 
+// A cut across the grid that is not on a block boundary (row 301 of 512: it
+// crosses blocks at every level) converges as fast as one on the boundaries
+// at every level (row 256): the coarse levels keep the two sides apart
+// (before, a block straddling the cut tied them together: 91 iterations).
+TEST(LinkPoissonSolver, ACutAcrossBlocksConvergesAsFastAsNoCut)
+{
+    const int N = 512;
+    auto solveWithCut = [&](int row, std::vector<double> &x) {
+        LinkLaplacian s = randomSystem(N, N, 5, 0.0);
+        std::fill(s.anchor.begin(), s.anchor.end(), 0.0f);
+        if (row > 0)
+            for (int i = 0; i < N; ++i)
+                s.wDown[static_cast<size_t>(row - 1) * N + static_cast<size_t>(i)] = 0.0f;
+        s.anchorPixels = {(row / 2) * N + N / 2, ((row + N) / 2) * N + N / 2};
+        const size_t n = s.wRight.size();
+        std::vector<float> oR(n), oD(n);
+        for (int j = 0; j < N; ++j)
+            for (int i = 0; i < N; ++i) {
+                oR[static_cast<size_t>(j) * N + static_cast<size_t>(i)] =
+                    static_cast<float>(0.01 * std::sin(0.01 * i + 0.02 * j) + 0.003);
+                oD[static_cast<size_t>(j) * N + static_cast<size_t>(i)] =
+                    static_cast<float>(0.01 * std::cos(0.013 * i));
+            }
+        LinkPoissonSolver solver(s, {});
+        const LinkPoissonStats st = solver.solve(linkRhs(s, oR, oD), x);
+        EXPECT_TRUE(st.converged) << row;
+        return st.iterations;
+    };
+    std::vector<double> x0, x1, x2;
+    const int onBoundary = solveWithCut(256, x0), across = solveWithCut(301, x1), across2 = solveWithCut(299, x2);
+    std::printf("cut at row 256: %d iterations; 301: %d; 299: %d\n", onBoundary, across, across2);
+    EXPECT_LE(across, onBoundary + 3);
+    EXPECT_LE(across2, onBoundary + 3);
+    // Each side has its own anchor, exactly 0 at the solution.
+    EXPECT_NEAR(x1[static_cast<size_t>(301 / 2) * N + N / 2], 0.0, 1e-9);
+    EXPECT_NEAR(x1[static_cast<size_t>((301 + N) / 2) * N + N / 2], 0.0, 1e-9);
+}
+
 } // namespace
 } // namespace ts
