@@ -419,11 +419,12 @@ void LinkPoissonSolver::Impl::build(const LinkLaplacian &s)
         for (int b = 0; b < bands.count; ++b)
             C.active += part[b];
         if (!F.moved.empty()) {
-            // Each moved cell's row of A into its node's: its diagonal; each
-            // of its links inside the node twice off it, one to a 4-neighbour
-            // node a coarse link, one to another node (diagonally: not a
-            // coarse link of the 5-point level) left out of both nodes.
-            std::vector<std::int64_t> nodeOf; // a moved cell's node, by cell (only for them)
+            // The joined cells' part of P^T A P: each adds its diagonal to its
+            // node's; a link of one to a cell of the same node comes off that
+            // diagonal twice (once from each end: a joined cell's own, and an
+            // included cell's here too), a link to a 4-neighbouring node is a
+            // coarse link, and a link to any other node (diagonally across: no
+            // link of the 5-point level) is dropped from both nodes' diagonals.
             std::vector<std::uint32_t> movedCells;
             movedCells.reserve(F.moved.size());
             for (const auto &[k, c] : F.moved)
