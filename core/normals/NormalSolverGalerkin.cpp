@@ -16,7 +16,7 @@ void NormalSolver::Impl::refreshInverseDiagonal(size_t l)
     for (int I = 0; I < c.n; ++I) {
         const int e = c.diag[static_cast<size_t>(I)];
         const double d = e < 0 ? 0.0 : static_cast<double>(c.af[static_cast<size_t>(e)]);
-        c.invDf[static_cast<size_t>(I)] = d > 0.0 ? static_cast<float>(1.0 / d) : 0.0f;
+        c.invDf[static_cast<size_t>(I)] = d > 0.0 ? 1.0 / d : 0.0;
     }
 }
 
@@ -30,7 +30,7 @@ void NormalSolver::Impl::galerkinWFull()
     for (size_t l = 1; l < levels.size(); ++l) {
         Level &f = levels[l - 1], &c = levels[l];
         std::copy(c.abar.begin(), c.abar.end(), c.af.begin());
-        float *af = c.af.data();
+        double *af = c.af.data();
         if (l == 1) {
             // W_1 = P_0^T W P_0 by fine rows: w_a p_I p_J into (I, J) for
             // every pair of row a's entries (no P_0 or P_0^T stored).
@@ -53,7 +53,7 @@ void NormalSolver::Impl::galerkinWFull()
                         for (int y = 0; y < m; ++y) {
                             const int *it = std::lower_bound(rb, re, cols[y]);
                             if (it != re && *it == cols[y]) // always: the pattern is structural
-                                af[it - c.col.data()] += static_cast<float>(wi * vals[y]);
+                                af[it - c.col.data()] += wi * vals[y];
                         }
                     }
                 }
@@ -77,7 +77,7 @@ void NormalSolver::Impl::galerkinWFull()
                         continue;
                     const int j = f.col[static_cast<size_t>(h)];
                     for (int g = p.ptr[j]; g < p.ptr[j + 1]; ++g)
-                        af[pos[p.col[g]]] += static_cast<float>(wij * static_cast<double>(p.val[g]));
+                        af[pos[p.col[g]]] += wij * static_cast<double>(p.val[g]);
                 }
             }
         }
@@ -126,10 +126,10 @@ void NormalSolver::Impl::galerkinWDelta(const std::vector<float> &previousWeight
                     if (it == re || *it != J)
                         continue; // cannot happen: the pattern is structural
                     const auto e = static_cast<size_t>(it - c.col.data());
-                    c.af[e] += static_cast<float>(dw * a * b);
+                    c.af[e] += dw * a * b;
                     if (I == J) {
                         const double v = c.af[e];
-                        c.invDf[static_cast<size_t>(I)] = v > 0.0 ? static_cast<float>(1.0 / v) : 0.0f;
+                        c.invDf[static_cast<size_t>(I)] = v > 0.0 ? 1.0 / v : 0.0;
                     }
                 }
             }

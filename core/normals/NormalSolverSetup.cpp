@@ -673,10 +673,10 @@ void NormalSolver::Impl::buildBase()
                 if (options.lowMemory)
                     f.P = CsrF{}; // recomputed where used
             } else
-                galerkinStructural(R, CsrRows<float>{Csr<float>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P,
+                galerkinStructural(R, CsrRows<double>{Csr<double>{f.n, f.ptr.data(), f.col.data(), f.abar.data()}}, f.P,
                                    c.ptr, c.col, c.abar);
-            c.af.assign(c.abar.size(), 0.0f);
-            c.invDf.assign(static_cast<size_t>(c.n), 0.0f);
+            c.af.assign(c.abar.size(), 0.0);
+            c.invDf.assign(static_cast<size_t>(c.n), 0.0);
             c.diag = diagonalPositions(c.n, c.ptr.data(), c.col.data());
             maxCoarse = std::max(maxCoarse, static_cast<size_t>(c.n));
         }

@@ -64,17 +64,17 @@ template <int K, class VA, class VX>
 TS_NORMALS_INLINE void residualK(Csr<VA> A, const VX *b, const VX *x, VX *r)
 {
     for (int i = 0; i < A.n; ++i) {
-        VX s[K];
+        std::common_type_t<VA, VX> s[K];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c];
         for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
-            const VX a = static_cast<VX>(A.val[e]);
+            const auto a = static_cast<std::common_type_t<VA, VX>>(A.val[e]);
             const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
                 s[c] -= a * xj[c];
         }
         for (int c = 0; c < K; ++c)
-            r[K * i + c] = s[c];
+            r[K * i + c] = static_cast<VX>(s[c]);
     }
 }
 
@@ -103,17 +103,17 @@ TS_NORMALS_INLINE void multiplyK(Csr<VA> A, const VX *x, VY *y, bool add)
 template <int K, class VA, class VX>
 inline void gsRow(Csr<VA> A, const VA *invDiag, const VX *b, VX *x, int i)
 {
-    VX s[K];
+    std::common_type_t<VA, VX> s[K];
     for (int c = 0; c < K; ++c)
         s[c] = b[K * i + c];
     for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
-        const VX a = static_cast<VX>(A.val[e]);
+        const auto a = static_cast<std::common_type_t<VA, VX>>(A.val[e]);
         const VX *xj = x + K * A.col[e];
         for (int c = 0; c < K; ++c)
             s[c] -= a * xj[c];
     }
     // s = (b - A x)_i with the current x: x_i += s / a_ii.
-    const VX d = static_cast<VX>(invDiag[i]);
+    const auto d = static_cast<std::common_type_t<VA, VX>>(invDiag[i]);
     for (int c = 0; c < K; ++c)
         x[K * i + c] += s[c] * d;
 }
@@ -138,18 +138,18 @@ template <int K, class VA, class VX>
 TS_NORMALS_INLINE void gaussSeidelZeroK(Csr<VA> A, const VA *invDiag, const VX *b, VX *x)
 {
     for (int i = 0; i < A.n; ++i) {
-        VX s[K];
+        std::common_type_t<VA, VX> s[K];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c];
         for (int e = A.ptr[i]; e < A.ptr[i + 1] && A.col[e] < i; ++e) {
-            const VX a = static_cast<VX>(A.val[e]);
+            const auto a = static_cast<std::common_type_t<VA, VX>>(A.val[e]);
             const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
                 s[c] -= a * xj[c];
         }
-        const VX d = static_cast<VX>(invDiag[i]);
+        const auto d = static_cast<std::common_type_t<VA, VX>>(invDiag[i]);
         for (int c = 0; c < K; ++c)
-            x[K * i + c] = s[c] * d;
+            x[K * i + c] = static_cast<VX>(s[c] * d);
     }
 }
 
@@ -159,11 +159,11 @@ TS_NORMALS_INLINE void residualRestrictK(Csr<VA> A, Csr<float> P, const VX *b, c
 {
     std::fill(bc, bc + static_cast<size_t>(K) * static_cast<size_t>(nc), VX(0));
     for (int i = 0; i < A.n; ++i) {
-        VX s[K];
+        std::common_type_t<VA, VX> s[K];
         for (int c = 0; c < K; ++c)
             s[c] = b[K * i + c];
         for (int e = A.ptr[i]; e < A.ptr[i + 1]; ++e) {
-            const VX a = static_cast<VX>(A.val[e]);
+            const auto a = static_cast<std::common_type_t<VA, VX>>(A.val[e]);
             const VX *xj = x + K * A.col[e];
             for (int c = 0; c < K; ++c)
                 s[c] -= a * xj[c];

@@ -21,11 +21,11 @@ namespace ts::normalsolver {
 // It projects the W-free operators only, which annihilate constants (every
 // term of the membrane and the thin plate is a difference) while P's rows
 // sum to 1, so every row of C sums to 0 exactly. Each row's diagonal is set
-// to minus its off-diagonal sum (in double, from the float values kept):
-// without it the float round-off of each level, passed on and multiplied by
-// about 4 per level, while the thin plate's entries shrink by 4 per level,
-// left a spurious mass term of either sign; at 800 px with the region-scale
-// thin plate the coarsest operator had negative pivots and CG diverged.
+// to minus its off-diagonal sum: when the levels were kept in float, the
+// round-off of each level, passed on and multiplied by about 4 per level,
+// while the thin plate's entries shrink by 4 per level, left a spurious mass
+// term of either sign (at 800 px the coarsest operator had negative pivots
+// and CG diverged). The values are kept in double (NormalSolverImpl.h, Level).
 // The rows of a CSR matrix as galerkinStructural visits them.
 template <class VA>
 struct CsrRows {
@@ -53,7 +53,7 @@ struct RegularRows {
 
 template <class Rows>
 void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector<int> &outPtr, std::vector<int> &outCol,
-                        std::vector<float> &outVal, const RegularRows *regular = nullptr)
+                        std::vector<double> &outVal, const RegularRows *regular = nullptr)
 {
     const int nc = R.rows;
     const Csr<float> r = R.view(), p = P.view();
@@ -61,7 +61,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
     const int bands = nc >= 20000 ? 4 : 1;
     struct Band {
         std::vector<int> rowEnd, col; // rowEnd: the end of each row in col / val
-        std::vector<float> val;
+        std::vector<double> val;
     };
     std::vector<Band> out(static_cast<size_t>(bands));
     auto bandStart = [&](int b) { return static_cast<int>(static_cast<long long>(nc) * b / bands); };
@@ -70,7 +70,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
         std::vector<double> acc(static_cast<size_t>(nc), 0.0);
         struct Entry {
             int dx, dy;
-            float v;
+            double v;
         };
         std::vector<Entry> stencil; // the band's regular row, by block offsets
         for (int b = range.start; b < range.end; ++b) {
@@ -126,7 +126,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
                 double offDiagonal = 0.0;
                 size_t diagonal = band.val.size() + cols.size();
                 for (int J : cols) {
-                    const float v = static_cast<float>(acc[static_cast<size_t>(J)]);
+                    const double v = acc[static_cast<size_t>(J)];
                     if (J == I)
                         diagonal = band.val.size();
                     else
@@ -135,7 +135,7 @@ void galerkinStructural(const CsrF &R, const Rows &A, const CsrF &P, std::vector
                     band.val.push_back(v);
                 }
                 if (diagonal < band.val.size()) // (always: a row's own aggregate is in its pattern)
-                    band.val[diagonal] = static_cast<float>(-offDiagonal);
+                    band.val[diagonal] = -offDiagonal;
                 if (isRegular && stencil.empty()) {
                     const int X = regular->blockX[static_cast<size_t>(I)], Y = regular->blockY[static_cast<size_t>(I)];
                     for (size_t k = band.col.size() - cols.size(); k < band.col.size(); ++k) {

@@ -44,25 +44,28 @@ struct Level {
     // Galerkin projection abar of the W-independent smoothness L + curvature
     // H (once per grid and energy weights), and the operator af = abar
     // + the projection of W (per constraint change, or updated in place), in
-    // float: they only feed the preconditioner. The fine level (l = 0) has
-    // none of these: see FineTopology.
+    // double (the kernels sum in double too; the vectors stay float). In
+    // float, the thin plate's coarse entries (some 1e5 on level 1 at 1600 px)
+    // were rounded by more than the smoothest modes' eigenvalues, so the
+    // nested iteration's start lost them: the first step's energy 2.2e-2
+    // instead of 3.0e-4 at 1600 px, 14 iterations instead of 9 (15 instead
+    // of 9 at 4 MP). The fine level (l = 0) has none of these: see
+    // FineTopology.
     std::vector<int> ptr, col;
     std::vector<int> diag; // position of the diagonal entry of each row
-    std::vector<float> abar;
-    std::vector<float> af, invDf;
+    std::vector<double> abar;
+    std::vector<double> af, invDf;
     // Work vectors, K per node, float (t, s: nested iteration, coarse levels).
     std::vector<float> x, b;
     std::vector<float> t, s;
 
-    Csr<float> op() const { return {n, ptr.data(), col.data(), af.data()}; }
+    Csr<double> op() const { return {n, ptr.data(), col.data(), af.data()}; }
     std::size_t bytes() const
     {
         // (col and abar: the entries, not the reserved capacity beyond them, which has no pages)
         return (ptr.capacity() + col.size() + diag.capacity()) * sizeof(int)
-            + (abar.size() + af.capacity() + invDf.capacity() + x.capacity() + b.capacity() + t.capacity()
-               + s.capacity())
-            * sizeof(float)
-            + P.bytes();
+            + (abar.size() + af.capacity() + invDf.capacity()) * sizeof(double)
+            + (x.capacity() + b.capacity() + t.capacity() + s.capacity()) * sizeof(float) + P.bytes();
     }
 };
 

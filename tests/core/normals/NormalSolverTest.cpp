@@ -553,9 +553,11 @@ TEST(NormalSolver, MemoryPerPixelStaysUnderItsBudget)
     const NormalSolveResult first = solver.solve();
     ASSERT_TRUE(first.converged);
     const double perPixel = static_cast<double>(solver.memoryBytes()) / pixels;
-    // (336 with the bilinear prolongation rows of the interior: four entries
-    // a row of P_0 instead of three, and 25-point coarse stencils.)
-    EXPECT_LT(perPixel, 350.0);
+    // (404: the bilinear prolongation rows of the interior, four entries a
+    // row of P_0 instead of three and 25-point coarse stencils, 300 -> 336;
+    // the coarse operators in double, which keep the smoothest modes, 336 ->
+    // 404.)
+    EXPECT_LT(perPixel, 420.0);
     EXPECT_GT(perPixel, 100.0); // the count covers the real arrays (u and the CG's r, p, q alone are 64 bytes a pixel)
     solver.releaseSolveMemory();
     const double afterRelease = static_cast<double>(solver.memoryBytes()) / pixels;
