@@ -282,53 +282,46 @@ void NormalSolver::Impl::buildTopology()
             std::vector<std::pair<int, double>> ent;
             ent.reserve(8);
             for (int a = 0; a < n; ++a) {
-                if (bilinearRow(a, ent)) {
-                    std::sort(ent.begin(), ent.end());
-                    for (const auto &x : ent) {
-                        P.col.push_back(x.first);
-                        P.val.push_back(static_cast<float>(x.second));
-                    }
-                    P.ptr[static_cast<size_t>(a) + 1] = static_cast<int>(P.col.size());
-                    continue;
-                }
-                double dd = 0.0;
-                for (int e = lp[a]; e < lp[a + 1]; ++e)
-                    if (li[e] == a)
-                        dd = lv[e];
-                const double sc = dd > 0.0 ? omega / dd : 0.0;
-                ent.clear();
-                auto add = [&](int J, double v) {
-                    for (auto &x : ent)
-                        if (x.first == J) {
-                            x.second += v;
-                            return;
+                if (!bilinearRow(a, ent)) {
+                    double dd = 0.0;
+                    for (int e = lp[a]; e < lp[a + 1]; ++e)
+                        if (li[e] == a)
+                            dd = lv[e];
+                    const double sc = dd > 0.0 ? omega / dd : 0.0;
+                    ent.clear();
+                    auto add = [&](int J, double v) {
+                        for (auto &x : ent)
+                            if (x.first == J) {
+                                x.second += v;
+                                return;
+                            }
+                        ent.emplace_back(J, v);
+                    };
+                    bool diagDone = false;
+                    for (int e = lp[a]; e <= lp[a + 1]; ++e) {
+                        const int cl = e < lp[a + 1] ? li[e] : n;
+                        if (!diagDone && cl >= a) {
+                            add(agg[static_cast<size_t>(a)], 1.0 - sc * dd);
+                            diagDone = true;
                         }
-                    ent.emplace_back(J, v);
-                };
-                bool diagDone = false;
-                for (int e = lp[a]; e <= lp[a + 1]; ++e) {
-                    const int cl = e < lp[a + 1] ? li[e] : n;
-                    if (!diagDone && cl >= a) {
-                        add(agg[static_cast<size_t>(a)], 1.0 - sc * dd);
-                        diagDone = true;
+                        if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
+                            add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
                     }
-                    if (e < lp[a + 1] && cl != a && lv[e] != 0.0)
-                        add(agg[static_cast<size_t>(cl)], -sc * lv[e]);
+                    makeRowAffine(ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
+                                  [&](std::vector<std::pair<int, double>> &row) {
+                                      // The aggregates of the nodes within two links of a.
+                                      auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
+                                      for (int e = lp[a]; e < lp[a + 1]; ++e) {
+                                          if (li[e] == a || lv[e] == 0.0)
+                                              continue;
+                                          const int b = li[e];
+                                          visit(b);
+                                          for (int g = lp[b]; g < lp[b + 1]; ++g)
+                                              if (lv[g] != 0.0)
+                                                  visit(li[g]);
+                                      }
+                                  });
                 }
-                makeRowAffine(ent, posX[static_cast<size_t>(a)], posY[static_cast<size_t>(a)], spacing, centres,
-                              [&](std::vector<std::pair<int, double>> &row) {
-                                  // The aggregates of the nodes within two links of a.
-                                  auto visit = [&](int b) { addAggregate(row, agg[static_cast<size_t>(b)]); };
-                                  for (int e = lp[a]; e < lp[a + 1]; ++e) {
-                                      if (li[e] == a || lv[e] == 0.0)
-                                          continue;
-                                      const int b = li[e];
-                                      visit(b);
-                                      for (int g = lp[b]; g < lp[b + 1]; ++g)
-                                          if (lv[g] != 0.0)
-                                              visit(li[g]);
-                                  }
-                              });
                 std::sort(ent.begin(), ent.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
                 for (const auto &x : ent)
                     if (x.second != 0.0) {
@@ -440,6 +433,8 @@ void NormalSolver::Impl::buildFineProlongationRows(const std::vector<int> &pixel
             f(fine.down[q]);
     };
     for (int a = 0; a < n; ++a) {
+        if (fine.flags[static_cast<size_t>(a)] & kBilinearRow)
+            continue; // (reproduces affine fields already)
         ent.clear();
         smoothed.forEach(a, [&](int J, float v) { ent.emplace_back(J, static_cast<double>(v)); });
         const bool changed =

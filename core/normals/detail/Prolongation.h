@@ -31,10 +31,11 @@ constexpr double kOmega = 1.0;
 // thin plate needs (the smoothed aggregation's rows, 1/2 own and 1/4 of each
 // of the two outside neighbours, reproduce affine fields but lose xy: a
 // twist cost far more on the coarse levels than on the fine one). Measured
-// on the sphere from four strokes at 100 to 800 px across: 6, 10, 15, 21 CG
-// iterations before, 5, 7, 10, 12 with these rows (and the nested
-// iteration's fine residual in double, NormalSolver.cpp). Nodes along
-// outlines, splits and holes keep the smoothed aggregation's rows.
+// on the sphere from four strokes at 100 to 800 px across, to a relative
+// residual of 1e-6: 6, 10, 15, 21 CG iterations before, 5, 7, 10, 12 with
+// these rows and the nested iteration's fine residual in double
+// (NormalSolver.cpp). Nodes along outlines, splits and holes keep the
+// smoothed aggregation's rows.
 constexpr float kBilinear[3] = {9.0f / 16, 3.0f / 16, 1.0f / 16};
 
 struct AggregateCentres {
