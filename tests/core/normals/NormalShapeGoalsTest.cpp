@@ -192,8 +192,9 @@ TEST(NormalShapeGoals, TheDefaultStopIsExactToAThousandthOfADegreeAtEverySize)
         std::printf("%s, %d px: %d iterations (residual stop %d), %.5f deg from the exact field\n", scene, across,
                     byDefault.iterations, byResidual.iterations, e);
         EXPECT_LT(e, 0.002) << scene << across;
-        if (across >= 400) // (at 100 px the residual stop is the looser one)
+        if (across >= 400) { // (at 100 px the residual stop is the looser one)
             EXPECT_LT(byDefault.iterations, byResidual.iterations) << scene << across;
+        }
         EXPECT_LE(byDefault.iterations, 8) << scene << across;
         EXPECT_LT(byDefault.stepEnergy, 1e-6);
     };
